@@ -1,0 +1,3 @@
+from tomcli.interfaces.cli import main
+
+main()

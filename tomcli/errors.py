@@ -1,0 +1,43 @@
+"""One error type for everything a user can get wrong, rendered as `FILE:LINE:COL: error:`."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+
+@dataclass(frozen=True)
+class TomError(Exception):
+    """Bad input: what went wrong, where, what was expected instead, and a hint."""
+
+    message: str
+    column: int | None = None
+    width: int = 1
+    expected: str | None = None
+    hint: str | None = None
+    source: str | None = None
+    line: int | None = None
+    text: str | None = None
+
+    def __str__(self) -> str:
+        return self.render()
+
+    def at(self, source: str, line: int | None = None, text: str | None = None) -> TomError:
+        """The same error, placed in a file (and line) once the caller knows them."""
+        return replace(self, source=source, line=line if line is not None else self.line,
+                       text=text if text is not None else self.text)
+
+    def render(self) -> str:
+        place = ":".join(
+            str(part) for part in (self.source or "<input>", self.line, self.column) if part is not None
+        )
+        out = [f"{place}: error: {self.message}"]
+        if self.text is not None and self.line is not None:
+            gutter = f"{self.line:>5} | "
+            out.append(gutter + self.text.rstrip("\n"))
+            if self.column is not None:
+                out.append(" " * (len(gutter) - 2) + "| " + " " * (self.column - 1) + "^" * max(1, self.width))
+        if self.expected:
+            out.append(f"  expected: {self.expected}")
+        if self.hint:
+            out.append(f"  hint: {self.hint}")
+        return "\n".join(out)

@@ -1,0 +1,38 @@
+"""Running story files: the loop `tom run` and `tom check` share."""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Iterator
+from pathlib import Path
+
+from tomcli.errors import TomError
+from tomcli.story.session import Reply, Session, decode_lines, read_lines
+
+
+def story_lines(path: str) -> list[str]:
+    """`-` is standard input; anything else a file."""
+    if path == "-":
+        return decode_lines(sys.stdin.buffer.read(), "<stdin>")
+    return read_lines(path)
+
+
+def replay(path: str) -> Iterator[Reply]:
+    """Every answer of one story file, in order; stops with `TomError` at the first bad line."""
+    source = "<stdin>" if path == "-" else path
+    session = Session(source)
+    for number, text in enumerate(story_lines(path), start=1):
+        yield from session.feed(text, number)
+
+
+def story_files(paths: list[str]) -> Iterator[str]:
+    """Files as given, and every `.tom` file under a directory, in sorted order."""
+    for path in paths:
+        if path != "-" and Path(path).is_dir():
+            yield from (str(p) for p in sorted(Path(path).rglob("*.tom")))
+        else:
+            yield path
+
+
+def report(error: TomError) -> None:
+    print(error.render(), file=sys.stderr)

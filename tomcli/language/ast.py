@@ -1,0 +1,169 @@
+"""Typed, immutable syntax of the story language, as the parser's transformer builds it.
+
+Every node keeps the columns it came from (`span`, excluded from equality), so that the
+story layer can point at the exact word of a line when it refuses a sentence.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from tomcli.logic.formulas import Formula
+
+Span = tuple[int, int]  # 1-based start column, end column (exclusive)
+
+
+@dataclass(frozen=True, slots=True)
+class Name:
+    """A name as written: an agent (`Sally`) or an object/container/room (`red cube`)."""
+
+    text: str
+    span: Span = field(default=(0, 0), compare=False)
+
+    def __str__(self) -> str:
+        return self.text
+
+
+# ---------------------------------------------------------------- story sentences
+
+
+@dataclass(frozen=True, slots=True)
+class Enter:
+    agent: Name
+    room: Name | None
+    span: Span = field(default=(0, 0), compare=False)
+
+
+@dataclass(frozen=True, slots=True)
+class Leave:
+    agent: Name
+    room: Name | None
+    span: Span = field(default=(0, 0), compare=False)
+
+
+@dataclass(frozen=True, slots=True)
+class Put:
+    agent: Name
+    obj: Name
+    container: Name
+    span: Span = field(default=(0, 0), compare=False)
+
+
+@dataclass(frozen=True, slots=True)
+class Remove:
+    """`removes … from …`, `takes … out of …`, or `picks up …` (no container named)."""
+
+    agent: Name
+    obj: Name
+    container: Name | None
+    span: Span = field(default=(0, 0), compare=False)
+
+
+@dataclass(frozen=True, slots=True)
+class Move:
+    """A removal, then a put: two actions by the same agent (Section 6.2)."""
+
+    agent: Name
+    obj: Name
+    source: Name | None
+    target: Name
+    span: Span = field(default=(0, 0), compare=False)
+
+
+@dataclass(frozen=True, slots=True)
+class Fact:
+    """`The red cube is in box 1.`: common knowledge in the initial state."""
+
+    obj: Name
+    container: Name
+    span: Span = field(default=(0, 0), compare=False)
+
+
+@dataclass(frozen=True, slots=True)
+class Presence:
+    """`A, B and C are in the room.`: present from the start, seeing each other."""
+
+    agents: tuple[Name, ...]
+    room: Name
+    span: Span = field(default=(0, 0), compare=False)
+
+
+Statement = Enter | Leave | Put | Remove | Move | Fact | Presence
+
+
+# ---------------------------------------------------------------- questions
+
+
+@dataclass(frozen=True, slots=True)
+class InProp:
+    obj: Name
+    container: Name
+    negated: bool = False
+    span: Span = field(default=(0, 0), compare=False)
+
+
+@dataclass(frozen=True, slots=True)
+class SeesProp:
+    observer: Name
+    observed: Name
+    span: Span = field(default=(0, 0), compare=False)
+
+
+Proposition = InProp | SeesProp
+
+
+@dataclass(frozen=True, slots=True)
+class Where:
+    """`Where is c?`, `Where does A believe [B thinks] c is?`, `Where will A look for c?`."""
+
+    believers: tuple[Name, ...]
+    obj: Name
+    looks: bool = False
+
+
+@dataclass(frozen=True, slots=True)
+class Whether:
+    """A yes/no question: `Does A believe … c is in b?`, `Is c in b?`, `Does A see B?`."""
+
+    believers: tuple[Name, ...]
+    proposition: Proposition
+
+
+@dataclass(frozen=True, slots=True)
+class WhatIn:
+    """`What does A believe is in b?` / `What is in b?`."""
+
+    believers: tuple[Name, ...]
+    container: Name
+
+
+@dataclass(frozen=True, slots=True)
+class Who:
+    """`Who believes [that] [B believes] c is in b?`: the first believer is the unknown."""
+
+    believers: tuple[Name, ...]
+    proposition: Proposition
+
+
+@dataclass(frozen=True, slots=True)
+class Formal:
+    """A formula of Definition 1 with variables, asked directly (Definition 4)."""
+
+    formula: Formula
+
+
+Question = Where | Whether | WhatIn | Who | Formal
+
+Expected = bool | tuple[tuple[str, ...], ...]
+
+
+@dataclass(frozen=True, slots=True)
+class Asked:
+    """A question as it stands on a line, with the answer the story expects, if any."""
+
+    question: Question
+    expected: Expected | None
+    span: Span = field(default=(0, 0), compare=False)
+
+
+Item = Statement | Asked

@@ -1,0 +1,69 @@
+"""Actions `i:X` with assignments `+p`/`-p` (Section 5), and the Section 5.1 translation
+of a change in who is present into an observability action."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass
+
+from tomcli.logic.formulas import Atom, Sees
+
+
+@dataclass(frozen=True, slots=True)
+class Assignment:
+    """`+p` (make p true) or `-p` (make p false)."""
+
+    atom: Atom | Sees
+    positive: bool
+
+    def __str__(self) -> str:
+        return f"{'+' if self.positive else '-'}{self.atom}"
+
+
+@dataclass(frozen=True, slots=True)
+class Action:
+    """`i:X`: agent i brings about the assignments X."""
+
+    actor: str
+    assignments: frozenset[Assignment]
+
+    def __str__(self) -> str:
+        listed = ", ".join(sorted(map(str, self.assignments)))
+        return f"{self.actor}: {{{listed}}}"
+
+    def apply_to(self, labels: frozenset[Atom | Sees]) -> frozenset[Atom | Sees]:
+        """`(L(w) ∪ {p | +p ∈ X}) − {p | -p ∈ X}` (Definition 3, the c2 copy)."""
+        added = {a.atom for a in self.assignments if a.positive}
+        removed = {a.atom for a in self.assignments if not a.positive}
+        return (labels | added) - removed
+
+
+def obs(assignments: Iterable[Assignment]) -> frozenset[str]:
+    """Agents whose observational abilities X changes: `{i | ±(i ◁ j) ∈ X}`."""
+    return frozenset(
+        a.atom.observer for a in assignments if isinstance(a.atom, Sees)  # type: ignore[misc]
+    )
+
+
+@dataclass(frozen=True, slots=True)
+class PresenceChange:
+    """The set Φ of present agents changed because `actor` entered or left (Section 5.1).
+
+    It is kept symbolic because its assignments range over *all* agents, and a story may
+    name new agents later; `expand` produces the paper's action for a given agent set.
+    """
+
+    actor: str
+    present: frozenset[str]
+
+    def expand(self, agents: Iterable[str]) -> Action:
+        """`i: {+j◁k | j,k ∈ Φ} ∪ {-j◁k | (j,k) ∈ Φ×(A−Φ) ∪ (A−Φ)×Φ}` (reflexive atoms implicit)."""
+        absent = frozenset(agents) - self.present
+        made_true = {Assignment(Sees(j, k), True) for j in self.present for k in self.present if j != k}
+        made_false = {Assignment(Sees(j, k), False) for j in self.present for k in absent} | {
+            Assignment(Sees(k, j), False) for j in self.present for k in absent
+        }
+        return Action(self.actor, frozenset(made_true | made_false))
+
+
+ActionSpec = Action | PresenceChange

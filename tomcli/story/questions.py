@@ -1,0 +1,181 @@
+"""Questions become model queries (Definition 4); answers become what the robot says.
+
+Example 4 of the paper: "Where is c?" is `In(c, x)`, "Where does i believe c is?" is
+`B_i In(c, x)`, and belief iterates to any depth.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from tomcli.language import ast
+from tomcli.logic import queries
+from tomcli.logic.formulas import (
+    Atom,
+    Formula,
+    Not,
+    Sees,
+    Var,
+    believes_chain,
+    in_atom,
+    map_terms,
+    terms,
+    variables,
+)
+from tomcli.story.story import Story, the
+
+X = Var("x")
+Value = bool | tuple[str, ...] | tuple[tuple[str, ...], ...]
+
+
+@dataclass(frozen=True)
+class Answer:
+    """A query, its answer (`formula^s`), and the sentence to say."""
+
+    formula: Formula
+    value: Value
+    say: str
+
+    def json_value(self) -> bool | list:
+        if isinstance(self.value, bool):
+            return self.value
+        return [list(v) if isinstance(v, tuple) else v for v in self.value]
+
+
+def ask(story: Story, question: ast.Question) -> Answer:
+    """Answer a question about the story as it stands."""
+    if isinstance(question, ast.Where):
+        return _where(story, question)
+    if isinstance(question, ast.Whether):
+        believers = [story.resolve_agent(b) for b in question.believers]
+        formula = believes_chain(believers, _proposition(story, question.proposition))
+        value = story.engine.holds(formula)
+        return Answer(formula, value, "Yes." if value else "No.")
+    if isinstance(question, ast.WhatIn):
+        return _what_in(story, question)
+    if isinstance(question, ast.Who):
+        return _who(story, question)
+    return _formal(story, question.formula)
+
+
+def _one_variable(story: Story, formula: Formula) -> tuple[str, ...]:
+    found = queries.answer(story.engine.holds, formula, story.things, story.agents)
+    return tuple(sorted(values[0] for values in found))
+
+
+def _where(story: Story, q: ast.Where) -> Answer:
+    believers = [story.resolve_agent(b) for b in q.believers]
+    obj = story.resolve_thing(q.obj)
+    formula = believes_chain(believers, in_atom(obj, X))
+    places = _one_variable(story, formula)
+    if q.looks and believers:
+        *outer, searcher = believers
+        where = f"in {listing(map(the, places))}" if places else f"in no {container_noun(story)}"
+        say = _prefix(outer) + f"{searcher} will look for the {obj} {where}."
+    else:
+        say = _prefix(believers) + f"the {obj} is {_in_places(story, places)}."
+    return Answer(formula, places, _capitalise(say))
+
+
+def _what_in(story: Story, q: ast.WhatIn) -> Answer:
+    believers = [story.resolve_agent(b) for b in q.believers]
+    container = story.resolve_thing(q.container)
+    formula = believes_chain(believers, in_atom(X, container))
+    objects = _one_variable(story, formula)
+    if objects:
+        verb = "is" if len(objects) == 1 else "are"
+        say = _prefix(believers) + f"{listing(f'the {o}' for o in objects)} {verb} in {the(container)}."
+    else:
+        say = _prefix(believers) + f"nothing is in {the(container)}."
+    return Answer(formula, objects, _capitalise(say))
+
+
+def _who(story: Story, q: ast.Who) -> Answer:
+    believers = [story.resolve_agent(b) for b in q.believers]
+    proposition = _proposition(story, q.proposition)
+    formula = believes_chain([X, *believers], proposition)
+    agents = tuple(sorted(a for (a,) in queries.answer(story.engine.holds, formula, (), story.agents)))
+    content = _prefix(believers, lead="that ") + describe(proposition)
+    if not agents:
+        say = f"Nobody believes {content}."
+    else:
+        say = f"{listing(agents)} {'believes' if len(agents) == 1 else 'believe'} {content}."
+    return Answer(formula, agents, say)
+
+
+def _formal(story: Story, formula: Formula) -> Answer:
+    resolved = substitute_names(story, formula)
+    open_vars = variables(resolved)
+    found = queries.answer(story.engine.holds, resolved, story.things, story.agents)
+    if not open_vars:
+        value = bool(found)
+        return Answer(resolved, value, "Yes." if value else "No.")
+    if len(open_vars) == 1:
+        single = tuple(sorted(v[0] for v in found))
+        return Answer(resolved, single, (listing(single) or "Nothing") + ".")
+    rows = tuple(sorted(found))
+    say = listing(f"({', '.join(row)})" for row in rows) or "Nothing"
+    return Answer(resolved, rows, say + ".")
+
+
+def substitute_names(story: Story, formula: Formula) -> Formula:
+    """Replace each name in a formal query by the story's spelling of it, or refuse."""
+    spelling: dict[str, str] = {}
+    for term, _ in terms(formula):
+        if isinstance(term, str) and term not in spelling:
+            name = ast.Name(term)
+            spelling[term] = story.resolve_agent(name) if term[:1].isupper() else story.resolve_thing(name)
+    return map_terms(formula, lambda t: spelling.get(t, t) if isinstance(t, str) else t)
+
+
+def _proposition(story: Story, p: ast.Proposition) -> Formula:
+    if isinstance(p, ast.SeesProp):
+        return Sees(story.resolve_agent(p.observer), story.resolve_agent(p.observed))
+    atom = in_atom(story.resolve_thing(p.obj), story.resolve_thing(p.container))
+    return Not(atom) if p.negated else atom
+
+
+# ---------------------------------------------------------------- English
+
+
+def listing(items) -> str:
+    """`a`, `a and b`, `a, b and c`."""
+    items = list(items)
+    if len(items) <= 1:
+        return "".join(items)
+    return ", ".join(items[:-1]) + " and " + items[-1]
+
+
+def container_noun(story: Story) -> str:
+    """What to call containers in "not in any …": `box` if they are all boxes."""
+    heads = {c.replace("_", " ").split()[0] for c in story.containers}
+    return heads.pop() if len(heads) == 1 and any(c.split()[-1].isdigit() for c in story.containers) else "container"
+
+
+def _in_places(story: Story, places: tuple[str, ...]) -> str:
+    return f"in {listing(map(the, places))}" if places else f"not in any {container_noun(story)}"
+
+
+def _prefix(believers: list[str], lead: str = "") -> str:
+    """`A believes that B believes that ` for a chain of believers."""
+    if not believers:
+        return ""
+    return lead + " that ".join(f"{b} believes" for b in believers) + " "
+
+
+def describe(formula: Formula) -> str:
+    if isinstance(formula, Not) and isinstance(formula.operand, Atom):
+        obj, container = formula.operand.args
+        return f"the {obj} is not in {the(str(container))}"
+    if isinstance(formula, Atom):
+        obj, container = formula.args
+        return f"the {obj} is in {the(str(container))}"
+    if isinstance(formula, Sees):
+        return f"{formula.observer} sees {formula.observed}"
+    return str(formula)
+
+
+def _capitalise(text: str) -> str:
+    return text[:1].upper() + text[1:]
+
+
