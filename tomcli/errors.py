@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 
 
-@dataclass(frozen=True)
+@dataclass
 class TomError(Exception):
     """Bad input: what went wrong, where, what was expected instead, and a hint."""
 

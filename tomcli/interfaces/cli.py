@@ -75,5 +75,11 @@ def show_value(value: object) -> str:
     return ", ".join(items) or "nowhere"
 
 
+def _register_commands() -> None:
+    """Import the modules that add subcommands to `app` (each keeps its heavy imports lazy)."""
+    import tomcli.interfaces.draw_command  # noqa: F401
+
+
 def main() -> None:
+    _register_commands()
     app()

@@ -1,0 +1,32 @@
+"""Test helpers: tell a story as text and ask it questions."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from tomcli.story.session import Session
+
+ROOT = Path(__file__).resolve().parent.parent
+SCENARIOS = ROOT / "scenarios"
+SHARED = ROOT.parent / "shared"
+
+
+def tell(text: str, engine=None) -> Session:
+    """A session that has been told every line of `text`."""
+    session = Session("<test>") if engine is None else Session("<test>", engine)
+    for number, line in enumerate(text.strip().splitlines(), start=1):
+        session.feed(line, number)
+    return session
+
+
+def answer(session: Session, question: str):
+    """The answer value of one question."""
+    (reply,) = session.feed(question)
+    return reply.answer.value
+
+
+@pytest.fixture
+def sally_anne() -> Session:
+    return tell((SCENARIOS / "sally_anne.tom").read_text())
