@@ -10,7 +10,9 @@ from storytelling import SCENARIOS
 
 
 def tom(*args: str, stdin: bytes | None = None) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "tomcli", *args], input=stdin, capture_output=True, timeout=60)
+    return subprocess.run(
+        [sys.executable, "-m", "tomcli", *args], input=stdin, capture_output=True, timeout=60
+    )
 
 
 def test_run_prints_each_question_with_its_answer():
@@ -56,8 +58,10 @@ def test_check_passes_the_scenarios():
 
 def test_check_reports_failures_with_file_and_line(tmp_path):
     story = tmp_path / "wrong.tom"
-    story.write_text("A is in the room.\nA puts the cube in box 1.\nWhere is the cube? => box 2\n"
-                     "Where is the cube? => box 1\n")
+    story.write_text(
+        "A is in the room.\nA puts the cube in box 1.\nWhere is the cube? => box 2\n"
+        "Where is the cube? => box 1\n"
+    )
     result = tom("check", str(story))
     out = result.stdout.decode()
     assert result.returncode == 1
@@ -79,11 +83,16 @@ def test_binary_and_non_utf8_files(tmp_path):
     nul = tmp_path / "nul.tom"
     nul.write_bytes(b"A is in the room.\nA en\0ters.\n")
     result = tom("run", str(nul))
-    assert result.returncode == 1 and f"{nul}:2:5: error: the file contains a NUL byte" in result.stderr.decode()
+    assert (
+        result.returncode == 1 and f"{nul}:2:5: error: the file contains a NUL byte" in result.stderr.decode()
+    )
     latin = tmp_path / "latin.tom"
     latin.write_bytes("A is in the room.\nA puts the cr\xe8me in box 1.\n".encode("latin-1"))
     result = tom("run", str(latin))
-    assert result.returncode == 1 and f"{latin}:2:14: error: the file is not valid UTF-8" in result.stderr.decode()
+    assert (
+        result.returncode == 1
+        and f"{latin}:2:14: error: the file is not valid UTF-8" in result.stderr.decode()
+    )
 
 
 def test_missing_file_and_usage_errors():

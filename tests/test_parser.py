@@ -27,7 +27,13 @@ def names(items) -> list[str]:
 
 @pytest.mark.parametrize(
     "text",
-    ["Sally enters the room.", "Sally entered the room", "sally ENTERS", "Sally enters.", "Sally ENTERED THE room"],
+    [
+        "Sally enters the room.",
+        "Sally entered the room",
+        "sally ENTERS",
+        "Sally enters.",
+        "Sally ENTERED THE room",
+    ],
 )
 def test_enter_forms(text):
     if text.startswith("sally"):
@@ -45,16 +51,29 @@ def test_leave_forms(verb):
     assert one(f"Sally {verb}").room is None
 
 
-@pytest.mark.parametrize("text", ["Sally puts the marble in the basket.", "Sally put marble into basket",
-                                  "Sally placed the marble into the basket?"])
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Sally puts the marble in the basket.",
+        "Sally put marble into basket",
+        "Sally placed the marble into the basket?",
+    ],
+)
 def test_put_forms(text):
     item = one(text)
     assert isinstance(item, ast.Put)
     assert (item.agent.text, item.obj.text, item.container.text) == ("Sally", "marble", "basket")
 
 
-@pytest.mark.parametrize("text", ["Sally removes the marble from the basket.", "Sally removed marble from basket",
-                                  "Sally takes the marble out of the basket", "Sally took the marble out of basket."])
+@pytest.mark.parametrize(
+    "text",
+    [
+        "Sally removes the marble from the basket.",
+        "Sally removed marble from basket",
+        "Sally takes the marble out of the basket",
+        "Sally took the marble out of basket.",
+    ],
+)
 def test_remove_forms(text):
     item = one(text)
     assert isinstance(item, ast.Remove) and item.container.text == "basket" and item.obj.text == "marble"
@@ -65,9 +84,14 @@ def test_pick_up_names_no_container():
     assert isinstance(item, ast.Remove) and item.container is None and item.obj.text == "red cube"
 
 
-@pytest.mark.parametrize("text,source", [("Anne moves the marble to the box.", None),
-                                         ("Anne moved the marble from the basket to the box", "basket"),
-                                         ("Anne moves the marble into the box", None)])
+@pytest.mark.parametrize(
+    "text,source",
+    [
+        ("Anne moves the marble to the box.", None),
+        ("Anne moved the marble from the basket to the box", "basket"),
+        ("Anne moves the marble into the box", None),
+    ],
+)
 def test_move_forms(text, source):
     item = one(text)
     assert isinstance(item, ast.Move) and item.target.text == "box"
@@ -122,7 +146,9 @@ def test_yes_no_questions():
     q = question("Does A believe that B believes that the red cube is in box 1?")
     assert isinstance(q, ast.Whether) and names(q.believers) == ["A", "B"]
     assert q.proposition == ast.InProp(ast.Name("red cube"), ast.Name("box 1"))
-    assert question("Is the red cube in box 1?") == ast.Whether((), ast.InProp(ast.Name("red cube"), ast.Name("box 1")))
+    assert question("Is the red cube in box 1?") == ast.Whether(
+        (), ast.InProp(ast.Name("red cube"), ast.Name("box 1"))
+    )
     assert question("Does A see B?") == ast.Whether((), ast.SeesProp(ast.Name("A"), ast.Name("B")))
     assert question("Does A believe B sees C").proposition == ast.SeesProp(ast.Name("B"), ast.Name("C"))
     assert question("Does A believe the cube is not in box 1").proposition.negated

@@ -7,8 +7,16 @@ from storytelling import SCENARIOS, tell
 
 from tomcli.logic.engines import ExplicitEngine, ViewEngine
 
-PAPER_LANGUAGE = ["sally_anne", "second_order", "third_order", "fourth_order", "several_objects",
-                  "reentering", "removed_put_back", "late_arrivals"]
+PAPER_LANGUAGE = [
+    "sally_anne",
+    "second_order",
+    "third_order",
+    "fourth_order",
+    "several_objects",
+    "reentering",
+    "removed_put_back",
+    "late_arrivals",
+]
 
 
 @pytest.mark.parametrize("name", PAPER_LANGUAGE)

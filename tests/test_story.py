@@ -18,11 +18,17 @@ def refused(session, line: str) -> TomError:
     before = [(q, answer(session, q)) for q in QUESTIONS_ABOUT_STATE]
     with pytest.raises(TomError) as caught:
         session.feed(line, 99)
-    assert [(q, answer(session, q)) for q in QUESTIONS_ABOUT_STATE] == before, "a refused line changed the story"
+    assert [(q, answer(session, q)) for q in QUESTIONS_ABOUT_STATE] == before, (
+        "a refused line changed the story"
+    )
     return caught.value
 
 
-QUESTIONS_ABOUT_STATE = ["Where is the marble?", "Where does Sally believe the marble is?", "Does Sally see Anne?"]
+QUESTIONS_ABOUT_STATE = [
+    "Where is the marble?",
+    "Where does Sally believe the marble is?",
+    "Does Sally see Anne?",
+]
 
 STORY = """
 Sally and Anne are in the room.
@@ -74,7 +80,10 @@ def test_agent_first_named_mid_story_was_outside_all_along(engine):
 
 
 def test_reentering_agent_sees_later_moves(engine):
-    session = tell(STORY + "Anne moves the marble to the box.\nSally enters.\nAnne moves the marble to the basket.", engine)
+    session = tell(
+        STORY + "Anne moves the marble to the box.\nSally enters.\nAnne moves the marble to the basket.",
+        engine,
+    )
     assert answer(session, "Where does Sally believe the marble is?") == ("basket",)
     assert answer(session, "Where does Anne believe that Sally believes the marble is?") == ("basket",)
 

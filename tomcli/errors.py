@@ -23,8 +23,12 @@ class TomError(Exception):
 
     def at(self, source: str, line: int | None = None, text: str | None = None) -> TomError:
         """The same error, placed in a file (and line) once the caller knows them."""
-        return replace(self, source=source, line=line if line is not None else self.line,
-                       text=text if text is not None else self.text)
+        return replace(
+            self,
+            source=source,
+            line=line if line is not None else self.line,
+            text=text if text is not None else self.text,
+        )
 
     def render(self) -> str:
         place = ":".join(
@@ -35,7 +39,9 @@ class TomError(Exception):
             gutter = f"{self.line:>5} | "
             out.append(gutter + self.text.rstrip("\n"))
             if self.column is not None:
-                out.append(" " * (len(gutter) - 2) + "| " + " " * (self.column - 1) + "^" * max(1, self.width))
+                out.append(
+                    " " * (len(gutter) - 2) + "| " + " " * (self.column - 1) + "^" * max(1, self.width)
+                )
         if self.expected:
             out.append(f"  expected: {self.expected}")
         if self.hint:

@@ -166,4 +166,27 @@ class Asked:
     span: Span = field(default=(0, 0), compare=False)
 
 
-Item = Statement | Asked
+# ---------------------------------------------------------------- helpful announcements (Section 6.3)
+
+
+@dataclass(frozen=True, slots=True)
+class Intent:
+    """`Sally: I have come to pick up the red cube.`; no speaker: whoever the shell says speaks."""
+
+    speaker: Name | None
+    obj: Name
+    span: Span = field(default=(0, 0), compare=False)
+
+
+@dataclass(frozen=True, slots=True)
+class Reach:
+    """`Sally reaches for box 1.`: she means to take something she believes is in it."""
+
+    agent: Name
+    container: Name
+    span: Span = field(default=(0, 0), compare=False)
+
+
+Announcing = Intent | Reach
+
+Item = Statement | Asked | Announcing

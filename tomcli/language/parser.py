@@ -46,7 +46,11 @@ def _of(children: list, kind: type) -> list:
 
 
 def _agents(children: list) -> list[ast.Name]:
-    return [ast.Name(str(t), (t.column, t.end_column)) for t in children if isinstance(t, Token) and t.type == "AGENT"]
+    return [
+        ast.Name(str(t), (t.column, t.end_column))
+        for t in children
+        if isinstance(t, Token) and t.type == "AGENT"
+    ]
 
 
 def _names(children: list) -> list[ast.Name]:
@@ -123,6 +127,14 @@ class StoryTransformer(Transformer):
         agent, obj, *places = names
         source = places[0] if len(places) == 2 else None
         return ast.Move(agent, obj, source, places[-1], _span(children))
+
+    def reach(self, children: list) -> ast.Reach:
+        return ast.Reach(*_names(children), span=_span(children))
+
+    def intent(self, children: list) -> ast.Intent:
+        speaker = _agents(children)
+        obj = _of(children, ast.Name)[-1]
+        return ast.Intent(speaker[0] if speaker else None, obj, _span(children))
 
     def fact(self, children: list) -> ast.Fact:
         return ast.Fact(*_of(children, ast.Name), span=_span(children))
@@ -282,8 +294,9 @@ def parse_line(text: str) -> tuple[ast.Item, ...]:
     except UnexpectedInput as error:
         raise syntax_error(text, error) from None
     except RecursionError:
-        raise TomError("this line nests too deeply to read", column=1,
-                       hint="split the question into smaller ones") from None
+        raise TomError(
+            "this line nests too deeply to read", column=1, hint="split the question into smaller ones"
+        ) from None
 
 
 # ---------------------------------------------------------------- syntax errors
@@ -298,6 +311,9 @@ DESCRIBED = {
     "REMOVE": "'removes'",
     "TAKE": "'takes'",
     "PICK_UP": "'picks up'",
+    "REACH_FOR": "'reaches for'",
+    "INTENT": "'I have come to pick up'",
+    "_COLON": "':'",
     "MOVE": "'moves'",
     "OUT_OF": "'out of'",
     "LOOK_FOR": "'look for'",
@@ -335,21 +351,42 @@ DESCRIBED = {
     "$END": "the end of the line",
 }
 
-VERBS = ["enters", "entered", "leaves", "left", "exits", "puts", "put", "removes", "removed",
-         "takes", "took", "picks up", "moves", "moved", "is", "are", "believes", "thinks"]
+VERBS = [
+    "enters",
+    "entered",
+    "leaves",
+    "left",
+    "exits",
+    "puts",
+    "put",
+    "removes",
+    "removed",
+    "takes",
+    "took",
+    "picks up",
+    "moves",
+    "moved",
+    "reaches",
+    "is",
+    "are",
+    "believes",
+    "thinks",
+]
 
 
 def _expected(terminals: set[str]) -> str:
     described = sorted({DESCRIBED.get(t, t.lower()) for t in terminals})
     if len(described) > 8:
-        described = described[:8] + ["…"]
+        described = [*described[:8], "…"]
     return ", ".join(described)
 
 
 def syntax_error(text: str, error: UnexpectedInput) -> TomError:
     """Turn Lark's exception into a message a story writer understands."""
     column = getattr(error, "column", None)
-    if isinstance(error, UnexpectedEOF) or (isinstance(error, UnexpectedToken) and error.token.type == "$END"):
+    if isinstance(error, UnexpectedEOF) or (
+        isinstance(error, UnexpectedToken) and error.token.type == "$END"
+    ):
         return TomError(
             "the sentence stops too early",
             column=len(text.rstrip()) + 1,
@@ -359,29 +396,65 @@ def syntax_error(text: str, error: UnexpectedInput) -> TomError:
     if isinstance(error, UnexpectedCharacters):
         char = text[error.pos_in_stream] if error.pos_in_stream < len(text) else ""
         if char.isupper():
-            word = text[error.pos_in_stream:].split()[0]
-            return TomError(f"unexpected capitalised word '{word}'", column=column, width=len(word),
-                            expected=_expected(set(error.allowed)),
-                            hint="object and container names are lowercase; agent names are capitalised")
+            word = text[error.pos_in_stream :].split()[0]
+            return TomError(
+                f"unexpected capitalised word '{word}'",
+                column=column,
+                width=len(word),
+                expected=_expected(set(error.allowed)),
+                hint="object and container names are lowercase; agent names are capitalised",
+            )
         if char.isalpha() or char.isdigit():
-            word = text[error.pos_in_stream:].split()[0].rstrip(".?,")
-            return TomError(f"unexpected word '{word}'", column=column, width=len(word),
-                            expected=_expected(set(error.allowed)), hint=_word_hint(word, set(error.allowed)))
-        return TomError(f"unexpected character {char!r}", column=column,
-                        expected=_expected(set(error.allowed)),
-                        hint="names use lowercase letters, digits, '_' and '-'; '#' starts a comment")
+            word = text[error.pos_in_stream :].split()[0].rstrip(".?,")
+            return TomError(
+                f"unexpected word '{word}'",
+                column=column,
+                width=len(word),
+                expected=_expected(set(error.allowed)),
+                hint=_word_hint(word, set(error.allowed)),
+            )
+        return TomError(
+            f"unexpected character {char!r}",
+            column=column,
+            expected=_expected(set(error.allowed)),
+            hint="names use lowercase letters, digits, '_' and '-'; '#' starts a comment",
+        )
     assert isinstance(error, UnexpectedToken)
     token = error.token
     word = str(token)
     expected = set(error.expected)
     if token.type == "AGENT" and "WORD" in expected:
         hint = f"object and container names are lowercase: write '{word.lower()}'"
-    elif token.type == "WORD" and "AGENT" in expected and expected <= {"AGENT", "THE", "WORD", "WHERE", "WHAT", "WHO", "DOES", "IS", "BELIEF", "PREDICATE", "SEES_FN", "NOT_OP", "_LPAR"}:
+    elif (
+        token.type == "WORD"
+        and "AGENT" in expected
+        and expected
+        <= {
+            "AGENT",
+            "THE",
+            "WORD",
+            "WHERE",
+            "WHAT",
+            "WHO",
+            "DOES",
+            "IS",
+            "BELIEF",
+            "PREDICATE",
+            "SEES_FN",
+            "NOT_OP",
+            "_LPAR",
+        }
+    ):
         hint = f"agent names are capitalised: write '{word.capitalize()}'"
     else:
         hint = _word_hint(word, expected)
-    return TomError(f"unexpected {'word' if word.strip() else 'token'} '{word}'", column=token.column,
-                    width=len(word), expected=_expected(expected), hint=hint)
+    return TomError(
+        f"unexpected {'word' if word.strip() else 'token'} '{word}'",
+        column=token.column,
+        width=len(word),
+        expected=_expected(expected),
+        hint=hint,
+    )
 
 
 def _word_hint(word: str, expected: set[str]) -> str | None:

@@ -10,7 +10,6 @@ from __future__ import annotations
 import re
 from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass
-from typing import Union
 
 VARIABLE_NAME = re.compile(r"^[xyz]\d*$")
 
@@ -25,7 +24,7 @@ class Var:
         return self.name
 
 
-Term = Union[str, Var]
+Term = str | Var
 
 
 @dataclass(frozen=True, slots=True)
@@ -126,7 +125,7 @@ class Believes:
         return hash(split_beliefs(self))
 
 
-Formula = Union[Atom, Sees, Not, And, Or, Implies, Iff, Believes]
+Formula = Atom | Sees | Not | And | Or | Implies | Iff | Believes
 BINARY = (And, Or, Implies, Iff)
 
 

@@ -88,7 +88,7 @@ def product_update(state: EpistemicState, action: Action) -> EpistemicState:
 def _reachable_part(relations: Mapping[str, set], labels: Mapping, actual) -> EpistemicState:
     """Keep only worlds reachable from the actual one, numbered in breadth-first order."""
     edges_from: dict = {}
-    for agent, edges in relations.items():
+    for edges in relations.values():
         for w, v in edges:
             edges_from.setdefault(w, []).append(v)
     number = {actual: 0}

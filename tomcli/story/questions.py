@@ -149,7 +149,11 @@ def listing(items) -> str:
 def container_noun(story: Story) -> str:
     """What to call containers in "not in any …": `box` if they are all boxes."""
     heads = {c.replace("_", " ").split()[0] for c in story.containers}
-    return heads.pop() if len(heads) == 1 and any(c.split()[-1].isdigit() for c in story.containers) else "container"
+    return (
+        heads.pop()
+        if len(heads) == 1 and any(c.split()[-1].isdigit() for c in story.containers)
+        else "container"
+    )
 
 
 def _in_places(story: Story, places: tuple[str, ...]) -> str:
@@ -177,5 +181,3 @@ def describe(formula: Formula) -> str:
 
 def _capitalise(text: str) -> str:
     return text[:1].upper() + text[1:]
-
-

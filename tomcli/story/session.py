@@ -95,7 +95,9 @@ class Session:
             for item in items:
                 if isinstance(item, ast.Asked):
                     question = _question_text(text, item.span)
-                    replies.append(Reply(self.source, line, question, ask(self.story, item.question), item.expected))
+                    replies.append(
+                        Reply(self.source, line, question, ask(self.story, item.question), item.expected)
+                    )
                 else:
                     told = True
                     self.story.tell(item)
@@ -106,8 +108,14 @@ class Session:
         except RecursionError:
             if told:
                 self.rebuild()
-            raise TomError("this question nests too deeply to answer", column=1, source=self.source,
-                           line=line, text=text, hint="ask it in smaller steps") from None
+            raise TomError(
+                "this question nests too deeply to answer",
+                column=1,
+                source=self.source,
+                line=line,
+                text=text,
+                hint="ask it in smaller steps",
+            ) from None
         if told:
             self.accepted.append((line, text))
         return replies
@@ -136,11 +144,17 @@ def read_lines(path: str) -> list[str]:
     try:
         data = Path(path).read_bytes()
     except FileNotFoundError:
-        raise TomError(f"cannot open '{path}': no such file", source=path,
-                       hint="check the path; 'tom run -' reads the story from standard input") from None
+        raise TomError(
+            f"cannot open '{path}': no such file",
+            source=path,
+            hint="check the path; 'tom run -' reads the story from standard input",
+        ) from None
     except IsADirectoryError:
-        raise TomError(f"'{path}' is a directory", source=path,
-                       hint="'tom check DIR' checks every .tom file under a directory") from None
+        raise TomError(
+            f"'{path}' is a directory",
+            source=path,
+            hint="'tom check DIR' checks every .tom file under a directory",
+        ) from None
     except OSError as error:
         raise TomError(f"cannot read '{path}': {error.strerror}", source=path) from None
     return decode_lines(data, path)
@@ -150,14 +164,24 @@ def decode_lines(data: bytes, source: str) -> list[str]:
     nul = data.find(b"\0")
     if nul >= 0:
         line, column = _position(data, nul)
-        raise TomError("the file contains a NUL byte", column=column, source=source, line=line,
-                       hint="is this a binary file? stories are plain UTF-8 text")
+        raise TomError(
+            "the file contains a NUL byte",
+            column=column,
+            source=source,
+            line=line,
+            hint="is this a binary file? stories are plain UTF-8 text",
+        )
     try:
         text = data.decode("utf-8")
     except UnicodeDecodeError as error:
         line, column = _position(data, error.start)
-        raise TomError(f"the file is not valid UTF-8 (byte 0x{data[error.start]:02x})", column=column,
-                       source=source, line=line, hint="save the story as UTF-8 text") from None
+        raise TomError(
+            f"the file is not valid UTF-8 (byte 0x{data[error.start]:02x})",
+            column=column,
+            source=source,
+            line=line,
+            hint="save the story as UTF-8 text",
+        ) from None
     return text.removeprefix("\ufeff").splitlines()
 
 

@@ -63,8 +63,9 @@ class Story:
         self._check_room(s.room)
         agent = self.agents.get(s.agent.text)
         if agent in self.present:
-            raise _error(f"{agent} is already in the room", s.agent,
-                         hint=f"{agent} must leave before entering again")
+            raise _error(
+                f"{agent} is already in the room", s.agent, hint=f"{agent} must leave before entering again"
+            )
         agent = self._agent(s.agent)
         self.present.add(agent)
         self._act(PresenceChange(agent, frozenset(self.present)))
@@ -74,8 +75,11 @@ class Story:
         agent = self.agents.get(s.agent.text)
         if agent not in self.present:
             who = agent or s.agent.text
-            raise _error(f"{who} is not in the room, so cannot leave it", s.agent,
-                         hint=f"write '{who} enters the room.' first")
+            raise _error(
+                f"{who} is not in the room, so cannot leave it",
+                s.agent,
+                hint=f"write '{who} enters the room.' first",
+            )
         self.present.discard(agent)
         self._act(PresenceChange(agent, frozenset(self.present)))
 
@@ -84,8 +88,12 @@ class Story:
         obj = self.things.get(s.obj.text)
         if obj in self.location:
             where = self.location[obj]
-            raise _error(f"the {obj} is already in {the(where)}", s.obj,
-                         hint=f"to take it elsewhere, write '{s.agent.text} moves the {obj} to {the(s.container.text)}.'")
+            raise _error(
+                f"the {obj} is already in {the(where)}",
+                s.obj,
+                hint=f"to take it elsewhere, write '{s.agent.text} moves the {obj} "
+                f"to {the(s.container.text)}.'",
+            )
         self._check_distinct(s.obj, s.container)
         agent, obj, container = self._agent(s.agent), self._object(s.obj), self._container(s.container)
         self._act(self._put_action(agent, obj, container))
@@ -111,8 +119,11 @@ class Story:
         self._check_setup(s.obj, f"'The {s.obj.text} is in {the(s.container.text)}.'")
         obj = self.things.get(s.obj.text)
         if obj in self.location and self.location[obj] != self.things.get(s.container.text):
-            raise _error(f"the {obj} is already said to be in {the(self.location[obj])}", s.obj,
-                         hint="an object is in one container at a time")
+            raise _error(
+                f"the {obj} is already said to be in {the(self.location[obj])}",
+                s.obj,
+                hint="an object is in one container at a time",
+            )
         obj, container = self._object(s.obj), self._container(s.container)
         self.location[obj] = container
         self._restart()
@@ -130,15 +141,21 @@ class Story:
     # ------------------------------------------------------------------ checks
     def _check_room(self, room: ast.Name | None) -> None:
         if room is not None and room.text.lower() != THE_ROOM:
-            raise _error(f"there is only one room in this story, not '{room.text}'", room,
-                         hint="write 'the room', or leave the room out: 'Sally enters.'")
+            raise _error(
+                f"there is only one room in this story, not '{room.text}'",
+                room,
+                hint="write 'the room', or leave the room out: 'Sally enters.'",
+            )
 
     def _check_present(self, name: ast.Name, doing: str) -> None:
         agent = self.agents.get(name.text)
         if agent not in self.present:
             who = agent or name.text
-            raise _error(f"{who} is not in the room, so cannot {doing}", name,
-                         hint=f"write '{who} enters the room.' first")
+            raise _error(
+                f"{who} is not in the room, so cannot {doing}",
+                name,
+                hint=f"write '{who} enters the room.' first",
+            )
 
     def _check_distinct(self, obj: ast.Name, container: ast.Name) -> None:
         if name_key(obj.text) == name_key(container.text):
@@ -146,16 +163,22 @@ class Story:
 
     def _check_setup(self, name: ast.Name, what: str) -> None:
         if self.started:
-            raise _error("the initial state can only be described before the first event", name,
-                         hint=f"move {what} to the top of the story")
+            raise _error(
+                "the initial state can only be described before the first event",
+                name,
+                hint=f"move {what} to the top of the story",
+            )
 
     def _check_location(self, obj: str, obj_name: ast.Name, container: ast.Name) -> None:
         here = self.things.get(container.text)
         where = self.location.get(obj)
         if where != here:
             now = f"it is in {the(where)}" if where else "it is not in any container"
-            raise _error(f"the {obj} is not in {the(container.text)}: {now}", container,
-                         hint="check the earlier sentences, or name the right container")
+            raise _error(
+                f"the {obj} is not in {the(container.text)}: {now}",
+                container,
+                hint="check the earlier sentences, or name the right container",
+            )
 
     # ------------------------------------------------------------------ naming
     def resolve_agent(self, name: ast.Name) -> str:

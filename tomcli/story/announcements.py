@@ -1,0 +1,91 @@
+"""Helpful announcements (Section 6.3): speak up only when an agent holds a false belief.
+
+"I have come to pick up c" runs `φ(x) := In(c, x) ∧ ¬B_i In(c, x)`; if `φ(x)^s` is empty,
+i knows where c is and the robot stays quiet, otherwise it says "c is in In(c, x)^s".
+Agent i reaching for box b runs `ψ(x) := ¬In(x, b) ∧ B_i In(x, b)` and, for each c in
+`ψ(x)^s`, says "If you are looking for c, it is now in In(c, x)^s".  Both are ordinary
+model queries (Definition 4), answered by `tomcli.logic.queries`.
+"""
+
+from __future__ import annotations
+
+from tomcli.errors import TomError
+from tomcli.language import ast
+from tomcli.logic import queries
+from tomcli.logic.formulas import And, Believes, Formula, Not, Var, in_atom
+from tomcli.story.questions import Answer, container_noun, listing
+from tomcli.story.story import Story, the
+
+X = Var("x")
+
+
+def pick_up_query(agent: str, obj: str) -> Formula:
+    """`In(c, x) ∧ ¬B_i In(c, x)`: where c is, and i does not believe it is."""
+    return And(in_atom(obj, X), Not(Believes(agent, in_atom(obj, X))))
+
+
+def reach_query(agent: str, container: str) -> Formula:
+    """`¬In(x, b) ∧ B_i In(x, b)`: what i wrongly believes to be in b."""
+    return And(Not(in_atom(X, container)), Believes(agent, in_atom(X, container)))
+
+
+def announce_pick_up(story: Story, agent: str, obj: str) -> list[Answer]:
+    """What to say when `agent` has come to pick up `obj` (nothing if she knows where it is)."""
+    formula = pick_up_query(agent, obj)
+    misplaced = _solutions(story, formula)
+    if not misplaced:
+        return []
+    return [Answer(formula, misplaced, f"The {obj} is {_now_in(story, obj)}.")]
+
+
+def announce_reach(story: Story, agent: str, container: str) -> list[Answer]:
+    """One sentence for each object `agent` falsely believes to be in `container`."""
+    formula = reach_query(agent, container)
+    return [
+        Answer(formula, (obj,), f"If you are looking for the {obj}, it is now {_now_in(story, obj)}.")
+        for obj in _solutions(story, formula)
+    ]
+
+
+def announce(story: Story, item: ast.Announcing, speaker: str | None = None) -> list[Answer]:
+    """Check an intent or a reach against the story, then run its query.
+
+    `speaker` stands in for an intent that names nobody (`:speaker Sally` in the shell).
+    """
+    if isinstance(item, ast.Reach):
+        agent = story.resolve_agent(item.agent)
+        container = story.resolve_thing(item.container)
+        if agent not in story.present:
+            raise _refuse(f"{agent} is not in the room, so cannot reach for {the(container)}", item.agent,
+                          hint=f"write '{agent} enters the room.' first")
+        if container not in story.containers:
+            raise _refuse(f"the {container} is not a container", item.container,
+                          hint=f"to say {agent} wants it, write '{agent}: I have come to pick up the {container}.'")
+        return announce_reach(story, agent, container)
+    name = item.speaker or (ast.Name(speaker) if speaker else None)
+    if name is None:
+        raise TomError("who is speaking?", column=item.span[0] or None, width=max(1, item.span[1] - item.span[0]),
+                       hint="name the speaker: 'Sally: I have come to pick up the red cube.' "
+                            "(in the shell, ':speaker Sally' names the speaker once for all)")
+    agent = story.resolve_agent(name)
+    obj = story.resolve_thing(item.obj)
+    if obj not in story.objects:
+        raise _refuse(f"the {obj} is a container, not an object one picks up", item.obj,
+                      hint=f"to ask what is in it, write 'What is in {the(obj)}?'")
+    return announce_pick_up(story, agent, obj)
+
+
+def _solutions(story: Story, formula: Formula) -> tuple[str, ...]:
+    return tuple(sorted(value for (value,) in queries.answer(story.engine.holds, formula,
+                                                             story.things, story.agents)))
+
+
+def _now_in(story: Story, obj: str) -> str:
+    """`in box 2`, from reality: `In(c, x)^s`."""
+    places = _solutions(story, in_atom(obj, X))
+    return f"in {listing(map(the, places))}" if places else f"not in any {container_noun(story)}"
+
+
+def _refuse(message: str, name: ast.Name, hint: str) -> TomError:
+    column = name.span[0] or None
+    return TomError(message, column=column, width=max(1, name.span[1] - name.span[0]), hint=hint)
