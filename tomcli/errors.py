@@ -36,14 +36,27 @@ class TomError(Exception):
         )
         out = [f"{place}: error: {self.message}"]
         if self.text is not None and self.line is not None:
+            shown, column = _window(self.text.rstrip("\n"), self.column or 1)
             gutter = f"{self.line:>5} | "
-            out.append(gutter + self.text.rstrip("\n"))
+            out.append(gutter + shown)
             if self.column is not None:
-                out.append(
-                    " " * (len(gutter) - 2) + "| " + " " * (self.column - 1) + "^" * max(1, self.width)
-                )
+                out.append(" " * (len(gutter) - 2) + "| " + " " * (column - 1) + "^" * max(1, self.width))
         if self.expected:
             out.append(f"  expected: {self.expected}")
         if self.hint:
             out.append(f"  hint: {self.hint}")
         return "\n".join(out)
+
+
+WIDTH = 100
+
+
+def _window(text: str, column: int) -> tuple[str, int]:
+    """At most WIDTH characters of a long line around the column, so an error fits one screen."""
+    if len(text) <= WIDTH:
+        return text, column
+    start = max(0, min(column - WIDTH // 2, len(text) - WIDTH))
+    shown = text[start : start + WIDTH]
+    prefix = "…" if start else ""
+    suffix = "…" if start + WIDTH < len(text) else ""
+    return prefix + shown + suffix, column - start + len(prefix)
