@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from contextlib import suppress
 from itertools import product
 
 from hypothesis import given, settings
@@ -52,10 +53,8 @@ def told(lines: list[str]) -> EpistemicState:
     session.feed("A, B and C are in the room.")
     session.feed("The red cube is in box 1.")
     for line in lines:
-        try:
+        with suppress(TomError):
             session.feed(line)
-        except TomError:
-            pass
     return session.story.engine.state
 
 
@@ -84,7 +83,8 @@ def model(worlds: int, labels: dict[int, set], edges: dict[str, set[tuple[int, i
 
 def test_two_worlds_alike_in_every_way_become_one():
     p, q = in_atom("cube", "box 1"), in_atom("cube", "box 2")
-    state = model(3, {0: {p}, 1: {q}, 2: {q}}, {"A": {(0, 1), (0, 2), (1, 1), (2, 2)}, "B": {(0, 0), (1, 2), (2, 1)}})
+    edges = {"A": {(0, 1), (0, 2), (1, 1), (2, 2)}, "B": {(0, 0), (1, 2), (2, 1)}}
+    state = model(3, {0: {p}, 1: {q}, 2: {q}}, edges)
     contraction = contract(state)
     assert (contraction.original_size, contraction.size) == (3, 2)
     assert contraction.block_of[1] == contraction.block_of[2] != contraction.block_of[0]
@@ -140,6 +140,26 @@ def test_blocks_are_exactly_the_greatest_bisimulation(lines):
     block = coarsest_partition(state.model)
     bisimilar = greatest_bisimulation(state.model)
     for w, v in product(state.model.worlds, repeat=2):
+        assert (block[w] == block[v]) == ((w, v) in bisimilar)
+
+
+@st.composite
+def random_models(draw) -> EpistemicModel:
+    """Any Kripke model, not only those stories reach: few labels, so many worlds look alike."""
+    size = draw(st.integers(1, 9))
+    worlds = st.integers(0, size - 1)
+    labels = {w: draw(st.sets(st.sampled_from([in_atom("cube", "box 1"), Sees("A", "B")]), max_size=1))
+              for w in range(size)}
+    edges = {a: draw(st.sets(st.tuples(worlds, worlds), max_size=2 * size)) for a in ("A", "B")}
+    return model(size, labels, edges).model
+
+
+@settings(max_examples=200, deadline=None)
+@given(random_models())
+def test_blocks_are_the_greatest_bisimulation_of_any_model(kripke):
+    block = coarsest_partition(kripke)
+    bisimilar = greatest_bisimulation(kripke)
+    for w, v in product(kripke.worlds, repeat=2):
         assert (block[w] == block[v]) == ((w, v) in bisimilar)
 
 

@@ -135,10 +135,14 @@ def test_unknown_names_in_questions_suggest_the_closest():
         session.feed("B_Sally In(marbel, x)")
 
 
-def test_initial_facts_only_before_the_first_event():
+def test_initial_presence_only_before_the_first_event():
     session = tell(STORY)
-    assert "before the first event" in refused(session, "The ball is in the box.").message
     assert "before the first event" in refused(session, "Bob is in the room.").message
+
+
+def test_a_narrated_fact_contradicting_the_story_is_refused():
+    session = tell(STORY)
+    refused(session, "The marble is in the box.")
 
 
 def test_contradicting_initial_facts():
@@ -175,3 +179,10 @@ def test_english_answers():
     assert reply.answer.say == "The red cube is not in any box."
     (reply,) = cubes.feed("Where will A look for the red cube")
     assert reply.answer.say == "A will look for the red cube in no box."
+
+
+def test_unknown_name_without_a_close_match_lists_the_known_ones():
+    session = tell("A is in the room.\nA puts the red cube in box 1.")
+    with pytest.raises(TomError) as caught:
+        session.feed("Where is the blue ball?")
+    assert caught.value.hint == "the story has mentioned: box 1, red cube"

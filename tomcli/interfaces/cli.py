@@ -2,12 +2,19 @@
 
 from __future__ import annotations
 
-import json
+from enum import StrEnum
 from typing import Annotated
 
 import typer
 
 from tomcli.errors import TomError
+from tomcli.interfaces.sinks import (
+    AnimatedOption,
+    RobotOption,
+    SayOption,
+    json_instead_of_console,
+    open_voice,
+)
 from tomcli.interfaces.stories import replay, report, story_files
 from tomcli.story.session import show_expected
 
@@ -19,23 +26,69 @@ app = typer.Typer(
 )
 
 
+class Containers(StrEnum):
+    """The paper's boxes have lids (closed); ToMi, ToM-bAbI and Hi-ToM assume open containers."""
+
+    open = "open"
+    closed = "closed"
+
+
+ContainersOption = Annotated[
+    Containers,
+    typer.Option(
+        "--containers",
+        help="Open: entering a room shows what its containers hold. A story's own "
+        "'The containers are open.' / 'closed' wins.",
+    ),
+]
+
+
+class Trust(StrEnum):
+    """Whom a listener believes when told something (issue 8); Hi-ToM's rule: those who left later."""
+
+    everyone = "everyone"
+    nobody = "nobody"
+    hitom = "hitom"
+
+
+TrustOption = Annotated[
+    Trust,
+    typer.Option(
+        "--trust",
+        help="Whom listeners believe: everyone, nobody, or hitom (only a speaker who left the room "
+        "later). A story's own 'Agents trust …' wins.",
+    ),
+]
+
+
+@app.callback(invoke_without_command=True)
+def _no_command(context: typer.Context) -> None:
+    """With no command, `tom` starts the interactive shell."""
+    if context.invoked_subcommand is None:
+        from tomcli.interfaces.shell_command import shell
+
+        context.invoke(shell)
+
+
 @app.command()
 def run(
     files: Annotated[list[str], typer.Argument(help="Story files (.tom); '-' reads standard input.")],
     json_out: Annotated[bool, typer.Option("--json", help="One JSON object per question, per line.")] = False,
+    say: SayOption = "console",
+    robot: RobotOption = None,
+    animated: AnimatedOption = False,
+    containers: ContainersOption = Containers.closed,
+    trust: TrustOption = Trust.everyone,
 ) -> None:
     """Tell each story and answer its questions."""
     failed = False
-    for path in files:
-        try:
-            for reply in replay(path):
-                if json_out:
-                    print(json.dumps(reply.to_json(), ensure_ascii=False), flush=True)
-                else:
-                    print(f"{reply.question}\n  {reply.answer.say}", flush=True)
-        except TomError as error:
-            report(error)
-            failed = True
+    with open_voice(json_instead_of_console(say) if json_out else say, robot, animated) as voice:
+        for path in files:
+            try:
+                voice.speak(replay(path, containers is Containers.open, trust.value))
+            except TomError as error:
+                report(error)
+                failed = True
     raise typer.Exit(1 if failed else 0)
 
 
@@ -43,12 +96,14 @@ def run(
 def check(
     paths: Annotated[list[str], typer.Argument(help="Story files or directories of .tom files.")],
     verbose: Annotated[bool, typer.Option("--verbose", "-v", help="List passing questions too.")] = False,
+    containers: ContainersOption = Containers.closed,
+    trust: TrustOption = Trust.everyone,
 ) -> None:
     """Verify the expectations (`=> answer`) written in stories."""
     passed = failed = 0
     for path in story_files(paths):
         try:
-            for reply in replay(path):
+            for reply in replay(path, containers is Containers.open, trust.value):
                 if reply.passed is None:
                     continue
                 where = f"{reply.source}:{reply.line}"
@@ -77,7 +132,11 @@ def show_value(value: object) -> str:
 
 def _register_commands() -> None:
     """Import the modules that add subcommands to `app` (each keeps its heavy imports lazy)."""
-    import tomcli.interfaces.draw_command  # noqa: F401
+    import tomcli.interfaces.draw_command
+    import tomcli.interfaces.evaluate
+    import tomcli.interfaces.listen
+    import tomcli.interfaces.shell_command
+    import tomcli.interfaces.track  # noqa: F401
 
 
 def main() -> None:

@@ -17,10 +17,10 @@ def story_lines(path: str) -> list[str]:
     return read_lines(path)
 
 
-def replay(path: str) -> Iterator[Reply]:
+def replay(path: str, open_containers: bool = False, trust: str = "everyone") -> Iterator[Reply]:
     """Every answer of one story file, in order; stops with `TomError` at the first bad line."""
     source = "<stdin>" if path == "-" else path
-    session = Session(source)
+    session = Session(source, open_containers=open_containers, trust=trust)
     for number, text in enumerate(story_lines(path), start=1):
         yield from session.feed(text, number)
 

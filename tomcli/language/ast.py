@@ -88,7 +88,97 @@ class Presence:
     span: Span = field(default=(0, 0), compare=False)
 
 
-Statement = Enter | Leave | Put | Remove | Move | Fact | Presence
+# ---------------------------------------------------------------- watching, telling, trust (issue 8)
+
+
+@dataclass(frozen=True, slots=True)
+class Watch:
+    """`Sally secretly watches Anne.` (nobody notices) / `Sally watches Anne through the window.`"""
+
+    watcher: Name
+    watched: Name
+    secret: bool
+    span: Span = field(default=(0, 0), compare=False)
+
+
+@dataclass(frozen=True, slots=True)
+class StopWatching:
+    """`Sally stops watching [Anne].`"""
+
+    watcher: Name
+    watched: Name | None
+    span: Span = field(default=(0, 0), compare=False)
+
+
+@dataclass(frozen=True, slots=True)
+class Tell:
+    """`Anne [privately] tells Sally that …`; `listener` None: `Anne announces / publicly claimed that …`."""
+
+    speaker: Name
+    listener: Name | None
+    claim: Proposition
+    span: Span = field(default=(0, 0), compare=False)
+
+
+@dataclass(frozen=True, slots=True)
+class Trust:
+    """`Agents trust everyone | nobody | those who left after them.` (Hi-ToM's rule)."""
+
+    policy: str
+    span: Span = field(default=(0, 0), compare=False)
+
+
+Conversation = Watch | StopWatching | Tell | Trust
+
+# ---------------------------------------------------------------- rooms, looking, asides (issue 7)
+
+
+@dataclass(frozen=True, slots=True)
+class Together:
+    """`Liam, Jack and Hannah entered the pantry.`: the same sentence for each, in order."""
+
+    statements: tuple[Enter, ...] | tuple[Leave, ...]
+    span: Span = field(default=(0, 0), compare=False)
+
+
+@dataclass(frozen=True, slots=True)
+class Look:
+    """`Aria looked in the green_box.`: Aria sees what is in it; whoever sees Aria sees that."""
+
+    agent: Name
+    container: Name
+    span: Span = field(default=(0, 0), compare=False)
+
+
+@dataclass(frozen=True, slots=True)
+class Setting:
+    """`The containers are open.` / `closed`: whether entering a room shows what they hold."""
+
+    name: Name
+    open_containers: bool
+    span: Span = field(default=(0, 0), compare=False)
+
+
+@dataclass(frozen=True, slots=True)
+class Aside:
+    """A sentence that changes no belief: `Ella loves the asparagus`, `Phone rang.`"""
+
+    kind: str
+    span: Span = field(default=(0, 0), compare=False)
+
+
+@dataclass(frozen=True, slots=True)
+class Stay:
+    """`Jack made no movements and stayed in the porch for 1 minute.`: nothing happens."""
+
+    agent: Name
+    room: Name
+    span: Span = field(default=(0, 0), compare=False)
+
+
+Benchmark = Together | Look | Setting | Aside | Stay
+
+Statement = Enter | Leave | Put | Remove | Move | Fact | Presence | Conversation | Benchmark
 
 
 # ---------------------------------------------------------------- questions
@@ -152,7 +242,23 @@ class Formal:
     formula: Formula
 
 
-Question = Where | Whether | WhatIn | Who | Formal
+@dataclass(frozen=True, slots=True)
+class Knows:
+    """`Does [B believe that] A know where c is?`: A's belief about c is true and certain."""
+
+    believers: tuple[Name, ...]
+    agent: Name
+    obj: Name
+
+
+@dataclass(frozen=True, slots=True)
+class WhereWas:
+    """`Where was the potato at the beginning?`: memory, from the story's history."""
+
+    obj: Name
+
+
+Question = Where | Whether | WhatIn | Who | Formal | Knows | WhereWas
 
 Expected = bool | tuple[tuple[str, ...], ...]
 

@@ -64,6 +64,15 @@ def _names(children: list) -> list[ast.Name]:
     return out
 
 
+def _each(kind: type[ast.Enter] | type[ast.Leave], children: list) -> ast.Statement:
+    """`Sally enters.`, or `Liam, Jack and Hannah entered the pantry.`: the sentence for each."""
+    group = next(c for c in children if isinstance(c, tuple))
+    rooms = _of(children, ast.Name)
+    span = _span([*group, *children])
+    each = tuple(kind(agent, rooms[0] if rooms else None, span) for agent in group)
+    return each[0] if len(each) == 1 else ast.Together(each, span)
+
+
 class _Believer(ast.Name):
     """Marks an agent that heads a `believes [that]` clause."""
 
@@ -104,13 +113,35 @@ class StoryTransformer(Transformer):
         return tuple(_agents(children))
 
     # ------------------------------------------------------------ statements
-    def enter(self, children: list) -> ast.Enter:
-        agent, *rest = _names(children)
-        return ast.Enter(agent, rest[0] if rest else None, _span(children))
+    def enter(self, children: list) -> ast.Enter | ast.Together:
+        return _each(ast.Enter, children)
 
-    def leave(self, children: list) -> ast.Leave:
-        agent, *rest = _names(children)
-        return ast.Leave(agent, rest[0] if rest else None, _span(children))
+    def leave(self, children: list) -> ast.Leave | ast.Together:
+        return _each(ast.Leave, children)
+
+    def look(self, children: list) -> ast.Look:
+        return ast.Look(*_names(children), span=_span(children))
+
+    def setting(self, children: list) -> ast.Setting:
+        word = next(t for t in children if t.type == "CONTAINERS")
+        name = ast.Name(str(word), (word.column, word.end_column))
+        return ast.Setting(name, any(t.type == "OPEN" for t in children), _span(children))
+
+    def stay(self, children: list) -> ast.Stay:
+        agent, room = _names(children)
+        return ast.Stay(agent, room, _span(children))
+
+    def liking(self, children: list) -> ast.Aside:
+        return ast.Aside("liking", _span(children))
+
+    def sighting(self, children: list) -> ast.Aside:
+        return ast.Aside("sighting", _span(children))
+
+    def loss(self, children: list) -> ast.Aside:
+        return ast.Aside("loss", _span(children))
+
+    def ring(self, children: list) -> ast.Aside:
+        return ast.Aside("ring", _span(children))
 
     def put(self, children: list) -> ast.Put:
         return ast.Put(*_names(children), span=_span(children))
@@ -144,6 +175,31 @@ class StoryTransformer(Transformer):
         room = _of(children, ast.Name)[-1]
         return ast.Presence(group, room, (group[0].span[0], room.span[1]))
 
+    # ------------------------------------------------------------ watching, telling, trust
+    def secret_watch(self, children: list) -> ast.Watch:
+        watcher, watched = _agents(children)
+        return ast.Watch(watcher, watched, secret=True, span=_span(children))
+
+    def watch(self, children: list) -> ast.Watch:
+        watcher, watched = _agents(children)
+        return ast.Watch(watcher, watched, secret=False, span=_span(children))
+
+    def stop_watching(self, children: list) -> ast.StopWatching:
+        watcher, *watched = _agents(children)
+        return ast.StopWatching(watcher, watched[0] if watched else None, _span(children))
+
+    def tell(self, children: list) -> ast.Tell:
+        speaker, listener = _agents(children)[:2]
+        return ast.Tell(speaker, listener, children[-1], _span(children))
+
+    def announce(self, children: list) -> ast.Tell:
+        return ast.Tell(_agents(children)[0], None, children[-1], _span(children))
+
+    def trust(self, children: list) -> ast.Trust:
+        policy = str(children[-1]).lower()
+        name = "everyone" if policy.startswith("every") else "nobody" if policy.startswith("no") else "hitom"
+        return ast.Trust(name, _span(children))
+
     # ------------------------------------------------------------ questions
     def asked(self, children: list) -> ast.Asked:
         question = children[0]
@@ -156,6 +212,9 @@ class StoryTransformer(Transformer):
 
     def where_is(self, children: list) -> ast.Question:
         return self._question(ast.Where((), _of(children, ast.Name)[-1]), children)
+
+    def where_was(self, children: list) -> ast.Question:
+        return self._question(ast.WhereWas(_of(children, ast.Name)[-1]), children)
 
     def where_believes(self, children: list) -> ast.Question:
         obj = [c for c in _of(children, ast.Name) if not isinstance(c, _Believer)][-1]
@@ -172,6 +231,11 @@ class StoryTransformer(Transformer):
     def whether_sees(self, children: list) -> ast.Question:
         observer, observed = _agents(children)
         return self._question(ast.Whether((), ast.SeesProp(observer, observed)), children)
+
+    def whether_knows(self, children: list) -> ast.Question:
+        agent = _agents(children)[-1]
+        obj = [c for c in _of(children, ast.Name) if not isinstance(c, _Believer)][-1]
+        return self._question(ast.Knows(_believers(children), agent, obj), children)
 
     def whether_in(self, children: list) -> ast.Question:
         obj, container = _of(children, ast.Name)
@@ -315,6 +379,19 @@ DESCRIBED = {
     "INTENT": "'I have come to pick up'",
     "_COLON": "':'",
     "MOVE": "'moves'",
+    "SECRETLY": "'secretly'",
+    "WATCH": "'watches'",
+    "THROUGH": "'through'",
+    "STOP_WATCHING": "'stops watching'",
+    "PRIVATELY": "'privately'",
+    "PUBLICLY": "'publicly'",
+    "TELL": "'tells'",
+    "ANNOUNCE": "'announces'",
+    "CLAIM": "'claims'",
+    "AGENTS": "'agents'",
+    "TRUST": "'trust'",
+    "TRUST_POLICY": "'everyone', 'nobody' or 'those who left after them'",
+    "KNOW": "'knows'",
     "OUT_OF": "'out of'",
     "LOOK_FOR": "'look for'",
     "BELIEVE": "'believes'",
@@ -349,6 +426,20 @@ DESCRIBED = {
     "_LPAR": "'('",
     "_RPAR": "')'",
     "$END": "the end of the line",
+    "LOOK_IN": "'looked in'",
+    "CONTAINERS": "'containers'",
+    "OPEN": "'open'",
+    "CLOSED": "'closed'",
+    "FEEL": "'likes'",
+    "ARTICLE": "'a'",
+    "LOST": "'lost'",
+    "POSSESSIVE": "'his'",
+    "PHONE_RANG": "'phone rang'",
+    "STAYED": "'made no movements and stayed in'",
+    "FOR": "'for'",
+    "MINUTES": "'minutes'",
+    "REALLY": "'really'",
+    "AT_BEGINNING": "'at the beginning'",
 }
 
 VERBS = [
@@ -371,6 +462,11 @@ VERBS = [
     "are",
     "believes",
     "thinks",
+    "exited",
+    "looked in",
+    "likes",
+    "loves",
+    "hates",
 ]
 
 

@@ -38,10 +38,30 @@ class Action:
         return (labels | added) - removed
 
 
+@dataclass(frozen=True, slots=True)
+class Witnessed:
+    """X with no agent acting, observed by exactly `observers` (a narrated fact, seen by those present).
+
+    Definition 3 with the observer set `{k | s ⊨ k ◁ i} ∪ obs(X)` given instead of computed:
+    observers move to the copy where X happened, everyone else to the copy where nothing did.
+    """
+
+    assignments: frozenset[Assignment]
+    observers: frozenset[str]
+
+    def __str__(self) -> str:
+        listed = ", ".join(sorted(map(str, self.assignments)))
+        return f"{{{listed}}} seen by {{{', '.join(sorted(self.observers))}}}"
+
+    apply_to = Action.apply_to
+
+
 def obs(assignments: Iterable[Assignment]) -> frozenset[str]:
     """Agents whose observational abilities X changes: `{i | ±(i ◁ j) ∈ X}`."""
     return frozenset(
-        a.atom.observer for a in assignments if isinstance(a.atom, Sees)  # type: ignore[misc]
+        a.atom.observer
+        for a in assignments
+        if isinstance(a.atom, Sees)  # type: ignore[misc]
     )
 
 
@@ -66,4 +86,4 @@ class PresenceChange:
         return Action(self.actor, frozenset(made_true | made_false))
 
 
-ActionSpec = Action | PresenceChange
+ActionSpec = Action | PresenceChange | Witnessed

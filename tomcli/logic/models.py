@@ -7,7 +7,7 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from functools import cached_property
 
-from tomcli.logic.actions import Action, obs
+from tomcli.logic.actions import Action, Witnessed, obs
 from tomcli.logic.formulas import Atom, Formula, Sees
 from tomcli.logic.semantics import holds
 
@@ -60,13 +60,15 @@ class EpistemicState:
         return cls(model, 0)
 
 
-def observers(state: EpistemicState, action: Action) -> frozenset[str]:
+def observers(state: EpistemicState, action: Action | Witnessed) -> frozenset[str]:
     """`{k | s ⊨ k ◁ i} ∪ obs(X)`: who observes `i:X` taking place (i ◁ i always holds)."""
+    if isinstance(action, Witnessed):
+        return action.observers
     seeing = {k for k in state.model.agents if state.holds(Sees(k, action.actor))}
     return frozenset(seeing) | obs(action.assignments) | {action.actor}
 
 
-def product_update(state: EpistemicState, action: Action) -> EpistemicState:
+def product_update(state: EpistemicState, action: Action | Witnessed) -> EpistemicState:
     """`s ⊗ α` exactly as Definition 3, with worlds unreachable from the actual one dropped.
 
     World (w, 1) is the copy where α did not happen, (w, 2) the copy where it did.

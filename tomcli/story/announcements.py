@@ -35,14 +35,14 @@ def announce_pick_up(story: Story, agent: str, obj: str) -> list[Answer]:
     misplaced = _solutions(story, formula)
     if not misplaced:
         return []
-    return [Answer(formula, misplaced, f"The {obj} is {_now_in(story, obj)}.")]
+    return [Answer(formula, misplaced, f"The {obj} is in {_places(story, obj)}.")]
 
 
 def announce_reach(story: Story, agent: str, container: str) -> list[Answer]:
     """One sentence for each object `agent` falsely believes to be in `container`."""
     formula = reach_query(agent, container)
     return [
-        Answer(formula, (obj,), f"If you are looking for the {obj}, it is now {_now_in(story, obj)}.")
+        Answer(formula, (obj,), f"If you are looking for the {obj}, {_is_now(story, obj)}.")
         for obj in _solutions(story, formula)
     ]
 
@@ -56,34 +56,52 @@ def announce(story: Story, item: ast.Announcing, speaker: str | None = None) -> 
         agent = story.resolve_agent(item.agent)
         container = story.resolve_thing(item.container)
         if agent not in story.present:
-            raise _refuse(f"{agent} is not in the room, so cannot reach for {the(container)}", item.agent,
-                          hint=f"write '{agent} enters the room.' first")
+            raise _refuse(
+                f"{agent} is not in the room, so cannot reach for {the(container)}",
+                item.agent,
+                hint=f"write '{agent} enters the room.' first",
+            )
         if container not in story.containers:
-            raise _refuse(f"the {container} is not a container", item.container,
-                          hint=f"to say {agent} wants it, write '{agent}: I have come to pick up the {container}.'")
+            raise _refuse(
+                f"the {container} is not a container",
+                item.container,
+                hint=f"to say {agent} wants it, write '{agent}: I have come to pick up the {container}.'",
+            )
         return announce_reach(story, agent, container)
     name = item.speaker or (ast.Name(speaker) if speaker else None)
     if name is None:
-        raise TomError("who is speaking?", column=item.span[0] or None, width=max(1, item.span[1] - item.span[0]),
-                       hint="name the speaker: 'Sally: I have come to pick up the red cube.' "
-                            "(in the shell, ':speaker Sally' names the speaker once for all)")
+        raise TomError(
+            "who is speaking?",
+            column=item.span[0] or None,
+            width=max(1, item.span[1] - item.span[0]),
+            hint="name the speaker: 'Sally: I have come to pick up the red cube.' "
+            "(in the shell, ':speaker Sally' names the speaker once for all)",
+        )
     agent = story.resolve_agent(name)
     obj = story.resolve_thing(item.obj)
     if obj not in story.objects:
-        raise _refuse(f"the {obj} is a container, not an object one picks up", item.obj,
-                      hint=f"to ask what is in it, write 'What is in {the(obj)}?'")
+        raise _refuse(
+            f"the {obj} is a container, not an object one picks up",
+            item.obj,
+            hint=f"to ask what is in it, write 'What is in {the(obj)}?'",
+        )
     return announce_pick_up(story, agent, obj)
 
 
 def _solutions(story: Story, formula: Formula) -> tuple[str, ...]:
-    return tuple(sorted(value for (value,) in queries.answer(story.engine.holds, formula,
-                                                             story.things, story.agents)))
+    return tuple(
+        sorted(value for (value,) in queries.answer(story.engine.holds, formula, story.things, story.agents))
+    )
 
 
-def _now_in(story: Story, obj: str) -> str:
-    """`in box 2`, from reality: `In(c, x)^s`."""
-    places = _solutions(story, in_atom(obj, X))
-    return f"in {listing(map(the, places))}" if places else f"not in any {container_noun(story)}"
+def _places(story: Story, obj: str) -> str:
+    """Where `obj` really is, `In(c, x)^s`: `box 2`, `box 2 and the basket`."""
+    return listing(map(the, _solutions(story, in_atom(obj, X))))
+
+
+def _is_now(story: Story, obj: str) -> str:
+    places = _places(story, obj)
+    return f"it is now in {places}" if places else f"it is not in any {container_noun(story)} now"
 
 
 def _refuse(message: str, name: ast.Name, hint: str) -> TomError:

@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import difflib
+from functools import lru_cache
 
 
+@lru_cache(maxsize=65536)  # a story says the same names again and again
 def name_key(text: str) -> str:
     """`green_bucket`, `green bucket` and `the green bucket` are one name."""
     words = text.replace("_", " ").split()

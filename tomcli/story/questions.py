@@ -8,12 +8,16 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from tomcli.errors import TomError
 from tomcli.language import ast
 from tomcli.logic import queries
 from tomcli.logic.formulas import (
+    And,
     Atom,
+    Believes,
     Formula,
     Not,
+    Or,
     Sees,
     Var,
     believes_chain,
@@ -55,11 +59,49 @@ def ask(story: Story, question: ast.Question) -> Answer:
         return _what_in(story, question)
     if isinstance(question, ast.Who):
         return _who(story, question)
+    if isinstance(question, ast.Knows):
+        return _knows(story, question)
+    if isinstance(question, ast.WhereWas):
+        return _where_was(story, question)
     return _formal(story, question.formula)
 
 
+def _where_was(story: Story, q: ast.WhereWas) -> Answer:
+    """Memory: `In(c, x)` in the first state of the story's history that placed c."""
+    obj = story.resolve_thing(q.obj)
+    first = story.first_location.get(obj)
+    places = (first,) if first else ()
+    where = f"in {the(first)}" if first else "not in any container"
+    return Answer(in_atom(obj, X), places, f"At the beginning, the {obj} was {where}.")
+
+
+def _knows(story: Story, q: ast.Knows) -> Answer:
+    """`Does A know where c is?`: for every container, A believes truly whether c is in it."""
+    believers = [story.resolve_agent(b) for b in q.believers]
+    agent, obj = story.resolve_agent(q.agent), story.resolve_thing(q.obj)
+    if not story.containers:
+        raise TomError("there is no container in the story yet", column=None,
+                       hint="put something somewhere first, e.g. 'Sally puts the marble in the basket.'")
+    parts = []
+    for container in sorted(story.containers):
+        atom = in_atom(obj, container)
+        parts.append(Or(And(atom, Believes(agent, atom)), And(Not(atom), Believes(agent, Not(atom)))))
+    knows = parts[0]
+    for part in parts[1:]:
+        knows = And(knows, part)
+    formula = believes_chain(believers, knows)
+    value = story.engine.holds(formula)
+    return Answer(formula, value, "Yes." if value else "No.")
+
+
+def _query(story: Story, formula: Formula, constants) -> set[tuple[str, ...]]:
+    """Definition 4 on the story's engine (the engine's `constants_at` narrows the search)."""
+    occurs = getattr(story.engine, "constants_at", None)
+    return queries.answer(story.engine.holds, formula, constants, story.agents, occurs)
+
+
 def _one_variable(story: Story, formula: Formula) -> tuple[str, ...]:
-    found = queries.answer(story.engine.holds, formula, story.things, story.agents)
+    found = _query(story, formula, story.things)
     return tuple(sorted(values[0] for values in found))
 
 
@@ -94,7 +136,7 @@ def _who(story: Story, q: ast.Who) -> Answer:
     believers = [story.resolve_agent(b) for b in q.believers]
     proposition = _proposition(story, q.proposition)
     formula = believes_chain([X, *believers], proposition)
-    agents = tuple(sorted(a for (a,) in queries.answer(story.engine.holds, formula, (), story.agents)))
+    agents = tuple(sorted(a for (a,) in _query(story, formula, ())))
     content = _prefix(believers, lead="that ") + describe(proposition)
     if not agents:
         say = f"Nobody believes {content}."
@@ -106,7 +148,7 @@ def _who(story: Story, q: ast.Who) -> Answer:
 def _formal(story: Story, formula: Formula) -> Answer:
     resolved = substitute_names(story, formula)
     open_vars = variables(resolved)
-    found = queries.answer(story.engine.holds, resolved, story.things, story.agents)
+    found = _query(story, resolved, story.things)
     if not open_vars:
         value = bool(found)
         return Answer(resolved, value, "Yes." if value else "No.")

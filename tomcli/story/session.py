@@ -13,6 +13,7 @@ from tomcli.errors import TomError
 from tomcli.language import ast
 from tomcli.language.parser import parse_line
 from tomcli.logic.engines import ViewEngine
+from tomcli.story.announcements import announce
 from tomcli.story.names import name_key
 from tomcli.story.questions import Answer, ask
 from tomcli.story.story import EngineFactory, Story
@@ -27,6 +28,11 @@ class Reply:
     question: str
     answer: Answer
     expected: ast.Expected | None = None
+    kind: str = "answer"  # or "announcement" (Section 6.3), which the robot says unasked
+
+    @property
+    def say(self) -> str:
+        return self.answer.say
 
     @property
     def passed(self) -> bool | None:
@@ -44,6 +50,8 @@ class Reply:
         if self.expected is not None:
             record["expected"] = expected_json(self.expected)
             record["passed"] = self.passed
+        if self.kind != "answer":
+            record["kind"] = self.kind
         return record
 
 
@@ -78,9 +86,17 @@ class Session:
     engine: EngineFactory = ViewEngine
     story: Story = field(init=False)
     accepted: list[tuple[int, str]] = field(default_factory=list)
+    speaker: str | None = None  # who says an intent that names nobody ("I have come to pick up …")
+    open_containers: bool = False  # `--containers open`; the story's own setting sentence wins
+    trust: str = "everyone"  # `--trust`: whom listeners believe; the story's `Agents trust …` wins
 
     def __post_init__(self) -> None:
-        self.story = Story(self.engine)
+        self.story = self._new_story()
+
+    def _new_story(self) -> Story:
+        story = Story(self.engine, self.open_containers)
+        story.conversation.policy = self.trust
+        return story
 
     def feed(self, text: str, line: int | None = None) -> list[Reply]:
         """Tell or ask everything on one line; raise `TomError` (placed) and change nothing."""
@@ -97,6 +113,12 @@ class Session:
                     question = _question_text(text, item.span)
                     replies.append(
                         Reply(self.source, line, question, ask(self.story, item.question), item.expected)
+                    )
+                elif isinstance(item, ast.Announcing):
+                    trigger = _question_text(text, item.span)
+                    replies.extend(
+                        Reply(self.source, line, trigger, said, kind="announcement")
+                        for said in announce(self.story, item, self.speaker)
                     )
                 else:
                     told = True
@@ -123,10 +145,10 @@ class Session:
     def rebuild(self, lines: list[tuple[int, str]] | None = None) -> None:
         """Replay accepted story lines (questions are not asked again)."""
         self.accepted = list(self.accepted if lines is None else lines)
-        self.story = Story(self.engine)
+        self.story = self._new_story()
         for _, text in self.accepted:
             for item in parse_line(text):
-                if not isinstance(item, ast.Asked):
+                if isinstance(item, ast.Statement):
                     self.story.tell(item)
 
 

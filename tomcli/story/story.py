@@ -10,12 +10,18 @@ from collections.abc import Callable, Iterable
 
 from tomcli.errors import TomError
 from tomcli.language import ast
-from tomcli.logic.actions import Action, ActionSpec, Assignment, PresenceChange
+from tomcli.logic.actions import Action, ActionSpec, Assignment, PresenceChange, Witnessed
 from tomcli.logic.engines import BeliefEngine, ViewEngine
 from tomcli.logic.formulas import Atom, Sees, in_atom
+from tomcli.story import telling
 from tomcli.story.names import NameTable, name_key
+from tomcli.story.rooms import UNNAMED, Rooms, entering, leaving, narrated, seeing
 
 EngineFactory = Callable[[Iterable[str], Iterable[Atom | Sees]], BeliefEngine]
+# X of put and removal actions, made once: stories repeat them, and an engine recognises
+# the very same X again (its hash is kept) without comparing assignments.
+_PUTS: dict[tuple[str, str], frozenset[Assignment]] = {}
+_REMOVALS: dict[tuple[str, frozenset[str]], frozenset[Assignment]] = {}
 THE_ROOM = "room"
 
 
@@ -32,8 +38,13 @@ def the(name: str) -> str:
 class Story:
     """Entities, who is present, where things really are, and the belief engine."""
 
-    def __init__(self, engine: EngineFactory = ViewEngine) -> None:
+    def __init__(self, engine: EngineFactory = ViewEngine, open_containers: bool = False) -> None:
         self.engine_factory = engine
+        self._open_by_default = open_containers
+        self.open_containers = open_containers  # entering a room shows what its containers hold
+        self.rooms = Rooms()
+        self.first_location: dict[str, str] = {}  # memory: where each object was first said to be
+        self._told: list[ast.Statement] = []  # to re-read the story when a container's room shows
         self.agents = NameTable()
         self.things = NameTable()  # objects, containers and rooms share one namespace
         self.objects: set[str] = set()
@@ -44,10 +55,20 @@ class Story:
         self.events = 0
         self._initial_present: list[str] = []
         self.engine: BeliefEngine = engine([], [])
+        self.initial_facts: list[Atom | Sees] = []
+        self.history: list = []  # every action so far, to replay on a more general engine
+        self.conversation = telling.Conversation()  # watching, telling and trust (issue 8)
 
     # ------------------------------------------------------------------ telling
     def tell(self, statement: ast.Statement) -> None:
         """Apply one story sentence, or raise `TomError` and change nothing."""
+        self._tell(statement)
+        self._told.append(statement)
+
+    def _tell(self, statement: ast.Statement) -> None:
+        if isinstance(statement, ast.Conversation):
+            telling.handle(self, statement)
+            return
         handler = {
             ast.Enter: self._enter,
             ast.Leave: self._leave,
@@ -56,32 +77,55 @@ class Story:
             ast.Move: self._move,
             ast.Fact: self._fact,
             ast.Presence: self._presence,
+            ast.Together: self._together,
+            ast.Look: self._looked,
+            ast.Setting: self._setting,
+            ast.Aside: self._aside,
+            ast.Stay: self._stay,
         }[type(statement)]
         handler(statement)
 
     def _enter(self, s: ast.Enter) -> None:
-        self._check_room(s.room)
+        room = self._room(s.room)
         agent = self.agents.get(s.agent.text)
-        if agent in self.present:
+        where = self.rooms.agent_room.get(agent, THE_ROOM)  # type: ignore[arg-type]
+        if agent in self.present and where == room:
             raise _error(
-                f"{agent} is already in the room", s.agent, hint=f"{agent} must leave before entering again"
+                f"{agent} is already in the {where}",
+                s.agent,
+                hint=f"{agent} must leave before entering again",
             )
         agent = self._agent(s.agent)
+        if agent in self.present:  # in another room (Hi-ToM): leaving it is part of going
+            self._act(leaving(agent, self.rooms.occupants(where)))
         self.present.add(agent)
-        self._act(PresenceChange(agent, frozenset(self.present)))
+        if room == UNNAMED:
+            self._act(PresenceChange(agent, frozenset(self.present)))
+        else:
+            self.rooms.enter(agent, room)
+            self._act(entering(agent, self.rooms.occupants(room)))
+        if self.open_containers:
+            self._look(agent, self._containers_in(room))
 
     def _leave(self, s: ast.Leave) -> None:
-        self._check_room(s.room)
+        room = self._room(s.room)
         agent = self.agents.get(s.agent.text)
-        if agent not in self.present:
+        here = self.rooms.agent_room.get(agent) if room != UNNAMED else room  # type: ignore[arg-type]
+        if agent not in self.present or here != room:
             who = agent or s.agent.text
+            elsewhere = f" (but in the {here})" if agent in self.present else ""
             raise _error(
-                f"{who} is not in the room, so cannot leave it",
+                f"{who} is not in the {room}{elsewhere}, so cannot leave it",
                 s.agent,
-                hint=f"write '{who} enters the room.' first",
+                hint=f"write '{who} enters the {room}.' first",
             )
         self.present.discard(agent)
-        self._act(PresenceChange(agent, frozenset(self.present)))
+        if room == UNNAMED:
+            self._act(PresenceChange(agent, frozenset(self.present)))
+        else:
+            occupants = self.rooms.occupants(room)
+            self.rooms.leave(agent)
+            self._act(leaving(agent, occupants))
 
     def _put(self, s: ast.Put) -> None:
         self._check_present(s.agent, "put anything anywhere")
@@ -95,6 +139,7 @@ class Story:
                 f"to {the(s.container.text)}.'",
             )
         self._check_distinct(s.obj, s.container)
+        self._reach(s.agent, [s.container])
         agent, obj, container = self._agent(s.agent), self._object(s.obj), self._container(s.container)
         self._act(self._put_action(agent, obj, container))
 
@@ -102,6 +147,7 @@ class Story:
         self._check_present(s.agent, "take anything")
         if s.container is not None:
             self._check_location(self.resolve_thing(s.obj), s.obj, s.container)
+        self._reach(s.agent, [self._source(s.obj)])
         agent, obj = self._agent(s.agent), self._object(s.obj)
         self._act(self._removal(agent, obj))
 
@@ -110,13 +156,22 @@ class Story:
         if s.source is not None:
             self._check_location(self.resolve_thing(s.obj), s.obj, s.source)
         self._check_distinct(s.obj, s.target)
+        self._reach(s.agent, [self._source(s.obj), s.target])
         agent, obj = self._agent(s.agent), self._object(s.obj)
         container = self._container(s.target)
         self._act(self._removal(agent, obj))
         self._act(self._put_action(agent, obj, container))
 
     def _fact(self, s: ast.Fact) -> None:
-        self._check_setup(s.obj, f"'The {s.obj.text} is in {the(s.container.text)}.'")
+        if (
+            self.things.get(s.container.text) in self.rooms.known
+            or self.things.get(s.obj.text) in self.containers
+        ):
+            self._placement(s)
+            return
+        if self.started:
+            self._narrate(s)
+            return
         obj = self.things.get(s.obj.text)
         if obj in self.location and self.location[obj] != self.things.get(s.container.text):
             raise _error(
@@ -126,35 +181,186 @@ class Story:
             )
         obj, container = self._object(s.obj), self._container(s.container)
         self.location[obj] = container
+        self.first_location.setdefault(obj, container)
         self._restart()
 
     def _presence(self, s: ast.Presence) -> None:
         self._check_setup(s.agents[0], "who is in the room")
-        self._check_room(s.room)
+        room = self._room(s.room)
         for name in s.agents:
             agent = self._agent(name)
             self.present.add(agent)
+            if room != UNNAMED:
+                self.rooms.enter(agent, room)
             if agent not in self._initial_present:
                 self._initial_present.append(agent)
         self._restart()
 
-    # ------------------------------------------------------------------ checks
-    def _check_room(self, room: ast.Name | None) -> None:
-        if room is not None and room.text.lower() != THE_ROOM:
+    # ------------------------------------------------------------------ rooms and seeing
+    def _together(self, s: ast.Together) -> None:
+        """`Liam, Jack and Hannah entered the pantry.`: one after another, as written."""
+        for statement in s.statements:
+            self._tell(statement)
+
+    def _looked(self, s: ast.Look) -> None:
+        self._check_present(s.agent, "look into anything")
+        self._reach(s.agent, [s.container])
+        agent, container = self._agent(s.agent), self._container(s.container)
+        self._look(agent, [container])
+
+    def _setting(self, s: ast.Setting) -> None:
+        self._check_setup(s.name, "'The containers are open.'")
+        self.open_containers = s.open_containers
+
+    def _aside(self, s: ast.Aside) -> None:
+        """A sentence that changes no belief: recognised, and kept out of the engine."""
+
+    def _stay(self, s: ast.Stay) -> None:
+        room = self._room(s.room)
+        agent = self.agents.get(s.agent.text)
+        here = self.rooms.agent_room.get(agent) if room != UNNAMED else room  # type: ignore[arg-type]
+        if agent not in self.present or here != room:
             raise _error(
-                f"there is only one room in this story, not '{room.text}'",
-                room,
-                hint="write 'the room', or leave the room out: 'Sally enters.'",
+                f"{agent or s.agent.text} is not in the {room}",
+                s.agent,
+                hint=f"write '{s.agent.text} entered the {room}.' first",
             )
 
+    def _look(self, agent: str, containers: list[str]) -> None:
+        """The look action of `tomcli.story.rooms`: the true `In` facts of these containers."""
+        assignments = seeing(containers, self.location, sorted(self.objects), sorted(self.containers))
+        if assignments:
+            self._act(Action(agent, assignments))
+
+    def _narrate(self, s: ast.Fact) -> None:
+        """`The o is in the c.` mid-story: seen by the agents where c is; never contradicts."""
+        obj, where = self.things.get(s.obj.text), self.things.get(s.container.text)
+        if obj in self.location and self.location[obj] != where:
+            raise _error(
+                f"the {obj} is in {the(self.location[obj])}, not {the(s.container.text)}",
+                s.container,
+                hint=f"to tell of a move, name the mover: 'Sally moves the {obj} to the {s.container.text}.'",
+            )
+        if obj in self.objects and obj not in self.location:
+            raise _error(
+                f"the {obj} was taken out and is in no container now",
+                s.obj,
+                hint=f"say who put it there: 'Sally puts the {obj} in {the(s.container.text)}.'",
+            )
+        self._check_distinct(s.obj, s.container)
+        obj, container = self._object(s.obj), self._container(s.container)
+        self._act(narrated(obj, container, sorted(self.containers), self._witnesses(container)))
+
+    def _witnesses(self, container: str) -> frozenset[str]:
+        """Who sees a narrated fact: the agents in the container's room (guessed if unknown)."""
+        if not self.rooms.named:
+            return frozenset(self.present)
+        room = self.rooms.room_of(container)
+        if room is None:
+            room = self.rooms.likely_room()
+            if room is None:
+                return frozenset()
+            self.rooms.guessed[container] = room
+        return self.rooms.occupants(room)
+
+    def _placement(self, s: ast.Fact) -> None:
+        """`The green_bucket is in the front_yard.`: where a container is, for good."""
+        room = self._room(s.container)
+        if self.things.get(s.obj.text) in self.objects:
+            raise _error(
+                f"the {s.obj.text} is an object, not a container",
+                s.obj,
+                hint=f"say which container it is in: 'The {s.obj.text} is in the box.'",
+            )
+        container = self._container(s.obj)
+        placed = self.rooms.container_room.get(container)
+        if room != UNNAMED and placed not in (None, room):
+            raise _error(f"the {container} is in the {placed}", s.container, hint="containers do not move")
+        if room != UNNAMED:
+            self._place(container, room)
+
+    def _room(self, name: ast.Name | None) -> str:
+        """The room a sentence names: a story names its rooms throughout, or has the one room."""
+        named = name is not None and name_key(name.text) != THE_ROOM
+        if self.rooms.named is None:
+            self.rooms.named = named
+        if named and not self.rooms.named:
+            raise _error(
+                f"this story has one unnamed room, so not the '{name.text}'",
+                name,  # type: ignore[union-attr]
+                hint="write 'the room' (or no room) throughout, or name every room",
+            )
+        if not named:
+            if self.rooms.named:
+                first = sorted(self.rooms.known)[0]
+                raise _error(
+                    "this story names its rooms: say which one", name, hint=f"e.g. '... the {first}.'"
+                )
+            return UNNAMED
+        room = self.things.add(name.text)  # type: ignore[union-attr]
+        if room in self.objects or room in self.containers:
+            raise _error(f"the {room} is an object or container, not a room", name)
+        self.rooms.known.add(room)
+        return room
+
+    def _containers_in(self, room: str) -> list[str]:
+        if room == UNNAMED:
+            return sorted(self.containers)
+        return self.rooms.containers_in(room, self.containers)
+
+    def _source(self, obj: ast.Name) -> ast.Name | None:
+        """The container an object really is in, as a name (for `_reach`)."""
+        where = self.location.get(self.things.get(obj.text))  # type: ignore[arg-type]
+        return ast.Name(where, obj.span) if where else None
+
+    def _reach(self, agent_name: ast.Name, containers: list[ast.Name | None]) -> None:
+        """With named rooms, an agent uses only containers in its room; first use places one."""
+        if not self.rooms.named:
+            return
+        agent = self.agents.get(agent_name.text)
+        here = self.rooms.agent_room[agent]  # type: ignore[index]
+        for name in containers:
+            placed = self.rooms.container_room.get(self.things.get(name.text)) if name else None  # type: ignore[arg-type]
+            if placed is not None and placed != here:
+                raise _error(
+                    f"the {name.text} is in the {placed}, and {agent} is in the {here}",
+                    name,  # type: ignore[union-attr]
+                    hint=f"write '{agent} exited the {here}.' and '{agent} entered the {placed}.' first",
+                )
+        for name in containers:
+            if name is not None:
+                self._place(self._container(name), here)
+
+    def _place(self, container: str, room: str) -> None:
+        if container in self.rooms.container_room:
+            return
+        guess = self.rooms.guessed.pop(container, None)
+        self.rooms.container_room[container] = room
+        if guess is not None and guess != room:
+            self._reread()
+
+    def _reread(self) -> None:
+        """Tell the story again from the start, now that a container's room is known.
+
+        A fact narrated before its container was placed was seen by a guessed room;
+        containers do not move, so the story is re-read as if that room had been known.
+        """
+        told, placed = self._told, dict(self.rooms.container_room)
+        self.__init__(self.engine_factory, self._open_by_default)  # type: ignore[misc]
+        self.rooms.container_room.update(placed)
+        for statement in told:
+            self.tell(statement)
+
+    # ------------------------------------------------------------------ checks
     def _check_present(self, name: ast.Name, doing: str) -> None:
         agent = self.agents.get(name.text)
         if agent not in self.present:
             who = agent or name.text
+            where, room = ("any room", "ROOM") if self.rooms.named else ("the room", "the room")
             raise _error(
-                f"{who} is not in the room, so cannot {doing}",
+                f"{who} is not in {where}, so cannot {doing}",
                 name,
-                hint=f"write '{who} enters the room.' first",
+                hint=f"write '{who} enters {room}.' first",
             )
 
     def _check_distinct(self, obj: ast.Name, container: ast.Name) -> None:
@@ -197,7 +403,14 @@ class Story:
 
     def _unknown(self, name: ast.Name, kind: str, table: NameTable) -> TomError:
         close = table.closest(name.text)
-        hint = f"did you mean '{close}'?" if close else f"no {kind} has been mentioned yet"
+        known = sorted(table)
+        if close:
+            hint = f"did you mean '{close}'?"
+        elif known:
+            shown = ", ".join(known[:8]) + (", …" if len(known) > 8 else "")
+            hint = f"the story has mentioned: {shown}"
+        else:
+            hint = f"no {kind} has been mentioned yet"
         return _error(f"no {kind} called '{name.text}' in the story", name, hint=hint)
 
     def _agent(self, name: ast.Name) -> str:
@@ -220,26 +433,41 @@ class Story:
     # ------------------------------------------------------------------ actions
     def _put_action(self, agent: str, obj: str, container: str) -> Action:
         """`put(i, c, b)` is `i: +In(c, b)` (Section 5.1)."""
-        return Action(agent, frozenset({Assignment(in_atom(obj, container), True)}))
+        key = (obj, container)
+        if key not in _PUTS:
+            _PUTS[key] = frozenset({Assignment(in_atom(obj, container), True)})
+        return Action(agent, _PUTS[key])
 
     def _removal(self, agent: str, obj: str) -> Action:
         """`pickup(i, c)` names no container: `i: {-In(c, x) | every container x}`."""
-        return Action(agent, frozenset(Assignment(in_atom(obj, x), False) for x in sorted(self.containers)))
+        containers = frozenset(self.containers)
+        key = (obj, containers)
+        if key not in _REMOVALS:
+            _REMOVALS[key] = frozenset(Assignment(in_atom(obj, x), False) for x in containers)
+        return Action(agent, _REMOVALS[key])
 
     def _act(self, action: ActionSpec) -> None:
         self.started = True
         self.events += 1
-        if isinstance(action, Action):
+        if isinstance(action, Action | Witnessed):
             for a in action.assignments:
-                obj, container = a.atom.args  # type: ignore[union-attr]
+                if isinstance(a.atom, Sees):
+                    continue
+                obj, container = a.atom.args
                 if a.positive:
                     self.location[obj] = container
+                    self.first_location.setdefault(obj, container)
                 elif self.location.get(obj) == container:
                     del self.location[obj]
+        self.history.append(action)
         self.engine.apply(action)
+        telling.after_action(self, action)
 
     def _restart(self) -> None:
         """Rebuild the initial state s0 from the facts and presence stated so far."""
-        seeing = [Sees(i, j) for i in self._initial_present for j in self._initial_present if i != j]
+        together = self.rooms.agent_room.get
+        present = self._initial_present
+        seeing = [Sees(i, j) for i in present for j in present if i != j and together(i) == together(j)]
         facts = [in_atom(o, c) for o, c in self.location.items()]
-        self.engine = self.engine_factory(list(self.agents), facts + seeing)
+        self.initial_facts = facts + seeing
+        self.engine = self.engine_factory(list(self.agents), self.initial_facts)

@@ -1,0 +1,102 @@
+"""`tom listen` end to end: whisper-style text, Vosk JSON and JSON Lines on standard input."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+WHISPER = """\
+ Um, Sally and Anne are in the room.
+ Sally puts the red cube in to box one.
+ Sally leaves the room.
+ Anne moves the red cube to box two.
+ Robot, where does Sally think the red cube is?
+ where is the blue ball
+ where is the red cube
+"""
+
+
+def listen(*args: str, stdin: str) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, "-m", "tomcli", "listen", *args],
+        input=stdin.encode(),
+        capture_output=True,
+        timeout=60,
+    )
+
+
+def test_whisper_text_is_answered_and_noise_gets_an_apology():
+    result = listen(stdin=WHISPER)
+    assert result.returncode == 0
+    out = result.stdout.decode().splitlines()
+    assert out == [
+        "Where does Sally think the red cube is?",
+        "  Sally believes the red cube is in box 1.",
+        "where is the blue ball",
+        "  Sorry, I did not understand that.",
+        "Where is the red cube",
+        "  The red cube is in box 2.",
+    ]
+    assert "<stdin>:6:14: error: no object or container called 'blue ball'" in result.stderr.decode()
+
+
+def test_vosk_json_with_a_story_loaded_first(tmp_path):
+    story = tmp_path / "start.tom"
+    story.write_text(
+        "A and B are in the room.\nA puts the red cube in box 1.\nA leaves.\n"
+        "Where is the red cube? => box 1\n"
+    )
+    vosk = (
+        '{\n  "partial" : "b moves"\n}\n{\n  "text" : "b moves the red cube to box two"\n}\n'
+        '{\n  "text" : "where does a believe the red cube is"\n}\n'
+    )
+    result = listen("--input", "vosk", "--story", str(story), "--say", "jsonl", stdin=vosk)
+    assert result.returncode == 0, result.stderr
+    (record,) = [json.loads(line) for line in result.stdout.decode().splitlines()]
+    assert record["answer"] == ["box 1"] and record["formula"] == "B_A In(red cube, x)"
+    assert record["line"] == 7
+
+
+def test_a_bad_story_file_stops_before_listening(tmp_path):
+    story = tmp_path / "bad.tom"
+    story.write_text("A enters.\nA puts the cube in box 1.\nA puts the cube in box 2.\n")
+    result = listen("--story", str(story), stdin="where is the cube\n")
+    assert result.returncode == 1 and result.stdout == b""
+    assert f"{story}:3:" in result.stderr.decode()
+
+
+def test_jsonl_with_a_speaker_and_apologies_in_the_record():
+    lines = [
+        {"text": "sally and anne are in the room"},
+        {"text": "sally puts the red cube in box one"},
+        {"partial": "sally"},
+        {"text": "sally leaves the room"},
+        {"text": "anne moves the red cube to box two"},
+        {"text": "sally enters the room"},
+        {"text": "i have come to pick up the red cube"},
+        {"text": "anne flies away"},
+    ]
+    stdin = "".join(json.dumps(line) + "\n" for line in lines)
+    result = listen("--input", "jsonl", "--speaker", "Sally", "--say", "jsonl", stdin=stdin)
+    records = [json.loads(line) for line in result.stdout.decode().splitlines()]
+    assert [r["say"] for r in records] == ["The red cube is in box 2.", "Sorry, I did not understand that."]
+    assert records[0]["kind"] == "announcement"
+    assert records[1]["kind"] == "not understood" and records[1]["question"] == "anne flies away"
+
+
+def test_undecodable_bytes_are_not_understood_and_the_stream_goes_on():
+    result = subprocess.run(
+        [sys.executable, "-m", "tomcli", "listen"],
+        input=b"a enters\n\xff\xfe where\nwhere is a\n",
+        capture_output=True,
+        timeout=60,
+    )
+    assert result.returncode == 0
+    assert result.stdout.decode().count("Sorry, I did not understand that.") == 2
+    assert "Traceback" not in result.stderr.decode()
+
+
+def test_unknown_input_format_is_a_usage_error():
+    result = listen("--input", "mp3", stdin="")
+    assert result.returncode == 2 and b"unknown input format 'mp3'" in result.stderr

@@ -1,0 +1,143 @@
+"""Telling, announcing, lying and trust, told as stories."""
+
+from __future__ import annotations
+
+import pytest
+from storytelling import answer, tell
+
+from tomcli.errors import TomError
+from tomcli.logic.edge_conditioned import GeneralEngine
+from tomcli.logic.engines import ViewEngine
+from tomcli.logic.formulas import Not, in_atom
+
+FALSE_BELIEF = """Sally and Anne are in the room.
+Sally puts the marble in the basket.
+Sally leaves the room.
+Anne moves the marble to the box.
+"""
+
+
+def test_telling_what_the_listener_already_believes_changes_nothing_but_the_higher_order():
+    session = tell("Sally and Anne are in the room.\nSally puts the marble in the basket.")
+    assert isinstance(session.story.engine, ViewEngine)
+    session.feed("Anne tells Sally that the marble is in the basket.")
+    assert isinstance(session.story.engine, GeneralEngine)
+    assert answer(session, "Where does Sally believe the marble is?") == ("basket",)
+    assert answer(session, "Where does Sally believe that Anne believes the marble is?") == ("basket",)
+    assert answer(session, "Does Sally know where the marble is?") is True
+
+
+def test_a_contradicting_claim_changes_the_listeners_mind_without_inconsistency():
+    session = tell(FALSE_BELIEF + "Anne tells Sally that the marble is in the box.")
+    assert answer(session, "Where does Sally believe the marble is?") == ("box",)
+    assert answer(session, "Does Sally believe the marble is in the basket?") is False
+    assert answer(session, "Does Sally believe the marble is not in the box?") is False
+    assert answer(session, "Where does Anne believe that Sally believes the marble is?") == ("box",)
+    assert answer(session, "Where does Sally believe that Anne believes the marble is?") == ("box",)
+    # The old belief is not forgotten: it is Sally's fallback, should the claim be false.
+    engine = session.story.engine
+    assert engine.believes_given("Sally", Not(in_atom("marble", "box")), in_atom("marble", "basket"))
+    assert not engine.believes_given("Sally", Not(in_atom("marble", "box")), in_atom("marble", "crate"))
+
+
+def test_a_lie_the_listener_believes_and_the_liar_knows_it():
+    session = tell(FALSE_BELIEF + "Sally enters the room.\nAnne tells Sally that the marble is in the crate.")
+    assert answer(session, "Does Sally believe the marble is in the crate?") is True
+    assert answer(session, "Does Anne believe the marble is in the crate?") is False
+    assert answer(session, "Does Anne believe that Sally believes the marble is in the crate?") is True
+    assert answer(session, "Does Sally believe that Anne believes the marble is in the crate?") is True
+    assert answer(session, "Does Sally know where the marble is?") is False
+    assert answer(session, "Where is the marble?") == ("box",)
+
+
+def test_a_later_claim_overrides_an_earlier_one():
+    session = tell(
+        FALSE_BELIEF + "Anne tells Sally that the marble is in the crate.\n"
+        "Anne tells Sally that the marble is in the box."
+    )
+    assert answer(session, "Where does Sally believe the marble is?") == ("box",)
+
+
+def test_a_negative_claim_removes_the_object_from_that_container_only():
+    session = tell(FALSE_BELIEF + "Anne tells Sally that the marble is not in the basket.")
+    assert answer(session, "Does Sally believe the marble is in the basket?") is False
+    assert answer(session, "Where does Sally believe the marble is?") == ()
+
+
+def test_a_private_tell_is_heard_by_the_listener_only():
+    session = tell(
+        "Sally, Anne and Bob are in the room.\nSally puts the marble in the basket.\n"
+        "Anne privately told Bob that the marble is in the box."
+    )
+    assert answer(session, "Where does Bob believe the marble is?") == ("box",)
+    assert answer(session, "Where does Sally believe the marble is?") == ("basket",)
+    assert answer(session, "Where does Sally believe that Bob believes the marble is?") == ("basket",)
+
+
+def test_an_announcement_is_heard_by_whoever_sees_the_speaker():
+    session = tell(
+        "Sally, Anne and Bob are in the room.\nSally puts the marble in the basket.\n"
+        "Bob leaves the room.\nAnne publicly claimed that the marble is in the box."
+    )
+    assert answer(session, "Where does Sally believe the marble is?") == ("box",)
+    assert answer(session, "Where does Bob believe the marble is?") == ("basket",)
+    assert answer(session, "Where does Anne believe that Bob believes the marble is?") == ("basket",)
+    assert answer(session, "Where does Sally believe that Anne believes the marble is?") == ("box",)
+
+
+@pytest.mark.parametrize(("policy", "believed"), [("everyone", "box"), ("nobody", "basket")])
+def test_trust_everyone_or_nobody(policy, believed):
+    session = tell(
+        f"Agents trust {policy}.\n" + FALSE_BELIEF + "Anne tells Sally that the marble is in the box."
+    )
+    assert answer(session, "Where does Sally believe the marble is?") == (believed,)
+    assert answer(session, "Where does Anne believe that Sally believes the marble is?") == (believed,)
+
+
+def test_hitoms_rule_trusts_only_speakers_who_left_later():
+    story = (
+        "Agents trust those who left after them.\nSally, Anne and Bob are in the room.\n"
+        "Sally puts the marble in the basket.\nSally leaves.\nAnne moves the marble to the box.\n"
+        "Anne leaves.\n"
+    )
+    believing = tell(story + "Anne tells Sally that the marble is in the box.")
+    assert answer(believing, "Where does Sally believe the marble is?") == ("box",)
+    doubting = tell(story + "Sally tells Anne that the marble is in the basket.")
+    assert answer(doubting, "Where does Anne believe the marble is?") == ("box",)
+    stranger = tell(story + "Sally tells Carol that the marble is in the basket.")
+    assert answer(stranger, "Where does Carol believe the marble is?") == ("basket",)
+    # Bob never left: a listener still in the room did not leave before anyone.
+    stayer = tell(story + "Anne tells Bob that the marble is in the crate.")
+    assert answer(stayer, "Where does Bob believe the marble is?") == ("box",)
+
+
+def test_knowing_where_needs_a_true_and_certain_belief():
+    session = tell(FALSE_BELIEF)
+    assert answer(session, "Does Anne know where the marble is?") is True
+    assert answer(session, "Does Sally know where the marble is?") is False
+    assert answer(session, "Does Sally believe that Anne knows where the marble is?") is True
+    (reply,) = session.feed("Does Sally know where the marble is?")
+    assert "B_Sally" in str(reply.answer.formula) and reply.answer.say == "No."
+
+
+@pytest.mark.parametrize(
+    ("line", "message"),
+    [
+        ("Anne tells Anne that the marble is in the box.", "cannot tell themself"),
+        ("Anne tells Sally that Bob sees Anne.", "only where things are"),
+        ("Anne tells Sally that the box is in the box.", "inside itself"),
+    ],
+)
+def test_bad_tellings_are_refused_and_change_nothing(line, message):
+    session = tell(FALSE_BELIEF)
+    with pytest.raises(TomError, match=message):
+        session.feed(line, 5)
+    assert isinstance(session.story.engine, ViewEngine)
+    assert answer(session, "Where does Sally believe the marble is?") == ("basket",)
+
+
+def test_a_refused_line_after_a_telling_keeps_the_telling():
+    session = tell(FALSE_BELIEF + "Anne tells Sally that the marble is in the box.")
+    with pytest.raises(TomError):
+        session.feed("Sally tells Sally that the marble is in the box.")
+    assert answer(session, "Where does Sally believe the marble is?") == ("box",)

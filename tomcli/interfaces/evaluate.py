@@ -1,0 +1,192 @@
+"""`tom eval FORMAT FILE...`: answer every question of a benchmark file, score it against
+the gold labels, per question type.
+
+The formats (`tomi`, `jsonl`, …) are readers registered in `tomcli.interfaces.formats`;
+that package's docstring says how to add one.  A story read once answers all of its
+questions (ToMi repeats each story for six question types).
+"""
+
+from __future__ import annotations
+
+import sys
+from collections import Counter
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Annotated, TextIO
+
+import typer
+
+from tomcli.interfaces.cli import Containers, app
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """A benchmark question answered, or the reason it could not be."""
+
+    example: object  # tomcli.interfaces.formats.Example
+    answer: object  # the answer's value (names, or yes/no), None on error
+    say: str
+    passed: bool
+    error: str | None = None
+
+    def to_json(self) -> dict:
+        e = self.example
+        record = {
+            "file": e.source,  # type: ignore[attr-defined]
+            "line": e.line,  # type: ignore[attr-defined]
+            "index": e.index,  # type: ignore[attr-defined]
+            "type": e.question_type,  # type: ignore[attr-defined]
+            "question": e.question,  # type: ignore[attr-defined]
+            "gold": e.gold,  # type: ignore[attr-defined]
+            "answer": _json_value(self.answer),
+            "say": self.say,
+            "passed": self.passed,
+        }
+        if self.error:
+            record["error"] = self.error
+        return record
+
+
+def _json_value(value: object) -> object:
+    if value is None or isinstance(value, bool):
+        return value
+    return [v if isinstance(v, str) else list(v) for v in value]  # type: ignore[attr-defined]
+
+
+def gold_expected(gold: str):
+    """A gold label read as an expectation (`=> …`): yes/no, nowhere, or names."""
+    word = gold.strip().lower()
+    if word in ("yes", "true", "no", "false"):
+        return word in ("yes", "true")
+    if word in ("nowhere", "nobody", "nothing", "none"):
+        return ()
+    return tuple((name.strip(),) for name in gold.split(",") if name.strip())
+
+
+class Evaluator:
+    """Answers examples, reading each distinct story once."""
+
+    def __init__(self, open_containers: bool) -> None:
+        self.open_containers = open_containers
+        self._stories: dict[tuple, object] = {}  # story -> Session, or the TomError that stopped it
+
+    def outcome(self, example) -> Outcome:
+        from tomcli.errors import TomError
+        from tomcli.story.session import matches
+
+        session = self._session(example)
+        if isinstance(session, TomError):
+            return Outcome(example, None, "", False, session.render())
+        try:
+            replies = session.feed(example.question, example.line)
+        except TomError as error:
+            return Outcome(example, None, "", False, error.render())
+        if len(replies) != 1:
+            return Outcome(example, None, "", False, f"{example.source}:{example.line}: not one question")
+        answer = replies[0].answer
+        return Outcome(example, answer.value, answer.say, matches(answer.value, gold_expected(example.gold)))
+
+    def _session(self, example):
+        from tomcli.errors import TomError
+        from tomcli.story.session import Session
+
+        key = (example.source, example.story)
+        if key not in self._stories:
+            if len(self._stories) > 64:
+                self._stories.clear()
+            session = Session(example.source, open_containers=self.open_containers)
+            try:
+                for number, text in example.story:
+                    session.feed(text, number)
+            except TomError as error:
+                session = error
+            self._stories[key] = session
+        return self._stories[key]
+
+
+def summary(outcomes: list[Outcome]) -> list[str]:
+    """Accuracy per question type, the total, and the closing `N passed, N failed`."""
+    total, passed = Counter(), Counter()
+    for o in outcomes:
+        kind = o.example.question_type  # type: ignore[attr-defined]
+        total[kind] += 1
+        passed[kind] += o.passed
+    width = max([len("question type"), *map(len, total)])
+    lines = [f"{'question type':<{width}}  {'passed':>7}  {'total':>7}  accuracy"]
+    for kind in sorted(total):
+        lines.append(_row(kind, passed[kind], total[kind], width))
+    ok, count = sum(passed.values()), sum(total.values())
+    lines.append(_row("total", ok, count, width))
+    lines.append(f"{ok} passed, {count - ok} failed")
+    return lines
+
+
+def _row(kind: str, passed: int, total: int, width: int) -> str:
+    accuracy = f"{100 * passed / total:.1f}%" if total else "-"
+    return f"{kind:<{width}}  {passed:>7}  {total:>7}  {accuracy:>8}"
+
+
+def write_disagreement(out: TextIO, o: Outcome) -> None:
+    """The whole story and the question, as story-language lines a person can check."""
+    e = o.example
+    out.write(f"# {e.source}:{e.line}  question {e.index}  {e.question_type}\n")  # type: ignore[attr-defined]
+    for _, text in e.story:  # type: ignore[attr-defined]
+        out.write(f"{text}\n")
+    got = o.error.splitlines()[0] if o.error else f"{o.say}"
+    out.write(f"{e.question} => {e.gold}   # tom: {got}\n\n")  # type: ignore[attr-defined]
+
+
+@app.command("eval")
+def evaluate(
+    format_name: Annotated[
+        str, typer.Argument(metavar="FORMAT", help="tomi, jsonl (or a format added later).")
+    ],
+    files: Annotated[list[str], typer.Argument(help="Benchmark files in that format.")],
+    json_out: Annotated[
+        bool, typer.Option("--json", help="One JSON object per question on stdout (summary on stderr).")
+    ] = False,
+    disagreements: Annotated[
+        Path | None,
+        typer.Option("--disagreements", help="Write each disagreement, with its whole story, here."),
+    ] = None,
+    containers: Annotated[
+        Containers | None,
+        typer.Option("--containers", help="Override the format's default (the benchmarks assume open)."),
+    ] = None,
+) -> None:
+    """Answer every question of a benchmark file and score the answers against its gold labels."""
+    import json
+
+    from tomcli.errors import TomError
+    from tomcli.interfaces.formats import formats
+    from tomcli.interfaces.stories import report
+
+    known = formats()
+    if format_name not in known:
+        print(f"error: unknown format '{format_name}'; known: {', '.join(sorted(known))}", file=sys.stderr)
+        raise typer.Exit(2)
+    chosen = known[format_name]
+    open_containers = chosen.open_containers if containers is None else containers is Containers.open
+    evaluator = Evaluator(open_containers)
+    outcomes: list[Outcome] = []
+    unreadable = False
+    out = open(disagreements, "w", encoding="utf-8") if disagreements else None  # noqa: SIM115
+    try:
+        for path in files:
+            try:
+                for example in chosen.read(path):
+                    outcome = evaluator.outcome(example)
+                    outcomes.append(outcome)
+                    if json_out:
+                        print(json.dumps(outcome.to_json(), ensure_ascii=False))
+                    if out and not outcome.passed:
+                        write_disagreement(out, outcome)
+            except TomError as error:
+                report(error)
+                unreadable = True
+    finally:
+        if out:
+            out.close()
+    print("\n".join(summary(outcomes)), file=sys.stderr if json_out else sys.stdout)
+    failed = unreadable or not all(o.passed for o in outcomes)
+    raise typer.Exit(1 if failed else 0)

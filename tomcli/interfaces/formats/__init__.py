@@ -1,0 +1,69 @@
+"""Readers of benchmark files for `tom eval`: each format turns a file into `Example`s.
+
+Formats are pluggable.  A reader is a function `(path) -> Iterator[Example]`, registered
+under its format's name by the `reader` decorator, in a module of this package listed in
+`MODULES` (imported only when `tom eval` runs).  To add a format, e.g. Hi-ToM:
+
+    # tomcli/interfaces/formats/hitom.py
+    from tomcli.interfaces.formats import Example, reader
+
+    @reader("hitom", open_containers=True, description="Hi-ToM's JSON stories")
+    def read_hitom(path: str) -> Iterator[Example]:
+        ...  # yield one Example per question, its story as (file line, sentence) pairs
+
+and add "hitom" to `MODULES`.  `open_containers` is the format's default for
+`--containers` (the benchmarks assume that entering a room shows what its containers hold).
+A reader raises `TomError` (with file, line and a hint) for input it cannot read.
+"""
+
+from __future__ import annotations
+
+import importlib
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass
+
+MODULES = ("tomi", "jsonl", "hitom")
+
+
+@dataclass(frozen=True)
+class Example:
+    """One benchmark question: its story, the gold answer, and where it stands in the file."""
+
+    story: tuple[tuple[int, str], ...]  # (line in the file, sentence in the story language)
+    question: str
+    gold: str
+    question_type: str
+    source: str
+    line: int  # the question's line in the file
+    index: int  # the question's number in the file, from 1
+
+
+Reader = Callable[[str], Iterator[Example]]
+
+
+@dataclass(frozen=True)
+class Format:
+    name: str
+    read: Reader
+    open_containers: bool
+    description: str
+
+
+FORMATS: dict[str, Format] = {}
+
+
+def reader(name: str, *, open_containers: bool, description: str) -> Callable[[Reader], Reader]:
+    """Register a reader for `tom eval NAME FILE...`."""
+
+    def register(read: Reader) -> Reader:
+        FORMATS[name] = Format(name, read, open_containers, description)
+        return read
+
+    return register
+
+
+def formats() -> dict[str, Format]:
+    """Every registered format, by name (imports the reader modules on first use)."""
+    for module in MODULES:
+        importlib.import_module(f"{__name__}.{module}")
+    return FORMATS

@@ -1,0 +1,109 @@
+"""The shell's main loop: a prompt with history and completion, or batch mode for pipes.
+
+Every line is a story sentence, a question (the grammar of `.tom` files) or a
+`:command`.  A refused line prints its error and changes nothing.  When standard input
+is not a terminal the shell reads it line by line: no prompt, no colours, errors on
+stderr, and exit status 1 if any line was refused.
+"""
+
+from __future__ import annotations
+
+import sys
+from typing import BinaryIO
+
+from prompt_toolkit import PromptSession
+from prompt_toolkit.auto_suggest import AutoSuggestFromHistory
+from prompt_toolkit.formatted_text import HTML
+from prompt_toolkit.history import History
+from prompt_toolkit.input import Input
+from prompt_toolkit.output import Output
+
+from tomcli.errors import TomError
+from tomcli.interfaces.shell.commands import load_command_modules, run_command
+from tomcli.interfaces.shell.completer import StoryCompleter
+from tomcli.interfaces.shell.history import open_history
+from tomcli.interfaces.shell.state import ScreenSink, ShellState, screen
+from tomcli.interfaces.sinks import open_voice
+
+PROMPT = HTML("<ansicyan><b>tom></b></ansicyan> ")
+WELCOME = (
+    "tom shell: tell a story and ask about it, one sentence per line. "
+    ":help lists the commands, Tab completes, Ctrl-D leaves."
+)
+
+
+def handle(shell: ShellState, line: str) -> None:
+    """One line typed or read: a `:command`, or a sentence or question for the story."""
+    shell.entries += 1
+    text = line.strip()
+    if text.startswith(":"):
+        run_command(shell, text)
+    elif text:
+        shell.tell(line.rstrip("\r\n"))
+
+
+def interactive(
+    shell: ShellState,
+    history: History | None = None,
+    input: Input | None = None,
+    output: Output | None = None,
+) -> int:
+    """The prompt loop; Ctrl-C drops the line being typed, Ctrl-D (or `:quit`) leaves."""
+    if history is None:
+        history, problem = open_history()
+        if problem:
+            shell.warn(problem)
+    prompt = PromptSession(
+        history=history,
+        auto_suggest=AutoSuggestFromHistory(),
+        completer=StoryCompleter(lambda: shell.session.story),
+        input=input,
+        output=output,
+    )
+    shell.note(WELCOME)
+    while shell.running:
+        try:
+            line = prompt.prompt(PROMPT)
+        except KeyboardInterrupt:
+            continue
+        except EOFError:
+            break
+        handle(shell, line)
+    return 0
+
+
+def batch(shell: ShellState, stream: BinaryIO) -> int:
+    """Standard input that is not a terminal: every line in turn, answers only."""
+    for raw in stream:
+        try:
+            line = raw.decode("utf-8")
+        except UnicodeDecodeError as error:
+            shell.entries += 1
+            shell.error(
+                TomError(
+                    f"the line is not valid UTF-8 (byte 0x{raw[error.start]:02x})",
+                    column=error.start + 1,
+                    source="<stdin>",
+                    line=shell.entries,
+                    hint="send the story as UTF-8 text",
+                )
+            )
+            continue
+        handle(shell, line)
+        if not shell.running:
+            break
+    return 1 if shell.failures else 0
+
+
+def start(say: str, robot: str | None, animated: bool, story: str | None) -> int:
+    """`tom shell`: prompt on a terminal, batch mode otherwise."""
+    is_batch = not sys.stdin.isatty()
+    shell = ShellState(
+        console=screen(is_batch), errors_to=screen(is_batch, stderr=True) if is_batch else None
+    )
+    shell.voice = open_voice(say, robot, animated, console=ScreenSink(shell), warn=shell.warn)
+    load_command_modules()
+    with shell.voice:
+        if story:
+            run_command(shell, f":load {story}")
+        return batch(shell, sys.stdin.buffer) if is_batch else interactive(shell)

@@ -1,0 +1,252 @@
+"""The shell's `:commands`, each registered with the `@command` decorator.
+
+To add commands from another module::
+
+    from tomcli.interfaces.shell.commands import command
+    from tomcli.interfaces.shell.state import ShellState
+
+    @command("draw", "[FILE]", "write the current state as a picture and print its path", path=True)
+    def draw(shell: ShellState, argument: str) -> None:
+        engine = shell.session.story.engine  # the epistemic state as it stands
+        shell.note(f"wrote {argument or 'state.svg'}")
+
+then add that module's dotted name to `COMMAND_MODULES` below: the shell imports each
+one before it starts.  A handler gets the text after the command's name, stripped
+(maybe empty).  It prints with `shell.console` (a rich Console) or `shell.note`, and
+raises `TomError` for a bad argument: the shell prints the error and goes on.
+`usage` names the arguments for `:help`; `choices` or `path=True` make the argument
+complete on Tab.
+"""
+
+from __future__ import annotations
+
+import difflib
+import importlib
+from collections.abc import Callable
+from dataclasses import dataclass
+from datetime import UTC, datetime
+from pathlib import Path
+
+from rich.table import Table
+
+from tomcli.errors import TomError
+from tomcli.interfaces.shell.state import ShellState
+from tomcli.language import ast
+from tomcli.story.questions import ask
+from tomcli.story.session import Session, read_lines
+
+Handler = Callable[[ShellState, str], None]
+
+# Modules that register more commands (imported by `load_command_modules`).
+COMMAND_MODULES: tuple[str, ...] = ("tomcli.interfaces.draw_shell",)
+
+
+@dataclass(frozen=True)
+class Command:
+    """A `:name` the shell understands, with its one line of help."""
+
+    name: str
+    usage: str
+    help: str
+    handler: Handler
+    aliases: tuple[str, ...] = ()
+    choices: tuple[str, ...] = ()
+    path: bool = False
+
+    @property
+    def synopsis(self) -> str:
+        return f":{self.name} {self.usage}".rstrip()
+
+
+COMMANDS: dict[str, Command] = {}
+_BY_ALIAS: dict[str, str] = {}
+
+
+def command(
+    name: str,
+    usage: str,
+    help: str,
+    *,
+    aliases: tuple[str, ...] = (),
+    choices: tuple[str, ...] = (),
+    path: bool = False,
+) -> Callable[[Handler], Handler]:
+    """Register the decorated function as `:name`; a second registration of a name is a bug."""
+
+    def register(handler: Handler) -> Handler:
+        for key in (name, *aliases):
+            if key in COMMANDS or key in _BY_ALIAS:
+                raise ValueError(f"the shell command ':{key}' is registered twice")
+        COMMANDS[name] = Command(name, usage, help, handler, aliases, choices, path)
+        _BY_ALIAS.update(dict.fromkeys(aliases, name))
+        return handler
+
+    return register
+
+
+def load_command_modules() -> None:
+    for module in COMMAND_MODULES:
+        importlib.import_module(module)
+
+
+def find(name: str) -> Command:
+    """The command called (or aliased) `name`, or a `TomError` that suggests the closest."""
+    key = name.lower()
+    found = COMMANDS.get(_BY_ALIAS.get(key, key))
+    if found is None:
+        close = difflib.get_close_matches(key, [*COMMANDS, *_BY_ALIAS], n=1, cutoff=0.5)
+        hint = f"did you mean ':{_BY_ALIAS.get(close[0], close[0])}'? " if close else ""
+        raise TomError(f"unknown command ':{name}'", hint=hint + "':help' lists the commands")
+    return found
+
+
+def run_command(shell: ShellState, line: str) -> None:
+    """Run one `:command argument` line; errors are printed, never raised."""
+    name, _, argument = line.strip()[1:].partition(" ")
+    try:
+        if not name:
+            raise TomError("a ':' on its own is not a command", hint="':help' lists the commands")
+        find(name).handler(shell, argument.strip())
+    except TomError as error:
+        shell.error(error)
+
+
+# ---------------------------------------------------------------- the built-in commands
+
+
+@command("help", "[COMMAND]", "list the commands, or explain one")
+def _help(shell: ShellState, argument: str) -> None:
+    chosen = [find(argument.lstrip(":"))] if argument else sorted(COMMANDS.values(), key=lambda c: c.name)
+    table = Table(show_header=False, box=None, pad_edge=False)
+    for entry in chosen:
+        table.add_row(entry.synopsis, entry.help)
+    shell.console.print(table)
+    if not argument:
+        shell.note("Type story sentences and questions as in a .tom file; Tab completes, Ctrl-D leaves.")
+
+
+@command(
+    "load", "FILE", "run a story file into the session (all of it, or nothing if a line is wrong)", path=True
+)
+def _load(shell: ShellState, argument: str) -> None:
+    path = _path_argument(argument, "load")
+    before = list(shell.session.accepted)
+    replies = []
+    try:
+        for number, text in enumerate(read_lines(path), start=1):
+            try:
+                replies += shell.session.feed(text, number)
+            except TomError as error:
+                raise error.at(path, number, text) from None
+    except TomError:
+        shell.session.rebuild(before)
+        shell.note("nothing was loaded", style="yellow")
+        raise
+    shell.voice.speak(replies)
+    told = len(shell.session.accepted) - len(before)
+    shell.note(f"loaded {told} line{'s' * (told != 1)} from {path}")
+
+
+@command("save", "FILE", "write the story so far as a .tom file that replays to the same state", path=True)
+def _save(shell: ShellState, argument: str) -> None:
+    path = Path(_path_argument(argument, "save")).expanduser()
+    stamp = datetime.now(UTC).strftime("%Y-%m-%d %H:%M UTC")
+    text = "".join(f"{line}\n" for _, line in shell.session.accepted)
+    try:
+        path.write_text(f"# Saved by the tom shell, {stamp}.\n{text}", encoding="utf-8")
+    except OSError as error:
+        raise TomError(
+            f"cannot write '{path}': {error.strerror}", hint="check that the folder exists and is writable"
+        ) from None
+    shell.note(f"saved {len(shell.session.accepted)} lines to {path}")
+
+
+@command("undo", "", "take back the last story sentence")
+def _undo(shell: ShellState, argument: str) -> None:
+    if not shell.session.accepted:
+        raise TomError("nothing to undo: the story is empty")
+    *kept, (_, last) = shell.session.accepted
+    shell.session.rebuild(kept)
+    shell.note(f"took back: {last}")
+
+
+@command("reset", "", "forget the whole story and start again")
+def _reset(shell: ShellState, argument: str) -> None:
+    old = shell.session
+    shell.session = Session(old.source, old.engine, speaker=old.speaker)
+    shell.note("the story is empty again")
+
+
+@command("history", "", "list the story sentences so far")
+def _history(shell: ShellState, argument: str) -> None:
+    if not shell.session.accepted:
+        shell.note("the story is empty")
+    for number, (_, text) in enumerate(shell.session.accepted, start=1):
+        shell.console.print(f"{number:>4}  {text}", highlight=False, markup=False)
+
+
+@command("formula", "on|off", "show the formal query behind every answer, or stop", choices=("on", "off"))
+def _formula(shell: ShellState, argument: str) -> None:
+    switch = argument.lower()
+    if switch not in ("on", "off", ""):
+        raise TomError(f"':formula' takes on or off, not '{argument}'", hint="':formula on'")
+    if switch:
+        shell.show_formula = switch == "on"
+    shell.note(f"formulas are {'on' if shell.show_formula else 'off'}")
+
+
+@command("speaker", "[NAME|off]", "who says 'I have come to pick up …' when a line names nobody")
+def _speaker(shell: ShellState, argument: str) -> None:
+    if argument.lower() in ("off", "none", "nobody"):
+        shell.session.speaker = None
+    elif argument:
+        if not (argument.isalnum() and argument[:1].isupper()):
+            raise TomError(
+                f"'{argument}' is not an agent's name",
+                hint="agent names are capitalised words: ':speaker Sally'",
+            )
+        shell.session.speaker = argument
+    shell.note(f"the speaker is {shell.session.speaker or 'not set'}")
+
+
+@command(
+    "beliefs", "", "a table: where each agent believes each object is, and what it thinks the others believe"
+)
+def _beliefs(shell: ShellState, argument: str) -> None:
+    story = shell.session.story
+    agents, objects = list(story.agents), sorted(story.objects)
+    if not agents or not objects:
+        shell.note("no agents and objects yet")
+        return
+    table = Table(title="Beliefs", title_justify="left")
+    table.add_column("agent", style="bold")
+    table.add_column("object")
+    table.add_column("believes it is in", style="cyan")
+    for other in agents:
+        table.add_column(f"thinks {other} believes")
+    for agent in agents:
+        for obj in objects:
+            table.add_row(
+                agent,
+                obj,
+                _believed_place(shell, [agent], obj),
+                *("—" if other == agent else _believed_place(shell, [agent, other], obj) for other in agents),
+            )
+    shell.console.print(table)
+
+
+def _believed_place(shell: ShellState, believers: list[str], obj: str) -> str:
+    question = ast.Where(tuple(ast.Name(b) for b in believers), ast.Name(obj))
+    places = ask(shell.session.story, question).value
+    return ", ".join(places) or "nowhere"  # type: ignore[arg-type]
+
+
+@command("quit", "", "leave the shell (so does Ctrl-D)", aliases=("q", "exit"))
+def _quit(shell: ShellState, argument: str) -> None:
+    shell.running = False
+
+
+def _path_argument(argument: str, name: str) -> str:
+    if not argument:
+        raise TomError(f"':{name}' needs a file name", hint=f"':{name} story.tom'")
+    return str(Path(argument).expanduser())

@@ -1,0 +1,300 @@
+"""Where answers go: the console, JSON Lines, espeak-ng, or a Pepper robot over NAOqi.
+
+`tom run`, `tom shell` and `tom listen` take `--say console,jsonl,espeak,pepper`.  A sink
+that fails (robot unreachable, espeak missing, connection dropped) is reported once; the
+other sinks go on, and the failed one is tried again on later answers, so it comes back
+by itself when it can.  Heavy or optional imports (`qi`) happen only when a sink opens.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import sys
+import time
+from collections.abc import Callable, Iterable
+from typing import Annotated, Any, Protocol
+
+import typer
+
+SINK_NAMES = ("console", "jsonl", "espeak", "pepper")
+NAOQI_PORT = 9559
+ESPEAK_ENV = "TOM_ESPEAK"  # the espeak command line, e.g. "espeak-ng -v en-us -s 140"
+
+
+class SinkFailure(Exception):
+    """A sink could not say something: the message says why and what to do about it."""
+
+
+class Spoken(Protocol):
+    """Anything the robot says: an answer or an announcement (a `Reply`), or an apology."""
+
+    question: str  # what it responds to: a question, a sentence, an utterance
+    kind: str
+
+    @property
+    def say(self) -> str: ...
+
+    def to_json(self) -> dict: ...
+
+
+class Sink(Protocol):
+    """Says each reply somewhere; raises `SinkFailure` when it cannot."""
+
+    name: str
+
+    def speak(self, reply: Spoken) -> None: ...
+
+    def close(self) -> None: ...
+
+
+class ConsoleSink:
+    """The question and the robot's answer, as plain text on standard output."""
+
+    name = "console"
+
+    def speak(self, reply: Spoken) -> None:
+        print(f"{reply.question}\n  {reply.say}", flush=True)
+
+    def close(self) -> None:
+        """Nothing to release."""
+
+
+class JsonlSink:
+    """One JSON object per answer on standard output (the schema of `tom run --json`)."""
+
+    name = "jsonl"
+
+    def speak(self, reply: Spoken) -> None:
+        print(json.dumps(reply.to_json(), ensure_ascii=False), flush=True)
+
+    def close(self) -> None:
+        """Nothing to release."""
+
+
+class EspeakSink:
+    """Speaks with Debian's `espeak-ng`, one subprocess per answer, waiting for it to finish."""
+
+    name = "espeak"
+
+    def __init__(self, command: str | None = None) -> None:
+        import shlex
+
+        self.command = shlex.split(command or os.environ.get(ESPEAK_ENV) or "espeak-ng")
+
+    def speak(self, reply: Spoken) -> None:
+        import shutil
+        import subprocess  # here, not at the top: `tom run` starts faster without it
+
+        program = self.command[0]
+        if shutil.which(program) is None:
+            raise SinkFailure(f"'{program}' is not installed (Debian/Ubuntu: apt-get install espeak-ng)")
+        try:
+            done = subprocess.run(
+                [*self.command, "--", reply.say], capture_output=True, text=True, timeout=120, check=False
+            )
+        except (OSError, subprocess.TimeoutExpired) as error:
+            raise SinkFailure(f"'{program}' failed: {error}") from None
+        # espeak-ng exits 0 even when it has no sound device; it says so on stderr.
+        problems = [line for line in done.stderr.splitlines() if line.lower().startswith("error")]
+        if done.returncode != 0 or problems:
+            detail = (problems or done.stderr.strip().splitlines() or [f"exit status {done.returncode}"])[-1]
+            raise SinkFailure(f"'{program}' could not speak: {detail} (is there a sound device?)")
+
+    def close(self) -> None:
+        """Nothing to release: each answer is its own process."""
+
+
+class PepperSink:
+    """Pepper's `ALTextToSpeech.say` (or `ALAnimatedSpeech.say`) through the NAOqi library `qi`.
+
+    Connects on the first answer; after a failure it waits `retry_interval` seconds before
+    trying again, so an unreachable robot does not slow every answer down.
+    """
+
+    name = "pepper"
+
+    def __init__(
+        self, url: str, animated: bool = False, retry_interval: float = 5.0, timeout: float = 3.0
+    ) -> None:
+        self.url = robot_url(url)
+        self.service_name = "ALAnimatedSpeech" if animated else "ALTextToSpeech"
+        self.retry_interval = retry_interval
+        self.timeout = timeout
+        self._session: Any = None
+        self._service: Any = None
+        self._next_attempt = 0.0
+
+    def speak(self, reply: Spoken) -> None:
+        service = self._connected()
+        try:
+            service.say(reply.say)
+        except RuntimeError as error:
+            self._drop()
+            raise SinkFailure(f"lost the robot at {self.url}: {error}") from None
+
+    def close(self) -> None:
+        self._drop()
+
+    def _connected(self) -> Any:  # a qi service proxy
+        if self._service is not None and self._session is not None and self._session.isConnected():
+            return self._service
+        self._drop()
+        now = time.monotonic()
+        if now < self._next_attempt:
+            raise SinkFailure(f"still no robot at {self.url}")
+        self._next_attempt = now + self.retry_interval
+        qi = _import_qi()
+        session = qi.Session()
+        future = session.connect(self.url, _async=True)
+        future.wait(int(self.timeout * 1000))
+        if not future.isFinished() or future.hasError():
+            reason = future.error() if future.isFinished() else f"no answer within {self.timeout:g} s"
+            session.close()
+            raise SinkFailure(f"cannot reach the robot at {self.url}: {reason}")
+        try:
+            self._service = session.service(self.service_name)
+        except RuntimeError as error:
+            session.close()
+            raise SinkFailure(f"the robot at {self.url} has no {self.service_name}: {error}") from None
+        self._session = session
+        return self._service
+
+    def _drop(self) -> None:
+        if self._session is not None:
+            self._session.close()
+        self._session = self._service = None
+
+
+def _import_qi() -> Any:
+    try:
+        import qi
+    except ImportError:
+        raise SinkFailure("the NAOqi library is not installed: pip install 'tomcli[pepper]'") from None
+    qi.logging.setLevel(qi.logging.SILENT)  # its own log lines would interleave with answers
+    return qi
+
+
+def robot_url(text: str) -> str:
+    """`pepper.local` and `tcp://pepper.local` both mean `tcp://pepper.local:9559`."""
+    url = text.strip()
+    if "://" not in url:
+        url = "tcp://" + url
+    scheme, rest = url.split("://", 1)
+    host = rest.rstrip("/")
+    if ":" not in host.rsplit("]", 1)[-1]:
+        host += f":{NAOQI_PORT}"
+    return f"{scheme}://{host}"
+
+
+class Voice:
+    """Every reply to every sink; a failing sink is reported once per outage, the others go on."""
+
+    def __init__(self, sinks: Iterable[Sink], warn: Callable[[str], None] | None = None) -> None:
+        self.sinks = list(sinks)
+        self.warn = warn or _warn_on_stderr
+        self.down: set[str] = set()
+
+    def speak(self, replies: Iterable[Spoken]) -> None:
+        for reply in replies:
+            for sink in self.sinks:
+                self._speak_one(sink, reply)
+
+    def _speak_one(self, sink: Sink, reply: Spoken) -> None:
+        try:
+            sink.speak(reply)
+        except SinkFailure as failure:
+            if sink.name not in self.down:
+                self.down.add(sink.name)
+                others = [s.name for s in self.sinks if s.name not in self.down]
+                going_on = f"; answers still go to {', '.join(others)}" if others else ""
+                self.warn(f"{sink.name}: {failure}{going_on} (will retry)")
+            return
+        if sink.name in self.down:
+            self.down.discard(sink.name)
+            self.warn(f"{sink.name}: working again")
+
+    def close(self) -> None:
+        for sink in self.sinks:
+            sink.close()
+
+    def __enter__(self) -> Voice:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+
+def _warn_on_stderr(message: str) -> None:
+    print(f"warning: {message}", file=sys.stderr, flush=True)
+
+
+def sink_names(text: str) -> list[str]:
+    """`console,espeak` -> the names, checked; a usage error names the ones that exist."""
+    names = [part.strip().lower() for part in text.split(",") if part.strip()]
+    unknown = [n for n in names if n not in SINK_NAMES]
+    if unknown or not names:
+        raise typer.BadParameter(
+            f"unknown sink '{(unknown or [text])[0]}'; choose from {', '.join(SINK_NAMES)}"
+        )
+    return list(dict.fromkeys(names))
+
+
+def json_instead_of_console(say: str) -> str:
+    """`--json`: the JSON record takes the place of the plain text, and is always there."""
+    names = ["jsonl" if name == "console" else name for name in sink_names(say)]
+    return ",".join(dict.fromkeys([*names, "jsonl"]))
+
+
+def open_voice(
+    say: str,
+    robot: str | None = None,
+    animated: bool = False,
+    console: Sink | None = None,
+    warn: Callable[[str], None] | None = None,
+) -> Voice:
+    """The sinks `--say` names; `console` may be replaced (the shell draws its answers with rich)."""
+    names = sink_names(say)
+    if "pepper" in names and not robot:
+        raise typer.BadParameter(
+            "--say pepper needs the robot's address: --robot tcp://HOST:9559 (or set TOM_ROBOT_URL)",
+            param_hint="'--robot'",
+        )
+    made: dict[str, Callable[[], Sink]] = {
+        "console": lambda: console or ConsoleSink(),
+        "jsonl": JsonlSink,
+        "espeak": EspeakSink,
+        "pepper": lambda: PepperSink(robot or "", animated),
+    }
+    return Voice((made[name]() for name in names), warn)
+
+
+def _check_say(value: str) -> str:
+    sink_names(value)
+    return value
+
+
+SayOption = Annotated[
+    str,
+    typer.Option(
+        "--say",
+        callback=_check_say,
+        metavar="SINKS",
+        help="Where answers go, comma-separated: console, jsonl, espeak, pepper.",
+    ),
+]
+RobotOption = Annotated[
+    str | None,
+    typer.Option(
+        "--robot",
+        envvar="TOM_ROBOT_URL",
+        metavar="URL",
+        help="Pepper's NAOqi address for --say pepper, e.g. tcp://pepper.local:9559.",
+    ),
+]
+AnimatedOption = Annotated[
+    bool,
+    typer.Option(
+        "--animated", help="Pepper speaks with gestures (ALAnimatedSpeech) instead of ALTextToSpeech."
+    ),
+]

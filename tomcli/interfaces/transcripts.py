@@ -1,0 +1,257 @@
+"""Speech recogniser output, made into the story language.
+
+Recognisers emit lower-case, unpunctuated, noisy text: "um robot where does sally think
+the red cube is", "anne moves the cube in to box two".  `normalise` undoes the noise:
+fillers and a wake word go, number words become digits, split words are joined, `a`
+becomes `the`, and agent names get their capital back (known agents as the story spells
+them, new ones from where they stand: before a verb such as "enters", after "does").
+`utterances` reads the three input formats of `tom listen`: plain text lines, JSON
+Lines with a `text` field, and Vosk's multi-line JSON objects.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from collections.abc import Callable, Iterable, Iterator
+
+FILLERS = {"um", "umm", "uh", "uhh", "uhm", "er", "erm", "ah", "hmm", "mm", "mhm", "okay", "ok", "please"}
+OPENERS = {"so", "well", "now", "and", "then", "alright", "right"}  # fillers only at the start
+WAKE_WORDS = ("hey robot", "ok robot", "okay robot", "robot", "hey pepper", "pepper")
+
+UNITS = (
+    "zero one two three four five six seven eight nine ten eleven twelve thirteen fourteen fifteen "
+    "sixteen seventeen eighteen nineteen"
+)
+NUMBERS = {word: n for n, word in enumerate(UNITS.split())}
+TENS = {
+    "twenty": 20,
+    "thirty": 30,
+    "forty": 40,
+    "fifty": 50,
+    "sixty": 60,
+    "seventy": 70,
+    "eighty": 80,
+    "ninety": 90,
+}
+
+JOINED = {
+    ("in", "to"): "into",
+    ("on", "to"): "into",
+    ("onto",): "into",
+    ("in", "side"): "inside",
+    ("where's",): "where is",
+    ("what's",): "what is",
+    ("who's",): "who is",
+}
+
+# Applied last: a lowercase `a` is an article, not an agent called A; `i` is the speaker.
+LAST_WORDS = {"a": "the", "an": "the", "i": "I", "i'm": "I'm", "i've": "I've", "i'd": "I'd"}
+
+# Words after which an agent's name stands, and words that follow one.
+BEFORE_AGENT = {
+    "does",
+    "do",
+    "did",
+    "will",
+    "would",
+    "see",
+    "sees",
+    "saw",
+    "watches",
+    "watched",
+    "tells",
+    "told",
+}
+_VERBS = """enters entered enter leaves left leave exits exited exit puts put places placed place removes
+    removed remove takes took take picks picked pick moves moved move reaches reached reach believes
+    believe believed thinks think thought sees see saw looks look looked searches search searched
+    says said watches watched watch tells told secretly hates hated likes liked loves loved"""
+_KEYWORDS = """the a an where what who whom which does do did will would is are was were in into inside from
+    to not and that it i box room nothing nobody everyone anyone there here this"""
+AGENT_VERBS = frozenset(_VERBS.split())
+KEYWORDS = AGENT_VERBS | frozenset(_KEYWORDS.split())
+SAYS = {"says", "said"}
+
+_TOKEN = re.compile(r"[a-z0-9_']+|[.?:,]")
+
+
+def normalise(text: str, agents: Iterable[str] = ()) -> str:
+    """The utterance in the story language (maybe still wrong; the parser will say)."""
+    known = {a.lower(): a for a in agents}
+    words = _TOKEN.findall(_split_digits(re.sub(r"\[[^\]]*\]|\([^)]*\)", " ", text.lower())))
+    words = _drop_openers(_drop_wake_word([w for w in words if w not in FILLERS]))
+    words = _numbers(_joined(words))
+    return _spell([LAST_WORDS.get(w, w) for w in _capitalise(words, known)])
+
+
+def _split_digits(text: str) -> str:
+    """`box1` is `box 1`."""
+    return re.sub(r"(?<=[a-z])(?=\d)|(?<=\d)(?=[a-z])", " ", text)
+
+
+def _drop_wake_word(words: list[str]) -> list[str]:
+    for wake in WAKE_WORDS:
+        parts = wake.split()
+        if words[: len(parts)] == parts:
+            rest = words[len(parts) :]
+            return rest[1:] if rest[:1] == [","] else rest
+    return words
+
+
+def _drop_openers(words: list[str]) -> list[str]:
+    while words and (words[0] in OPENERS or words[0] == ","):
+        words = words[1:]
+    return words
+
+
+def _joined(words: list[str]) -> list[str]:
+    out: list[str] = []
+    i = 0
+    while i < len(words):
+        for size in (2, 1):
+            key = tuple(words[i : i + size])
+            if len(key) == size and key in JOINED:
+                out.extend(JOINED[key].split())
+                i += size
+                break
+        else:
+            out.append(words[i])
+            i += 1
+    return out
+
+
+def _numbers(words: list[str]) -> list[str]:
+    """`box twenty one` is `box 21`."""
+    out: list[str] = []
+    for word in words:
+        if word in NUMBERS and out and out[-1] in TENS:
+            out[-1] = str(TENS[out[-1]] + NUMBERS[word])
+        elif word in NUMBERS:
+            out.append(str(NUMBERS[word]))
+        else:
+            out.append(word)
+    return [str(TENS[w]) if w in TENS else w for w in out]
+
+
+def _capitalise(words: list[str], known: dict[str, str]) -> list[str]:
+    """Give agent names their capital, joining a list of them with commas."""
+    out = list(words)
+    for i, word in enumerate(words):
+        if not word.isalpha():
+            continue
+        before = words[i - 1] if i else ""
+        after = words[i + 1] if i + 1 < len(words) else ""
+        positioned = after in AGENT_VERBS or before in BEFORE_AGENT or after == ":"
+        one_letter_agent = len(word) == 1 and word != "i" and after in AGENT_VERBS  # `a enters`
+        if (word in known and len(word) > 1) or (positioned and word not in KEYWORDS) or one_letter_agent:
+            out[i] = known.get(word, word.capitalize())
+        elif positioned and word in known:  # a one-letter agent ('a') only where an agent stands
+            out[i] = known[word]
+    return _speaker_prefix(_room_list(_listed(out), known))
+
+
+def _listed(words: list[str]) -> list[str]:
+    """`Liam Jack and Hannah entered` is `Liam, Jack and Hannah entered`."""
+    out: list[str] = []
+    for i, word in enumerate(words):
+        following = words[i + 1] if i + 1 < len(words) else ""
+        out.append(word)
+        if word[:1].isupper() and following[:1].isupper() and following != ":":
+            out.append(",")
+    return out
+
+
+def _room_list(words: list[str], known: dict[str, str]) -> list[str]:
+    """`sally anne and bob are in the room` names three agents."""
+    try:
+        verb = next(i for i, w in enumerate(words) if w in ("is", "are") and words[i + 1 : i + 2] == ["in"])
+    except StopIteration:
+        return words
+    if [w for w in words[verb + 2 :] if w not in (".", "?")] not in (["room"], ["the", "room"]) or verb == 0:
+        return words
+    names = [known.get(w, w.capitalize()) for w in words[:verb] if w not in ("and", ",")]
+    if not all(n[:1].isupper() and (len(n) == 1 or n.lower() not in KEYWORDS) for n in names):
+        return words
+    listed = names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1]
+    return [listed, *words[verb:]]
+
+
+def _speaker_prefix(words: list[str]) -> list[str]:
+    """`sally says i have come to …` is `Sally: I have come to …`."""
+    if len(words) > 2 and words[0][:1].isupper() and words[1] in SAYS:
+        return [words[0], ":", *words[2:]]
+    return words
+
+
+def _spell(words: list[str]) -> str:
+    """Words back into a line; a keyword opening it gets a capital, as a sentence does."""
+    if words and words[0] in KEYWORDS:
+        words = [words[0].capitalize(), *words[1:]]
+    return re.sub(r" ([.?:,])", r"\1", " ".join(words)).strip()
+
+
+# ---------------------------------------------------------------- input formats
+
+INPUT_FORMATS = ("text", "jsonl", "vosk")
+
+
+def utterances(lines: Iterable[str], form: str, warn: Callable[[str], None]) -> Iterator[tuple[int, str]]:
+    """(line number, text) of each final utterance, as soon as its line has arrived."""
+    if form == "text":
+        yield from ((n, line.strip()) for n, line in enumerate(lines, start=1) if line.strip())
+    elif form == "jsonl":
+        yield from _json_lines(lines, warn)
+    else:
+        yield from _vosk(lines, warn)
+
+
+def _final_text(record: object) -> str | None:
+    """The `text` of a final result; partial results (`partial`, `final: false`) are skipped."""
+    if not isinstance(record, dict) or "partial" in record:
+        return None
+    if record.get("final") is False or record.get("is_final") is False or record.get("type") == "partial":
+        return None
+    text = record.get("text")
+    return text.strip() if isinstance(text, str) and text.strip() else None
+
+
+def _json_lines(lines: Iterable[str], warn: Callable[[str], None]) -> Iterator[tuple[int, str]]:
+    for number, line in enumerate(lines, start=1):
+        if not line.strip():
+            continue
+        try:
+            record = json.loads(line)
+        except json.JSONDecodeError as error:
+            warn(f"line {number}: not a JSON object ({error.msg}); skipped")
+            continue
+        text = _final_text(record)
+        if text:
+            yield number, text
+
+
+def _vosk(lines: Iterable[str], warn: Callable[[str], None]) -> Iterator[tuple[int, str]]:
+    """Vosk prints each result as a JSON object over several lines; decode each when complete."""
+    decoder = json.JSONDecoder()
+    buffer, start = "", 1
+    for number, line in enumerate(lines, start=1):
+        if not buffer.strip():
+            buffer, start = "", number
+        buffer += line
+        while buffer.strip():
+            text = buffer.lstrip()
+            try:
+                record, end = decoder.raw_decode(text)
+            except json.JSONDecodeError as error:
+                if not text.startswith(("{", "[")):
+                    warn(f"line {start}: not Vosk JSON ({error.msg}); skipped")
+                    buffer = ""
+                break  # an object still arriving
+            buffer = text[end:]
+            for item in record if isinstance(record, list) else [record]:
+                said = _final_text(item)
+                if said:
+                    yield start, said
+            start = number
+    if buffer.strip():
+        warn(f"line {start}: the input ends inside a JSON object; skipped")

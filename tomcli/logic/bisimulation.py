@@ -1,0 +1,96 @@
+"""Bisimulation contraction: the smallest epistemic state that satisfies the same formulas.
+
+Two worlds are bisimilar when they carry the same atoms and every agent can step from
+each to bisimilar worlds only.  Bisimilar worlds satisfy exactly the same formulas of
+Definition 1, so merging them changes no answer while shrinking the model: it is what
+the drawings show, and what anything that stores or compares models can use.
+
+The coarsest bisimulation is found by partition refinement: start from "same label",
+then split every block by which blocks each agent can reach, until nothing splits.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Hashable, Iterable, Mapping
+from dataclasses import dataclass
+
+from tomcli.logic.models import EpistemicModel, EpistemicState, World
+
+
+@dataclass(frozen=True)
+class Contraction:
+    """The contracted state, and which of its worlds each original world became."""
+
+    state: EpistemicState
+    block_of: Mapping[World, World]
+    original_size: int
+
+    @property
+    def size(self) -> int:
+        return len(self.state.model.worlds)
+
+
+def coarsest_partition(model: EpistemicModel) -> dict[World, int]:
+    """Each world's block in the coarsest bisimulation, blocks numbered by first world in order.
+
+    Only worlds with a successor that changed block in the last round are looked at again,
+    and the worlds that did not change stay put, so large stable blocks cost nothing.
+    """
+    agents = sorted(model.agents)
+    predecessors: dict[World, set[World]] = {w: set() for w in model.worlds}
+    for edges in model.relations.values():
+        for w, v in edges:
+            predecessors[v].add(w)
+    block = _numbered({w: model.labels[w] for w in model.worlds}, model.worlds)
+    members: dict[int, set[World]] = {}
+    for w in model.worlds:
+        members.setdefault(block[w], set()).add(w)
+
+    def signature(world: World) -> tuple[frozenset[int], ...]:
+        return tuple(frozenset(block[v] for v in model.successors(world, a)) for a in agents)
+
+    dirty = set(model.worlds)  # worlds whose signature may differ from the rest of their block
+    while dirty:
+        moves: dict[World, int] = {}
+        touched: dict[int, list[World]] = {}
+        for w in dirty:
+            touched.setdefault(block[w], []).append(w)
+        for b, worlds in touched.items():
+            parts: dict[tuple[frozenset[int], ...], list[World]] = {}
+            for w in worlds:
+                parts.setdefault(signature(w), []).append(w)
+            settled = next((w for w in members[b] if w not in dirty), None)
+            # Untouched members all still share one signature: their part keeps the block.
+            staying = signature(settled) if settled is not None else max(parts, key=lambda k: len(parts[k]))
+            for key, part in parts.items():
+                if key != staying:
+                    new_block = len(members)  # blocks are never removed, so this number is free
+                    members[b].difference_update(part)
+                    members[new_block] = set(part)
+                    moves.update(dict.fromkeys(part, new_block))
+        block.update(moves)
+        dirty = {p for v in moves for p in predecessors[v]}
+    return _numbered(block, model.worlds)
+
+
+def contract(state: EpistemicState) -> Contraction:
+    """Merge bisimilar worlds; the actual world's block is world 0 of the result."""
+    model = state.model
+    block = coarsest_partition(model)
+    order = sorted(model.worlds, key=lambda w: (w != state.actual, w))
+    renumber = _numbered({w: block[w] for w in order}, order)
+    contracted = EpistemicModel(
+        worlds=tuple(sorted(set(renumber.values()))),
+        relations={
+            agent: frozenset((renumber[w], renumber[v]) for w, v in edges)
+            for agent, edges in model.relations.items()
+        },
+        labels={renumber[w]: model.labels[w] for w in order},
+    )
+    return Contraction(EpistemicState(contracted, renumber[state.actual]), renumber, len(model.worlds))
+
+
+def _numbered(key: Mapping[World, Hashable], order: Iterable[World]) -> dict[World, int]:
+    """Number the distinct keys 0, 1, … in the order their first world appears."""
+    number: dict[Hashable, int] = {}
+    return {w: number.setdefault(key[w], len(number)) for w in order}

@@ -1,0 +1,254 @@
+"""The general engine: edge-conditioned observability (Bolander 2018) on plausibility models.
+
+Definition 3 decides who observes `i:X` once, in the actual world: `{k | s ⊨ k ◁ i} ∪
+obs(X)`.  That is right while agents are not mistaken about who sees whom, but not once
+an agent watches unnoticed: in the worlds Anne considers, Sally does not see her.  For
+the observability atoms a watch sets (`WatchAction`), whether k observes i's action is
+therefore decided *in each world* w by w's own `k ◁ i` — the edge condition of
+Bolander's edge-conditioned action models; every other observer is decided as in
+Definition 3.  (Deciding all of them world by world differs from Definition 3 in stories
+with named rooms, where an agent that missed someone's exit wrongly believes two agents
+still see each other; keeping Definition 3 there keeps every answer of a story without
+watching exactly the paper's, whatever else it uses.)  The worlds carry plausibility
+rankings (`plausibility.py`), so that being told something can change an agent's mind.
+
+- `Action` / `PresenceChange`: Definition 3, edge-conditioned on watched pairs; ranks are
+  copied.  (`Witnessed`, a narrated fact, has its observers given.)
+- `WatchAction`: a change of what its actor sees; if secret only the actor observes it.
+- `Tell`: a speaker tells hearers a factual claim (see `Tell`).
+
+With no watching and no telling, the rankings never leave rank 0 and every observer is
+Definition 3's: answers equal the core engines' (tests/test_secret_watching.py).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass
+
+from tomcli.logic.actions import Action, ActionSpec, Assignment, Witnessed, obs
+from tomcli.logic.formulas import Atom, Believes, Formula, Sees
+from tomcli.logic.plausibility import PlausibilityModel, World, normalised
+from tomcli.logic.semantics import holds
+
+DONE, HIDDEN = 2, 3  # copies of a telling: it happened / it happened and a missed change made it true
+
+
+@dataclass(frozen=True, slots=True)
+class WatchAction:
+    """`i: ±i◁j` that starts or stops a watch; if `secret`, observed by i alone, whoever sees i.
+
+    Its pairs (i, j) become edge conditions: from then on, whether i observes j's actions
+    is decided in each world.
+    """
+
+    action: Action
+    secret: bool
+
+    def __str__(self) -> str:
+        return f"{'secretly ' if self.secret else ''}{self.action}"
+
+
+Watched = frozenset[tuple[str, str]]  # (watcher, watched) pairs: the edge-conditioned ones
+
+
+def sees(model: PlausibilityModel, actual: World, world: World, watched: Watched, k: str, i: str) -> bool:
+    """`k ◁ i` as the observers of i's action are decided: in `world` if watched, else in the actual world."""
+    return k == i or model.value(world if (k, i) in watched else actual, Sees(k, i))
+
+
+@dataclass(frozen=True, slots=True)
+class Tell:
+    """`speaker` tells `listeners` (or, if None, everyone who sees the speaker) that `claim`.
+
+    `claim` is factual (about where things are); `repair` is the change that would make
+    it true (the object moved there).  `accepting` are the hearers who trust the speaker,
+    by the story's trust policy; `known` the pairs (h, l) such that hearer h can tell
+    whether l trusts the speaker (the speaker and l itself always can).  A hearer who
+    cannot tell presumes that l kept its mind.
+
+    Update (an action plausibility model with action-priority update, Baltag & Smets):
+    copies of the state — the telling did not happen (for agents who did not hear it);
+    for each set X of accepting hearers someone may presume, it happened and X accepted;
+    and it happened, X accepted, and the claim was made true by a change the hearer
+    missed (labels changed by `repair`, the speaker having seen that change: a trusting
+    hearer takes the speaker to be sincere).  A hearer who trusts the speaker ranks the
+    "happened" copies of its worlds, then the "missed change" copies (an explanation
+    already entertained beats a new one), and radically upgrades by "the claim holds and
+    the speaker believes it".  Its belief therefore never becomes inconsistent: if all
+    its worlds contradict the claim, it comes to believe a change it missed.  The speaker
+    keeps its own beliefs (it may lie) and knows who believed it.
+    """
+
+    speaker: str
+    listeners: frozenset[str] | None
+    claim: Formula
+    repair: frozenset[Assignment]
+    accepting: frozenset[str]
+    known: frozenset[tuple[str, str]] | None = None  # None: every hearer knows who accepts
+
+    def hearers(
+        self, model: PlausibilityModel, actual: World, world: World, watched: Watched
+    ) -> frozenset[str]:
+        if self.listeners is not None:
+            return self.listeners | {self.speaker}
+        return frozenset(k for k in model.agents if sees(model, actual, world, watched, k, self.speaker))
+
+    def presumed(self, hearer: str, accepting: frozenset[str]) -> frozenset[str]:
+        """Who `hearer` takes to accept the claim, when in fact `accepting` do."""
+        if self.known is None or hearer == self.speaker:
+            return accepting
+        return frozenset(k for k in accepting if k == hearer or (hearer, k) in self.known)
+
+    def acceptance_sets(self, agents: Iterable[str]) -> list[frozenset[str]]:
+        """The actual set of accepting hearers first, then every set some chain of presumptions reaches."""
+        sets = [self.accepting]
+        for current in sets:
+            for agent in agents:
+                presumed = self.presumed(agent, current)
+                if presumed not in sets:
+                    sets.append(presumed)
+        return sets
+
+    def __str__(self) -> str:
+        to = "everyone who sees them" if self.listeners is None else ", ".join(sorted(self.listeners))
+        return f"{self.speaker} tells {to}: {self.claim}"
+
+
+GeneralSpec = ActionSpec | WatchAction | Tell
+
+
+def ontic_update(
+    model: PlausibilityModel, actual: World, action: Action, watched: Watched, secret: bool = False
+) -> tuple[PlausibilityModel, World]:
+    """Definition 3, with the observers among watched pairs decided in each world."""
+    extra = obs(action.assignments) | {action.actor}
+
+    def observes(agent: str, world: World) -> bool:
+        if secret:
+            return agent == action.actor
+        return agent in extra or sees(model, actual, world, watched, agent, action.actor)
+
+    return _product(model, actual, action, observes)
+
+
+def witnessed_update(
+    model: PlausibilityModel, actual: World, event: Witnessed
+) -> tuple[PlausibilityModel, World]:
+    """A narrated change seen by a fixed set of agents (the same in every world)."""
+    return _product(model, actual, event, lambda agent, _world: agent in event.observers)
+
+
+def _product(
+    model: PlausibilityModel, actual: World, event: Action | Witnessed, observes: Callable[[str, World], bool]
+) -> tuple[PlausibilityModel, World]:
+    """Copies SKIP (0…n-1) and DONE (n…2n-1); an observer at a DONE world sees it happen."""
+    n = len(model)
+    labels = model.labels + [event.apply_to(label) for label in model.labels]
+    rankings: dict[str, list[dict[World, int]]] = {}
+    for agent, per_world in model.rankings.items():
+        done = [
+            {v + n: r for v, r in ranking.items()} if observes(agent, w) else dict(ranking)
+            for w, ranking in enumerate(per_world)
+        ]
+        rankings[agent] = [dict(ranking) for ranking in per_world] + done
+    return _minimal(PlausibilityModel(labels, rankings), actual + n)
+
+
+def tell_update(
+    model: PlausibilityModel, actual: World, tell: Tell, watched: Watched
+) -> tuple[PlausibilityModel, World]:
+    """The telling as described in `Tell`: a SKIP copy, then DONE and HIDDEN copies per acceptance set."""
+    n = len(model)
+    sets = tell.acceptance_sets(model.agents)
+    repaired = Action(tell.speaker, tell.repair).apply_to
+    labels = list(model.labels)
+    for _ in sets:
+        labels += model.labels + [repaired(label) for label in model.labels]
+
+    def copy(world: World, which: int, accepting: frozenset[str]) -> World:
+        return world + (1 + 2 * sets.index(accepting) + (which == HIDDEN)) * n
+
+    speaker_believes = Believes(tell.speaker, tell.claim)
+    sincere = [holds(model, v, tell.claim) and holds(model, v, speaker_believes) for v in range(n)]
+    hearers = [tell.hearers(model, actual, w, watched) for w in range(n)]
+    rankings: dict[str, list[dict[World, int]]] = {}
+    for agent, per_world in model.rankings.items():
+        rows = [dict(ranking) for ranking in per_world]
+        for accepting in sets:
+            presumed = tell.presumed(agent, accepting)
+            for which in (DONE, HIDDEN):
+                for w, ranking in enumerate(per_world):
+                    if agent not in hearers[w]:
+                        rows.append(dict(ranking))
+                    elif agent == tell.speaker:
+                        rows.append({copy(v, which, presumed): r for v, r in ranking.items()})
+                    elif agent in accepting:
+                        keys = {copy(v, DONE, presumed): (not sincere[v], 0, r) for v, r in ranking.items()}
+                        keys |= {copy(v, HIDDEN, presumed): (False, 1, r) for v, r in ranking.items()}
+                        rows.append(normalised(keys))
+                    else:
+                        rows.append({copy(v, DONE, presumed): r for v, r in ranking.items()})
+        rankings[agent] = rows
+    return _minimal(PlausibilityModel(labels, rankings), copy(actual, DONE, tell.accepting))
+
+
+def _minimal(model: PlausibilityModel, actual: World) -> tuple[PlausibilityModel, World]:
+    """The part reachable from the actual world, bisimilar worlds merged."""
+    reachable, actual = model.reachable_part(actual)
+    return reachable.contracted(actual)
+
+
+class GeneralEngine:
+    """A `BeliefEngine` for every action kind; replays its history when an agent is named."""
+
+    def __init__(self, agents: Iterable[str], facts: Iterable[Atom | Sees]) -> None:
+        self.agents: list[str] = list(dict.fromkeys(agents))
+        self.facts = frozenset(facts)
+        self.history: list[GeneralSpec] = []
+        self.model = PlausibilityModel.single_world(self.agents, self.facts)
+        self.actual: World = 0
+        self.watched: Watched = frozenset()
+
+    def add_agent(self, agent: str) -> None:
+        if agent in self.agents:
+            return
+        self.agents.append(agent)
+        self.model, self.actual = PlausibilityModel.single_world(self.agents, self.facts), 0
+        self.watched = frozenset()
+        for spec in self.history:
+            self._update(spec)
+
+    def apply(self, action: GeneralSpec) -> None:
+        self.history.append(action)
+        self._update(action)
+
+    def holds(self, formula: Formula) -> bool:
+        return holds(self.model, self.actual, formula)
+
+    def believes_given(self, agent: str, condition: Formula, formula: Formula) -> bool:
+        """`B_a^ψ φ` at the actual world."""
+        return self.model.believes_given(self.actual, agent, condition, formula)
+
+    def constants_at(self, predicate: str, position: int) -> frozenset[str]:
+        return frozenset(
+            atom.args[position]  # type: ignore[misc]
+            for label in self.model.labels
+            for atom in label
+            if isinstance(atom, Atom) and atom.predicate == predicate and position < len(atom.args)
+        )
+
+    def _update(self, spec: GeneralSpec) -> None:
+        if isinstance(spec, Tell):
+            self.model, self.actual = tell_update(self.model, self.actual, spec, self.watched)
+        elif isinstance(spec, WatchAction):
+            pairs = {(a.atom.observer, a.atom.observed) for a in spec.action.assignments}  # type: ignore[union-attr]
+            self.watched |= pairs  # type: ignore[assignment]
+            self.model, self.actual = ontic_update(
+                self.model, self.actual, spec.action, self.watched, secret=spec.secret
+            )
+        elif isinstance(spec, Witnessed):
+            self.model, self.actual = witnessed_update(self.model, self.actual, spec)
+        else:
+            action = spec if isinstance(spec, Action) else spec.expand(self.agents)
+            self.model, self.actual = ontic_update(self.model, self.actual, action, self.watched)

@@ -1,0 +1,345 @@
+"""Event streams from a tracker: JSON Lines read, checked, and cleaned of tracker noise.
+
+A real tracker repeats events, delivers them out of order and loses sight of people for
+a moment.  `EventCleaner` holds every event back for a short window, so that these can be
+put right before the story hears of them, and says what it did each time.  Nothing a
+tracker sends stops the stream: a bad line is a warning, and the next line is read.
+"""
+
+from __future__ import annotations
+
+import heapq
+import itertools
+import json
+import math
+import os
+import select
+import sys
+from collections.abc import Callable, Iterator
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import BinaryIO
+
+from tomcli.errors import TomError
+from tomcli.story.names import NameTable, name_key
+
+FIELDS: dict[str, tuple[str, ...]] = {
+    "appear": ("entity",),
+    "disappear": ("entity",),
+    "pickup": ("agent", "object"),
+    "put": ("agent", "object", "container"),
+    "reach": ("agent", "container"),
+    "ask": ("text",),
+    "say": ("speaker", "text"),
+    "entities": (),
+}
+DECLARED = {"agents": "agent", "objects": "object", "containers": "container"}
+EXAMPLE = '{"t": 1.2, "event": "appear", "entity": "sally"}'
+
+
+@dataclass(frozen=True)
+class Event:
+    """One event of Section 4 (or a question), as the tracker stamped it."""
+
+    t: float
+    kind: str
+    data: dict[str, object] = field(default_factory=dict)
+    source: str = "<stdin>"
+    line: int | None = None
+
+    def __getitem__(self, key: str) -> str:
+        return self.data[key]  # type: ignore[return-value]
+
+    @property
+    def key(self) -> str:
+        """Equal for an event the tracker sent twice."""
+        return json.dumps([self.t, self.kind, self.data], sort_keys=True, ensure_ascii=False)
+
+    def describe(self) -> str:
+        """`put(sally, red cube, box 1) at t=2.40`."""
+        args = ", ".join(str(self.data.get(f, "?")) for f in FIELDS[self.kind] if f != "text")
+        if "text" in self.data:
+            args = ", ".join(filter(None, [args, json.dumps(self.data["text"], ensure_ascii=False)]))
+        return f"{self.kind}({args}) at t={self.t:.2f}"
+
+
+@dataclass(frozen=True)
+class Notice:
+    """A warning: what the input got wrong and what was done about it."""
+
+    message: str
+    source: str = "<stdin>"
+    line: int | None = None
+    hint: str | None = None
+    error: TomError | None = None
+
+    def render(self) -> str:
+        if self.error is not None:
+            return self.error.render().replace(": error: ", ": warning: ", 1)
+        place = ":".join(str(p) for p in (self.source, self.line) if p is not None)
+        return f"{place}: warning: {self.message}" + (f"\n  hint: {self.hint}" if self.hint else "")
+
+    @classmethod
+    def about(cls, event: Event, message: str, hint: str | None = None) -> Notice:
+        return cls(message, event.source, event.line, hint)
+
+
+Warn = Callable[[Notice], None]
+
+
+# ---------------------------------------------------------------- reading lines
+
+
+def stream_lines(path: str, idle: float | None = None) -> Iterator[tuple[int, str | TomError | None]]:
+    """Each line of a file (`-`: standard input) as it arrives; a line that is not UTF-8
+    text comes as a `TomError` for that line only, so a live stream goes on.
+
+    With `idle`, standard input that stays silent that many seconds yields `(n, None)`, so
+    that events held back for reordering still come out while a live tracker is quiet.
+    """
+    source = "<stdin>" if path == "-" else path
+    if path == "-":
+        raws = _live(sys.stdin.buffer.fileno(), idle) if idle else iter(sys.stdin.buffer)
+    else:
+        raws = iter(_open(path))
+    number = 0
+    try:
+        for raw in raws:
+            if raw is None:
+                yield number, None
+                continue
+            number += 1
+            yield number, _decode(raw, source, number)
+    finally:
+        if path != "-":
+            raws.close()  # type: ignore[attr-defined]
+
+
+def _live(fd: int, idle: float) -> Iterator[bytes | None]:
+    """Lines from a file descriptor as they come, and `None` for each `idle` seconds of silence."""
+    pending = b""
+    while True:
+        ready, _, _ = select.select([fd], [], [], idle)
+        if not ready:
+            yield None
+            continue
+        chunk = os.read(fd, 1 << 16)
+        if not chunk:
+            if pending:
+                yield pending
+            return
+        *lines, pending = (pending + chunk).split(b"\n")
+        yield from (line + b"\n" for line in lines)
+
+
+def _open(path: str) -> BinaryIO:
+    try:
+        return Path(path).open("rb")
+    except FileNotFoundError:
+        raise TomError(f"cannot open '{path}': no such file", source=path,
+                       hint="check the path; '-' reads the stream from standard input") from None
+    except IsADirectoryError:
+        raise TomError(f"'{path}' is a directory", source=path, hint="give one .jsonl file") from None
+    except OSError as error:
+        raise TomError(f"cannot read '{path}': {error.strerror}", source=path) from None
+
+
+def _decode(raw: bytes, source: str, line: int) -> str | TomError:
+    if b"\0" in raw:
+        return TomError("the line contains a NUL byte", column=raw.index(b"\0") + 1, source=source,
+                        line=line, hint="is the tracker writing binary data?")
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as error:
+        return TomError(f"the line is not valid UTF-8 (byte 0x{raw[error.start]:02x})",
+                        column=error.start + 1, source=source, line=line,
+                        hint="events are UTF-8 JSON, one object per line")
+    return text.removeprefix("\ufeff").rstrip("\r\n")
+
+
+def json_record(text: str, source: str, line: int) -> dict | None:
+    """The JSON object on a line (None for a blank line), or a placed `TomError`."""
+    if not text.strip():
+        return None
+    try:
+        record = json.loads(text)
+    except json.JSONDecodeError as error:
+        raise TomError(f"not JSON: {error.msg.lower()}", column=error.colno, source=source, line=line,
+                       text=text, expected="one JSON object per line",
+                       hint=f"for example {EXAMPLE}") from None
+    if not isinstance(record, dict):
+        raise TomError("a line must hold one JSON object", column=1, source=source, line=line, text=text,
+                       expected="'{'", hint=f"for example {EXAMPLE}")
+    return record
+
+
+# ---------------------------------------------------------------- checking events
+
+
+def event_from(record: dict, text: str, source: str = "<stdin>", line: int | None = None) -> Event:
+    """Check one record against the event vocabulary; raise a placed `TomError` if it is off."""
+
+    def fail(message: str, key: str | None = None, **extra) -> TomError:
+        column = text.find(f'"{key}"') + 1 if key else 0
+        return TomError(message, column=column or 1, source=source, line=line, text=text, **extra)
+
+    kind = record.get("event")
+    if not isinstance(kind, str):
+        raise fail("the line names no event" if kind is None else "'event' must be a string", "event",
+                   expected=_choices(FIELDS), hint=f"for example {EXAMPLE}")
+    if kind not in FIELDS:
+        close = _closest(kind, FIELDS)
+        raise fail(f"unknown event '{kind}'", "event", expected=_choices(FIELDS),
+                   hint=f"did you mean '{close}'?" if close else None)
+    t = record.get("t", 0.0 if kind == "entities" else None)
+    if not is_seconds_or_metres(t):
+        raise fail(f"the {kind} event has no time stamp" if t is None else "'t' must be a number of seconds",
+                   "t" if t is not None else "event", expected='"t": seconds', hint=f"for example {EXAMPLE}")
+    data: dict[str, object] = {}
+    for key in FIELDS[kind]:
+        value = record.get(key)
+        if not isinstance(value, str) or not value.strip():
+            raise fail(f"the {kind} event needs '{key}' (a non-empty string)",
+                       key if key in record else "event", expected=", ".join(f'"{k}"' for k in FIELDS[kind]))
+        data[key] = value.strip()
+    if kind == "entities":
+        data.update(_declaration(record, fail))
+    if kind in ("appear", "disappear") and "kind" in record:
+        if record["kind"] not in DECLARED.values():
+            raise fail(f"unknown kind {json.dumps(record['kind'])}", "kind",
+                       expected=_choices(DECLARED.values()))
+        data["kind"] = record["kind"]
+    if "expect" in record:
+        data["expect"] = _expectation(record["expect"], fail)
+    return Event(float(t), kind, data, source, line)
+
+
+def is_seconds_or_metres(value: object) -> bool:
+    """A finite JSON number (not `true`, which Python counts as 1)."""
+    return isinstance(value, int | float) and not isinstance(value, bool) and math.isfinite(value)
+
+
+def _declaration(record: dict, fail: Callable[..., TomError]) -> dict[str, object]:
+    lists = {key: record[key] for key in DECLARED if key in record}
+    if not lists:
+        raise fail("the entities line declares nothing", "event", expected=_choices(DECLARED))
+    for key, names in lists.items():
+        if not isinstance(names, list) or not all(isinstance(n, str) and n.strip() for n in names):
+            raise fail(f"'{key}' must be a list of names", key, expected='["sally", "anne"]')
+    return {key: [n.strip() for n in names] for key, names in lists.items()}
+
+
+def _expectation(value: object, fail: Callable[..., TomError]) -> object:
+    """`"box 1"`, `["box 1", "box 2"]`, `true`, `"nowhere"` or, for announcements, a sentence."""
+    if isinstance(value, bool | str) or (isinstance(value, list) and all(isinstance(v, str) for v in value)):
+        return value
+    raise fail("'expect' must be a name, a list of names, or true/false", "expect",
+               expected='"box 1", ["box 1", "box 2"], true')
+
+
+def _choices(names) -> str:
+    return ", ".join(f"'{n}'" for n in names)
+
+
+def _closest(word: str, names) -> str | None:
+    table = NameTable()
+    for name in names:
+        table.add(name)
+    return table.closest(word)
+
+
+# ---------------------------------------------------------------- cleaning the stream
+
+
+class EventCleaner:
+    """Puts a noisy stream right: drops repeats, restores time order, ignores flicker.
+
+    Every event waits `window` seconds of stream time (the latest time stamp seen) before it
+    is released, so that events arriving a little out of order can be sorted back; a
+    `disappear` waits `debounce` seconds, and if the same entity appears again meanwhile,
+    neither event happened.  Events wait behind a held `disappear`, so the order is kept.
+    """
+
+    def __init__(self, warn: Warn, window: float = 0.3, debounce: float = 0.5) -> None:
+        self.warn = warn
+        self.window = window
+        self.debounce = debounce
+        self._heap: list[tuple[float, int, Event]] = []
+        self._order = itertools.count()
+        self._cancelled: set[int] = set()
+        self._now = -math.inf
+        self._released = -math.inf
+        self._seen: dict[str, float] = {}
+
+    def push(self, event: Event) -> list[Event]:
+        """Take one event; return the events now due, in time order."""
+        if event.key in self._seen:
+            self.warn(Notice.about(event, f"{event.describe()} was sent twice: the repeat is dropped"))
+            return []
+        self._seen[event.key] = event.t
+        due: list[Event] = []
+        if event.t < self._released:
+            self.warn(Notice.about(
+                event, f"{event.describe()} came {self._now - event.t:.2f} s late, after events up to "
+                f"t={self._released:.2f} were handled: applied now, out of order",
+                hint=f"a reordering window above {self._now - event.t:.2f} s (--window) would sort it back"))
+            due.append(event)
+        else:
+            if event.t < self._now:
+                self.warn(Notice.about(event, f"{event.describe()} came after t={self._now:.2f}: "
+                                       "put back in order"))
+            heapq.heappush(self._heap, (event.t, next(self._order), event))
+        return due + self.advance(event.t)
+
+    def advance(self, now: float) -> list[Event]:
+        """Stream time has reached `now` (a frame, or an event): release what is due."""
+        self._now = max(self._now, now)
+        return self.release(self._now)
+
+    @property
+    def now(self) -> float:
+        """The latest time stamp seen."""
+        return self._now
+
+    def release(self, clock: float) -> list[Event]:
+        """Release what is due by `clock`; alone, for a quiet live stream whose clock is
+        estimated, it leaves the stream time as stamped (late lines are not misjudged)."""
+        due: list[Event] = []
+        while self._heap:
+            t, order, event = self._heap[0]
+            if order in self._cancelled:
+                heapq.heappop(self._heap)
+                self._cancelled.discard(order)
+                continue
+            hold = self.debounce if event.kind == "disappear" else self.window
+            if clock < t + hold:
+                break
+            heapq.heappop(self._heap)
+            self._released = t
+            if event.kind == "disappear" and self._came_back(event):
+                continue
+            due.append(event)
+        self._forget(self._now - 4 * max(self.window, self.debounce))
+        return due
+
+    def finish(self) -> list[Event]:
+        """The stream has ended: everything still held is due."""
+        return self.advance(math.inf)
+
+    def _came_back(self, gone: Event) -> bool:
+        entity = name_key(gone["entity"])
+        returns = [(t, order, e) for t, order, e in self._heap
+                   if e.kind == "appear" and name_key(e["entity"]) == entity
+                   and t - gone.t <= self.debounce and order not in self._cancelled]
+        if not returns:
+            return False
+        t, order, _ = min(returns)
+        self._cancelled.add(order)
+        self.warn(Notice.about(gone, f"{gone['entity']} was lost for {t - gone.t:.2f} s (t={gone.t:.2f} to "
+                               f"t={t:.2f}): tracking flicker, not a disappearance",
+                               hint=f"a gap longer than --debounce {self.debounce:g} s counts as leaving"))
+        return True
+
+    def _forget(self, before: float) -> None:
+        if len(self._seen) > 256:
+            self._seen = {key: t for key, t in self._seen.items() if t >= before}

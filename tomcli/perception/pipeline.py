@@ -1,0 +1,85 @@
+"""One tracked stream, line by line: frames through the triggers, events through the
+cleaner, and the cleaned events into the story.  `tom track` and the benchmark share it.
+
+In a frame recording, lines with an `event` field (an `entities` declaration, questions,
+utterances) travel among the frames and join the triggers' events in time order.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+from tomcli.errors import TomError
+from tomcli.logic.engines import ViewEngine
+from tomcli.perception.bridge import Bridge, Respond
+from tomcli.perception.events import Event, EventCleaner, Notice, event_from, json_record
+from tomcli.perception.triggers import Geometry, Triggers, frame_from
+from tomcli.story.story import EngineFactory
+
+
+@dataclass
+class Tracker:
+    """Everything one stream has told, and how many warnings it needed."""
+
+    source: str
+    respond: Respond
+    on_warning: Callable[[Notice], None]
+    frames: bool = False
+    geometry: Geometry = field(default_factory=Geometry)
+    window: float = 0.3
+    debounce: float = 0.5
+    engine: EngineFactory = ViewEngine
+    warnings: int = 0
+
+    def __post_init__(self) -> None:
+        self._heard = time.monotonic()  # when the last line came
+        self.bridge = Bridge(self._warn, self.respond, self.engine)
+        self.cleaner = EventCleaner(self._warn, self.window, self.debounce)
+        self.triggers = Triggers(self._warn, self.geometry, self.source)
+
+    def feed(self, line: int, text: str | TomError) -> None:
+        """One line of the stream; a bad line is a warning and changes nothing."""
+        self._heard = time.monotonic()
+        try:
+            if isinstance(text, TomError):
+                raise text
+            record = json_record(text, self.source, line)
+            if record is None:
+                return
+            if self.frames and "event" not in record:
+                frame = frame_from(record, text, self.source, line)
+                self._take(self.triggers.step(frame))
+                self._apply(self.cleaner.advance(frame.t))
+                return
+            event = event_from(record, text, self.source, line)
+        except TomError as error:
+            self._warn(Notice(error.message, self.source, line, error.hint, error))
+            return
+        if event.kind == "entities":  # a declaration is about names, not time: it holds at once
+            self.triggers.declare(event)
+            self.bridge.handle(event)
+        else:
+            self._take([event])
+
+    def idle(self) -> None:
+        """A live stream has been quiet: its clock has run on since the last line, by the wall
+        clock, so what was held back for reordering is due by now and comes out."""
+        self._apply(self.cleaner.release(self.cleaner.now + time.monotonic() - self._heard))
+
+    def finish(self) -> None:
+        """The stream has ended: apply what the cleaner still holds."""
+        self._apply(self.cleaner.finish())
+
+    def _take(self, events: list[Event]) -> None:
+        for event in events:
+            self._apply(self.cleaner.push(event))
+
+    def _apply(self, events: list[Event]) -> None:
+        for event in events:
+            self.bridge.handle(event)
+
+    def _warn(self, notice: Notice) -> None:
+        self.warnings += 1
+        self.on_warning(notice)

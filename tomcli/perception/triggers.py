@@ -1,0 +1,203 @@
+"""Triggers (Section 4): frames of 3-D positions from the world model become events.
+
+A frame says where every entity the world model tracks is: agents as body parts
+(`{"hand": [x, y, z], "head": [...]}`), cubes and boxes as points (a box's point is the
+centre of its opening).  An entity missing from a frame is not seen.  At every frame:
+
+- tracking locks on an entity not tracked: `appear`; an entity unseen for `lost_after`
+  seconds is lost: `disappear` (shorter gaps are dropped frames, not disappearances);
+- a hand enters a cube's bounding sphere: `pickup(i, c)`, and i holds c;
+- a cube held by i is lost while inside the bounding box at box b's opening: `put(i, c, b)`;
+- a hand that holds nothing comes near a box: `reach(i, b)`.
+
+Zones are left only at `hysteresis` times their size, so a hand trembling on the edge
+does not trigger twice.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import dataclass, field
+
+from tomcli.errors import TomError
+from tomcli.perception.events import Event, Notice, Warn, is_seconds_or_metres
+from tomcli.story.names import name_key
+
+Point = tuple[float, float, float]
+FRAME_EXAMPLE = '{"t": 0.04, "entities": {"sally": {"hand": [0.1, 0.3, 0.9]}, "red cube": [0.1, 0.3, 0.8]}}'
+
+
+@dataclass(frozen=True)
+class Geometry:
+    """The sizes the triggers use, in metres and seconds."""
+
+    pickup_radius: float = 0.06
+    opening: Point = (0.20, 0.20, 0.20)
+    reach_distance: float = 0.15
+    lost_after: float = 0.2
+    hysteresis: float = 1.5
+
+
+@dataclass(frozen=True)
+class Frame:
+    """One frame of the world model: agents' body parts and things' positions."""
+
+    t: float
+    agents: dict[str, dict[str, Point]]
+    things: dict[str, Point]
+    line: int | None = None
+
+    @property
+    def names(self) -> list[str]:
+        """Everyone and everything seen, in the frame's order (so events come in a fixed order)."""
+        return [*self.agents, *self.things]
+
+
+def frame_from(record: dict, text: str, source: str = "<stdin>", line: int | None = None) -> Frame:
+    """Check one frame record; raise a placed `TomError` if it is off."""
+
+    def fail(message: str, key: str | None = None, **extra) -> TomError:
+        column = text.find(f'"{key}"') + 1 if key else 0
+        return TomError(message, column=column or 1, source=source, line=line, text=text,
+                        hint=f"a frame looks like {FRAME_EXAMPLE}", **extra)
+
+    t = record.get("t")
+    if not is_seconds_or_metres(t):
+        raise fail("the frame has no time stamp" if t is None else "'t' must be a number of seconds",
+                   "t" if "t" in record else None, expected='"t": seconds')
+    entities = record.get("entities")
+    if not isinstance(entities, dict):
+        raise fail("the frame has no entities", "entities" if "entities" in record else None,
+                   expected='"entities": {name: position}')
+    agents: dict[str, dict[str, Point]] = {}
+    things: dict[str, Point] = {}
+    for name, value in entities.items():
+        key = name_key(name)
+        if not key or key in agents or key in things:
+            raise fail(f"{json.dumps(name)} {'names nothing' if not key else 'is named twice'}", name or None,
+                       expected="each entity once, by a non-empty name")
+        if isinstance(value, dict) and value:
+            parts = {part: _point(v) for part, v in value.items()}
+            if None in parts.values():
+                raise fail(f"every body part of {name} must be [x, y, z]", name, expected="[x, y, z]")
+            agents[key] = parts  # type: ignore[assignment]
+        elif (point := _point(value)) is not None:
+            things[key] = point
+        else:
+            raise fail(f"the position of {name} must be [x, y, z] (or body parts for an agent)", name,
+                       expected='[x, y, z] or {"hand": [x, y, z]}')
+    return Frame(float(t), agents, things, line)
+
+
+def _point(value: object) -> Point | None:
+    if isinstance(value, list) and len(value) == 3 and all(map(is_seconds_or_metres, value)):
+        return (float(value[0]), float(value[1]), float(value[2]))
+    return None
+
+
+def _inside_box(point: Point, centre: Point, size: Point) -> bool:
+    return all(abs(p - c) <= s / 2 for p, c, s in zip(point, centre, size, strict=True))
+
+
+@dataclass
+class Triggers:
+    """The world model's view of the scene, and the rules that turn its changes into events."""
+
+    warn: Warn
+    geometry: Geometry = field(default_factory=Geometry)
+    source: str = "<stdin>"
+    cubes: set[str] = field(default_factory=set)
+    boxes: set[str] = field(default_factory=set)
+    tracked: dict[str, str | None] = field(default_factory=dict)  # entity -> its kind, once locked on
+    last_seen: dict[str, float] = field(default_factory=dict)
+    position: dict[str, Point] = field(default_factory=dict)  # things' last known positions
+    held: dict[str, str] = field(default_factory=dict)  # cube -> agent
+    touching: set[tuple[str, str]] = field(default_factory=set)  # (agent, cube): hand in its sphere
+    near: set[tuple[str, str]] = field(default_factory=set)  # (agent, box): hand near it
+    frames: int = 0
+    _clock: float = -math.inf
+    _unknown: set[str] = field(default_factory=set)
+
+    def declare(self, event: Event) -> None:
+        """An `entities` line tells cubes (objects) from boxes (containers)."""
+        self.cubes.update(map(name_key, event.data.get("objects", [])))  # type: ignore[arg-type]
+        self.boxes.update(map(name_key, event.data.get("containers", [])))  # type: ignore[arg-type]
+
+    def step(self, frame: Frame) -> list[Event]:
+        """Check every trigger against one frame; the events it produces, in order."""
+        if frame.t <= self._clock:
+            what = "repeats" if frame.t == self._clock else "came after"
+            self.warn(Notice(f"frame at t={frame.t:.3f} {what} t={self._clock:.3f}: dropped",
+                             self.source, frame.line))
+            return []
+        self._clock = frame.t
+        self.frames += 1
+        events: list[Event] = []
+        for name in frame.names:
+            if name not in self.tracked:
+                events.append(self._appear(frame, name))
+            self.last_seen[name] = frame.t
+        self.position.update(frame.things)
+        seen = set(frame.names)
+        for name in [n for n in self.tracked if n not in seen]:
+            if frame.t - self.last_seen[name] >= self.geometry.lost_after:
+                events.extend(self._lose(frame, name))
+        for agent, parts in frame.agents.items():
+            hands = [p for part, p in parts.items() if "hand" in part]
+            events.extend(self._hands(frame, agent, hands))
+        return events
+
+    def _appear(self, frame: Frame, name: str) -> Event:
+        kind = "agent" if name in frame.agents else "object" if name in self.cubes else (
+            "container" if name in self.boxes else None)
+        if kind is None and name not in self._unknown:
+            self._unknown.add(name)
+            self.warn(Notice(f"'{name}' is neither declared a cube nor a box: no triggers for it",
+                             self.source, frame.line,
+                             hint='declare it: {"event": "entities", "objects": [...], "containers": [...]}'))
+        self.tracked[name] = kind
+        return self._event(frame, "appear", entity=name, **({"kind": kind} if kind else {}))
+
+    def _lose(self, frame: Frame, name: str) -> list[Event]:
+        del self.tracked[name]
+        self.touching = {pair for pair in self.touching if name not in pair}
+        self.near = {pair for pair in self.near if name not in pair}
+        events = []
+        holder = self.held.get(name)
+        if holder is not None:
+            box = next((b for b in sorted(self.boxes) if b in self.position and
+                        _inside_box(self.position[name], self.position[b], self.geometry.opening)), None)
+            if box is not None:
+                del self.held[name]
+                events.append(self._event(frame, "put", agent=holder, object=name, container=box))
+        return [*events, self._event(frame, "disappear", entity=name)]
+
+    def _hands(self, frame: Frame, agent: str, hands: list[Point]) -> list[Event]:
+        if not hands:
+            return []
+        g = self.geometry
+        events = []
+        for cube in sorted(self.cubes & frame.things.keys()):
+            distance = min(math.dist(h, frame.things[cube]) for h in hands)
+            if (agent, cube) not in self.touching and distance <= g.pickup_radius:
+                self.touching.add((agent, cube))
+                if self.held.get(cube) != agent:
+                    self.held[cube] = agent
+                    events.append(self._event(frame, "pickup", agent=agent, object=cube))
+            elif (agent, cube) in self.touching and distance > g.pickup_radius * g.hysteresis:
+                self.touching.discard((agent, cube))
+        holding = agent in self.held.values()
+        for box in sorted(self.boxes & self.position.keys()):
+            distance = min(math.dist(h, self.position[box]) for h in hands)
+            if (agent, box) not in self.near and distance <= g.reach_distance:
+                self.near.add((agent, box))
+                if not holding:  # a hand with a cube comes to put it, not to look for one
+                    events.append(self._event(frame, "reach", agent=agent, container=box))
+            elif (agent, box) in self.near and distance > g.reach_distance * g.hysteresis:
+                self.near.discard((agent, box))
+        return events
+
+    def _event(self, frame: Frame, event: str, **data: str) -> Event:
+        return Event(frame.t, event, dict(data), self.source, frame.line)
+
