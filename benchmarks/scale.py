@@ -1,6 +1,6 @@
 """Scale benchmark (issue 6): ViewEngine against the literal Definition 3, offices not tabletops.
 
-    .venv/bin/python benchmarks/scale.py            # the full table (a few minutes)
+    .venv/bin/python benchmarks/scale.py            # the full table (about 25 minutes)
     .venv/bin/python benchmarks/scale.py --quick    # small sizes only
 
 Random stories (fixed seed): agents entering and leaving, objects put, moved and removed
@@ -8,7 +8,8 @@ among five containers; then random questions of depth 1-5 (`Where does i1 believ
 … ik believes the c is?` as the query `B_i1 … B_ik In(c, x)`, and closed `B_i1 … B_ik In(c, b)`).
 Each size runs in a fresh process so that its peak memory (ru_maxrss) is its own.  The
 literal implementation of tests/literal_del.py runs the same story side by side, within
-a time budget; where both finish, every answer is compared.
+a time budget; where both finish, every answer is compared.  A question's latency is the
+best of three timings.
 Then `tom run` end to end on a 100,000-sentence story, and its start-up on ten lines.
 """
 
@@ -133,9 +134,8 @@ def run_fast(agents: int, events: int, _budget: float) -> dict:
     latencies, answers = [], []
     for believers, obj, box in office_questions(agents):
         formula = question_formula(believers, obj, box)
-        started = time.perf_counter()
-        found = answer(engine.holds, formula, constants, engine.agents, engine.constants_at)
-        latencies.append(time.perf_counter() - started)
+        seconds, found = timed(answer, engine.holds, formula, constants, engine.agents, engine.constants_at)
+        latencies.append(seconds)
         answers.append(sorted(found))
     return _row(events, applying, latencies, answers)
 
@@ -163,12 +163,23 @@ def run_literal(agents: int, events: int, budget: float) -> dict:
     latencies, answers = [], []
     for believers, obj, box in office_questions(agents):
         formula = question_formula(believers, obj, box)
-        started = time.perf_counter()
-        answers.append(sorted(state.query(formula, domain)))
-        latencies.append(time.perf_counter() - started)
+        seconds, found = timed(state.query, formula, domain)
+        latencies.append(seconds)
+        answers.append(sorted(found))
     row = _row(events, applying, latencies, answers)
     row["worlds"] = len(state.worlds)
     return row
+
+
+def timed(function, *args):
+    """The best of three timings of one call, and its result: a question's own cost,
+    without the 4 ms time slices another process may take on a busy machine."""
+    best = float("inf")
+    for _ in range(3):
+        started = time.perf_counter()
+        result = function(*args)
+        best = min(best, time.perf_counter() - started)
+    return best, result
 
 
 def _row(events: int, applying: float, latencies: list[float], answers: list) -> dict:

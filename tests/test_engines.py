@@ -9,6 +9,7 @@ from tomcli.logic.actions import Action, Assignment, PresenceChange
 from tomcli.logic.engines import ContractingEngine, ExplicitEngine, FastPathError, ViewEngine
 from tomcli.logic.formulas import Atom, Believes, Not, Sees, Var, believes_chain, in_atom
 from tomcli.logic.queries import answer
+from tomcli.logic.semantics import OpenFormulaError, holds
 
 CUBE_IN_1, CUBE_IN_2 = in_atom("cube", "box 1"), in_atom("cube", "box 2")
 ENGINES = [ViewEngine, ExplicitEngine, ContractingEngine]
@@ -18,10 +19,9 @@ def put(actor: str, atom: Atom, positive: bool = True) -> Action:
     return Action(actor, frozenset({Assignment(atom, positive)}))
 
 
-@pytest.fixture(params=ENGINES, ids=["view", "explicit", "contracting"])
-def engine(request):
+def sally_anne(make):
     """Sally-Anne with A and B present: A puts the cube in box 1, leaves, B moves it to box 2."""
-    made = request.param(["A", "B"], [Sees("A", "B"), Sees("B", "A")])
+    made = make(["A", "B"], [Sees("A", "B"), Sees("B", "A")])
     for spec in [
         put("A", CUBE_IN_1),
         PresenceChange("A", frozenset({"B"})),
@@ -30,6 +30,11 @@ def engine(request):
     ]:
         made.apply(spec)
     return made
+
+
+@pytest.fixture(params=ENGINES, ids=["view", "explicit", "contracting"])
+def engine(request):
+    return sally_anne(request.param)
 
 
 def test_sally_anne_beliefs(engine):
@@ -127,3 +132,18 @@ def test_deep_belief_chains_on_the_view_engine():
     engine = ViewEngine(["A", "B"], [Sees("A", "B"), Sees("B", "A")])
     engine.apply(put("A", CUBE_IN_1))
     assert engine.holds(believes_chain(["A", "B"] * 5000, CUBE_IN_1))
+
+
+def test_view_engine_shortcut_for_belief_chains_matches_the_semantics():
+    """`B_i … ℓ` goes straight to one view; everything else through `semantics.holds`."""
+    engine = sally_anne(ViewEngine)
+    formulas = [
+        Believes("A", Not(CUBE_IN_2)),
+        believes_chain(["B", "A"], Sees("A", "A")),
+        believes_chain(["A", "B"], Not(Sees("B", "A"))),
+        Not(Believes("A", CUBE_IN_1)),
+    ]
+    for formula in formulas:
+        assert engine.holds(formula) == holds(engine, 0, formula)
+    with pytest.raises(OpenFormulaError):
+        engine.holds(Believes("A", in_atom("cube", Var("x"))))

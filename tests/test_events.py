@@ -151,7 +151,7 @@ def test_flicker_within_the_debounce_is_neither_leaving_nor_entering():
     stream = Stream().push(event(1.0), event(3.0, "disappear"), event(3.3, "appear"), event(4.0, "pickup"))
     assert stream.finish() == [(1.0, "appear"), (4.0, "pickup")]
     assert stream.warnings == [
-        "sally was lost for 0.30 s (t=3.00 to t=3.30): tracking flicker, not a disappearance"]
+        "sally disappeared at t=3.00 and appeared again at t=3.30: tracking flicker, not leaving"]
 
 
 def test_a_longer_absence_is_leaving_and_entering():

@@ -58,7 +58,10 @@ def small(tmp_path):
 def test_rows_become_examples_typed_by_copy_order_and_telling(small):
     examples = list(read_hitom(str(small)))
     assert [e.question_type for e in examples] == [
-        "CoT order 1 Tell", "MC order 1 Tell", "CoT order 2 Tell", "CoT order 0 No_Tell"
+        "CoT order 1 Tell",
+        "MC order 1 Tell",
+        "CoT order 2 Tell",
+        "CoT order 0 No_Tell",
     ]
     first, second = examples[0], examples[1]
     assert first.story == second.story, "the prompt's instructions and separators are not story lines"
@@ -91,7 +94,13 @@ def test_story_lines_keep_only_numbered_sentences():
 
 @pytest.mark.parametrize(
     ("content", "message"),
-    [("[1, 2]", "not Hi-ToM's JSON"), ('{"data": [{"story": "1 A entered the hall."}]}', "row 1 has no")],
+    [
+        ("[1, 2]", "not Hi-ToM's JSON"),
+        ("{oops", "not Hi-ToM's JSON"),
+        ('{"data": 5}', "'data' is not a list"),
+        ('{"data": [{"story": "1 A entered the hall."}]}', "row 1 has no"),
+        ('{"data": [7]}', "row 1 has no"),
+    ],
 )
 def test_bad_files_are_refused_with_a_hint(tmp_path, content, message):
     path = tmp_path / "bad.json"

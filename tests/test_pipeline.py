@@ -38,8 +38,9 @@ def test_sally_anne_from_frames():
     assert [c.passed for c in tracker.bridge.checks] == [True] * 6
     assert replies[-1].question == "Sally reaches for box 1"  # she is back, and wrong about box 1
     assert replies[-1].answer.say == "If you are looking for the red cube, it is now in box 2."
-    assert [w.split(" (")[0] for w in warnings] == ["anne was lost for 0.12 s",
-                                                    "frame at t=11.160 came after t=11.200: dropped"]
+    assert [w.split(": tracking")[0] for w in warnings] == [
+        "anne disappeared at t=7.30 and appeared again at t=7.42",
+        "frame at t=11.160 came after t=11.200: dropped"]
 
 
 def test_second_order_from_frames():

@@ -14,6 +14,7 @@ from literal_del import State, sees
 from storytelling import answer, tell
 
 from tomcli.errors import TomError
+from tomcli.language.parser import parse_line
 from tomcli.logic.actions import Witnessed
 from tomcli.logic.engines import ExplicitEngine, ViewEngine
 from tomcli.logic.formulas import Sees, believes_chain, in_atom
@@ -118,6 +119,13 @@ def test_group_entry_is_each_agent_entering_in_turn():
     assert answer(session, "Does Liam see Jack?") is False
 
 
+def test_a_refused_group_sentence_changes_nothing():
+    story = told("Jack entered the pantry.").story
+    with pytest.raises(TomError, match="Jack is already in the pantry"):
+        story.tell(parse_line("Liam and Jack entered the pantry.")[0])
+    assert story.present == {"Jack"} and story.rooms.agent_room == {"Jack": "pantry"}
+
+
 # ---------------------------------------------------------------- containers, open or closed
 
 REENTRY = """
@@ -192,6 +200,14 @@ def test_a_narrated_fact_is_seen_by_the_agents_in_the_containers_room():
     )
     assert answer(session, "Where will Owen look for the pear?") == ("box",)
     assert answer(session, "Where will Kai look for the pear?") == ()
+
+
+@pytest.mark.parametrize("engine", [ViewEngine, ExplicitEngine])
+def test_a_narrated_fact_in_the_unnamed_room_is_seen_by_those_present(engine):
+    session = told("A and B are in the room.\nA leaves the room.\nThe marble is in the box.", engine)
+    assert answer(session, "Where does B believe the marble is?") == ("box",)
+    assert answer(session, "Where does A believe the marble is?") == ()
+    assert answer(session, "Where does B believe that A believes the marble is?") == ()
 
 
 def test_a_container_first_used_elsewhere_makes_the_story_read_again():
@@ -383,3 +399,39 @@ def test_narrated_facts_agree_across_engines(draws, open_containers, when):
     for chain in (chain for chain in CHAINS if set(chain) <= named):
         formula = believes_chain(list(chain), in_atom("pear", "basket"))
         assert len({s.story.engine.holds(formula) for s in sessions}) == 1, (formula, lines)
+
+
+def test_the_containers_option_of_tom_check(tmp_path):
+    from typer.testing import CliRunner
+
+    from tomcli.interfaces.cli import app
+
+    story = tmp_path / "reentry.tom"
+    story.write_text(REENTRY + "Where will Ben look for the lime? => green_bin\n")
+    assert CliRunner().invoke(app, ["check", str(story)]).output.endswith("0 passed, 1 failed\n")
+    result = CliRunner().invoke(app, ["check", "--containers", "open", str(story)])
+    assert result.exit_code == 0 and result.output.endswith("1 passed, 0 failed\n")
+
+
+def test_rooms_named_at_the_start_agree_across_engines():
+    story = """
+    A and B are in the hall.
+    C is in the den.
+    The cube is in the box.
+    The box is in the hall.
+    A exited the hall.
+    D entered the hall.
+    B moved the cube to the bin.
+    A entered the den.
+    C entered the hall.
+    """
+    lines = "\n".join(line.strip() for line in story.strip().splitlines())
+    sessions = [told(lines, engine, open_containers=True) for engine in (ViewEngine, ExplicitEngine)]
+    agents = ("A", "B", "C", "D")
+    formulas = [believes_chain(list(chain), in_atom("cube", c)) for chain in CHAINS for c in ("box", "bin")]
+    formulas += [believes_chain(list(chain), Sees(i, j)) for chain in CHAINS for i in agents for j in agents]
+    for formula in formulas:
+        assert len({s.story.engine.holds(formula) for s in sessions}) == 1, formula
+    assert answer(sessions[0], "Does A see D?") is False
+    assert answer(sessions[0], "Does A believe that B sees C?") is False
+    assert answer(sessions[0], "Where does C think that A searches for the cube?") == ("box",)

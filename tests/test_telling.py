@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import subprocess
+import sys
+
 import pytest
-from storytelling import answer, tell
+from storytelling import SCENARIOS, answer, tell
 
 from tomcli.errors import TomError
 from tomcli.logic.edge_conditioned import GeneralEngine
@@ -141,3 +144,18 @@ def test_a_refused_line_after_a_telling_keeps_the_telling():
     with pytest.raises(TomError):
         session.feed("Sally tells Sally that the marble is in the box.")
     assert answer(session, "Where does Sally believe the marble is?") == ("box",)
+
+
+def test_the_trust_policy_is_chosen_on_the_command_line_and_the_story_wins(tmp_path):
+    lie = str(SCENARIOS / "beyond_lie.tom")
+
+    def first_answer(*args: str) -> str:
+        run = subprocess.run([sys.executable, "-m", "tomcli", "run", *args], capture_output=True, timeout=60)
+        assert run.returncode == 0, run.stderr
+        return run.stdout.decode().splitlines()[1]
+
+    assert first_answer(lie) == "  Sally believes the marble is in the crate."
+    assert first_answer("--trust", "nobody", lie) == "  Sally believes the marble is in the basket."
+    story = tmp_path / "trusting.tom"
+    story.write_text("Agents trust everyone.\n" + (SCENARIOS / "beyond_lie.tom").read_text())
+    assert first_answer("--trust", "nobody", str(story)) == "  Sally believes the marble is in the crate."

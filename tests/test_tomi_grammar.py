@@ -150,3 +150,12 @@ def test_tom_babi_and_hi_tom_belief_questions():
     assert question("Where does Owen think Emma thinks the hat is really?") == ast.Where(
         names("Owen", "Emma"), ast.Name("hat")
     )
+
+
+def test_tom_babi_verbs():
+    hallway = ast.Name("hallway")
+    assert one("Jack came into the hallway.") == ast.Enter(ast.Name("Jack"), hallway)
+    assert one("Jack went out of the hallway.") == ast.Leave(ast.Name("Jack"), hallway)
+    assert one("Jack shifted the milk from the blue_box to the red_box.") == ast.Move(
+        ast.Name("Jack"), ast.Name("milk"), ast.Name("blue_box"), ast.Name("red_box")
+    )

@@ -138,3 +138,10 @@ def test_every_entity_needs_a_name_of_its_own(entities):
     text = f'{{"t": 1, "entities": {entities}}}'
     with pytest.raises(TomError, match=r"names nothing|is named twice"):
         frame_from(json.loads(text), text)
+
+
+def test_a_declared_agent_seen_as_a_point_is_still_an_agent():
+    scene = Scene()
+    scene.triggers.declare(Event(0, "entities", {"agents": ["robot arm"]}))
+    assert [e.data["kind"] for e in scene.triggers.step(frame(0.02, robot_arm=[0, 0, 1]))] == ["agent"]
+    assert scene.warnings == []

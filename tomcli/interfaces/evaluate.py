@@ -10,21 +10,29 @@ from __future__ import annotations
 
 import sys
 from collections import Counter
+from contextlib import nullcontext
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Annotated, TextIO
+from typing import TYPE_CHECKING, Annotated, NoReturn, TextIO
 
 import typer
 
+from tomcli.errors import TomError
 from tomcli.interfaces.cli import Containers, app
+from tomcli.interfaces.formats import Example, Format
+
+if TYPE_CHECKING:
+    from tomcli.story.session import Session
+
+Value = bool | tuple  # an answer's value: yes/no, or names
 
 
 @dataclass(frozen=True)
 class Outcome:
     """A benchmark question answered, or the reason it could not be."""
 
-    example: object  # tomcli.interfaces.formats.Example
-    answer: object  # the answer's value (names, or yes/no), None on error
+    example: Example
+    answer: Value | None  # None when the story or question could not be read
     say: str
     passed: bool
     error: str | None = None
@@ -32,12 +40,12 @@ class Outcome:
     def to_json(self) -> dict:
         e = self.example
         record = {
-            "file": e.source,  # type: ignore[attr-defined]
-            "line": e.line,  # type: ignore[attr-defined]
-            "index": e.index,  # type: ignore[attr-defined]
-            "type": e.question_type,  # type: ignore[attr-defined]
-            "question": e.question,  # type: ignore[attr-defined]
-            "gold": e.gold,  # type: ignore[attr-defined]
+            "file": e.source,
+            "line": e.line,
+            "index": e.index,
+            "type": e.question_type,
+            "question": e.question,
+            "gold": e.gold,
             "answer": _json_value(self.answer),
             "say": self.say,
             "passed": self.passed,
@@ -47,13 +55,13 @@ class Outcome:
         return record
 
 
-def _json_value(value: object) -> object:
+def _json_value(value: Value | None) -> bool | list | None:
     if value is None or isinstance(value, bool):
         return value
-    return [v if isinstance(v, str) else list(v) for v in value]  # type: ignore[attr-defined]
+    return [v if isinstance(v, str) else list(v) for v in value]
 
 
-def gold_expected(gold: str):
+def gold_expected(gold: str) -> bool | tuple[tuple[str, ...], ...]:
     """A gold label read as an expectation (`=> …`): yes/no, nowhere, or names."""
     word = gold.strip().lower()
     if word in ("yes", "true", "no", "false"):
@@ -68,10 +76,9 @@ class Evaluator:
 
     def __init__(self, open_containers: bool) -> None:
         self.open_containers = open_containers
-        self._stories: dict[tuple, object] = {}  # story -> Session, or the TomError that stopped it
+        self._stories: dict[tuple, Session | TomError] = {}  # a story's session, or why it stopped
 
-    def outcome(self, example) -> Outcome:
-        from tomcli.errors import TomError
+    def outcome(self, example: Example) -> Outcome:
         from tomcli.story.session import matches
 
         session = self._session(example)
@@ -86,8 +93,7 @@ class Evaluator:
         answer = replies[0].answer
         return Outcome(example, answer.value, answer.say, matches(answer.value, gold_expected(example.gold)))
 
-    def _session(self, example):
-        from tomcli.errors import TomError
+    def _session(self, example: Example) -> Session | TomError:
         from tomcli.story.session import Session
 
         key = (example.source, example.story)
@@ -98,9 +104,9 @@ class Evaluator:
             try:
                 for number, text in example.story:
                     session.feed(text, number)
+                self._stories[key] = session
             except TomError as error:
-                session = error
-            self._stories[key] = session
+                self._stories[key] = error
         return self._stories[key]
 
 
@@ -108,7 +114,7 @@ def summary(outcomes: list[Outcome]) -> list[str]:
     """Accuracy per question type, the total, and the closing `N passed, N failed`."""
     total, passed = Counter(), Counter()
     for o in outcomes:
-        kind = o.example.question_type  # type: ignore[attr-defined]
+        kind = o.example.question_type
         total[kind] += 1
         passed[kind] += o.passed
     width = max([len("question type"), *map(len, total)])
@@ -129,11 +135,11 @@ def _row(kind: str, passed: int, total: int, width: int) -> str:
 def write_disagreement(out: TextIO, o: Outcome) -> None:
     """The whole story and the question, as story-language lines a person can check."""
     e = o.example
-    out.write(f"# {e.source}:{e.line}  question {e.index}  {e.question_type}\n")  # type: ignore[attr-defined]
-    for _, text in e.story:  # type: ignore[attr-defined]
+    out.write(f"# {e.source}:{e.line}  question {e.index}  {e.question_type}\n")
+    for _, text in e.story:
         out.write(f"{text}\n")
-    got = o.error.splitlines()[0] if o.error else f"{o.say}"
-    out.write(f"{e.question} => {e.gold}   # tom: {got}\n\n")  # type: ignore[attr-defined]
+    got = o.error.splitlines()[0] if o.error else o.say
+    out.write(f"{e.question} => {e.gold}   # tom: {got}\n\n")
 
 
 @app.command("eval")
@@ -155,38 +161,48 @@ def evaluate(
     ] = None,
 ) -> None:
     """Answer every question of a benchmark file and score the answers against its gold labels."""
-    import json
-
-    from tomcli.errors import TomError
     from tomcli.interfaces.formats import formats
-    from tomcli.interfaces.stories import report
 
     known = formats()
     if format_name not in known:
-        print(f"error: unknown format '{format_name}'; known: {', '.join(sorted(known))}", file=sys.stderr)
-        raise typer.Exit(2)
+        _usage(f"unknown format '{format_name}'; known: {', '.join(sorted(known))}")
     chosen = known[format_name]
     open_containers = chosen.open_containers if containers is None else containers is Containers.open
-    evaluator = Evaluator(open_containers)
-    outcomes: list[Outcome] = []
-    unreadable = False
-    out = open(disagreements, "w", encoding="utf-8") if disagreements else None  # noqa: SIM115
     try:
-        for path in files:
-            try:
-                for example in chosen.read(path):
-                    outcome = evaluator.outcome(example)
-                    outcomes.append(outcome)
-                    if json_out:
-                        print(json.dumps(outcome.to_json(), ensure_ascii=False))
-                    if out and not outcome.passed:
-                        write_disagreement(out, outcome)
-            except TomError as error:
-                report(error)
-                unreadable = True
-    finally:
-        if out:
-            out.close()
+        out = open(disagreements, "w", encoding="utf-8") if disagreements else nullcontext()  # noqa: SIM115
+    except OSError as error:
+        _usage(f"cannot write '{disagreements}': {error.strerror}")
+    with out as handle:
+        outcomes, readable = _score(chosen, files, Evaluator(open_containers), json_out, handle)
     print("\n".join(summary(outcomes)), file=sys.stderr if json_out else sys.stdout)
-    failed = unreadable or not all(o.passed for o in outcomes)
-    raise typer.Exit(1 if failed else 0)
+    raise typer.Exit(0 if readable and all(o.passed for o in outcomes) else 1)
+
+
+def _score(
+    chosen: Format, files: list[str], evaluator: Evaluator, json_out: bool, out: TextIO | None
+) -> tuple[list[Outcome], bool]:
+    """Every file's outcomes, printed or written as asked; False if some file was unreadable."""
+    import json
+
+    from tomcli.interfaces.stories import report
+
+    outcomes: list[Outcome] = []
+    readable = True
+    for path in files:
+        try:
+            for example in chosen.read(path):
+                outcome = evaluator.outcome(example)
+                outcomes.append(outcome)
+                if json_out:
+                    print(json.dumps(outcome.to_json(), ensure_ascii=False))
+                if out is not None and not outcome.passed:
+                    write_disagreement(out, outcome)
+        except TomError as error:
+            report(error)
+            readable = False
+    return outcomes, readable
+
+
+def _usage(message: str) -> NoReturn:
+    print(f"error: {message}", file=sys.stderr)
+    raise typer.Exit(2)

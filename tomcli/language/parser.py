@@ -467,6 +467,11 @@ VERBS = [
     "likes",
     "loves",
     "hates",
+    "watches",
+    "tells",
+    "told",
+    "announces",
+    "claimed",
 ]
 
 

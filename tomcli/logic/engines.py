@@ -18,7 +18,7 @@ from collections.abc import Iterable, Iterator
 from typing import Protocol
 
 from tomcli.logic.actions import Action, ActionSpec, Assignment, PresenceChange, Witnessed, obs
-from tomcli.logic.formulas import Atom, Formula, Sees
+from tomcli.logic.formulas import Atom, Formula, Not, Sees, Var, split_beliefs
 from tomcli.logic.models import EpistemicState, product_update
 from tomcli.logic.semantics import holds
 
@@ -236,7 +236,23 @@ class ViewEngine:
 
     # ---------------------------------------------------------------- queries
     def holds(self, formula: Formula) -> bool:
-        return holds(self, 0, formula)
+        """`B_i1 … B_ik ℓ` for a literal ℓ (what questions ask) is one view and one atom."""
+        agents, inner = split_beliefs(formula)
+        negated = isinstance(inner, Not)
+        literal = inner.operand if isinstance(inner, Not) else inner
+        if isinstance(literal, Atom):
+            ground = not any(isinstance(term, Var) for term in literal.args)
+        elif isinstance(literal, Sees):
+            ground = not (isinstance(literal.observer, Var) or isinstance(literal.observed, Var))
+        else:
+            ground = False
+        if not ground or any(isinstance(agent, Var) for agent in agents):
+            return holds(self, 0, formula)
+        view = 0
+        for agent in agents:
+            view |= 1 << self._index(agent)  # type: ignore[arg-type]
+        reflexive = isinstance(literal, Sees) and literal.observer == literal.observed
+        return (reflexive or self.value(view, literal)) != negated  # type: ignore[arg-type]
 
     def constants_at(self, predicate: str, position: int) -> frozenset[str]:
         return frozenset(self._occurs.get((predicate, position), ()))

@@ -335,8 +335,8 @@ class EventCleaner:
             return False
         t, order, _ = min(returns)
         self._cancelled.add(order)
-        self.warn(Notice.about(gone, f"{gone['entity']} was lost for {t - gone.t:.2f} s (t={gone.t:.2f} to "
-                               f"t={t:.2f}): tracking flicker, not a disappearance",
+        self.warn(Notice.about(gone, f"{gone['entity']} disappeared at t={gone.t:.2f} and appeared again at "
+                               f"t={t:.2f}: tracking flicker, not leaving",
                                hint=f"a gap longer than --debounce {self.debounce:g} s counts as leaving"))
         return True
 

@@ -107,6 +107,7 @@ class Triggers:
     warn: Warn
     geometry: Geometry = field(default_factory=Geometry)
     source: str = "<stdin>"
+    people: set[str] = field(default_factory=set)  # declared agents, even when seen as a bare point
     cubes: set[str] = field(default_factory=set)
     boxes: set[str] = field(default_factory=set)
     tracked: dict[str, str | None] = field(default_factory=dict)  # entity -> its kind, once locked on
@@ -121,6 +122,7 @@ class Triggers:
 
     def declare(self, event: Event) -> None:
         """An `entities` line tells cubes (objects) from boxes (containers)."""
+        self.people.update(map(name_key, event.data.get("agents", [])))  # type: ignore[arg-type]
         self.cubes.update(map(name_key, event.data.get("objects", [])))  # type: ignore[arg-type]
         self.boxes.update(map(name_key, event.data.get("containers", [])))  # type: ignore[arg-type]
 
@@ -149,8 +151,8 @@ class Triggers:
         return events
 
     def _appear(self, frame: Frame, name: str) -> Event:
-        kind = "agent" if name in frame.agents else "object" if name in self.cubes else (
-            "container" if name in self.boxes else None)
+        kinds = {"agent": frame.agents.keys() | self.people, "object": self.cubes, "container": self.boxes}
+        kind = next((k for k, names in kinds.items() if name in names), None)
         if kind is None and name not in self._unknown:
             self._unknown.add(name)
             self.warn(Notice(f"'{name}' is neither declared a cube nor a box: no triggers for it",

@@ -199,8 +199,13 @@ class Story:
     # ------------------------------------------------------------------ rooms and seeing
     def _together(self, s: ast.Together) -> None:
         """`Liam, Jack and Hannah entered the pantry.`: one after another, as written."""
-        for statement in s.statements:
-            self._tell(statement)
+        for done, statement in enumerate(s.statements):
+            try:
+                self._tell(statement)
+            except TomError:
+                if done:
+                    self._reread()  # undo the ones before: a refused sentence changes nothing
+                raise
 
     def _looked(self, s: ast.Look) -> None:
         self._check_present(s.agent, "look into anything")
@@ -233,7 +238,7 @@ class Story:
             self._act(Action(agent, assignments))
 
     def _narrate(self, s: ast.Fact) -> None:
-        """`The o is in the c.` mid-story: seen by the agents where c is; never contradicts."""
+        """`The o is in the c.` mid-story: seen by the agents where c is; refused if it contradicts."""
         obj, where = self.things.get(s.obj.text), self.things.get(s.container.text)
         if obj in self.location and self.location[obj] != where:
             raise _error(
@@ -356,7 +361,8 @@ class Story:
         agent = self.agents.get(name.text)
         if agent not in self.present:
             who = agent or name.text
-            where, room = ("any room", "ROOM") if self.rooms.named else ("the room", "the room")
+            named = sorted(self.rooms.known) if self.rooms.named else []
+            where, room = ("any room", f"the {named[0]}") if named else ("the room", "the room")
             raise _error(
                 f"{who} is not in {where}, so cannot {doing}",
                 name,

@@ -28,12 +28,12 @@ from tomcli.language import ast
 from tomcli.logic.actions import Action, Assignment, PresenceChange
 from tomcli.logic.edge_conditioned import GeneralEngine, Tell, WatchAction
 from tomcli.logic.formulas import Formula, Not, Sees, in_atom
+from tomcli.story.names import name_key
 from tomcli.story.rooms import UNNAMED
 
 if TYPE_CHECKING:
     from tomcli.story.story import Story
 
-POLICIES = ("everyone", "nobody", "hitom")
 POLICY_SENTENCES = {
     "everyone": "Agents trust everyone.",
     "nobody": "Agents trust nobody.",
@@ -192,7 +192,7 @@ def _tell(story: Story, s: ast.Tell) -> None:
         )
     if s.listener is not None and s.listener.text == s.speaker.text:
         raise _error(f"{s.speaker.text} cannot tell themself", s.listener)
-    if s.claim.obj.text.lower() == s.claim.container.text.lower():
+    if name_key(s.claim.obj.text) == name_key(s.claim.container.text):
         raise _error(f"the {s.claim.obj.text} cannot be inside itself", s.claim.container)
     speaker = story._agent(s.speaker)
     listener = story._agent(s.listener) if s.listener is not None else None

@@ -42,12 +42,15 @@ def read_hitom(path: str) -> Iterator[Example]:
     text = "\n".join(read_lines(path))
     try:
         rows = json.loads(text)["data"]
+        problem = None if isinstance(rows, list) else "'data' is not a list"
     except (json.JSONDecodeError, KeyError, TypeError) as error:
+        problem = str(error)
+    if problem is not None:
         raise TomError(
-            f"not Hi-ToM's JSON: {error}",
+            f"not Hi-ToM's JSON: {problem}",
             source=path,
             hint='expected {"data": [{"story": ..., "question": ..., "answer": ..., ...}]}',
-        ) from None
+        )
     for index, row in enumerate(rows, start=1):
         missing = [name for name in FIELDS if not isinstance(row, dict) or name not in row]
         if missing:
