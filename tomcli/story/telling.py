@@ -48,8 +48,8 @@ class Conversation:
     policy: str = "everyone"
     watches: dict[str, dict[str, bool]] = field(default_factory=dict)  # watcher -> watched -> secret
     rooms: dict[str, str | None] = field(default_factory=dict)  # agent -> its room, as of the last event
-    left_at: dict[tuple[str, str], int] = field(default_factory=dict)  # (agent, room) -> event it last left
-    visited: set[tuple[str, str]] = field(default_factory=set)  # (agent, room) it has been in
+    stays: dict[tuple[str, str], list[list[float]]] = field(default_factory=dict)  # (agent, room) ->
+    # [entered, left] per stay, as event numbers (left is infinite while it is there)
 
     def trusts(self, listener: str, speaker: str, room: str) -> bool:
         """Does `listener` believe what `speaker` claims about something in `room`?"""
@@ -59,9 +59,9 @@ class Conversation:
             return False
         # Hi-ToM: a listener believes a claim only if it left the room before the speaker
         # (who then saw more), or was never there.
-        if (listener, room) not in self.visited:
+        if (listener, room) not in self.stays:
             return True
-        if (speaker, room) not in self.visited:
+        if (speaker, room) not in self.stays:
             return False
         return self._left(listener, room) < self._left(speaker, room)
 
@@ -73,13 +73,13 @@ class Conversation:
         """
         if self.policy != "hitom" or hearer in (listener, speaker):
             return True
-        if (listener, room) not in self.visited or (speaker, room) not in self.visited:
+        if (listener, room) not in self.stays or (speaker, room) not in self.stays:
             return True
         first = min(self._left(listener, room), self._left(speaker, room))
-        return (hearer, room) in self.visited and self._left(hearer, room) >= first
+        return any(entered <= first <= left for entered, left in self.stays.get((hearer, room), ()))
 
     def _left(self, agent: str, room: str) -> float:
-        return self.left_at.get((agent, room), math.inf) if self.rooms.get(agent) != room else math.inf
+        return self.stays[(agent, room)][-1][1]
 
     def moved(self, story: Story) -> list[str]:
         """Note who changed rooms at the latest event (and when they left); return them."""
@@ -87,9 +87,9 @@ class Conversation:
         moved = [agent for agent, room in now.items() if room != self.rooms.get(agent)]
         for agent in moved:
             if self.rooms.get(agent) is not None:
-                self.left_at[(agent, self.rooms[agent])] = story.events  # type: ignore[index]
+                self.stays[(agent, self.rooms[agent])][-1][1] = story.events  # type: ignore[index]
             if now[agent] is not None:
-                self.visited.add((agent, now[agent]))  # type: ignore[arg-type]
+                self.stays.setdefault((agent, now[agent]), []).append([story.events, math.inf])  # type: ignore[index]
         self.rooms = now
         return moved
 
@@ -104,7 +104,12 @@ def claim_room(story: Story, obj: str, speaker: str) -> str:
     container = story.location.get(obj)
     room = story.rooms.room_of(container) if container else None
     if room is None:
-        left = [(t, r) for (agent, r), t in story.conversation.left_at.items() if agent == speaker]
+        stays = story.conversation.stays.items()
+        left = [
+            (visits[-1][1], r)
+            for (agent, r), visits in stays
+            if agent == speaker and visits[-1][1] < math.inf
+        ]
         room = max(left)[1] if left else room_of(story, speaker)
     return room or UNNAMED
 
