@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import sys
 from enum import StrEnum
 from typing import Annotated
 
@@ -140,5 +141,6 @@ def _register_commands() -> None:
 
 
 def main() -> None:
-    _register_commands()
+    if sys.argv[1:2] not in (["run"], ["check"]):  # `tom run` starts faster without the others
+        _register_commands()
     app()
