@@ -58,18 +58,7 @@ class Story:
         self.initial_facts: list[Atom | Sees] = []
         self.history: list = []  # every action so far, to replay on a more general engine
         self.conversation = telling.Conversation()  # watching, telling and trust (issue 8)
-
-    # ------------------------------------------------------------------ telling
-    def tell(self, statement: ast.Statement) -> None:
-        """Apply one story sentence, or raise `TomError` and change nothing."""
-        self._tell(statement)
-        self._told.append(statement)
-
-    def _tell(self, statement: ast.Statement) -> None:
-        if isinstance(statement, ast.Conversation):
-            telling.handle(self, statement)
-            return
-        handler = {
+        self._handlers = {
             ast.Enter: self._enter,
             ast.Leave: self._leave,
             ast.Put: self._put,
@@ -82,8 +71,19 @@ class Story:
             ast.Setting: self._setting,
             ast.Aside: self._aside,
             ast.Stay: self._stay,
-        }[type(statement)]
-        handler(statement)
+        }
+
+    # ------------------------------------------------------------------ telling
+    def tell(self, statement: ast.Statement) -> None:
+        """Apply one story sentence, or raise `TomError` and change nothing."""
+        self._tell(statement)
+        self._told.append(statement)
+
+    def _tell(self, statement: ast.Statement) -> None:
+        if isinstance(statement, ast.Conversation):
+            telling.handle(self, statement)
+            return
+        self._handlers[type(statement)](statement)
 
     def _enter(self, s: ast.Enter) -> None:
         room = self._room(s.room)
@@ -455,7 +455,7 @@ class Story:
     def _act(self, action: ActionSpec) -> None:
         self.started = True
         self.events += 1
-        if isinstance(action, Action | Witnessed):
+        if isinstance(action, (Action, Witnessed)):
             for a in action.assignments:
                 if isinstance(a.atom, Sees):
                     continue

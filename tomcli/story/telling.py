@@ -81,16 +81,28 @@ class Conversation:
     def _left(self, agent: str, room: str) -> float:
         return self.stays[(agent, room)][-1][1]
 
-    def moved(self, story: Story) -> list[str]:
-        """Note who changed rooms at the latest event (and when they left); return them."""
-        now = {agent: room_of(story, agent) for agent in story.agents}
-        moved = [agent for agent, room in now.items() if room != self.rooms.get(agent)]
-        for agent in moved:
-            if self.rooms.get(agent) is not None:
-                self.stays[(agent, self.rooms[agent])][-1][1] = story.events  # type: ignore[index]
-            if now[agent] is not None:
-                self.stays.setdefault((agent, now[agent]), []).append([story.events, math.inf])  # type: ignore[index]
-        self.rooms = now
+    def moved(self, story: Story, action: object) -> list[str]:
+        """Note who changed rooms at the latest event (and when they left); return them.
+
+        Only an action's own actor can have changed rooms by it, so after the first event
+        (which records where the story's initial agents are) only the actor is looked at.
+        """
+        actor = getattr(action, "actor", None)
+        if not self.rooms:
+            candidates = list(story.agents)
+        else:
+            candidates = [actor] if isinstance(actor, str) and actor in story.agents else []
+        moved = []
+        for agent in candidates:
+            before, now = self.rooms.get(agent), room_of(story, agent)
+            if now == before:
+                continue
+            moved.append(agent)
+            if before is not None:
+                self.stays[(agent, before)][-1][1] = story.events
+            if now is not None:
+                self.stays.setdefault((agent, now), []).append([story.events, math.inf])
+            self.rooms[agent] = now
         return moved
 
 
@@ -230,7 +242,7 @@ def after_action(story: Story, action: object) -> None:
     the watcher resuming, as unnoticed as it began.
     """
     conversation = story.conversation
-    for agent in conversation.moved(story):
+    for agent in conversation.moved(story, action):
         conversation.watches.pop(agent, None)
     if not conversation.watches or not isinstance(action, Action | PresenceChange):
         return
