@@ -109,3 +109,9 @@ def test_an_error_keeps_the_answers_before_it(tmp_path):
     result = tom("run", str(story))
     assert "The cube is in box 1." in result.stdout.decode()
     assert f"{story}:4:1: error: B is not in the room" in result.stderr.decode()
+
+
+def test_check_of_a_directory_without_stories_fails(tmp_path):
+    result = tom("check", str(tmp_path))
+    assert result.returncode == 1 and "no .tom files" in result.stderr.decode()
+    assert result.stdout.decode().splitlines()[-1] == "0 passed, 1 failed"

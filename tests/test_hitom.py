@@ -97,9 +97,9 @@ def test_story_lines_keep_only_numbered_sentences():
     [
         ("[1, 2]", "not Hi-ToM's JSON"),
         ("{oops", "not Hi-ToM's JSON"),
-        ('{"data": 5}', "'data' is not a list"),
+        ('{"data": 5}', "expected an object with a 'data' list"),
         ('{"data": [{"story": "1 A entered the hall."}]}', "row 1 has no"),
-        ('{"data": [7]}', "row 1 has no"),
+        ('{"data": [7]}', "row 1 is not an object"),
     ],
 )
 def test_bad_files_are_refused_with_a_hint(tmp_path, content, message):

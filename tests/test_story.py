@@ -186,3 +186,14 @@ def test_unknown_name_without_a_close_match_lists_the_known_ones():
     with pytest.raises(TomError) as caught:
         session.feed("Where is the blue ball?")
     assert caught.value.hint == "the story has mentioned: box 1, red cube"
+
+
+@pytest.mark.parametrize("query", ["B_ball In(ball, box 1)", "sees(box 1, A)", "ball ◁ A"])
+def test_formal_queries_refuse_non_agents_where_only_agents_may_stand(query):
+    session = tell("A is in the room.\nA puts the ball in box 1.")
+    with pytest.raises(TomError) as caught:
+        session.feed(query, 3)
+    assert "only an agent may" in caught.value.message and caught.value.column == query.index(
+        "ball" if "ball" in query.split("(")[0] or query.startswith("ball") else "box 1"
+    ) + 1
+    assert list(session.story.agents) == ["A"]

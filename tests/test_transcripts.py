@@ -133,3 +133,14 @@ def test_every_english_line_of_the_papers_tasks_survives_being_heard(scenario):
             checked += 1
         session.feed(line, number)
     assert checked > 20
+
+
+def test_json_lines_that_are_not_text_records_are_reported():
+    warnings: list[str] = []
+    assert list(utterances(['{"text": 5}\n', "[1]\n", '{"text": "hi"}\n'], "jsonl", warnings.append)) == [
+        (3, "hi")
+    ]
+    assert warnings == [
+        "line 1: expected an object with a string 'text'; skipped",
+        "line 2: expected an object with a string 'text'; skipped",
+    ]

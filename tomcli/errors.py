@@ -17,17 +17,24 @@ class TomError(Exception):
     source: str | None = None
     line: int | None = None
     text: str | None = None
+    near: str | None = None  # words to point at once the line is known, if no column was
 
     def __str__(self) -> str:
         return self.render()
 
     def at(self, source: str, line: int | None = None, text: str | None = None) -> TomError:
         """The same error, placed in a file (and line) once the caller knows them."""
+        text = text if text is not None else self.text
+        column, width = self.column, self.width
+        if column is None and self.near and text and self.near in text:
+            column, width = text.index(self.near) + 1, len(self.near)
         return replace(
             self,
             source=source,
             line=line if line is not None else self.line,
-            text=text if text is not None else self.text,
+            text=text,
+            column=column,
+            width=width,
         )
 
     def render(self) -> str:
@@ -49,6 +56,13 @@ class TomError(Exception):
 
 
 WIDTH = 100
+
+
+def pointing_at(message: str, name: object = None, hint: str | None = None, **extra) -> TomError:
+    """An error under the words a name spans (anything with a 1-based `span`, or nothing)."""
+    start, end = getattr(name, "span", (0, 0))
+    column, width = (start, end - start) if start else (None, 1)
+    return TomError(message, column=column, width=max(1, width), hint=hint, **extra)
 
 
 def _window(text: str, column: int) -> tuple[str, int]:

@@ -292,7 +292,7 @@ def _write(path: Path, data: bytes) -> Path:
     try:
         path.write_bytes(data)
     except OSError as error:
-        raise TomError(f"cannot write '{path}': {error.strerror}",
+        raise TomError(f"cannot write '{path}': {error.strerror}", source=str(path),
                        hint="check that the folder exists and is writable") from None
     return path
 

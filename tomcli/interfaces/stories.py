@@ -26,10 +26,12 @@ def replay(path: str, open_containers: bool = False, trust: str = "everyone") ->
 
 
 def story_files(paths: list[str]) -> Iterator[str]:
-    """Files as given, and every `.tom` file under a directory, in sorted order."""
+    """Files as given, and every `.tom` file under a directory, in sorted order (a directory with
+    none is passed on as it is, so that reading it reports the problem)."""
     for path in paths:
-        if path != "-" and Path(path).is_dir():
-            yield from (str(p) for p in sorted(Path(path).rglob("*.tom")))
+        stories = sorted(Path(path).rglob("*.tom")) if path != "-" and Path(path).is_dir() else []
+        if stories:
+            yield from map(str, stories)
         else:
             yield path
 

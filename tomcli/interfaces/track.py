@@ -70,7 +70,8 @@ def track(stream: Stream = None, frames: Frames = None, debounce: Debounce = 0.5
         tracker.finish()
     checks = tracker.bridge.checks
     seen = f"{tracker.triggers.frames} frames, " if frames is not None else ""
-    print(f"{source}: {seen}{tracker.bridge.events} events, {tracker.warnings} "
+    events = tracker.bridge.events
+    print(f"{source}: {seen}{events} event{'' if events == 1 else 's'}, {tracker.warnings} "
           f"warning{'' if tracker.warnings == 1 else 's'}", file=sys.stderr)
     if check:
         for failed in (c for c in checks if not c.passed):

@@ -225,6 +225,9 @@ def _json_lines(lines: Iterable[str], warn: Callable[[str], None]) -> Iterator[t
         except json.JSONDecodeError as error:
             warn(f"line {number}: not a JSON object ({error.msg}); skipped")
             continue
+        if not isinstance(record, dict) or not isinstance(record.get("text", ""), str):
+            warn(f"line {number}: expected an object with a string 'text'; skipped")
+            continue
         text = _final_text(record)
         if text:
             yield number, text

@@ -77,7 +77,12 @@ class PresenceChange:
     present: frozenset[str]
 
     def expand(self, agents: Iterable[str]) -> Action:
-        """`i: {+j◁k | j,k ∈ Φ} ∪ {-j◁k | (j,k) ∈ Φ×(A−Φ) ∪ (A−Φ)×Φ}` (reflexive atoms implicit)."""
+        """`i: {+j◁k | j,k ∈ Φ} ∪ {-j◁k | (j,k) ∈ Φ×(A−Φ) ∪ (A−Φ)×Φ}` (reflexive atoms implicit).
+
+        The paper's worked α4 and α10 (Section 6.2) also list `-j◁k` for pairs both outside Φ;
+        those atoms are already false in every world reachable here (presence changes with
+        Φ ≠ ∅ are observed by everyone), so leaving them out changes no answer.
+        """
         absent = frozenset(agents) - self.present
         made_true = {Assignment(Sees(j, k), True) for j in self.present for k in self.present if j != k}
         made_false = {Assignment(Sees(j, k), False) for j in self.present for k in absent} | {

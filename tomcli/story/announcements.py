@@ -9,7 +9,7 @@ model queries (Definition 4), answered by `tomcli.logic.queries`.
 
 from __future__ import annotations
 
-from tomcli.errors import TomError
+from tomcli.errors import TomError, pointing_at
 from tomcli.language import ast
 from tomcli.logic import queries
 from tomcli.logic.formulas import And, Believes, Formula, Not, Var, in_atom
@@ -56,13 +56,13 @@ def announce(story: Story, item: ast.Announcing, speaker: str | None = None) -> 
         agent = story.resolve_agent(item.agent)
         container = story.resolve_thing(item.container)
         if agent not in story.present:
-            raise _refuse(
+            raise pointing_at(
                 f"{agent} is not in the room, so cannot reach for {the(container)}",
                 item.agent,
                 hint=f"write '{agent} enters the room.' first",
             )
         if container not in story.containers:
-            raise _refuse(
+            raise pointing_at(
                 f"the {container} is not a container",
                 item.container,
                 hint=f"to say {agent} wants it, write '{agent}: I have come to pick up the {container}.'",
@@ -80,7 +80,7 @@ def announce(story: Story, item: ast.Announcing, speaker: str | None = None) -> 
     agent = story.resolve_agent(name)
     obj = story.resolve_thing(item.obj)
     if obj not in story.objects:
-        raise _refuse(
+        raise pointing_at(
             f"the {obj} is a container, not an object one picks up",
             item.obj,
             hint=f"to ask what is in it, write 'What is in {the(obj)}?'",
@@ -102,8 +102,3 @@ def _places(story: Story, obj: str) -> str:
 def _is_now(story: Story, obj: str) -> str:
     places = _places(story, obj)
     return f"it is now in {places}" if places else f"it is not in any {container_noun(story)} now"
-
-
-def _refuse(message: str, name: ast.Name, hint: str) -> TomError:
-    column = name.span[0] or None
-    return TomError(message, column=column, width=max(1, name.span[1] - name.span[0]), hint=hint)

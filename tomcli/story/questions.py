@@ -113,9 +113,9 @@ def _where(story: Story, q: ast.Where) -> Answer:
     if q.looks and believers:
         *outer, searcher = believers
         where = f"in {listing(map(the, places))}" if places else f"in no {container_noun(story)}"
-        say = _prefix(outer) + f"{searcher} will look for the {obj} {where}."
+        say = _prefix(outer) + f"{searcher} will look for {the(obj)} {where}."
     else:
-        say = _prefix(believers) + f"the {obj} is {_in_places(story, places)}."
+        say = _prefix(believers) + f"{the(obj)} is {_in_places(story, places)}."
     return Answer(formula, places, _capitalise(say))
 
 
@@ -126,7 +126,7 @@ def _what_in(story: Story, q: ast.WhatIn) -> Answer:
     objects = _one_variable(story, formula)
     if objects:
         verb = "is" if len(objects) == 1 else "are"
-        say = _prefix(believers) + f"{listing(f'the {o}' for o in objects)} {verb} in {the(container)}."
+        say = _prefix(believers) + f"{listing(map(the, objects))} {verb} in {the(container)}."
     else:
         say = _prefix(believers) + f"nothing is in {the(container)}."
     return Answer(formula, objects, _capitalise(say))
@@ -163,10 +163,18 @@ def _formal(story: Story, formula: Formula) -> Answer:
 def substitute_names(story: Story, formula: Formula) -> Formula:
     """Replace each name in a formal query by the story's spelling of it, or refuse."""
     spelling: dict[str, str] = {}
-    for term, _ in terms(formula):
-        if isinstance(term, str) and term not in spelling:
-            name = ast.Name(term)
-            spelling[term] = story.resolve_agent(name) if term[:1].isupper() else story.resolve_thing(name)
+    for term, agent_only in terms(formula):
+        if not isinstance(term, str) or (term in spelling and not agent_only):
+            continue
+        name = ast.Name(term)
+        if agent_only and term not in story.agents:
+            raise TomError(
+                f"'{term}' stands where only an agent may (B_i, i ◁ j), but it is not an agent",
+                hint="agents are capitalised names the story has mentioned"
+                + (f", e.g. {next(iter(story.agents))}" if len(story.agents) else ""),
+                near=term,
+            )
+        spelling[term] = story.resolve_agent(name) if term[:1].isupper() else story.resolve_thing(name)
     return map_terms(formula, lambda t: spelling.get(t, t) if isinstance(t, str) else t)
 
 
@@ -212,10 +220,10 @@ def _prefix(believers: list[str], lead: str = "") -> str:
 def describe(formula: Formula) -> str:
     if isinstance(formula, Not) and isinstance(formula.operand, Atom):
         obj, container = formula.operand.args
-        return f"the {obj} is not in {the(str(container))}"
+        return f"{the(str(obj))} is not in {the(str(container))}"
     if isinstance(formula, Atom):
         obj, container = formula.args
-        return f"the {obj} is in {the(str(container))}"
+        return f"{the(str(obj))} is in {the(str(container))}"
     if isinstance(formula, Sees):
         return f"{formula.observer} sees {formula.observed}"
     return str(formula)

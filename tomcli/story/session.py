@@ -169,13 +169,15 @@ def read_lines(path: str) -> list[str]:
         raise TomError(
             f"cannot open '{path}': no such file",
             source=path,
-            hint="check the path; 'tom run -' reads the story from standard input",
+            hint="check the path; '-' reads the story from standard input",
         ) from None
     except IsADirectoryError:
         raise TomError(
-            f"'{path}' is a directory",
+            f"'{path}' is a directory with no .tom files under it"
+            if not any(Path(path).rglob("*.tom"))
+            else f"'{path}' is a directory",
             source=path,
-            hint="'tom check DIR' checks every .tom file under a directory",
+            hint="'tom check DIR' checks every .tom file under a directory; give 'tom run' files",
         ) from None
     except OSError as error:
         raise TomError(f"cannot read '{path}': {error.strerror}", source=path) from None

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable
 
-from tomcli.errors import TomError
+from tomcli.errors import TomError, pointing_at
 from tomcli.language import ast
 from tomcli.logic.actions import Action, ActionSpec, Assignment, PresenceChange, Witnessed
 from tomcli.logic.engines import BeliefEngine, ViewEngine
@@ -18,16 +18,7 @@ from tomcli.story.names import NameTable, name_key
 from tomcli.story.rooms import UNNAMED, Rooms, entering, leaving, narrated, seeing
 
 EngineFactory = Callable[[Iterable[str], Iterable[Atom | Sees]], BeliefEngine]
-# X of put and removal actions, made once: stories repeat them, and an engine recognises
-# the very same X again (its hash is kept) without comparing assignments.
-_PUTS: dict[tuple[str, str], frozenset[Assignment]] = {}
-_REMOVALS: dict[tuple[str, frozenset[str]], frozenset[Assignment]] = {}
 THE_ROOM = "room"
-
-
-def _error(message: str, name: ast.Name | None = None, hint: str | None = None, **extra) -> TomError:
-    column, width = (name.span[0], name.span[1] - name.span[0]) if name and name.span[0] else (None, 1)
-    return TomError(message, column=column, width=max(1, width), hint=hint, **extra)
 
 
 def the(name: str) -> str:
@@ -58,6 +49,10 @@ class Story:
         self.initial_facts: list[Atom | Sees] = []
         self.history: list = []  # every action so far, to replay on a more general engine
         self.conversation = telling.Conversation()  # watching, telling and trust (issue 8)
+        # X of put and removal actions, made once: stories repeat them, and an engine
+        # recognises the very same X again (its hash is kept) without comparing assignments.
+        self._puts: dict[tuple[str, str], frozenset[Assignment]] = {}
+        self._removals: dict[tuple[str, frozenset[str]], frozenset[Assignment]] = {}
         self._handlers = {
             ast.Enter: self._enter,
             ast.Leave: self._leave,
@@ -90,7 +85,7 @@ class Story:
         agent = self.agents.get(s.agent.text)
         where = self.rooms.agent_room.get(agent, THE_ROOM)  # type: ignore[arg-type]
         if agent in self.present and where == room:
-            raise _error(
+            raise pointing_at(
                 f"{agent} is already in the {where}",
                 s.agent,
                 hint=f"{agent} must leave before entering again",
@@ -114,7 +109,7 @@ class Story:
         if agent not in self.present or here != room:
             who = agent or s.agent.text
             elsewhere = f" (but in the {here})" if agent in self.present else ""
-            raise _error(
+            raise pointing_at(
                 f"{who} is not in the {room}{elsewhere}, so cannot leave it",
                 s.agent,
                 hint=f"write '{who} enters the {room}.' first",
@@ -132,7 +127,7 @@ class Story:
         obj = self.things.get(s.obj.text)
         if obj in self.location:
             where = self.location[obj]
-            raise _error(
+            raise pointing_at(
                 f"the {obj} is already in {the(where)}",
                 s.obj,
                 hint=f"to take it elsewhere, write '{s.agent.text} moves the {obj} "
@@ -174,7 +169,7 @@ class Story:
             return
         obj = self.things.get(s.obj.text)
         if obj in self.location and self.location[obj] != self.things.get(s.container.text):
-            raise _error(
+            raise pointing_at(
                 f"the {obj} is already said to be in {the(self.location[obj])}",
                 s.obj,
                 hint="an object is in one container at a time",
@@ -225,7 +220,7 @@ class Story:
         agent = self.agents.get(s.agent.text)
         here = self.rooms.agent_room.get(agent) if room != UNNAMED else room  # type: ignore[arg-type]
         if agent not in self.present or here != room:
-            raise _error(
+            raise pointing_at(
                 f"{agent or s.agent.text} is not in the {room}",
                 s.agent,
                 hint=f"write '{s.agent.text} entered the {room}.' first",
@@ -241,13 +236,13 @@ class Story:
         """`The o is in the c.` mid-story: seen by the agents where c is; refused if it contradicts."""
         obj, where = self.things.get(s.obj.text), self.things.get(s.container.text)
         if obj in self.location and self.location[obj] != where:
-            raise _error(
+            raise pointing_at(
                 f"the {obj} is in {the(self.location[obj])}, not {the(s.container.text)}",
                 s.container,
                 hint=f"to tell of a move, name the mover: 'Sally moves the {obj} to the {s.container.text}.'",
             )
         if obj in self.objects and obj not in self.location:
-            raise _error(
+            raise pointing_at(
                 f"the {obj} was taken out and is in no container now",
                 s.obj,
                 hint=f"say who put it there: 'Sally puts the {obj} in {the(s.container.text)}.'",
@@ -272,7 +267,7 @@ class Story:
         """`The green_bucket is in the front_yard.`: where a container is, for good."""
         room = self._room(s.container)
         if self.things.get(s.obj.text) in self.objects:
-            raise _error(
+            raise pointing_at(
                 f"the {s.obj.text} is an object, not a container",
                 s.obj,
                 hint=f"say which container it is in: 'The {s.obj.text} is in the box.'",
@@ -280,7 +275,9 @@ class Story:
         container = self._container(s.obj)
         placed = self.rooms.container_room.get(container)
         if room != UNNAMED and placed not in (None, room):
-            raise _error(f"the {container} is in the {placed}", s.container, hint="containers do not move")
+            raise pointing_at(
+                f"the {container} is in the {placed}", s.container, hint="containers do not move"
+            )
         if room != UNNAMED:
             self._place(container, room)
 
@@ -290,7 +287,7 @@ class Story:
         if self.rooms.named is None:
             self.rooms.named = named
         if named and not self.rooms.named:
-            raise _error(
+            raise pointing_at(
                 f"this story has one unnamed room, so not the '{name.text}'",
                 name,  # type: ignore[union-attr]
                 hint="write 'the room' (or no room) throughout, or name every room",
@@ -298,13 +295,13 @@ class Story:
         if not named:
             if self.rooms.named:
                 first = sorted(self.rooms.known)[0]
-                raise _error(
+                raise pointing_at(
                     "this story names its rooms: say which one", name, hint=f"e.g. '... the {first}.'"
                 )
             return UNNAMED
         room = self.things.add(name.text)  # type: ignore[union-attr]
         if room in self.objects or room in self.containers:
-            raise _error(f"the {room} is an object or container, not a room", name)
+            raise pointing_at(f"the {room} is an object or container, not a room", name)
         self.rooms.known.add(room)
         return room
 
@@ -327,7 +324,7 @@ class Story:
         for name in containers:
             placed = self.rooms.container_room.get(self.things.get(name.text)) if name else None  # type: ignore[arg-type]
             if placed is not None and placed != here:
-                raise _error(
+                raise pointing_at(
                     f"the {name.text} is in the {placed}, and {agent} is in the {here}",
                     name,  # type: ignore[union-attr]
                     hint=f"write '{agent} exited the {here}.' and '{agent} entered the {placed}.' first",
@@ -363,7 +360,7 @@ class Story:
             who = agent or name.text
             named = sorted(self.rooms.known) if self.rooms.named else []
             where, room = ("any room", f"the {named[0]}") if named else ("the room", "the room")
-            raise _error(
+            raise pointing_at(
                 f"{who} is not in {where}, so cannot {doing}",
                 name,
                 hint=f"write '{who} enters {room}.' first",
@@ -371,11 +368,11 @@ class Story:
 
     def _check_distinct(self, obj: ast.Name, container: ast.Name) -> None:
         if name_key(obj.text) == name_key(container.text):
-            raise _error(f"the {obj.text} cannot go inside itself", container)
+            raise pointing_at(f"the {obj.text} cannot go inside itself", container)
 
     def _check_setup(self, name: ast.Name, what: str) -> None:
         if self.started:
-            raise _error(
+            raise pointing_at(
                 "the initial state can only be described before the first event",
                 name,
                 hint=f"move {what} to the top of the story",
@@ -386,7 +383,7 @@ class Story:
         where = self.location.get(obj)
         if where != here:
             now = f"it is in {the(where)}" if where else "it is not in any container"
-            raise _error(
+            raise pointing_at(
                 f"the {obj} is not in {the(container.text)}: {now}",
                 container,
                 hint="check the earlier sentences, or name the right container",
@@ -417,7 +414,7 @@ class Story:
             hint = f"the story has mentioned: {shown}"
         else:
             hint = f"no {kind} has been mentioned yet"
-        return _error(f"no {kind} called '{name.text}' in the story", name, hint=hint)
+        return pointing_at(f"no {kind} called '{name.text}' in the story", name, hint=hint, near=name.text)
 
     def _agent(self, name: ast.Name) -> str:
         if name.text in self.agents:
@@ -440,17 +437,17 @@ class Story:
     def _put_action(self, agent: str, obj: str, container: str) -> Action:
         """`put(i, c, b)` is `i: +In(c, b)` (Section 5.1)."""
         key = (obj, container)
-        if key not in _PUTS:
-            _PUTS[key] = frozenset({Assignment(in_atom(obj, container), True)})
-        return Action(agent, _PUTS[key])
+        if key not in self._puts:
+            self._puts[key] = frozenset({Assignment(in_atom(obj, container), True)})
+        return Action(agent, self._puts[key])
 
     def _removal(self, agent: str, obj: str) -> Action:
         """`pickup(i, c)` names no container: `i: {-In(c, x) | every container x}`."""
         containers = frozenset(self.containers)
         key = (obj, containers)
-        if key not in _REMOVALS:
-            _REMOVALS[key] = frozenset(Assignment(in_atom(obj, x), False) for x in containers)
-        return Action(agent, _REMOVALS[key])
+        if key not in self._removals:
+            self._removals[key] = frozenset(Assignment(in_atom(obj, x), False) for x in containers)
+        return Action(agent, self._removals[key])
 
     def _act(self, action: ActionSpec) -> None:
         self.started = True

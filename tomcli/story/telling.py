@@ -23,7 +23,7 @@ import math
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
-from tomcli.errors import TomError
+from tomcli.errors import pointing_at
 from tomcli.language import ast
 from tomcli.logic.actions import Action, Assignment, PresenceChange
 from tomcli.logic.edge_conditioned import GeneralEngine, Tell, WatchAction
@@ -126,11 +126,6 @@ def claim_room(story: Story, obj: str, speaker: str) -> str:
     return room or UNNAMED
 
 
-def _error(message: str, name: ast.Name | None, hint: str | None = None) -> TomError:
-    column, width = (name.span[0], name.span[1] - name.span[0]) if name and name.span[0] else (None, 1)
-    return TomError(message, column=column, width=max(1, width), hint=hint)
-
-
 def handle(story: Story, statement: ast.Conversation) -> None:
     """Apply one watching, telling or trust sentence, or raise `TomError`."""
     if isinstance(statement, ast.Trust):
@@ -160,11 +155,11 @@ def watch_action(watcher: str, watched: str, secret: bool, starts: bool = True) 
 
 def _watch(story: Story, s: ast.Watch) -> None:
     if s.watcher.text == s.watched.text:
-        raise _error(f"{s.watcher.text} cannot watch themself", s.watched)
+        raise pointing_at(f"{s.watcher.text} cannot watch themself", s.watched)
     watcher, watched = story.agents.get(s.watcher.text), story.agents.get(s.watched.text)
     here = room_of(story, watcher) if watcher else None
     if here is not None and here == room_of(story, watched):  # type: ignore[arg-type]
-        raise _error(
+        raise pointing_at(
             f"{watcher} is in the {here} with {watched} and already sees them",
             s.watcher,
             hint=f"watching through a window is for an agent outside: '{watcher} leaves.' first",
@@ -179,7 +174,7 @@ def _stop_watching(story: Story, s: ast.StopWatching) -> None:
     watcher = story.agents.get(s.watcher.text)
     watching = story.conversation.watches.get(watcher or "", {})
     if not watching:
-        raise _error(
+        raise pointing_at(
             f"{watcher or s.watcher.text} is not watching anyone",
             s.watcher,
             hint=f"write '{s.watcher.text} secretly watches …' first",
@@ -187,7 +182,7 @@ def _stop_watching(story: Story, s: ast.StopWatching) -> None:
     if s.watched is not None:
         watched = story.agents.get(s.watched.text)
         if watched not in watching:
-            raise _error(
+            raise pointing_at(
                 f"{watcher} is not watching {s.watched.text}",
                 s.watched,
                 hint=f"{watcher} is watching {', '.join(sorted(watching))}",
@@ -202,15 +197,15 @@ def _stop_watching(story: Story, s: ast.StopWatching) -> None:
 
 def _tell(story: Story, s: ast.Tell) -> None:
     if isinstance(s.claim, ast.SeesProp):
-        raise _error(
+        raise pointing_at(
             "only where things are can be told",
             s.claim.observer,
             hint="e.g. 'Anne tells Sally that the marble is in the box.'",
         )
     if s.listener is not None and s.listener.text == s.speaker.text:
-        raise _error(f"{s.speaker.text} cannot tell themself", s.listener)
+        raise pointing_at(f"{s.speaker.text} cannot tell themself", s.listener)
     if name_key(s.claim.obj.text) == name_key(s.claim.container.text):
-        raise _error(f"the {s.claim.obj.text} cannot be inside itself", s.claim.container)
+        raise pointing_at(f"the {s.claim.obj.text} cannot be inside itself", s.claim.container)
     speaker = story._agent(s.speaker)
     listener = story._agent(s.listener) if s.listener is not None else None
     obj, container = story._object(s.claim.obj), story._container(s.claim.container)

@@ -41,10 +41,12 @@ def story_lines(text: str) -> tuple[tuple[int, str], ...]:
 def read_hitom(path: str) -> Iterator[Example]:
     text = "\n".join(read_lines(path))
     try:
-        rows = json.loads(text)["data"]
-        problem = None if isinstance(rows, list) else "'data' is not a list"
-    except (json.JSONDecodeError, KeyError, TypeError) as error:
-        problem = str(error)
+        document = json.loads(text)
+    except json.JSONDecodeError as error:
+        problem = f"{error.msg} at line {error.lineno}"
+    else:
+        rows = document.get("data") if isinstance(document, dict) else None
+        problem = None if isinstance(rows, list) else "expected an object with a 'data' list"
     if problem is not None:
         raise TomError(
             f"not Hi-ToM's JSON: {problem}",
@@ -52,7 +54,10 @@ def read_hitom(path: str) -> Iterator[Example]:
             hint='expected {"data": [{"story": ..., "question": ..., "answer": ..., ...}]}',
         )
     for index, row in enumerate(rows, start=1):
-        missing = [name for name in FIELDS if not isinstance(row, dict) or name not in row]
+        if not isinstance(row, dict):
+            raise TomError(f"row {index} is not an object", source=path,
+                           hint=f"each row is an object with {', '.join(FIELDS)}")
+        missing = [name for name in FIELDS if name not in row]
         if missing:
             raise TomError(
                 f"row {index} has no {', '.join(missing)}",
