@@ -6,6 +6,8 @@ from pathlib import Path
 
 import pytest
 
+from tomcli.language import ast
+from tomcli.language.parser import parse_line
 from tomcli.story.session import Session
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -30,3 +32,16 @@ def answer(session: Session, question: str):
 @pytest.fixture
 def sally_anne() -> Session:
     return tell((SCENARIOS / "sally_anne.tom").read_text())
+
+
+def one(text: str):
+    """The one item a line parses to."""
+    (item,) = parse_line(text)
+    return item
+
+
+def question(text: str) -> ast.Question:
+    """The question a line asks."""
+    item = one(text)
+    assert isinstance(item, ast.Asked)
+    return item.question

@@ -3,22 +3,12 @@
 from __future__ import annotations
 
 import pytest
+from storytelling import one, question
 
 from tomcli.errors import TomError
 from tomcli.language import ast
 from tomcli.language.parser import grammar_path, parse_line
 from tomcli.logic.formulas import And, Atom, Believes, Iff, Implies, Not, Or, Sees, Var
-
-
-def one(text: str):
-    (item,) = parse_line(text)
-    return item
-
-
-def question(text: str) -> ast.Question:
-    item = one(text)
-    assert isinstance(item, ast.Asked)
-    return item.question
 
 
 def names(items) -> list[str]:

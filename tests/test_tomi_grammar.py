@@ -7,21 +7,11 @@ never swallowed as a sentence that changes nothing.
 from __future__ import annotations
 
 import pytest
+from storytelling import one, question
 
 from tomcli.errors import TomError
 from tomcli.language import ast
 from tomcli.language.parser import parse_line
-
-
-def one(text: str):
-    (item,) = parse_line(text)
-    return item
-
-
-def question(text: str) -> ast.Question:
-    item = one(text)
-    assert isinstance(item, ast.Asked)
-    return item.question
 
 
 def names(*texts: str) -> tuple[ast.Name, ...]:
