@@ -9,7 +9,7 @@ model queries (Definition 4), answered by `tomcli.logic.queries`.
 
 from __future__ import annotations
 
-from tomcli.errors import TomError, pointing_at
+from tomcli.errors import pointing_at
 from tomcli.language import ast
 from tomcli.logic import queries
 from tomcli.logic.formulas import And, Believes, Formula, Not, Var, in_atom
@@ -70,10 +70,9 @@ def announce(story: Story, item: ast.Announcing, speaker: str | None = None) -> 
         return announce_reach(story, agent, container)
     name = item.speaker or (ast.Name(speaker) if speaker else None)
     if name is None:
-        raise TomError(
+        raise pointing_at(
             "who is speaking?",
-            column=item.span[0] or None,
-            width=max(1, item.span[1] - item.span[0]),
+            item,
             hint="name the speaker: 'Sally: I have come to pick up the red cube.' "
             "(in the shell, ':speaker Sally' names the speaker once for all)",
         )
