@@ -88,6 +88,7 @@ class Story:
             raise pointing_at(
                 f"{agent} is already in the {where}",
                 s.agent,
+                expected=f"{agent} outside the {where}",
                 hint=f"{agent} must leave before entering again",
             )
         agent = self._agent(s.agent)
@@ -112,6 +113,7 @@ class Story:
             raise pointing_at(
                 f"{who} is not in the {room}{elsewhere}, so cannot leave it",
                 s.agent,
+                expected=f"{who} in the {room}",
                 hint=f"write '{who} enters the {room}.' first",
             )
         self.present.discard(agent)
@@ -130,6 +132,7 @@ class Story:
             raise pointing_at(
                 f"the {obj} is already in {the(where)}",
                 s.obj,
+                expected=f"an object in no container (the {obj} is in {the(where)})",
                 hint=f"to take it elsewhere, write '{s.agent.text} moves the {obj} "
                 f"to {the(s.container.text)}.'",
             )
@@ -363,6 +366,7 @@ class Story:
             raise pointing_at(
                 f"{who} is not in {where}, so cannot {doing}",
                 name,
+                expected=f"{who} in {where}",
                 hint=f"write '{who} enters {room}.' first",
             )
 
@@ -375,6 +379,7 @@ class Story:
             raise pointing_at(
                 "the initial state can only be described before the first event",
                 name,
+                expected="a story event: enters, leaves, puts, removes, takes, picks up, moves",
                 hint=f"move {what} to the top of the story",
             )
 
@@ -386,6 +391,7 @@ class Story:
             raise pointing_at(
                 f"the {obj} is not in {the(container.text)}: {now}",
                 container,
+                expected=f"the container the {obj} is in" + (f": {where}" if where else " (it is in none)"),
                 hint="check the earlier sentences, or name the right container",
             )
 
@@ -414,7 +420,13 @@ class Story:
             hint = f"the story has mentioned: {shown}"
         else:
             hint = f"no {kind} has been mentioned yet"
-        return pointing_at(f"no {kind} called '{name.text}' in the story", name, hint=hint, near=name.text)
+        return pointing_at(
+            f"no {kind} called '{name.text}' in the story",
+            name,
+            hint=hint,
+            near=name.text,
+            expected=f"{'an' if kind[0] in 'aeiou' else 'a'} {kind} the story has mentioned",
+        )
 
     def _agent(self, name: ast.Name) -> str:
         if name.text in self.agents:
