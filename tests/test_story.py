@@ -100,6 +100,7 @@ def test_acting_while_out_of_the_room():
     session = tell(STORY)
     error = refused(session, "Sally moves the marble to the box.")
     assert "not in the room" in error.message and error.column == 1
+    assert error.expected == "Sally in the room"
     assert "Sally enters the room" in error.hint
 
 
@@ -113,6 +114,7 @@ def test_put_of_an_object_already_somewhere_suggests_moves():
     session = tell(STORY + "Sally enters.")
     error = refused(session, "Anne puts the marble in the box.")
     assert "already in the basket" in error.message and "moves" in error.hint
+    assert error.expected == "an object in no container (the marble is in the basket)"
 
 
 def test_remove_from_the_wrong_container_says_where_it_is():
