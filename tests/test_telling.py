@@ -67,14 +67,74 @@ def test_a_negative_claim_removes_the_object_from_that_container_only():
     assert answer(session, "Where does Sally believe the marble is?") == ()
 
 
+PRIVATE = """Sally, Anne and Bob are in the room.
+Sally puts the marble in the basket.
+Anne privately told Sally that the marble is in the box.
+"""
+
+
 def test_a_private_tell_is_heard_by_the_listener_only():
+    session = tell(PRIVATE)
+    assert answer(session, "Where does Sally believe the marble is?") == ("box",)
+    assert answer(session, "Where does Bob believe the marble is?") == ("basket",)
+    assert answer(session, "Where does Anne believe that Sally believes the marble is?") == ("box",)
+    assert answer(session, "Where does Sally believe that Anne believes the marble is?") == ("box",)
+
+
+def test_a_bystander_knows_something_was_said_but_not_what():
+    session = tell(PRIVATE)
+    # Bob saw Anne talk to Sally: his own belief stands, his picture of Sally's is open.
+    assert answer(session, "Where does Bob believe the marble is?") == ("basket",)
+    assert answer(session, "Where does Bob believe that Sally believes the marble is?") == ()
+    assert answer(session, "Does Bob believe that Sally believes the marble is in the basket?") is False
+    assert answer(session, "Does Bob believe that Sally believes the marble is in the box?") is False
+    assert answer(session, "Does Bob believe that Sally believes the marble is not in the box?") is False
+    # What Bob saw himself stays knowledge, and so does what Anne saw: she may have lied.
+    assert answer(session, "Does Bob know where the marble is?") is True
+    assert answer(session, "Where does Bob believe that Anne believes the marble is?") == ("basket",)
+    (reply,) = session.feed("Where does Bob believe that Sally believes the marble is?")
+    assert reply.answer.say == "Bob is not sure where Sally believes the marble is."
+
+
+def test_no_definite_belief_is_not_a_belief_that_it_is_nowhere():
+    session = tell(FALSE_BELIEF + "Anne tells Sally that the marble is not in the basket.")
+    (reply,) = session.feed("Where does Sally believe the marble is?")
+    assert reply.answer.say == "Sally believes the marble is not in any container."
+
+
+def test_speaker_and_listener_know_that_the_bystander_saw_them_talk():
+    session = tell(PRIVATE)
+    for teller in ("Sally", "Anne"):
+        about_bob = f"{teller} believe that Bob believes"
+        assert answer(session, f"Where does {about_bob} the marble is?") == ("basket",)
+        assert answer(session, f"Does {about_bob} that Sally believes the marble is in the basket?") is False
+        assert answer(session, f"Where does {about_bob} that Sally believes the marble is?") == ()
+
+
+def test_who_does_not_see_the_speaker_notices_nothing():
     session = tell(
-        "Sally, Anne and Bob are in the room.\nSally puts the marble in the basket.\n"
-        "Anne privately told Bob that the marble is in the box."
+        "Sally, Anne and Bob are in the room.\nSally puts the marble in the basket.\nBob leaves the room.\n"
+        "Anne privately told Sally that the marble is in the box."
     )
-    assert answer(session, "Where does Bob believe the marble is?") == ("box",)
+    assert answer(session, "Where does Bob believe that Sally believes the marble is?") == ("basket",)
+    for teller in ("Sally", "Anne"):
+        question = f"Where does {teller} believe that Bob believes that Sally believes the marble is?"
+        assert answer(session, question) == ("basket",)
+
+
+def test_a_bystander_is_sure_when_every_claim_would_be_ignored():
+    session = tell("Agents trust nobody.\n" + PRIVATE)
     assert answer(session, "Where does Sally believe the marble is?") == ("basket",)
-    assert answer(session, "Where does Sally believe that Bob believes the marble is?") == ("basket",)
+    assert answer(session, "Where does Bob believe that Sally believes the marble is?") == ("basket",)
+    assert answer(session, "Does Bob believe that Sally believes the marble is in the basket?") is True
+
+
+def test_a_later_announcement_settles_what_the_bystander_was_unsure_of():
+    session = tell(PRIVATE + "Anne announces that the marble is in the crate.")
+    assert answer(session, "Where does Bob believe the marble is?") == ("crate",)
+    assert answer(session, "Where does Bob believe that Sally believes the marble is?") == ("crate",)
+    question = "Where does Sally believe that Bob believes that Sally believes the marble is?"
+    assert answer(session, question) == ("crate",)
 
 
 def test_an_announcement_is_heard_by_whoever_sees_the_speaker():

@@ -15,7 +15,7 @@ rankings (`plausibility.py`), so that being told something can change an agent's
 - `Action` / `PresenceChange`: Definition 3, edge-conditioned on watched pairs; ranks are
   copied.  (`Witnessed`, a narrated fact, has its observers given.)
 - `WatchAction`: a change of what its actor sees; if secret only the actor observes it.
-- `Tell`: a speaker tells hearers a factual claim (see `Tell`).
+- `Tell`: a speaker tells hearers a factual claim, seen but not heard by bystanders (see `Tell`).
 
 With no watching and no telling, the rankings never leave rank 0 and every observer is
 Definition 3's: answers equal the core engines' (tests/test_secret_watching.py).
@@ -58,6 +58,14 @@ def sees(model: PlausibilityModel, actual: World, world: World, watched: Watched
 
 
 @dataclass(frozen=True, slots=True)
+class Claim:
+    """A factual claim (about where things are) and `repair`, the change that would make it true."""
+
+    formula: Formula
+    repair: frozenset[Assignment]
+
+
+@dataclass(frozen=True, slots=True)
 class Tell:
     """`speaker` tells `listeners` (or, if None, everyone who sees the speaker) that `claim`.
 
@@ -65,19 +73,25 @@ class Tell:
     it true (the object moved there).  `accepting` are the hearers who trust the speaker,
     by the story's trust policy; `known` the pairs (h, l) such that hearer h can tell
     whether l trusts the speaker (the speaker and l itself always can).  A hearer who
-    cannot tell presumes that l kept its mind.
+    cannot tell presumes that l kept its mind.  `alternatives` are the other claims a
+    *bystander* of a private telling (an agent who sees the speaker but does not hear)
+    cannot tell from this one: it knows that something was said, not what.
 
     Update (an action plausibility model with action-priority update, Baltag & Smets):
-    copies of the state — the telling did not happen (for agents who did not hear it);
-    for each set X of accepting hearers someone may presume, it happened and X accepted;
-    and it happened, X accepted, and the claim was made true by a change the hearer
-    missed (labels changed by `repair`, the speaker having seen that change: a trusting
-    hearer takes the speaker to be sincere).  A hearer who trusts the speaker ranks the
-    "happened" copies of its worlds, then the "missed change" copies (an explanation
-    already entertained beats a new one), and radically upgrades by "the claim holds and
-    the speaker believes it".  Its belief therefore never becomes inconsistent: if all
-    its worlds contradict the claim, it comes to believe a change it missed.  The speaker
-    keeps its own beliefs (it may lie) and knows who believed it.
+    copies of the state — the telling did not happen (for agents who did not see it);
+    for each claim c a bystander cannot rule out (the real one, and if someone is a
+    bystander the alternatives) and each set X of accepting hearers someone may presume,
+    c was said and X accepted; and c was said, X accepted, and c was made true by a
+    change the hearer missed (labels changed by c's repair, the speaker having seen that
+    change: a trusting hearer takes the speaker to be sincere).  A hearer who trusts the
+    speaker ranks the "said" copies of its worlds, then the "missed change" copies (an
+    explanation already entertained beats a new one), and radically upgrades by "c holds
+    and the speaker believes it".  Its belief therefore never becomes inconsistent: if all
+    its worlds contradict c, it comes to believe a change it missed.  The speaker keeps
+    its own beliefs (it may lie) and knows who believed it.  Speaker and hearers tell the
+    claims apart; a bystander considers the "said" copies of its worlds for every claim,
+    equally plausible, so its own beliefs about the world do not change while its beliefs
+    about what the hearers now believe become uncertain where the claims disagree.
     """
 
     speaker: str
@@ -86,6 +100,7 @@ class Tell:
     repair: frozenset[Assignment]
     accepting: frozenset[str]
     known: frozenset[tuple[str, str]] | None = None  # None: every hearer knows who accepts
+    alternatives: tuple[Claim, ...] = ()
 
     def hearers(
         self, model: PlausibilityModel, actual: World, world: World, watched: Watched
@@ -93,6 +108,15 @@ class Tell:
         if self.listeners is not None:
             return self.listeners | {self.speaker}
         return frozenset(k for k in model.agents if sees(model, actual, world, watched, k, self.speaker))
+
+    def bystanders(
+        self, model: PlausibilityModel, actual: World, world: World, watched: Watched, hearers: frozenset[str]
+    ) -> frozenset[str]:
+        """Who sees the speaker tell but does not hear it (no one, for an announcement)."""
+        if self.listeners is None:
+            return frozenset()
+        seeing = (k for k in model.agents if sees(model, actual, world, watched, k, self.speaker))
+        return frozenset(seeing) - hearers
 
     def presumed(self, hearer: str, accepting: frozenset[str]) -> frozenset[str]:
         """Who `hearer` takes to accept the claim, when in fact `accepting` do."""
@@ -148,49 +172,70 @@ def _product(
     rankings: dict[str, list[dict[World, int]]] = {}
     for agent, per_world in model.rankings.items():
         done = [
-            {v + n: r for v, r in ranking.items()} if observes(agent, w) else dict(ranking)
+            {v + n: r for v, r in ranking.items()} if observes(agent, w) else ranking
             for w, ranking in enumerate(per_world)
         ]
-        rankings[agent] = [dict(ranking) for ranking in per_world] + done
+        rankings[agent] = per_world + done  # rows are shared, never changed in place
     return _minimal(PlausibilityModel(labels, rankings), actual + n)
 
 
 def tell_update(
     model: PlausibilityModel, actual: World, tell: Tell, watched: Watched
 ) -> tuple[PlausibilityModel, World]:
-    """The telling as described in `Tell`: a SKIP copy, then DONE and HIDDEN copies per acceptance set."""
+    """The telling as described in `Tell`: a SKIP copy, then DONE and HIDDEN copies per claim and set."""
     n = len(model)
     sets = tell.acceptance_sets(model.agents)
-    repaired = Action(tell.speaker, tell.repair).apply_to
-    labels = list(model.labels)
-    for _ in sets:
-        labels += model.labels + [repaired(label) for label in model.labels]
-
-    def copy(world: World, which: int, accepting: frozenset[str]) -> World:
-        return world + (1 + 2 * sets.index(accepting) + (which == HIDDEN)) * n
-
-    speaker_believes = Believes(tell.speaker, tell.claim)
-    sincere = [holds(model, v, tell.claim) and holds(model, v, speaker_believes) for v in range(n)]
     hearers = [tell.hearers(model, actual, w, watched) for w in range(n)]
+    bystanders = [tell.bystanders(model, actual, w, watched, hearers[w]) for w in range(n)]
+    claims = [Claim(tell.claim, tell.repair)]
+    if any(bystanders):
+        claims += [c for c in tell.alternatives if c != claims[0]]
+    labels = list(model.labels)
+    for claim in claims:
+        repaired = Action(tell.speaker, claim.repair).apply_to
+        for _ in sets:
+            labels += model.labels + [repaired(label) for label in model.labels]
+
+    def copy(world: World, said: int, which: int, accepting: frozenset[str]) -> World:
+        return world + (1 + 2 * (said * len(sets) + sets.index(accepting)) + (which == HIDDEN)) * n
+
+    sincere = [
+        [holds(model, v, c.formula) and holds(model, v, Believes(tell.speaker, c.formula)) for v in range(n)]
+        for c in claims
+    ]
+
+    overheard: dict[tuple[str, World, frozenset[str]], dict[World, int]] = {}  # shared by the copies of w
+
+    def row(
+        agent: str, w: World, ranking: dict[World, int], said: int, which: int, presumed: frozenset[str]
+    ) -> dict[World, int]:
+        """`agent`'s ranking at that copy of world w (a hearer is in `presumed` iff it accepts)."""
+        if agent in bystanders[w]:
+            key = (agent, w, presumed)
+            if key not in overheard:
+                anything = range(len(claims))
+                overheard[key] = {copy(v, c, DONE, presumed): r for c in anything for v, r in ranking.items()}
+            return overheard[key]
+        if agent not in hearers[w]:
+            return ranking
+        if agent == tell.speaker:
+            return {copy(v, said, which, presumed): r for v, r in ranking.items()}
+        if agent not in presumed:
+            return {copy(v, said, DONE, presumed): r for v, r in ranking.items()}
+        keys = {copy(v, said, DONE, presumed): (not sincere[said][v], 0, r) for v, r in ranking.items()}
+        keys |= {copy(v, said, HIDDEN, presumed): (False, 1, r) for v, r in ranking.items()}
+        return normalised(keys)
+
     rankings: dict[str, list[dict[World, int]]] = {}
     for agent, per_world in model.rankings.items():
-        rows = [dict(ranking) for ranking in per_world]
-        for accepting in sets:
-            presumed = tell.presumed(agent, accepting)
-            for which in (DONE, HIDDEN):
-                for w, ranking in enumerate(per_world):
-                    if agent not in hearers[w]:
-                        rows.append(dict(ranking))
-                    elif agent == tell.speaker:
-                        rows.append({copy(v, which, presumed): r for v, r in ranking.items()})
-                    elif agent in accepting:
-                        keys = {copy(v, DONE, presumed): (not sincere[v], 0, r) for v, r in ranking.items()}
-                        keys |= {copy(v, HIDDEN, presumed): (False, 1, r) for v, r in ranking.items()}
-                        rows.append(normalised(keys))
-                    else:
-                        rows.append({copy(v, DONE, presumed): r for v, r in ranking.items()})
+        rows = list(per_world)
+        for said in range(len(claims)):
+            for accepting in sets:
+                presumed = tell.presumed(agent, accepting)
+                for which in (DONE, HIDDEN):
+                    rows += [row(agent, w, mine, said, which, presumed) for w, mine in enumerate(per_world)]
         rankings[agent] = rows
-    return _minimal(PlausibilityModel(labels, rankings), copy(actual, DONE, tell.accepting))
+    return _minimal(PlausibilityModel(labels, rankings), copy(actual, 0, DONE, tell.accepting))
 
 
 def _minimal(model: PlausibilityModel, actual: World) -> tuple[PlausibilityModel, World]:

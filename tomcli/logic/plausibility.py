@@ -22,6 +22,8 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Mapping
 from dataclasses import dataclass, field
+from functools import partial
+from typing import Generic, TypeVar
 
 from tomcli.logic.formulas import Atom, Formula, Sees
 from tomcli.logic.semantics import holds
@@ -29,6 +31,7 @@ from tomcli.logic.semantics import holds
 World = int
 Label = frozenset[Atom | Sees]
 Ranking = Mapping[World, int]  # the worlds an agent cannot rule out, with their ranks
+T = TypeVar("T")
 
 
 def normalised(keys: Mapping[World, tuple]) -> dict[World, int]:
@@ -118,9 +121,9 @@ class PlausibilityModel:
         agents = sorted(self.rankings)
         block = _numbered([self.labels[w] for w in range(len(self))])
         while True:
+            blocked = _Shared(partial(_block_ranking, block=block))
             signatures = [
-                (block[w], *(self._block_ranking(agent, w, block) for agent in agents))
-                for w in range(len(self))
+                (block[w], *(blocked(self.rankings[agent][w]) for agent in agents)) for w in range(len(self))
             ]
             refined = _numbered(signatures)
             if max(refined, default=-1) == max(block, default=-1):
@@ -133,31 +136,50 @@ class PlausibilityModel:
         for w in sorted(representative.values()):
             order.setdefault(w, len(order))
         labels = [self.labels[w] for w in order]
-        rankings = {
-            agent: [
-                normalised({order[representative[b]]: (r,) for b, r in self._block_ranking(agent, w, block)})
-                for w in order
-            ]
-            for agent in self.rankings
-        }
+        blocked = _Shared(partial(_block_ranking, block=block))
+        merged = _Shared(lambda ranking: {order[representative[b]]: r for b, r in blocked(ranking)})
+        rankings = {agent: [merged(self.rankings[agent][w]) for w in order] for agent in self.rankings}
         return PlausibilityModel(labels, rankings), 0
-
-    def _block_ranking(self, agent: str, world: World, block: list[int]) -> tuple[tuple[int, int], ...]:
-        best: dict[int, int] = {}
-        for other, rank in self.rankings[agent][world].items():
-            b = block[other]
-            best[b] = min(rank, best.get(b, rank))
-        dense = normalised({b: (r,) for b, r in best.items()})
-        return tuple(sorted(dense.items()))
 
     def _renumbered(self, number: Mapping[World, World]) -> PlausibilityModel:
         old = sorted(number, key=number.__getitem__)
         labels = [self.labels[w] for w in old]
-        rankings = {
-            agent: [{number[v]: r for v, r in per_world[w].items()} for w in old]
-            for agent, per_world in self.rankings.items()
-        }
+        renumbered = _Shared(lambda ranking: {number[v]: r for v, r in ranking.items()})
+        rankings = {agent: [renumbered(rows[w]) for w in old] for agent, rows in self.rankings.items()}
         return PlausibilityModel(labels, rankings)
+
+
+class _Shared(Generic[T]):
+    """A function of rankings computed once per ranking *object*, so shared rows stay shared.
+
+    Updates copy a row unchanged into many copies of the state (an agent that did not
+    observe an action, a bystander); rankings are never changed in place, so those copies
+    are one object, and work on them is done once.
+    """
+
+    def __init__(self, function: Callable[[Ranking], T]) -> None:
+        self.function = function
+        self.done: dict[int, T] = {}
+
+    def __call__(self, ranking: Ranking) -> T:
+        key = id(ranking)
+        if key not in self.done:
+            self.done[key] = self.function(ranking)
+        return self.done[key]
+
+
+def _block_ranking(ranking: Ranking, block: list[int]) -> tuple[tuple[int, int], ...]:
+    """The blocks a ranking reaches, each with the dense rank of its best member."""
+    best: dict[int, int] = {}
+    for other, rank in ranking.items():
+        b = block[other]
+        if rank < best.get(b, rank + 1):
+            best[b] = rank
+    ranks = sorted(set(best.values()))
+    if len(ranks) == 1:
+        return tuple(sorted((b, 0) for b in best))
+    dense = {r: i for i, r in enumerate(ranks)}
+    return tuple(sorted((b, dense[r]) for b, r in best.items()))
 
 
 def _numbered(values: list) -> list[int]:

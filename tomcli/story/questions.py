@@ -7,6 +7,7 @@ Example 4 of the paper: "Where is c?" is `In(c, x)`, "Where does i believe c is?
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import reduce
 
 from tomcli.errors import TomError
 from tomcli.language import ast
@@ -114,9 +115,18 @@ def _where(story: Story, q: ast.Where) -> Answer:
         *outer, searcher = believers
         where = f"in {listing(map(the, places))}" if places else f"in no {container_noun(story)}"
         say = _prefix(outer) + f"{searcher} will look for {the(obj)} {where}."
-    else:
+    elif places or not believers or _believes_in_none(story, believers, obj):
         say = _prefix(believers) + f"{the(obj)} is {_in_places(story, places)}."
+    else:  # neither in some container nor in none: e.g. a bystander of a private telling
+        first, *rest = believers
+        say = f"{first} is not sure where " + _prefix(rest) + f"{the(obj)} is."
     return Answer(formula, places, _capitalise(say))
+
+
+def _believes_in_none(story: Story, believers: list[str], obj: str) -> bool:
+    """Does the chain believe the object is in no container (rather than have no definite belief)?"""
+    nowhere = [Not(in_atom(obj, x)) for x in sorted(story.containers)]
+    return not nowhere or story.engine.holds(believes_chain(believers, reduce(And, nowhere)))
 
 
 def _what_in(story: Story, q: ast.WhatIn) -> Answer:

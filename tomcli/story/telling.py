@@ -8,7 +8,8 @@
   A watch lasts until `Sally stops watching.` or Sally herself enters or leaves; a
   public presence change by someone else (Section 5.1) would end it in every world, so
   the watcher then resumes watching, unnoticed as before.
-- `Anne tells Sally that …` (private: Sally hears it), `Anne announces that …` /
+- `Anne tells Sally that …` (private: Sally hears it; whoever else sees Anne knows that
+  she told Sally something about where the object is, not what), `Anne announces that …` /
   `Anne publicly claimed that …` (whoever sees Anne hears it): a `Tell` on plausibility
   models.  Whether a hearer believes the claim is the story's trust policy.
 - `Agents trust everyone | nobody | those who left after them.` sets the policy for the
@@ -20,14 +21,15 @@ A story that uses none of these keeps the fast `ViewEngine` and the paper's sema
 from __future__ import annotations
 
 import math
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
 from tomcli.errors import pointing_at
 from tomcli.language import ast
 from tomcli.logic.actions import Action, Assignment, PresenceChange
-from tomcli.logic.edge_conditioned import GeneralEngine, Tell, WatchAction
-from tomcli.logic.formulas import Formula, Not, Sees, in_atom
+from tomcli.logic.edge_conditioned import Claim, GeneralEngine, Tell, WatchAction
+from tomcli.logic.formulas import Not, Sees, in_atom
 from tomcli.story.names import name_key
 from tomcli.story.rooms import UNNAMED
 
@@ -209,24 +211,34 @@ def _tell(story: Story, s: ast.Tell) -> None:
     speaker = story._agent(s.speaker)
     listener = story._agent(s.listener) if s.listener is not None else None
     obj, container = story._object(s.claim.obj), story._container(s.claim.container)
-    atom = in_atom(obj, container)
-    claim: Formula = Not(atom) if s.claim.negated else atom
-    if s.claim.negated:
-        repair = frozenset({Assignment(atom, False)})
-    else:
-        repair = frozenset(Assignment(in_atom(obj, x), x == container) for x in story.containers)
+    claim = location_claim(obj, container, s.claim.negated, story.containers)
+    conversation, room = story.conversation, claim_room(story, obj, speaker)
+    # What a bystander of a private telling cannot rule out: any claim that the object is, or
+    # is not, in a container of its room.
+    alternatives = tuple(
+        location_claim(obj, x, negated, story.containers)
+        for x in story._containers_in(room)
+        for negated in (False, True)
+    )
     use_general_engine(story)
     if listener is not None:
         hearers = {speaker, listener}
     else:
         hearers = {k for k in story.agents if k == speaker or story.engine.holds(Sees(k, speaker))}
-    conversation, room = story.conversation, claim_room(story, obj, speaker)
     accepting = frozenset(h for h in hearers - {speaker} if conversation.trusts(h, speaker, room))
     known = frozenset(
         (h, k) for h in story.agents for k in hearers if conversation.knows_trust(h, k, speaker, room)
     )
     listeners = None if listener is None else frozenset({listener})
-    story._act(Tell(speaker, listeners, claim, repair, accepting, known))
+    story._act(Tell(speaker, listeners, claim.formula, claim.repair, accepting, known, alternatives))
+
+
+def location_claim(obj: str, container: str, negated: bool, containers: Iterable[str]) -> Claim:
+    """`obj` is (not) in `container`, and the change that makes it so (a move there, or out)."""
+    atom = in_atom(obj, container)
+    if negated:
+        return Claim(Not(atom), frozenset({Assignment(atom, False)}))
+    return Claim(atom, frozenset(Assignment(in_atom(obj, x), x == container) for x in containers))
 
 
 def after_action(story: Story, action: object) -> None:
