@@ -144,7 +144,7 @@ class Story:
     def _remove(self, s: ast.Remove) -> None:
         self._check_present(s.agent, "take anything")
         if s.container is not None:
-            self._check_location(self.resolve_thing(s.obj), s.obj, s.container)
+            self._check_location(self.resolve_thing(s.obj), s.container)
         self._reach(s.agent, [self._source(s.obj)])
         agent, obj = self._agent(s.agent), self._object(s.obj)
         self._act(self._removal(agent, obj))
@@ -152,7 +152,7 @@ class Story:
     def _move(self, s: ast.Move) -> None:
         self._check_present(s.agent, "move anything")
         if s.source is not None:
-            self._check_location(self.resolve_thing(s.obj), s.obj, s.source)
+            self._check_location(self.resolve_thing(s.obj), s.source)
         self._check_distinct(s.obj, s.target)
         self._reach(s.agent, [self._source(s.obj), s.target])
         agent, obj = self._agent(s.agent), self._object(s.obj)
@@ -383,7 +383,7 @@ class Story:
                 hint=f"move {what} to the top of the story",
             )
 
-    def _check_location(self, obj: str, obj_name: ast.Name, container: ast.Name) -> None:
+    def _check_location(self, obj: str, container: ast.Name) -> None:
         here = self.things.get(container.text)
         where = self.location.get(obj)
         if where != here:
