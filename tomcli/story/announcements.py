@@ -55,12 +55,7 @@ def announce(story: Story, item: ast.Announcing, speaker: str | None = None) -> 
     if isinstance(item, ast.Reach):
         agent = story.resolve_agent(item.agent)
         container = story.resolve_thing(item.container)
-        if agent not in story.present:
-            raise pointing_at(
-                f"{agent} is not in the room, so cannot reach for {the(container)}",
-                item.agent,
-                hint=f"write '{agent} enters the room.' first",
-            )
+        story.check_present(item.agent, f"reach for {the(container)}")
         if container not in story.containers:
             raise pointing_at(
                 f"the {container} is not a container",

@@ -125,7 +125,7 @@ class Story:
             self._act(leaving(agent, occupants))
 
     def _put(self, s: ast.Put) -> None:
-        self._check_present(s.agent, "put anything anywhere")
+        self.check_present(s.agent, "put anything anywhere")
         obj = self.things.get(s.obj.text)
         if obj in self.location:
             where = self.location[obj]
@@ -142,7 +142,7 @@ class Story:
         self._act(self._put_action(agent, obj, container))
 
     def _remove(self, s: ast.Remove) -> None:
-        self._check_present(s.agent, "take anything")
+        self.check_present(s.agent, "take anything")
         if s.container is not None:
             self._check_location(self.resolve_thing(s.obj), s.container)
         self._reach(s.agent, [self._source(s.obj)])
@@ -150,7 +150,7 @@ class Story:
         self._act(self._removal(agent, obj))
 
     def _move(self, s: ast.Move) -> None:
-        self._check_present(s.agent, "move anything")
+        self.check_present(s.agent, "move anything")
         if s.source is not None:
             self._check_location(self.resolve_thing(s.obj), s.source)
         self._check_distinct(s.obj, s.target)
@@ -206,7 +206,7 @@ class Story:
                 raise
 
     def _looked(self, s: ast.Look) -> None:
-        self._check_present(s.agent, "look into anything")
+        self.check_present(s.agent, "look into anything")
         self._reach(s.agent, [s.container])
         agent, container = self._agent(s.agent), self._container(s.container)
         self._look(agent, [container])
@@ -357,7 +357,8 @@ class Story:
             self.tell(statement)
 
     # ------------------------------------------------------------------ checks
-    def _check_present(self, name: ast.Name, doing: str) -> None:
+    def check_present(self, name: ast.Name, doing: str) -> None:
+        """Refuse an action by an agent who is not in any room, pointing at its name."""
         agent = self.agents.get(name.text)
         if agent not in self.present:
             who = agent or name.text
