@@ -21,8 +21,12 @@ from tomcli.perception.pipeline import Tracker
 
 SCENARIOS = Path(__file__).resolve().parent.parent / "scenarios"
 BUDGET_MS = 1000 / 50
-QUESTIONS = ["Where does {a} believe that {b} believes the {c} is?", "Where will {a} look for the {c}?",
-             "Who believes that {b} believes the {c} is in box 1?", "What does {a} believe is in box 2?"]
+QUESTIONS = [
+    "Where does {a} believe that {b} believes the {c} is?",
+    "Where will {a} look for the {c}?",
+    "Who believes that {b} believes the {c} is in box 1?",
+    "What does {a} believe is in box 2?",
+]
 
 
 def busy_session(minutes: float, seed: int = 11) -> recording.Scene:
@@ -65,10 +69,12 @@ def measure(name: str, lines: list[str]) -> None:
     worst = max(per_line) * 1000
     p99 = statistics.quantiles(per_line, n=100)[98] * 1000
     asked = sum('"ask"' in line for line in lines)
-    print(f"{name:<28} {frames:>6} frames  {tracker.bridge.events:>5} events  {asked:>4} "
-          f"questions  {rate:>8.0f} frames/s = {rate / 50:>5.0f}x real time at 50 Hz  "
-          f"mean {total / len(lines) * 1000:.3f} ms, p99 {p99:.3f} ms, worst {worst:.2f} ms "
-          f"(budget {BUDGET_MS:.0f} ms)")
+    print(
+        f"{name:<28} {frames:>6} frames  {tracker.bridge.events:>5} events  {asked:>4} "
+        f"questions  {rate:>8.0f} frames/s = {rate / 50:>5.0f}x real time at 50 Hz  "
+        f"mean {total / len(lines) * 1000:.3f} ms, p99 {p99:.3f} ms, worst {worst:.2f} ms "
+        f"(budget {BUDGET_MS:.0f} ms)"
+    )
 
 
 def main() -> None:

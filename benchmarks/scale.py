@@ -44,6 +44,7 @@ PAPER_RATE = 50  # Hz: the robot's update rate in Section 6.1
 
 # ---------------------------------------------------------------- the random office
 
+
 def office_events(agents: int, events: int, seed: int = SEED) -> Iterator[tuple[str, ...]]:
     """`(kind, agent, object, container)` events of a valid story: only present agents act."""
     rng = random.Random(seed * 1_000_003 + agents)
@@ -80,8 +81,11 @@ def office_questions(agents: int, seed: int = SEED) -> list[tuple[tuple[str, ...
     rng = random.Random(seed + 7 * agents)
     names = [f"P{k}" for k in range(agents)]
     return [
-        (tuple(rng.choice(names) for _ in range(rng.randint(1, 5))), rng.choice(OBJECTS),
-         rng.choice(("", *CONTAINERS)))
+        (
+            tuple(rng.choice(names) for _ in range(rng.randint(1, 5))),
+            rng.choice(OBJECTS),
+            rng.choice(("", *CONTAINERS)),
+        )
         for _ in range(QUESTIONS)
     ]
 
@@ -93,6 +97,7 @@ def question_formula(believers: tuple[str, ...], obj: str, container: str):
 
 
 # ---------------------------------------------------------------- one row, in a child process
+
 
 def run_fast(agents: int, events: int, _budget: float) -> dict:
     from tomcli.logic.actions import Action, Assignment, PresenceChange
@@ -207,6 +212,7 @@ def child(kind: str, agents: int, events: int, budget: float, timeout: float) ->
 
 # ---------------------------------------------------------------- tom run
 
+
 def story_text(sentences: int, agents: int = 100) -> str:
     """A story of `sentences` events, with a belief question every 1,000 lines."""
     lines = []
@@ -214,13 +220,15 @@ def story_text(sentences: int, agents: int = 100) -> str:
     named: set[str] = set()  # agents and objects mentioned so far
     for number, (kind, agent, obj, box) in enumerate(office_events(agents, sentences), start=1):
         named.update((agent, obj) if obj else (agent,))
-        lines.append({
-            "enter": f"{agent} enters the room.",
-            "leave": f"{agent} leaves the room.",
-            "put": f"{agent} puts the {obj} in {box}.",
-            "move": f"{agent} moves the {obj} to {box}.",
-            "remove": f"{agent} picks up the {obj}.",
-        }[kind])
+        lines.append(
+            {
+                "enter": f"{agent} enters the room.",
+                "leave": f"{agent} leaves the room.",
+                "put": f"{agent} puts the {obj} in {box}.",
+                "move": f"{agent} moves the {obj} to {box}.",
+                "remove": f"{agent} picks up the {obj}.",
+            }[kind]
+        )
         if number % 1000 == 0:
             believers, obj, _ = questions[(number // 1000) % len(questions)]
             known = [b for b in believers if b in named]
@@ -242,6 +250,7 @@ def time_tom_run(path: str, runs: int) -> list[float]:
 
 
 # ---------------------------------------------------------------- the table
+
 
 def machine() -> str:
     cpu = platform.processor() or platform.machine()
@@ -275,10 +284,12 @@ def main() -> None:
     print(f"machine: {machine()}")
     print(f"literal Definition 3: {args.budget:.0f} s budget per row; {QUESTIONS} questions a row, depth 1-5")
     print()
-    header = (f"{'agents':>6} {'events':>9} | {'events/s':>10} {'mean ms':>8} {'worst ms':>8} "
-              f"{'peak MB':>7} | "
-              f"{'literal ev/s':>12} {'mean ms':>8} {'worst ms':>8} {'peak MB':>7} {'worlds':>6} | "
-              f"{'speed-up':>8} {'answers':>7}")
+    header = (
+        f"{'agents':>6} {'events':>9} | {'events/s':>10} {'mean ms':>8} {'worst ms':>8} "
+        f"{'peak MB':>7} | "
+        f"{'literal ev/s':>12} {'mean ms':>8} {'worst ms':>8} {'peak MB':>7} {'worlds':>6} | "
+        f"{'speed-up':>8} {'answers':>7}"
+    )
     print(header)
     print("-" * len(header))
     office = None
@@ -297,8 +308,10 @@ def main() -> None:
             print(_table_line(agents, events, fast, literal), flush=True)
     print()
     if office is not None:
-        print(f"100 agents, 1,000,000 events: {figure(office['events_per_s'])} events/s, "
-              f"{office['events_per_s'] / PAPER_RATE:,.0f} times the paper's {PAPER_RATE} Hz")
+        print(
+            f"100 agents, 1,000,000 events: {figure(office['events_per_s'])} events/s, "
+            f"{office['events_per_s'] / PAPER_RATE:,.0f} times the paper's {PAPER_RATE} Hz"
+        )
     _tom_run_rows(args.runs)
 
 
@@ -311,17 +324,21 @@ def _median_row(rows: list[dict]) -> dict:
 
 
 def _table_line(agents: int, events: int, fast: dict, literal: dict) -> str:
-    line = (f"{agents:>6} {events:>9,} | {figure(fast['events_per_s']):>10} {fast['mean_query_ms']:>8.3f} "
-            f"{fast['worst_query_ms']:>8.3f} {fast['peak_mb']:>7.0f} | ")
+    line = (
+        f"{agents:>6} {events:>9,} | {figure(fast['events_per_s']):>10} {fast['mean_query_ms']:>8.3f} "
+        f"{fast['worst_query_ms']:>8.3f} {fast['peak_mb']:>7.0f} | "
+    )
     if not literal["finished"]:
         done = literal.get("done")
         note = f"gave up after {done:,} events" if done else "not run (a smaller size gave up)"
         return line + f"{note:<47} |"
     speedup = fast["events_per_s"] / literal["events_per_s"]
     agree = "same" if fast["answers"] == literal["answers"] else "DIFFER"
-    return line + (f"{figure(literal['events_per_s']):>12} {literal['mean_query_ms']:>8.3f} "
-                   f"{literal['worst_query_ms']:>8.3f} {literal['peak_mb']:>7.0f} {literal['worlds']:>6} | "
-                   f"{speedup:>7,.0f}x {agree:>7}")
+    return line + (
+        f"{figure(literal['events_per_s']):>12} {literal['mean_query_ms']:>8.3f} "
+        f"{literal['worst_query_ms']:>8.3f} {literal['peak_mb']:>7.0f} {literal['worlds']:>6} | "
+        f"{speedup:>7,.0f}x {agree:>7}"
+    )
 
 
 def _tom_run_rows(runs: int) -> None:
@@ -332,13 +349,17 @@ def _tom_run_rows(runs: int) -> None:
         sentences = text.count("\n")
         walls = time_tom_run(str(long_story), runs)
         wall = statistics.median(walls)
-        print(f"tom run, {sentences:,} lines (100 agents): median {wall:.2f} s over {runs} runs "
-              f"= {sentences / wall:,.0f} sentences/s (start-up included)")
+        print(
+            f"tom run, {sentences:,} lines (100 agents): median {wall:.2f} s over {runs} runs "
+            f"= {sentences / wall:,.0f} sentences/s (start-up included)"
+        )
         short_story = Path(folder) / "ten.tom"
         short_story.write_text(story_text(10, agents=2), encoding="utf-8")
         walls = time_tom_run(str(short_story), max(runs, 10))
-        print(f"tom run, 10 lines: start-up median {statistics.median(walls):.3f} s, "
-              f"best {min(walls):.3f} s over {len(walls)} runs")
+        print(
+            f"tom run, 10 lines: start-up median {statistics.median(walls):.3f} s, "
+            f"best {min(walls):.3f} s over {len(walls)} runs"
+        )
 
 
 if __name__ == "__main__":

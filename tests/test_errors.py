@@ -6,8 +6,16 @@ from tomcli.errors import TomError
 
 
 def test_render_places_the_caret_under_the_column():
-    error = TomError("unexpected word 'x'", column=5, width=2, expected="'in'", hint="try again",
-                     source="s.tom", line=7, text="abc xy z")
+    error = TomError(
+        "unexpected word 'x'",
+        column=5,
+        width=2,
+        expected="'in'",
+        hint="try again",
+        source="s.tom",
+        line=7,
+        text="abc xy z",
+    )
     lines = error.render().splitlines()
     assert lines[0] == "s.tom:7:5: error: unexpected word 'x'"
     assert lines[2].index("^^") == lines[1].index("xy")

@@ -103,8 +103,11 @@ class Replay:
         snapshots = [Snapshot(0, contract(explicit_state(stepper)))]
         for index, (spec, cause) in enumerate(zip(engine.history, self.causes, strict=True), start=1):
             stepper.apply(spec)  # type: ignore[arg-type]
-            snapshots.append(Snapshot(index, contract(explicit_state(stepper)),
-                                      describe_action(spec, engine.agents), cause))
+            snapshots.append(
+                Snapshot(
+                    index, contract(explicit_state(stepper)), describe_action(spec, engine.agents), cause
+                )
+            )
         return snapshots
 
 
@@ -118,8 +121,9 @@ def explicit_state(engine: Engine) -> EpistemicState:
         return engine.state
     model = engine.model
     worlds = tuple(range(len(model)))
-    relations = {agent: frozenset((w, v) for w in worlds for v in model.successors(w, agent))
-                 for agent in model.agents}
+    relations = {
+        agent: frozenset((w, v) for w in worlds for v in model.successors(w, agent)) for agent in model.agents
+    }
     return EpistemicState(EpistemicModel(worlds, relations, dict(enumerate(model.labels))), engine.actual)
 
 
@@ -205,8 +209,11 @@ def evolution_graph(snapshots: list[Snapshot], hide_observability: bool = False)
     for before, after in pairwise(snapshots):
         # Invisible edges put every world of s_(n-1) left of s_n, so the states stay in one row.
         for world in before.state.model.worlds:
-            graph.edge(_node_id(f"{before.name}_", world), _node_id(f"{after.name}_", after.state.actual),
-                       style="invis")
+            graph.edge(
+                _node_id(f"{before.name}_", world),
+                _node_id(f"{after.name}_", after.state.actual),
+                style="invis",
+            )
         text = f"α{after.index} = {after.action}"
         graph.edge(
             _node_id(f"{before.name}_", before.state.actual),
@@ -271,9 +278,11 @@ def output_format(path: Path) -> str:
     try:
         return FORMATS[path.suffix.lower()]
     except KeyError:
-        raise TomError(f"cannot draw to '{path}': unknown picture format '{path.suffix or '(none)'}'",
-                       expected=", ".join(sorted(FORMATS)),
-                       hint="name the output file out.svg, out.png or out.dot") from None
+        raise TomError(
+            f"cannot draw to '{path}': unknown picture format '{path.suffix or '(none)'}'",
+            expected=", ".join(sorted(FORMATS)),
+            hint="name the output file out.svg, out.png or out.dot",
+        ) from None
 
 
 def write_picture(graph: graphviz.Digraph, path: Path) -> Path:
@@ -292,8 +301,11 @@ def _write(path: Path, data: bytes) -> Path:
     try:
         path.write_bytes(data)
     except OSError as error:
-        raise TomError(f"cannot write '{path}': {error.strerror}", source=str(path),
-                       hint="check that the folder exists and is writable") from None
+        raise TomError(
+            f"cannot write '{path}': {error.strerror}",
+            source=str(path),
+            hint="check that the folder exists and is writable",
+        ) from None
     return path
 
 

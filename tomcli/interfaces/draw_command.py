@@ -17,8 +17,13 @@ Steps = Annotated[bool, typer.Option("--steps", help="s0, s1, … side by side w
 
 
 @app.command()
-def draw(file: Story, at: AtLine = None, output: Output = None, no_observability: HideSight = False,
-         steps: Steps = False) -> None:
+def draw(
+    file: Story,
+    at: AtLine = None,
+    output: Output = None,
+    no_observability: HideSight = False,
+    steps: Steps = False,
+) -> None:
     """Draw the epistemic state as the paper's figures do, bisimilar worlds merged."""
     from tomcli.errors import TomError
     from tomcli.interfaces import draw as pictures

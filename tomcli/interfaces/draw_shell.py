@@ -12,16 +12,19 @@ from tomcli.interfaces.shell.state import ShellState
 DEFAULT_PICTURE = "state.svg"
 
 
-@command("draw", "[FILE]", f"write the current state as .svg, .png or .dot (default {DEFAULT_PICTURE})",
-         path=True)
+@command(
+    "draw", "[FILE]", f"write the current state as .svg, .png or .dot (default {DEFAULT_PICTURE})", path=True
+)
 def draw_state(shell: ShellState, argument: str) -> None:
     path = Path(argument or DEFAULT_PICTURE).expanduser()
     snapshot = Replay.of_session(shell.session).final()
     try:
         written = write_picture(state_graph(snapshot), path)
     except DotMissing as missing:
-        raise TomError(f"cannot draw '{path}' without Graphviz: wrote the DOT text to {missing.written}",
-                       hint=INSTALL_DOT) from None
+        raise TomError(
+            f"cannot draw '{path}' without Graphviz: wrote the DOT text to {missing.written}",
+            hint=INSTALL_DOT,
+        ) from None
     shell.note(f"wrote {written} ({snapshot.summary()})", style="")
 
 

@@ -138,8 +138,15 @@ class Bridge:
         try:
             answer = ask(self.story, asked.question)
         except TomError as error:
-            self.warn(Notice(error.message, event.source, event.line, error.hint,
-                             error.at(event.source, event.line, text)))
+            self.warn(
+                Notice(
+                    error.message,
+                    event.source,
+                    event.line,
+                    error.hint,
+                    error.at(event.source, event.line, text),
+                )
+            )
             if expected is not None:
                 self.checks.append(Check(event, expected, f"no answer: {error.message}", False))
             return
@@ -156,12 +163,22 @@ class Bridge:
         try:
             items = parse_line(line)
             if len(items) != 1 or not isinstance(items[0], kinds):
-                raise TomError(f"{'an ask event' if event.kind == 'ask' else 'this'} should hold one "
-                               f"{' or '.join(k.__name__.lower() for k in kinds)}", column=1,
-                               hint="story sentences come as their own events: appear, pickup, put")
+                raise TomError(
+                    f"{'an ask event' if event.kind == 'ask' else 'this'} should hold one "
+                    f"{' or '.join(k.__name__.lower() for k in kinds)}",
+                    column=1,
+                    hint="story sentences come as their own events: appear, pickup, put",
+                )
         except TomError as error:
-            self.warn(Notice(error.message, event.source, event.line, error.hint,
-                             error.at(event.source, event.line, line)))
+            self.warn(
+                Notice(
+                    error.message,
+                    event.source,
+                    event.line,
+                    error.hint,
+                    error.at(event.source, event.line, line),
+                )
+            )
             return None
         return items[0]
 
@@ -190,8 +207,13 @@ class Bridge:
         """The agent of an action, who must be tracked (in the room) to act."""
         agent = self._role(event, "agent", "agent")
         if agent is not None and not self._tracked(agent):
-            self.warn(Notice.about(event, f"{event.describe()} skipped: {agent} {doing} but is not tracked",
-                                   hint=f"an appear event for {event['agent']} must come first"))
+            self.warn(
+                Notice.about(
+                    event,
+                    f"{event.describe()} skipped: {agent} {doing} but is not tracked",
+                    hint=f"an appear event for {event['agent']} must come first",
+                )
+            )
             return None
         return agent
 
@@ -210,8 +232,13 @@ class Bridge:
         if key in self.kinds or key in self.assumed:
             return self.kinds.get(key, "agent")
         if self.closed >= set(DECLARED.values()):
-            self.warn(Notice.about(event, f"{event.describe()}: '{name}' is not declared; ignored",
-                                   hint="list it in the entities line"))
+            self.warn(
+                Notice.about(
+                    event,
+                    f"{event.describe()}: '{name}' is not declared; ignored",
+                    hint="list it in the entities line",
+                )
+            )
             return IGNORED
         if "agent" in self.closed:
             return IGNORED  # every agent was declared: a thing, whose sightings change nobody's beliefs
@@ -227,12 +254,18 @@ class Bridge:
             self.kinds[key] = kind
             return True
         if known is not None:
-            self.warn(Notice.about(event, f"{event.describe()} skipped: '{name}' is {_a(known)}, "
-                                   f"not {_a(kind)}"))
+            self.warn(
+                Notice.about(event, f"{event.describe()} skipped: '{name}' is {_a(known)}, not {_a(kind)}")
+            )
             return False
         if kind in self.closed:
-            self.warn(Notice.about(event, f"{event.describe()} skipped: unknown {kind} '{name}'",
-                                   hint=f"the entities line lists every {kind}; add '{name}' there"))
+            self.warn(
+                Notice.about(
+                    event,
+                    f"{event.describe()} skipped: unknown {kind} '{name}'",
+                    hint=f"the entities line lists every {kind}; add '{name}' there",
+                )
+            )
             return False
         if key in self.assumed:
             self.assumed.discard(key)
@@ -244,15 +277,22 @@ class Bridge:
         """`name` was taken for an agent when it appeared, but is a thing: tell the story
         again without its entering and leaving (it never did anything else)."""
         key = name_key(name)
-        told = [s for s in self.told
-                if not (isinstance(s, ast.Enter | ast.Leave) and name_key(s.agent.text) == key)]
+        told = [
+            s
+            for s in self.told
+            if not (isinstance(s, ast.Enter | ast.Leave) and name_key(s.agent.text) == key)
+        ]
         story = Story(self.engine)
         for statement in told:
             story.tell(statement)
         self.story, self.told = story, told
-        self.warn(Notice.about(event, f"'{name}' was taken for a person when it appeared: the story was "
-                               "retold without it", hint="declare things in an entities line, "
-                               "or give appear events a kind"))
+        self.warn(
+            Notice.about(
+                event,
+                f"'{name}' was taken for a person when it appeared: the story was retold without it",
+                hint="declare things in an entities line, or give appear events a kind",
+            )
+        )
 
     def _display(self, name: str, kind: str) -> str:
         if kind == "agent":

@@ -136,8 +136,11 @@ def _open(path: str) -> BinaryIO:
     try:
         return Path(path).open("rb")
     except FileNotFoundError:
-        raise TomError(f"cannot open '{path}': no such file", source=path,
-                       hint="check the path; '-' reads the stream from standard input") from None
+        raise TomError(
+            f"cannot open '{path}': no such file",
+            source=path,
+            hint="check the path; '-' reads the stream from standard input",
+        ) from None
     except IsADirectoryError:
         raise TomError(f"'{path}' is a directory", source=path, hint="give one .jsonl file") from None
     except OSError as error:
@@ -146,14 +149,23 @@ def _open(path: str) -> BinaryIO:
 
 def _decode(raw: bytes, source: str, line: int) -> str | TomError:
     if b"\0" in raw:
-        return TomError("the line contains a NUL byte", column=raw.index(b"\0") + 1, source=source,
-                        line=line, hint="is the tracker writing binary data?")
+        return TomError(
+            "the line contains a NUL byte",
+            column=raw.index(b"\0") + 1,
+            source=source,
+            line=line,
+            hint="is the tracker writing binary data?",
+        )
     try:
         text = raw.decode("utf-8")
     except UnicodeDecodeError as error:
-        return TomError(f"the line is not valid UTF-8 (byte 0x{raw[error.start]:02x})",
-                        column=error.start + 1, source=source, line=line,
-                        hint="events are UTF-8 JSON, one object per line")
+        return TomError(
+            f"the line is not valid UTF-8 (byte 0x{raw[error.start]:02x})",
+            column=error.start + 1,
+            source=source,
+            line=line,
+            hint="events are UTF-8 JSON, one object per line",
+        )
     return text.removeprefix("\ufeff").rstrip("\r\n")
 
 
@@ -164,12 +176,25 @@ def json_record(text: str, source: str, line: int) -> dict | None:
     try:
         record = json.loads(text)
     except json.JSONDecodeError as error:
-        raise TomError(f"not JSON: {error.msg.lower()}", column=error.colno, source=source, line=line,
-                       text=text, expected="one JSON object per line",
-                       hint=f"for example {EXAMPLE}") from None
+        raise TomError(
+            f"not JSON: {error.msg.lower()}",
+            column=error.colno,
+            source=source,
+            line=line,
+            text=text,
+            expected="one JSON object per line",
+            hint=f"for example {EXAMPLE}",
+        ) from None
     if not isinstance(record, dict):
-        raise TomError("a line must hold one JSON object", column=1, source=source, line=line, text=text,
-                       expected="'{'", hint=f"for example {EXAMPLE}")
+        raise TomError(
+            "a line must hold one JSON object",
+            column=1,
+            source=source,
+            line=line,
+            text=text,
+            expected="'{'",
+            hint=f"for example {EXAMPLE}",
+        )
     return record
 
 
@@ -185,29 +210,45 @@ def event_from(record: dict, text: str, source: str = "<stdin>", line: int | Non
 
     kind = record.get("event")
     if not isinstance(kind, str):
-        raise fail("the line names no event" if kind is None else "'event' must be a string", "event",
-                   expected=_choices(FIELDS), hint=f"for example {EXAMPLE}")
+        raise fail(
+            "the line names no event" if kind is None else "'event' must be a string",
+            "event",
+            expected=_choices(FIELDS),
+            hint=f"for example {EXAMPLE}",
+        )
     if kind not in FIELDS:
         close = _closest(kind, FIELDS)
-        raise fail(f"unknown event '{kind}'", "event", expected=_choices(FIELDS),
-                   hint=f"did you mean '{close}'?" if close else None)
+        raise fail(
+            f"unknown event '{kind}'",
+            "event",
+            expected=_choices(FIELDS),
+            hint=f"did you mean '{close}'?" if close else None,
+        )
     t = record.get("t", 0.0 if kind == "entities" else None)
     if not is_seconds_or_metres(t):
-        raise fail(f"the {kind} event has no time stamp" if t is None else "'t' must be a number of seconds",
-                   "t" if t is not None else "event", expected='"t": seconds', hint=f"for example {EXAMPLE}")
+        raise fail(
+            f"the {kind} event has no time stamp" if t is None else "'t' must be a number of seconds",
+            "t" if t is not None else "event",
+            expected='"t": seconds',
+            hint=f"for example {EXAMPLE}",
+        )
     data: dict[str, object] = {}
     for key in FIELDS[kind]:
         value = record.get(key)
         if not isinstance(value, str) or not value.strip():
-            raise fail(f"the {kind} event needs '{key}' (a non-empty string)",
-                       key if key in record else "event", expected=", ".join(f'"{k}"' for k in FIELDS[kind]))
+            raise fail(
+                f"the {kind} event needs '{key}' (a non-empty string)",
+                key if key in record else "event",
+                expected=", ".join(f'"{k}"' for k in FIELDS[kind]),
+            )
         data[key] = value.strip()
     if kind == "entities":
         data.update(_declaration(record, fail))
     if kind in ("appear", "disappear") and "kind" in record:
         if record["kind"] not in DECLARED.values():
-            raise fail(f"unknown kind {json.dumps(record['kind'])}", "kind",
-                       expected=_choices(DECLARED.values()))
+            raise fail(
+                f"unknown kind {json.dumps(record['kind'])}", "kind", expected=_choices(DECLARED.values())
+            )
         data["kind"] = record["kind"]
     if "expect" in record:
         data["expect"] = _expectation(record["expect"], fail)
@@ -233,8 +274,11 @@ def _expectation(value: object, fail: Callable[..., TomError]) -> object:
     """`"box 1"`, `["box 1", "box 2"]`, `true`, `"nowhere"` or, for announcements, a sentence."""
     if isinstance(value, bool | str) or (isinstance(value, list) and all(isinstance(v, str) for v in value)):
         return value
-    raise fail("'expect' must be a name, a list of names, or true/false", "expect",
-               expected='"box 1", ["box 1", "box 2"], true')
+    raise fail(
+        "'expect' must be a name, a list of names, or true/false",
+        "expect",
+        expected='"box 1", ["box 1", "box 2"], true',
+    )
 
 
 def _choices(names) -> str:
@@ -279,15 +323,21 @@ class EventCleaner:
         self._seen[event.key] = event.t
         due: list[Event] = []
         if event.t < self._released:
-            self.warn(Notice.about(
-                event, f"{event.describe()} came {self._now - event.t:.2f} s late, after events up to "
-                f"t={self._released:.2f} were handled: applied now, out of order",
-                hint=f"a reordering window above {self._now - event.t:.2f} s (--window) would sort it back"))
+            self.warn(
+                Notice.about(
+                    event,
+                    f"{event.describe()} came {self._now - event.t:.2f} s late, after events up to "
+                    f"t={self._released:.2f} were handled: applied now, out of order",
+                    hint=f"a reordering window above {self._now - event.t:.2f} s (--window) "
+                    "would sort it back",
+                )
+            )
             due.append(event)
         else:
             if event.t < self._now:
-                self.warn(Notice.about(event, f"{event.describe()} came after t={self._now:.2f}: "
-                                       "put back in order"))
+                self.warn(
+                    Notice.about(event, f"{event.describe()} came after t={self._now:.2f}: put back in order")
+                )
             heapq.heappush(self._heap, (event.t, next(self._order), event))
         return due + self.advance(event.t)
 
@@ -328,16 +378,26 @@ class EventCleaner:
 
     def _came_back(self, gone: Event) -> bool:
         entity = name_key(gone["entity"])
-        returns = [(t, order, e) for t, order, e in self._heap
-                   if e.kind == "appear" and name_key(e["entity"]) == entity
-                   and t - gone.t <= self.debounce and order not in self._cancelled]
+        returns = [
+            (t, order, e)
+            for t, order, e in self._heap
+            if e.kind == "appear"
+            and name_key(e["entity"]) == entity
+            and t - gone.t <= self.debounce
+            and order not in self._cancelled
+        ]
         if not returns:
             return False
         t, order, _ = min(returns)
         self._cancelled.add(order)
-        self.warn(Notice.about(gone, f"{gone['entity']} disappeared at t={gone.t:.2f} and appeared again at "
-                               f"t={t:.2f}: tracking flicker, not leaving",
-                               hint=f"a gap longer than --debounce {self.debounce:g} s counts as leaving"))
+        self.warn(
+            Notice.about(
+                gone,
+                f"{gone['entity']} disappeared at t={gone.t:.2f} and appeared again at "
+                f"t={t:.2f}: tracking flicker, not leaving",
+                hint=f"a gap longer than --debounce {self.debounce:g} s counts as leaving",
+            )
+        )
         return True
 
     def _forget(self, before: float) -> None:

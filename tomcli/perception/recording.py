@@ -84,8 +84,15 @@ class Scene:
 
     # ------------------------------------------------------------------ the story
     def declare(self, people: list[str]) -> None:
-        self._line({"t": 0.0, "event": "entities", "agents": people, "objects": sorted(self.cubes),
-                    "containers": sorted(BOX_OPENINGS)})
+        self._line(
+            {
+                "t": 0.0,
+                "event": "entities",
+                "agents": people,
+                "objects": sorted(self.cubes),
+                "containers": sorted(BOX_OPENINGS),
+            }
+        )
         for number, name in enumerate(people):
             spot = (-0.5 + number * 1.0 / max(1, len(people) - 1), 1.0, 0.0)
             self.bodies[name] = Body(spot, DOOR, _add(DOOR, (0.0, -0.20, 1.00)))
@@ -108,8 +115,15 @@ class Scene:
         opening = BOX_OPENINGS[box]
         self._reach_to(hand, [_add(grab, (0.0, 0.0, 0.15)), grab], [0.7, 0.3])
         self.held[cube] = person
-        self._reach_to(hand, [_add(grab, (0.0, 0.0, 0.20)), _add(opening, (0.0, 0.0, 0.12)),
-                              _add(opening, (0.0, 0.0, -IN_BOX_DEPTH - CARRY[2]))], [0.3, 0.8, 0.3])
+        self._reach_to(
+            hand,
+            [
+                _add(grab, (0.0, 0.0, 0.20)),
+                _add(opening, (0.0, 0.0, 0.12)),
+                _add(opening, (0.0, 0.0, -IN_BOX_DEPTH - CARRY[2])),
+            ],
+            [0.3, 0.8, 0.3],
+        )
         del self.held[cube]
         self._reach_to(hand, [_add(opening, (0.0, 0.0, 0.15)), hand.rest], [0.3, 0.6])
 
@@ -147,6 +161,7 @@ class Scene:
         def step(f: float) -> None:
             body.position = _between(start, end, f)
             body.hand = body.rest
+
         self._animate(1.0, step)
 
     def _reach_to(self, body: Body, waypoints: list[Point], durations: list[float]) -> None:
@@ -194,8 +209,10 @@ class Scene:
         return True
 
     def _hidden(self, cube: Point) -> bool:
-        return any(abs(cube[0] - x) < 0.08 and abs(cube[1] - y) < 0.08 and cube[2] < z - HIDDEN_BELOW
-                   for x, y, z in BOX_OPENINGS.values())
+        return any(
+            abs(cube[0] - x) < 0.08 and abs(cube[1] - y) < 0.08 and cube[2] < z - HIDDEN_BELOW
+            for x, y, z in BOX_OPENINGS.values()
+        )
 
     def _jitter(self, p: Point) -> list[float]:
         return [round(v + self.rng.gauss(0.0, self.noise), 3) for v in p]
@@ -221,14 +238,16 @@ def sally_anne(seed: int = 1) -> Scene:
     scene.move("anne", "red cube", "box 2")
     scene.late_frame()
     scene.wait(1.0)
-    scene.ask_all({
-        "Where is the red cube?": "box 2",
-        "Where does Sally believe the red cube is?": "box 1",
-        "Where will Sally look for the red cube?": "box 1",
-        "Where does Anne believe the red cube is?": "box 2",
-        "Where does Anne believe that Sally believes the red cube is?": "box 1",
-        "Does Sally see Anne?": "no",
-    })
+    scene.ask_all(
+        {
+            "Where is the red cube?": "box 2",
+            "Where does Sally believe the red cube is?": "box 1",
+            "Where will Sally look for the red cube?": "box 1",
+            "Where does Anne believe the red cube is?": "box 2",
+            "Where does Anne believe that Sally believes the red cube is?": "box 1",
+            "Does Sally see Anne?": "no",
+        }
+    )
     scene.enter("sally")
     scene.reach("sally", "box 1")  # the robot: "If you are looking for the red cube, it is now in box 2."
     scene.wait(1.0)
@@ -253,15 +272,17 @@ def second_order(seed: int = 2) -> Scene:
     scene.late_frame()
     scene.leave("a")
     scene.wait(1.0)
-    scene.ask_all({
-        "Where is the red cube?": "box 2",
-        "Where does A believe the red cube is?": "box 2",
-        "Where does B believe the red cube is?": "box 2",
-        "Where does A believe that B believes the red cube is?": "box 1",  # the second-order false belief
-        "Where does B believe that A believes the red cube is?": "box 1",
-        "Where does C believe that A believes the red cube is?": "box 2",
-        "B_A B_B In(red cube, x)": "box 1",
-    })
+    scene.ask_all(
+        {
+            "Where is the red cube?": "box 2",
+            "Where does A believe the red cube is?": "box 2",
+            "Where does B believe the red cube is?": "box 2",
+            "Where does A believe that B believes the red cube is?": "box 1",  # the second-order false belief
+            "Where does B believe that A believes the red cube is?": "box 1",
+            "Where does C believe that A believes the red cube is?": "box 2",
+            "B_A B_B In(red cube, x)": "box 1",
+        }
+    )
     return scene
 
 

@@ -59,24 +59,40 @@ def frame_from(record: dict, text: str, source: str = "<stdin>", line: int | Non
 
     def fail(message: str, key: str | None = None, **extra) -> TomError:
         column = text.find(f'"{key}"') + 1 if key else 0
-        return TomError(message, column=column or 1, source=source, line=line, text=text,
-                        hint=f"a frame looks like {FRAME_EXAMPLE}", **extra)
+        return TomError(
+            message,
+            column=column or 1,
+            source=source,
+            line=line,
+            text=text,
+            hint=f"a frame looks like {FRAME_EXAMPLE}",
+            **extra,
+        )
 
     t = record.get("t")
     if not is_seconds_or_metres(t):
-        raise fail("the frame has no time stamp" if t is None else "'t' must be a number of seconds",
-                   "t" if "t" in record else None, expected='"t": seconds')
+        raise fail(
+            "the frame has no time stamp" if t is None else "'t' must be a number of seconds",
+            "t" if "t" in record else None,
+            expected='"t": seconds',
+        )
     entities = record.get("entities")
     if not isinstance(entities, dict):
-        raise fail("the frame has no entities", "entities" if "entities" in record else None,
-                   expected='"entities": {name: position}')
+        raise fail(
+            "the frame has no entities",
+            "entities" if "entities" in record else None,
+            expected='"entities": {name: position}',
+        )
     agents: dict[str, dict[str, Point]] = {}
     things: dict[str, Point] = {}
     for name, value in entities.items():
         key = name_key(name)
         if not key or key in agents or key in things:
-            raise fail(f"{json.dumps(name)} {'names nothing' if not key else 'is named twice'}", name or None,
-                       expected="each entity once, by a non-empty name")
+            raise fail(
+                f"{json.dumps(name)} {'names nothing' if not key else 'is named twice'}",
+                name or None,
+                expected="each entity once, by a non-empty name",
+            )
         if isinstance(value, dict) and value:
             parts = {part: _point(v) for part, v in value.items()}
             if None in parts.values():
@@ -85,8 +101,11 @@ def frame_from(record: dict, text: str, source: str = "<stdin>", line: int | Non
         elif (point := _point(value)) is not None:
             things[key] = point
         else:
-            raise fail(f"the position of {name} must be [x, y, z] (or body parts for an agent)", name,
-                       expected='[x, y, z] or {"hand": [x, y, z]}')
+            raise fail(
+                f"the position of {name} must be [x, y, z] (or body parts for an agent)",
+                name,
+                expected='[x, y, z] or {"hand": [x, y, z]}',
+            )
     return Frame(float(t), agents, things, line)
 
 
@@ -130,8 +149,11 @@ class Triggers:
         """Check every trigger against one frame; the events it produces, in order."""
         if frame.t <= self._clock:
             what = "repeats" if frame.t == self._clock else "came after"
-            self.warn(Notice(f"frame at t={frame.t:.3f} {what} t={self._clock:.3f}: dropped",
-                             self.source, frame.line))
+            self.warn(
+                Notice(
+                    f"frame at t={frame.t:.3f} {what} t={self._clock:.3f}: dropped", self.source, frame.line
+                )
+            )
             return []
         self._clock = frame.t
         self.frames += 1
@@ -155,9 +177,14 @@ class Triggers:
         kind = next((k for k, names in kinds.items() if name in names), None)
         if kind is None and name not in self._unknown:
             self._unknown.add(name)
-            self.warn(Notice(f"'{name}' is neither declared a cube nor a box: no triggers for it",
-                             self.source, frame.line,
-                             hint='declare it: {"event": "entities", "objects": [...], "containers": [...]}'))
+            self.warn(
+                Notice(
+                    f"'{name}' is neither declared a cube nor a box: no triggers for it",
+                    self.source,
+                    frame.line,
+                    hint='declare it: {"event": "entities", "objects": [...], "containers": [...]}',
+                )
+            )
         self.tracked[name] = kind
         return self._event(frame, "appear", entity=name, **({"kind": kind} if kind else {}))
 
@@ -168,8 +195,15 @@ class Triggers:
         events = []
         holder = self.held.get(name)
         if holder is not None:
-            box = next((b for b in sorted(self.boxes) if b in self.position and
-                        _inside_box(self.position[name], self.position[b], self.geometry.opening)), None)
+            box = next(
+                (
+                    b
+                    for b in sorted(self.boxes)
+                    if b in self.position
+                    and _inside_box(self.position[name], self.position[b], self.geometry.opening)
+                ),
+                None,
+            )
             if box is not None:
                 del self.held[name]
                 events.append(self._event(frame, "put", agent=holder, object=name, container=box))
@@ -202,4 +236,3 @@ class Triggers:
 
     def _event(self, frame: Frame, event: str, **data: str) -> Event:
         return Event(frame.t, event, dict(data), self.source, frame.line)
-

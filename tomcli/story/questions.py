@@ -81,8 +81,11 @@ def _knows(story: Story, q: ast.Knows) -> Answer:
     believers = [story.resolve_agent(b) for b in q.believers]
     agent, obj = story.resolve_agent(q.agent), story.resolve_thing(q.obj)
     if not story.containers:
-        raise TomError("there is no container in the story yet", column=None,
-                       hint="put something somewhere first, e.g. 'Sally puts the marble in the basket.'")
+        raise TomError(
+            "there is no container in the story yet",
+            column=None,
+            hint="put something somewhere first, e.g. 'Sally puts the marble in the basket.'",
+        )
     parts = []
     for container in sorted(story.containers):
         atom = in_atom(obj, container)

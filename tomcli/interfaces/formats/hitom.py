@@ -55,8 +55,11 @@ def read_hitom(path: str) -> Iterator[Example]:
         )
     for index, row in enumerate(rows, start=1):
         if not isinstance(row, dict):
-            raise TomError(f"row {index} is not an object", source=path,
-                           hint=f"each row is an object with {', '.join(FIELDS)}")
+            raise TomError(
+                f"row {index} is not an object",
+                source=path,
+                hint=f"each row is an object with {', '.join(FIELDS)}",
+            )
         missing = [name for name in FIELDS if name not in row]
         if missing:
             raise TomError(

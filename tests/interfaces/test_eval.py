@@ -1,0 +1,248 @@
+"""`tom eval`: the format readers, scoring per question type, and the command's outputs.
+
+The stories here are written for the tests in the benchmarks' styles; the shared ToMi
+splits (never copied into the project) are read where they exist.
+"""
+
+from __future__ import annotations
+
+import itertools
+import json
+from pathlib import Path
+
+import pytest
+from typer.testing import CliRunner
+
+from tests.support.storytelling import SHARED
+from tomcli.errors import TomError
+from tomcli.interfaces.cli import app
+from tomcli.interfaces.evaluate import Evaluator, gold_expected, summary
+from tomcli.interfaces.formats import formats
+from tomcli.interfaces.formats.tomi import question_form
+
+STORY = """\
+1 Mia hates the red_pepper
+2 Theo entered the sun_room.
+3 Mia entered the sun_room.
+4 The plum is in the blue_crate.
+5 Mia exited the sun_room.
+6 Theo moved the plum to the green_tub.
+7 Where will Mia look for the plum?\tblue_crate\t1
+8 Where is the plum really?\tgreen_tub\t1
+1 Ava entered the garage.
+2 Ben entered the garage.
+3 The lime is in the red_box.
+4 Ben exited the garage.
+5 Ava moved the lime to the green_bin.
+6 Ava exited the garage.
+7 Ben entered the garage.
+8 Where does Ava think that Ben searches for the lime?\tgreen_bin\t1
+9 Where was the lime at the beginning?\tred_box\t1
+"""
+TRACE = "a,b,first_order_1_tom,false_belief\na,reality,true_belief\nx,second_order_0_no_tom,y\nmemory,t\n"
+TOMI = formats()["tomi"]
+runner = CliRunner()
+
+
+@pytest.fixture
+def tomi_file(tmp_path: Path) -> Path:
+    path = tmp_path / "stories.txt"
+    path.write_text(STORY)
+    (tmp_path / "stories.trace").write_text(TRACE)
+    return path
+
+
+# ---------------------------------------------------------------- readers
+
+
+def test_the_formats_are_registered_and_pluggable():
+    known = formats()
+    assert {"tomi", "jsonl"} <= set(known)
+    assert known["tomi"].open_containers and known["jsonl"].open_containers
+
+
+def test_tomi_lines_become_examples_with_types_from_the_trace(tomi_file):
+    examples = list(TOMI.read(str(tomi_file)))
+    assert [e.question_type for e in examples] == [
+        "first_order_1_tom",
+        "reality",
+        "second_order_0_no_tom",
+        "memory",
+    ]
+    first, second = examples[0], examples[1]
+    assert first.story[-1] == (6, "Theo moved the plum to the green_tub.")
+    assert second.story == first.story  # a later question sees the same story, not the question
+    assert examples[2].story[0] == (9, "Ava entered the garage.")
+    assert (first.gold, first.line, first.index) == ("blue_crate", 7, 1)
+
+
+def test_without_a_trace_the_type_comes_from_the_question(tmp_path):
+    path = tmp_path / "plain.txt"
+    path.write_text(STORY)
+    kinds = [e.question_type for e in TOMI.read(str(path))]
+    assert kinds == ["first_order", "reality", "second_order", "memory"]
+    assert question_form("Where does Jack really think the milk is?") == "first_order"
+
+
+def test_tom_babi_observer_ids_after_a_tab_are_dropped(tmp_path):
+    path = tmp_path / "babi.txt"
+    path.write_text(
+        "1 Jack entered the hallway.\t1\n2 The milk is in the box.\t1\n"
+        "3 Where will Jack look for the milk?\tbox\t1\n"
+    )
+    (example,) = TOMI.read(str(path))
+    assert example.story == ((1, "Jack entered the hallway."), (2, "The milk is in the box."))
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("Jack entered the hallway.\n", "a bAbI line starts with its number"),
+        ("1 Where is the milk?\n", "a question without its answer"),
+    ],
+)
+def test_unreadable_tomi_lines_are_placed_errors(tmp_path, text, message):
+    path = tmp_path / "bad.txt"
+    path.write_text(text)
+    with pytest.raises(TomError) as caught:
+        list(TOMI.read(str(path)))
+    assert caught.value.message == message and caught.value.line == 1
+
+
+def test_a_short_trace_is_refused(tmp_path):
+    path = tmp_path / "short.txt"
+    path.write_text(STORY)
+    (tmp_path / "short.trace").write_text("a,memory,b\n")
+    with pytest.raises(TomError) as caught:
+        list(TOMI.read(str(path)))
+    assert "only 1 lines" in caught.value.message and caught.value.line == 8
+
+
+def test_jsonl_records(tmp_path):
+    path = tmp_path / "qa.jsonl"
+    records = [
+        {
+            "story": "Ava entered the garage. The lime is in the red_box.",
+            "question": "Where is the lime?",
+            "answer": "red_box",
+            "question_type": "reality",
+        },
+        {
+            "story": ["Ava entered the garage.", "Ben entered the garage."],
+            "question": "Does Ava see Ben?",
+            "answer": True,
+        },
+    ]
+    path.write_text("\n".join(json.dumps(r) for r in records) + "\n")
+    first, second = formats()["jsonl"].read(str(path))
+    assert first.story == ((1, "Ava entered the garage. The lime is in the red_box."),)
+    assert (second.gold, second.question_type, len(second.story)) == ("yes", "question", 2)
+    evaluator = Evaluator(open_containers=True)
+    assert evaluator.outcome(first).passed and evaluator.outcome(second).passed
+
+
+@pytest.mark.parametrize(
+    ("text", "message"), [("{nope\n", "not JSON"), ('{"story": "x"}\n', "without question")]
+)
+def test_bad_jsonl_is_a_placed_error(tmp_path, text, message):
+    path = tmp_path / "bad.jsonl"
+    path.write_text(text)
+    with pytest.raises(TomError) as caught:
+        list(formats()["jsonl"].read(str(path)))
+    assert message in caught.value.message and caught.value.line == 1
+
+
+# ---------------------------------------------------------------- scoring
+
+
+def test_gold_labels_read_as_expectations():
+    assert gold_expected("green_bin") == (("green_bin",),)
+    assert gold_expected("Yes") is True and gold_expected("no") is False
+    assert gold_expected("nowhere") == ()
+    assert gold_expected("box 1, box 2") == (("box 1",), ("box 2",))
+
+
+def test_outcomes_and_the_summary(tomi_file):
+    evaluator = Evaluator(open_containers=True)
+    outcomes = [evaluator.outcome(e) for e in TOMI.read(str(tomi_file))]
+    # Ava left before Ben came back: she cannot know he saw the lime move (the gold says she does).
+    assert [o.passed for o in outcomes] == [True, True, False, True]
+    assert outcomes[2].answer == ("red_box",)
+    lines = summary(outcomes)
+    assert lines[0].split() == ["question", "type", "passed", "total", "accuracy"]
+    assert lines[-2].split() == ["total", "3", "4", "75.0%"]
+    assert lines[-1] == "3 passed, 1 failed"
+
+
+def test_a_story_that_cannot_be_read_fails_its_questions_with_the_reason(tmp_path):
+    path = tmp_path / "wrong.txt"
+    path.write_text("1 Ava moved the lime to the box.\n2 Where is the lime really?\tbox\t1\n")
+    (outcome,) = [Evaluator(True).outcome(e) for e in TOMI.read(str(path))]
+    assert not outcome.passed and "wrong.txt:1:1: error: Ava is not in the room" in outcome.error
+
+
+# ---------------------------------------------------------------- the command
+
+
+def test_eval_prints_accuracy_per_type_and_the_closing_line(tomi_file):
+    result = runner.invoke(app, ["eval", "tomi", str(tomi_file)])
+    lines = result.output.splitlines()
+    assert result.exit_code == 1  # one disagreement
+    assert any(line.split() == ["second_order_0_no_tom", "0", "1", "0.0%"] for line in lines)
+    assert lines[-1] == "3 passed, 1 failed"
+
+
+def test_eval_json_and_disagreements(tomi_file, tmp_path):
+    report = tmp_path / "disagreements.txt"
+    result = runner.invoke(app, ["eval", "tomi", str(tomi_file), "--json", "--disagreements", str(report)])
+    records = [json.loads(line) for line in result.stdout.splitlines() if line.startswith("{")]
+    assert len(records) == 4
+    assert records[2] == {
+        "file": str(tomi_file),
+        "line": 16,
+        "index": 3,
+        "type": "second_order_0_no_tom",
+        "question": "Where does Ava think that Ben searches for the lime?",
+        "gold": "green_bin",
+        "answer": ["red_box"],
+        "say": "Ava believes Ben will look for the lime in the red_box.",
+        "passed": False,
+    }
+    written = report.read_text()
+    assert written.startswith(
+        f"# {tomi_file}:16  question 3  second_order_0_no_tom\nAva entered the garage.\n"
+    )
+    assert (
+        "Where does Ava think that Ben searches for the lime? => green_bin   # tom: Ava believes" in written
+    )
+    assert "Mia" not in written  # only the disagreeing story
+
+
+def test_closed_containers_change_the_answers(tomi_file):
+    result = runner.invoke(app, ["eval", "tomi", str(tomi_file), "--containers", "closed"])
+    assert result.output.splitlines()[-1] == "3 passed, 1 failed"
+
+
+def test_an_unknown_format_is_a_usage_error(tomi_file):
+    result = runner.invoke(app, ["eval", "babi", str(tomi_file)])
+    assert result.exit_code == 2 and "unknown format 'babi'" in result.output
+
+
+# ---------------------------------------------------------------- the shared ToMi splits
+
+TOMI_DATA = SHARED / "data" / "tomi" / "fb_all_val.txt"
+
+
+@pytest.mark.skipif(not TOMI_DATA.is_file(), reason="the ToMi splits are not in ../shared/data/tomi")
+def test_tomi_agrees_with_every_sound_label():
+    """All types but second_order_*_no_tom agree fully; those disagree only where the gold
+    gives the true location although one of the two agents was away when it was moved there."""
+    evaluator = Evaluator(open_containers=True)
+    for example in itertools.islice(TOMI.read(str(TOMI_DATA)), 1800):
+        outcome = evaluator.outcome(example)
+        if outcome.passed:
+            continue
+        assert example.question_type in ("second_order_0_no_tom", "second_order_1_no_tom"), example
+        obj = example.question.rsplit("the ", 1)[1].rstrip("?")
+        (reality,) = evaluator._session(example).feed(f"Where is the {obj} really?")
+        assert reality.answer.value == (example.gold,)

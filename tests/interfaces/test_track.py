@@ -1,0 +1,125 @@
+"""`tom track` end to end: recordings checked, answers to sinks, warnings counted, never a traceback."""
+
+from __future__ import annotations
+
+import json
+import random
+import subprocess
+import sys
+import time
+
+from tests.support.storytelling import SCENARIOS
+
+
+def tom(*args: str, stdin: bytes | None = None) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, "-m", "tomcli", "track", *args], input=stdin, capture_output=True, timeout=120
+    )
+
+
+def test_the_event_recordings_pass_their_checks():
+    result = tom(str(SCENARIOS / "sally_anne.events.jsonl"), "--check")
+    out, err = result.stdout.decode(), result.stderr.decode()
+    assert result.returncode == 0, out + err
+    assert out.endswith("12 passed, 0 failed\n")
+    assert "Where does Sally believe the red cube is?\n  Sally believes the red cube is in box 1.\n" in out
+    assert "Sally reaches for box 1\n  If you are looking for the red cube, it is now in box 2.\n" in out
+    assert err.count(": warning: ") == 8
+    assert err.rstrip().endswith("sally_anne.events.jsonl: 23 events, 8 warnings")
+    second = tom(str(SCENARIOS / "second_order.events.jsonl"), "--check", "--quiet")
+    assert second.returncode == 0 and second.stdout.decode().endswith("10 passed, 0 failed\n")
+    assert second.stderr.decode().count("\n") == 1 and b"5 warnings" in second.stderr
+
+
+def test_frames_go_through_the_triggers_to_a_jsonl_sink():
+    result = tom("--frames", str(SCENARIOS / "second_order.frames.jsonl"), "--say", "jsonl")
+    assert result.returncode == 0, result.stderr
+    records = [json.loads(line) for line in result.stdout.decode().splitlines()]
+    assert all(r["passed"] for r in records) and len(records) == 7
+    by_question = {r["question"]: r for r in records}
+    assert by_question["Where does A believe that B believes the red cube is?"]["answer"] == ["box 1"]
+    assert by_question["B_A B_B In(red cube, x)"]["formula"] == "B_A B_B In(red cube, x)"
+    assert b"frames, 36 events, 2 warnings" in result.stderr
+
+
+def test_standard_input_is_the_default_stream():
+    events = (SCENARIOS / "sally_anne.events.jsonl").read_bytes()
+    assert tom(stdin=events).stdout == tom("-", stdin=events).stdout != b""
+    frames = (SCENARIOS / "sally_anne.frames.jsonl").read_bytes()
+    assert b"6 passed, 0 failed" in tom("--frames", "-", "--check", stdin=frames).stdout
+
+
+def test_a_failed_expectation_fails_the_check():
+    stream = (
+        b'{"t": 0, "event": "appear", "entity": "sally"}\n'
+        b'{"t": 1, "event": "ask", "text": "Does Sally see Sally?", "expect": false}\n'
+    )
+    result = tom("--check", stdin=stream)
+    assert result.returncode == 1
+    assert (
+        'FAIL <stdin>:2: ask("Does Sally see Sally?") at t=1.00\n  expected: no\n  got:      Yes.'
+        in result.stdout.decode()
+    )
+    assert result.stdout.decode().endswith("0 passed, 1 failed\n")
+
+
+def test_a_stream_of_garbage_never_stops_the_tracker():
+    rng = random.Random(5)
+    good = (SCENARIOS / "sally_anne.events.jsonl").read_bytes().splitlines()
+    noise = [
+        bytes(rng.randrange(256) for _ in range(rng.randrange(1, 40))).replace(b"\n", b"") for _ in range(40)
+    ]
+    deep = b'{"t": 3, "event": "ask", "text": "' + b"Does A believe " * 3000 + b'"}'
+    noise += [
+        b'{"t": 1e999, "event": "put"}',
+        deep,
+        b'{"t": 3, "event": "entities", "agents": [1]}',
+        b"[]",
+        b"null",
+        b'{"event": {"x": 1}}',
+    ]
+    lines = good + noise
+    rng.shuffle(lines)
+    result = tom("--check", stdin=b"\n".join(lines))
+    err = result.stderr.decode()
+    assert b"Traceback" not in result.stderr + result.stdout
+    assert "warnings" in err.splitlines()[-1] and err.count(": warning: ") > 40
+
+
+def test_usage_and_file_errors():
+    missing = tom("no/such.jsonl")
+    assert missing.returncode == 1 and b"cannot open 'no/such.jsonl': no such file" in missing.stderr
+    both = tom("a.jsonl", "--frames", "b.jsonl")
+    assert both.returncode == 2 and b"give either an event stream or --frames" in both.stderr
+    box = tom("--frames", "-", "--opening", "wide", stdin=b"")
+    assert box.returncode == 2 and b"three sizes in metres" in box.stderr
+    for result in (missing, both, box):
+        assert b"Traceback" not in result.stderr
+
+
+def test_the_geometry_options_reach_the_triggers():
+    """With a bounding sphere too small for any hand, nobody picks anything up: no answers pass."""
+    result = tom("--frames", str(SCENARIOS / "sally_anne.frames.jsonl"), "--radius", "0.001", "--check")
+    assert result.returncode == 1
+    assert b"skipped" not in result.stderr  # nothing went wrong: the cube was simply never touched
+
+
+def test_a_live_stream_is_answered_while_it_is_still_open():
+    with subprocess.Popen(
+        [sys.executable, "-m", "tomcli", "track"],
+        stdin=subprocess.PIPE,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+    ) as live:
+        assert live.stdin is not None and live.stdout is not None
+        live.stdin.write(
+            b'{"t": 5, "event": "appear", "entity": "sally"}\n'
+            b'{"t": 5.1, "event": "ask", "text": "Does Sally see Sally?"}\n'
+        )
+        live.stdin.flush()
+        started = time.monotonic()
+        assert live.stdout.readline() == b"Does Sally see Sally?\n"
+        assert live.stdout.readline() == b"  Yes.\n"
+        assert time.monotonic() - started < 10
+        live.stdin.close()
+        assert live.wait(timeout=30) == 0

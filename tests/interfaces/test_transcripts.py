@@ -1,0 +1,146 @@
+"""Recogniser text into the story language, and the three transcript formats."""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.support.storytelling import SCENARIOS
+from tomcli.interfaces.transcripts import normalise, utterances
+from tomcli.language import ast
+from tomcli.language.parser import parse_line
+from tomcli.story.session import Session
+
+AGENTS = ["Sally", "Anne"]
+
+
+@pytest.mark.parametrize(
+    ("heard", "agents", "text"),
+    [
+        # numbers as words, split words, fillers
+        ("um sally puts the red cube in to box one", AGENTS, "Sally puts the red cube into box 1"),
+        ("anne moves the cube uh to box twenty two", AGENTS, "Anne moves the cube to box 22"),
+        ("okay so sally reaches for box1", AGENTS, "Sally reaches for box 1"),
+        # a wake word, whisper's capitals and punctuation, bracketed noise
+        ("Robot, where does Sally think the red cube is?", AGENTS, "Where does Sally think the red cube is?"),
+        ("hey pepper [BLANK_AUDIO] where's the red cube", AGENTS, "Where is the red cube"),
+        # missing and indefinite articles
+        ("where is red cube", AGENTS, "Where is red cube"),
+        ("sally puts a marble in an basket", AGENTS, "Sally puts the marble in the basket"),
+        # agent names: known ones, and new ones from where they stand
+        ("sally and anne are in the room", [], "Sally and Anne are in the room"),
+        ("a b and c are in the room", [], "A, B and C are in the room"),
+        ("bob enters the room", AGENTS, "Bob enters the room"),
+        ("does sally see anne", AGENTS, "Does Sally see Anne"),
+        (
+            "where does anne think that sally believes the cube is",
+            AGENTS,
+            "Where does Anne think that Sally believes the cube is",
+        ),
+        ("what does sally believe is in box one", AGENTS, "What does Sally believe is in box 1"),
+        ("where does a believe the red cube is", ["A", "B"], "Where does A believe the red cube is"),
+        ("a puts a red cube in box two", ["A", "B"], "A puts the red cube in box 2"),
+        # speech for the announcements
+        (
+            "sally says i have come to pick up the red cube",
+            AGENTS,
+            "Sally: I have come to pick up the red cube",
+        ),
+        ("i'm looking for the red cube", AGENTS, "I'm looking for the red cube"),
+        ("uh um", AGENTS, ""),
+    ],
+)
+def test_normalise(heard, agents, text):
+    assert normalise(heard, agents) == text
+
+
+@pytest.mark.parametrize(
+    "heard",
+    [
+        "um sally and anne are in the room",
+        "sally puts the red cube in to box one",
+        "robot where will sally look for the red cube",
+        "who believes that the red cube is in box two",
+        "is the red cube in box one",
+        "okay sally leaves the room. anne moves the red cube to box two.",
+    ],
+)
+def test_normalised_text_parses(heard):
+    assert parse_line(normalise(heard, AGENTS))
+
+
+def test_plain_text_lines_skip_blanks():
+    assert list(utterances(["where is it\n", "\n", "  sally enters \n"], "text", print)) == [
+        (1, "where is it"),
+        (3, "sally enters"),
+    ]
+
+
+def test_json_lines_skip_partial_results_and_report_bad_lines():
+    lines = [
+        '{"partial": "where"}\n',
+        '{"text": "where is the cube"}\n',
+        "not json\n",
+        '{"text": "", "final": true}\n',
+        '{"text": "x", "final": false}\n',
+        '{"text": "sally leaves"}\n',
+    ]
+    warnings: list[str] = []
+    assert list(utterances(lines, "jsonl", warnings.append)) == [
+        (2, "where is the cube"),
+        (6, "sally leaves"),
+    ]
+    assert warnings == ["line 3: not a JSON object (Expecting value); skipped"]
+
+
+def test_vosk_objects_span_lines():
+    lines = [
+        "{\n",
+        '  "partial" : "where is"\n',
+        "}\n",
+        "{\n",
+        '  "result" : [{"conf": 1.0, "word": "where"}],\n',
+        '  "text" : "where is the red cube"\n',
+        '}{"text": "sally leaves"}\n',
+        "{\n",
+        '  "text" : ""\n',
+        "}\n",
+    ]
+    assert list(utterances(lines, "vosk", print)) == [(4, "where is the red cube"), (7, "sally leaves")]
+
+
+def test_vosk_reports_garbage_and_a_truncated_object():
+    warnings: list[str] = []
+    assert list(utterances(["garbage\n", '{"text": "sally\n'], "vosk", warnings.append)) == []
+    assert warnings[0].startswith("line 1: not Vosk JSON")
+    assert warnings[1] == "line 2: the input ends inside a JSON object; skipped"
+
+
+def spoken(line: str) -> str:
+    """A story line as a recogniser would hear it: lower case, no punctuation, numbers as words."""
+    words = {"1": "one", "2": "two", "3": "three"}
+    return " ".join(words.get(w, w) for w in line.lower().replace(",", " ").rstrip(".?").split())
+
+
+@pytest.mark.parametrize("scenario", ["sally_anne.tom", "second_order.tom"])
+def test_every_english_line_of_the_papers_tasks_survives_being_heard(scenario):
+    session = Session(scenario)
+    checked = 0
+    for number, line in enumerate((SCENARIOS / scenario).read_text().splitlines(), start=1):
+        text = line.split("#")[0].split("=>")[0].strip()
+        items = parse_line(text)
+        if items and not any(isinstance(i, ast.Asked) and isinstance(i.question, ast.Formal) for i in items):
+            assert parse_line(normalise(spoken(text), session.story.agents)) == items, text
+            checked += 1
+        session.feed(line, number)
+    assert checked > 20
+
+
+def test_json_lines_that_are_not_text_records_are_reported():
+    warnings: list[str] = []
+    assert list(utterances(['{"text": 5}\n', "[1]\n", '{"text": "hi"}\n'], "jsonl", warnings.append)) == [
+        (3, "hi")
+    ]
+    assert warnings == [
+        "line 1: expected an object with a string 'text'; skipped",
+        "line 2: expected an object with a string 'text'; skipped",
+    ]

@@ -1,0 +1,284 @@
+"""Events become the core's story statements (Section 5.1) and give the core's answers."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from tests.support.storytelling import SCENARIOS, tell
+from tomcli.language import ast
+from tomcli.language.parser import parse_line
+from tomcli.perception.bridge import Bridge, agent_display, expectation_text
+from tomcli.perception.events import Event
+from tomcli.story.session import Reply
+
+DECLARATION = {
+    "event": "entities",
+    "agents": ["sally", "anne"],
+    "objects": ["red cube"],
+    "containers": ["box 1", "box 2"],
+}
+
+
+class Robot:
+    """A bridge fed events as dictionaries, keeping what it said and warned."""
+
+    def __init__(self, *records: dict) -> None:
+        self.replies: list[Reply] = []
+        self.warnings: list[str] = []
+        self.bridge = Bridge(lambda n: self.warnings.append(n.message), self.replies.append)
+        self.tell(*records)
+
+    def tell(self, *records: dict) -> Robot:
+        for number, record in enumerate(records, start=1):
+            data = {k: v for k, v in record.items() if k not in ("t", "event")}
+            self.bridge.handle(Event(record.get("t", number), record["event"], data, "s", number))
+        return self
+
+    def ask(self, question: str):
+        self.replies.clear()
+        self.tell({"event": "ask", "text": question})
+        assert len(self.replies) == 1, self.warnings
+        return self.replies[0].answer.value
+
+    @property
+    def said(self) -> list[str]:
+        return [r.answer.say for r in self.replies]
+
+
+def appear(who: str, **more) -> dict:
+    return {"event": "appear", "entity": who, **more}
+
+
+def disappear(who: str) -> dict:
+    return {"event": "disappear", "entity": who}
+
+
+def pickup(who: str, obj: str = "red cube") -> dict:
+    return {"event": "pickup", "agent": who, "object": obj}
+
+
+def put(who: str, container: str, obj: str = "red cube") -> dict:
+    return {"event": "put", "agent": who, "object": obj, "container": container}
+
+
+SALLY_ANNE = [
+    DECLARATION,
+    appear("sally"),
+    appear("anne"),
+    pickup("sally"),
+    put("sally", "box 1"),
+    disappear("sally"),
+    pickup("anne"),
+    put("anne", "box 2"),
+]
+
+
+def test_events_are_the_cores_statements():
+    robot = Robot(*SALLY_ANNE)
+    name = ast.Name
+    assert robot.bridge.told == [
+        ast.Enter(name("Sally"), None),
+        ast.Enter(name("Anne"), None),
+        ast.Remove(name("Sally"), name("red cube"), None),
+        ast.Put(name("Sally"), name("red cube"), name("box 1")),
+        ast.Leave(name("Sally"), None),
+        ast.Remove(name("Anne"), name("red cube"), None),
+        ast.Put(name("Anne"), name("red cube"), name("box 2")),
+    ]
+    assert robot.warnings == []
+    assert robot.ask("Where does Sally believe the red cube is?") == ("box 1",)
+    assert robot.ask("Where does Anne think that Sally believes the red cube is?") == ("box 1",)
+    assert robot.ask("Does Sally see Anne?") is False
+
+
+def test_the_second_order_stream_answers_every_question_of_the_typed_story():
+    """From an empty room (footnote 3) to the paper's s0 and on: the same answers as the .tom file."""
+    robot = Robot(
+        {"event": "entities", "agents": ["a", "b", "c"]},
+        appear("a"),
+        appear("b"),
+        appear("c"),
+        pickup("c"),
+        put("c", "box 1"),
+        disappear("a"),
+        pickup("b"),
+        put("b", "box 2"),
+        disappear("b"),
+        pickup("c"),
+        put("c", "box 1"),
+        appear("a"),
+        pickup("a"),
+        put("a", "box 2"),
+        disappear("a"),
+    )
+    typed = tell((SCENARIOS / "second_order.tom").read_text())
+    lines = (SCENARIOS / "second_order.tom").read_text().splitlines()
+    questions = [line.split("=>")[0].strip() for line in lines if "=>" in line]
+    assert len(questions) > 15
+    for question in questions:
+        (reply,) = typed.feed(question)
+        assert robot.ask(question) == reply.answer.value, question
+    assert robot.ask("B_A B_B In(red cube, x)") == ("box 1",)
+
+
+def test_agents_are_capitalised_and_found_however_spelled():
+    assert agent_display("sally") == "Sally" and agent_display("the_robot") == "Robot"
+    robot = Robot(appear("SALLY", kind="agent"), pickup("Sally"))
+    assert robot.bridge.story.present == {"Sally"} and robot.warnings == []
+
+
+def test_an_untracked_agent_or_an_unknown_container_is_reported_and_skipped():
+    robot = Robot(*SALLY_ANNE, put("sally", "box 2"), put("anne", "box 9"), pickup("bob"))
+    assert robot.warnings == [
+        "put(sally, red cube, box 2) at t=9.00 skipped: Sally puts but is not tracked",
+        "put(anne, red cube, box 9) at t=10.00 skipped: unknown container 'box 9'",
+        "pickup(bob, red cube) at t=11.00 skipped: unknown agent 'bob'",
+    ]
+    assert robot.ask("Where is the red cube?") == ("box 2",)
+
+
+def test_refusals_of_the_story_become_warnings():
+    robot = Robot(*SALLY_ANNE, put("anne", "box 1"), appear("anne"), disappear("sally"))
+    assert robot.warnings == [
+        "put(anne, red cube, box 1) at t=9.00 skipped: the red cube is already in box 2",
+        "appear(anne) at t=10.00: Anne is already tracked; ignored",
+        "disappear(sally) at t=11.00: Sally was not tracked; ignored",
+    ]
+
+
+def test_a_repeated_pickup_by_the_holder_is_ignored():
+    robot = Robot(*SALLY_ANNE[:4], pickup("sally"))
+    assert robot.warnings == ["pickup(sally, red cube) at t=5.00: Sally already holds the red cube; ignored"]
+    assert len(robot.bridge.told) == 3
+
+
+def test_kinds_come_from_first_use_and_clash_later():
+    robot = Robot(appear("sally", kind="agent"), pickup("sally", "box 1"), put("sally", "box 1"))
+    assert robot.warnings == [
+        "put(sally, red cube, box 1) at t=3.00 skipped: 'box 1' is an object, not a container"
+    ]
+    robot = Robot(
+        {"event": "entities", "agents": ["sally"], "objects": ["cube"], "containers": ["box"]},
+        appear("ghost"),
+    )
+    assert robot.warnings == ["appear(ghost) at t=2.00: 'ghost' is not declared; ignored"]
+
+
+def test_things_seen_change_no_beliefs():
+    robot = Robot(
+        {"event": "entities", "agents": ["sally"]}, appear("box 1"), appear("sally"), disappear("box 1")
+    )
+    assert robot.bridge.told == [ast.Enter(ast.Name("Sally"), None)] and robot.warnings == []
+
+
+def test_an_undeclared_entity_appearing_is_taken_for_a_person():
+    robot = Robot(
+        appear("sally"),
+        appear("anne"),
+        pickup("sally"),
+        put("sally", "box 1"),
+        disappear("sally"),
+        pickup("anne"),
+        put("anne", "box 2"),
+    )
+    assert robot.warnings == []
+    assert robot.ask("Where does Anne believe that Sally believes the red cube is?") == ("box 1",)
+    assert robot.ask("Does Anne see Sally?") is False
+
+
+def test_a_thing_taken_for_a_person_is_retold_out_of_the_story():
+    robot = Robot(
+        appear("sally"),
+        appear("blue cube"),
+        disappear("blue cube"),
+        appear("anne"),
+        pickup("sally", "blue cube"),
+        put("sally", "box 1", "blue cube"),
+    )
+    assert robot.warnings == [
+        "'blue cube' was taken for a person when it appeared: the story was retold without it"
+    ]
+    assert robot.bridge.told[:2] == [ast.Enter(ast.Name("Sally"), None), ast.Enter(ast.Name("Anne"), None)]
+    assert list(robot.bridge.story.agents) == ["Sally", "Anne"]
+    assert robot.ask("Who believes the blue cube is in box 1?") == ("Anne", "Sally")
+
+
+def test_questions_are_answered_and_expectations_checked():
+    robot = Robot(*SALLY_ANNE)
+    robot.tell(
+        {"event": "ask", "text": "Where is the red cube?", "expect": "box 2"},
+        {"event": "ask", "text": "Where does Sally believe the red cube is", "expect": ["box 2"]},
+        {"event": "ask", "text": "Is the red cube in box 1?", "expect": False},
+    )
+    robot.tell({"event": "ask", "text": "Where does Bob believe the red cube is?", "expect": "box 1"})
+    assert [c.passed for c in robot.bridge.checks] == [True, False, True, False]
+    assert robot.bridge.checks[-1].got == "no answer: no agent called 'Bob' in the story"
+    failed = robot.bridge.checks[1]
+    assert (failed.expected, failed.got) == ("box 2", "Sally believes the red cube is in box 1.")
+    assert [r.passed for r in robot.replies[-3:]] == [True, False, True]
+
+
+def test_bad_questions_are_warnings_with_a_caret():
+    robot = Robot(*SALLY_ANNE)
+    notices = []
+    robot.bridge.warn = notices.append
+    before = len(robot.replies)
+    robot.tell(
+        {"event": "ask", "text": "Where does Bob believe the red cube is?"},
+        {"event": "ask", "text": "Where does Sally believe?"},
+        {"event": "ask", "text": "Sally enters."},
+    )
+    assert [n.message for n in notices] == [
+        "no agent called 'Bob' in the story",
+        "unexpected word '?'",
+        "an ask event should hold one asked",
+    ]
+    assert notices[0].render().startswith("s:1:") and "Where does Bob" in notices[0].render()
+    assert "s:2:25: warning: unexpected word '?'" in notices[1].render() and "^" in notices[1].render()
+    assert len(robot.replies) == before
+
+
+def test_intents_and_reaching_are_announced_only_for_false_beliefs():
+    robot = Robot(*SALLY_ANNE, appear("sally"))
+    robot.replies.clear()
+    robot.tell(
+        {
+            "event": "say",
+            "speaker": "sally",
+            "text": "I have come to pick up the red cube",
+            "expect": "The red cube is in box 2.",
+        },
+        {"event": "reach", "agent": "sally", "container": "box 1"},
+        {"event": "reach", "agent": "anne", "container": "box 2", "expect": ""},
+        {"event": "say", "speaker": "anne", "text": "I want to get the red cube"},
+        {"event": "say", "speaker": "anne", "text": "Where is the red cube?"},
+    )
+    assert robot.said == [
+        "The red cube is in box 2.",
+        "If you are looking for the red cube, it is now in box 2.",
+        "The red cube is in box 2.",
+    ]
+    assert [r.question for r in robot.replies] == [
+        "Sally: I have come to pick up the red cube",
+        "Sally reaches for box 1",
+        "Where is the red cube?",
+    ]
+    assert [c.passed for c in robot.bridge.checks] == [True, True]
+    assert robot.warnings == []
+
+
+def test_an_untracked_agent_reaching_is_reported():
+    robot = Robot(*SALLY_ANNE, {"event": "reach", "agent": "sally", "container": "box 1"})
+    assert robot.warnings == ["reach(sally, box 1) at t=9.00 skipped: Sally reaches but is not tracked"]
+
+
+@pytest.mark.parametrize(
+    ("expect", "text"),
+    [(True, "yes"), (False, "no"), (["box 1", "box 2"], "box 1, box 2"), ([], "nowhere"), ("box 1", "box 1")],
+)
+def test_expect_fields_read_as_the_story_languages_expectations(expect, text):
+    assert expectation_text(json.loads(json.dumps(expect))) == text
+    (asked,) = parse_line(f"Where is the cube? => {text}")
+    assert asked.expected is not None

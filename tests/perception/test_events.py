@@ -1,0 +1,210 @@
+"""Event streams: each line checked with a placed error, and the cleaner's repairs of noise."""
+
+from __future__ import annotations
+
+import os
+import sys
+import types
+
+import pytest
+
+from tomcli.errors import TomError
+from tomcli.perception.events import Event, EventCleaner, Notice, event_from, json_record, stream_lines
+
+
+def parse(text: str) -> Event:
+    return event_from(json_record(text, "s.jsonl", 3), text, "s.jsonl", 3)  # type: ignore[arg-type]
+
+
+def refusal(text: str) -> TomError:
+    with pytest.raises(TomError) as caught:
+        parse(text)
+    return caught.value
+
+
+def test_an_event_line_becomes_an_event():
+    event = parse(
+        '{"t": 2.5, "event": "put", "agent": " sally ", "object": "red cube", "container": "box 1",'
+        ' "confidence": 0.9}'
+    )
+    assert (event.t, event.kind, event.line) == (2.5, "put", 3)
+    assert event.data == {"agent": "sally", "object": "red cube", "container": "box 1"}
+    assert event.describe() == "put(sally, red cube, box 1) at t=2.50"
+
+
+def test_questions_declarations_and_kinds():
+    assert parse('{"t": 1, "event": "ask", "text": "Where is it?", "expect": ["box 1"]}').data == {
+        "text": "Where is it?",
+        "expect": ["box 1"],
+    }
+    declared = parse('{"event": "entities", "agents": ["sally"], "containers": ["box 1"]}')
+    assert declared.t == 0.0 and declared.data == {"agents": ["sally"], "containers": ["box 1"]}
+    seen = parse('{"t": 1, "event": "appear", "entity": "box 1", "kind": "container"}')
+    assert seen.data["kind"] == "container"
+
+
+@pytest.mark.parametrize(
+    ("text", "message", "column"),
+    [
+        ('{"t": 1, "event": "appear", "entity": "sally"', "not JSON", 46),
+        ("[1, 2]", "one JSON object", 1),
+        ('{"t": 1, "entity": "sally"}', "names no event", 1),
+        ('{"t": 1, "event": "appear"}', "needs 'entity'", 10),
+        (
+            '{"t": 1, "event": "put", "agent": "sally", "object": "cube", "container": ""}',
+            "needs 'container'",
+            62,
+        ),
+        ('{"event": "appear", "entity": "sally"}', "no time stamp", 2),
+        ('{"t": true, "event": "appear", "entity": "sally"}', "'t' must be a number", 2),
+        ('{"t": 1, "event": "appear", "entity": "sally", "kind": "robot"}', "unknown kind", 48),
+        ('{"t": 1, "event": "ask", "text": "Where?", "expect": 3}', "'expect' must be", 44),
+        ('{"event": "entities"}', "declares nothing", 2),
+        ('{"event": "entities", "agents": "sally"}', "must be a list", 23),
+    ],
+)
+def test_bad_lines_are_refused_with_their_column(text, message, column):
+    error = refusal(text)
+    assert message in error.message
+    assert (error.source, error.line, error.column) == ("s.jsonl", 3, column)
+    assert "s.jsonl:3:" in error.render() and "^" in error.render()
+
+
+def test_an_unknown_event_suggests_the_closest():
+    error = refusal('{"t": 1, "event": "pickpu", "agent": "sally"}')
+    assert error.message == "unknown event 'pickpu'" and error.hint == "did you mean 'pickup'?"
+    assert "'appear'" in error.expected
+
+
+def test_a_warning_renders_like_an_error_but_says_warning():
+    rendered = Notice("x", error=refusal('{"t": 1}')).render()
+    assert rendered.startswith("s.jsonl:3:1: warning: the line names no event")
+    assert "error" not in rendered.split("\n")[0]
+    assert Notice("lost", "s.jsonl", 7, "a hint").render() == "s.jsonl:7: warning: lost\n  hint: a hint"
+
+
+def test_lines_arrive_one_by_one_and_a_bad_byte_spoils_only_its_line(tmp_path):
+    path = tmp_path / "s.jsonl"
+    path.write_bytes(b'{"a": 1}\n\xff\xfe\n{"b": \x00}\n\n{"c": 3}\r\n')
+    lines = list(stream_lines(str(path)))
+    assert [n for n, _ in lines] == [1, 2, 3, 4, 5]
+    assert lines[0][1] == '{"a": 1}' and lines[4][1] == '{"c": 3}' and lines[3][1] == ""
+    assert isinstance(lines[1][1], TomError) and "UTF-8" in lines[1][1].message
+    assert isinstance(lines[2][1], TomError) and lines[2][1].column == 7
+    assert json_record("   ", "s", 1) is None
+
+
+def test_a_missing_file_is_an_error():
+    with pytest.raises(TomError, match="no such file"):
+        list(stream_lines("/nonexistent/stream.jsonl"))
+
+
+# ---------------------------------------------------------------- the cleaner
+
+
+TYPICAL = {
+    "appear": {"entity": "sally"},
+    "disappear": {"entity": "sally"},
+    "pickup": {"agent": "sally", "object": "cube"},
+    "put": {"agent": "sally", "object": "cube", "container": "box"},
+}
+
+
+def event(t: float, kind: str = "appear", **data: str) -> Event:
+    return Event(t, kind, data or TYPICAL[kind], "s", int(t * 10))
+
+
+class Stream:
+    """A cleaner fed by hand, collecting what it releases and what it warns about."""
+
+    def __init__(self, window: float = 0.3, debounce: float = 0.5) -> None:
+        self.warnings: list[str] = []
+        self.cleaner = EventCleaner(lambda n: self.warnings.append(n.message), window, debounce)
+        self.out: list[Event] = []
+
+    def push(self, *events: Event) -> Stream:
+        for e in events:
+            self.out += self.cleaner.push(e)
+        return self
+
+    def finish(self) -> list[tuple[float, str]]:
+        self.out += self.cleaner.finish()
+        return [(e.t, e.kind) for e in self.out]
+
+
+def test_events_wait_for_the_window_then_come_in_time_order():
+    stream = Stream().push(event(1.0), event(1.2, "pickup"))
+    assert stream.out == []
+    stream.push(event(1.35, "put"))
+    assert [e.t for e in stream.out] == [1.0]
+    assert stream.finish() == [(1.0, "appear"), (1.2, "pickup"), (1.35, "put")]
+    assert stream.warnings == []
+
+
+def test_a_repeated_event_is_dropped():
+    stream = Stream().push(event(1.0), event(1.0), event(1.0, "pickup"))
+    assert stream.finish() == [(1.0, "appear"), (1.0, "pickup")]
+    assert stream.warnings == ["appear(sally) at t=1.00 was sent twice: the repeat is dropped"]
+
+
+def test_events_out_of_order_within_the_window_are_put_back():
+    stream = Stream().push(event(2.0, "put"), event(1.9, "pickup"))
+    assert stream.finish() == [(1.9, "pickup"), (2.0, "put")]
+    assert stream.warnings == ["pickup(sally, cube) at t=1.90 came after t=2.00: put back in order"]
+
+
+def test_an_event_later_than_the_window_is_applied_when_it_comes_and_reported():
+    stream = Stream().push(event(1.0), event(2.0, "pickup"), event(0.5, "put"))
+    assert stream.finish() == [(1.0, "appear"), (0.5, "put"), (2.0, "pickup")]
+    assert stream.warnings[0].startswith(
+        "put(sally, cube, box) at t=0.50 came 1.50 s late, after events "
+        "up to t=1.00 were handled: applied now, out of order"
+    )
+
+
+def test_flicker_within_the_debounce_is_neither_leaving_nor_entering():
+    stream = Stream().push(event(1.0), event(3.0, "disappear"), event(3.3, "appear"), event(4.0, "pickup"))
+    assert stream.finish() == [(1.0, "appear"), (4.0, "pickup")]
+    assert stream.warnings == [
+        "sally disappeared at t=3.00 and appeared again at t=3.30: tracking flicker, not leaving"
+    ]
+
+
+def test_a_longer_absence_is_leaving_and_entering():
+    stream = Stream().push(event(3.0, "disappear"), event(3.6, "appear"))
+    assert stream.finish() == [(3.0, "disappear"), (3.6, "appear")]
+    assert stream.warnings == []
+
+
+def test_events_after_a_held_disappearance_wait_behind_it():
+    stream = Stream().push(event(3.0, "disappear"), event(3.1, "pickup", agent="anne", object="c"))
+    stream.push(event(3.45, "put", agent="anne", object="c", container="b"))
+    assert stream.out == []  # the pickup is due, but the disappearance before it is not
+    stream.out += stream.cleaner.advance(3.5)
+    assert [(e.t, e.kind) for e in stream.out] == [(3.0, "disappear"), (3.1, "pickup")]
+
+
+def test_the_clock_alone_releases_events():
+    stream = Stream().push(event(1.0))
+    assert stream.cleaner.advance(1.29) == [] and [e.t for e in stream.cleaner.advance(1.3)] == [1.0]
+
+
+def test_a_quiet_live_stream_says_so_and_goes_on(monkeypatch):
+    read, write = os.pipe()
+    pipe = types.SimpleNamespace(fileno=lambda: read)
+    monkeypatch.setattr(sys, "stdin", types.SimpleNamespace(buffer=pipe))
+    lines = stream_lines("-", idle=0.05)
+    os.write(write, b'{"a": 1}\n{"b"')
+    assert next(lines) == (1, '{"a": 1}')
+    assert next(lines) == (1, None)  # half a line, then silence
+    os.write(write, b": 2}\n")
+    assert next(lines) == (2, '{"b": 2}')
+    os.close(write)
+    assert list(lines) == []
+    os.close(read)
+
+
+def test_release_by_an_estimated_clock_leaves_the_stamped_time():
+    stream = Stream().push(event(1.0))
+    assert [e.t for e in stream.cleaner.release(1.5)] == [1.0]
+    assert stream.cleaner.now == 1.0

@@ -1,0 +1,119 @@
+"""Whole streams through the pipeline: the recorded tasks give the paper's answers and exactly
+the warnings their noise calls for; bad lines never stop a stream."""
+
+from __future__ import annotations
+
+import time
+
+from tests.support.storytelling import SCENARIOS
+from tomcli.errors import TomError
+from tomcli.language import ast
+from tomcli.perception.events import stream_lines
+from tomcli.perception.pipeline import Tracker
+from tomcli.story.session import Reply
+
+Replayed = tuple[Tracker, list[Reply], list[str]]
+
+
+def replay(name: str, frames: bool = False, lines: list[str] | None = None) -> Replayed:
+    replies: list[Reply] = []
+    warnings: list[str] = []
+    tracker = Tracker(name, replies.append, lambda n: warnings.append(n.message), frames=frames)
+    numbered = enumerate(lines, start=1) if lines is not None else stream_lines(str(SCENARIOS / name))
+    for number, text in numbered:
+        tracker.feed(number, text)
+    tracker.finish()
+    return tracker, replies, warnings
+
+
+def answers(replies: list[Reply]) -> dict[str, object]:
+    return {r.question: r.answer.value for r in replies}
+
+
+def test_sally_anne_from_frames():
+    tracker, replies, warnings = replay("sally_anne.frames.jsonl", frames=True)
+    assert answers(replies)["Where does Sally believe the red cube is?"] == ("box 1",)
+    assert answers(replies)["Where is the red cube?"] == ("box 2",)
+    assert [c.passed for c in tracker.bridge.checks] == [True] * 6
+    assert replies[-1].question == "Sally reaches for box 1"  # she is back, and wrong about box 1
+    assert replies[-1].answer.say == "If you are looking for the red cube, it is now in box 2."
+    assert [w.split(": tracking")[0] for w in warnings] == [
+        "anne disappeared at t=7.30 and appeared again at t=7.42",
+        "frame at t=11.160 came after t=11.200: dropped",
+    ]
+
+
+def test_second_order_from_frames():
+    tracker, replies, warnings = replay("second_order.frames.jsonl", frames=True)
+    assert answers(replies)["Where does A believe that B believes the red cube is?"] == ("box 1",)
+    assert answers(replies)["B_A B_B In(red cube, x)"] == ("box 1",)
+    assert answers(replies)["Where does A believe the red cube is?"] == ("box 2",)
+    assert all(c.passed for c in tracker.bridge.checks) and len(tracker.bridge.checks) == 7
+    assert [w.split(" ")[0] for w in warnings] == ["c", "frame"]
+    assert tracker.triggers.frames > 1000
+
+
+def test_sally_anne_from_a_noisy_event_stream():
+    tracker, replies, warnings = replay("sally_anne.events.jsonl")
+    assert all(c.passed for c in tracker.bridge.checks) and len(tracker.bridge.checks) == 12
+    assert [w.split(" ")[0] for w in warnings] == [
+        "appear(anne)",  # sent twice
+        "anne",  # lost for 0.25 s: flicker
+        "pickup(anne,",  # came after the put it preceded: put back in order
+        "unknown",  # a "wave" event
+        "not",  # a truncated line
+        "put(sally,",  # Sally is not tracked
+        "put(anne,",  # box 9 is not declared
+        'ask("Where',  # 8.5 s late
+    ]
+    assert tracker.warnings == 8
+    assert [r.answer.say for r in replies if r.question == "Sally reaches for box 1"] == [
+        "If you are looking for the red cube, it is now in box 2."
+    ]
+
+
+def test_second_order_from_a_noisy_event_stream():
+    tracker, _, warnings = replay("second_order.events.jsonl")
+    assert all(c.passed for c in tracker.bridge.checks) and len(tracker.bridge.checks) == 10
+    assert len(warnings) == 5 and "sent twice" in warnings[0] and "flicker" in warnings[1]
+
+
+def test_bad_lines_in_frames_are_warnings_and_the_stream_goes_on():
+    lines = [
+        '{"event": "entities", "objects": ["cube"], "containers": ["box"]}',
+        '{"t": 0.02, "entities": {"sally": {"hand": [0, 0, 1]}}}',
+        '{"t": 0.04, "entities": {"sally": {"hand": [0, 0, "up"]}}}',
+        "garbage",
+        TomError("the line is not valid UTF-8", column=3, line=5),
+        '{"t": 0.06, "event": "ask", "text": "Who believes the cube is in the box?"}',
+        '{"t": 0.08, "entities": {"sally": {"hand": [0, 0, 1]}}}',
+        "",
+        '{"t": 2.0, "entities": {}}',
+    ]
+    tracker, replies, warnings = replay("f", frames=True, lines=lines)  # type: ignore[arg-type]
+    assert [w.split(":")[0] for w in warnings] == [
+        "every body part of sally must be [x, y, z]",
+        "not JSON",
+        "the line is not valid UTF-8",
+        "no object or container called 'cube' in the story",
+    ]
+    assert tracker.bridge.story.present == set() and tracker.triggers.frames == 3
+    assert tracker.bridge.told == [ast.Enter(ast.Name("Sally"), None), ast.Leave(ast.Name("Sally"), None)]
+    assert replies == []
+
+
+def test_a_frame_is_not_an_event():
+    _, _, warnings = replay("e", lines=['{"t": 0.02, "entities": {}}'])
+    assert warnings == ["the line names no event"]
+
+
+def test_a_quiet_live_stream_still_answers():
+    replies: list[Reply] = []
+    tracker = Tracker("live", replies.append, lambda n: None)
+    tracker.feed(1, '{"t": 100.0, "event": "appear", "entity": "sally"}')
+    tracker.feed(2, '{"t": 100.1, "event": "ask", "text": "Does Sally see Sally?"}')
+    tracker.idle()
+    assert replies == []  # held back for the reordering window
+    time.sleep(0.35)
+    tracker.idle()
+    assert [r.answer.value for r in replies] == [True]

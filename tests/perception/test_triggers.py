@@ -1,0 +1,155 @@
+"""Triggers (Section 4): appear/disappear, pickup by a hand in a cube's sphere, put when a held
+cube vanishes at a box's opening, reach when an empty hand nears a box."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+from tomcli.errors import TomError
+from tomcli.perception.events import Event
+from tomcli.perception.triggers import Frame, Geometry, Triggers, frame_from
+
+BOX = [0.0, 0.5, 0.85]
+TABLE = [0.4, 0.4, 0.78]
+AWAY = [0.8, 1.0, 1.1]
+
+
+def frame(t: float, **entities) -> Frame:
+    text = json.dumps({"t": t, "entities": {k.replace("_", " "): v for k, v in entities.items()}})
+    return frame_from(json.loads(text), text, "f", round(t * 50))
+
+
+class Scene:
+    """Triggers over hand-made frames, with cubes and boxes declared."""
+
+    def __init__(self, geometry: Geometry | None = None) -> None:
+        self.warnings: list[str] = []
+        self.triggers = Triggers(lambda n: self.warnings.append(n.message), geometry or Geometry())
+        self.triggers.declare(Event(0, "entities", {"objects": ["red cube"], "containers": ["box 1"]}))
+
+    def step(self, t: float, **entities) -> list[str]:
+        return [_short(e) for e in self.triggers.step(frame(t, **entities))]
+
+
+def _short(event: Event) -> str:
+    return f"{event.kind}({', '.join(str(v) for k, v in event.data.items() if k != 'kind')})"
+
+
+def test_frames_are_checked():
+    parsed = frame(0.04, sally={"hand": [0, 0, 1], "head": [0, 0, 1.6]}, red_cube=[1, 2, 3])
+    assert parsed.agents == {"sally": {"hand": (0.0, 0.0, 1.0), "head": (0.0, 0.0, 1.6)}}
+    assert parsed.things == {"red cube": (1.0, 2.0, 3.0)}
+
+
+@pytest.mark.parametrize(
+    ("record", "message"),
+    [
+        ({"entities": {}}, "no time stamp"),
+        ({"t": "now", "entities": {}}, "'t' must be a number"),
+        ({"t": 1}, "no entities"),
+        ({"t": 1, "entities": {"red cube": [1, 2]}}, "position of red cube"),
+        ({"t": 1, "entities": {"sally": {"hand": [1, 2, "x"]}}}, "body part of sally"),
+        ({"t": 1, "entities": {"box": [1, 2, float("nan")]}}, "position of box"),
+    ],
+)
+def test_bad_frames_are_refused_with_a_hint(record, message):
+    text = json.dumps(record)
+    with pytest.raises(TomError) as caught:
+        frame_from(record, text, "f", 9)
+    assert message in caught.value.message and caught.value.line == 9
+    assert "a frame looks like" in caught.value.hint
+
+
+def test_locking_on_and_losing_track():
+    scene = Scene()
+    first = scene.step(0.02, sally={"head": [0, 1, 1.6]}, red_cube=TABLE)
+    assert first == ["appear(sally)", "appear(red cube)"]
+    kinds = [e.data["kind"] for e in scene.triggers.step(frame(0.04, box_1=BOX))]
+    assert kinds == ["container"]
+    assert scene.step(0.10, box_1=BOX) == []  # sally and the cube missed a few frames: no disappearance
+    assert scene.step(0.20, box_1=BOX, red_cube=TABLE) == []
+    assert scene.step(0.24, box_1=BOX, red_cube=TABLE) == ["disappear(sally)"]  # unseen for 0.2 s
+    assert scene.step(0.26, box_1=BOX, red_cube=TABLE, sally={"head": [0, 1, 1.6]}) == ["appear(sally)"]
+
+
+def test_a_hand_entering_the_cubes_sphere_picks_it_up_once():
+    scene = Scene()
+    scene.step(0.02, sally={"hand": AWAY}, red_cube=TABLE)
+    assert scene.step(0.04, sally={"hand": [0.4, 0.4, 0.85]}, red_cube=TABLE) == []  # 7 cm: outside
+    assert scene.step(0.06, sally={"hand": [0.4, 0.4, 0.83]}, red_cube=TABLE) == ["pickup(sally, red cube)"]
+    for k, z in enumerate([0.845, 0.83, 0.86, 0.83]):  # trembling on the sphere's edge, then carrying it
+        assert scene.step(0.08 + k / 50, sally={"hand": [0.4, 0.4, z]}, red_cube=[0.4, 0.4, z - 0.03]) == []
+    assert scene.triggers.held == {"red cube": "sally"}
+
+
+def test_a_held_cube_vanishing_in_a_boxs_opening_is_put_there():
+    scene = Scene()
+    scene.step(0.02, sally={"hand": [0.4, 0.4, 0.81]}, red_cube=TABLE, box_1=BOX)
+    scene.step(0.04, sally={"hand": [0.0, 0.5, 0.90]}, red_cube=[0.0, 0.5, 0.87], box_1=BOX)
+    assert scene.step(0.10, sally={"hand": [0.0, 0.5, 0.80]}, box_1=BOX) == []
+    assert scene.step(0.26, sally={"hand": AWAY}, box_1=BOX) == [
+        "put(sally, red cube, box 1)",
+        "disappear(red cube)",
+    ]
+    assert scene.triggers.held == {}
+
+
+def test_a_held_cube_lost_elsewhere_is_only_lost():
+    scene = Scene()
+    scene.step(0.02, sally={"hand": [0.4, 0.4, 0.81]}, red_cube=TABLE, box_1=BOX)
+    assert scene.step(0.30, sally={"hand": AWAY}, box_1=BOX) == ["disappear(red cube)"]
+    assert scene.triggers.held == {"red cube": "sally"}
+
+
+def test_an_empty_hand_near_a_box_reaches_for_it():
+    scene = Scene()
+    scene.step(0.02, sally={"hand": AWAY}, box_1=BOX)
+    assert scene.step(0.04, sally={"hand": [0.0, 0.5, 0.95]}, box_1=BOX) == ["reach(sally, box 1)"]
+    assert scene.step(0.06, sally={"hand": [0.0, 0.5, 1.01]}, box_1=BOX) == []  # still near (hysteresis)
+    scene.step(0.08, sally={"hand": AWAY}, box_1=BOX)
+    assert scene.step(0.10, sally={"hand": [0.05, 0.5, 0.9]}, box_1=BOX) == ["reach(sally, box 1)"]
+
+
+def test_a_hand_holding_a_cube_comes_to_put_it_not_to_look():
+    scene = Scene()
+    scene.step(0.02, sally={"hand": [0.4, 0.4, 0.81]}, red_cube=TABLE, box_1=BOX)
+    assert scene.step(0.04, sally={"hand": [0.0, 0.5, 0.95]}, red_cube=[0.0, 0.5, 0.92], box_1=BOX) == []
+
+
+def test_the_sizes_are_configurable():
+    scene = Scene(Geometry(pickup_radius=0.2, reach_distance=0.01))
+    scene.step(0.02, sally={"hand": [0.4, 0.4, 0.95]}, red_cube=TABLE, box_1=BOX)
+    assert scene.triggers.held == {"red cube": "sally"}
+    assert scene.step(0.04, sally={"hand": [0.0, 0.5, 0.95]}, box_1=BOX) == []
+
+
+def test_frames_out_of_order_and_undeclared_things_are_reported():
+    scene = Scene()
+    scene.step(0.04, box_1=BOX)
+    assert scene.step(0.02, box_1=BOX) == [] and scene.step(0.04, box_1=BOX) == []
+    scene.step(0.06, vase=[0, 0, 0])
+    scene.step(0.40, vase=[0, 0, 0])
+    assert scene.warnings == [
+        "frame at t=0.020 came after t=0.040: dropped",
+        "frame at t=0.040 repeats t=0.040: dropped",
+        "'vase' is neither declared a cube nor a box: no triggers for it",
+    ]
+    assert scene.triggers.frames == 3
+
+
+@pytest.mark.parametrize(
+    "entities", ['{"": [1, 2, 3]}', '{"sally": {"hand": [0, 0, 1]}, "Sally ": [1, 2, 3]}']
+)
+def test_every_entity_needs_a_name_of_its_own(entities):
+    text = f'{{"t": 1, "entities": {entities}}}'
+    with pytest.raises(TomError, match=r"names nothing|is named twice"):
+        frame_from(json.loads(text), text)
+
+
+def test_a_declared_agent_seen_as_a_point_is_still_an_agent():
+    scene = Scene()
+    scene.triggers.declare(Event(0, "entities", {"agents": ["robot arm"]}))
+    assert [e.data["kind"] for e in scene.triggers.step(frame(0.02, robot_arm=[0, 0, 1]))] == ["agent"]
+    assert scene.warnings == []

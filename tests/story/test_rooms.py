@@ -1,0 +1,437 @@
+"""Named rooms, open containers, looking and narrated facts (tomcli/story/rooms.py).
+
+Besides the behaviour of stories, random multi-room stories are told to ViewEngine and
+ExplicitEngine and, independently, to the literal Definition 3 of tests/literal_del.py
+(its actions computed here from the story's events, not by tomcli.story.rooms).
+"""
+
+from __future__ import annotations
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from tests.support.literal_del import State, sees
+from tests.support.storytelling import answer, tell
+from tomcli.errors import TomError
+from tomcli.language.parser import parse_line
+from tomcli.logic.actions import Witnessed
+from tomcli.logic.engines import ExplicitEngine, ViewEngine
+from tomcli.logic.formulas import Sees, believes_chain, in_atom
+from tomcli.story.rooms import Rooms, entering, leaving, narrated, seeing
+from tomcli.story.session import Session
+
+DEPARTURE = """
+Theo entered the sun_room.
+Mia entered the sun_room.
+The plum is in the blue_crate.
+Mia exited the sun_room.
+Mia entered the front_yard.
+Theo moved the plum to the green_tub.
+Ruby entered the front_yard.
+"""
+
+
+def told(text: str, engine=ViewEngine, open_containers: bool = False) -> Session:
+    session = Session("<test>", engine, open_containers=open_containers)
+    for number, line in enumerate(text.strip().splitlines(), start=1):
+        session.feed(line, number)
+    return session
+
+
+def refused(session: Session, line: str) -> TomError:
+    with pytest.raises(TomError) as caught:
+        session.feed(line)
+    return caught.value
+
+
+# ---------------------------------------------------------------- the actions, in the paper's notation
+
+
+def test_entering_and_leaving_change_only_sight_within_the_room():
+    assert str(entering("A", {"A", "B"})) == "A: {+A ◁ B, +B ◁ A}"
+    # The newcomer also sees that those already there see each other.
+    assert str(entering("C", {"A", "B"})) == "C: {+A ◁ B, +A ◁ C, +B ◁ A, +B ◁ C, +C ◁ A, +C ◁ B}"
+    assert str(leaving("A", {"A", "B", "C"})) == "A: {-A ◁ B, -A ◁ C, -B ◁ A, -C ◁ A}"
+    assert str(entering("A", {"A"})) == "A: {}"
+
+
+def test_seeing_reasserts_the_true_in_facts_of_the_containers_looked_into():
+    found = {
+        str(a) for a in seeing(["box"], {"cube": "box", "ball": "bin"}, ["cube", "ball"], ["box", "bin"])
+    }
+    assert found == {"+In(cube, box)", "-In(ball, box)", "-In(cube, bin)"}
+
+
+def test_a_narrated_fact_is_witnessed_by_exactly_the_agents_given():
+    event = narrated("cube", "box", ["box", "bin"], {"A"})
+    assert isinstance(event, Witnessed) and event.observers == {"A"}
+    assert str(event) == "{+In(cube, box), -In(cube, bin)} seen by {A}"
+
+
+def test_the_likely_room_is_the_last_entered_that_someone_is_still_in():
+    rooms = Rooms()
+    rooms.enter("A", "lounge")
+    rooms.enter("B", "cellar")
+    assert rooms.likely_room() == "cellar"
+    rooms.leave("B")
+    assert rooms.likely_room() == "lounge"
+    rooms.leave("A")
+    assert rooms.likely_room() == "cellar"
+
+
+# ---------------------------------------------------------------- who sees whom
+
+
+def test_agents_in_the_same_room_see_each_other_and_nobody_else():
+    session = told(DEPARTURE)
+    assert answer(session, "Does Mia see Ruby?") is True
+    assert answer(session, "Does Ruby see Mia?") is True
+    assert answer(session, "Does Theo see Mia?") is False
+
+
+def test_entering_a_named_room_is_observed_only_there():
+    session = told(DEPARTURE)
+    # Theo saw Mia leave, not arrive; Ruby saw her there, and knows she saw her.
+    assert answer(session, "Does Theo believe that Mia sees Ruby?") is False
+    assert answer(session, "Does Ruby believe that Mia sees Ruby?") is True
+    assert answer(session, "Does Mia believe that Theo sees Mia?") is False
+    assert answer(session, "Where does Theo think that Mia searches for the plum?") == ("blue_crate",)
+    assert answer(session, "Where will Theo look for the plum?") == ("green_tub",)
+
+
+def test_the_unnamed_room_keeps_the_papers_public_presence_change():
+    session = tell("A and B are in the room.\nA leaves the room.\nC enters.")
+    # Section 5.1: everyone, present or not, observes the change of who is present.
+    assert answer(session, "Does A believe that B sees C?") is True
+
+
+def test_entering_another_room_leaves_the_first():
+    session = told(DEPARTURE + "Mia entered the sun_room.")  # Hi-ToM moves agents room to room
+    assert answer(session, "Does Ruby see Mia?") is False
+    assert answer(session, "Does Theo see Mia?") is True
+    assert answer(session, "Does Ruby believe that Mia sees Ruby?") is False
+
+
+def test_group_entry_is_each_agent_entering_in_turn():
+    session = told("Liam, Jack and Hannah entered the pantry.\nJack exited the pantry.")
+    assert answer(session, "Does Liam see Hannah?") is True
+    assert answer(session, "Does Liam see Jack?") is False
+
+
+def test_a_refused_group_sentence_changes_nothing():
+    story = told("Jack entered the pantry.").story
+    with pytest.raises(TomError, match="Jack is already in the pantry"):
+        story.tell(parse_line("Liam and Jack entered the pantry.")[0])
+    assert story.present == {"Jack"} and story.rooms.agent_room == {"Jack": "pantry"}
+
+
+# ---------------------------------------------------------------- containers, open or closed
+
+REENTRY = """
+Ava entered the garage.
+Ben entered the garage.
+The lime is in the red_box.
+Ben exited the garage.
+Ava moved the lime to the green_bin.
+Ava exited the garage.
+Ben entered the garage.
+"""
+
+
+def test_closed_containers_show_nothing_on_entry():
+    session = told(REENTRY)
+    assert answer(session, "Where will Ben look for the lime?") == ("red_box",)
+
+
+def test_open_containers_show_the_room_to_whoever_enters():
+    session = told(REENTRY, open_containers=True)
+    assert answer(session, "Where will Ben look for the lime?") == ("green_bin",)
+    # Ava had gone: she did not see Ben look, and Ben did not see her move it.
+    assert answer(session, "Where does Ava think that Ben searches for the lime?") == ("red_box",)
+    assert answer(session, "Where does Ben think that Ava searches for the lime?") == ("red_box",)
+
+
+def test_the_setting_sentence_wins_over_the_default():
+    session = told("The containers are open.\n" + REENTRY)
+    assert answer(session, "Where will Ben look for the lime?") == ("green_bin",)
+    closed = told("The containers are closed.\n" + REENTRY, open_containers=True)
+    assert answer(closed, "Where will Ben look for the lime?") == ("red_box",)
+
+
+def test_looking_in_shows_the_looker_and_whoever_sees_the_looker():
+    session = told(REENTRY + "Cleo entered the garage.\nBen looked in the green_bin.")
+    assert answer(session, "Where will Ben look for the lime?") == ("green_bin",)
+    assert answer(session, "Where does Cleo think that Ben searches for the lime?") == ("green_bin",)
+    assert answer(session, "Where does Ava think that Ben searches for the lime?") == ("red_box",)
+
+
+def test_seeing_an_object_rules_out_everywhere_else():
+    story = """
+    Ava entered the garage.
+    The lime is in the red_box.
+    Ava exited the garage.
+    Ava entered the attic.
+    Ben entered the garage.
+    Ben moved the lime to the green_bin.
+    Ben exited the garage.
+    Ben entered the attic.
+    Ben put the lime in the blue_jar.
+    Ava exited the attic.
+    Ava entered the garage.
+    Ava exited the garage.
+    Ava entered the attic.
+    """
+    lines = "\n".join(line.strip() for line in story.strip().splitlines())
+    session = told(
+        lines.replace("Ben moved the lime to the green_bin.", "Ben took the lime out of the red_box."),
+        open_containers=True,
+    )
+    assert answer(session, "Where will Ava look for the lime?") == ("blue_jar",)
+
+
+# ---------------------------------------------------------------- narrated facts and placement
+
+
+def test_a_narrated_fact_is_seen_by_the_agents_in_the_containers_room():
+    session = told(
+        "Owen entered the lounge.\nKai entered the cellar.\nThe box is in the lounge.\n"
+        "The pear is in the box."
+    )
+    assert answer(session, "Where will Owen look for the pear?") == ("box",)
+    assert answer(session, "Where will Kai look for the pear?") == ()
+
+
+@pytest.mark.parametrize("engine", [ViewEngine, ExplicitEngine])
+def test_a_narrated_fact_in_the_unnamed_room_is_seen_by_those_present(engine):
+    session = told("A and B are in the room.\nA leaves the room.\nThe marble is in the box.", engine)
+    assert answer(session, "Where does B believe the marble is?") == ("box",)
+    assert answer(session, "Where does A believe the marble is?") == ()
+    assert answer(session, "Where does B believe that A believes the marble is?") == ()
+
+
+def test_a_container_first_used_elsewhere_makes_the_story_read_again():
+    session = told(
+        "Owen entered the lounge.\nZoe entered the lounge.\nKai entered the cellar.\n"
+        "The banana is in the red_crate."
+    )
+    assert answer(session, "Where will Kai look for the banana?") == ("red_crate",)  # guessed: the cellar
+    session.feed("Zoe moved the banana to the green_basket.")
+    assert answer(session, "Where will Kai look for the banana?") == ()
+    assert answer(session, "Where does Owen think that Zoe searches for the banana?") == ("green_basket",)
+    assert answer(session, "Where was the banana at the beginning?") == ("red_crate",)
+
+
+def test_memory_is_the_first_place_the_story_gave():
+    session = told(DEPARTURE + "Ruby exited the front_yard.")
+    assert answer(session, "Where was the plum at the beginning?") == ("blue_crate",)
+    assert answer(session, "Where is the plum really?") == ("green_tub",)
+
+
+# ---------------------------------------------------------------- refusals
+
+
+@pytest.mark.parametrize(
+    ("story", "line", "message"),
+    [
+        (DEPARTURE, "Mia entered the front_yard.", "Mia is already in the front_yard"),
+        (DEPARTURE, "Theo exited the front_yard.", "Theo is not in the front_yard (but in the sun_room)"),
+        (DEPARTURE, "Theo exited.", "this story names its rooms"),
+        ("Sally enters the room.", "Anne enters the kitchen.", "one unnamed room"),
+        (
+            DEPARTURE,
+            "Mia moved the plum to the blue_crate.",
+            "the green_tub is in the sun_room, and Mia is in",
+        ),
+        (DEPARTURE, "The plum is in the blue_crate.", "the plum is in the green_tub, not the blue_crate"),
+        (DEPARTURE, "The green_tub is in the front_yard.", "the green_tub is in the sun_room"),
+        (DEPARTURE, "The containers are open.", "before the first event"),
+        (
+            DEPARTURE,
+            "Mia made no movements and stayed in the sun_room for 1 minute.",
+            "Mia is not in the sun_room",
+        ),
+        (DEPARTURE, "Nora looked in the green_tub.", "Nora is not in any room"),
+        (DEPARTURE, "The plum is in the front_yard.", "the plum is an object, not a container"),
+        (DEPARTURE, "The plum is in the hall.", "the plum is in the green_tub, not the hall"),
+    ],
+)
+def test_sentences_that_contradict_the_story_are_refused(story, line, message):
+    session = told(story)
+    error = refused(session, line)
+    assert message in error.message, error.render()
+    # A refused line changes nothing.
+    before = told(story).story
+    assert (session.story.location, session.story.present) == (before.location, before.present)
+
+
+def test_taking_from_a_container_in_another_room_is_refused_with_a_hint():
+    session = told(DEPARTURE)
+    error = refused(session, "Ruby moved the plum to the red_jar.")
+    assert "the green_tub is in the sun_room, and Ruby is in the front_yard" in error.message
+    assert "Ruby exited the front_yard." in error.hint
+
+
+# ------------------------------------------------------------ differential: engines, literal Definition 3
+
+ROOMS = ("hall", "den")
+AGENTS = ("A", "B", "C")
+OBJECTS = ("cube", "ball")
+PLACED = {"box": "hall", "bin": "hall", "jar": "den"}
+SETUP = [
+    "The cube is in the box.",
+    "The ball is in the jar.",
+    "The box is in the hall.",
+    "The bin is in the hall.",
+    "The jar is in the den.",
+]
+
+
+class Literal:
+    """The same story, with its actions worked out here and applied by tests/literal_del.py."""
+
+    def __init__(self, open_containers: bool) -> None:
+        facts = frozenset({("In", "cube", "box"), ("In", "ball", "jar")})
+        self.state = State.single(AGENTS, facts)
+        self.open = open_containers
+        self.room: dict[str, str] = {}
+        self.location = {"cube": "box", "ball": "jar"}
+
+    def here(self, room: str) -> list[str]:
+        return [k for k, r in self.room.items() if r == room]
+
+    def enter(self, agent: str, room: str) -> None:
+        self.room[agent] = room
+        present = self.here(room)
+        changes = {(True, sees(j, k)) for j in present for k in present if j != k}
+        self.state = self.state.update(agent, frozenset(changes))
+        if self.open:
+            self.look(agent, [c for c, r in PLACED.items() if r == room])
+
+    def leave(self, agent: str) -> None:
+        others = [k for k in self.here(self.room.pop(agent)) if k != agent]
+        changes = {(False, sees(agent, k)) for k in others} | {(False, sees(k, agent)) for k in others}
+        self.state = self.state.update(agent, frozenset(changes))
+
+    def look(self, agent: str, containers: list[str]) -> None:
+        changes = {(self.location.get(o) == c, ("In", o, c)) for o in OBJECTS for c in containers}
+        for o in OBJECTS:
+            if self.location.get(o) in containers:
+                changes |= {(False, ("In", o, x)) for x in PLACED if x != self.location[o]}
+        if changes:
+            self.state = self.state.update(agent, frozenset(changes))
+
+    def move(self, agent: str, obj: str, target: str) -> None:
+        self.state = self.state.update(agent, frozenset({(False, ("In", obj, x)) for x in PLACED}))
+        self.state = self.state.update(agent, frozenset({(True, ("In", obj, target))}))
+        self.location[obj] = target
+
+
+events = st.lists(st.tuples(st.integers(0, 2), st.integers(0, 5), st.integers(0, 5)), max_size=14)
+
+
+def _plan(draws, literal: Literal) -> list[str]:
+    """Sentences the story accepts, applied to the literal model as they are planned."""
+    lines = []
+    for who, what, which in draws:
+        agent = AGENTS[who]
+        room = literal.room.get(agent)
+        if room is None:
+            room = ROOMS[what % 2]
+            lines.append(f"{agent} entered the {room}.")
+            literal.enter(agent, room)
+            continue
+        here = [c for c, r in PLACED.items() if r == room]
+        movable = [o for o in OBJECTS if literal.location.get(o) in here]
+        if what < 2:
+            lines.append(f"{agent} exited the {room}.")
+            literal.leave(agent)
+        elif what == 5:
+            elsewhere = ROOMS[1 - ROOMS.index(room)]
+            lines.append(f"{agent} entered the {elsewhere}.")
+            literal.leave(agent)
+            literal.enter(agent, elsewhere)
+        elif what < 4 and movable:
+            obj = movable[which % len(movable)]
+            target = here[which % len(here)]
+            lines.append(f"{agent} moved the {obj} to the {target}.")
+            literal.move(agent, obj, target)
+        else:
+            container = here[which % len(here)]
+            lines.append(f"{agent} looked in the {container}.")
+            literal.look(agent, [container])
+    return lines
+
+
+CHAINS = [(), ("A",), ("B",), ("A", "B"), ("B", "C"), ("C", "A", "B"), ("A", "C", "B", "A")]
+
+
+@settings(max_examples=80, deadline=None)
+@given(events, st.booleans())
+def test_random_room_stories_agree_across_engines_and_with_literal_definition_3(draws, open_containers):
+    literal = Literal(open_containers)
+    lines = SETUP + _plan(draws, literal)
+    sessions = [told("\n".join(lines), engine, open_containers) for engine in (ViewEngine, ExplicitEngine)]
+    named = set(sessions[0].story.agents)  # an agent not yet named has no beliefs to ask about
+    chains = [chain for chain in CHAINS if set(chain) <= named]
+    formulas = [
+        believes_chain(list(chain), in_atom(o, c)) for chain in chains for o in OBJECTS for c in PLACED
+    ]
+    formulas += [
+        believes_chain(list(chain), Sees(i, j)) for chain in chains[:5] for i in AGENTS for j in AGENTS
+    ]
+    for formula in formulas:
+        expected = literal.state.satisfies(formula)
+        for session in sessions:
+            assert session.story.engine.holds(formula) == expected, (formula, lines)
+
+
+@settings(max_examples=40, deadline=None)
+@given(events, st.booleans(), st.integers(0, 13))
+def test_narrated_facts_agree_across_engines(draws, open_containers, when):
+    lines = _plan(draws, Literal(open_containers))
+    lines.insert(min(when, len(lines)), "The pear is in the basket.")
+    sessions = [
+        told("\n".join([*SETUP, "The basket is in the den.", *lines]), engine, open_containers)
+        for engine in (ViewEngine, ExplicitEngine)
+    ]
+    named = set(sessions[0].story.agents)
+    for chain in (chain for chain in CHAINS if set(chain) <= named):
+        formula = believes_chain(list(chain), in_atom("pear", "basket"))
+        assert len({s.story.engine.holds(formula) for s in sessions}) == 1, (formula, lines)
+
+
+def test_the_containers_option_of_tom_check(tmp_path):
+    from typer.testing import CliRunner
+
+    from tomcli.interfaces.cli import app
+
+    story = tmp_path / "reentry.tom"
+    story.write_text(REENTRY + "Where will Ben look for the lime? => green_bin\n")
+    assert CliRunner().invoke(app, ["check", str(story)]).output.endswith("0 passed, 1 failed\n")
+    result = CliRunner().invoke(app, ["check", "--containers", "open", str(story)])
+    assert result.exit_code == 0 and result.output.endswith("1 passed, 0 failed\n")
+
+
+def test_rooms_named_at_the_start_agree_across_engines():
+    story = """
+    A and B are in the hall.
+    C is in the den.
+    The cube is in the box.
+    The box is in the hall.
+    A exited the hall.
+    D entered the hall.
+    B moved the cube to the bin.
+    A entered the den.
+    C entered the hall.
+    """
+    lines = "\n".join(line.strip() for line in story.strip().splitlines())
+    sessions = [told(lines, engine, open_containers=True) for engine in (ViewEngine, ExplicitEngine)]
+    agents = ("A", "B", "C", "D")
+    formulas = [believes_chain(list(chain), in_atom("cube", c)) for chain in CHAINS for c in ("box", "bin")]
+    formulas += [believes_chain(list(chain), Sees(i, j)) for chain in CHAINS for i in agents for j in agents]
+    for formula in formulas:
+        assert len({s.story.engine.holds(formula) for s in sessions}) == 1, formula
+    assert answer(sessions[0], "Does A see D?") is False
+    assert answer(sessions[0], "Does A believe that B sees C?") is False
+    assert answer(sessions[0], "Where does C think that A searches for the cube?") == ("box",)

@@ -1,0 +1,47 @@
+"""Test helpers: tell a story as text and ask it questions."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from tomcli.language import ast
+from tomcli.language.parser import parse_line
+from tomcli.story.session import Session
+
+ROOT = Path(__file__).resolve().parents[2]
+SCENARIOS = ROOT / "scenarios"
+SHARED = ROOT.parent / "shared"
+
+
+def tell(text: str, engine=None) -> Session:
+    """A session that has been told every line of `text`."""
+    session = Session("<test>") if engine is None else Session("<test>", engine)
+    for number, line in enumerate(text.strip().splitlines(), start=1):
+        session.feed(line, number)
+    return session
+
+
+def answer(session: Session, question: str):
+    """The answer value of one question."""
+    (reply,) = session.feed(question)
+    return reply.answer.value
+
+
+@pytest.fixture
+def sally_anne() -> Session:
+    return tell((SCENARIOS / "sally_anne.tom").read_text())
+
+
+def one(text: str):
+    """The one item a line parses to."""
+    (item,) = parse_line(text)
+    return item
+
+
+def question(text: str) -> ast.Question:
+    """The question a line asks."""
+    item = one(text)
+    assert isinstance(item, ast.Asked)
+    return item.question
