@@ -9,8 +9,9 @@ import pytest
 from tests.support.storytelling import SCENARIOS, tell
 from tomcli.language import ast
 from tomcli.language.parser import parse_line
-from tomcli.perception.bridge import Bridge, agent_display, expectation_text
+from tomcli.perception.bridge import Bridge, agent_display, expect_value
 from tomcli.perception.events import Event
+from tomcli.story.render import show
 from tomcli.story.session import Reply
 
 DECLARATION = {
@@ -279,6 +280,6 @@ def test_an_untracked_agent_reaching_is_reported():
     [(True, "yes"), (False, "no"), (["box 1", "box 2"], "box 1, box 2"), ([], "nowhere"), ("box 1", "box 1")],
 )
 def test_expect_fields_read_as_the_story_languages_expectations(expect, text):
-    assert expectation_text(json.loads(json.dumps(expect))) == text
+    assert show(expect_value(json.loads(json.dumps(expect)))) == text
     (asked,) = parse_line(f"Where is the cube? => {text}")
     assert asked.expected is not None

@@ -17,7 +17,7 @@ from tomcli.interfaces.sinks import (
     open_voice,
 )
 from tomcli.interfaces.stories import replay, report, story_files
-from tomcli.story.session import show_expected
+from tomcli.story.render import show
 
 app = typer.Typer(
     add_completion=False,
@@ -115,20 +115,13 @@ def check(
                     continue
                 failed += 1
                 print(f"FAIL {where}: {reply.question}")
-                print(f"  expected: {show_expected(reply.expected)}")  # type: ignore[arg-type]
-                print(f"  got:      {show_value(reply.answer.value)} ({reply.answer.say})")
+                print(f"  expected: {show(reply.expected)}")  # type: ignore[arg-type]
+                print(f"  got:      {show(reply.answer.value)} ({reply.answer.say})")
         except TomError as error:
             failed += 1
             report(error)
     print(f"{passed} passed, {failed} failed")
     raise typer.Exit(1 if failed else 0)
-
-
-def show_value(value: object) -> str:
-    if isinstance(value, bool):
-        return "yes" if value else "no"
-    items = [v if isinstance(v, str) else f"({', '.join(v)})" for v in value]  # type: ignore[union-attr]
-    return ", ".join(items) or "nowhere"
 
 
 def _register_commands() -> None:

@@ -20,6 +20,7 @@ import typer
 from tomcli.errors import TomError
 from tomcli.interfaces.cli import Containers, app
 from tomcli.interfaces.formats import Example, Format
+from tomcli.story.render import as_json
 
 if TYPE_CHECKING:
     from tomcli.story.session import Session
@@ -46,19 +47,13 @@ class Outcome:
             "type": e.question_type,
             "question": e.question,
             "gold": e.gold,
-            "answer": _json_value(self.answer),
+            "answer": None if self.answer is None else as_json(self.answer),
             "say": self.say,
             "passed": self.passed,
         }
         if self.error:
             record["error"] = self.error
         return record
-
-
-def _json_value(value: Value | None) -> bool | list | None:
-    if value is None or isinstance(value, bool):
-        return value
-    return [v if isinstance(v, str) else list(v) for v in value]
 
 
 def gold_expected(gold: str) -> bool | tuple[tuple[str, ...], ...]:

@@ -24,7 +24,8 @@ from tomcli.perception.events import DECLARED, Event, Notice, Warn
 from tomcli.story.announcements import announce, announce_reach
 from tomcli.story.names import name_key
 from tomcli.story.questions import Answer, ask
-from tomcli.story.session import Reply, show_expected
+from tomcli.story.render import show
+from tomcli.story.session import Reply
 from tomcli.story.story import EngineFactory, Story, the
 
 Respond = Callable[[Reply], None]
@@ -130,11 +131,11 @@ class Bridge:
 
     def _ask(self, event: Event) -> None:
         text = event["text"]
-        line = text if "expect" not in event.data else f"{text} => {expectation_text(event.data['expect'])}"
+        line = text if "expect" not in event.data else f"{text} => {show(expect_value(event.data['expect']))}"
         asked = self._parse(event, line, (ast.Asked,))
         if not isinstance(asked, ast.Asked):
             return
-        expected = None if asked.expected is None else show_expected(asked.expected)
+        expected = None if asked.expected is None else show(asked.expected)
         try:
             answer = ask(self.story, asked.question)
         except TomError as error:
@@ -314,13 +315,11 @@ def _a(kind: str) -> str:
     return f"an {kind}" if kind[0] in "aeiou" else f"a {kind}"
 
 
-def expectation_text(expect: object) -> str:
-    """An `expect` field in the story language's expectation syntax (`=> box 1, box 2`)."""
-    if isinstance(expect, bool):
-        return "yes" if expect else "no"
-    if isinstance(expect, list):
-        return ", ".join(expect) if expect else "nowhere"
-    return str(expect)
+def expect_value(expect: object) -> bool | list[str]:
+    """An `expect` field (yes/no, a name, or names) as a value to show in `=> …` syntax."""
+    if isinstance(expect, bool | list):
+        return expect
+    return [str(expect)]
 
 
 def expectation_sentence(expect: object) -> str:

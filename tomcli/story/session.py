@@ -16,6 +16,7 @@ from tomcli.logic.engines import ViewEngine
 from tomcli.story.announcements import announce
 from tomcli.story.names import name_key
 from tomcli.story.questions import Answer, ask
+from tomcli.story.render import as_json
 from tomcli.story.story import EngineFactory, Story
 
 
@@ -44,21 +45,17 @@ class Reply:
             "line": self.line,
             "question": self.question,
             "formula": str(self.answer.formula),
-            "answer": self.answer.json_value(),
+            "answer": as_json(self.answer.value),
             "say": self.answer.say,
         }
         if self.expected is not None:
-            record["expected"] = expected_json(self.expected)
+            record["expected"] = as_json(
+                sorted(self.expected) if isinstance(self.expected, tuple) else self.expected
+            )
             record["passed"] = self.passed
         if self.kind != "answer":
             record["kind"] = self.kind
         return record
-
-
-def expected_json(expected: ast.Expected) -> bool | list:
-    if isinstance(expected, bool):
-        return expected
-    return sorted(e[0] if len(e) == 1 else list(e) for e in expected)
 
 
 def matches(value: object, expected: ast.Expected) -> bool:
@@ -68,14 +65,6 @@ def matches(value: object, expected: ast.Expected) -> bool:
     got = {tuple(map(name_key, v)) if isinstance(v, tuple) else (name_key(v),) for v in value}  # type: ignore[union-attr]
     want = {tuple(map(name_key, e)) for e in expected}
     return got == want
-
-
-def show_expected(expected: ast.Expected) -> str:
-    if isinstance(expected, bool):
-        return "yes" if expected else "no"
-    if not expected:
-        return "nowhere"
-    return ", ".join(e[0] if len(e) == 1 else f"({', '.join(e)})" for e in expected)
 
 
 @dataclass
