@@ -129,7 +129,7 @@ def test_every_english_line_of_the_papers_tasks_survives_being_heard(scenario):
         text = line.split("#")[0].split("=>")[0].strip()
         items = parse_line(text)
         if items and not any(isinstance(i, ast.Asked) and isinstance(i.question, ast.Formal) for i in items):
-            assert parse_line(normalise(spoken(text), session.story.agents)) == items, text
+            assert parse_line(normalise(spoken(text), session.story.world.agents)) == items, text
             checked += 1
         session.feed(line, number)
     assert checked > 20

@@ -102,7 +102,7 @@ def test_belief_stays_consistent_after_any_sequence_of_tellings(lines):
     for line in lines:
         session.feed(line)
     engine = session.story.engine
-    agents = list(session.story.agents)
+    agents = list(session.story.world.agents)
     for agent in agents:
         for obj, container in product(OBJECTS, CONTAINERS):
             atom = in_atom(obj, container)
@@ -121,7 +121,7 @@ def test_conditional_belief_is_plain_belief_when_nothing_is_told(lines, obj, giv
         session.feed(line)
     engine = session.story.engine
     condition, formula = in_atom(obj, given_in), in_atom(obj, then_in)
-    for agent in session.story.agents:
+    for agent in session.story.world.agents:
         assert engine.believes_given(agent, condition, formula) == engine.holds(
             Believes(agent, Implies(condition, formula))
         )

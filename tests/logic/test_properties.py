@@ -86,9 +86,9 @@ def test_an_agent_who_watched_every_event_believes_exactly_what_is_true(placed, 
                 atom = Atom("In", (obj, box))
                 assert story.engine.holds(Iff(Believes("A", atom), atom))
                 assert story.engine.holds(Iff(Believes("A", Not(atom)), Not(atom)))
-        for obj in story.objects:
+        for obj in story.world.objects:
             (reply,) = session.feed(f"Where does A believe the {obj} is?")
-            where = story.location.get(obj)
+            where = story.world.location.get(obj)
             assert reply.answer.value == ((where,) if where else ())
 
 

@@ -127,7 +127,7 @@ def test_the_second_order_stream_answers_every_question_of_the_typed_story():
 def test_agents_are_capitalised_and_found_however_spelled():
     assert agent_display("sally") == "Sally" and agent_display("the_robot") == "Robot"
     robot = Robot(appear("SALLY", kind="agent"), pickup("Sally"))
-    assert robot.bridge.story.present == {"Sally"} and robot.warnings == []
+    assert robot.bridge.story.world.present == {"Sally"} and robot.warnings == []
 
 
 def test_an_untracked_agent_or_an_unknown_container_is_reported_and_skipped():
@@ -202,7 +202,7 @@ def test_a_thing_taken_for_a_person_is_retold_out_of_the_story():
         "'blue cube' was taken for a person when it appeared: the story was retold without it"
     ]
     assert robot.bridge.told[:2] == [ast.Enter(ast.Name("Sally"), None), ast.Enter(ast.Name("Anne"), None)]
-    assert list(robot.bridge.story.agents) == ["Sally", "Anne"]
+    assert list(robot.bridge.story.world.agents) == ["Sally", "Anne"]
     assert robot.ask("Who believes the blue cube is in box 1?") == ("Anne", "Sally")
 
 

@@ -97,7 +97,7 @@ def test_bad_lines_in_frames_are_warnings_and_the_stream_goes_on():
         "the line is not valid UTF-8",
         "no object or container called 'cube' in the story",
     ]
-    assert tracker.bridge.story.present == set() and tracker.triggers.frames == 3
+    assert tracker.bridge.story.world.present == set() and tracker.triggers.frames == 3
     assert tracker.bridge.told == [ast.Enter(ast.Name("Sally"), None), ast.Leave(ast.Name("Sally"), None)]
     assert replies == []
 

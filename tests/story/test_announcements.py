@@ -108,7 +108,7 @@ def test_a_reach_on_a_story_line_survives_a_rebuild(session):
         "If you are looking for the green cube, it is not in any box now."
     ]
     session.rebuild()  # what :undo does: the reach is replayed as no event
-    assert session.story.present == {"Sally"}
+    assert session.story.world.present == {"Sally"}
 
 
 def test_tom_run_json_marks_announcements(tmp_path):

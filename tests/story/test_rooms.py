@@ -123,7 +123,7 @@ def test_a_refused_group_sentence_changes_nothing():
     story = told("Jack entered the pantry.").story
     with pytest.raises(TomError, match="Jack is already in the pantry"):
         story.tell(parse_line("Liam and Jack entered the pantry.")[0])
-    assert story.present == {"Jack"} and story.rooms.agent_room == {"Jack": "pantry"}
+    assert story.world.present == {"Jack"} and story.world.rooms.agent_room == {"Jack": "pantry"}
 
 
 # ---------------------------------------------------------------- containers, open or closed
@@ -262,7 +262,8 @@ def test_sentences_that_contradict_the_story_are_refused(story, line, message):
     assert message in error.message, error.render()
     # A refused line changes nothing.
     before = told(story).story
-    assert (session.story.location, session.story.present) == (before.location, before.present)
+    now, then = session.story.world, before.world
+    assert (now.location, now.present) == (then.location, then.present)
 
 
 def test_taking_from_a_container_in_another_room_is_refused_with_a_hint():
@@ -372,7 +373,7 @@ def test_random_room_stories_agree_across_engines_and_with_literal_definition_3(
     literal = Literal(open_containers)
     lines = SETUP + _plan(draws, literal)
     sessions = [told("\n".join(lines), engine, open_containers) for engine in (ViewEngine, ExplicitEngine)]
-    named = set(sessions[0].story.agents)  # an agent not yet named has no beliefs to ask about
+    named = set(sessions[0].story.world.agents)  # an agent not yet named has no beliefs to ask about
     chains = [chain for chain in CHAINS if set(chain) <= named]
     formulas = [
         believes_chain(list(chain), in_atom(o, c)) for chain in chains for o in OBJECTS for c in PLACED
@@ -395,7 +396,7 @@ def test_narrated_facts_agree_across_engines(draws, open_containers, when):
         told("\n".join([*SETUP, "The basket is in the den.", *lines]), engine, open_containers)
         for engine in (ViewEngine, ExplicitEngine)
     ]
-    named = set(sessions[0].story.agents)
+    named = set(sessions[0].story.world.agents)
     for chain in (chain for chain in CHAINS if set(chain) <= named):
         formula = believes_chain(list(chain), in_atom("pear", "basket"))
         assert len({s.story.engine.holds(formula) for s in sessions}) == 1, (formula, lines)

@@ -44,7 +44,7 @@ def test_general_engine_equals_the_papers_semantics_without_the_new_features(lin
         session = Session("<test>", engine)
         for line in lines:
             session.feed(line)
-        answers.append(beliefs(session.story.engine, list(session.story.agents)))
+        answers.append(beliefs(session.story.engine, list(session.story.world.agents)))
     assert answers[0] == answers[1], lines
     assert answers[0] == answers[2], lines
 
@@ -89,7 +89,7 @@ def test_general_engine_equals_definition_3_on_stories_with_named_rooms(lines, o
         session = Session("<test>", engine, open_containers=open_containers)
         for line in lines:
             session.feed(line)
-        answers.append(beliefs(session.story.engine, list(session.story.agents)))
+        answers.append(beliefs(session.story.engine, list(session.story.world.agents)))
     assert answers[0] == answers[1], lines
 
 

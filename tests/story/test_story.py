@@ -200,4 +200,4 @@ def test_formal_queries_refuse_non_agents_where_only_agents_may_stand(query):
         and caught.value.column
         == query.index("ball" if "ball" in query.split("(")[0] or query.startswith("ball") else "box 1") + 1
     )
-    assert list(session.story.agents) == ["A"]
+    assert list(session.story.world.agents) == ["A"]

@@ -99,7 +99,7 @@ def listen(
     stdin = io.TextIOWrapper(sys.stdin.buffer, encoding="utf-8", errors="replace")
     with open_voice(say, robot, animated) as voice:
         for number, heard in utterances(stdin, input_format, _warn):
-            text = normalise(heard, session.story.agents)
+            text = normalise(heard, session.story.world.agents)
             if not text:
                 continue
             try:

@@ -112,7 +112,9 @@ class Bridge:
         if agent is None or container is None:
             return
         # Nothing was ever put into a box the story has not heard of: no false belief about it.
-        answers = announce_reach(self.story, agent, container) if container in self.story.containers else []
+        answers = (
+            announce_reach(self.story, agent, container) if container in self.story.world.containers else []
+        )
         self._speak(event, f"{agent} reaches for {the(container)}", answers)
 
     def _say(self, event: Event) -> None:
@@ -202,7 +204,7 @@ class Bridge:
         return True
 
     def _tracked(self, agent: str) -> bool:
-        return self.story.agents.get(agent) in self.story.present
+        return self.story.world.agents.get(agent) in self.story.world.present
 
     def _acting(self, event: Event, doing: str) -> str | None:
         """The agent of an action, who must be tracked (in the room) to act."""
@@ -297,8 +299,8 @@ class Bridge:
 
     def _display(self, name: str, kind: str) -> str:
         if kind == "agent":
-            return self.story.agents.get(name) or agent_display(name)
-        return self.story.things.get(name) or name_key(name)
+            return self.story.world.agents.get(name) or agent_display(name)
+        return self.story.world.things.get(name) or name_key(name)
 
 
 @dataclass(frozen=True)

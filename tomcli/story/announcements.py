@@ -53,10 +53,10 @@ def announce(story: Story, item: ast.Announcing, speaker: str | None = None) -> 
     `speaker` stands in for an intent that names nobody (`:speaker Sally` in the shell).
     """
     if isinstance(item, ast.Reach):
-        agent = story.resolve_agent(item.agent)
-        container = story.resolve_thing(item.container)
+        agent = story.world.resolve_agent(item.agent)
+        container = story.world.resolve_thing(item.container)
         story.check_present(item.agent, f"reach for {the(container)}")
-        if container not in story.containers:
+        if container not in story.world.containers:
             raise pointing_at(
                 f"the {container} is not a container",
                 item.container,
@@ -71,9 +71,9 @@ def announce(story: Story, item: ast.Announcing, speaker: str | None = None) -> 
             hint="name the speaker: 'Sally: I have come to pick up the red cube.' "
             "(in the shell, ':speaker Sally' names the speaker once for all)",
         )
-    agent = story.resolve_agent(name)
-    obj = story.resolve_thing(item.obj)
-    if obj not in story.objects:
+    agent = story.world.resolve_agent(name)
+    obj = story.world.resolve_thing(item.obj)
+    if obj not in story.world.objects:
         raise pointing_at(
             f"the {obj} is a container, not an object one picks up",
             item.obj,
@@ -84,7 +84,12 @@ def announce(story: Story, item: ast.Announcing, speaker: str | None = None) -> 
 
 def _solutions(story: Story, formula: Formula) -> tuple[str, ...]:
     return tuple(
-        sorted(value for (value,) in queries.answer(story.engine.holds, formula, story.things, story.agents))
+        sorted(
+            value
+            for (value,) in queries.answer(
+                story.engine.holds, formula, story.world.things, story.world.agents
+            )
+        )
     )
 
 

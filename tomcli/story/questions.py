@@ -52,7 +52,7 @@ def ask(story: Story, question: ast.Question) -> Answer:
     if isinstance(question, ast.Where):
         return _where(story, question)
     if isinstance(question, ast.Whether):
-        believers = [story.resolve_agent(b) for b in question.believers]
+        believers = [story.world.resolve_agent(b) for b in question.believers]
         formula = believes_chain(believers, _proposition(story, question.proposition))
         value = story.engine.holds(formula)
         return Answer(formula, value, "Yes." if value else "No.")
@@ -69,8 +69,8 @@ def ask(story: Story, question: ast.Question) -> Answer:
 
 def _where_was(story: Story, q: ast.WhereWas) -> Answer:
     """Memory: `In(c, x)` in the first state of the story's history that placed c."""
-    obj = story.resolve_thing(q.obj)
-    first = story.first_location.get(obj)
+    obj = story.world.resolve_thing(q.obj)
+    first = story.world.first_location.get(obj)
     places = (first,) if first else ()
     where = f"in {the(first)}" if first else "not in any container"
     return Answer(in_atom(obj, X), places, f"At the beginning, the {obj} was {where}.")
@@ -78,16 +78,16 @@ def _where_was(story: Story, q: ast.WhereWas) -> Answer:
 
 def _knows(story: Story, q: ast.Knows) -> Answer:
     """`Does A know where c is?`: for every container, A believes truly whether c is in it."""
-    believers = [story.resolve_agent(b) for b in q.believers]
-    agent, obj = story.resolve_agent(q.agent), story.resolve_thing(q.obj)
-    if not story.containers:
+    believers = [story.world.resolve_agent(b) for b in q.believers]
+    agent, obj = story.world.resolve_agent(q.agent), story.world.resolve_thing(q.obj)
+    if not story.world.containers:
         raise TomError(
             "there is no container in the story yet",
             column=None,
             hint="put something somewhere first, e.g. 'Sally puts the marble in the basket.'",
         )
     parts = []
-    for container in sorted(story.containers):
+    for container in sorted(story.world.containers):
         atom = in_atom(obj, container)
         parts.append(Or(And(atom, Believes(agent, atom)), And(Not(atom), Believes(agent, Not(atom)))))
     knows = parts[0]
@@ -101,17 +101,17 @@ def _knows(story: Story, q: ast.Knows) -> Answer:
 def _query(story: Story, formula: Formula, constants) -> set[tuple[str, ...]]:
     """Definition 4 on the story's engine (the engine's `constants_at` narrows the search)."""
     occurs = getattr(story.engine, "constants_at", None)
-    return queries.answer(story.engine.holds, formula, constants, story.agents, occurs)
+    return queries.answer(story.engine.holds, formula, constants, story.world.agents, occurs)
 
 
 def _one_variable(story: Story, formula: Formula) -> tuple[str, ...]:
-    found = _query(story, formula, story.things)
+    found = _query(story, formula, story.world.things)
     return tuple(sorted(values[0] for values in found))
 
 
 def _where(story: Story, q: ast.Where) -> Answer:
-    believers = [story.resolve_agent(b) for b in q.believers]
-    obj = story.resolve_thing(q.obj)
+    believers = [story.world.resolve_agent(b) for b in q.believers]
+    obj = story.world.resolve_thing(q.obj)
     formula = believes_chain(believers, in_atom(obj, X))
     places = _one_variable(story, formula)
     if q.looks and believers:
@@ -128,13 +128,13 @@ def _where(story: Story, q: ast.Where) -> Answer:
 
 def _believes_in_none(story: Story, believers: list[str], obj: str) -> bool:
     """Does the chain believe the object is in no container (rather than have no definite belief)?"""
-    nowhere = [Not(in_atom(obj, x)) for x in sorted(story.containers)]
+    nowhere = [Not(in_atom(obj, x)) for x in sorted(story.world.containers)]
     return not nowhere or story.engine.holds(believes_chain(believers, reduce(And, nowhere)))
 
 
 def _what_in(story: Story, q: ast.WhatIn) -> Answer:
-    believers = [story.resolve_agent(b) for b in q.believers]
-    container = story.resolve_thing(q.container)
+    believers = [story.world.resolve_agent(b) for b in q.believers]
+    container = story.world.resolve_thing(q.container)
     formula = believes_chain(believers, in_atom(X, container))
     objects = _one_variable(story, formula)
     if objects:
@@ -146,7 +146,7 @@ def _what_in(story: Story, q: ast.WhatIn) -> Answer:
 
 
 def _who(story: Story, q: ast.Who) -> Answer:
-    believers = [story.resolve_agent(b) for b in q.believers]
+    believers = [story.world.resolve_agent(b) for b in q.believers]
     proposition = _proposition(story, q.proposition)
     formula = believes_chain([X, *believers], proposition)
     agents = tuple(sorted(a for (a,) in _query(story, formula, ())))
@@ -161,7 +161,7 @@ def _who(story: Story, q: ast.Who) -> Answer:
 def _formal(story: Story, formula: Formula) -> Answer:
     resolved = substitute_names(story, formula)
     open_vars = variables(resolved)
-    found = _query(story, resolved, story.things)
+    found = _query(story, resolved, story.world.things)
     if not open_vars:
         value = bool(found)
         return Answer(resolved, value, "Yes." if value else "No.")
@@ -180,21 +180,23 @@ def substitute_names(story: Story, formula: Formula) -> Formula:
         if not isinstance(term, str) or (term in spelling and not agent_only):
             continue
         name = ast.Name(term)
-        if agent_only and term not in story.agents:
+        if agent_only and term not in story.world.agents:
             raise TomError(
                 f"'{term}' stands where only an agent may (B_i, i ◁ j), but it is not an agent",
                 hint="agents are capitalised names the story has mentioned"
-                + (f", e.g. {next(iter(story.agents))}" if len(story.agents) else ""),
+                + (f", e.g. {next(iter(story.world.agents))}" if len(story.world.agents) else ""),
                 near=term,
             )
-        spelling[term] = story.resolve_agent(name) if term[:1].isupper() else story.resolve_thing(name)
+        spelling[term] = (
+            story.world.resolve_agent(name) if term[:1].isupper() else story.world.resolve_thing(name)
+        )
     return map_terms(formula, lambda t: spelling.get(t, t) if isinstance(t, str) else t)
 
 
 def _proposition(story: Story, p: ast.Proposition) -> Formula:
     if isinstance(p, ast.SeesProp):
-        return Sees(story.resolve_agent(p.observer), story.resolve_agent(p.observed))
-    atom = in_atom(story.resolve_thing(p.obj), story.resolve_thing(p.container))
+        return Sees(story.world.resolve_agent(p.observer), story.world.resolve_agent(p.observed))
+    atom = in_atom(story.world.resolve_thing(p.obj), story.world.resolve_thing(p.container))
     return Not(atom) if p.negated else atom
 
 
@@ -211,10 +213,10 @@ def listing(items) -> str:
 
 def container_noun(story: Story) -> str:
     """What to call containers in "not in any …": `box` if they are all boxes."""
-    heads = {c.replace("_", " ").split()[0] for c in story.containers}
+    heads = {c.replace("_", " ").split()[0] for c in story.world.containers}
     return (
         heads.pop()
-        if len(heads) == 1 and any(c.split()[-1].isdigit() for c in story.containers)
+        if len(heads) == 1 and any(c.split()[-1].isdigit() for c in story.world.containers)
         else "container"
     )
 

@@ -14,8 +14,9 @@ from tomcli.logic.actions import Action, ActionSpec, Assignment, PresenceChange,
 from tomcli.logic.engines import BeliefEngine, ViewEngine
 from tomcli.logic.formulas import Atom, Sees, in_atom
 from tomcli.story import telling
-from tomcli.story.names import NameTable, name_key
-from tomcli.story.rooms import UNNAMED, Rooms, entering, leaving, narrated, seeing
+from tomcli.story.names import name_key
+from tomcli.story.rooms import UNNAMED, entering, leaving, narrated, seeing
+from tomcli.story.world import World
 
 EngineFactory = Callable[[Iterable[str], Iterable[Atom | Sees]], BeliefEngine]
 THE_ROOM = "room"
@@ -32,16 +33,8 @@ class Story:
     def __init__(self, engine: EngineFactory = ViewEngine, open_containers: bool = False) -> None:
         self.engine_factory = engine
         self._open_by_default = open_containers
-        self.open_containers = open_containers  # entering a room shows what its containers hold
-        self.rooms = Rooms()
-        self.first_location: dict[str, str] = {}  # memory: where each object was first said to be
+        self.world = World(open_containers)
         self._told: list[ast.Statement] = []  # to re-read the story when a container's room shows
-        self.agents = NameTable()
-        self.things = NameTable()  # objects, containers and rooms share one namespace
-        self.objects: set[str] = set()
-        self.containers: set[str] = set()
-        self.present: set[str] = set()
-        self.location: dict[str, str] = {}  # reality: object -> container
         self.started = False
         self.events = 0
         self._initial_present: list[str] = []
@@ -82,9 +75,9 @@ class Story:
 
     def _enter(self, s: ast.Enter) -> None:
         room = self._room(s.room)
-        agent = self.agents.get(s.agent.text)
-        where = self.rooms.agent_room.get(agent, THE_ROOM)  # type: ignore[arg-type]
-        if agent in self.present and where == room:
+        agent = self.world.agents.get(s.agent.text)
+        where = self.world.rooms.agent_room.get(agent, THE_ROOM)  # type: ignore[arg-type]
+        if agent in self.world.present and where == room:
             raise pointing_at(
                 f"{agent} is already in the {where}",
                 s.agent,
@@ -92,43 +85,43 @@ class Story:
                 hint=f"{agent} must leave before entering again",
             )
         agent = self._agent(s.agent)
-        if agent in self.present:  # in another room (Hi-ToM): leaving it is part of going
-            self._act(leaving(agent, self.rooms.occupants(where)))
-        self.present.add(agent)
+        if agent in self.world.present:  # in another room (Hi-ToM): leaving it is part of going
+            self._act(leaving(agent, self.world.rooms.occupants(where)))
+        self.world.present.add(agent)
         if room == UNNAMED:
-            self._act(PresenceChange(agent, frozenset(self.present)))
+            self._act(PresenceChange(agent, frozenset(self.world.present)))
         else:
-            self.rooms.enter(agent, room)
-            self._act(entering(agent, self.rooms.occupants(room)))
-        if self.open_containers:
+            self.world.rooms.enter(agent, room)
+            self._act(entering(agent, self.world.rooms.occupants(room)))
+        if self.world.open_containers:
             self._look(agent, self._containers_in(room))
 
     def _leave(self, s: ast.Leave) -> None:
         room = self._room(s.room)
-        agent = self.agents.get(s.agent.text)
-        here = self.rooms.agent_room.get(agent) if room != UNNAMED else room  # type: ignore[arg-type]
-        if agent not in self.present or here != room:
+        agent = self.world.agents.get(s.agent.text)
+        here = self.world.rooms.agent_room.get(agent) if room != UNNAMED else room  # type: ignore[arg-type]
+        if agent not in self.world.present or here != room:
             who = agent or s.agent.text
-            elsewhere = f" (but in the {here})" if agent in self.present else ""
+            elsewhere = f" (but in the {here})" if agent in self.world.present else ""
             raise pointing_at(
                 f"{who} is not in the {room}{elsewhere}, so cannot leave it",
                 s.agent,
                 expected=f"{who} in the {room}",
                 hint=f"write '{who} enters the {room}.' first",
             )
-        self.present.discard(agent)
+        self.world.present.discard(agent)
         if room == UNNAMED:
-            self._act(PresenceChange(agent, frozenset(self.present)))
+            self._act(PresenceChange(agent, frozenset(self.world.present)))
         else:
-            occupants = self.rooms.occupants(room)
-            self.rooms.leave(agent)
+            occupants = self.world.rooms.occupants(room)
+            self.world.rooms.leave(agent)
             self._act(leaving(agent, occupants))
 
     def _put(self, s: ast.Put) -> None:
         self.check_present(s.agent, "put anything anywhere")
-        obj = self.things.get(s.obj.text)
-        if obj in self.location:
-            where = self.location[obj]
+        obj = self.world.things.get(s.obj.text)
+        if obj in self.world.location:
+            where = self.world.location[obj]
             raise pointing_at(
                 f"the {obj} is already in {the(where)}",
                 s.obj,
@@ -144,7 +137,7 @@ class Story:
     def _remove(self, s: ast.Remove) -> None:
         self.check_present(s.agent, "take anything")
         if s.container is not None:
-            self._check_location(self.resolve_thing(s.obj), s.container)
+            self._check_location(self.world.resolve_thing(s.obj), s.container)
         self._reach(s.agent, [self._source(s.obj)])
         agent, obj = self._agent(s.agent), self._object(s.obj)
         self._act(self._removal(agent, obj))
@@ -152,7 +145,7 @@ class Story:
     def _move(self, s: ast.Move) -> None:
         self.check_present(s.agent, "move anything")
         if s.source is not None:
-            self._check_location(self.resolve_thing(s.obj), s.source)
+            self._check_location(self.world.resolve_thing(s.obj), s.source)
         self._check_distinct(s.obj, s.target)
         self._reach(s.agent, [self._source(s.obj), s.target])
         agent, obj = self._agent(s.agent), self._object(s.obj)
@@ -162,24 +155,24 @@ class Story:
 
     def _fact(self, s: ast.Fact) -> None:
         if (
-            self.things.get(s.container.text) in self.rooms.known
-            or self.things.get(s.obj.text) in self.containers
+            self.world.things.get(s.container.text) in self.world.rooms.known
+            or self.world.things.get(s.obj.text) in self.world.containers
         ):
             self._placement(s)
             return
         if self.started:
             self._narrate(s)
             return
-        obj = self.things.get(s.obj.text)
-        if obj in self.location and self.location[obj] != self.things.get(s.container.text):
+        obj = self.world.things.get(s.obj.text)
+        if obj in self.world.location and self.world.location[obj] != self.world.things.get(s.container.text):
             raise pointing_at(
-                f"the {obj} is already said to be in {the(self.location[obj])}",
+                f"the {obj} is already said to be in {the(self.world.location[obj])}",
                 s.obj,
                 hint="an object is in one container at a time",
             )
         obj, container = self._object(s.obj), self._container(s.container)
-        self.location[obj] = container
-        self.first_location.setdefault(obj, container)
+        self.world.location[obj] = container
+        self.world.first_location.setdefault(obj, container)
         self._restart()
 
     def _presence(self, s: ast.Presence) -> None:
@@ -187,9 +180,9 @@ class Story:
         room = self._room(s.room)
         for name in s.agents:
             agent = self._agent(name)
-            self.present.add(agent)
+            self.world.present.add(agent)
             if room != UNNAMED:
-                self.rooms.enter(agent, room)
+                self.world.rooms.enter(agent, room)
             if agent not in self._initial_present:
                 self._initial_present.append(agent)
         self._restart()
@@ -213,16 +206,16 @@ class Story:
 
     def _setting(self, s: ast.Setting) -> None:
         self._check_setup(s.name, "'The containers are open.'")
-        self.open_containers = s.open_containers
+        self.world.open_containers = s.open_containers
 
     def _aside(self, s: ast.Aside) -> None:
         """A sentence that changes no belief: recognised, and kept out of the engine."""
 
     def _stay(self, s: ast.Stay) -> None:
         room = self._room(s.room)
-        agent = self.agents.get(s.agent.text)
-        here = self.rooms.agent_room.get(agent) if room != UNNAMED else room  # type: ignore[arg-type]
-        if agent not in self.present or here != room:
+        agent = self.world.agents.get(s.agent.text)
+        here = self.world.rooms.agent_room.get(agent) if room != UNNAMED else room  # type: ignore[arg-type]
+        if agent not in self.world.present or here != room:
             raise pointing_at(
                 f"{agent or s.agent.text} is not in the {room}",
                 s.agent,
@@ -231,20 +224,22 @@ class Story:
 
     def _look(self, agent: str, containers: list[str]) -> None:
         """The look action of `tomcli.story.rooms`: the true `In` facts of these containers."""
-        assignments = seeing(containers, self.location, sorted(self.objects), sorted(self.containers))
+        assignments = seeing(
+            containers, self.world.location, sorted(self.world.objects), sorted(self.world.containers)
+        )
         if assignments:
             self._act(Action(agent, assignments))
 
     def _narrate(self, s: ast.Fact) -> None:
         """`The o is in the c.` mid-story: seen by the agents where c is; refused if it contradicts."""
-        obj, where = self.things.get(s.obj.text), self.things.get(s.container.text)
-        if obj in self.location and self.location[obj] != where:
+        obj, where = self.world.things.get(s.obj.text), self.world.things.get(s.container.text)
+        if obj in self.world.location and self.world.location[obj] != where:
             raise pointing_at(
-                f"the {obj} is in {the(self.location[obj])}, not {the(s.container.text)}",
+                f"the {obj} is in {the(self.world.location[obj])}, not {the(s.container.text)}",
                 s.container,
                 hint=f"to tell of a move, name the mover: 'Sally moves the {obj} to the {s.container.text}.'",
             )
-        if obj in self.objects and obj not in self.location:
+        if obj in self.world.objects and obj not in self.world.location:
             raise pointing_at(
                 f"the {obj} was taken out and is in no container now",
                 s.obj,
@@ -252,31 +247,31 @@ class Story:
             )
         self._check_distinct(s.obj, s.container)
         obj, container = self._object(s.obj), self._container(s.container)
-        self._act(narrated(obj, container, sorted(self.containers), self._witnesses(container)))
+        self._act(narrated(obj, container, sorted(self.world.containers), self._witnesses(container)))
 
     def _witnesses(self, container: str) -> frozenset[str]:
         """Who sees a narrated fact: the agents in the container's room (guessed if unknown)."""
-        if not self.rooms.named:
-            return frozenset(self.present)
-        room = self.rooms.room_of(container)
+        if not self.world.rooms.named:
+            return frozenset(self.world.present)
+        room = self.world.rooms.room_of(container)
         if room is None:
-            room = self.rooms.likely_room()
+            room = self.world.rooms.likely_room()
             if room is None:
                 return frozenset()
-            self.rooms.guessed[container] = room
-        return self.rooms.occupants(room)
+            self.world.rooms.guessed[container] = room
+        return self.world.rooms.occupants(room)
 
     def _placement(self, s: ast.Fact) -> None:
         """`The green_bucket is in the front_yard.`: where a container is, for good."""
         room = self._room(s.container)
-        if self.things.get(s.obj.text) in self.objects:
+        if self.world.things.get(s.obj.text) in self.world.objects:
             raise pointing_at(
                 f"the {s.obj.text} is an object, not a container",
                 s.obj,
                 hint=f"say which container it is in: 'The {s.obj.text} is in the box.'",
             )
         container = self._container(s.obj)
-        placed = self.rooms.container_room.get(container)
+        placed = self.world.rooms.container_room.get(container)
         if room != UNNAMED and placed not in (None, room):
             raise pointing_at(
                 f"the {container} is in the {placed}", s.container, hint="containers do not move"
@@ -287,45 +282,45 @@ class Story:
     def _room(self, name: ast.Name | None) -> str:
         """The room a sentence names: a story names its rooms throughout, or has the one room."""
         named = name is not None and name_key(name.text) != THE_ROOM
-        if self.rooms.named is None:
-            self.rooms.named = named
-        if named and not self.rooms.named:
+        if self.world.rooms.named is None:
+            self.world.rooms.named = named
+        if named and not self.world.rooms.named:
             raise pointing_at(
                 f"this story has one unnamed room, so not the '{name.text}'",
                 name,  # type: ignore[union-attr]
                 hint="write 'the room' (or no room) throughout, or name every room",
             )
         if not named:
-            if self.rooms.named:
-                first = sorted(self.rooms.known)[0]
+            if self.world.rooms.named:
+                first = sorted(self.world.rooms.known)[0]
                 raise pointing_at(
                     "this story names its rooms: say which one", name, hint=f"e.g. '... the {first}.'"
                 )
             return UNNAMED
-        room = self.things.add(name.text)  # type: ignore[union-attr]
-        if room in self.objects or room in self.containers:
+        room = self.world.things.add(name.text)  # type: ignore[union-attr]
+        if room in self.world.objects or room in self.world.containers:
             raise pointing_at(f"the {room} is an object or container, not a room", name)
-        self.rooms.known.add(room)
+        self.world.rooms.known.add(room)
         return room
 
     def _containers_in(self, room: str) -> list[str]:
         if room == UNNAMED:
-            return sorted(self.containers)
-        return self.rooms.containers_in(room, self.containers)
+            return sorted(self.world.containers)
+        return self.world.rooms.containers_in(room, self.world.containers)
 
     def _source(self, obj: ast.Name) -> ast.Name | None:
         """The container an object really is in, as a name (for `_reach`)."""
-        where = self.location.get(self.things.get(obj.text))  # type: ignore[arg-type]
+        where = self.world.location.get(self.world.things.get(obj.text))  # type: ignore[arg-type]
         return ast.Name(where, obj.span) if where else None
 
     def _reach(self, agent_name: ast.Name, containers: list[ast.Name | None]) -> None:
         """With named rooms, an agent uses only containers in its room; first use places one."""
-        if not self.rooms.named:
+        if not self.world.rooms.named:
             return
-        agent = self.agents.get(agent_name.text)
-        here = self.rooms.agent_room[agent]  # type: ignore[index]
+        agent = self.world.agents.get(agent_name.text)
+        here = self.world.rooms.agent_room[agent]  # type: ignore[index]
         for name in containers:
-            placed = self.rooms.container_room.get(self.things.get(name.text)) if name else None  # type: ignore[arg-type]
+            placed = self.world.rooms.container_room.get(self.world.things.get(name.text)) if name else None  # type: ignore[arg-type]
             if placed is not None and placed != here:
                 raise pointing_at(
                     f"the {name.text} is in the {placed}, and {agent} is in the {here}",
@@ -337,10 +332,10 @@ class Story:
                 self._place(self._container(name), here)
 
     def _place(self, container: str, room: str) -> None:
-        if container in self.rooms.container_room:
+        if container in self.world.rooms.container_room:
             return
-        guess = self.rooms.guessed.pop(container, None)
-        self.rooms.container_room[container] = room
+        guess = self.world.rooms.guessed.pop(container, None)
+        self.world.rooms.container_room[container] = room
         if guess is not None and guess != room:
             self._reread()
 
@@ -350,19 +345,19 @@ class Story:
         A fact narrated before its container was placed was seen by a guessed room;
         containers do not move, so the story is re-read as if that room had been known.
         """
-        told, placed = self._told, dict(self.rooms.container_room)
+        told, placed = self._told, dict(self.world.rooms.container_room)
         self.__init__(self.engine_factory, self._open_by_default)  # type: ignore[misc]
-        self.rooms.container_room.update(placed)
+        self.world.rooms.container_room.update(placed)
         for statement in told:
             self.tell(statement)
 
     # ------------------------------------------------------------------ checks
     def check_present(self, name: ast.Name, doing: str) -> None:
         """Refuse an action by an agent who is not in any room, pointing at its name."""
-        agent = self.agents.get(name.text)
-        if agent not in self.present:
+        agent = self.world.agents.get(name.text)
+        if agent not in self.world.present:
             who = agent or name.text
-            named = sorted(self.rooms.known) if self.rooms.named else []
+            named = sorted(self.world.rooms.known) if self.world.rooms.named else []
             where, room = ("any room", f"the {named[0]}") if named else ("the room", "the room")
             raise pointing_at(
                 f"{who} is not in {where}, so cannot {doing}",
@@ -385,8 +380,8 @@ class Story:
             )
 
     def _check_location(self, obj: str, container: ast.Name) -> None:
-        here = self.things.get(container.text)
-        where = self.location.get(obj)
+        here = self.world.things.get(container.text)
+        where = self.world.location.get(obj)
         if where != here:
             now = f"it is in {the(where)}" if where else "it is not in any container"
             raise pointing_at(
@@ -397,53 +392,21 @@ class Story:
             )
 
     # ------------------------------------------------------------------ naming
-    def resolve_agent(self, name: ast.Name) -> str:
-        """An agent a question names: it must have been mentioned."""
-        agent = self.agents.get(name.text)
-        if agent is None:
-            raise self._unknown(name, "agent", self.agents)
-        return agent
-
-    def resolve_thing(self, name: ast.Name) -> str:
-        """An object or container a question names: it must have been mentioned."""
-        thing = self.things.get(name.text)
-        if thing is None:
-            raise self._unknown(name, "object or container", self.things)
-        return thing
-
-    def _unknown(self, name: ast.Name, kind: str, table: NameTable) -> TomError:
-        close = table.closest(name.text)
-        known = sorted(table)
-        if close:
-            hint = f"did you mean '{close}'?"
-        elif known:
-            shown = ", ".join(known[:8]) + (", …" if len(known) > 8 else "")
-            hint = f"the story has mentioned: {shown}"
-        else:
-            hint = f"no {kind} has been mentioned yet"
-        return pointing_at(
-            f"no {kind} called '{name.text}' in the story",
-            name,
-            hint=hint,
-            near=name.text,
-            expected=f"{'an' if kind[0] in 'aeiou' else 'a'} {kind} the story has mentioned",
-        )
-
     def _agent(self, name: ast.Name) -> str:
-        if name.text in self.agents:
-            return self.agents.get(name.text)  # type: ignore[return-value]
-        agent = self.agents.add(name.text)
+        if name.text in self.world.agents:
+            return self.world.agents.get(name.text)  # type: ignore[return-value]
+        agent = self.world.agents.add(name.text)
         self.engine.add_agent(agent)
         return agent
 
     def _object(self, name: ast.Name) -> str:
-        obj = self.things.add(name.text)
-        self.objects.add(obj)
+        obj = self.world.things.add(name.text)
+        self.world.objects.add(obj)
         return obj
 
     def _container(self, name: ast.Name) -> str:
-        container = self.things.add(name.text)
-        self.containers.add(container)
+        container = self.world.things.add(name.text)
+        self.world.containers.add(container)
         return container
 
     # ------------------------------------------------------------------ actions
@@ -456,7 +419,7 @@ class Story:
 
     def _removal(self, agent: str, obj: str) -> Action:
         """`pickup(i, c)` names no container: `i: {-In(c, x) | every container x}`."""
-        containers = frozenset(self.containers)
+        containers = frozenset(self.world.containers)
         key = (obj, containers)
         if key not in self._removals:
             self._removals[key] = frozenset(Assignment(in_atom(obj, x), False) for x in containers)
@@ -471,19 +434,19 @@ class Story:
                     continue
                 obj, container = a.atom.args
                 if a.positive:
-                    self.location[obj] = container
-                    self.first_location.setdefault(obj, container)
-                elif self.location.get(obj) == container:
-                    del self.location[obj]
+                    self.world.location[obj] = container
+                    self.world.first_location.setdefault(obj, container)
+                elif self.world.location.get(obj) == container:
+                    del self.world.location[obj]
         self.history.append(action)
         self.engine.apply(action)
         telling.after_action(self, action)
 
     def _restart(self) -> None:
         """Rebuild the initial state s0 from the facts and presence stated so far."""
-        together = self.rooms.agent_room.get
+        together = self.world.rooms.agent_room.get
         present = self._initial_present
         seeing = [Sees(i, j) for i in present for j in present if i != j and together(i) == together(j)]
-        facts = [in_atom(o, c) for o, c in self.location.items()]
+        facts = [in_atom(o, c) for o, c in self.world.location.items()]
         self.initial_facts = facts + seeing
-        self.engine = self.engine_factory(list(self.agents), self.initial_facts)
+        self.engine = self.engine_factory(list(self.world.agents), self.initial_facts)

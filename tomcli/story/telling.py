@@ -91,9 +91,9 @@ class Conversation:
         """
         actor = getattr(action, "actor", None)
         if not self.rooms:
-            candidates = list(story.agents)
+            candidates = list(story.world.agents)
         else:
-            candidates = [actor] if isinstance(actor, str) and actor in story.agents else []
+            candidates = [actor] if isinstance(actor, str) and actor in story.world.agents else []
         moved = []
         for agent in candidates:
             before, now = self.rooms.get(agent), room_of(story, agent)
@@ -110,13 +110,13 @@ class Conversation:
 
 def room_of(story: Story, agent: str) -> str | None:
     """The agent's room: a named one, the paper's single room, or None (outside)."""
-    return story.rooms.agent_room.get(agent) or (UNNAMED if agent in story.present else None)
+    return story.world.rooms.agent_room.get(agent) or (UNNAMED if agent in story.world.present else None)
 
 
 def claim_room(story: Story, obj: str, speaker: str) -> str:
     """The room a claim is about: where the object really is, else where the speaker last was."""
-    container = story.location.get(obj)
-    room = story.rooms.room_of(container) if container else None
+    container = story.world.location.get(obj)
+    room = story.world.rooms.room_of(container) if container else None
     if room is None:
         stays = story.conversation.stays.items()
         left = [
@@ -144,7 +144,7 @@ def use_general_engine(story: Story) -> None:
     """Switch the story to the general engine, replaying every action so far."""
     if isinstance(story.engine, GeneralEngine):
         return
-    engine = GeneralEngine(list(story.agents), story.initial_facts)
+    engine = GeneralEngine(list(story.world.agents), story.initial_facts)
     for action in story.history:
         engine.apply(action)
     story.engine = engine
@@ -158,7 +158,7 @@ def watch_action(watcher: str, watched: str, secret: bool, starts: bool = True) 
 def _watch(story: Story, s: ast.Watch) -> None:
     if s.watcher.text == s.watched.text:
         raise pointing_at(f"{s.watcher.text} cannot watch themself", s.watched)
-    watcher, watched = story.agents.get(s.watcher.text), story.agents.get(s.watched.text)
+    watcher, watched = story.world.agents.get(s.watcher.text), story.world.agents.get(s.watched.text)
     here = room_of(story, watcher) if watcher else None
     if here is not None and here == room_of(story, watched):  # type: ignore[arg-type]
         raise pointing_at(
@@ -173,7 +173,7 @@ def _watch(story: Story, s: ast.Watch) -> None:
 
 
 def _stop_watching(story: Story, s: ast.StopWatching) -> None:
-    watcher = story.agents.get(s.watcher.text)
+    watcher = story.world.agents.get(s.watcher.text)
     watching = story.conversation.watches.get(watcher or "", {})
     if not watching:
         raise pointing_at(
@@ -182,7 +182,7 @@ def _stop_watching(story: Story, s: ast.StopWatching) -> None:
             hint=f"write '{s.watcher.text} secretly watches …' first",
         )
     if s.watched is not None:
-        watched = story.agents.get(s.watched.text)
+        watched = story.world.agents.get(s.watched.text)
         if watched not in watching:
             raise pointing_at(
                 f"{watcher} is not watching {s.watched.text}",
@@ -211,12 +211,12 @@ def _tell(story: Story, s: ast.Tell) -> None:
     speaker = story._agent(s.speaker)
     listener = story._agent(s.listener) if s.listener is not None else None
     obj, container = story._object(s.claim.obj), story._container(s.claim.container)
-    claim = location_claim(obj, container, s.claim.negated, story.containers)
+    claim = location_claim(obj, container, s.claim.negated, story.world.containers)
     conversation, room = story.conversation, claim_room(story, obj, speaker)
     # What a bystander of a private telling cannot rule out: any claim that the object is, or
     # is not, in a container of its room.
     alternatives = tuple(
-        location_claim(obj, x, negated, story.containers)
+        location_claim(obj, x, negated, story.world.containers)
         for x in story._containers_in(room)
         for negated in (False, True)
     )
@@ -224,10 +224,10 @@ def _tell(story: Story, s: ast.Tell) -> None:
     if listener is not None:
         hearers = {speaker, listener}
     else:
-        hearers = {k for k in story.agents if k == speaker or story.engine.holds(Sees(k, speaker))}
+        hearers = {k for k in story.world.agents if k == speaker or story.engine.holds(Sees(k, speaker))}
     accepting = frozenset(h for h in hearers - {speaker} if conversation.trusts(h, speaker, room))
     known = frozenset(
-        (h, k) for h in story.agents for k in hearers if conversation.knows_trust(h, k, speaker, room)
+        (h, k) for h in story.world.agents for k in hearers if conversation.knows_trust(h, k, speaker, room)
     )
     listeners = None if listener is None else frozenset({listener})
     story._act(Tell(speaker, listeners, claim.formula, claim.repair, accepting, known, alternatives))
@@ -253,7 +253,7 @@ def after_action(story: Story, action: object) -> None:
         conversation.watches.pop(agent, None)
     if not conversation.watches or not isinstance(action, Action | PresenceChange):
         return
-    concrete = action.expand(list(story.agents)) if isinstance(action, PresenceChange) else action
+    concrete = action.expand(list(story.world.agents)) if isinstance(action, PresenceChange) else action
     for watcher, watching in list(conversation.watches.items()):
         for watched, secret in watching.items():
             if Assignment(Sees(watcher, watched), False) in concrete.assignments:

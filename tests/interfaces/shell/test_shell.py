@@ -87,7 +87,7 @@ def test_a_typo_prints_a_caret_and_loses_nothing():
 def test_a_refused_sentence_changes_nothing():
     shell, out = typed(lines(*SALLY_ANNE, "Sally puts the marble in the box. Anne leaves.", ":history"))
     assert "Sally is not in the room" in out
-    assert shell.session.story.present == {"Anne"} and len(shell.session.accepted) == 4
+    assert shell.session.story.world.present == {"Anne"} and len(shell.session.accepted) == 4
 
 
 def test_ctrl_c_cancels_the_line_and_ctrl_d_leaves():

@@ -214,7 +214,7 @@ def _speaker(shell: ShellState, argument: str) -> None:
 )
 def _beliefs(shell: ShellState, argument: str) -> None:
     story = shell.session.story
-    agents, objects = list(story.agents), sorted(story.objects)
+    agents, objects = list(story.world.agents), sorted(story.world.objects)
     if not agents or not objects:
         shell.note("no agents and objects yet")
         return

@@ -62,13 +62,16 @@ class StoryCompleter(Completer):
             return
         story = self.story()
         if " " not in before.strip():
-            openings = [*QUESTION_OPENINGS, *(o.format(a) for a in story.agents for o in AGENT_OPENINGS)]
+            openings = [
+                *QUESTION_OPENINGS,
+                *(o.format(a) for a in story.world.agents for o in AGENT_OPENINGS),
+            ]
             yield from _prefixed(before.lstrip(), openings, "sentence")
             if before.strip():
                 yield from _prefixed(before.lstrip(), [f":{name} " for name in COMMANDS], "command")
             return
-        names = [(a, "agent") for a in story.agents]
-        names += [(t, "container" if t in story.containers else "object") for t in story.things]
+        names = [(a, "agent") for a in story.world.agents]
+        names += [(t, "container" if t in story.world.containers else "object") for t in story.world.things]
         names += [(j, "") for j in JOINERS]
         yield from _suffix_matches(before, names)
 
@@ -86,7 +89,7 @@ class StoryCompleter(Completer):
         elif chosen.name == "help":
             yield from _prefixed(argument.lstrip(), list(COMMANDS), "command")
         elif chosen.name == "speaker":
-            yield from _prefixed(argument.lstrip(), list(self.story().agents), "agent")
+            yield from _prefixed(argument.lstrip(), list(self.story().world.agents), "agent")
         else:
             yield from _prefixed(argument.lstrip(), list(chosen.choices), "")
 
