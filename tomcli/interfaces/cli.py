@@ -17,6 +17,7 @@ from tomcli.interfaces.sinks import (
     open_voice,
 )
 from tomcli.interfaces.stories import replay, report, story_files
+from tomcli.language.ast import TrustPolicy
 from tomcli.story.render import show
 
 app = typer.Typer(
@@ -44,16 +45,8 @@ ContainersOption = Annotated[
 ]
 
 
-class Trust(StrEnum):
-    """Whom a listener believes when told something (issue 8); Hi-ToM's rule: those who left later."""
-
-    everyone = "everyone"
-    nobody = "nobody"
-    hitom = "hitom"
-
-
 TrustOption = Annotated[
-    Trust,
+    TrustPolicy,
     typer.Option(
         "--trust",
         help="Whom listeners believe: everyone, nobody, or hitom (only a speaker who left the room "
@@ -79,14 +72,14 @@ def run(
     robot: RobotOption = None,
     animated: AnimatedOption = False,
     containers: ContainersOption = Containers.closed,
-    trust: TrustOption = Trust.everyone,
+    trust: TrustOption = TrustPolicy.everyone,
 ) -> None:
     """Tell each story and answer its questions."""
     failed = False
     with open_voice(json_instead_of_console(say) if json_out else say, robot, animated) as voice:
         for path in files:
             try:
-                voice.speak(replay(path, containers is Containers.open, trust.value))
+                voice.speak(replay(path, containers is Containers.open, trust))
             except TomError as error:
                 report(error)
                 failed = True
@@ -98,13 +91,13 @@ def check(
     paths: Annotated[list[str], typer.Argument(help="Story files or directories of .tom files.")],
     verbose: Annotated[bool, typer.Option("--verbose", "-v", help="List passing questions too.")] = False,
     containers: ContainersOption = Containers.closed,
-    trust: TrustOption = Trust.everyone,
+    trust: TrustOption = TrustPolicy.everyone,
 ) -> None:
     """Verify the expectations (`=> answer`) written in stories."""
     passed = failed = 0
     for path in story_files(paths):
         try:
-            for reply in replay(path, containers is Containers.open, trust.value):
+            for reply in replay(path, containers is Containers.open, trust):
                 if reply.passed is None:
                     continue
                 where = f"{reply.source}:{reply.line}"

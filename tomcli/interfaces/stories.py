@@ -7,6 +7,7 @@ from collections.abc import Iterator
 from pathlib import Path
 
 from tomcli.errors import TomError
+from tomcli.language import ast
 from tomcli.story.session import Reply, Session, decode_lines, read_lines
 
 
@@ -17,7 +18,9 @@ def story_lines(path: str) -> list[str]:
     return read_lines(path)
 
 
-def replay(path: str, open_containers: bool = False, trust: str = "everyone") -> Iterator[Reply]:
+def replay(
+    path: str, open_containers: bool = False, trust: ast.TrustPolicy = ast.TrustPolicy.everyone
+) -> Iterator[Reply]:
     """Every answer of one story file, in order; stops with `TomError` at the first bad line."""
     source = "<stdin>" if path == "-" else path
     session = Session(source, open_containers=open_containers, trust=trust)

@@ -7,6 +7,7 @@ story layer can point at the exact word of a line when it refuses a sentence.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from enum import StrEnum
 
 from tomcli.logic.formulas import Formula
 
@@ -120,11 +121,19 @@ class Tell:
     span: Span = field(default=(0, 0), compare=False)
 
 
+class TrustPolicy(StrEnum):
+    """Whom a listener believes when told something; Hi-ToM's rule: a speaker who left the room later."""
+
+    everyone = "everyone"
+    nobody = "nobody"
+    hitom = "hitom"
+
+
 @dataclass(frozen=True, slots=True)
 class Trust:
     """`Agents trust everyone | nobody | those who left after them.` (Hi-ToM's rule)."""
 
-    policy: str
+    policy: TrustPolicy
     span: Span = field(default=(0, 0), compare=False)
 
 

@@ -197,8 +197,11 @@ class StoryTransformer(Transformer):
 
     def trust(self, children: list) -> ast.Trust:
         policy = str(children[-1]).lower()
-        name = "everyone" if policy.startswith("every") else "nobody" if policy.startswith("no") else "hitom"
-        return ast.Trust(name, _span(children))
+        if policy.startswith("every"):
+            return ast.Trust(ast.TrustPolicy.everyone, _span(children))
+        if policy.startswith("no"):
+            return ast.Trust(ast.TrustPolicy.nobody, _span(children))
+        return ast.Trust(ast.TrustPolicy.hitom, _span(children))
 
     # ------------------------------------------------------------ questions
     def asked(self, children: list) -> ast.Asked:

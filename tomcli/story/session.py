@@ -77,7 +77,7 @@ class Session:
     accepted: list[tuple[int, str]] = field(default_factory=list)
     speaker: str | None = None  # who says an intent that names nobody ("I have come to pick up …")
     open_containers: bool = False  # `--containers open`; the story's own setting sentence wins
-    trust: str = "everyone"  # `--trust`: whom listeners believe; the story's `Agents trust …` wins
+    trust: ast.TrustPolicy = ast.TrustPolicy.everyone  # `--trust`; the story's `Agents trust …` wins
 
     def __post_init__(self) -> None:
         self.story = self._new_story()

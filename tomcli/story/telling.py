@@ -47,7 +47,7 @@ POLICY_SENTENCES = {
 class Conversation:
     """What the story layer remembers for these sentences: the policy, watches, exits."""
 
-    policy: str = "everyone"
+    policy: ast.TrustPolicy = ast.TrustPolicy.everyone
     watches: dict[str, dict[str, bool]] = field(default_factory=dict)  # watcher -> watched -> secret
     rooms: dict[str, str | None] = field(default_factory=dict)  # agent -> its room, as of the last event
     stays: dict[tuple[str, str], list[list[float]]] = field(default_factory=dict)  # (agent, room) ->
@@ -55,9 +55,9 @@ class Conversation:
 
     def trusts(self, listener: str, speaker: str, room: str) -> bool:
         """Does `listener` believe what `speaker` claims about something in `room`?"""
-        if self.policy == "everyone":
+        if self.policy is ast.TrustPolicy.everyone:
             return True
-        if self.policy == "nobody":
+        if self.policy is ast.TrustPolicy.nobody:
             return False
         # Hi-ToM: a listener believes a claim only if it left the room before the speaker
         # (who then saw more), or was never there.
@@ -73,7 +73,7 @@ class Conversation:
         Under it, whoever saw the first of listener and speaker leave knows who left first;
         that an agent was never in the room everyone knows.
         """
-        if self.policy != "hitom" or hearer in (listener, speaker):
+        if self.policy is not ast.TrustPolicy.hitom or hearer in (listener, speaker):
             return True
         if (listener, room) not in self.stays or (speaker, room) not in self.stays:
             return True
