@@ -7,7 +7,7 @@ Random stories (fixed seed): agents entering and leaving, objects put, moved and
 among five containers; then random questions of depth 1-5 (`Where does i1 believe that
 … ik believes the c is?` as the query `B_i1 … B_ik In(c, x)`, and closed `B_i1 … B_ik In(c, b)`).
 Each size runs in a fresh process so that its peak memory (ru_maxrss) is its own.  The
-literal implementation of tests/literal_del.py runs the same story side by side, within
+literal implementation of tests/support/literal_del.py runs the same story side by side, within
 a time budget; where both finish, every answer is compared.  A question's latency is the
 best of three timings.
 Then `tom run` end to end on a 100,000-sentence story, and its start-up on ten lines.
@@ -31,7 +31,7 @@ from collections.abc import Iterator
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "tests"))
+sys.path.insert(0, str(ROOT))
 
 AGENT_COUNTS = (2, 3, 8, 12, 24, 100, 1000)
 EVENT_COUNTS = (10**2, 10**3, 10**4, 10**5, 10**6)
@@ -101,7 +101,7 @@ def question_formula(believers: tuple[str, ...], obj: str, container: str):
 
 def run_fast(agents: int, events: int, _budget: float) -> dict:
     from tomcli.logic.actions import Action, Assignment, PresenceChange
-    from tomcli.logic.engines import ViewEngine
+    from tomcli.logic.engines.view import ViewEngine
     from tomcli.logic.formulas import Atom
     from tomcli.logic.queries import answer
 
@@ -146,7 +146,7 @@ def run_fast(agents: int, events: int, _budget: float) -> dict:
 
 
 def run_literal(agents: int, events: int, budget: float) -> dict:
-    from literal_del import LiteralStory
+    from tests.support.literal_del import LiteralStory
 
     resource.setrlimit(resource.RLIMIT_AS, (8 << 30, 8 << 30))
     story = LiteralStory(tuple(f"P{k}" for k in range(agents)), CONTAINERS)

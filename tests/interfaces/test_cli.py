@@ -6,6 +6,8 @@ import json
 import subprocess
 import sys
 
+import pytest
+
 from tests.support.storytelling import SCENARIOS
 
 
@@ -115,3 +117,46 @@ def test_check_of_a_directory_without_stories_fails(tmp_path):
     result = tom("check", str(tmp_path))
     assert result.returncode == 1 and "no .tom files" in result.stderr.decode()
     assert result.stdout.decode().splitlines()[-1] == "0 passed, 1 failed"
+
+
+def test_help_lists_every_command():
+    result = tom("--help")
+    lines = result.stdout.decode().splitlines()
+    table = lines[next(i for i, line in enumerate(lines) if "Commands" in line) + 1 :]
+    rows = table[: next(i for i, line in enumerate(table) if line.startswith("╰"))]
+    assert result.returncode == 0
+    assert [row[2:].split()[0] for row in rows if row[2:3].strip()] == [
+        "run",
+        "check",
+        "draw",
+        "eval",
+        "listen",
+        "shell",
+        "track",
+    ]
+
+
+OTHER_COMMAND_MODULES = (
+    "tomcli.interfaces.draw_command",
+    "tomcli.interfaces.evaluate",
+    "tomcli.interfaces.listen",
+    "tomcli.interfaces.shell_command",
+    "tomcli.interfaces.track",
+)
+
+
+@pytest.mark.parametrize("command", ["run", "check"])
+def test_run_and_check_start_without_the_other_commands(command):
+    """`tom run` and `tom check` are what scripts call: they must not pay for the other commands."""
+    program = (
+        "import sys\n"
+        f"sys.argv = ['tom', {command!r}, {str(SCENARIOS / 'sally_anne.tom')!r}]\n"
+        "from tomcli.interfaces.cli import main\n"
+        "try:\n    main()\n"
+        "finally:\n    print(' '.join(sorted(sys.modules)), file=sys.stderr)\n"
+    )
+    result = subprocess.run([sys.executable, "-c", program], capture_output=True, timeout=60)
+    assert result.returncode == 0
+    loaded = set(result.stderr.decode().split())
+    assert "tomcli.interfaces.story_commands" in loaded
+    assert loaded.isdisjoint([*OTHER_COMMAND_MODULES, "prompt_toolkit", "graphviz", "rich"])

@@ -21,7 +21,7 @@ from tomcli.interfaces.draw import (
     write_picture,
 )
 from tomcli.logic.formulas import Sees, believes_chain, in_atom
-from tomcli.story.session import read_lines
+from tomcli.sources import read_lines
 
 CUBE = "red cube"
 SVG = "{http://www.w3.org/2000/svg}"

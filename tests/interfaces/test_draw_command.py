@@ -7,19 +7,19 @@ import xml.etree.ElementTree as ET
 import pytest
 from typer.testing import CliRunner
 
-import tomcli.interfaces.draw_command  # noqa: F401  (registers `tom draw`)
 from tests.support.storytelling import SCENARIOS
-from tomcli.interfaces.cli import app
 
 SVG_TEXT = "{http://www.w3.org/2000/svg}text"
 runner = CliRunner()
 
 
-def draw(*args: str):
-    return runner.invoke(app, ["draw", *args])
+@pytest.fixture
+def draw(tom_app):
+    """`tom draw ARGS...` through typer's runner."""
+    return lambda *args: runner.invoke(tom_app, ["draw", *args])
 
 
-def test_observability_is_shown_compactly_or_hidden(tmp_path):
+def test_observability_is_shown_compactly_or_hidden(draw, tmp_path):
     story = str(SCENARIOS / "sally_anne.tom")
     assert draw(story, "--at", "5", "-o", str(tmp_path / "s1.dot")).exit_code == 0
     assert "In(red cube, box 1)\nA ⇄ B" in (tmp_path / "s1.dot").read_text()
@@ -31,7 +31,7 @@ def test_observability_is_shown_compactly_or_hidden(tmp_path):
 
 @pytest.mark.parametrize("story", sorted(SCENARIOS.glob("*.tom")), ids=lambda p: p.name)
 @pytest.mark.parametrize("steps", [False, True], ids=["end", "steps"])
-def test_every_scenario_draws(story, steps, tmp_path):
+def test_every_scenario_draws(draw, story, steps, tmp_path):
     out = tmp_path / "picture.svg"
     result = draw(str(story), "-o", str(out), *(["--steps"] if steps else []))
     assert result.exit_code == 0, result.output
@@ -40,7 +40,7 @@ def test_every_scenario_draws(story, steps, tmp_path):
     assert any(text.startswith("w0") for text in texts)
 
 
-def test_without_dot_it_says_how_to_install_and_writes_dot(tmp_path, monkeypatch):
+def test_without_dot_it_says_how_to_install_and_writes_dot(draw, tmp_path, monkeypatch):
     monkeypatch.setenv("PATH", str(tmp_path))
     result = draw(str(SCENARIOS / "sally_anne.tom"), "-o", str(tmp_path / "s4.svg"))
     assert result.exit_code == 1
@@ -56,13 +56,13 @@ def test_without_dot_it_says_how_to_install_and_writes_dot(tmp_path, monkeypatch
         (["-o", "out.pdf"], 2, "name it out.svg, out.png or out.dot"),
     ],
 )
-def test_bad_options_are_usage_errors(args, code, says):
+def test_bad_options_are_usage_errors(draw, args, code, says):
     result = draw(str(SCENARIOS / "sally_anne.tom"), *args)
     assert result.exit_code == code
     assert says in result.output
 
 
-def test_a_bad_story_is_reported_with_its_line(tmp_path):
+def test_a_bad_story_is_reported_with_its_line(draw, tmp_path):
     story = tmp_path / "bad.tom"
     story.write_text("A enters.\nB puts the cube into box 1.\n")
     result = draw(str(story), "-o", str(tmp_path / "bad.svg"))
@@ -72,18 +72,18 @@ def test_a_bad_story_is_reported_with_its_line(tmp_path):
     assert not (tmp_path / "bad.svg").exists()
 
 
-def test_default_output_is_the_story_name_here_and_stdin_works(tmp_path, monkeypatch):
+def test_default_output_is_the_story_name_here_and_stdin_works(draw, tom_app, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     assert draw(str(SCENARIOS / "second_order.tom")).exit_code == 0
     assert ET.parse(tmp_path / "second_order.svg").getroot().tag.endswith("svg")
     story = "A enters.\nA puts the cube into box 1.\n"
-    result = runner.invoke(app, ["draw", "-", "-o", "piped.png"], input=story)
+    result = runner.invoke(tom_app, ["draw", "-", "-o", "piped.png"], input=story)
     assert result.exit_code == 0, result.output
     assert "s2: 1 world (1 before contraction)" in result.output
     assert (tmp_path / "piped.png").read_bytes().startswith(b"\x89PNG")
 
 
-def test_an_unwritable_output_is_a_clear_error(tmp_path):
+def test_an_unwritable_output_is_a_clear_error(draw, tmp_path):
     result = draw(str(SCENARIOS / "sally_anne.tom"), "-o", str(tmp_path / "no" / "such" / "dir.svg"))
     assert result.exit_code == 1
     assert "cannot write" in result.output and "Traceback" not in result.output

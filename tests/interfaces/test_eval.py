@@ -15,7 +15,6 @@ from typer.testing import CliRunner
 
 from tests.support.storytelling import SHARED
 from tomcli.errors import TomError
-from tomcli.interfaces.cli import app
 from tomcli.interfaces.evaluate import Evaluator, gold_expected, summary
 from tomcli.interfaces.formats import formats
 from tomcli.interfaces.formats.tomi import question_form
@@ -184,17 +183,19 @@ def test_a_story_that_cannot_be_read_fails_its_questions_with_the_reason(tmp_pat
 # ---------------------------------------------------------------- the command
 
 
-def test_eval_prints_accuracy_per_type_and_the_closing_line(tomi_file):
-    result = runner.invoke(app, ["eval", "tomi", str(tomi_file)])
+def test_eval_prints_accuracy_per_type_and_the_closing_line(tomi_file, tom_app):
+    result = runner.invoke(tom_app, ["eval", "tomi", str(tomi_file)])
     lines = result.output.splitlines()
     assert result.exit_code == 1  # one disagreement
     assert any(line.split() == ["second_order_0_no_tom", "0", "1", "0.0%"] for line in lines)
     assert lines[-1] == "3 passed, 1 failed"
 
 
-def test_eval_json_and_disagreements(tomi_file, tmp_path):
+def test_eval_json_and_disagreements(tomi_file, tmp_path, tom_app):
     report = tmp_path / "disagreements.txt"
-    result = runner.invoke(app, ["eval", "tomi", str(tomi_file), "--json", "--disagreements", str(report)])
+    result = runner.invoke(
+        tom_app, ["eval", "tomi", str(tomi_file), "--json", "--disagreements", str(report)]
+    )
     records = [json.loads(line) for line in result.stdout.splitlines() if line.startswith("{")]
     assert len(records) == 4
     assert records[2] == {
@@ -218,13 +219,13 @@ def test_eval_json_and_disagreements(tomi_file, tmp_path):
     assert "Mia" not in written  # only the disagreeing story
 
 
-def test_closed_containers_change_the_answers(tomi_file):
-    result = runner.invoke(app, ["eval", "tomi", str(tomi_file), "--containers", "closed"])
+def test_closed_containers_change_the_answers(tomi_file, tom_app):
+    result = runner.invoke(tom_app, ["eval", "tomi", str(tomi_file), "--containers", "closed"])
     assert result.output.splitlines()[-1] == "3 passed, 1 failed"
 
 
-def test_an_unknown_format_is_a_usage_error(tomi_file):
-    result = runner.invoke(app, ["eval", "babi", str(tomi_file)])
+def test_an_unknown_format_is_a_usage_error(tomi_file, tom_app):
+    result = runner.invoke(tom_app, ["eval", "babi", str(tomi_file)])
     assert result.exit_code == 2 and "unknown format 'babi'" in result.output
 
 

@@ -5,18 +5,19 @@ from __future__ import annotations
 import json
 
 import pytest
-import typer
 
 from tomcli.interfaces.sinks import (
     ConsoleSink,
     EspeakSink,
     JsonlSink,
     SinkFailure,
+    SinkSettingError,
     Voice,
     json_instead_of_console,
     open_voice,
     robot_url,
     sink_names,
+    voice_settings,
 )
 from tomcli.story.session import Session
 
@@ -89,9 +90,10 @@ def test_a_failing_sink_warns_once_the_others_go_on_and_it_recovers(replies, cap
 
 def test_sink_names_are_checked():
     assert sink_names("console, ESPEAK,console") == ["console", "espeak"]
-    with pytest.raises(typer.BadParameter, match="choose from console, jsonl, espeak, pepper"):
+    with pytest.raises(SinkSettingError, match="choose from console, jsonl, espeak, pepper") as refused:
         sink_names("console,speaker")
-    with pytest.raises(typer.BadParameter):
+    assert refused.value.option == "--say"
+    with pytest.raises(SinkSettingError, match="unknown sink ','"):
         sink_names(",")
 
 
@@ -102,9 +104,12 @@ def test_json_flag_replaces_console():
 
 
 def test_pepper_needs_a_robot_address():
-    with pytest.raises(typer.BadParameter, match="--robot tcp://HOST:9559"):
-        open_voice("console,pepper")
-    assert [s.name for s in open_voice("jsonl,pepper", robot="pepper.local").sinks] == ["jsonl", "pepper"]
+    with pytest.raises(SinkSettingError, match="--robot tcp://HOST:9559") as refused:
+        voice_settings("console,pepper")
+    assert refused.value.option == "--robot"
+    settings = voice_settings("jsonl,pepper", robot="pepper.local", animated=True)
+    assert [s.name for s in open_voice(settings).sinks] == ["jsonl", "pepper"]
+    assert open_voice(settings).sinks[1].service_name == "ALAnimatedSpeech"  # type: ignore[attr-defined]
 
 
 @pytest.mark.parametrize(

@@ -7,7 +7,8 @@ import pytest
 from tests.support.storytelling import one, question
 from tomcli.errors import TomError
 from tomcli.language import ast
-from tomcli.language.parser import grammar_path, parse_line
+from tomcli.language.parser import parse_line
+from tomcli.language.vocabulary import grammar_path
 from tomcli.logic.formulas import And, Atom, Believes, Iff, Implies, Not, Or, Sees, Var
 
 
@@ -193,6 +194,22 @@ def test_formula_text_round_trips():
         assert question(str(formula)).formula == formula
 
 
+def test_a_question_spans_its_words_and_a_formal_query_its_own_symbols():
+    line = "Sally enters. Where does Sally think the red cube is? => box 1"
+    assert [item.span for item in parse_line(line)] == [(1, 13), (15, 53)]
+    text = "In(a, b)? B_A ~(A ◁ B)"
+    first, second = parse_line(text)
+    assert text[first.span[0] - 1 : first.span[1] - 1] == "In(a, b"  # from the first to the last symbol
+    assert text[second.span[0] - 1 : second.span[1] - 1] == "B_A ~(A ◁ B"  # its own, not the line's
+
+
+def test_parsing_the_same_line_again_gives_the_same_spans():
+    text = "Where is the cube? In(c, d)"
+    spans = [item.span for item in parse_line(text)]
+    parse_line.cache_clear()
+    assert [item.span for item in parse_line(text)] == spans == [(1, 18), (20, 27)]
+
+
 # ---------------------------------------------------------------- expectations
 
 
@@ -204,6 +221,7 @@ def test_expectations():
     assert one("Where is the cube? => nowhere").expected == ()
     assert one("Who believes the cube is in box 1? => A and B").expected == (("A",), ("B",))
     assert one("B_x In(c, y) => (A, box 1), (B, box 2)").expected == (("A", "box 1"), ("B", "box 2"))
+    assert one("Who believes the cube is in box 1? => no one").expected == ()
 
 
 # ---------------------------------------------------------------- errors

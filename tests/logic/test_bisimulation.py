@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 
 from tomcli.errors import TomError
 from tomcli.logic.bisimulation import coarsest_partition, contract
-from tomcli.logic.engines import ExplicitEngine
+from tomcli.logic.engines import preferring
 from tomcli.logic.formulas import And, Believes, Formula, Not, Sees, in_atom
 from tomcli.logic.models import EpistemicModel, EpistemicState
 from tomcli.logic.semantics import holds
@@ -53,7 +53,7 @@ def greatest_bisimulation(model: EpistemicModel) -> set[tuple[int, int]]:
 
 def told(lines: list[str]) -> EpistemicState:
     """The explicit state after the lines the story accepts (refused lines change nothing)."""
-    session = Session("<random>", engine=ExplicitEngine)
+    session = Session("<random>", preferring("explicit"))
     session.feed("A, B and C are in the room.")
     session.feed("The red cube is in box 1.")
     for line in lines:

@@ -18,11 +18,11 @@ from tests.support.random_stories import (
     stories,
 )
 from tomcli.logic.actions import Action, Assignment, PresenceChange
-from tomcli.logic.engines import ContractingEngine, ExplicitEngine, ViewEngine
+from tomcli.logic.engines import create, preferring
 from tomcli.logic.formulas import Atom, Believes, Not, Sees, believes_chain
 from tomcli.story.session import Session
 
-ENGINES = (ViewEngine, ExplicitEngine, ContractingEngine)
+ENGINES = ("view", "explicit", "contracting")
 
 
 def _schedule(plan: Plan, questions) -> dict[int, list]:
@@ -40,7 +40,7 @@ def _schedule(plan: Plan, questions) -> dict[int, list]:
 @settings(max_examples=150, deadline=None)
 @given(stories, asked)
 def test_every_answer_agrees_with_the_literal_implementation(plan, questions):
-    sessions = [Session("<random>", engine) for engine in ENGINES]
+    sessions = [Session("<random>", preferring(engine)) for engine in ENGINES]
     for line in plan.setup_lines():
         for session in sessions:
             session.feed(line)
@@ -104,7 +104,7 @@ def test_engines_are_exact_for_any_observers_and_any_presence(draw_steps, seeing
     """Actors out of sight, several agents changing presence at once, +p and -p together."""
     agents = list(AGENTS)
     initial = [Sees(i, j) for i in seeing for j in seeing if i != j] + [Atom("In", ("cube", "box 1"))]
-    engines = [engine(agents, initial) for engine in ENGINES]
+    engines = [create(engine, agents, initial) for engine in ENGINES]
     literal = LiteralStory(AGENTS, CONTAINERS, present=set(seeing), facts={("In", "cube", "box 1")})
     literal.begin()
     for spec in _engine_actions(draw_steps, agents):
@@ -122,8 +122,10 @@ def test_engines_are_exact_for_any_observers_and_any_presence(draw_steps, seeing
 
 def test_an_agent_named_late_is_one_that_was_always_out_of_the_room():
     """Naming D only at the end changes nothing about A, B or C, and D believes s0."""
-    early = ViewEngine(["A", "B", "C", "D"], [Sees("A", "B"), Sees("B", "A"), Atom("In", ("cube", "box 1"))])
-    late = ViewEngine(["A", "B"], [Sees("A", "B"), Sees("B", "A"), Atom("In", ("cube", "box 1"))])
+    early = create(
+        "view", ["A", "B", "C", "D"], [Sees("A", "B"), Sees("B", "A"), Atom("In", ("cube", "box 1"))]
+    )
+    late = create("view", ["A", "B"], [Sees("A", "B"), Sees("B", "A"), Atom("In", ("cube", "box 1"))])
     steps = [
         PresenceChange("C", frozenset({"A", "B", "C"})),
         Action("C", frozenset({Assignment(Atom("In", ("cube", "box 1")), False)})),

@@ -6,13 +6,15 @@ import pytest
 
 from tests.support.storytelling import tell
 from tomcli.logic.actions import Action, Assignment, PresenceChange
-from tomcli.logic.engines import ContractingEngine, ExplicitEngine, FastPathError, ViewEngine
+from tomcli.logic.engines import factory
+from tomcli.logic.engines.explicit import ExplicitEngine
+from tomcli.logic.engines.view import FastPathError, ViewEngine
 from tomcli.logic.formulas import Atom, Believes, Not, Sees, Var, believes_chain, in_atom
 from tomcli.logic.queries import answer
 from tomcli.logic.semantics import OpenFormulaError, holds
 
 CUBE_IN_1, CUBE_IN_2 = in_atom("cube", "box 1"), in_atom("cube", "box 2")
-ENGINES = [ViewEngine, ExplicitEngine, ContractingEngine]
+ENGINES = [factory(name) for name in ("view", "explicit", "contracting")]
 
 
 def put(actor: str, atom: Atom, positive: bool = True) -> Action:
@@ -104,8 +106,8 @@ def test_contraction_keeps_answers_and_shrinks_models():
     C leaves the room.
     B moves the red cube to box 1.
     C enters the room."""
-    plain = tell(story, ExplicitEngine).story.engine
-    small = tell(story, ContractingEngine).story.engine
+    plain = tell(story, "explicit").story.engine
+    small = tell(story, "contracting").story.engine
     assert len(small.state.model.worlds) < len(plain.state.model.worlds)
     for chain in (["A"], ["A", "B"], ["B", "A"], ["C", "A", "B"], ["A", "C"]):
         for atom in (in_atom("red cube", "box 1"), in_atom("red cube", "box 2")):

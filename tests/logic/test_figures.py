@@ -4,7 +4,6 @@ from __future__ import annotations
 
 from tests.support.storytelling import SCENARIOS, tell
 from tomcli.logic.actions import PresenceChange
-from tomcli.logic.engines import ExplicitEngine
 from tomcli.logic.formulas import Atom, Believes, Sees, in_atom
 from tomcli.logic.models import EpistemicState, product_update
 
@@ -19,7 +18,7 @@ def edges(state: EpistemicState, agent: str) -> set[tuple[frozenset, frozenset]]
 
 def figure3_states() -> list[EpistemicState]:
     """s0 … s4: the state after each action of Example 3 (the move is two actions)."""
-    session = tell("A and B are in the room.", ExplicitEngine)
+    session = tell("A and B are in the room.", "explicit")
     engine = session.story.engine
     states = [engine.state]
     for line in ["A puts the red cube into box 1.", "A leaves the room.", "B moves the red cube to box 2."]:
@@ -68,7 +67,7 @@ def test_figure3_s4_is_example_2():
 
 
 def test_figure4_end_state_second_order_false_beliefs():
-    session = tell((SCENARIOS / "second_order.tom").read_text().split("# Both")[0], ExplicitEngine)
+    session = tell((SCENARIOS / "second_order.tom").read_text().split("# Both")[0], "explicit")
     state = session.story.engine.state
     box1, box2 = in_atom(CUBE, "box 1"), in_atom(CUBE, "box 2")
     assert state.holds(box2)

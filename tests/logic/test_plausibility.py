@@ -8,7 +8,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from tests.support.paper_stories import AGENTS, CONTAINERS, OBJECTS, paper_stories
-from tomcli.logic.edge_conditioned import GeneralEngine
+from tomcli.logic.engines import preferring
+from tomcli.logic.engines.general import GeneralEngine
 from tomcli.logic.formulas import And, Believes, Formula, Implies, Not, believes_chain, in_atom
 from tomcli.logic.plausibility import PlausibilityModel, conservative_upgrade, normalised, radical_upgrade
 from tomcli.logic.semantics import holds
@@ -116,7 +117,7 @@ def test_belief_stays_consistent_after_any_sequence_of_tellings(lines):
 @settings(max_examples=40, deadline=None)
 @given(paper_stories(), st.sampled_from(OBJECTS), st.sampled_from(CONTAINERS), st.sampled_from(CONTAINERS))
 def test_conditional_belief_is_plain_belief_when_nothing_is_told(lines, obj, given_in, then_in):
-    session = Session("<test>", GeneralEngine)
+    session = Session("<test>", preferring("general"))
     for line in lines:
         session.feed(line)
     engine = session.story.engine

@@ -15,7 +15,7 @@ from tests.support.random_stories import (
     steps,
     stories,
 )
-from tomcli.logic.engines import ExplicitEngine, ViewEngine
+from tomcli.logic.engines import preferring
 from tomcli.logic.formulas import Atom, Believes, Iff, Not, Sees
 from tomcli.story.session import Session
 
@@ -40,7 +40,11 @@ def test_one_line_or_line_by_line_or_replayed_gives_the_same_answers(plan, drawn
     in_one_go = Session("<one line>")
     in_one_go.feed(" ".join(plan.lines()))
     replayed = Session("<replayed>")
-    replayed.rebuild(list(enumerate(plan.lines(), start=1)))
+    for line in plan.lines():
+        replayed.feed(line)
+    mark = replayed.mark()
+    replayed.feed("Agents trust everyone.")
+    replayed.rollback(mark)  # the story is told again from its history
     expected = _answers(by_line, texts)
     assert _answers(in_one_go, texts) == expected
     assert _answers(replayed, texts) == expected
@@ -57,7 +61,7 @@ def _introspection_laws(agents):
 @given(stories)
 def test_introspection_b_i_b_i_phi_iff_b_i_phi_in_every_state_reached(plan):
     literal = plan.literal()
-    sessions = [Session("<s>", engine) for engine in (ViewEngine, ExplicitEngine)]
+    sessions = [Session("<s>", preferring(engine)) for engine in ("view", "explicit")]
     for line in plan.setup_lines():
         for session in sessions:
             session.feed(line)
@@ -76,8 +80,8 @@ def test_introspection_b_i_b_i_phi_iff_b_i_phi_in_every_state_reached(plan):
 def test_an_agent_who_watched_every_event_believes_exactly_what_is_true(placed, others, drawn):
     """A is in the room from the start and never leaves: B_A p ↔ p and B_A ¬p ↔ ¬p."""
     plan = plan_story({"A"} | others, {o: CONTAINERS[0] for o in placed}, drawn, stays="A")
-    for engine in (ViewEngine, ExplicitEngine):
-        session = Session("<watched>", engine)
+    for engine in ("view", "explicit"):
+        session = Session("<watched>", preferring(engine))
         for line in plan.lines():
             session.feed(line)
         story = session.story

@@ -9,6 +9,7 @@ import pytest
 from tests.support.storytelling import SCENARIOS, tell
 from tomcli.language import ast
 from tomcli.language.parser import parse_line
+from tomcli.logic import engines
 from tomcli.perception.bridge import Bridge, agent_display, expect_value
 from tomcli.perception.events import Event
 from tomcli.story.render import show
@@ -79,7 +80,7 @@ SALLY_ANNE = [
 def test_events_are_the_cores_statements():
     robot = Robot(*SALLY_ANNE)
     name = ast.Name
-    assert robot.bridge.told == [
+    assert list(robot.bridge.story.statements) == [
         ast.Enter(name("Sally"), None),
         ast.Enter(name("Anne"), None),
         ast.Remove(name("Sally"), name("red cube"), None),
@@ -149,10 +150,27 @@ def test_refusals_of_the_story_become_warnings():
     ]
 
 
+def test_a_refused_event_changes_nothing_and_retells_nothing(monkeypatch):
+    robot = Robot(*SALLY_ANNE)
+    story = robot.bridge.story
+    statements, engine, present = story.statements, story.engine, set(story.world.present)
+    created: list[str] = []
+    real = engines.create
+    monkeypatch.setattr(
+        "tomcli.story.story.create", lambda name, *rest: created.append(name) or real(name, *rest)
+    )
+    robot.tell(put("anne", "box 1"))
+    assert robot.warnings == [
+        "put(anne, red cube, box 1) at t=1.00 skipped: the red cube is already in box 2"
+    ]
+    assert created == [] and robot.bridge.story is story and story.engine is engine
+    assert story.statements == statements and story.world.present == present
+
+
 def test_a_repeated_pickup_by_the_holder_is_ignored():
     robot = Robot(*SALLY_ANNE[:4], pickup("sally"))
     assert robot.warnings == ["pickup(sally, red cube) at t=5.00: Sally already holds the red cube; ignored"]
-    assert len(robot.bridge.told) == 3
+    assert len(robot.bridge.story.statements) == 3
 
 
 def test_kinds_come_from_first_use_and_clash_later():
@@ -171,7 +189,9 @@ def test_things_seen_change_no_beliefs():
     robot = Robot(
         {"event": "entities", "agents": ["sally"]}, appear("box 1"), appear("sally"), disappear("box 1")
     )
-    assert robot.bridge.told == [ast.Enter(ast.Name("Sally"), None)] and robot.warnings == []
+    assert (
+        list(robot.bridge.story.statements) == [ast.Enter(ast.Name("Sally"), None)] and robot.warnings == []
+    )
 
 
 def test_an_undeclared_entity_appearing_is_taken_for_a_person():
@@ -201,7 +221,10 @@ def test_a_thing_taken_for_a_person_is_retold_out_of_the_story():
     assert robot.warnings == [
         "'blue cube' was taken for a person when it appeared: the story was retold without it"
     ]
-    assert robot.bridge.told[:2] == [ast.Enter(ast.Name("Sally"), None), ast.Enter(ast.Name("Anne"), None)]
+    assert list(robot.bridge.story.statements[:2]) == [
+        ast.Enter(ast.Name("Sally"), None),
+        ast.Enter(ast.Name("Anne"), None),
+    ]
     assert list(robot.bridge.story.world.agents) == ["Sally", "Anne"]
     assert robot.ask("Who believes the blue cube is in box 1?") == ("Anne", "Sally")
 

@@ -43,6 +43,19 @@ def test_questions_declarations_and_kinds():
     assert seen.data["kind"] == "container"
 
 
+def test_fields_are_read_as_text_and_declarations_as_lists_of_names():
+    put = parse('{"t": 1, "event": "put", "agent": "sally", "object": "red cube", "container": "box 1"}')
+    assert (put["agent"], put["object"], put["container"]) == ("sally", "red cube", "box 1")
+    declared = parse('{"event": "entities", "agents": ["sally", "anne"], "containers": ["box 1"]}')
+    assert declared.names("agents") == ["sally", "anne"] and declared.names("containers") == ["box 1"]
+    assert declared.names("objects") == [] and put.names("agents") == []
+    asked = parse('{"t": 1, "event": "ask", "text": "Where is it?", "expect": ["box 1"]}')
+    with pytest.raises(TypeError, match="not text"):
+        asked["expect"]
+    with pytest.raises(KeyError):
+        put["entity"]
+
+
 @pytest.mark.parametrize(
     ("text", "message", "column"),
     [

@@ -98,7 +98,10 @@ def test_bad_lines_in_frames_are_warnings_and_the_stream_goes_on():
         "no object or container called 'cube' in the story",
     ]
     assert tracker.bridge.story.world.present == set() and tracker.triggers.frames == 3
-    assert tracker.bridge.told == [ast.Enter(ast.Name("Sally"), None), ast.Leave(ast.Name("Sally"), None)]
+    assert list(tracker.bridge.story.statements) == [
+        ast.Enter(ast.Name("Sally"), None),
+        ast.Leave(ast.Name("Sally"), None),
+    ]
     assert replies == []
 
 

@@ -12,7 +12,8 @@ from tests.support.storytelling import tell
 from tomcli.errors import TomError
 from tomcli.language import ast
 from tomcli.language.parser import parse_line
-from tomcli.story.announcements import announce_pick_up, announce_reach, pick_up_query, reach_query
+from tomcli.story.announcements import announce_pick_up, announce_reach
+from tomcli.story.questions import pick_up_query, reach_query
 
 FALSE_BELIEF = """
 Sally and Anne are in the room.
@@ -107,7 +108,9 @@ def test_a_reach_on_a_story_line_survives_a_rebuild(session):
     assert said(session, "Anne leaves the room. Sally reaches for box 3.") == [
         "If you are looking for the green cube, it is not in any box now."
     ]
-    session.rebuild()  # what :undo does: the reach is replayed as no event
+    mark = session.mark()
+    session.feed("Agents trust everyone.")
+    session.rollback(mark)  # what :undo does: the story is told again, and the reach was no event
     assert session.story.world.present == {"Sally"}
 
 

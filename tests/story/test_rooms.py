@@ -16,7 +16,7 @@ from tests.support.storytelling import answer, tell
 from tomcli.errors import TomError
 from tomcli.language.parser import parse_line
 from tomcli.logic.actions import Witnessed
-from tomcli.logic.engines import ExplicitEngine, ViewEngine
+from tomcli.logic.engines import preferring
 from tomcli.logic.formulas import Sees, believes_chain, in_atom
 from tomcli.story.rooms import Rooms, entering, leaving, narrated, seeing
 from tomcli.story.session import Session
@@ -32,8 +32,8 @@ Ruby entered the front_yard.
 """
 
 
-def told(text: str, engine=ViewEngine, open_containers: bool = False) -> Session:
-    session = Session("<test>", engine, open_containers=open_containers)
+def told(text: str, engine: str = "view", open_containers: bool = False) -> Session:
+    session = Session("<test>", preferring(engine), open_containers=open_containers)
     for number, line in enumerate(text.strip().splitlines(), start=1):
         session.feed(line, number)
     return session
@@ -202,7 +202,7 @@ def test_a_narrated_fact_is_seen_by_the_agents_in_the_containers_room():
     assert answer(session, "Where will Kai look for the pear?") == ()
 
 
-@pytest.mark.parametrize("engine", [ViewEngine, ExplicitEngine])
+@pytest.mark.parametrize("engine", ["view", "explicit"])
 def test_a_narrated_fact_in_the_unnamed_room_is_seen_by_those_present(engine):
     session = told("A and B are in the room.\nA leaves the room.\nThe marble is in the box.", engine)
     assert answer(session, "Where does B believe the marble is?") == ("box",)
@@ -372,7 +372,7 @@ CHAINS = [(), ("A",), ("B",), ("A", "B"), ("B", "C"), ("C", "A", "B"), ("A", "C"
 def test_random_room_stories_agree_across_engines_and_with_literal_definition_3(draws, open_containers):
     literal = Literal(open_containers)
     lines = SETUP + _plan(draws, literal)
-    sessions = [told("\n".join(lines), engine, open_containers) for engine in (ViewEngine, ExplicitEngine)]
+    sessions = [told("\n".join(lines), engine, open_containers) for engine in ("view", "explicit")]
     named = set(sessions[0].story.world.agents)  # an agent not yet named has no beliefs to ask about
     chains = [chain for chain in CHAINS if set(chain) <= named]
     formulas = [
@@ -394,7 +394,7 @@ def test_narrated_facts_agree_across_engines(draws, open_containers, when):
     lines.insert(min(when, len(lines)), "The pear is in the basket.")
     sessions = [
         told("\n".join([*SETUP, "The basket is in the den.", *lines]), engine, open_containers)
-        for engine in (ViewEngine, ExplicitEngine)
+        for engine in ("view", "explicit")
     ]
     named = set(sessions[0].story.world.agents)
     for chain in (chain for chain in CHAINS if set(chain) <= named):
@@ -427,7 +427,7 @@ def test_rooms_named_at_the_start_agree_across_engines():
     C entered the hall.
     """
     lines = "\n".join(line.strip() for line in story.strip().splitlines())
-    sessions = [told(lines, engine, open_containers=True) for engine in (ViewEngine, ExplicitEngine)]
+    sessions = [told(lines, engine, open_containers=True) for engine in ("view", "explicit")]
     agents = ("A", "B", "C", "D")
     formulas = [believes_chain(list(chain), in_atom("cube", c)) for chain in CHAINS for c in ("box", "bin")]
     formulas += [believes_chain(list(chain), Sees(i, j)) for chain in CHAINS for i in agents for j in agents]

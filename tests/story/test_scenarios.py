@@ -5,7 +5,6 @@ from __future__ import annotations
 import pytest
 
 from tests.support.storytelling import SCENARIOS, tell
-from tomcli.logic.engines import ExplicitEngine, ViewEngine
 
 PAPER_LANGUAGE = [
     "sally_anne",
@@ -23,10 +22,10 @@ PAPER_LANGUAGE = [
 def test_engines_agree_and_expectations_hold(name):
     lines = (SCENARIOS / f"{name}.tom").read_text().splitlines()
     replies = {}
-    for engine in (ViewEngine, ExplicitEngine):
+    for engine in ("view", "explicit"):
         session = tell("", engine)
         replies[engine] = [r for n, line in enumerate(lines, 1) for r in session.feed(line, n)]
-    fast, explicit = replies[ViewEngine], replies[ExplicitEngine]
+    fast, explicit = replies["view"], replies["explicit"]
     assert [r.answer.value for r in fast] == [r.answer.value for r in explicit]
     assert all(r.passed for r in fast if r.expected is not None)
     assert sum(r.expected is not None for r in fast) >= 8

@@ -16,8 +16,9 @@ from tests.support.paper_stories import AGENTS, CONTAINERS, OBJECTS, paper_stori
 from tests.support.storytelling import SCENARIOS, answer, tell
 from tomcli.errors import TomError
 from tomcli.logic.actions import Action, Assignment, PresenceChange
-from tomcli.logic.edge_conditioned import GeneralEngine, WatchAction
-from tomcli.logic.engines import ExplicitEngine, ViewEngine
+from tomcli.logic.edge_conditioned import WatchAction
+from tomcli.logic.engines import preferring
+from tomcli.logic.engines.general import GeneralEngine
 from tomcli.logic.formulas import Sees, believes_chain, in_atom
 from tomcli.story.session import Session
 
@@ -40,8 +41,8 @@ def beliefs(engine, agents=AGENTS, depth: int = 3) -> dict:
 @given(paper_stories())
 def test_general_engine_equals_the_papers_semantics_without_the_new_features(lines):
     answers = []
-    for engine in (GeneralEngine, ExplicitEngine, ViewEngine):
-        session = Session("<test>", engine)
+    for engine in ("general", "explicit", "view"):
+        session = Session("<test>", preferring(engine))
         for line in lines:
             session.feed(line)
         answers.append(beliefs(session.story.engine, list(session.story.world.agents)))
@@ -85,8 +86,8 @@ def room_stories(draw) -> list[str]:
 @given(room_stories(), st.booleans())
 def test_general_engine_equals_definition_3_on_stories_with_named_rooms(lines, open_containers):
     answers = []
-    for engine in (GeneralEngine, ExplicitEngine):
-        session = Session("<test>", engine, open_containers=open_containers)
+    for engine in ("general", "explicit"):
+        session = Session("<test>", preferring(engine), open_containers=open_containers)
         for line in lines:
             session.feed(line)
         answers.append(beliefs(session.story.engine, list(session.story.world.agents)))
@@ -95,9 +96,9 @@ def test_general_engine_equals_definition_3_on_stories_with_named_rooms(lines, o
 
 def test_a_story_keeps_the_fast_engine_until_someone_watches():
     session = tell("Sally and Anne are in the room.\nSally puts the marble in the basket.\nSally leaves.")
-    assert isinstance(session.story.engine, ViewEngine)
+    assert session.story.engine_name == "view"
     session.feed("Sally secretly watches Anne.")
-    assert isinstance(session.story.engine, GeneralEngine)
+    assert session.story.engine_name == "general"
     assert answer(session, "Where does Anne believe that Sally believes the marble is?") == ("basket",)
 
 
@@ -168,7 +169,7 @@ def test_bad_watching_is_refused_with_a_position(line, message):
     with pytest.raises(TomError, match=message) as caught:
         session.feed(line, 3)
     assert caught.value.line == 3 and caught.value.column
-    assert isinstance(session.story.engine, ViewEngine)
+    assert session.story.engine_name == "view"
 
 
 @pytest.mark.parametrize(("secret", "noticed"), [(True, False), (False, True)])

@@ -6,10 +6,9 @@ import pytest
 
 from tests.support.storytelling import answer, tell
 from tomcli.errors import TomError
-from tomcli.logic.engines import ExplicitEngine, ViewEngine
 
 
-@pytest.fixture(params=[ViewEngine, ExplicitEngine], ids=["view", "explicit"])
+@pytest.fixture(params=["view", "explicit"])
 def engine(request):
     return request.param
 

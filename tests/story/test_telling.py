@@ -9,8 +9,6 @@ import pytest
 
 from tests.support.storytelling import SCENARIOS, answer, tell
 from tomcli.errors import TomError
-from tomcli.logic.edge_conditioned import GeneralEngine
-from tomcli.logic.engines import ViewEngine
 from tomcli.logic.formulas import Not, in_atom
 
 FALSE_BELIEF = """Sally and Anne are in the room.
@@ -22,9 +20,9 @@ Anne moves the marble to the box.
 
 def test_telling_what_the_listener_already_believes_changes_nothing_but_the_higher_order():
     session = tell("Sally and Anne are in the room.\nSally puts the marble in the basket.")
-    assert isinstance(session.story.engine, ViewEngine)
+    assert session.story.engine_name == "view"
     session.feed("Anne tells Sally that the marble is in the basket.")
-    assert isinstance(session.story.engine, GeneralEngine)
+    assert session.story.engine_name == "general"
     assert answer(session, "Where does Sally believe the marble is?") == ("basket",)
     assert answer(session, "Where does Sally believe that Anne believes the marble is?") == ("basket",)
     assert answer(session, "Does Sally know where the marble is?") is True
@@ -195,7 +193,7 @@ def test_bad_tellings_are_refused_and_change_nothing(line, message):
     session = tell(FALSE_BELIEF)
     with pytest.raises(TomError, match=message):
         session.feed(line, 5)
-    assert isinstance(session.story.engine, ViewEngine)
+    assert session.story.engine_name == "view"
     assert answer(session, "Where does Sally believe the marble is?") == ("basket",)
 
 

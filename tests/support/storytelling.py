@@ -8,6 +8,7 @@ import pytest
 
 from tomcli.language import ast
 from tomcli.language.parser import parse_line
+from tomcli.logic.engines import preferring
 from tomcli.story.session import Session
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -15,9 +16,9 @@ SCENARIOS = ROOT / "scenarios"
 SHARED = ROOT.parent / "shared"
 
 
-def tell(text: str, engine=None) -> Session:
-    """A session that has been told every line of `text`."""
-    session = Session("<test>") if engine is None else Session("<test>", engine)
+def tell(text: str, engine: str | None = None) -> Session:
+    """A session that has been told every line of `text` (preferring the engine of that name)."""
+    session = Session("<test>") if engine is None else Session("<test>", preferring(engine))
     for number, line in enumerate(text.strip().splitlines(), start=1):
         session.feed(line, number)
     return session

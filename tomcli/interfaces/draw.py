@@ -19,10 +19,10 @@ from rich.table import Table
 from tomcli.errors import TomError
 from tomcli.logic.actions import Action, ActionSpec, PresenceChange
 from tomcli.logic.bisimulation import Contraction, contract
-from tomcli.logic.edge_conditioned import GeneralEngine, GeneralSpec
-from tomcli.logic.engines import ExplicitEngine
+from tomcli.logic.edge_conditioned import GeneralSpec
+from tomcli.logic.engines import BeliefEngine, create, preferring
 from tomcli.logic.formulas import Atom, Sees
-from tomcli.logic.models import EpistemicModel, EpistemicState, Label, World
+from tomcli.logic.models import EpistemicState, Label, World
 from tomcli.story.session import Session
 
 FORMATS = {".svg": "svg", ".png": "png", ".dot": "dot", ".gv": "dot"}
@@ -31,9 +31,6 @@ INSTALL_DOT = (
     "'sudo apt-get install graphviz' (Debian/Ubuntu), 'brew install graphviz' (macOS) "
     "or from https://graphviz.org/download/"
 )
-
-
-Engine = ExplicitEngine | GeneralEngine  # the engines that hold an explicit model
 
 
 @dataclass(frozen=True)
@@ -73,58 +70,41 @@ class Replay:
     @classmethod
     def of_lines(cls, source: str, lines: Iterable[tuple[int, str]]) -> Replay:
         """A story file's lines; raises `TomError` (placed) at the first bad one."""
-        return cls(Session(source, engine=ExplicitEngine)).told(lines)
+        return cls(Session(source, preferring("explicit"))).told(lines)
 
     @classmethod
     def of_session(cls, session: Session) -> Replay:
         """The story a session (the shell's) has accepted so far, with the session's settings."""
-        return cls(replace(session, engine=ExplicitEngine, accepted=[])).told(session.accepted)
+        return cls(replace(session, engines=preferring("explicit"))).told(session.accepted)
 
     def told(self, lines: Iterable[tuple[int, str]]) -> Replay:
         """Tell the lines in order, noting for each new action the line that caused it."""
         for number, text in lines:
             self.session.feed(text, number)
-            added = len(self.engine.history) - len(self.causes)
+            added = len(self.session.story.actions) - len(self.causes)
             self.causes.extend([text.split("#")[0].strip()] * added)
         return self
 
     @property
-    def engine(self) -> Engine:
-        return self.session.story.engine  # type: ignore[return-value]
+    def engine(self) -> BeliefEngine:
+        return self.session.story.engine
 
     def final(self) -> Snapshot:
         """The state after the last line, as the engine holds it."""
-        return Snapshot(len(self.engine.history), contract(explicit_state(self.engine)))
+        return Snapshot(len(self.session.story.actions), contract(self.engine.explicit_state()))
 
     def steps(self) -> list[Snapshot]:
         """s0, s1, …: the initial state and the state after each action, replayed one by one."""
-        engine = self.engine
-        stepper = type(engine)(engine.agents, engine.facts)
-        snapshots = [Snapshot(0, contract(explicit_state(stepper)))]
-        for index, (spec, cause) in enumerate(zip(engine.history, self.causes, strict=True), start=1):
-            stepper.apply(spec)  # type: ignore[arg-type]
+        story = self.session.story
+        agents = list(story.world.agents)
+        stepper = create(story.engine_name, agents, story.initial_facts)
+        snapshots = [Snapshot(0, contract(stepper.explicit_state()))]
+        for index, (spec, cause) in enumerate(zip(story.actions, self.causes, strict=True), start=1):
+            stepper.apply(spec)
             snapshots.append(
-                Snapshot(
-                    index, contract(explicit_state(stepper)), describe_action(spec, engine.agents), cause
-                )
+                Snapshot(index, contract(stepper.explicit_state()), describe_action(spec, agents), cause)
             )
         return snapshots
-
-
-def explicit_state(engine: Engine) -> EpistemicState:
-    """The engine's state as a Kripke model; a plausibility model by its belief relation.
-
-    `B_i` quantifies over i's most plausible worlds (`PlausibilityModel.successors`), so
-    those are the edges that carry i's beliefs in the picture.
-    """
-    if isinstance(engine, ExplicitEngine):
-        return engine.state
-    model = engine.model
-    worlds = tuple(range(len(model)))
-    relations = {
-        agent: frozenset((w, v) for w in worlds for v in model.successors(w, agent)) for agent in model.agents
-    }
-    return EpistemicState(EpistemicModel(worlds, relations, dict(enumerate(model.labels))), engine.actual)
 
 
 def describe_action(spec: ActionSpec | GeneralSpec, agents: list[str]) -> str:

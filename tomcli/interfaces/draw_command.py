@@ -7,8 +7,6 @@ from typing import Annotated
 
 import typer
 
-from tomcli.interfaces.cli import app
-
 Story = Annotated[str, typer.Argument(help="The story file (.tom); '-' reads standard input.")]
 AtLine = Annotated[int | None, typer.Option("--at", min=1, help="The state after line AT (default: the end)")]
 Output = Annotated[str | None, typer.Option("--output", "-o", help="out.svg, out.png or out.dot [STORY.svg]")]
@@ -16,7 +14,6 @@ HideSight = Annotated[bool, typer.Option("--no-observability", help="Hide who se
 Steps = Annotated[bool, typer.Option("--steps", help="s0, s1, … side by side with the actions between them.")]
 
 
-@app.command()
 def draw(
     file: Story,
     at: AtLine = None,
@@ -27,16 +24,17 @@ def draw(
     """Draw the epistemic state as the paper's figures do, bisimilar worlds merged."""
     from tomcli.errors import TomError
     from tomcli.interfaces import draw as pictures
-    from tomcli.interfaces.stories import report, story_lines
+    from tomcli.interfaces.stories import report
+    from tomcli.sources import STDIN, source_name, story_lines
 
-    target = Path(output) if output else Path(("story" if file == "-" else Path(file).stem) + ".svg")
+    target = Path(output) if output else Path(("story" if file == STDIN else Path(file).stem) + ".svg")
     if target.suffix.lower() not in pictures.FORMATS:
         raise typer.BadParameter(f"'{target}': name it out.svg, out.png or out.dot", param_hint="'--output'")
     try:
         lines = story_lines(file)
         if at is not None and at > len(lines):
             raise typer.BadParameter(f"the story has {len(lines)} lines", param_hint="'--at'")
-        replay = pictures.Replay.of_lines("<stdin>" if file == "-" else file, enumerate(lines[:at], start=1))
+        replay = pictures.Replay.of_lines(source_name(file), enumerate(lines[:at], start=1))
         snapshots = replay.steps() if steps else [replay.final()]
         if steps:
             graph = pictures.evolution_graph(snapshots, no_observability)

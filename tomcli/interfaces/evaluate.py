@@ -18,8 +18,9 @@ from typing import TYPE_CHECKING, Annotated, NoReturn, TextIO
 import typer
 
 from tomcli.errors import TomError
-from tomcli.interfaces.cli import Containers, app
 from tomcli.interfaces.formats import Example, Format
+from tomcli.interfaces.options import Containers
+from tomcli.language.vocabulary import answer
 from tomcli.story.render import as_json
 
 if TYPE_CHECKING:
@@ -58,11 +59,9 @@ class Outcome:
 
 def gold_expected(gold: str) -> bool | tuple[tuple[str, ...], ...]:
     """A gold label read as an expectation (`=> …`): yes/no, nowhere, or names."""
-    word = gold.strip().lower()
-    if word in ("yes", "true", "no", "false"):
-        return word in ("yes", "true")
-    if word in ("nowhere", "nobody", "nothing", "none"):
-        return ()
+    meaning = answer(gold.strip())
+    if meaning is not None:
+        return meaning
     return tuple((name.strip(),) for name in gold.split(",") if name.strip())
 
 
@@ -107,7 +106,8 @@ class Evaluator:
 
 def summary(outcomes: list[Outcome]) -> list[str]:
     """Accuracy per question type, the total, and the closing `N passed, N failed`."""
-    total, passed = Counter(), Counter()
+    total: Counter[str] = Counter()
+    passed: Counter[str] = Counter()
     for o in outcomes:
         kind = o.example.question_type
         total[kind] += 1
@@ -137,7 +137,6 @@ def write_disagreement(out: TextIO, o: Outcome) -> None:
     out.write(f"{e.question} => {e.gold}   # tom: {got}\n\n")
 
 
-@app.command("eval")
 def evaluate(
     format_name: Annotated[
         str, typer.Argument(metavar="FORMAT", help="tomi, jsonl (or a format added later).")

@@ -16,8 +16,7 @@ from typing import Annotated
 
 import typer
 
-from tomcli.interfaces.cli import app
-from tomcli.interfaces.sinks import AnimatedOption, RobotOption, SayOption
+from tomcli.interfaces.options import AnimatedOption, RobotOption, SayOption, StoryOption, checked_voice
 
 SORRY = "Sorry, I did not understand that."
 
@@ -52,7 +51,6 @@ def _check_input(value: str) -> str:
     return value
 
 
-@app.command()
 def listen(
     input_format: Annotated[
         str,
@@ -63,9 +61,7 @@ def listen(
             help="text (one utterance a line), jsonl (objects with a 'text' field) or vosk (Vosk's JSON).",
         ),
     ] = "text",
-    story: Annotated[
-        str | None, typer.Option("--story", metavar="FILE", help="Load a story file first.")
-    ] = None,
+    story: StoryOption = None,
     speaker: Annotated[
         str | None,
         typer.Option(
@@ -82,22 +78,20 @@ def listen(
 
     from tomcli.errors import TomError
     from tomcli.interfaces.sinks import open_voice
-    from tomcli.interfaces.stories import report
+    from tomcli.interfaces.stories import report, tell_lines
     from tomcli.interfaces.transcripts import normalise, utterances
-    from tomcli.story.session import Session, read_lines
+    from tomcli.sources import STDIN_NAME, read_lines
+    from tomcli.story.session import Session
 
-    session = Session("<stdin>", speaker=speaker)
+    session = Session(STDIN_NAME, speaker=speaker)
     try:
-        for number, line in enumerate(read_lines(story) if story else [], start=1):
-            try:
-                session.feed(line, number)  # the story's own questions are not answered aloud
-            except TomError as error:
-                raise error.at(story or "", number, line) from None
+        if story:
+            list(tell_lines(session, story, read_lines(story)))  # its questions are not answered aloud
     except TomError as error:
         report(error)
         raise typer.Exit(1) from None
     stdin = io.TextIOWrapper(sys.stdin.buffer, encoding="utf-8", errors="replace")
-    with open_voice(say, robot, animated) as voice:
+    with open_voice(checked_voice(say, robot, animated)) as voice:
         for number, heard in utterances(stdin, input_format, _warn):
             text = normalise(heard, session.story.world.agents)
             if not text:

@@ -13,9 +13,8 @@ import os
 import sys
 import time
 from collections.abc import Callable, Iterable
-from typing import Annotated, Any, Protocol
-
-import typer
+from dataclasses import dataclass
+from typing import Any, Protocol
 
 SINK_NAMES = ("console", "jsonl", "espeak", "pepper")
 NAOQI_PORT = 9559
@@ -26,11 +25,22 @@ class SinkFailure(Exception):
     """A sink could not say something: the message says why and what to do about it."""
 
 
+class SinkSettingError(ValueError):
+    """`--say` names no sink, or a sink lacks a setting it needs: a usage error of `option`."""
+
+    def __init__(self, message: str, option: str) -> None:
+        super().__init__(message)
+        self.option = option
+
+
 class Spoken(Protocol):
     """Anything the robot says: an answer or an announcement (a `Reply`), or an apology."""
 
-    question: str  # what it responds to: a question, a sentence, an utterance
-    kind: str
+    @property
+    def question(self) -> str: ...  # what it responds to: a question, a sentence, an utterance
+
+    @property
+    def kind(self) -> str: ...
 
     @property
     def say(self) -> str: ...
@@ -230,12 +240,12 @@ def _warn_on_stderr(message: str) -> None:
 
 
 def sink_names(text: str) -> list[str]:
-    """`console,espeak` -> the names, checked; a usage error names the ones that exist."""
+    """`console,espeak` -> the names, checked; a refusal names the ones that exist."""
     names = [part.strip().lower() for part in text.split(",") if part.strip()]
     unknown = [n for n in names if n not in SINK_NAMES]
     if unknown or not names:
-        raise typer.BadParameter(
-            f"unknown sink '{(unknown or [text])[0]}'; choose from {', '.join(SINK_NAMES)}"
+        raise SinkSettingError(
+            f"unknown sink '{(unknown or [text])[0]}'; choose from {', '.join(SINK_NAMES)}", "--say"
         )
     return list(dict.fromkeys(names))
 
@@ -246,55 +256,34 @@ def json_instead_of_console(say: str) -> str:
     return ",".join(dict.fromkeys([*names, "jsonl"]))
 
 
-def open_voice(
-    say: str,
-    robot: str | None = None,
-    animated: bool = False,
-    console: Sink | None = None,
-    warn: Callable[[str], None] | None = None,
-) -> Voice:
-    """The sinks `--say` names; `console` may be replaced (the shell draws its answers with rich)."""
+@dataclass(frozen=True)
+class VoiceSettings:
+    """Where answers go, checked (`voice_settings`): the sinks' names, the robot's address, its gestures."""
+
+    sinks: tuple[str, ...]
+    robot: str | None = None
+    animated: bool = False
+
+
+def voice_settings(say: str, robot: str | None = None, animated: bool = False) -> VoiceSettings:
+    """`--say`, `--robot` and `--animated` checked together; raises `SinkSettingError`."""
     names = sink_names(say)
     if "pepper" in names and not robot:
-        raise typer.BadParameter(
+        raise SinkSettingError(
             "--say pepper needs the robot's address: --robot tcp://HOST:9559 (or set TOM_ROBOT_URL)",
-            param_hint="'--robot'",
+            "--robot",
         )
+    return VoiceSettings(tuple(names), robot, animated)
+
+
+def open_voice(
+    settings: VoiceSettings, console: Sink | None = None, warn: Callable[[str], None] | None = None
+) -> Voice:
+    """The sinks the settings name; `console` may be replaced (the shell draws its answers with rich)."""
     made: dict[str, Callable[[], Sink]] = {
         "console": lambda: console or ConsoleSink(),
         "jsonl": JsonlSink,
         "espeak": EspeakSink,
-        "pepper": lambda: PepperSink(robot or "", animated),
+        "pepper": lambda: PepperSink(settings.robot or "", settings.animated),
     }
-    return Voice((made[name]() for name in names), warn)
-
-
-def _check_say(value: str) -> str:
-    sink_names(value)
-    return value
-
-
-SayOption = Annotated[
-    str,
-    typer.Option(
-        "--say",
-        callback=_check_say,
-        metavar="SINKS",
-        help="Where answers go, comma-separated: console, jsonl, espeak, pepper.",
-    ),
-]
-RobotOption = Annotated[
-    str | None,
-    typer.Option(
-        "--robot",
-        envvar="TOM_ROBOT_URL",
-        metavar="URL",
-        help="Pepper's NAOqi address for --say pepper, e.g. tcp://pepper.local:9559.",
-    ),
-]
-AnimatedOption = Annotated[
-    bool,
-    typer.Option(
-        "--animated", help="Pepper speaks with gestures (ALAnimatedSpeech) instead of ALTextToSpeech."
-    ),
-]
+    return Voice((made[name]() for name in settings.sinks), warn)

@@ -10,8 +10,8 @@ from typing import Annotated
 
 import typer
 
-from tomcli.interfaces.cli import app
-from tomcli.interfaces.sinks import AnimatedOption, RobotOption, SayOption, open_voice
+from tomcli.interfaces.options import AnimatedOption, RobotOption, SayOption, checked_voice
+from tomcli.interfaces.sinks import open_voice
 
 Stream = Annotated[
     str | None, typer.Argument(metavar="[FILE|-]", help="JSON Lines events (default '-': standard input).")
@@ -46,7 +46,6 @@ Check = Annotated[
 Quiet = Annotated[bool, typer.Option("--quiet", "-q", help="Count the warnings without printing each.")]
 
 
-@app.command()
 def track(
     stream: Stream = None,
     frames: Frames = None,
@@ -68,18 +67,19 @@ def track(
     from tomcli.perception.events import Notice, stream_lines
     from tomcli.perception.pipeline import Tracker
     from tomcli.perception.triggers import Geometry
+    from tomcli.sources import STDIN, source_name
 
     if stream is not None and frames is not None:
         raise typer.BadParameter("give either an event stream or --frames, not both", param_hint="'--frames'")
-    path = frames if frames is not None else stream or "-"
-    source = "<stdin>" if path == "-" else path
+    path = frames if frames is not None else stream or STDIN
+    source = source_name(path)
     geometry = Geometry(radius, _box_size(opening), reach, lost_after)
 
     def warn(notice: Notice) -> None:
         if not quiet:
             print(notice.render(), file=sys.stderr, flush=True)
 
-    with open_voice(say, robot, animated) as voice:
+    with open_voice(checked_voice(say, robot, animated)) as voice:
         tracker = Tracker(
             source, lambda reply: voice.speak([reply]), warn, frames is not None, geometry, window, debounce
         )

@@ -4,7 +4,7 @@ Recognisers emit lower-case, unpunctuated, noisy text: "um robot where does sall
 the red cube is", "anne moves the cube in to box two".  `normalise` undoes the noise:
 fillers and a wake word go, number words become digits, split words are joined, `a`
 becomes `the`, and agent names get their capital back (known agents as the story spells
-them, new ones from where they stand: before a verb such as "enters", after "does").
+them, new ones from where they stand: before any verb the grammar knows, after "does").
 `utterances` reads the three input formats of `tom listen`: plain text lines, JSON
 Lines with a `text` field, and Vosk's multi-line JSON objects.
 """
@@ -14,6 +14,9 @@ from __future__ import annotations
 import json
 import re
 from collections.abc import Callable, Iterable, Iterator
+from functools import cache
+
+from tomcli.language import vocabulary
 
 FILLERS = {"um", "umm", "uh", "uhh", "uhm", "er", "erm", "ah", "hmm", "mm", "mhm", "okay", "ok", "please"}
 OPENERS = {"so", "well", "now", "and", "then", "alright", "right"}  # fillers only at the start
@@ -48,30 +51,24 @@ JOINED = {
 # Applied last: a lowercase `a` is an article, not an agent called A; `i` is the speaker.
 LAST_WORDS = {"a": "the", "an": "the", "i": "I", "i'm": "I'm", "i've": "I've", "i'd": "I'd"}
 
-# Words after which an agent's name stands, and words that follow one.
-BEFORE_AGENT = {
-    "does",
-    "do",
-    "did",
-    "will",
-    "would",
-    "see",
-    "sees",
-    "saw",
-    "watches",
-    "watched",
-    "tells",
-    "told",
-}
-_VERBS = """enters entered enter leaves left leave exits exited exit puts put places placed place removes
-    removed remove takes took take picks picked pick moves moved move reaches reached reach believes
-    believe believed thinks think thought sees see saw looks look looked searches search searched
-    says said watches watched watch tells told secretly hates hated likes liked loves loved"""
-_KEYWORDS = """the a an where what who whom which does do did will would is are was were in into inside from
-    to not and that it i box room nothing nobody everyone anyone there here this"""
-AGENT_VERBS = frozenset(_VERBS.split())
-KEYWORDS = AGENT_VERBS | frozenset(_KEYWORDS.split())
-SAYS = {"says", "said"}
+SAYS = frozenset({"says", "said"})  # `sally says i have come …`: the speaker, before a colon
+
+
+@cache
+def agent_verbs() -> frozenset[str]:
+    """Words that follow an agent's name: the first word of every verb form the grammar accepts."""
+    return frozenset(form.split()[0] for form in vocabulary.verb_forms()) | SAYS
+
+
+@cache
+def keywords() -> frozenset[str]:
+    """Words never taken for an agent's name: the verbs' words (`made no moves and stayed in`), and more."""
+    return (
+        frozenset(word for form in vocabulary.verb_forms() for word in form.split())
+        | SAYS
+        | vocabulary.KEYWORDS
+    )
+
 
 _TOKEN = re.compile(r"[a-z0-9_']+|[.?:,]")
 
@@ -137,14 +134,15 @@ def _numbers(words: list[str]) -> list[str]:
 def _capitalise(words: list[str], known: dict[str, str]) -> list[str]:
     """Give agent names their capital, joining a list of them with commas."""
     out = list(words)
+    verbs = agent_verbs()
     for i, word in enumerate(words):
         if not word.isalpha():
             continue
         before = words[i - 1] if i else ""
         after = words[i + 1] if i + 1 < len(words) else ""
-        positioned = after in AGENT_VERBS or before in BEFORE_AGENT or after == ":"
-        one_letter_agent = len(word) == 1 and word != "i" and after in AGENT_VERBS  # `a enters`
-        if (word in known and len(word) > 1) or (positioned and word not in KEYWORDS) or one_letter_agent:
+        positioned = after in verbs or before in vocabulary.BEFORE_AGENT or after == ":"
+        one_letter_agent = len(word) == 1 and word != "i" and after in verbs  # `a enters`
+        if (word in known and len(word) > 1) or (positioned and word not in keywords()) or one_letter_agent:
             out[i] = known.get(word, word.capitalize())
         elif positioned and word in known:  # a one-letter agent ('a') only where an agent stands
             out[i] = known[word]
@@ -171,7 +169,7 @@ def _room_list(words: list[str], known: dict[str, str]) -> list[str]:
     if [w for w in words[verb + 2 :] if w not in (".", "?")] not in (["room"], ["the", "room"]) or verb == 0:
         return words
     names = [known.get(w, w.capitalize()) for w in words[:verb] if w not in ("and", ",")]
-    if not all(n[:1].isupper() and (len(n) == 1 or n.lower() not in KEYWORDS) for n in names):
+    if not all(n[:1].isupper() and (len(n) == 1 or n.lower() not in keywords()) for n in names):
         return words
     listed = names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1]
     return [listed, *words[verb:]]
@@ -186,7 +184,7 @@ def _speaker_prefix(words: list[str]) -> list[str]:
 
 def _spell(words: list[str]) -> str:
     """Words back into a line; a keyword opening it gets a capital, as a sentence does."""
-    if words and words[0] in KEYWORDS:
+    if words and words[0] in keywords():
         words = [words[0].capitalize(), *words[1:]]
     return re.sub(r" ([.?:,])", r"\1", " ".join(words)).strip()
 

@@ -6,22 +6,35 @@ from __future__ import annotations
 from collections.abc import Iterable
 from dataclasses import dataclass
 
-from tomcli.logic.formulas import Atom, Sees
+from tomcli.logic.formulas import GroundAtom, Sees
 
 
 @dataclass(frozen=True, slots=True)
 class Assignment:
     """`+p` (make p true) or `-p` (make p false)."""
 
-    atom: Atom | Sees
+    atom: GroundAtom
     positive: bool
 
     def __str__(self) -> str:
         return f"{'+' if self.positive else '-'}{self.atom}"
 
 
+class _Assigning:
+    """What an action and a witnessed change share: assignments X, and what X does to a world."""
+
+    __slots__ = ()
+    assignments: frozenset[Assignment]
+
+    def apply_to(self, labels: frozenset[GroundAtom]) -> frozenset[GroundAtom]:
+        """`(L(w) ∪ {p | +p ∈ X}) − {p | -p ∈ X}` (Definition 3, the c2 copy)."""
+        added = {a.atom for a in self.assignments if a.positive}
+        removed = {a.atom for a in self.assignments if not a.positive}
+        return (labels | added) - removed
+
+
 @dataclass(frozen=True, slots=True)
-class Action:
+class Action(_Assigning):
     """`i:X`: agent i brings about the assignments X."""
 
     actor: str
@@ -31,15 +44,9 @@ class Action:
         listed = ", ".join(sorted(map(str, self.assignments)))
         return f"{self.actor}: {{{listed}}}"
 
-    def apply_to(self, labels: frozenset[Atom | Sees]) -> frozenset[Atom | Sees]:
-        """`(L(w) ∪ {p | +p ∈ X}) − {p | -p ∈ X}` (Definition 3, the c2 copy)."""
-        added = {a.atom for a in self.assignments if a.positive}
-        removed = {a.atom for a in self.assignments if not a.positive}
-        return (labels | added) - removed
-
 
 @dataclass(frozen=True, slots=True)
-class Witnessed:
+class Witnessed(_Assigning):
     """X with no agent acting, observed by exactly `observers` (a narrated fact, seen by those present).
 
     Definition 3 with the observer set `{k | s ⊨ k ◁ i} ∪ obs(X)` given instead of computed:
@@ -53,16 +60,10 @@ class Witnessed:
         listed = ", ".join(sorted(map(str, self.assignments)))
         return f"{{{listed}}} seen by {{{', '.join(sorted(self.observers))}}}"
 
-    apply_to = Action.apply_to
-
 
 def obs(assignments: Iterable[Assignment]) -> frozenset[str]:
     """Agents whose observational abilities X changes: `{i | ±(i ◁ j) ∈ X}`."""
-    return frozenset(
-        a.atom.observer
-        for a in assignments
-        if isinstance(a.atom, Sees)  # type: ignore[misc]
-    )
+    return frozenset(a.atom.observer for a in assignments if isinstance(a.atom, Sees))
 
 
 @dataclass(frozen=True, slots=True)

@@ -1,4 +1,4 @@
-"""The general engine: edge-conditioned observability (Bolander 2018) on plausibility models.
+"""The general engine's updates: edge-conditioned observability (Bolander 2018) on plausibility models.
 
 Definition 3 decides who observes `i:X` once, in the actual world: `{k | s ⊨ k ◁ i} ∪
 obs(X)`.  That is right while agents are not mistaken about who sees whom, but not once
@@ -18,7 +18,8 @@ rankings (`plausibility.py`), so that being told something can change an agent's
 - `Tell`: a speaker tells hearers a factual claim, seen but not heard by bystanders (see `Tell`).
 
 With no watching and no telling, the rankings never leave rank 0 and every observer is
-Definition 3's: answers equal the core engines' (tests/test_secret_watching.py).
+Definition 3's: answers equal the core engines' (tests/story/test_secret_watching.py).
+The engine that applies these updates is `tomcli.logic.engines.general.GeneralEngine`.
 """
 
 from __future__ import annotations
@@ -27,7 +28,7 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 
 from tomcli.logic.actions import Action, ActionSpec, Assignment, Witnessed, obs
-from tomcli.logic.formulas import Atom, Believes, Formula, Sees
+from tomcli.logic.formulas import Believes, Formula, Sees
 from tomcli.logic.plausibility import PlausibilityModel, World, normalised
 from tomcli.logic.semantics import holds
 
@@ -242,58 +243,3 @@ def _minimal(model: PlausibilityModel, actual: World) -> tuple[PlausibilityModel
     """The part reachable from the actual world, bisimilar worlds merged."""
     reachable, actual = model.reachable_part(actual)
     return reachable.contracted(actual)
-
-
-class GeneralEngine:
-    """A `BeliefEngine` for every action kind; replays its history when an agent is named."""
-
-    def __init__(self, agents: Iterable[str], facts: Iterable[Atom | Sees]) -> None:
-        self.agents: list[str] = list(dict.fromkeys(agents))
-        self.facts = frozenset(facts)
-        self.history: list[GeneralSpec] = []
-        self.model = PlausibilityModel.single_world(self.agents, self.facts)
-        self.actual: World = 0
-        self.watched: Watched = frozenset()
-
-    def add_agent(self, agent: str) -> None:
-        if agent in self.agents:
-            return
-        self.agents.append(agent)
-        self.model, self.actual = PlausibilityModel.single_world(self.agents, self.facts), 0
-        self.watched = frozenset()
-        for spec in self.history:
-            self._update(spec)
-
-    def apply(self, action: GeneralSpec) -> None:
-        self.history.append(action)
-        self._update(action)
-
-    def holds(self, formula: Formula) -> bool:
-        return holds(self.model, self.actual, formula)
-
-    def believes_given(self, agent: str, condition: Formula, formula: Formula) -> bool:
-        """`B_a^ψ φ` at the actual world."""
-        return self.model.believes_given(self.actual, agent, condition, formula)
-
-    def constants_at(self, predicate: str, position: int) -> frozenset[str]:
-        return frozenset(
-            atom.args[position]  # type: ignore[misc]
-            for label in self.model.labels
-            for atom in label
-            if isinstance(atom, Atom) and atom.predicate == predicate and position < len(atom.args)
-        )
-
-    def _update(self, spec: GeneralSpec) -> None:
-        if isinstance(spec, Tell):
-            self.model, self.actual = tell_update(self.model, self.actual, spec, self.watched)
-        elif isinstance(spec, WatchAction):
-            pairs = {(a.atom.observer, a.atom.observed) for a in spec.action.assignments}  # type: ignore[union-attr]
-            self.watched |= pairs  # type: ignore[assignment]
-            self.model, self.actual = ontic_update(
-                self.model, self.actual, spec.action, self.watched, secret=spec.secret
-            )
-        elif isinstance(spec, Witnessed):
-            self.model, self.actual = witnessed_update(self.model, self.actual, spec)
-        else:
-            action = spec if isinstance(spec, Action) else spec.expand(self.agents)
-            self.model, self.actual = ontic_update(self.model, self.actual, action, self.watched)

@@ -2,14 +2,18 @@
 
 Formulas are small frozen dataclasses.  Constants are entity names (strings, as the
 story first wrote them); a `Var` stands where a query (Definition 4) leaves a constant open.
-Belief chains thousands deep are handled without recursion: see `split_beliefs`.
+`Atom` and `Sees` are generic in what their arguments may be: `Atom[str]` is ground (it
+can label a world, `GroundAtom`), `Atom[Term]` may hold variables; the types are for
+mypy only, at run time both are one class.  Belief chains thousands deep are handled
+without recursion: see `split_beliefs`.
 """
 
 from __future__ import annotations
 
 import re
-from collections.abc import Callable, Iterator, Mapping
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
+from typing import Generic, TypeGuard, TypeVar, overload
 
 VARIABLE_NAME = re.compile(r"^[xyz]\d*$")
 
@@ -25,28 +29,35 @@ class Var:
 
 
 Term = str | Var
+# What an atom's arguments are: `str` for a ground atom, `Term` where a variable may stand.
+# Covariant, so a ground atom is also an atom that may hold variables (it holds none).
+Arg = TypeVar("Arg", bound=Term, covariant=True)
+TermT = TypeVar("TermT", bound=Term)  # one term type, inferred per call
 
 
 @dataclass(frozen=True, slots=True)
-class Atom:
-    """A ground atom `P(ω)` of first-order logic, e.g. `In(red cube, box 1)`."""
+class Atom(Generic[Arg]):
+    """An atom `P(ω)` of first-order logic, e.g. `In(red cube, box 1)`."""
 
     predicate: str
-    args: tuple[Term, ...]
+    args: tuple[Arg, ...]
 
     def __str__(self) -> str:
         return f"{self.predicate}({', '.join(map(str, self.args))})"
 
 
 @dataclass(frozen=True, slots=True)
-class Sees:
+class Sees(Generic[Arg]):
     """The observability atom `i ◁ j`: agent i sees agent j (and so observes its actions)."""
 
-    observer: Term
-    observed: Term
+    observer: Arg
+    observed: Arg
 
     def __str__(self) -> str:
         return f"{self.observer} ◁ {self.observed}"
+
+
+GroundAtom = Atom[str] | Sees[str]  # what labels a world and what an action assigns
 
 
 @dataclass(frozen=True, slots=True)
@@ -125,7 +136,8 @@ class Believes:
         return hash(split_beliefs(self))
 
 
-Formula = Atom | Sees | Not | And | Or | Implies | Iff | Believes
+Inner = Atom[Term] | Sees[Term] | Not | And | Or | Implies | Iff  # not starting with B_i
+Formula = Inner | Believes
 BINARY = (And, Or, Implies, Iff)
 
 
@@ -133,7 +145,7 @@ def _wrap(formula: Formula) -> str:
     return f"({formula})" if isinstance(formula, BINARY) else str(formula)
 
 
-def split_beliefs(formula: Formula) -> tuple[tuple[Term, ...], Formula]:
+def split_beliefs(formula: Formula) -> tuple[tuple[Term, ...], Inner]:
     """`B_a B_b φ` → `((a, b), φ)` where φ does not start with a belief operator."""
     agents: list[Term] = []
     while isinstance(formula, Believes):
@@ -142,15 +154,15 @@ def split_beliefs(formula: Formula) -> tuple[tuple[Term, ...], Formula]:
     return tuple(agents), formula
 
 
-def believes_chain(agents: tuple[Term, ...] | list[Term], formula: Formula) -> Formula:
+def believes_chain(agents: Sequence[Term], formula: Formula) -> Formula:
     """`(a, b), φ` → `B_a B_b φ`, built from the inside out without recursion."""
     for agent in reversed(agents):
         formula = Believes(agent, formula)
     return formula
 
 
-def in_atom(obj: Term, container: Term) -> Atom:
-    """`In(obj, container)`, the story language's one predicate."""
+def in_atom(obj: TermT, container: TermT) -> Atom[TermT]:
+    """`In(obj, container)`, the story language's one predicate (ground if both are names)."""
     return Atom("In", (obj, container))
 
 
@@ -171,6 +183,18 @@ def terms(formula: Formula) -> Iterator[tuple[Term, bool]]:
             stack.append(current.operand)
         else:
             stack.extend((current.right, current.left))
+
+
+@overload
+def is_ground(atom: Atom[Term]) -> TypeGuard[Atom[str]]: ...
+@overload
+def is_ground(atom: Sees[Term]) -> TypeGuard[Sees[str]]: ...
+def is_ground(atom: Atom[Term] | Sees[Term]) -> bool:
+    """No variable stands in the atom, so it can be looked up in a world's label."""
+    # Exact type tests (Var has no subclasses): every evaluation of an atom passes here.
+    if isinstance(atom, Sees):
+        return type(atom.observer) is not Var and type(atom.observed) is not Var
+    return Var not in map(type, atom.args)
 
 
 def variables(formula: Formula) -> tuple[Var, ...]:

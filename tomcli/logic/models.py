@@ -3,16 +3,18 @@
 from __future__ import annotations
 
 from collections import deque
-from collections.abc import Iterable, Mapping
+from collections.abc import Hashable, Iterable, Mapping
 from dataclasses import dataclass
 from functools import cached_property
+from typing import TypeVar
 
 from tomcli.logic.actions import Action, Witnessed, obs
-from tomcli.logic.formulas import Atom, Formula, Sees
+from tomcli.logic.formulas import Formula, GroundAtom, Sees
 from tomcli.logic.semantics import holds
 
 World = int
-Label = frozenset[Atom | Sees]
+Label = frozenset[GroundAtom]
+Copy = TypeVar("Copy", bound=Hashable)  # a world of the product before renumbering, e.g. (w, 2)
 
 
 @dataclass(frozen=True)
@@ -27,7 +29,7 @@ class EpistemicModel:
     def agents(self) -> frozenset[str]:
         return frozenset(self.relations)
 
-    def value(self, world: World, atom: Atom | Sees) -> bool:
+    def value(self, world: World, atom: GroundAtom) -> bool:
         return atom in self.labels[world]
 
     def successors(self, world: World, agent: str) -> Iterable[World]:
@@ -53,7 +55,7 @@ class EpistemicState:
         return holds(self.model, self.actual if world is None else world, formula)
 
     @classmethod
-    def single_world(cls, agents: Iterable[str], facts: Iterable[Atom | Sees]) -> EpistemicState:
+    def single_world(cls, agents: Iterable[str], facts: Iterable[GroundAtom]) -> EpistemicState:
         """One world labelled with `facts`, seen as the only possibility by every agent."""
         relation = frozenset({(0, 0)})
         model = EpistemicModel((0,), {agent: relation for agent in agents}, {0: frozenset(facts)})
@@ -87,9 +89,11 @@ def product_update(state: EpistemicState, action: Action | Witnessed) -> Epistem
     return _reachable_part(relations, labels, (state.actual, 2))
 
 
-def _reachable_part(relations: Mapping[str, set], labels: Mapping, actual) -> EpistemicState:
+def _reachable_part(
+    relations: Mapping[str, set[tuple[Copy, Copy]]], labels: Mapping[Copy, Label], actual: Copy
+) -> EpistemicState:
     """Keep only worlds reachable from the actual one, numbered in breadth-first order."""
-    edges_from: dict = {}
+    edges_from: dict[Copy, list[Copy]] = {}
     for edges in relations.values():
         for w, v in edges:
             edges_from.setdefault(w, []).append(v)

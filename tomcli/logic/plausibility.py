@@ -20,16 +20,15 @@ false beliefs (the actual world need not be among an agent's possibilities).
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Mapping
+from collections.abc import Callable, Hashable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import partial
 from typing import Generic, TypeVar
 
-from tomcli.logic.formulas import Atom, Formula, Sees
+from tomcli.logic.formulas import Formula, GroundAtom
+from tomcli.logic.models import Label, World
 from tomcli.logic.semantics import holds
 
-World = int
-Label = frozenset[Atom | Sees]
 Ranking = Mapping[World, int]  # the worlds an agent cannot rule out, with their ranks
 T = TypeVar("T")
 
@@ -62,7 +61,7 @@ class PlausibilityModel:
     _best: dict[tuple[str, World], tuple[World, ...]] = field(default_factory=dict, repr=False)
 
     @classmethod
-    def single_world(cls, agents: Iterable[str], facts: Iterable[Atom | Sees]) -> PlausibilityModel:
+    def single_world(cls, agents: Iterable[str], facts: Iterable[GroundAtom]) -> PlausibilityModel:
         """One world that every agent considers the only possibility (the paper's s0)."""
         return cls([frozenset(facts)], {agent: [{0: 0}] for agent in agents})
 
@@ -74,7 +73,7 @@ class PlausibilityModel:
         return len(self.labels)
 
     # The Frame protocol of `semantics.holds`: belief follows the most plausible worlds.
-    def value(self, world: World, atom: Atom | Sees) -> bool:
+    def value(self, world: World, atom: GroundAtom) -> bool:
         return atom in self.labels[world]
 
     def successors(self, world: World, agent: str) -> tuple[World, ...]:
@@ -182,7 +181,7 @@ def _block_ranking(ranking: Ranking, block: list[int]) -> tuple[tuple[int, int],
     return tuple(sorted((b, dense[r]) for b, r in best.items()))
 
 
-def _numbered(values: list) -> list[int]:
+def _numbered(values: Sequence[Hashable]) -> list[int]:
     """Equal values get equal small integers, in order of first appearance."""
-    seen: dict = {}
+    seen: dict[Hashable, int] = {}
     return [seen.setdefault(v, len(seen)) for v in values]

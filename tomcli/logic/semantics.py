@@ -14,12 +14,14 @@ from tomcli.logic.formulas import (
     Atom,
     Believes,
     Formula,
+    GroundAtom,
     Iff,
     Implies,
     Not,
     Or,
     Sees,
     Var,
+    is_ground,
     split_beliefs,
 )
 
@@ -29,7 +31,7 @@ Point = TypeVar("Point")
 class Frame(Protocol[Point]):
     """What evaluation needs of a model: atom labels and accessibility."""
 
-    def value(self, point: Point, atom: Atom | Sees) -> bool: ...
+    def value(self, point: Point, atom: GroundAtom) -> bool: ...
 
     def successors(self, point: Point, agent: str) -> Iterable[Point]: ...
 
@@ -49,11 +51,11 @@ def holds(frame: Frame[Point], point: Point, formula: Formula) -> bool:
             frontier = {nxt for current in frontier for nxt in frame.successors(current, agent)}
         return all(holds(frame, world, inner) for world in frontier)
     if isinstance(formula, Sees):
-        if isinstance(formula.observer, Var) or isinstance(formula.observed, Var):
+        if not is_ground(formula):
             raise OpenFormulaError("free variable in an observability atom")
         return formula.observer == formula.observed or frame.value(point, formula)
     if isinstance(formula, Atom):
-        if any(isinstance(arg, Var) for arg in formula.args):
+        if not is_ground(formula):
             raise OpenFormulaError("free variable in an atom")
         return frame.value(point, formula)
     if isinstance(formula, Not):

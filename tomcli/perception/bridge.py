@@ -19,14 +19,15 @@ from dataclasses import dataclass, field
 from tomcli.errors import TomError
 from tomcli.language import ast
 from tomcli.language.parser import parse_line
-from tomcli.logic.engines import ViewEngine
 from tomcli.perception.events import DECLARED, Event, Notice, Warn
+from tomcli.story import checks
 from tomcli.story.announcements import announce, announce_reach
+from tomcli.story.english import the
 from tomcli.story.names import name_key
 from tomcli.story.questions import Answer, ask
 from tomcli.story.render import show
 from tomcli.story.session import Reply
-from tomcli.story.story import EngineFactory, Story, the
+from tomcli.story.story import Story
 
 Respond = Callable[[Reply], None]
 IGNORED = "ignored"  # what an appearance is when it cannot be used
@@ -45,18 +46,13 @@ class Bridge:
 
     warn: Warn
     respond: Respond
-    engine: EngineFactory = ViewEngine
-    story: Story = field(init=False)
+    story: Story = field(default_factory=Story)
     kinds: dict[str, str] = field(default_factory=dict)  # name key -> agent | object | container
     closed: set[str] = field(default_factory=set)  # kinds an entities line listed completely
     holder: dict[str, str] = field(default_factory=dict)  # object -> the agent holding it
-    told: list[ast.Statement] = field(default_factory=list)
     assumed: set[str] = field(default_factory=set)  # entities taken for agents on sight only
     checks: list[Check] = field(default_factory=list)  # events' `expect` fields, and what came
     events: int = 0
-
-    def __post_init__(self) -> None:
-        self.story = Story(self.engine)
 
     # ------------------------------------------------------------------ events
     def handle(self, event: Event) -> None:
@@ -66,7 +62,7 @@ class Bridge:
 
     def _entities(self, event: Event) -> None:
         for listed, kind in DECLARED.items():
-            for name in event.data.get(listed, []):  # type: ignore[attr-defined]
+            for name in event.names(listed):
                 self._learn(event, name, kind)
             if listed in event.data:
                 self.closed.add(kind)
@@ -195,16 +191,16 @@ class Bridge:
 
     # ------------------------------------------------------------------ telling
     def _tell(self, event: Event, statement: ast.Statement) -> bool:
+        """Tell the story a sentence; a refused one is a warning and changes nothing."""
         try:
             self.story.tell(statement)
         except TomError as error:
             self.warn(Notice.about(event, f"{event.describe()} skipped: {error.message}"))
             return False
-        self.told.append(statement)
         return True
 
     def _tracked(self, agent: str) -> bool:
-        return self.story.world.agents.get(agent) in self.story.world.present
+        return checks.is_present(self.story.world, agent)
 
     def _acting(self, event: Event, doing: str) -> str | None:
         """The agent of an action, who must be tracked (in the room) to act."""
@@ -229,9 +225,9 @@ class Bridge:
     def _kind_on_sight(self, event: Event) -> str:
         """What an appearing or disappearing entity is: given, known, or assumed for now."""
         name, key = event["entity"], name_key(event["entity"])
-        given = event.data.get("kind")
-        if given is not None:
-            return given if self._learn(event, name, given) else IGNORED  # type: ignore[return-value]
+        if "kind" in event.data:
+            given = event["kind"]
+            return given if self._learn(event, name, given) else IGNORED
         if key in self.kinds or key in self.assumed:
             return self.kinds.get(key, "agent")
         if self.closed >= set(DECLARED.values()):
@@ -280,15 +276,11 @@ class Bridge:
         """`name` was taken for an agent when it appeared, but is a thing: tell the story
         again without its entering and leaving (it never did anything else)."""
         key = name_key(name)
-        told = [
-            s
-            for s in self.told
-            if not (isinstance(s, ast.Enter | ast.Leave) and name_key(s.agent.text) == key)
-        ]
-        story = Story(self.engine)
-        for statement in told:
-            story.tell(statement)
-        self.story, self.told = story, told
+        story = Story(self.story.engines)
+        for statement in self.story.statements:
+            if not (isinstance(statement, ast.Enter | ast.Leave) and name_key(statement.agent.text) == key):
+                story.tell(statement)
+        self.story = story
         self.warn(
             Notice.about(
                 event,

@@ -15,12 +15,12 @@ import math
 import os
 import select
 import sys
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass, field
-from pathlib import Path
-from typing import BinaryIO
+from typing import TypeGuard
 
 from tomcli.errors import TomError
+from tomcli.sources import EVENTS, decode_line, open_binary
 from tomcli.story.names import NameTable, name_key
 
 FIELDS: dict[str, tuple[str, ...]] = {
@@ -35,6 +35,7 @@ FIELDS: dict[str, tuple[str, ...]] = {
 }
 DECLARED = {"agents": "agent", "objects": "object", "containers": "container"}
 EXAMPLE = '{"t": 1.2, "event": "appear", "entity": "sally"}'
+Value = str | bool | list[str]  # a text field, an `expect` answer, or a declared list of names
 
 
 @dataclass(frozen=True)
@@ -43,12 +44,21 @@ class Event:
 
     t: float
     kind: str
-    data: dict[str, object] = field(default_factory=dict)
+    data: Mapping[str, Value] = field(default_factory=dict)
     source: str = "<stdin>"
     line: int | None = None
 
     def __getitem__(self, key: str) -> str:
-        return self.data[key]  # type: ignore[return-value]
+        """A text field: one `FIELDS` names for the event's kind, or an appearance's `kind`."""
+        value = self.data[key]
+        if not isinstance(value, str):
+            raise TypeError(f"'{key}' of a {self.kind} event is not text")
+        return value
+
+    def names(self, key: str) -> list[str]:
+        """The names an `entities` line declares under `key` (see `DECLARED`); none if it declares none."""
+        value = self.data.get(key, [])
+        return value if isinstance(value, list) else []
 
     @property
     def key(self) -> str:
@@ -98,10 +108,12 @@ def stream_lines(path: str, idle: float | None = None) -> Iterator[tuple[int, st
     that events held back for reordering still come out while a live tracker is quiet.
     """
     source = "<stdin>" if path == "-" else path
-    if path == "-":
-        raws = _live(sys.stdin.buffer.fileno(), idle) if idle else iter(sys.stdin.buffer)
+    opened = None if path == "-" else open_binary(path, EVENTS)
+    raws: Iterator[bytes | None]
+    if opened is not None:
+        raws = iter(opened)
     else:
-        raws = iter(_open(path))
+        raws = _live(sys.stdin.buffer.fileno(), idle) if idle else iter(sys.stdin.buffer)
     number = 0
     try:
         for raw in raws:
@@ -111,8 +123,8 @@ def stream_lines(path: str, idle: float | None = None) -> Iterator[tuple[int, st
             number += 1
             yield number, _decode(raw, source, number)
     finally:
-        if path != "-":
-            raws.close()  # type: ignore[attr-defined]
+        if opened is not None:
+            opened.close()
 
 
 def _live(fd: int, idle: float) -> Iterator[bytes | None]:
@@ -132,41 +144,12 @@ def _live(fd: int, idle: float) -> Iterator[bytes | None]:
         yield from (line + b"\n" for line in lines)
 
 
-def _open(path: str) -> BinaryIO:
-    try:
-        return Path(path).open("rb")
-    except FileNotFoundError:
-        raise TomError(
-            f"cannot open '{path}': no such file",
-            source=path,
-            hint="check the path; '-' reads the stream from standard input",
-        ) from None
-    except IsADirectoryError:
-        raise TomError(f"'{path}' is a directory", source=path, hint="give one .jsonl file") from None
-    except OSError as error:
-        raise TomError(f"cannot read '{path}': {error.strerror}", source=path) from None
-
-
 def _decode(raw: bytes, source: str, line: int) -> str | TomError:
-    if b"\0" in raw:
-        return TomError(
-            "the line contains a NUL byte",
-            column=raw.index(b"\0") + 1,
-            source=source,
-            line=line,
-            hint="is the tracker writing binary data?",
-        )
+    """The line as text, or (for a NUL byte or bad UTF-8) the error, so that the stream goes on."""
     try:
-        text = raw.decode("utf-8")
-    except UnicodeDecodeError as error:
-        return TomError(
-            f"the line is not valid UTF-8 (byte 0x{raw[error.start]:02x})",
-            column=error.start + 1,
-            source=source,
-            line=line,
-            hint="events are UTF-8 JSON, one object per line",
-        )
-    return text.removeprefix("\ufeff").rstrip("\r\n")
+        return decode_line(raw, source, line, EVENTS)
+    except TomError as error:
+        return error
 
 
 def json_record(text: str, source: str, line: int) -> dict | None:
@@ -232,7 +215,7 @@ def event_from(record: dict, text: str, source: str = "<stdin>", line: int | Non
             expected='"t": seconds',
             hint=f"for example {EXAMPLE}",
         )
-    data: dict[str, object] = {}
+    data: dict[str, Value] = {}
     for key in FIELDS[kind]:
         value = record.get(key)
         if not isinstance(value, str) or not value.strip():
@@ -255,12 +238,12 @@ def event_from(record: dict, text: str, source: str = "<stdin>", line: int | Non
     return Event(float(t), kind, data, source, line)
 
 
-def is_seconds_or_metres(value: object) -> bool:
+def is_seconds_or_metres(value: object) -> TypeGuard[int | float]:
     """A finite JSON number (not `true`, which Python counts as 1)."""
     return isinstance(value, int | float) and not isinstance(value, bool) and math.isfinite(value)
 
 
-def _declaration(record: dict, fail: Callable[..., TomError]) -> dict[str, object]:
+def _declaration(record: dict, fail: Callable[..., TomError]) -> dict[str, list[str]]:
     lists = {key: record[key] for key in DECLARED if key in record}
     if not lists:
         raise fail("the entities line declares nothing", "event", expected=_choices(DECLARED))
@@ -270,7 +253,7 @@ def _declaration(record: dict, fail: Callable[..., TomError]) -> dict[str, objec
     return {key: [n.strip() for n in names] for key, names in lists.items()}
 
 
-def _expectation(value: object, fail: Callable[..., TomError]) -> object:
+def _expectation(value: object, fail: Callable[..., TomError]) -> Value:
     """`"box 1"`, `["box 1", "box 2"]`, `true`, `"nowhere"` or, for announcements, a sentence."""
     if isinstance(value, bool | str) or (isinstance(value, list) and all(isinstance(v, str) for v in value)):
         return value

@@ -12,11 +12,9 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from tomcli.errors import TomError
-from tomcli.logic.engines import ViewEngine
 from tomcli.perception.bridge import Bridge, Respond
 from tomcli.perception.events import Event, EventCleaner, Notice, event_from, json_record
 from tomcli.perception.triggers import Geometry, Triggers, frame_from
-from tomcli.story.story import EngineFactory
 
 
 @dataclass
@@ -30,12 +28,11 @@ class Tracker:
     geometry: Geometry = field(default_factory=Geometry)
     window: float = 0.3
     debounce: float = 0.5
-    engine: EngineFactory = ViewEngine
     warnings: int = 0
 
     def __post_init__(self) -> None:
         self._heard = time.monotonic()  # when the last line came
-        self.bridge = Bridge(self._warn, self.respond, self.engine)
+        self.bridge = Bridge(self._warn, self.respond)
         self.cleaner = EventCleaner(self._warn, self.window, self.debounce)
         self.triggers = Triggers(self._warn, self.geometry, self.source)
 

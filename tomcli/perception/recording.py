@@ -18,6 +18,7 @@ import random
 import sys
 from collections.abc import Callable
 from dataclasses import dataclass, field
+from functools import partial
 from pathlib import Path
 
 Point = tuple[float, float, float]
@@ -59,6 +60,11 @@ class Body:
     @property
     def head(self) -> Point:
         return _add(self.position, (0.0, 0.0, 1.60))
+
+
+def _move_hand(body: Body, start: Point, end: Point, f: float) -> None:
+    """One step of a reach: the hand a fraction f of the way."""
+    body.hand = _between(start, end, f)
 
 
 @dataclass
@@ -166,8 +172,7 @@ class Scene:
 
     def _reach_to(self, body: Body, waypoints: list[Point], durations: list[float]) -> None:
         for target, seconds in zip(waypoints, durations, strict=True):
-            start = body.hand
-            self._animate(seconds, lambda f, a=start, b=target: setattr(body, "hand", _between(a, b, f)))
+            self._animate(seconds, partial(_move_hand, body, body.hand, target))
 
     def _animate(self, seconds: float, update: Callable[[float], None]) -> None:
         steps = max(1, round(seconds * self.rate))
@@ -286,7 +291,8 @@ def second_order(seed: int = 2) -> Scene:
     return scene
 
 
-RECORDINGS: dict[str, Callable[[int], Scene]] = {"sally_anne": sally_anne, "second_order": second_order}
+# The recordings `main` writes, each made with its own default seed.
+RECORDINGS: dict[str, Callable[[], Scene]] = {"sally_anne": sally_anne, "second_order": second_order}
 
 
 def main(argv: list[str]) -> None:

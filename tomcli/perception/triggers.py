@@ -94,10 +94,11 @@ def frame_from(record: dict, text: str, source: str = "<stdin>", line: int | Non
                 expected="each entity once, by a non-empty name",
             )
         if isinstance(value, dict) and value:
-            parts = {part: _point(v) for part, v in value.items()}
-            if None in parts.values():
+            points = {part: _point(v) for part, v in value.items()}
+            parts = {part: point for part, point in points.items() if point is not None}
+            if len(parts) < len(points):
                 raise fail(f"every body part of {name} must be [x, y, z]", name, expected="[x, y, z]")
-            agents[key] = parts  # type: ignore[assignment]
+            agents[key] = parts
         elif (point := _point(value)) is not None:
             things[key] = point
         else:
@@ -141,9 +142,9 @@ class Triggers:
 
     def declare(self, event: Event) -> None:
         """An `entities` line tells cubes (objects) from boxes (containers)."""
-        self.people.update(map(name_key, event.data.get("agents", [])))  # type: ignore[arg-type]
-        self.cubes.update(map(name_key, event.data.get("objects", [])))  # type: ignore[arg-type]
-        self.boxes.update(map(name_key, event.data.get("containers", [])))  # type: ignore[arg-type]
+        self.people.update(map(name_key, event.names("agents")))
+        self.cubes.update(map(name_key, event.names("objects")))
+        self.boxes.update(map(name_key, event.names("containers")))
 
     def step(self, frame: Frame) -> list[Event]:
         """Check every trigger against one frame; the events it produces, in order."""

@@ -4,46 +4,35 @@
 i knows where c is and the robot stays quiet, otherwise it says "c is in In(c, x)^s".
 Agent i reaching for box b runs `ψ(x) := ¬In(x, b) ∧ B_i In(x, b)` and, for each c in
 `ψ(x)^s`, says "If you are looking for c, it is now in In(c, x)^s".  Both are ordinary
-model queries (Definition 4), answered by `tomcli.logic.queries`.
+model queries (Definition 4), built and run by `tomcli.story.questions`.
 """
 
 from __future__ import annotations
 
 from tomcli.errors import pointing_at
 from tomcli.language import ast
-from tomcli.logic import queries
-from tomcli.logic.formulas import And, Believes, Formula, Not, Var, in_atom
-from tomcli.story.questions import Answer, container_noun, listing
-from tomcli.story.story import Story, the
-
-X = Var("x")
-
-
-def pick_up_query(agent: str, obj: str) -> Formula:
-    """`In(c, x) ∧ ¬B_i In(c, x)`: where c is, and i does not believe it is."""
-    return And(in_atom(obj, X), Not(Believes(agent, in_atom(obj, X))))
-
-
-def reach_query(agent: str, container: str) -> Formula:
-    """`¬In(x, b) ∧ B_i In(x, b)`: what i wrongly believes to be in b."""
-    return And(Not(in_atom(X, container)), Believes(agent, in_atom(X, container)))
+from tomcli.story import checks, english
+from tomcli.story.english import the
+from tomcli.story.questions import Answer, pick_up_query, reach_query, solutions, whereabouts
+from tomcli.story.story import Story
 
 
 def announce_pick_up(story: Story, agent: str, obj: str) -> list[Answer]:
     """What to say when `agent` has come to pick up `obj` (nothing if she knows where it is)."""
     formula = pick_up_query(agent, obj)
-    misplaced = _solutions(story, formula)
+    misplaced = solutions(story, formula)
     if not misplaced:
         return []
-    return [Answer(formula, misplaced, f"The {obj} is in {_places(story, obj)}.")]
+    return [Answer(formula, misplaced, english.pick_up(obj, whereabouts(story, obj)))]
 
 
 def announce_reach(story: Story, agent: str, container: str) -> list[Answer]:
     """One sentence for each object `agent` falsely believes to be in `container`."""
     formula = reach_query(agent, container)
+    containers = story.world.containers
     return [
-        Answer(formula, (obj,), f"If you are looking for the {obj}, {_is_now(story, obj)}.")
-        for obj in _solutions(story, formula)
+        Answer(formula, (obj,), english.reach(obj, whereabouts(story, obj), containers))
+        for obj in solutions(story, formula)
     ]
 
 
@@ -55,7 +44,7 @@ def announce(story: Story, item: ast.Announcing, speaker: str | None = None) -> 
     if isinstance(item, ast.Reach):
         agent = story.world.resolve_agent(item.agent)
         container = story.world.resolve_thing(item.container)
-        story.check_present(item.agent, f"reach for {the(container)}")
+        checks.present(story.world, item.agent, f"reach for {the(container)}")
         if container not in story.world.containers:
             raise pointing_at(
                 f"the {container} is not a container",
@@ -80,24 +69,3 @@ def announce(story: Story, item: ast.Announcing, speaker: str | None = None) -> 
             hint=f"to ask what is in it, write 'What is in {the(obj)}?'",
         )
     return announce_pick_up(story, agent, obj)
-
-
-def _solutions(story: Story, formula: Formula) -> tuple[str, ...]:
-    return tuple(
-        sorted(
-            value
-            for (value,) in queries.answer(
-                story.engine.holds, formula, story.world.things, story.world.agents
-            )
-        )
-    )
-
-
-def _places(story: Story, obj: str) -> str:
-    """Where `obj` really is, `In(c, x)^s`: `box 2`, `box 2 and the basket`."""
-    return listing(map(the, _solutions(story, in_atom(obj, X))))
-
-
-def _is_now(story: Story, obj: str) -> str:
-    places = _places(story, obj)
-    return f"it is now in {places}" if places else f"it is not in any {container_noun(story)} now"

@@ -1,8 +1,15 @@
-"""English words shared by answers and error messages: articles and lists."""
+"""English for what the robot says: articles, lists, and one sentence per kind of answer.
+
+Nothing here asks the engine anything: `tomcli.story.questions` runs the queries and hands
+over what they found (places, names, whether a belief is definite), and these functions
+only choose the words.  Error messages use `the` too.
+"""
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Collection, Iterable, Sequence
+
+from tomcli.logic.formulas import Atom, Formula, Not, Sees
 
 
 def the(name: str) -> str:
@@ -20,3 +27,120 @@ def listing(items: Iterable[str]) -> str:
 
 def capitalise(text: str) -> str:
     return text[:1].upper() + text[1:]
+
+
+def container_noun(containers: Collection[str]) -> str:
+    """What to call containers in "not in any …": `box` if they are all numbered boxes."""
+    heads = {c.replace("_", " ").split()[0] for c in containers}
+    if len(heads) == 1 and any(c.split()[-1].isdigit() for c in containers):
+        return heads.pop()
+    return "container"
+
+
+def describe(formula: Formula) -> str:
+    """A proposition of a question in words: `the marble is in the basket`, `Sally sees Anne`."""
+    if isinstance(formula, Not) and isinstance(formula.operand, Atom):
+        obj, container = formula.operand.args
+        return f"{the(str(obj))} is not in {the(str(container))}"
+    if isinstance(formula, Atom):
+        obj, container = formula.args
+        return f"{the(str(obj))} is in {the(str(container))}"
+    if isinstance(formula, Sees):
+        return f"{formula.observer} sees {formula.observed}"
+    return str(formula)
+
+
+# ---------------------------------------------------------------- answers to questions
+
+
+def yes_no(value: bool) -> str:
+    return "Yes." if value else "No."
+
+
+def where(
+    believers: Sequence[str],
+    obj: str,
+    places: Sequence[str],
+    containers: Collection[str],
+    *,
+    looks: bool = False,
+    sure: bool = True,
+) -> str:
+    """`Where [does A believe …] c is?` and `Where will A look for c?`.
+
+    `looks` says it as the last believer's search; `sure` is false when the chain has no
+    definite belief (neither some places nor none), as a bystander of a private telling.
+    """
+    if looks and believers:
+        *outer, searcher = believers
+        inside = f"in {_listing_the(places)}" if places else f"in no {container_noun(containers)}"
+        return capitalise(_prefix(outer) + f"{searcher} will look for {the(obj)} {inside}.")
+    if sure or not believers:
+        return capitalise(_prefix(believers) + f"{the(obj)} is {_whereabouts(places, containers)}.")
+    first, *rest = believers
+    return capitalise(f"{first} is not sure where " + _prefix(rest) + f"{the(obj)} is.")
+
+
+def where_was(obj: str, first: str | None) -> str:
+    """`Where was c at the beginning?`: the first container the story put it in."""
+    inside = f"in {the(first)}" if first else "not in any container"
+    return f"At the beginning, the {obj} was {inside}."
+
+
+def what_in(believers: Sequence[str], container: str, objects: Sequence[str]) -> str:
+    """`What [does A believe] is in b?`."""
+    if objects:
+        verb = "is" if len(objects) == 1 else "are"
+        return capitalise(_prefix(believers) + f"{_listing_the(objects)} {verb} in {the(container)}.")
+    return capitalise(_prefix(believers) + f"nothing is in {the(container)}.")
+
+
+def who(believers: Sequence[str], proposition: Formula, agents: Sequence[str]) -> str:
+    """`Who believes [that B believes] p?`: the agents found for the unknown first believer."""
+    content = _prefix(believers, lead="that ") + describe(proposition)
+    if not agents:
+        return f"Nobody believes {content}."
+    return f"{listing(agents)} {'believes' if len(agents) == 1 else 'believe'} {content}."
+
+
+def names(found: Sequence[str]) -> str:
+    """A formal query with one variable: `box 1 and box 2.`, or `Nothing.`"""
+    return (listing(found) or "Nothing") + "."
+
+
+def rows(found: Sequence[Sequence[str]]) -> str:
+    """A formal query with several variables: `(Sally, box 1) and (Anne, box 2).`"""
+    return (listing(f"({', '.join(row)})" for row in found) or "Nothing") + "."
+
+
+# ---------------------------------------------------------------- announcements (Section 6.3)
+
+
+def pick_up(obj: str, places: Sequence[str]) -> str:
+    """Said to someone who came for `obj` and does not know where it is."""
+    return f"The {obj} is in {_listing_the(places)}."
+
+
+def reach(obj: str, places: Sequence[str], containers: Collection[str]) -> str:
+    """Said to someone reaching for a container that no longer holds `obj`."""
+    now = (
+        f"it is now in {_listing_the(places)}"
+        if places
+        else f"it is not in any {container_noun(containers)} now"
+    )
+    return f"If you are looking for the {obj}, {now}."
+
+
+def _prefix(believers: Sequence[str], lead: str = "") -> str:
+    """`A believes that B believes ` for a chain of believers."""
+    if not believers:
+        return ""
+    return lead + " that ".join(f"{b} believes" for b in believers) + " "
+
+
+def _listing_the(items: Iterable[str]) -> str:
+    return listing(map(the, items))
+
+
+def _whereabouts(places: Sequence[str], containers: Collection[str]) -> str:
+    return f"in {_listing_the(places)}" if places else f"not in any {container_noun(containers)}"

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import difflib
+from collections.abc import Iterator
 from functools import lru_cache
 
 
@@ -24,7 +25,7 @@ class NameTable:
     def __contains__(self, text: str) -> bool:
         return name_key(text) in self._by_key
 
-    def __iter__(self):
+    def __iter__(self) -> Iterator[str]:
         return iter(self._by_key.values())
 
     def __len__(self) -> int:

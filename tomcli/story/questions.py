@@ -1,11 +1,13 @@
-"""Questions become model queries (Definition 4); answers become what the robot says.
+"""Questions become model queries (Definition 4), run on the story's engine.
 
 Example 4 of the paper: "Where is c?" is `In(c, x)`, "Where does i believe c is?" is
-`B_i In(c, x)`, and belief iterates to any depth.
+`B_i In(c, x)`, and belief iterates to any depth.  This module resolves the names a
+question uses, builds its formula and runs it; `tomcli.story.english` says the result.
 """
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass
 from functools import reduce
 
@@ -14,7 +16,6 @@ from tomcli.language import ast
 from tomcli.logic import queries
 from tomcli.logic.formulas import (
     And,
-    Atom,
     Believes,
     Formula,
     Not,
@@ -27,7 +28,8 @@ from tomcli.logic.formulas import (
     terms,
     variables,
 )
-from tomcli.story.story import Story, the
+from tomcli.story import english
+from tomcli.story.story import Story
 
 X = Var("x")
 Value = bool | tuple[str, ...] | tuple[tuple[str, ...], ...]
@@ -35,27 +37,25 @@ Value = bool | tuple[str, ...] | tuple[tuple[str, ...], ...]
 
 @dataclass(frozen=True)
 class Answer:
-    """A query, its answer (`formula^s`), and the sentence to say."""
+    """A question answered: the query asked, what it found, and the sentence to say.
+
+    `formula` is the model query (Definition 4) with names as the story spells them.
+    `value` is its answer `formula^s`: yes or no for a formula with no variable, the sorted
+    names found for one variable, or sorted tuples of names for several.  `say` is the
+    English sentence the robot says.  `tomcli.story.render` shows a value as words or JSON.
+    """
 
     formula: Formula
     value: Value
     say: str
 
-    def json_value(self) -> bool | list:
-        if isinstance(self.value, bool):
-            return self.value
-        return [list(v) if isinstance(v, tuple) else v for v in self.value]
-
 
 def ask(story: Story, question: ast.Question) -> Answer:
-    """Answer a question about the story as it stands."""
+    """Answer a question about the story as it stands; an unknown name raises `TomError`."""
     if isinstance(question, ast.Where):
         return _where(story, question)
     if isinstance(question, ast.Whether):
-        believers = [story.world.resolve_agent(b) for b in question.believers]
-        formula = believes_chain(believers, _proposition(story, question.proposition))
-        value = story.engine.holds(formula)
-        return Answer(formula, value, "Yes." if value else "No.")
+        return _whether(story, question)
     if isinstance(question, ast.WhatIn):
         return _what_in(story, question)
     if isinstance(question, ast.Who):
@@ -67,18 +67,53 @@ def ask(story: Story, question: ast.Question) -> Answer:
     return _formal(story, question.formula)
 
 
-def _where_was(story: Story, q: ast.WhereWas) -> Answer:
-    """Memory: `In(c, x)` in the first state of the story's history that placed c."""
+def solutions(story: Story, formula: Formula) -> tuple[str, ...]:
+    """`φ(x)^s` for a formula of one variable: the names that make it true, sorted."""
+    return tuple(sorted(values[0] for values in _query(story, formula, story.world.things)))
+
+
+def whereabouts(story: Story, obj: str) -> tuple[str, ...]:
+    """`In(c, x)^s`: where the object really is (no container, or one)."""
+    return solutions(story, in_atom(obj, X))
+
+
+def pick_up_query(agent: str, obj: str) -> Formula:
+    """`In(c, x) ∧ ¬B_i In(c, x)` (Section 6.3): where c is, and i does not believe it is."""
+    return And(in_atom(obj, X), Not(Believes(agent, in_atom(obj, X))))
+
+
+def reach_query(agent: str, container: str) -> Formula:
+    """`¬In(x, b) ∧ B_i In(x, b)` (Section 6.3): what i wrongly believes to be in b."""
+    return And(Not(in_atom(X, container)), Believes(agent, in_atom(X, container)))
+
+
+def _where(story: Story, q: ast.Where) -> Answer:
+    """`B_… In(c, x)`; with no place found, whether the chain believes c is in no container."""
+    believers = _believers(story, q.believers)
     obj = story.world.resolve_thing(q.obj)
-    first = story.world.first_location.get(obj)
-    places = (first,) if first else ()
-    where = f"in {the(first)}" if first else "not in any container"
-    return Answer(in_atom(obj, X), places, f"At the beginning, the {obj} was {where}.")
+    formula = believes_chain(believers, in_atom(obj, X))
+    places = solutions(story, formula)
+    looks = q.looks and bool(believers)
+    sure = looks or bool(places) or not believers or _believes_in_none(story, believers, obj)
+    say = english.where(believers, obj, places, story.world.containers, looks=looks, sure=sure)
+    return Answer(formula, places, say)
+
+
+def _believes_in_none(story: Story, believers: tuple[str, ...], obj: str) -> bool:
+    """Does the chain believe the object is in no container (rather than have no definite belief)?"""
+    nowhere: list[Formula] = [Not(in_atom(obj, x)) for x in sorted(story.world.containers)]
+    return not nowhere or story.engine.holds(believes_chain(believers, reduce(And, nowhere)))
+
+
+def _whether(story: Story, q: ast.Whether) -> Answer:
+    formula = believes_chain(_believers(story, q.believers), _proposition(story, q.proposition))
+    value = story.engine.holds(formula)
+    return Answer(formula, value, english.yes_no(value))
 
 
 def _knows(story: Story, q: ast.Knows) -> Answer:
     """`Does A know where c is?`: for every container, A believes truly whether c is in it."""
-    believers = [story.world.resolve_agent(b) for b in q.believers]
+    believers = _believers(story, q.believers)
     agent, obj = story.world.resolve_agent(q.agent), story.world.resolve_thing(q.obj)
     if not story.world.containers:
         raise TomError(
@@ -86,94 +121,60 @@ def _knows(story: Story, q: ast.Knows) -> Answer:
             column=None,
             hint="put something somewhere first, e.g. 'Sally puts the marble in the basket.'",
         )
-    parts = []
+    parts: list[Formula] = []
     for container in sorted(story.world.containers):
         atom = in_atom(obj, container)
         parts.append(Or(And(atom, Believes(agent, atom)), And(Not(atom), Believes(agent, Not(atom)))))
-    knows = parts[0]
-    for part in parts[1:]:
-        knows = And(knows, part)
-    formula = believes_chain(believers, knows)
+    formula = believes_chain(believers, reduce(And, parts))
     value = story.engine.holds(formula)
-    return Answer(formula, value, "Yes." if value else "No.")
+    return Answer(formula, value, english.yes_no(value))
 
 
-def _query(story: Story, formula: Formula, constants) -> set[tuple[str, ...]]:
-    """Definition 4 on the story's engine (the engine's `constants_at` narrows the search)."""
-    occurs = getattr(story.engine, "constants_at", None)
-    return queries.answer(story.engine.holds, formula, constants, story.world.agents, occurs)
-
-
-def _one_variable(story: Story, formula: Formula) -> tuple[str, ...]:
-    found = _query(story, formula, story.world.things)
-    return tuple(sorted(values[0] for values in found))
-
-
-def _where(story: Story, q: ast.Where) -> Answer:
-    believers = [story.world.resolve_agent(b) for b in q.believers]
+def _where_was(story: Story, q: ast.WhereWas) -> Answer:
+    """Memory: `In(c, x)` in the first state of the story's history that placed c."""
     obj = story.world.resolve_thing(q.obj)
-    formula = believes_chain(believers, in_atom(obj, X))
-    places = _one_variable(story, formula)
-    if q.looks and believers:
-        *outer, searcher = believers
-        where = f"in {listing(map(the, places))}" if places else f"in no {container_noun(story)}"
-        say = _prefix(outer) + f"{searcher} will look for {the(obj)} {where}."
-    elif places or not believers or _believes_in_none(story, believers, obj):
-        say = _prefix(believers) + f"{the(obj)} is {_in_places(story, places)}."
-    else:  # neither in some container nor in none: e.g. a bystander of a private telling
-        first, *rest = believers
-        say = f"{first} is not sure where " + _prefix(rest) + f"{the(obj)} is."
-    return Answer(formula, places, _capitalise(say))
-
-
-def _believes_in_none(story: Story, believers: list[str], obj: str) -> bool:
-    """Does the chain believe the object is in no container (rather than have no definite belief)?"""
-    nowhere = [Not(in_atom(obj, x)) for x in sorted(story.world.containers)]
-    return not nowhere or story.engine.holds(believes_chain(believers, reduce(And, nowhere)))
+    first = story.world.first_location.get(obj)
+    return Answer(in_atom(obj, X), (first,) if first else (), english.where_was(obj, first))
 
 
 def _what_in(story: Story, q: ast.WhatIn) -> Answer:
-    believers = [story.world.resolve_agent(b) for b in q.believers]
+    believers = _believers(story, q.believers)
     container = story.world.resolve_thing(q.container)
     formula = believes_chain(believers, in_atom(X, container))
-    objects = _one_variable(story, formula)
-    if objects:
-        verb = "is" if len(objects) == 1 else "are"
-        say = _prefix(believers) + f"{listing(map(the, objects))} {verb} in {the(container)}."
-    else:
-        say = _prefix(believers) + f"nothing is in {the(container)}."
-    return Answer(formula, objects, _capitalise(say))
+    objects = solutions(story, formula)
+    return Answer(formula, objects, english.what_in(believers, container, objects))
 
 
 def _who(story: Story, q: ast.Who) -> Answer:
-    believers = [story.world.resolve_agent(b) for b in q.believers]
+    """`B_x B_… p`: the unknown is the first believer, so it ranges over agents only."""
+    believers = _believers(story, q.believers)
     proposition = _proposition(story, q.proposition)
-    formula = believes_chain([X, *believers], proposition)
+    formula = believes_chain((X, *believers), proposition)
     agents = tuple(sorted(a for (a,) in _query(story, formula, ())))
-    content = _prefix(believers, lead="that ") + describe(proposition)
-    if not agents:
-        say = f"Nobody believes {content}."
-    else:
-        say = f"{listing(agents)} {'believes' if len(agents) == 1 else 'believe'} {content}."
-    return Answer(formula, agents, say)
+    return Answer(formula, agents, english.who(believers, proposition, agents))
 
 
 def _formal(story: Story, formula: Formula) -> Answer:
-    resolved = substitute_names(story, formula)
+    resolved = _spell_names(story, formula)
     open_vars = variables(resolved)
     found = _query(story, resolved, story.world.things)
     if not open_vars:
         value = bool(found)
-        return Answer(resolved, value, "Yes." if value else "No.")
+        return Answer(resolved, value, english.yes_no(value))
     if len(open_vars) == 1:
         single = tuple(sorted(v[0] for v in found))
-        return Answer(resolved, single, (listing(single) or "Nothing") + ".")
+        return Answer(resolved, single, english.names(single))
     rows = tuple(sorted(found))
-    say = listing(f"({', '.join(row)})" for row in rows) or "Nothing"
-    return Answer(resolved, rows, say + ".")
+    return Answer(resolved, rows, english.rows(rows))
 
 
-def substitute_names(story: Story, formula: Formula) -> Formula:
+def _query(story: Story, formula: Formula, constants: Iterable[str]) -> set[tuple[str, ...]]:
+    """Definition 4 on the story's engine (the engine's `constants_at` narrows the search)."""
+    engine = story.engine
+    return queries.answer(engine.holds, formula, constants, story.world.agents, engine.constants_at)
+
+
+def _spell_names(story: Story, formula: Formula) -> Formula:
     """Replace each name in a formal query by the story's spelling of it, or refuse."""
     spelling: dict[str, str] = {}
     for term, agent_only in terms(formula):
@@ -193,56 +194,12 @@ def substitute_names(story: Story, formula: Formula) -> Formula:
     return map_terms(formula, lambda t: spelling.get(t, t) if isinstance(t, str) else t)
 
 
+def _believers(story: Story, names: tuple[ast.Name, ...]) -> tuple[str, ...]:
+    return tuple(story.world.resolve_agent(name) for name in names)
+
+
 def _proposition(story: Story, p: ast.Proposition) -> Formula:
     if isinstance(p, ast.SeesProp):
         return Sees(story.world.resolve_agent(p.observer), story.world.resolve_agent(p.observed))
     atom = in_atom(story.world.resolve_thing(p.obj), story.world.resolve_thing(p.container))
     return Not(atom) if p.negated else atom
-
-
-# ---------------------------------------------------------------- English
-
-
-def listing(items) -> str:
-    """`a`, `a and b`, `a, b and c`."""
-    items = list(items)
-    if len(items) <= 1:
-        return "".join(items)
-    return ", ".join(items[:-1]) + " and " + items[-1]
-
-
-def container_noun(story: Story) -> str:
-    """What to call containers in "not in any …": `box` if they are all boxes."""
-    heads = {c.replace("_", " ").split()[0] for c in story.world.containers}
-    return (
-        heads.pop()
-        if len(heads) == 1 and any(c.split()[-1].isdigit() for c in story.world.containers)
-        else "container"
-    )
-
-
-def _in_places(story: Story, places: tuple[str, ...]) -> str:
-    return f"in {listing(map(the, places))}" if places else f"not in any {container_noun(story)}"
-
-
-def _prefix(believers: list[str], lead: str = "") -> str:
-    """`A believes that B believes that ` for a chain of believers."""
-    if not believers:
-        return ""
-    return lead + " that ".join(f"{b} believes" for b in believers) + " "
-
-
-def describe(formula: Formula) -> str:
-    if isinstance(formula, Not) and isinstance(formula.operand, Atom):
-        obj, container = formula.operand.args
-        return f"{the(str(obj))} is not in {the(str(container))}"
-    if isinstance(formula, Atom):
-        obj, container = formula.args
-        return f"{the(str(obj))} is in {the(str(container))}"
-    if isinstance(formula, Sees):
-        return f"{formula.observer} sees {formula.observed}"
-    return str(formula)
-
-
-def _capitalise(text: str) -> str:
-    return text[:1].upper() + text[1:]

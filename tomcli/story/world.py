@@ -1,14 +1,25 @@
 """The world as told: the names a story has used and their sorts, rooms, who is present,
-and where each object really is.  No engine and no beliefs: those are `Story`'s."""
+and where each object really is.  No engine and no beliefs: those are `Story`'s.
+
+Read a world's attributes freely, but change it only through its methods: each change
+counts in `revision`, which is how `Story.tell` knows whether a refused sentence had
+already changed something (and so must be undone) or was refused before it did.
+"""
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 from tomcli.errors import TomError, pointing_at
 from tomcli.language import ast
+from tomcli.logic.actions import Action, Witnessed
+from tomcli.logic.formulas import GroundAtom, Sees, in_atom
 from tomcli.story.names import NameTable
-from tomcli.story.rooms import Rooms
+from tomcli.story.rooms import UNNAMED, Rooms
+
+if TYPE_CHECKING:
+    from tomcli.logic.edge_conditioned import GeneralSpec
 
 
 @dataclass
@@ -24,7 +35,10 @@ class World:
     location: dict[str, str] = field(default_factory=dict)  # reality: object -> container
     first_location: dict[str, str] = field(default_factory=dict)  # memory: where each object was first
     rooms: Rooms = field(default_factory=Rooms)
+    initial_present: list[str] = field(default_factory=list)  # who the setup puts in the room(s), in order
+    revision: int = 0  # how many changes the world has seen
 
+    # ------------------------------------------------------------------ reading
     def resolve_agent(self, name: ast.Name) -> str:
         """An agent a question names: it must have been mentioned."""
         agent = self.agents.get(name.text)
@@ -38,6 +52,115 @@ class World:
         if thing is None:
             raise _unknown(name, "object or container", self.things)
         return thing
+
+    def room_of(self, agent: str) -> str | None:
+        """The agent's room: a named one, the paper's single room, or None (outside)."""
+        return self.rooms.agent_room.get(agent) or (UNNAMED if agent in self.present else None)
+
+    def containers_in(self, room: str) -> list[str]:
+        """The containers of a room (every container, in a story with the one room)."""
+        if room == UNNAMED:
+            return sorted(self.containers)
+        return self.rooms.containers_in(room, self.containers)
+
+    def initial_facts(self) -> tuple[GroundAtom, ...]:
+        """s0 as the setup describes it: where things are, and who sees whom in each room."""
+        together = self.rooms.agent_room.get
+        present = self.initial_present
+        seeing = [Sees(i, j) for i in present for j in present if i != j and together(i) == together(j)]
+        return (*(in_atom(o, c) for o, c in self.location.items()), *seeing)
+
+    # ------------------------------------------------------------------ naming
+    def name_agent(self, text: str) -> str:
+        return self._named(self.agents, text)
+
+    def name_object(self, text: str) -> str:
+        obj = self._named(self.things, text)
+        self._add(self.objects, obj)
+        return obj
+
+    def name_container(self, text: str) -> str:
+        container = self._named(self.things, text)
+        self._add(self.containers, container)
+        return container
+
+    def add_room(self, room: str) -> None:
+        """A room a sentence named (or `UNNAMED`): from the first, the story names its rooms or not."""
+        if self.rooms.named is None:
+            self.rooms.named = room != UNNAMED
+            self.revision += 1
+        if room != UNNAMED and room not in self.rooms.known:
+            self._named(self.things, room)
+            self.rooms.known.add(room)
+            self.revision += 1
+
+    # ------------------------------------------------------------------ changing
+    def arrive(self, agent: str, room: str) -> None:
+        self.present.add(agent)
+        if room != UNNAMED:
+            self.rooms.enter(agent, room)
+        self.revision += 1
+
+    def depart(self, agent: str) -> None:
+        self.present.discard(agent)
+        self.rooms.leave(agent)
+        self.revision += 1
+
+    def start_in(self, agent: str, room: str) -> None:
+        """The setup puts `agent` in `room` before the story begins."""
+        self.arrive(agent, room)
+        if agent not in self.initial_present:
+            self.initial_present.append(agent)
+
+    def locate(self, obj: str, container: str) -> None:
+        """The setup puts `obj` in `container`."""
+        self.location[obj] = container
+        self.first_location.setdefault(obj, container)
+        self.revision += 1
+
+    def happened(self, action: GeneralSpec) -> None:
+        """Reality after an action: the `In` facts it assigns (claims and sight change none)."""
+        if not isinstance(action, (Action, Witnessed)):
+            return
+        for assignment in action.assignments:
+            atom = assignment.atom
+            if isinstance(atom, Sees):
+                continue
+            obj, container = atom.args
+            if assignment.positive:
+                self.location[obj] = container
+                self.first_location.setdefault(obj, container)
+            elif self.location.get(obj) == container:
+                del self.location[obj]
+        self.revision += 1
+
+    def place(self, container: str, room: str) -> str | None:
+        """Fix a container's room, unless it was fixed already; return the room guessed for it before."""
+        if container in self.rooms.container_room:
+            return None
+        self.rooms.container_room[container] = room
+        self.revision += 1
+        return self.rooms.guessed.pop(container, None)
+
+    def guess(self, container: str, room: str) -> None:
+        """Take a container not yet placed to be in `room`, until the story shows where it is."""
+        self.rooms.guessed[container] = room
+        self.revision += 1
+
+    def set_open_containers(self, open_containers: bool) -> None:
+        self.open_containers = open_containers
+        self.revision += 1
+
+    def _named(self, table: NameTable, text: str) -> str:
+        size = len(table)
+        name = table.add(text)
+        self.revision += len(table) - size
+        return name
+
+    def _add(self, sort: set[str], name: str) -> None:
+        if name not in sort:
+            sort.add(name)
+            self.revision += 1
 
 
 def _unknown(name: ast.Name, kind: str, table: NameTable) -> TomError:

@@ -35,6 +35,13 @@ def test_names_named_so_far_complete_mid_line():
     assert not {text for text, _ in completions("Where is the q")} & {"red cube", "box 1"}
 
 
+def test_verbs_complete_after_an_agent():
+    assert ("picks up ", -2) in completions("Sally pi")
+    assert ("stops watching ", -7) in completions("Sally stops w")
+    assert ("believes ", -1) in completions("Does Anne b")
+    assert not {text for text, _ in completions("Where is the r")} & {"reaches for ", "removes "}
+
+
 def test_commands_and_their_arguments(tmp_path):
     assert (":history ", -3) in completions(":hi")
     assert (":formula ", -2) in completions(":f")

@@ -17,8 +17,8 @@ from collections.abc import Iterator
 
 from tomcli.errors import TomError
 from tomcli.interfaces.formats import Example, reader
-from tomcli.story.session import read_lines
-from tomcli.story.telling import POLICY_SENTENCES
+from tomcli.language.vocabulary import POLICY_SENTENCES
+from tomcli.sources import read_lines
 
 FIELDS = ("story", "question", "answer", "question_order", "deception", "prompting_type")
 COPIES = {"VP": "MC", "CoTP": "CoT"}  # vanilla (multiple-choice) prompting, chain of thought
@@ -39,20 +39,7 @@ def story_lines(text: str) -> tuple[tuple[int, str], ...]:
 
 @reader("hitom", open_containers=True, description="Hi-ToM's JSON (both label copies, orders 0-4)")
 def read_hitom(path: str) -> Iterator[Example]:
-    text = "\n".join(read_lines(path))
-    try:
-        document = json.loads(text)
-    except json.JSONDecodeError as error:
-        problem = f"{error.msg} at line {error.lineno}"
-    else:
-        rows = document.get("data") if isinstance(document, dict) else None
-        problem = None if isinstance(rows, list) else "expected an object with a 'data' list"
-    if problem is not None:
-        raise TomError(
-            f"not Hi-ToM's JSON: {problem}",
-            source=path,
-            hint='expected {"data": [{"story": ..., "question": ..., "answer": ..., ...}]}',
-        )
+    rows = _rows(path, "\n".join(read_lines(path)))
     for index, row in enumerate(rows, start=1):
         if not isinstance(row, dict):
             raise TomError(
@@ -77,3 +64,21 @@ def read_hitom(path: str) -> Iterator[Example]:
             line=story[-1][0] + 1,
             index=index,
         )
+
+
+def _rows(path: str, text: str) -> list:
+    """The file's `data` list, or a `TomError` that says what a Hi-ToM file looks like."""
+    try:
+        document = json.loads(text)
+    except json.JSONDecodeError as error:
+        problem = f"{error.msg} at line {error.lineno}"
+    else:
+        rows = document.get("data") if isinstance(document, dict) else None
+        if isinstance(rows, list):
+            return rows
+        problem = "expected an object with a 'data' list"
+    raise TomError(
+        f"not Hi-ToM's JSON: {problem}",
+        source=path,
+        hint='expected {"data": [{"story": ..., "question": ..., "answer": ..., ...}]}',
+    )

@@ -8,7 +8,7 @@ from collections.abc import Iterator
 
 from tomcli.errors import TomError
 from tomcli.interfaces.formats import Example, reader
-from tomcli.story.session import read_lines
+from tomcli.sources import read_lines
 
 FIELDS = ("story", "question", "answer")
 

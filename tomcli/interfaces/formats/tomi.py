@@ -14,7 +14,7 @@ from pathlib import Path
 
 from tomcli.errors import TomError
 from tomcli.interfaces.formats import Example, reader
-from tomcli.story.session import read_lines
+from tomcli.sources import read_lines
 
 FORMS = (
     (re.compile(r"\bat the (beginning|start)\b", re.I), "memory"),

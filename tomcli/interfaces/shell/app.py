@@ -23,7 +23,8 @@ from tomcli.interfaces.shell.commands import load_command_modules, run_command
 from tomcli.interfaces.shell.completer import StoryCompleter
 from tomcli.interfaces.shell.history import open_history
 from tomcli.interfaces.shell.state import ScreenSink, ShellState, screen
-from tomcli.interfaces.sinks import open_voice
+from tomcli.interfaces.sinks import VoiceSettings, open_voice
+from tomcli.sources import SHELL_INPUT, STDIN_NAME, decode_line
 
 PROMPT = HTML("<ansicyan><b>tom></b></ansicyan> ")
 WELCOME = (
@@ -53,7 +54,7 @@ def interactive(
         history, problem = open_history()
         if problem:
             shell.warn(problem)
-    prompt = PromptSession(
+    prompt: PromptSession[str] = PromptSession(
         history=history,
         auto_suggest=AutoSuggestFromHistory(),
         completer=StoryCompleter(lambda: shell.session.story),
@@ -76,18 +77,10 @@ def batch(shell: ShellState, stream: BinaryIO) -> int:
     """Standard input that is not a terminal: every line in turn, answers only."""
     for raw in stream:
         try:
-            line = raw.decode("utf-8")
-        except UnicodeDecodeError as error:
+            line = decode_line(raw, STDIN_NAME, shell.entries + 1, SHELL_INPUT)
+        except TomError as error:
             shell.entries += 1
-            shell.error(
-                TomError(
-                    f"the line is not valid UTF-8 (byte 0x{raw[error.start]:02x})",
-                    column=error.start + 1,
-                    source="<stdin>",
-                    line=shell.entries,
-                    hint="send the story as UTF-8 text",
-                )
-            )
+            shell.error(error)
             continue
         handle(shell, line)
         if not shell.running:
@@ -95,13 +88,13 @@ def batch(shell: ShellState, stream: BinaryIO) -> int:
     return 1 if shell.failures else 0
 
 
-def start(say: str, robot: str | None, animated: bool, story: str | None) -> int:
+def start(voice: VoiceSettings, story: str | None) -> int:
     """`tom shell`: prompt on a terminal, batch mode otherwise."""
     is_batch = not sys.stdin.isatty()
     shell = ShellState(
         console=screen(is_batch), errors_to=screen(is_batch, stderr=True) if is_batch else None
     )
-    shell.voice = open_voice(say, robot, animated, console=ScreenSink(shell), warn=shell.warn)
+    shell.voice = open_voice(voice, console=ScreenSink(shell), warn=shell.warn)
     load_command_modules()
     with shell.voice:
         if story:

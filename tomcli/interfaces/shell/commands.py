@@ -31,9 +31,12 @@ from rich.table import Table
 
 from tomcli.errors import TomError
 from tomcli.interfaces.shell.state import ShellState
+from tomcli.interfaces.stories import tell_lines
 from tomcli.language import ast
+from tomcli.sources import read_lines
 from tomcli.story.questions import ask
-from tomcli.story.session import Session, read_lines
+from tomcli.story.render import show
+from tomcli.story.session import Session
 
 Handler = Callable[[ShellState, str], None]
 
@@ -130,20 +133,15 @@ def _help(shell: ShellState, argument: str) -> None:
 )
 def _load(shell: ShellState, argument: str) -> None:
     path = _path_argument(argument, "load")
-    before = list(shell.session.accepted)
-    replies = []
+    before = shell.session.mark()
     try:
-        for number, text in enumerate(read_lines(path), start=1):
-            try:
-                replies += shell.session.feed(text, number)
-            except TomError as error:
-                raise error.at(path, number, text) from None
+        replies = list(tell_lines(shell.session, path, read_lines(path)))
     except TomError:
-        shell.session.rebuild(before)
+        shell.session.rollback(before)
         shell.note("nothing was loaded", style="yellow")
         raise
     shell.voice.speak(replies)
-    told = len(shell.session.accepted) - len(before)
+    told = shell.session.mark() - before
     shell.note(f"loaded {told} line{'s' * (told != 1)} from {path}")
 
 
@@ -165,15 +163,15 @@ def _save(shell: ShellState, argument: str) -> None:
 def _undo(shell: ShellState, argument: str) -> None:
     if not shell.session.accepted:
         raise TomError("nothing to undo: the story is empty")
-    *kept, (_, last) = shell.session.accepted
-    shell.session.rebuild(kept)
+    _, last = shell.session.accepted[-1]
+    shell.session.rollback(shell.session.mark() - 1)
     shell.note(f"took back: {last}")
 
 
 @command("reset", "", "forget the whole story and start again")
 def _reset(shell: ShellState, argument: str) -> None:
     old = shell.session
-    shell.session = Session(old.source, old.engine, speaker=old.speaker)
+    shell.session = Session(old.source, old.engines, speaker=old.speaker)
     shell.note("the story is empty again")
 
 
@@ -237,8 +235,7 @@ def _beliefs(shell: ShellState, argument: str) -> None:
 
 def _believed_place(shell: ShellState, believers: list[str], obj: str) -> str:
     question = ast.Where(tuple(ast.Name(b) for b in believers), ast.Name(obj))
-    places = ask(shell.session.story, question).value
-    return ", ".join(places) or "nowhere"  # type: ignore[arg-type]
+    return show(ask(shell.session.story, question).value)
 
 
 @command("quit", "", "leave the shell (so does Ctrl-D)", aliases=("q", "exit"))

@@ -1,4 +1,5 @@
-"""Tab completion: sentence openings, `:commands`, and every name the story has used so far."""
+"""Tab completion: sentence openings, `:commands`, every name the story has used so far, and,
+after an agent's name, every form of every verb the grammar knows."""
 
 from __future__ import annotations
 
@@ -9,43 +10,8 @@ from prompt_toolkit.document import Document
 
 from tomcli.errors import TomError
 from tomcli.interfaces.shell.commands import COMMANDS, find
+from tomcli.language import vocabulary
 from tomcli.story.story import Story
-
-QUESTION_OPENINGS = (
-    "Where is the ",
-    "Where does ",
-    "Where will ",
-    "Is the ",
-    "Does ",
-    "What is in ",
-    "What does ",
-    "Who believes that ",
-    "I have come to pick up the ",
-)
-AGENT_OPENINGS = (
-    "{} enters the room.",
-    "{} leaves the room.",
-    "{} puts the ",
-    "{} moves the ",
-    "{} takes the ",
-    "{} reaches for ",
-    "{}: I have come to pick up the ",
-    "{} is in the room.",
-)
-JOINERS = (
-    "believes that ",
-    "believe that ",
-    "thinks that ",
-    "think that ",
-    "look for the ",
-    "is in ",
-    "into ",
-    "in the ",
-    "from ",
-    "to ",
-    "the room.",
-    "that ",
-)
 
 
 class StoryCompleter(Completer):
@@ -63,8 +29,8 @@ class StoryCompleter(Completer):
         story = self.story()
         if " " not in before.strip():
             openings = [
-                *QUESTION_OPENINGS,
-                *(o.format(a) for a in story.world.agents for o in AGENT_OPENINGS),
+                *vocabulary.QUESTION_OPENINGS,
+                *(o.format(a) for a in story.world.agents for o in vocabulary.AGENT_OPENINGS),
             ]
             yield from _prefixed(before.lstrip(), openings, "sentence")
             if before.strip():
@@ -72,8 +38,9 @@ class StoryCompleter(Completer):
             return
         names = [(a, "agent") for a in story.world.agents]
         names += [(t, "container" if t in story.world.containers else "object") for t in story.world.things]
-        names += [(j, "") for j in JOINERS]
+        names += [(j, "") for j in vocabulary.JOINERS]
         yield from _suffix_matches(before, names)
+        yield from _verbs_after_agent(before, story.world.agents)
 
     def _command(self, before: str, event: CompleteEvent) -> Iterator[Completion]:
         name, space, argument = before[1:].partition(" ")
@@ -111,3 +78,14 @@ def _suffix_matches(before: str, names: list[tuple[str, str]]) -> Iterator[Compl
             if typed and low.startswith(typed.lower()) and low != typed.lower():
                 yield Completion(name, start_position=-len(typed), display_meta=meta)
                 break
+
+
+def _verbs_after_agent(before: str, agents: Iterable[str]) -> Iterator[Completion]:
+    """`Sally pi` completes to `Sally picks up `: the words typed since an agent's name begin a verb."""
+    for agent in agents:
+        head, found, typed = before.rpartition(f"{agent} ")
+        if not found or not typed or (head and not head.endswith((" ", ","))):
+            continue
+        for form in vocabulary.verb_forms():
+            if form.startswith(typed.lower()) and form != typed.lower():
+                yield Completion(f"{form} ", start_position=-len(typed), display_meta="verb")

@@ -8,7 +8,7 @@ from rich.console import Console
 from rich.text import Text
 
 from tomcli.errors import TomError
-from tomcli.interfaces.sinks import Voice
+from tomcli.interfaces.sinks import Spoken, Voice
 from tomcli.story.session import Reply, Session
 
 SHELL_SOURCE = "<shell>"
@@ -73,9 +73,12 @@ class ShellState:
         (self.errors_to or self.console).print(Text(f"warning: {message}", style="yellow"))
 
 
-def answer_style(reply: Reply) -> str:
+def answer_style(reply: Spoken) -> str:
+    """Announcements magenta; yes green, no red, names cyan; anything else not an answer, plain."""
     if reply.kind == "announcement":
         return "bold magenta"
+    if not isinstance(reply, Reply):
+        return ""
     value = reply.answer.value
     if isinstance(value, bool):
         return "bold green" if value else "bold red"
@@ -90,12 +93,10 @@ class ScreenSink:
     def __init__(self, state: ShellState) -> None:
         self.state = state
 
-    def speak(self, reply: Reply) -> None:
-        line = Text(
-            ("» " if reply.kind == "announcement" else "") + reply.answer.say, style=answer_style(reply)
-        )
+    def speak(self, reply: Spoken) -> None:
+        line = Text(("» " if reply.kind == "announcement" else "") + reply.say, style=answer_style(reply))
         self.state.console.print(line)
-        if self.state.show_formula:
+        if self.state.show_formula and isinstance(reply, Reply):
             self.state.console.print(Text(f"  {reply.answer.formula}", style="dim"))
 
     def close(self) -> None:

@@ -1,13 +1,10 @@
-"""Belief engines: an epistemic state that actions update and formulas are checked against.
+"""`ViewEngine`: exact and fast, because of a structural fact of Definition 3.
 
-`ExplicitEngine` runs Definition 3 literally on an explicit model (`ContractingEngine`
-also merges bisimilar worlds after each update).  `ViewEngine` is exact and fast because
-of a structural fact of Definition 3: the observers of an action are fixed by the actual
-world, so from the actual world `B_i1 … B_ik` always leads to one world, the initial
-state changed by exactly the actions that every agent of {i1, …, ik} observed.  A point
-of evaluation is therefore a *view* (a set of agents, as a bitmask), and an atom's value
-at a view is its last assignment among the actions the whole view observed.
-tests/test_differential.py checks both against a literal implementation.
+The observers of an action are fixed by the actual world, so from the actual world
+`B_i1 … B_ik` always leads to one world, the initial state changed by exactly the actions
+that every agent of {i1, …, ik} observed.  A point of evaluation is therefore a *view* (a
+set of agents, as a bitmask), and an atom's value at a view is its last assignment among
+the actions the whole view observed.
 """
 
 from __future__ import annotations
@@ -15,84 +12,20 @@ from __future__ import annotations
 from array import array
 from bisect import bisect_right
 from collections.abc import Iterable, Iterator
-from typing import Protocol
+from typing import TYPE_CHECKING
 
-from tomcli.logic.actions import Action, ActionSpec, Assignment, PresenceChange, Witnessed, obs
-from tomcli.logic.formulas import Atom, Formula, Not, Sees, Var, split_beliefs
-from tomcli.logic.models import EpistemicState, product_update
+from tomcli.logic.actions import Action, Assignment, PresenceChange, Witnessed, obs
+from tomcli.logic.engines import UnsupportedAction
+from tomcli.logic.formulas import Atom, Formula, GroundAtom, Not, Sees, is_ground, split_beliefs
 from tomcli.logic.semantics import holds
 
-
-class BeliefEngine(Protocol):
-    """What the story layer needs of an engine."""
-
-    def add_agent(self, agent: str) -> None:
-        """Add an agent as if it had been there from the start, out of sight of everyone."""
-
-    def apply(self, action: ActionSpec) -> None:
-        """`s := s ⊗ α`."""
-
-    def holds(self, formula: Formula) -> bool:
-        """`s ⊨ φ` at the actual world."""
-
-    def constants_at(self, predicate: str, position: int) -> frozenset[str]:
-        """Constants standing at that argument of an atom true in some world of the state.
-
-        Every other atom is false in every world, which lets a query (Definition 4) treat
-        all other constants alike and evaluate them once.
-        """
+if TYPE_CHECKING:
+    from tomcli.logic.edge_conditioned import GeneralSpec
+    from tomcli.logic.models import EpistemicState
 
 
-class ExplicitEngine:
-    """Definition 3 on explicit models; replays its history when a new agent is named."""
-
-    def __init__(self, agents: Iterable[str], facts: Iterable[Atom | Sees]) -> None:
-        self.agents: list[str] = list(dict.fromkeys(agents))
-        self.facts = frozenset(facts)
-        self.history: list[ActionSpec] = []
-        self.state = EpistemicState.single_world(self.agents, self.facts)
-
-    def add_agent(self, agent: str) -> None:
-        if agent in self.agents:
-            return
-        self.agents.append(agent)
-        self.state = EpistemicState.single_world(self.agents, self.facts)
-        for spec in self.history:
-            self.state = self._update(self.state, self._concrete(spec))
-
-    def apply(self, action: ActionSpec) -> None:
-        self.history.append(action)
-        self.state = self._update(self.state, self._concrete(action))
-
-    def holds(self, formula: Formula) -> bool:
-        return self.state.holds(formula)
-
-    def constants_at(self, predicate: str, position: int) -> frozenset[str]:
-        return frozenset(
-            atom.args[position]  # type: ignore[misc]
-            for label in self.state.model.labels.values()
-            for atom in label
-            if isinstance(atom, Atom) and atom.predicate == predicate and position < len(atom.args)
-        )
-
-    def _update(self, state: EpistemicState, action: Action) -> EpistemicState:
-        return product_update(state, action)
-
-    def _concrete(self, spec: ActionSpec) -> Action:
-        return spec.expand(self.agents) if isinstance(spec, PresenceChange) else spec
-
-
-class ContractingEngine(ExplicitEngine):
-    """Definition 3 followed by bisimulation contraction: same answers, smaller models."""
-
-    def _update(self, state: EpistemicState, action: Action) -> EpistemicState:
-        from tomcli.logic.bisimulation import contract  # only this engine needs it: keep start-up short
-
-        return contract(product_update(state, action)).state
-
-
-class FastPathError(ValueError):
-    """An action outside the fragment `ViewEngine` is exact for; use `ExplicitEngine`."""
+class FastPathError(UnsupportedAction):
+    """An action outside the fragment `ViewEngine` is exact for (`supports` says no to it)."""
 
 
 View = int  # a set of agents, bit k standing for the k-th agent named
@@ -121,25 +54,26 @@ class ViewEngine:
       last in the same one.  That needs an update only for agents who drop out of Φ.
 
     - Actions that assign `i ◁ j` themselves (named rooms) log those atoms like any other;
-      mixing them with public presence changes raises `FastPathError` (use ExplicitEngine).
+      mixing them with public presence changes is not supported (`FastPathError`), and
+      neither are watching and telling, whose observers differ between worlds.
 
     The value of an atom at a view is found by leapfrogging backwards over the atom's log
     and the view's agents' flips to the last assignment every agent of the view observed.
     """
 
-    def __init__(self, agents: Iterable[str], facts: Iterable[Atom | Sees]) -> None:
+    def __init__(self, agents: Iterable[str], facts: Iterable[GroundAtom]) -> None:
         self.agents: list[str] = []
         self._bit: dict[str, int] = {}
         self._flips: list[array] = []
         self.initial = frozenset(facts)
-        self._logs: dict[Atom, tuple[array, bytearray]] = {}
+        self._logs: dict[GroundAtom, tuple[array, bytearray]] = {}
         self._occurs: dict[tuple[str, int], set[str]] = {}
         self._time = 0  # number of ontic actions so far
         self._watching = 0  # observers of the last ontic action
         self._phi = 0  # Φ of the last presence change with someone present
         self._phi_group: int | None = None
         self._phi_names: frozenset[str] = frozenset()
-        self._group: dict[int, int] = {}  # agent bit -> the last Φ it was in, if not the current one
+        self._group: dict[int, int | None] = {}  # agent bit -> the last Φ it was in, if not the current one
         self._changes = 0
         self._local_sight = False  # some action assigned `i ◁ j` (named rooms): no public Φ then
         self._plans: dict[frozenset[Assignment], Plan] = {}
@@ -157,7 +91,20 @@ class ViewEngine:
             self.agents.append(agent)
             self._flips.append(array("l"))
 
-    def apply(self, action: ActionSpec) -> None:
+    def supports(self, action: GeneralSpec) -> bool:
+        if isinstance(action, PresenceChange):
+            return not (action.present and self._local_sight)
+        if not isinstance(action, (Action, Witnessed)):
+            return False
+        if not self._changes:
+            return True
+        plan = self._plans.get(action.assignments)
+        sight = plan[0] if plan else any(isinstance(a.atom, Sees) for a in action.assignments)
+        return not sight
+
+    def apply(self, action: GeneralSpec) -> None:
+        if not isinstance(action, (Action, PresenceChange, Witnessed)):
+            raise FastPathError(f"observers differ between worlds: {action}")
         if isinstance(action, PresenceChange):
             self._presence(action.present)
             return
@@ -195,7 +142,7 @@ class ViewEngine:
         for agent in present.symmetric_difference(self._phi_names):
             phi ^= 1 << self._index(agent)
         for dropped in _bits(self._phi & ~phi):
-            self._group[dropped] = self._phi_group  # type: ignore[assignment]
+            self._group[dropped] = self._phi_group
         self._changes += 1
         self._phi, self._phi_group, self._phi_names = phi, self._changes, present
 
@@ -203,7 +150,7 @@ class ViewEngine:
         """What X does, worked out once per distinct X (stories repeat their actions):
         whether it assigns `i ◁ j` atoms (named rooms, `tomcli.story.rooms`), obs(X) as a
         bitmask, and its net assignments as the logs to append to."""
-        net: dict[Atom | Sees, bool] = {}
+        net: dict[GroundAtom, bool] = {}
         for assignment in assignments:
             # `(L ∪ {p | +p ∈ X}) − {p | -p ∈ X}`: -p wins over +p.
             net[assignment.atom] = net.get(assignment.atom, True) and assignment.positive
@@ -212,9 +159,9 @@ class ViewEngine:
             self._assigned_sight()  # refuse before any log is made
         entries = []
         for atom, value in net.items():
-            log = self._logs.get(atom)  # type: ignore[arg-type]
+            log = self._logs.get(atom)
             if log is None:
-                log = self._logs[atom] = (array("l"), bytearray())  # type: ignore[index]
+                log = self._logs[atom] = (array("l"), bytearray())
                 if isinstance(atom, Atom):
                     self._note(atom)
             entries.append((*log, value))
@@ -240,32 +187,41 @@ class ViewEngine:
         agents, inner = split_beliefs(formula)
         negated = isinstance(inner, Not)
         literal = inner.operand if isinstance(inner, Not) else inner
-        if isinstance(literal, Atom):
-            ground = not any(isinstance(term, Var) for term in literal.args)
-        elif isinstance(literal, Sees):
-            ground = not (isinstance(literal.observer, Var) or isinstance(literal.observed, Var))
-        else:
-            ground = False
-        if not ground or any(isinstance(agent, Var) for agent in agents):
+        names = [agent for agent in agents if isinstance(agent, str)]
+        if not isinstance(literal, (Atom, Sees)) or not is_ground(literal) or len(names) < len(agents):
             return holds(self, 0, formula)
         view = 0
-        for agent in agents:
-            view |= 1 << self._index(agent)  # type: ignore[arg-type]
+        for agent in names:
+            view |= 1 << self._index(agent)
         reflexive = isinstance(literal, Sees) and literal.observer == literal.observed
-        return (reflexive or self.value(view, literal)) != negated  # type: ignore[arg-type]
+        return (reflexive or self.value(view, literal)) != negated
 
     def constants_at(self, predicate: str, position: int) -> frozenset[str]:
         return frozenset(self._occurs.get((predicate, position), ()))
+
+    def explicit_state(self) -> EpistemicState:
+        """Views as worlds, 2^n of them for n agents: from view v, agent k's one successor is
+        v ∪ {k}, and v's label holds the atoms true at v.  Small stories only."""
+        from tomcli.logic.models import EpistemicModel, EpistemicState  # drawing only: start-up stays short
+
+        views = tuple(range(1 << len(self.agents)))
+        sight = (Sees(i, j) for i in self.agents for j in self.agents if i != j)
+        atoms = {*self.initial, *self._logs, *sight}
+        labels = {view: frozenset(atom for atom in atoms if self.value(view, atom)) for view in views}
+        relations = {
+            agent: frozenset((view, view | 1 << k) for view in views) for k, agent in enumerate(self.agents)
+        }
+        return EpistemicState(EpistemicModel(views, relations, labels), 0)
 
     # The Frame protocol of tomcli.logic.semantics: points are views.
     def successors(self, view: View, agent: str) -> tuple[View]:
         return (view | 1 << self._index(agent),)
 
-    def value(self, view: View, atom: Atom | Sees) -> bool:
-        log = self._logs.get(atom)  # type: ignore[arg-type]
+    def value(self, view: View, atom: GroundAtom) -> bool:
+        log = self._logs.get(atom)
         if log is None or not log[0]:  # never assigned yet (`_plan` makes a log before its first entry)
             if isinstance(atom, Sees):
-                return self._sees(atom.observer, atom.observed)  # type: ignore[arg-type]
+                return self._sees(atom.observer, atom.observed)
             return atom in self.initial
         times, values = log
         flips = [self._flips[k] for k in _bits(view)]
@@ -310,8 +266,8 @@ class ViewEngine:
         clique = frozenset(agent for pair in seeing for agent in pair)
         if seeing and len(seeing) == len(clique) * (len(clique) - 1):
             self._phi_group = 0
-            self._phi = sum(1 << self._index(agent) for agent in clique)  # type: ignore[misc]
-            self._phi_names = clique  # type: ignore[assignment]
+            self._phi = sum(1 << self._index(agent) for agent in clique)
+            self._phi_names = clique
 
     def _mask(self, agents: Iterable[str]) -> int:
         return sum(1 << self._index(agent) for agent in agents)
@@ -321,6 +277,6 @@ class ViewEngine:
             self.add_agent(agent)
         return self._bit[agent]
 
-    def _note(self, atom: Atom) -> None:
+    def _note(self, atom: Atom[str]) -> None:
         for position, constant in enumerate(atom.args):
-            self._occurs.setdefault((atom.predicate, position), set()).add(constant)  # type: ignore[arg-type]
+            self._occurs.setdefault((atom.predicate, position), set()).add(constant)

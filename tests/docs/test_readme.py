@@ -1,0 +1,229 @@
+"""Every `$ …` transcript of the README, run as written and compared with the output it shows.
+
+Each example runs in bash, in one scratch copy of the project with this venv's `tom` first on
+PATH, so the files an example writes (`docs/*.svg`, `val.txt`) land there, and a file the README
+shows with `$ cat FILE` is made from what it shows.  The shown output is the terminal's: standard
+output and standard error together.  In it, a line `...` (or `…`) stands for any lines, a `…`
+within a line for any text, and in a benchmark's output a timing for any number.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import shlex
+import shutil
+import subprocess
+import sys
+from collections.abc import Iterator, Sequence
+from concurrent.futures import Future, ThreadPoolExecutor
+from dataclasses import dataclass
+from importlib.util import find_spec
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+README = ROOT / "README.md"
+SHARED = ROOT.parent / "shared"  # the benchmark data the README reads as ../shared/data/…
+ELISION = ("...", "…")
+TIMING = re.compile(r"\s*\d[\d,.]*(?=\s*(?:ms\b|s\b|frames/s|x real time))")  # `51.4 ms`, `150x real time`
+SLOW = ("tom eval ", "benchmarks/perception.py")  # seconds each: whole benchmark files
+UNSET = ("COLUMNS", "LINES", "FORCE_COLOR", "NO_COLOR", "TOM_ROBOT_URL", "TOM_ESPEAK")  # would change output
+
+
+@dataclass(frozen=True)
+class Example:
+    """A `$ command` line of a fenced block, and the lines up to the next command or the fence."""
+
+    line: int
+    command: str
+    shown: tuple[str, ...]
+
+    @property
+    def timed(self) -> bool:
+        """A benchmark prints timings, which differ from run to run."""
+        return "benchmarks/" in self.command
+
+    @property
+    def slow(self) -> bool:
+        return any(word in self.command for word in SLOW)
+
+    @property
+    def shown_file(self) -> str | None:
+        """The file a `$ cat FILE` example shows, for the examples after it to use."""
+        match = re.fullmatch(r"cat (\S+)", self.command)
+        return match[1] if match else None
+
+
+def transcripts(text: str) -> list[Example]:
+    """The `$ ` lines of fenced blocks, each with the lines it shows."""
+    found: list[tuple[int, str, list[str]]] = []
+    fenced = showing = False
+    for number, line in enumerate(text.splitlines(), start=1):
+        if line.startswith("```"):
+            fenced, showing = not fenced, False
+        elif fenced and line.startswith("$ "):
+            found.append((number, line[2:], []))
+            showing = True
+        elif showing:
+            found[-1][2].append(line.rstrip())
+    return [Example(number, command, tuple(shown)) for number, command, shown in found]
+
+
+EXAMPLES = transcripts(README.read_text(encoding="utf-8"))
+
+
+def missing(example: Example) -> str | None:
+    """What this machine lacks to run the example, if anything."""
+    for path in re.findall(r"\.\./shared/\S+", example.command):
+        if not (SHARED / path.removeprefix("../shared/")).exists():
+            return f"needs {path}: benchmark data, not part of this repository (see 'License and data')"
+    if re.search(r"-o \S+\.(svg|png)\b", example.command) and shutil.which("dot") is None:
+        return "needs Graphviz's dot: apt-get install graphviz"
+    sinks = re.search(r"--say (\S+)", example.command)
+    if sinks and "espeak" in sinks[1].split(",") and shutil.which("espeak-ng") is None:
+        return "needs espeak-ng: apt-get install espeak-ng"
+    if sinks and "pepper" in sinks[1].split(",") and find_spec("qi") is None:
+        return "needs NAOqi's qi library: pip install 'tomcli[pepper]'"
+    return None
+
+
+def line_pattern(shown: str, timed: bool) -> re.Pattern[str]:
+    """A shown line as a regular expression: `…` is any text; in a benchmark, timings any number."""
+
+    def literal(text: str) -> str:
+        return r"\s*[\d.,]+".join(map(re.escape, TIMING.split(text))) if timed else re.escape(text)
+
+    return re.compile(".*".join(map(literal, shown.split("…"))))
+
+
+def matches(shown: Sequence[str], got: Sequence[str], timed: bool) -> bool:
+    """Whether `got` is what the README shows, elisions standing for any lines (in order)."""
+    parts: list[list[re.Pattern[str]]] = [[]]
+    for line in shown:
+        if line.strip() in ELISION:
+            parts.append([])
+        else:
+            parts[-1].append(line_pattern(line, timed))
+
+    def fits(part: list[re.Pattern[str]], start: int) -> bool:
+        return all(pattern.fullmatch(got[start + k]) for k, pattern in enumerate(part))
+
+    if len(parts) == 1:
+        return len(got) == len(parts[0]) and fits(parts[0], 0)
+    head, *middle, tail = parts
+    end = len(got) - len(tail)
+    if end < len(head) or not fits(head, 0) or not fits(tail, end):
+        return False
+    position = len(head)
+    for part in middle:
+        position = next((p for p in range(position, end - len(part) + 1) if fits(part, p)), -1)
+        if position < 0:
+            return False
+        position += len(part)
+    return True
+
+
+@pytest.fixture(scope="module")
+def project(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    """A scratch project: inputs linked from the real one, `docs/` empty, `../shared` beside it."""
+    top = tmp_path_factory.mktemp("readme")
+    project = top / "project"
+    project.mkdir()
+    for name in ("scenarios", "benchmarks"):
+        (project / name).symlink_to(ROOT / name)
+    (project / "docs").mkdir()
+    if SHARED.is_dir():
+        (top / "shared").symlink_to(SHARED)
+    for example in EXAMPLES:
+        if example.shown_file is not None:
+            (project / example.shown_file).write_text("\n".join(example.shown) + "\n", encoding="utf-8")
+    return project
+
+
+@pytest.fixture(scope="module")
+def outputs(request: pytest.FixtureRequest, project: Path) -> Iterator[dict[int, Future[list[str]]]]:
+    """Every example this session selects, started at once (slow ones first) and run side by side."""
+    calls = [getattr(item, "callspec", None) for item in request.session.items]
+    selected = [
+        call.params["example"] for call in calls if call and isinstance(call.params.get("example"), Example)
+    ]
+    runnable = sorted((e for e in selected if missing(e) is None), key=lambda e: not e.slow)
+    with ThreadPoolExecutor(max_workers=os.cpu_count() or 2) as pool:
+        yield {example.line: pool.submit(run, example, project) for example in runnable}
+
+
+def run(example: Example, cwd: Path) -> list[str]:
+    """The lines the command prints to a terminal, stdout and stderr in the order written."""
+    command = re.sub(r"(?<!\S)\.venv/bin/python\b", shlex.quote(sys.executable), example.command)
+    env = {key: value for key, value in os.environ.items() if key not in UNSET}
+    env |= {
+        "PATH": f"{Path(sys.executable).parent}{os.pathsep}{env.get('PATH', '')}",
+        "XDG_STATE_HOME": str(cwd / ".state"),  # the shell's history, not the user's
+        "PYTHONIOENCODING": "utf-8",
+    }
+    done = subprocess.run(
+        ["bash", "-c", command],
+        cwd=cwd,
+        env=env,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        encoding="utf-8",
+        timeout=300,
+    )
+    return [line.rstrip() for line in done.stdout.splitlines()]
+
+
+def test_every_dollar_line_of_the_readme_is_an_example():
+    lines = README.read_text(encoding="utf-8").splitlines()
+    dollar_lines = [number for number, line in enumerate(lines, start=1) if line.startswith("$ ")]
+    assert [example.line for example in EXAMPLES] == dollar_lines
+    assert len(EXAMPLES) >= 20
+
+
+@pytest.mark.parametrize(
+    ("shown", "got", "same"),
+    [
+        (["a", "b"], ["a", "b"], True),
+        (["a", "b"], ["a", "b", "c"], False),
+        (["a", "...", "c"], ["a", "b", "b", "c"], True),
+        (["a", "…", "c"], ["a", "c"], True),
+        (["a", "...", "c"], ["a", "b"], False),
+        (["...", "b", "...", "d"], ["a", "b", "c", "d"], True),
+        (["...", "c", "...", "b"], ["a", "b", "c", "d"], False),
+        (["a", "..."], ["a", "x", "y"], True),
+        (["x", "..."], ["a", "x"], False),
+        (["a -> …"], ["a -> anything at all"], True),
+        (["a -> …"], ["b -> a"], False),
+    ],
+)
+def test_elisions_stand_for_lines_in_order(shown, got, same):
+    assert matches(shown, got, timed=False) is same
+
+
+def test_timings_are_any_number_only_in_benchmarks():
+    shown = ["  10 tellings     7 worlds  story     51.4 ms  (2.14 ms a line)  -> …"]
+    got = ["  10 tellings     7 worlds  story    104.0 ms  (0.9 ms a line)  -> Ann believes it."]
+    assert matches(shown, got, timed=True)
+    assert not matches(shown, got, timed=False)
+    assert not matches(shown, [got[0].replace("7 worlds", "9 worlds")], timed=True)
+
+
+@pytest.mark.parametrize(
+    "example",
+    [pytest.param(e, marks=[pytest.mark.slow] if e.slow else [], id=f"line{e.line}") for e in EXAMPLES],
+)
+def test_readme_example(example: Example, outputs: dict[int, Future[list[str]]]):
+    reason = missing(example)
+    if reason:
+        pytest.skip(reason)
+    got = outputs[example.line].result()
+    if not matches(example.shown, got, example.timed):
+        pytest.fail(
+            f"README.md:{example.line}: `$ {example.command}` printed\n"
+            + "\n".join(got)
+            + "\n---- but the README shows ----\n"
+            + "\n".join(example.shown),
+            pytrace=False,
+        )

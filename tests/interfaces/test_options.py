@@ -1,0 +1,96 @@
+"""The shared options: parsed the same by every command, and a sink's refusal as a usage error."""
+
+from __future__ import annotations
+
+import pytest
+import typer
+from typer.testing import CliRunner
+
+from tomcli.interfaces.options import (
+    AnimatedOption,
+    Containers,
+    ContainersOption,
+    RobotOption,
+    SayOption,
+    StoryOption,
+    TrustOption,
+    checked_voice,
+    usage_error,
+)
+from tomcli.interfaces.sinks import SinkSettingError, VoiceSettings
+from tomcli.language.ast import TrustPolicy
+
+
+def echo_app() -> typer.Typer:
+    """A command taking every shared option and printing what it got."""
+    app = typer.Typer()
+
+    @app.command()
+    def echo(
+        say: SayOption = "console",
+        robot: RobotOption = None,
+        animated: AnimatedOption = False,
+        containers: ContainersOption = Containers.closed,
+        trust: TrustOption = TrustPolicy.everyone,
+        story: StoryOption = None,
+    ) -> None:
+        print(repr((say, robot, animated, containers, trust, story)))
+
+    return app
+
+
+def invoke(*args: str, env: dict[str, str] | None = None):
+    return CliRunner().invoke(echo_app(), list(args), env=env)
+
+
+def test_the_defaults():
+    result = invoke(env={"TOM_ROBOT_URL": ""})
+    assert result.exit_code == 0
+    assert result.output.strip() == repr(
+        ("console", None, False, Containers.closed, TrustPolicy.everyone, None)
+    )
+
+
+def test_every_option_parsed():
+    result = invoke(
+        "--say", "console,pepper", "--robot", "pepper.local", "--animated",
+        "--containers", "open", "--trust", "hitom", "--story", "a.tom",
+    )  # fmt: skip
+    assert result.exit_code == 0, result.output
+    assert result.output.strip() == repr(
+        ("console,pepper", "pepper.local", True, Containers.open, TrustPolicy.hitom, "a.tom")
+    )
+
+
+def test_the_robot_comes_from_the_environment():
+    result = invoke(env={"TOM_ROBOT_URL": "tcp://10.0.0.7:9559"})
+    assert "'tcp://10.0.0.7:9559'" in result.output
+
+
+@pytest.mark.parametrize(
+    ("args", "says"),
+    [
+        (["--say", "speaker"], "Invalid value for '--say': unknown sink 'speaker'"),
+        (["--containers", "ajar"], "'ajar' is not one of 'open', 'closed'"),
+        (["--trust", "some"], "'some' is not one of 'everyone', 'nobody', 'hitom'"),
+    ],
+)
+def test_a_bad_value_is_a_usage_error(args, says):
+    result = invoke(*args)
+    assert result.exit_code == 2
+    assert says in " ".join(result.output.replace("│", " ").split())
+
+
+def test_a_sink_refusal_becomes_a_bad_parameter_of_its_option():
+    error = usage_error(SinkSettingError("no address", "--robot"))
+    assert isinstance(error, typer.BadParameter)
+    assert error.format_message() == "Invalid value for '--robot': no address"
+
+
+def test_voice_settings_are_checked_together():
+    assert checked_voice("console,pepper", "pepper.local", True) == VoiceSettings(
+        ("console", "pepper"), "pepper.local", True
+    )
+    with pytest.raises(typer.BadParameter, match="--say pepper needs the robot's address") as refused:
+        checked_voice("pepper", None, False)
+    assert refused.value.param_hint == "'--robot'"

@@ -1,0 +1,114 @@
+"""Model queries (Definition 4): the tuples of `(O ∪ A)^n` that make a query true, on Example 2's s4."""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import pytest
+
+from tomcli.logic.formulas import And, Atom, Believes, Formula, Not, Sees, Var, believes_chain, in_atom
+from tomcli.logic.models import EpistemicModel, EpistemicState
+from tomcli.logic.queries import answer
+
+X, Y = Var("x"), Var("y")
+CUBE = "red cube"
+CONSTANTS = [CUBE, "box 1", "box 2", "box 3"]
+AGENTS = ["A", "B"]
+
+
+def s4() -> EpistemicState:
+    """Example 2, with A and B seeing each other again at the end (so `Sees` has answers too)."""
+    sight = {Sees("A", "B"), Sees("B", "A")}
+    model = EpistemicModel(
+        worlds=(0, 1),
+        relations={"A": frozenset({(0, 1), (1, 1)}), "B": frozenset({(0, 0), (1, 1)})},
+        labels={
+            0: frozenset({in_atom(CUBE, "box 2"), *sight}),
+            1: frozenset({in_atom(CUBE, "box 1"), *sight}),
+        },
+    )
+    return EpistemicState(model, 0)
+
+
+def constants_at(state: EpistemicState) -> Callable[[str, int], frozenset[str]]:
+    """What an engine's `constants_at` says: constants at that argument of an atom true somewhere."""
+
+    def occurs(predicate: str, position: int) -> frozenset[str]:
+        return frozenset(
+            atom.args[position]
+            for label in state.model.labels.values()
+            for atom in label
+            if isinstance(atom, Atom) and atom.predicate == predicate
+        )
+
+    return occurs
+
+
+def ask(query: Formula, narrowed: bool = False) -> set[tuple[str, ...]]:
+    state = s4()
+    return answer(state.holds, query, CONSTANTS, AGENTS, constants_at(state) if narrowed else None)
+
+
+def test_example_4_where_is_the_cube():
+    assert ask(in_atom(CUBE, X)) == {("box 2",)}
+
+
+def test_example_4_where_does_a_believe_the_cube_is():
+    assert ask(Believes("A", in_atom(CUBE, X))) == {("box 1",)}
+    assert ask(believes_chain(["B", "A"], in_atom(CUBE, X))) == {("box 1",)}
+    assert ask(Believes("B", in_atom(CUBE, X))) == {("box 2",)}
+
+
+def test_a_query_without_variables_answers_the_empty_tuple_or_nothing():
+    assert ask(Believes("A", in_atom(CUBE, "box 1"))) == {()}
+    assert ask(Believes("A", in_atom(CUBE, "box 2"))) == set()
+
+
+def test_two_variables_answer_pairs():
+    assert ask(in_atom(X, Y)) == {(CUBE, "box 2")}
+    assert ask(Believes("A", in_atom(X, Y))) == {(CUBE, "box 1")}
+    assert ask(Sees(X, Y)) == {("A", "A"), ("A", "B"), ("B", "A"), ("B", "B")}
+
+
+def test_a_variable_repeated_is_one_unknown():
+    assert ask(And(in_atom(CUBE, X), Not(Believes("A", in_atom(CUBE, X))))) == {("box 2",)}
+
+
+def test_a_variable_where_only_an_agent_may_stand_ranges_over_agents_only():
+    """`B_x φ` and `x ◁ y` are formulas only for agents x, y: boxes are never tried there."""
+    assert ask(Believes(X, in_atom(CUBE, "box 1"))) == {("A",)}
+    assert ask(Believes(X, in_atom(CUBE, "box 3"))) == set()
+    assert ask(Not(Believes(X, in_atom(CUBE, "box 3")))) == {("A",), ("B",)}
+    assert ask(Believes(X, in_atom(CUBE, Y))) == {("A", "box 1"), ("B", "box 2")}
+
+
+def test_other_variables_range_over_objects_and_agents():
+    everything = {(c,) for c in CONSTANTS + AGENTS}
+    assert ask(Not(in_atom(CUBE, X))) == everything - {("box 2",)}
+
+
+QUERIES = [
+    in_atom(CUBE, X),
+    Not(in_atom(CUBE, X)),
+    Believes("A", Not(in_atom(X, "box 1"))),
+    in_atom(X, Y),
+    Not(in_atom(X, Y)),
+    And(Not(in_atom(CUBE, X)), Believes("B", Not(in_atom(CUBE, Y)))),
+    Believes(X, Not(in_atom(CUBE, Y))),
+]
+
+
+@pytest.mark.parametrize("query", QUERIES, ids=map(str, QUERIES))
+def test_constants_no_true_atom_holds_are_tried_once_with_the_same_answer(query):
+    """The answer with `constants_at` is Definition 4's, for fewer evaluations."""
+    state, calls = s4(), []
+
+    def counted(formula: Formula) -> bool:
+        calls.append(formula)
+        return state.holds(formula)
+
+    plain = answer(counted, query, CONSTANTS, AGENTS)
+    tried = len(calls)
+    calls.clear()
+    assert answer(counted, query, CONSTANTS, AGENTS, constants_at(state)) == plain
+    assert len(calls) < tried

@@ -1,0 +1,94 @@
+"""The reality checks: one module, used by the sentence handlers and the perception bridge alike."""
+
+from __future__ import annotations
+
+import traceback
+
+import pytest
+
+from tests.support.storytelling import one, tell
+from tomcli.errors import TomError
+from tomcli.language import ast
+from tomcli.perception.bridge import Bridge
+from tomcli.perception.events import Event
+from tomcli.story import checks
+from tomcli.story.rooms import UNNAMED
+
+STORY = """Sally and Anne are in the room.
+Sally puts the marble in the basket.
+Sally leaves the room.
+Anne secretly watches Sally.
+"""
+REFUSED = [
+    "Sally moves the marble to the box.",
+    "Anne enters the room.",
+    "Sally leaves.",
+    "Sally leaves the attic.",
+    "Anne puts the marble in the box.",
+    "Anne takes the marble out of the box.",
+    "Bob is in the room.",
+    "The marble is in the box.",
+    "Anne puts the box in the box.",
+    "Anne secretly watches Anne.",
+    "Sally stops watching.",
+    "Anne stops watching Bob.",
+    "Anne tells Anne that the marble is in the box.",
+    "Anne tells Sally that Bob sees Anne.",
+    "The containers are open.",
+]
+
+
+@pytest.mark.parametrize("line", REFUSED)
+def test_every_refusal_of_a_story_sentence_comes_from_the_checks(line):
+    session = tell(STORY)
+    with pytest.raises(TomError) as caught:
+        session.story.tell(_statement(line))
+    frames = [frame.filename for frame in traceback.extract_tb(caught.value.__traceback__)]
+    assert any(name.endswith("story/checks.py") for name in frames), frames
+    assert caught.value.column is not None
+
+
+def _statement(line: str) -> ast.Statement:
+    statement = one(line)
+    assert not isinstance(statement, ast.Asked | ast.Intent | ast.Reach)
+    return statement
+
+
+def test_checks_change_nothing():
+    world = tell(STORY).story.world
+    revision = world.revision
+    sally, box = ast.Name("Sally", (1, 6)), ast.Name("box", (10, 13))
+    attempts = [
+        lambda: checks.present(world, sally, "move"),
+        lambda: checks.leaving(world, sally, UNNAMED),
+        lambda: checks.room(world, ast.Name("attic", (1, 6))),
+        lambda: checks.located(world, "marble", box),
+        lambda: checks.distinct(box, box),
+        lambda: checks.setup(True, sally, "it"),
+        lambda: checks.unplaced(world, ast.Put(ast.Name("Anne"), ast.Name("marble"), box)),
+    ]
+    for attempt in attempts:
+        with pytest.raises(TomError):
+            attempt()
+    assert world.revision == revision
+    assert checks.is_present(world, "anne") and not checks.is_present(world, "Sally")
+    assert checks.room(world, None) == UNNAMED and checks.leaving(world, ast.Name("Anne"), UNNAMED) == "Anne"
+
+
+def test_the_bridge_asks_the_same_checks(monkeypatch):
+    asked: list[str] = []
+    real = checks.is_present
+
+    def counting(world, agent):
+        asked.append(agent)
+        return real(world, agent)
+
+    monkeypatch.setattr(checks, "is_present", counting)
+    warnings: list[str] = []
+    bridge = Bridge(lambda notice: warnings.append(notice.message), lambda reply: None)
+    for number, (kind, data) in enumerate(
+        [("appear", {"entity": "sally"}), ("pickup", {"agent": "anne", "object": "cube"})], start=1
+    ):
+        bridge.handle(Event(number, kind, data, "s", number))
+    assert asked == ["Sally", "Anne"]
+    assert warnings == ["pickup(anne, cube) at t=2.00 skipped: Anne picks up but is not tracked"]

@@ -1,0 +1,167 @@
+"""What the robot says: one sentence per kind of answer, from what the query found."""
+
+from __future__ import annotations
+
+import pytest
+
+from tomcli.logic.formulas import Not, Sees, in_atom
+from tomcli.story import english
+
+BOXES = {"box 1", "box 2"}
+HOUSEHOLD = {"basket", "box"}
+
+
+@pytest.mark.parametrize(
+    ("name", "said"),
+    [
+        ("basket", "the basket"),
+        ("box 1", "box 1"),
+        ("green_bucket", "the green_bucket"),
+        ("box a", "the box a"),
+    ],
+)
+def test_numbered_things_go_without_an_article(name, said):
+    assert english.the(name) == said
+
+
+@pytest.mark.parametrize(
+    ("items", "said"), [([], ""), (["a"], "a"), (["a", "b"], "a and b"), (["a", "b", "c"], "a, b and c")]
+)
+def test_listing(items, said):
+    assert english.listing(iter(items)) == said
+
+
+def test_capitalise_keeps_the_rest():
+    assert english.capitalise("box 1 is empty") == "Box 1 is empty"
+    assert english.capitalise("") == ""
+
+
+@pytest.mark.parametrize(
+    ("containers", "noun"),
+    [
+        ({"box 1", "box 2"}, "box"),
+        ({"crate 1", "box 2"}, "container"),
+        ({"box 1", "basket"}, "container"),
+        ({"basket"}, "container"),  # not numbered: "no basket" would say too much
+        (set(), "container"),
+    ],
+)
+def test_the_noun_for_containers(containers, noun):
+    assert english.container_noun(containers) == noun
+
+
+@pytest.mark.parametrize(
+    ("places", "said"),
+    [
+        ((), "The marble is not in any container."),
+        (("basket",), "The marble is in the basket."),
+        (("basket", "box 2"), "The marble is in the basket and box 2."),
+    ],
+)
+def test_where_for_no_one_or_several_places(places, said):
+    assert english.where((), "marble", places, HOUSEHOLD) == said
+
+
+def test_where_for_nested_believers():
+    assert (
+        english.where(["Sally"], "marble", ["basket"], HOUSEHOLD)
+        == "Sally believes the marble is in the basket."
+    )
+    assert (
+        english.where(["Anne", "Sally"], "red cube", ["box 1"], BOXES)
+        == "Anne believes that Sally believes the red cube is in box 1."
+    )
+    assert english.where(["Sally"], "red cube", [], BOXES) == "Sally believes the red cube is not in any box."
+
+
+def test_not_sure_where():
+    assert (
+        english.where(["Bob"], "marble", [], HOUSEHOLD, sure=False) == "Bob is not sure where the marble is."
+    )
+    assert (
+        english.where(["Bob", "Sally"], "marble", [], HOUSEHOLD, sure=False)
+        == "Bob is not sure where Sally believes the marble is."
+    )
+    # Reality is always sure.
+    assert english.where([], "marble", [], HOUSEHOLD, sure=False) == "The marble is not in any container."
+
+
+def test_where_will_someone_look():
+    assert (
+        english.where(["Sally"], "marble", ["basket"], HOUSEHOLD, looks=True)
+        == "Sally will look for the marble in the basket."
+    )
+    assert (
+        english.where(["Ava", "Ben"], "lime", ["red_box"], {"red_box", "green_bin"}, looks=True)
+        == "Ava believes Ben will look for the lime in the red_box."
+    )
+    assert (
+        english.where(["A"], "red cube", [], BOXES, looks=True) == "A will look for the red cube in no box."
+    )
+    assert (
+        english.where(["A"], "red cube", ["box 1", "box 2"], BOXES, looks=True)
+        == "A will look for the red cube in box 1 and box 2."
+    )
+
+
+def test_where_was():
+    assert english.where_was("potato", "pantry") == "At the beginning, the potato was in the pantry."
+    assert english.where_was("red cube", "box 1") == "At the beginning, the red cube was in box 1."
+    assert english.where_was("potato", None) == "At the beginning, the potato was not in any container."
+
+
+@pytest.mark.parametrize(
+    ("believers", "objects", "said"),
+    [
+        ((), (), "Nothing is in the basket."),
+        ((), ("marble",), "The marble is in the basket."),
+        (("Anne",), (), "Anne believes nothing is in the basket."),
+        (("Anne",), ("ball", "marble"), "Anne believes the ball and the marble are in the basket."),
+        (("Anne", "Sally"), ("box 1",), "Anne believes that Sally believes box 1 is in the basket."),
+    ],
+)
+def test_what_in(believers, objects, said):
+    assert english.what_in(believers, "basket", objects) == said
+
+
+def test_who():
+    inside = in_atom("marble", "basket")
+    assert english.who((), inside, ()) == "Nobody believes the marble is in the basket."
+    assert english.who((), inside, ("Sally",)) == "Sally believes the marble is in the basket."
+    assert (
+        english.who(("Sally",), Not(inside), ("Anne", "Sally"))
+        == "Anne and Sally believe that Sally believes the marble is not in the basket."
+    )
+    assert english.who((), Sees("Anne", "Sally"), ()) == "Nobody believes Anne sees Sally."
+
+
+def test_describe():
+    assert english.describe(in_atom("red cube", "box 1")) == "the red cube is in box 1"
+    assert english.describe(Not(in_atom("marble", "box"))) == "the marble is not in the box"
+    assert english.describe(Sees("Anne", "Sally")) == "Anne sees Sally"
+
+
+def test_yes_no_and_formal_answers():
+    assert (english.yes_no(True), english.yes_no(False)) == ("Yes.", "No.")
+    assert english.names(()) == "Nothing."
+    assert english.names(("box 1", "box 2")) == "box 1 and box 2."
+    assert english.rows(()) == "Nothing."
+    assert english.rows((("Anne", "box"),)) == "(Anne, box)."
+    assert english.rows((("Anne", "box"), ("Sally", "basket"))) == "(Anne, box) and (Sally, basket)."
+
+
+def test_announcements():
+    assert english.pick_up("red cube", ("box 2",)) == "The red cube is in box 2."
+    assert english.pick_up("marble", ("basket",)) == "The marble is in the basket."
+    assert (
+        english.reach("red cube", ("box 2",), BOXES)
+        == "If you are looking for the red cube, it is now in box 2."
+    )
+    assert (
+        english.reach("green cube", (), BOXES)
+        == "If you are looking for the green cube, it is not in any box now."
+    )
+    assert (
+        english.reach("marble", (), HOUSEHOLD)
+        == "If you are looking for the marble, it is not in any container now."
+    )

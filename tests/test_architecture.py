@@ -1,0 +1,198 @@
+"""The package's shape, read from its source: no import cycles, no reaching into another
+module's private names from outside the story layer, and no typer below the commands."""
+
+from __future__ import annotations
+
+import ast
+from dataclasses import dataclass
+from pathlib import Path
+
+import pytest
+
+PACKAGE = Path(__file__).resolve().parent.parent / "tomcli"
+STORY_LAYER = "tomcli.story"  # its own modules may still share private names while it is reshaped
+BELOW_THE_COMMANDS = (
+    "tomcli.errors",
+    "tomcli.sources",
+    "tomcli.logic",
+    "tomcli.language",
+    "tomcli.story",
+    "tomcli.perception",
+    "tomcli.interfaces.sinks",
+    "tomcli.interfaces.formats",
+    "tomcli.interfaces.shell",
+)
+CLI_LIBRARIES = ("typer", "click")
+
+
+@dataclass(frozen=True)
+class Module:
+    name: str
+    path: Path
+    tree: ast.Module
+
+    @property
+    def is_package(self) -> bool:
+        return self.path.name == "__init__.py"
+
+    def within(self, prefix: str) -> bool:
+        return self.name == prefix or self.name.startswith(prefix + ".")
+
+
+def _modules() -> dict[str, Module]:
+    found = {}
+    for path in sorted(PACKAGE.rglob("*.py")):
+        parts = path.relative_to(PACKAGE.parent).with_suffix("").parts
+        name = ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+        found[name] = Module(name, path, ast.parse(path.read_text(encoding="utf-8"), str(path)))
+    return found
+
+
+MODULES = _modules()
+
+
+def imported_names(module: Module) -> list[tuple[str, list[str], int]]:
+    """Every import anywhere in the module (in functions too): (module imported, names taken, line)."""
+    found = []
+    for node in ast.walk(module.tree):
+        if isinstance(node, ast.Import):
+            found += [(alias.name, [], node.lineno) for alias in node.names]
+        elif isinstance(node, ast.ImportFrom):
+            base = node.module or ""
+            if node.level:
+                package = module.name.split(".")
+                keep = len(package) - node.level + (1 if module.is_package else 0)
+                base = ".".join([*package[:keep], *([base] if base else [])])
+            found.append((base, [alias.name for alias in node.names], node.lineno))
+    return found
+
+
+def import_graph() -> dict[str, set[str]]:
+    """Module -> the package modules it imports (`from m import sub` counts `m` and `m.sub`)."""
+    graph: dict[str, set[str]] = {name: set() for name in MODULES}
+    for module in MODULES.values():
+        for base, names, _ in imported_names(module):
+            for target in [base, *(f"{base}.{name}" for name in names)]:
+                while target and target not in MODULES:
+                    target = target.rpartition(".")[0]
+                if target and target != module.name:
+                    graph[module.name].add(target)
+    return graph
+
+
+def cycles(graph: dict[str, set[str]]) -> list[list[str]]:
+    """The strongly connected components with more than one module (Tarjan's algorithm)."""
+    index: dict[str, int] = {}
+    low: dict[str, int] = {}
+    stack: list[str] = []
+    found: list[list[str]] = []
+
+    def visit(node: str) -> None:
+        index[node] = low[node] = len(index)
+        stack.append(node)
+        for other in sorted(graph[node]):
+            if other not in index:
+                visit(other)
+                low[node] = min(low[node], low[other])
+            elif other in stack:
+                low[node] = min(low[node], index[other])
+        if low[node] == index[node]:
+            component = []
+            while True:
+                member = stack.pop()
+                component.append(member)
+                if member == node:
+                    break
+            if len(component) > 1:
+                found.append(sorted(component))
+
+    for node in sorted(graph):
+        if node not in index:
+            visit(node)
+    return found
+
+
+def test_the_cycle_finder_finds_a_cycle():
+    graph = {"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}
+    assert cycles(graph) == [["a", "b", "c"]]
+
+
+def test_no_import_cycles():
+    assert cycles(import_graph()) == []
+
+
+def test_nothing_imports_the_module_that_attaches_the_commands():
+    importers = sorted(name for name, targets in import_graph().items() if "tomcli.interfaces.cli" in targets)
+    assert importers == ["tomcli.__main__"]
+
+
+def _is_private(name: str) -> bool:
+    return name.startswith("_") and not (name.startswith("__") and name.endswith("__"))
+
+
+def own_names(module: Module) -> set[str]:
+    """The private names a module defines itself: functions, classes, assigned names and attributes."""
+    names = set()
+    for node in ast.walk(module.tree):
+        if isinstance(node, ast.FunctionDef | ast.AsyncFunctionDef | ast.ClassDef):
+            names.add(node.name)
+        elif isinstance(node, ast.Name) and isinstance(node.ctx, ast.Store):
+            names.add(node.id)
+        elif isinstance(node, ast.Attribute) and isinstance(node.ctx, ast.Store):
+            names.add(node.attr)
+    return {name for name in names if _is_private(name)}
+
+
+def private_uses(module: Module) -> list[str]:
+    """`from m import _name`, `import m._sub`, and `x._name` for a name the module does not define."""
+    uses = []
+    for base, names, line in imported_names(module):
+        if not base.startswith("tomcli"):
+            continue
+        taken = [f"{base}.{name}" for name in names if _is_private(name)]
+        taken += [base] if any(_is_private(part) for part in base.split(".")) else []
+        uses += [f"{module.name}:{line}: imports {name}" for name in taken]
+    own = own_names(module)
+    for node in ast.walk(module.tree):
+        if not (isinstance(node, ast.Attribute) and _is_private(node.attr)) or node.attr in own:
+            continue
+        if isinstance(node.value, ast.Name) and node.value.id in ("self", "cls"):
+            continue
+        uses.append(f"{module.name}:{node.lineno}: {ast.unparse(node)}")
+    return uses
+
+
+def test_the_private_name_finder_sees_each_kind_of_use():
+    source = """
+from tomcli.story.story import _hidden
+import tomcli.story._inner
+from tomcli.errors import TomError
+class Mine:
+    def __init__(self):
+        self._own = 1
+    def peek(self, story, other):
+        return story._act, other._own, self._own, TomError.__name__
+"""
+    module = Module("tomcli.example", Path("example.py"), ast.parse(source))
+    assert [use.split(": ", 1)[1] for use in private_uses(module)] == [
+        "imports tomcli.story.story._hidden",
+        "imports tomcli.story._inner",
+        "story._act",
+    ]
+
+
+def test_outside_the_story_layer_no_module_touches_a_private_name_of_another():
+    uses = [use for m in MODULES.values() if not m.within(STORY_LAYER) for use in private_uses(m)]
+    assert uses == []
+
+
+@pytest.mark.parametrize("layer", BELOW_THE_COMMANDS)
+def test_the_layers_below_the_commands_know_nothing_of_typer(layer):
+    users = [
+        f"{module.name}:{line}: {base}"
+        for module in MODULES.values()
+        if module.within(layer)
+        for base, _, line in imported_names(module)
+        if base.split(".")[0] in CLI_LIBRARIES
+    ]
+    assert users == []

@@ -1,0 +1,107 @@
+"""Belief engines: an epistemic state that actions update and formulas are checked against.
+
+Every engine implements `BeliefEngine`; this registry names them.  A story tells its
+actions to the first engine of its engine list (`DEFAULT_ENGINES` unless it asks for
+others) and, when the engine in use does not support the next action, moves on to the
+next one that supports it, replaying its history.
+
+- `view` (`view.py`): exact and fast for the paper's actions (Definition 3) whose
+  observers the actual world fixes.
+- `explicit` and `contracting` (`explicit.py`): Definition 3 literally on explicit
+  models; `contracting` also merges bisimilar worlds after each update.
+- `general` (`general.py`): edge-conditioned observability on plausibility models, for
+  watching and telling (`tomcli.logic.edge_conditioned`); it takes every action.
+
+tests/logic/test_differential.py checks them against a literal implementation.  A new
+engine is a module with a class that implements `BeliefEngine`, and a line in `ENGINES`.
+Engines are imported when first used, so that start-up does not pay for the general one.
+"""
+
+from __future__ import annotations
+
+import importlib
+from collections.abc import Callable, Iterable
+from functools import cache
+from typing import TYPE_CHECKING, Protocol, cast, runtime_checkable
+
+from tomcli.logic.formulas import Formula, GroundAtom
+
+if TYPE_CHECKING:
+    from tomcli.logic.edge_conditioned import GeneralSpec
+    from tomcli.logic.models import EpistemicState
+
+# name -> "module:class", imported on first use
+ENGINES: dict[str, str] = {
+    "view": "tomcli.logic.engines.view:ViewEngine",
+    "explicit": "tomcli.logic.engines.explicit:ExplicitEngine",
+    "contracting": "tomcli.logic.engines.explicit:ContractingEngine",
+    "general": "tomcli.logic.engines.general:GeneralEngine",
+}
+DEFAULT_ENGINES = ("view", "general")  # the fast engine, then the one that takes every action
+
+
+@runtime_checkable
+class BeliefEngine(Protocol):
+    """What the story layer needs of an engine."""
+
+    def supports(self, action: GeneralSpec) -> bool:
+        """Can `apply` take this action next, given the actions applied so far?"""
+
+    def add_agent(self, agent: str) -> None:
+        """Add an agent as if it had been there from the start, out of sight of everyone."""
+
+    def apply(self, action: GeneralSpec) -> None:
+        """`s := s ⊗ α`, for an action the engine `supports`."""
+
+    def holds(self, formula: Formula) -> bool:
+        """`s ⊨ φ` at the actual world."""
+
+    def constants_at(self, predicate: str, position: int) -> frozenset[str]:
+        """Constants standing at that argument of an atom true in some world of the state.
+
+        Every other atom is false in every world, which lets a query (Definition 4) treat
+        all other constants alike and evaluate them once.
+        """
+
+    def explicit_state(self) -> EpistemicState:
+        """The state as a Kripke model (Definition 2), for drawing; its size may be exponential."""
+
+
+EngineFactory = Callable[[Iterable[str], Iterable[GroundAtom]], BeliefEngine]
+
+
+class UnsupportedAction(ValueError):
+    """`apply` was given an action the engine does not support (the story asks `supports` first)."""
+
+
+class UnknownEngine(ValueError):
+    """An engine name that is not in the registry."""
+
+
+def check_names(names: Iterable[str]) -> tuple[str, ...]:
+    """The names as a tuple, if every one is registered (nothing is imported)."""
+    names = tuple(names)
+    unknown = [name for name in names if name not in ENGINES]
+    if unknown:
+        raise UnknownEngine(f"unknown engine {unknown[0]!r}: the engines are {', '.join(ENGINES)}")
+    if not names:
+        raise UnknownEngine("an engine list needs at least one engine")
+    return names
+
+
+@cache
+def factory(name: str) -> EngineFactory:
+    """The engine class registered under `name`, imported now if it was not yet."""
+    check_names([name])
+    module, attribute = ENGINES[name].split(":")
+    return cast(EngineFactory, getattr(importlib.import_module(module), attribute))
+
+
+def create(name: str, agents: Iterable[str], facts: Iterable[GroundAtom]) -> BeliefEngine:
+    """A new engine of that name on the single-world initial state with these facts."""
+    return factory(name)(agents, facts)
+
+
+def preferring(name: str) -> tuple[str, ...]:
+    """An engine list that starts with `name` and goes on as the default one does."""
+    return (name, *(other for other in DEFAULT_ENGINES if other != name))

@@ -1,0 +1,109 @@
+"""What a story remembers for watching, telling and trust (`tomcli.story.telling`).
+
+Who watches whom, the trust policy, and when each agent entered and left each room (as
+event numbers): Hi-ToM's trust rule believes a speaker who left a room after the listener.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+from tomcli.language import ast
+from tomcli.logic.actions import Action, PresenceChange
+from tomcli.story.world import World
+
+if TYPE_CHECKING:
+    from tomcli.logic.edge_conditioned import GeneralSpec
+
+
+@dataclass
+class Conversation:
+    """What the story layer remembers for these sentences: the policy, watches, exits.
+
+    Change it through its methods, which count `revision` (as `World` does).
+    """
+
+    policy: ast.TrustPolicy = ast.TrustPolicy.everyone
+    watches: dict[str, dict[str, bool]] = field(default_factory=dict)  # watcher -> watched -> secret
+    rooms: dict[str, str | None] = field(default_factory=dict)  # agent -> its room, as of the last event
+    stays: dict[tuple[str, str], list[list[float]]] = field(default_factory=dict)  # (agent, room) ->
+    # [entered, left] per stay, as event numbers (left is infinite while it is there)
+    revision: int = 0
+
+    def trusts(self, listener: str, speaker: str, room: str) -> bool:
+        """Does `listener` believe what `speaker` claims about something in `room`?"""
+        if self.policy is ast.TrustPolicy.everyone:
+            return True
+        if self.policy is ast.TrustPolicy.nobody:
+            return False
+        # Hi-ToM: a listener believes a claim only if it left the room before the speaker
+        # (who then saw more), or was never there.
+        if (listener, room) not in self.stays:
+            return True
+        if (speaker, room) not in self.stays:
+            return False
+        return self._left(listener, room) < self._left(speaker, room)
+
+    def knows_trust(self, hearer: str, listener: str, speaker: str, room: str) -> bool:
+        """Can `hearer` tell whether `listener` trusts `speaker`?  Only Hi-ToM's rule hides it.
+
+        Under it, whoever saw the first of listener and speaker leave knows who left first;
+        that an agent was never in the room everyone knows.
+        """
+        if self.policy is not ast.TrustPolicy.hitom or hearer in (listener, speaker):
+            return True
+        if (listener, room) not in self.stays or (speaker, room) not in self.stays:
+            return True
+        first = min(self._left(listener, room), self._left(speaker, room))
+        return any(entered <= first <= left for entered, left in self.stays.get((hearer, room), ()))
+
+    def last_left(self, speaker: str) -> str | None:
+        """The room the speaker left last, if it has left one."""
+        left = [
+            (visits[-1][1], room)
+            for (agent, room), visits in self.stays.items()
+            if agent == speaker and visits[-1][1] < math.inf
+        ]
+        return max(left)[1] if left else None
+
+    def _left(self, agent: str, room: str) -> float:
+        return self.stays[(agent, room)][-1][1]
+
+    def set_policy(self, policy: ast.TrustPolicy) -> None:
+        self.policy = policy
+        self.revision += 1
+
+    def start_watch(self, watcher: str, watched: str, secret: bool) -> None:
+        self.watches.setdefault(watcher, {})[watched] = secret
+        self.revision += 1
+
+    def stop_watch(self, watcher: str, watched: str) -> bool:
+        """End one watch; return whether it was secret."""
+        self.revision += 1
+        return self.watches[watcher].pop(watched)
+
+    def moved(self, world: World, action: GeneralSpec, events: int) -> None:
+        """Note who changed rooms at the latest event (and when they left).
+
+        Only an action's own actor can have changed rooms by it, so after the first event
+        (which records where the story's initial agents are) only the actor is looked at.
+        Whoever moved stops watching.
+        """
+        actor = action.actor if isinstance(action, (Action, PresenceChange)) else None
+        if not self.rooms:
+            candidates = list(world.agents)
+        else:
+            candidates = [actor] if actor is not None and actor in world.agents else []
+        for agent in candidates:
+            before, now = self.rooms.get(agent), world.room_of(agent)
+            if now == before:
+                continue
+            if before is not None:
+                self.stays[(agent, before)][-1][1] = events
+            if now is not None:
+                self.stays.setdefault((agent, now), []).append([events, math.inf])
+            self.rooms[agent] = now
+            self.watches.pop(agent, None)
+            self.revision += 1

@@ -1,0 +1,250 @@
+"""The story's events as DEL actions (Section 5.1), one handler per kind of sentence.
+
+- `i enters` / `i leaves` (the one room) change the set Φ of present agents: a public
+  `PresenceChange`.  With named rooms they are i's own actions on who sees whom in that
+  room (`tomcli.story.rooms`); entering a room while in another is leaving it first.
+- `i puts c in b` is `put(i, c, b)` = `i: +In(c, b)`; `i takes c (out of b)` is
+  `pickup(i, c)` = `i: {-In(c, x) | every container x}`, which names no container;
+  `i moves c to b` is the pickup followed by the put.
+- Before the first event, `A and B are in the room.` and `The c is in the b.` describe
+  the initial state s0 (the agents present see each other); after it, a fact is narrated
+  (`tomcli.story.rooms.narrated`).  `The b is in the r.` places a container in a room.
+- `X looked in the C.` and, with open containers, entering a room show the true `In`
+  facts of those containers.
+
+Every handler checks reality first (`tomcli.story.checks`) and only then changes the
+world and acts.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from functools import lru_cache
+
+from tomcli.language import ast
+from tomcli.logic.actions import Action, Assignment, PresenceChange
+from tomcli.logic.formulas import in_atom
+from tomcli.story import checks
+from tomcli.story.handlers import StoryContext, handles
+from tomcli.story.rooms import UNNAMED, entering, leaving, narrated, seeing
+
+
+# X of put and removal actions, made once: stories repeat them, and an engine recognises
+# the very same X again (its hash is kept) without comparing assignments.
+@lru_cache(maxsize=65536)
+def put_assignments(obj: str, container: str) -> frozenset[Assignment]:
+    """`put(i, c, b)` is `i: +In(c, b)` (Section 5.1)."""
+    return frozenset({Assignment(in_atom(obj, container), True)})
+
+
+@lru_cache(maxsize=65536)
+def removal_assignments(obj: str, containers: frozenset[str]) -> frozenset[Assignment]:
+    """`pickup(i, c)` names no container: `i: {-In(c, x) | every container x}`."""
+    return frozenset(Assignment(in_atom(obj, x), False) for x in containers)
+
+
+def _removal(story: StoryContext, agent: str, obj: str) -> Action:
+    return Action(agent, removal_assignments(obj, frozenset(story.world.containers)))
+
+
+# ---------------------------------------------------------------------- comings and goings
+
+
+@handles(ast.Enter)
+def enter(story: StoryContext, s: ast.Enter) -> None:
+    world = story.world
+    room = checks.room(world, s.room)
+    checks.outside(world, s.agent, room)
+    world.add_room(room)
+    agent = story.agent(s.agent)
+    if agent in world.present:  # in another room (Hi-ToM): leaving it is part of going
+        where = world.rooms.agent_room.get(agent, UNNAMED)
+        story.act(leaving(agent, world.rooms.occupants(where)))
+    world.arrive(agent, room)
+    if room == UNNAMED:
+        story.act(PresenceChange(agent, frozenset(world.present)))
+    else:
+        story.act(entering(agent, world.rooms.occupants(room)))
+    if world.open_containers:
+        look(story, agent, world.containers_in(room))
+
+
+@handles(ast.Leave)
+def leave(story: StoryContext, s: ast.Leave) -> None:
+    world = story.world
+    room = checks.room(world, s.room)
+    agent = checks.leaving(world, s.agent, room)
+    occupants = world.rooms.occupants(room)
+    world.depart(agent)
+    if room == UNNAMED:
+        story.act(PresenceChange(agent, frozenset(world.present)))
+    else:
+        story.act(leaving(agent, occupants))
+
+
+@handles(ast.Together)
+def together(story: StoryContext, s: ast.Together) -> None:
+    """`Liam, Jack and Hannah entered the pantry.`: one after another, as written."""
+    for statement in s.statements:
+        story.tell_part(statement)
+
+
+@handles(ast.Stay)
+def stay(story: StoryContext, s: ast.Stay) -> None:
+    checks.staying(story.world, s.agent, checks.room(story.world, s.room))
+
+
+@handles(ast.Presence)
+def presence(story: StoryContext, s: ast.Presence) -> None:
+    checks.setup(story.started, s.agents[0], "who is in the room")
+    room = checks.room(story.world, s.room)
+    story.world.add_room(room)
+    for name in s.agents:
+        story.world.start_in(story.agent(name), room)
+    story.restart()
+
+
+# ---------------------------------------------------------------------- objects
+
+
+@handles(ast.Put)
+def put(story: StoryContext, s: ast.Put) -> None:
+    world = story.world
+    checks.present(world, s.agent, "put anything anywhere")
+    checks.unplaced(world, s)
+    checks.distinct(s.obj, s.container)
+    checks.reachable(world, s.agent, [s.container])
+    use(story, s.agent, [s.container])
+    agent, obj, container = story.agent(s.agent), story.obj(s.obj), story.container(s.container)
+    story.act(Action(agent, put_assignments(obj, container)))
+
+
+@handles(ast.Remove)
+def remove(story: StoryContext, s: ast.Remove) -> None:
+    world = story.world
+    checks.present(world, s.agent, "take anything")
+    if s.container is not None:
+        checks.located(world, world.resolve_thing(s.obj), s.container)
+    source = [_source(story, s.obj)]
+    checks.reachable(world, s.agent, source)
+    use(story, s.agent, source)
+    agent, obj = story.agent(s.agent), story.obj(s.obj)
+    story.act(_removal(story, agent, obj))
+
+
+@handles(ast.Move)
+def move(story: StoryContext, s: ast.Move) -> None:
+    world = story.world
+    checks.present(world, s.agent, "move anything")
+    if s.source is not None:
+        checks.located(world, world.resolve_thing(s.obj), s.source)
+    checks.distinct(s.obj, s.target)
+    used = [_source(story, s.obj), s.target]
+    checks.reachable(world, s.agent, used)
+    use(story, s.agent, used)
+    agent, obj = story.agent(s.agent), story.obj(s.obj)
+    container = story.container(s.target)
+    story.act(_removal(story, agent, obj))
+    story.act(Action(agent, put_assignments(obj, container)))
+
+
+@handles(ast.Fact)
+def fact(story: StoryContext, s: ast.Fact) -> None:
+    """Where a container is, where an object is at the start, or a fact narrated mid-story."""
+    world = story.world
+    if (
+        world.things.get(s.container.text) in world.rooms.known
+        or world.things.get(s.obj.text) in world.containers
+    ):
+        _placement(story, s)
+    elif story.started:
+        _narrate(story, s)
+    else:
+        checks.initially(world, s)
+        obj, container = story.obj(s.obj), story.container(s.container)
+        world.locate(obj, container)
+        story.restart()
+
+
+def _placement(story: StoryContext, s: ast.Fact) -> None:
+    """`The green_bucket is in the front_yard.`: where a container is, for good."""
+    room = checks.room(story.world, s.container)
+    checks.placement(story.world, s, room)
+    story.world.add_room(room)
+    container = story.container(s.obj)
+    if room != UNNAMED:
+        story.place(container, room)
+
+
+def _narrate(story: StoryContext, s: ast.Fact) -> None:
+    """`The o is in the c.` mid-story: seen by the agents where c is; refused if it contradicts."""
+    checks.narration(story.world, s)
+    obj, container = story.obj(s.obj), story.container(s.container)
+    every = sorted(story.world.containers)
+    story.act(narrated(obj, container, every, _witnesses(story, container)))
+
+
+def _witnesses(story: StoryContext, container: str) -> frozenset[str]:
+    """Who sees a narrated fact: the agents in the container's room (guessed if unknown)."""
+    world = story.world
+    if not world.rooms.named:
+        return frozenset(world.present)
+    room = world.rooms.room_of(container)
+    if room is None:
+        room = world.rooms.likely_room()
+        if room is None:
+            return frozenset()
+        world.guess(container, room)
+    return world.rooms.occupants(room)
+
+
+# ---------------------------------------------------------------------- seeing
+
+
+@handles(ast.Look)
+def looked(story: StoryContext, s: ast.Look) -> None:
+    checks.present(story.world, s.agent, "look into anything")
+    checks.reachable(story.world, s.agent, [s.container])
+    use(story, s.agent, [s.container])
+    agent, container = story.agent(s.agent), story.container(s.container)
+    look(story, agent, [container])
+
+
+def look(story: StoryContext, agent: str, containers: list[str]) -> None:
+    """The look action of `tomcli.story.rooms`: the true `In` facts of these containers."""
+    world = story.world
+    assignments = seeing(containers, world.location, sorted(world.objects), sorted(world.containers))
+    if assignments:
+        story.act(Action(agent, assignments))
+
+
+@handles(ast.Setting)
+def setting(story: StoryContext, s: ast.Setting) -> None:
+    checks.setup(story.started, s.name, "'The containers are open.'")
+    story.world.set_open_containers(s.open_containers)
+
+
+@handles(ast.Aside)
+def aside(story: StoryContext, s: ast.Aside) -> None:
+    """A sentence that changes no belief: recognised, and kept out of the engine."""
+
+
+# ---------------------------------------------------------------------- using containers
+
+
+def use(story: StoryContext, agent_name: ast.Name, containers: Sequence[ast.Name | None]) -> None:
+    """With named rooms, the first use of a container places it in the agent's room
+    (`checks.reachable` has made sure the others are there)."""
+    if not story.world.rooms.named:
+        return
+    here = story.world.rooms.agent_room[story.agent(agent_name)]
+    for name in containers:
+        if name is not None:
+            story.place(story.container(name), here)
+
+
+def _source(story: StoryContext, obj: ast.Name) -> ast.Name | None:
+    """The container an object really is in, as a name (to check it is within reach)."""
+    thing = story.world.things.get(obj.text)
+    where = story.world.location.get(thing) if thing is not None else None
+    return ast.Name(where, obj.span) if where else None
