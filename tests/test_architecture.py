@@ -10,7 +10,6 @@ from pathlib import Path
 import pytest
 
 PACKAGE = Path(__file__).resolve().parent.parent / "tomcli"
-STORY_LAYER = "tomcli.story"  # its own modules may still share private names while it is reshaped
 BELOW_THE_COMMANDS = (
     "tomcli.errors",
     "tomcli.sources",
@@ -181,8 +180,8 @@ class Mine:
     ]
 
 
-def test_outside_the_story_layer_no_module_touches_a_private_name_of_another():
-    uses = [use for m in MODULES.values() if not m.within(STORY_LAYER) for use in private_uses(m)]
+def test_no_module_touches_a_private_name_of_another():
+    uses = [use for m in MODULES.values() for use in private_uses(m)]
     assert uses == []
 
 

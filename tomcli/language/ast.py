@@ -151,6 +151,15 @@ class Together:
 
 
 @dataclass(frozen=True, slots=True)
+class Gaze:
+    """`Sally looks away.` / `Sally looks back.`: she stops / starts seeing the others in her room."""
+
+    agent: Name
+    away: bool
+    span: Span = field(default=(0, 0), compare=False)
+
+
+@dataclass(frozen=True, slots=True)
 class Look:
     """`Aria looked in the green_box.`: Aria sees what is in it; whoever sees Aria sees that."""
 
@@ -187,7 +196,7 @@ class Stay:
 
 Benchmark = Together | Look | Setting | Aside | Stay
 
-Statement = Enter | Leave | Put | Remove | Move | Fact | Presence | Conversation | Benchmark
+Statement = Enter | Leave | Put | Remove | Move | Fact | Presence | Gaze | Conversation | Benchmark
 
 
 # ---------------------------------------------------------------- questions

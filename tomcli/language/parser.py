@@ -138,6 +138,10 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
         agent, container = _names(children)
         return ast.Look(agent, container, _span(children))
 
+    def gaze(self, children: Children) -> ast.Gaze:
+        (agent,) = _names(children)
+        return ast.Gaze(agent, any(t.type == "LOOK_AWAY" for t in children), _span(children))
+
     def setting(self, children: Children) -> ast.Setting:
         word = next(t for t in children if t.type == "CONTAINERS")
         name = ast.Name(str(word), _columns(word))

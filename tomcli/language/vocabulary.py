@@ -89,6 +89,8 @@ TERMINALS: dict[str, Terminal] = {
     "TRUST_POLICY": Terminal("'everyone', 'nobody' or 'those who left after them'"),
     # benchmark stories (issue 7)
     "LOOK_IN": Terminal("'looked in'", verb=True, suggested=("looked in",)),
+    "LOOK_AWAY": Terminal("'looks away'", verb=True),
+    "LOOK_BACK": Terminal("'looks back'", verb=True),
     "CONTAINERS": Terminal("'containers'"),
     "OPEN": Terminal("'open'"),
     "CLOSED": Terminal("'closed'"),

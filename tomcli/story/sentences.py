@@ -23,7 +23,7 @@ from functools import lru_cache
 
 from tomcli.language import ast
 from tomcli.logic.actions import Action, Assignment, PresenceChange
-from tomcli.logic.formulas import in_atom
+from tomcli.logic.formulas import Sees, in_atom
 from tomcli.story import checks
 from tomcli.story.handlers import StoryContext, handles
 from tomcli.story.rooms import UNNAMED, entering, leaving, narrated, seeing
@@ -214,6 +214,24 @@ def look(story: StoryContext, agent: str, containers: list[str]) -> None:
     """The look action of `tomcli.story.rooms`: the true `In` facts of these containers."""
     world = story.world
     assignments = seeing(containers, world.location, sorted(world.objects), sorted(world.containers))
+    if assignments:
+        story.act(Action(agent, assignments))
+
+
+@handles(ast.Gaze)
+def gaze(story: StoryContext, s: ast.Gaze) -> None:
+    """`i looks away` is `i: {−i◁k | k ∈ Φ_r − {i}}`, `i looks back` the same with `+`.
+
+    By Definition 3 it is observed by whoever sees i (the room's agents: they still see her)
+    and by i, since obs(X) = {i}; after it, i observes none of their actions.  A later coming
+    or going makes everyone present see each other again (Section 5.1's public presence).
+    """
+    world = story.world
+    checks.present(world, s.agent, "look away" if s.away else "look back")
+    agent = story.agent(s.agent)
+    room = world.room_of(agent)
+    others = world.present if room == UNNAMED else world.rooms.occupants(room or UNNAMED)
+    assignments = frozenset(Assignment(Sees(agent, k), not s.away) for k in others if k != agent)
     if assignments:
         story.act(Action(agent, assignments))
 
