@@ -54,6 +54,55 @@ def busy_session(minutes: float, seed: int = 11) -> recording.Scene:
     return scene
 
 
+def kind_corrections(things: int = 1000) -> list[str]:
+    """Issue 16: undeclared entities appear (taken for persons), then each is put into a box."""
+    events = [{"event": "appear", "entity": "sally"}]
+    events += [{"event": "appear", "entity": f"thing {k}"} for k in range(things)]
+    events += [
+        {"event": "put", "agent": "sally", "object": f"thing {k}", "container": "box 1"}
+        for k in range(things)
+    ]
+    events.append({"event": "ask", "text": "Where does Sally believe thing 7 is?"})
+    events.append({"event": "disappear", "entity": "sally"})
+    return [json.dumps({"t": round(0.01 * k, 2), **event}) for k, event in enumerate(events)]
+
+
+def hour_of_people(people: int = 100, seed: int = 16) -> list[str]:
+    """One event a second for an hour: a hundred people come and go and move five cubes among
+    three boxes, with a question every ten events."""
+    rng = random.Random(seed)
+    names = [f"p{k}" for k in range(people)]
+    cubes, boxes = [f"cube {k}" for k in range(5)], ["box 1", "box 2", "box 3"]
+    records: list[dict] = [{"event": "entities", "agents": names, "objects": cubes, "containers": boxes}]
+    inside: list[str] = []
+    held: dict[str, str] = {}
+    for second in range(3600):
+        choice = rng.random()
+        outside = [p for p in names if p not in inside]
+        if second % 10 == 9:
+            a, b = rng.choice(names).upper(), rng.choice(names).upper()
+            record = {"event": "ask", "text": rng.choice(QUESTIONS).format(a=a, b=b, c=rng.choice(cubes))}
+        elif outside and (not inside or choice < 0.3):
+            inside.append(rng.choice(outside))
+            record = {"event": "appear", "entity": inside[-1]}
+        elif choice < 0.55 and len(inside) > 1:
+            person = rng.choice([p for p in inside if p not in held.values()] or inside)
+            inside.remove(person)
+            record = {"event": "disappear", "entity": person}
+        elif held and choice < 0.8:
+            cube = rng.choice(sorted(held))
+            record = {"event": "put", "agent": held.pop(cube), "object": cube, "container": rng.choice(boxes)}
+        else:
+            free = [c for c in cubes if c not in held]
+            if not free:
+                continue
+            cube = rng.choice(free)
+            held[cube] = rng.choice(inside)
+            record = {"event": "pickup", "agent": held[cube], "object": cube}
+        records.append(record)
+    return [json.dumps({"t": float(k), **record}) for k, record in enumerate(records)]
+
+
 def measure(name: str, lines: list[str]) -> None:
     tracker = Tracker(name, lambda reply: None, lambda notice: None, frames=True)
     per_line: list[float] = []
@@ -65,15 +114,17 @@ def measure(name: str, lines: list[str]) -> None:
     tracker.finish()
     total = time.perf_counter() - start
     frames = tracker.triggers.frames
-    rate = frames / total
     worst = max(per_line) * 1000
     p99 = statistics.quantiles(per_line, n=100)[98] * 1000
     asked = sum('"ask"' in line for line in lines)
+    if frames:
+        rate = f"{frames / total:>8.0f} frames/s = {frames / total / 50:>5.0f}x real time at 50 Hz"
+    else:  # a stream of events: each line is one
+        rate = f"{total:>8.2f} s in all"
     print(
         f"{name:<28} {frames:>6} frames  {tracker.bridge.events:>5} events  {asked:>4} "
-        f"questions  {rate:>8.0f} frames/s = {rate / 50:>5.0f}x real time at 50 Hz  "
-        f"mean {total / len(lines) * 1000:.3f} ms, p99 {p99:.3f} ms, worst {worst:.2f} ms "
-        f"(budget {BUDGET_MS:.0f} ms)"
+        f"questions  {rate}  mean {total / len(lines) * 1000:.3f} ms, p99 {p99:.3f} ms, "
+        f"worst {worst:.2f} ms (budget {BUDGET_MS:.0f} ms)"
     )
 
 
@@ -86,6 +137,9 @@ def main() -> None:
         measure(f"{path.name} x10", lines + [_shifted(line, k) for k in range(1, 10) for line in lines])
     for minutes in (2, 10):
         measure(f"busy session, {minutes} min", busy_session(minutes).lines)
+    print("event streams (issue 16): the cost per event stays bounded")
+    measure("1,000 kinds corrected", kind_corrections())
+    measure("an hour of 100 people", hour_of_people())
 
 
 def _shifted(line: str, copy: int) -> str:

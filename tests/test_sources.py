@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import io
+import json
 import sys
 import types
 
@@ -11,12 +12,18 @@ import pytest
 from tomcli.errors import TomError
 from tomcli.sources import (
     EVENTS,
+    OVERLONG,
     SHELL_INPUT,
+    InputLimits,
+    bounded_lines,
     decode_line,
     decode_lines,
+    json_prefix,
+    json_value,
     open_binary,
     read_lines,
     source_name,
+    split_lines,
     story_lines,
 )
 
@@ -99,3 +106,68 @@ def test_a_stream_file_that_cannot_be_opened(tmp_path):
     assert missing.hint == "check the path; '-' reads the stream from standard input"
     directory = refusal(open_binary, str(tmp_path), EVENTS)
     assert (directory.message, directory.hint) == (f"'{tmp_path}' is a directory", "give one .jsonl file")
+
+
+def test_lines_end_at_a_line_feed_only():
+    text = "A enters.\u2028B\fC\x1cD\u0085.\r\nWhere is A?\n\nB enters."
+    assert decode_lines(text.encode(), "s.tom") == [
+        "A enters.\u2028B\fC\x1cD\u0085.",
+        "Where is A?",
+        "",
+        "B enters.",
+    ]
+    assert split_lines("") == [] and split_lines("\n") == [""] and split_lines("a\r\rb\n") == ["a\r\rb"]
+
+
+def test_a_line_past_the_limit_is_refused_where_it_passes_it(tmp_path, monkeypatch):
+    story = tmp_path / "long.tom"
+    story.write_bytes(b"A enters.\n" + b"x" * 70_000 + b"\n")
+    error = refusal(read_lines, str(story))
+    assert (error.line, error.column, error.message) == (2, 65_537, "the line is longer than 65536 bytes")
+    assert error.text is None and error.hint == "to read longer lines, set TOM_MAX_LINE_BYTES to more bytes"
+    monkeypatch.setenv("TOM_MAX_LINE_BYTES", "100000")
+    assert len(read_lines(str(story))) == 2
+
+
+def test_an_input_past_the_limit_is_refused_without_reading_it_all(monkeypatch):
+    class Endless(io.RawIOBase):
+        """`/dev/zero`: as many bytes as asked for, for ever."""
+
+        asked = 0
+
+        def readinto(self, buffer) -> int:
+            self.asked += len(buffer)
+            buffer[:] = b"\n" * len(buffer)
+            return len(buffer)
+
+    endless = Endless()
+    monkeypatch.setattr(sys, "stdin", types.SimpleNamespace(buffer=endless))
+    monkeypatch.setenv("TOM_MAX_INPUT_BYTES", "1000")
+    error = refusal(story_lines, "-")
+    assert error.message == "the input is larger than 1000 bytes" and "TOM_MAX_INPUT_BYTES" in (
+        error.hint or ""
+    )
+    assert endless.asked <= 1001
+
+
+@pytest.mark.parametrize("value", ["many", "0", "-5"])
+def test_a_limit_that_is_not_a_number_of_bytes_says_so_and_the_default_holds(monkeypatch, capsys, value):
+    monkeypatch.setenv("TOM_MAX_LINE_BYTES", value)
+    assert InputLimits.from_environment() == InputLimits() == InputLimits.from_environment()
+    assert capsys.readouterr().err == (
+        f"warning: TOM_MAX_LINE_BYTES={value!r} is not a number of bytes; reading with the default, 65536\n"
+    )
+
+
+def test_a_stream_is_read_line_by_line_and_an_overlong_line_is_skipped(monkeypatch):
+    monkeypatch.setenv("TOM_MAX_LINE_BYTES", "8")
+    stream = io.BytesIO(b"short\r\n" + b"y" * 100_000 + b"\n12345678\r\nlast")
+    assert list(bounded_lines(stream)) == [b"short\r\n", OVERLONG, b"12345678\r\n", b"last"]
+
+
+def test_json_nested_too_deeply_is_bad_json_not_a_recursion_error():
+    deep = "[" * 100_000 + "]" * 100_000
+    for decode in (json_value, json_prefix):
+        with pytest.raises(json.JSONDecodeError, match="nested too deeply"):
+            decode(deep)
+    assert json_value(' {"a": [1]} ') == {"a": [1]} and json_prefix('{"a": 1} {') == ({"a": 1}, 8)

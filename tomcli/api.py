@@ -26,6 +26,7 @@ from tomcli.logic.bisimulation import contract
 from tomcli.logic.engines import DEFAULT_ENGINES, preferring
 from tomcli.logic.formulas import Formula
 from tomcli.logic.models import EpistemicState
+from tomcli.story.announcements import SILENT
 from tomcli.story.questions import Answer
 from tomcli.story.session import Session
 
@@ -61,7 +62,9 @@ class Tom:
         try:
             for line in text.split("\n"):
                 self._line += 1
-                answers.extend(reply.answer for reply in self._session.feed(line, self._line))
+                answers.extend(
+                    reply.answer for reply in self._session.feed(line, self._line) if reply.kind != SILENT
+                )
         except TomError:
             self._session.rollback(mark)
             raise
@@ -79,7 +82,7 @@ class Tom:
                 hint="tell story sentences with tell(...)",
             )
         self._line += 1
-        replies = self._session.feed(question, self._line)
+        replies = [reply for reply in self._session.feed(question, self._line) if reply.kind != SILENT]
         if not replies:  # an announcement the robot keeps to itself: nobody holds a false belief
             raise TomError(
                 "nothing to announce: nobody has a false belief about it",

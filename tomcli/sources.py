@@ -1,14 +1,20 @@
 """Reading input text: a story file, standard input, or a stream's lines, as checked UTF-8.
 
-Every front end reads through here, so a missing file, a directory, a NUL byte or bytes
-that are not UTF-8 are refused the same way: a `TomError` at FILE:LINE:COL with a hint
-that suits what was being read (a story, an event stream, lines piped into the shell).
+Every front end reads through here, so a missing file, a directory, a NUL byte, bytes
+that are not UTF-8, a line or an input too long to be meant are refused the same way: a
+`TomError` at FILE:LINE:COL with a hint that suits what was being read (a story, an event
+stream, lines piped into the shell).  Lines end at `\n` (or `\r\n`) only: a form feed or
+U+2028 inside a line is part of it, as JSON Lines and the parser's columns expect.
 """
 
 from __future__ import annotations
 
+import json
+import os
 import sys
+from collections.abc import Iterator
 from dataclasses import dataclass
+from functools import cache
 from pathlib import Path
 from typing import BinaryIO
 
@@ -47,6 +53,45 @@ EVENTS = SourceKind(
 SHELL_INPUT = SourceKind(encoding_hint="send the story as UTF-8 text", binary_hint=None, strip_bom=False)
 
 
+LINE_ENV = "TOM_MAX_LINE_BYTES"
+INPUT_ENV = "TOM_MAX_INPUT_BYTES"
+
+
+@dataclass(frozen=True)
+class InputLimits:
+    """How much is read before input is refused: a line is meant for a person or a tracker to
+    write, not to be a megabyte (the parser's cost grows with it); a whole story is read into
+    memory, so its size is bounded too.  A stream read line by line has no size bound."""
+
+    line_bytes: int = 1 << 16
+    input_bytes: int = 1 << 26
+
+    @classmethod
+    def from_environment(cls) -> InputLimits:
+        """The defaults, raised (or lowered) by `TOM_MAX_LINE_BYTES` and `TOM_MAX_INPUT_BYTES`."""
+        default = cls()
+        return cls(
+            _bytes_setting(LINE_ENV, default.line_bytes), _bytes_setting(INPUT_ENV, default.input_bytes)
+        )
+
+
+def _bytes_setting(name: str, default: int) -> int:
+    """A limit from the environment; one that is not a number of bytes is said (once) and the
+    default used, so that a typo in a setting never stops a reader half-way through a stream."""
+    text = os.environ.get(name, "").strip()
+    if not text:
+        return default
+    if not text.isdigit() or int(text) == 0:
+        _warn_once(f"{name}={text!r} is not a number of bytes; reading with the default, {default}")
+        return default
+    return int(text)
+
+
+@cache
+def _warn_once(message: str) -> None:
+    print(f"warning: {message}", file=sys.stderr, flush=True)
+
+
 def source_name(path: str) -> str:
     """How errors and answers name a path: standard input is `<stdin>`."""
     return STDIN_NAME if path == STDIN else path
@@ -55,17 +100,32 @@ def source_name(path: str) -> str:
 def story_lines(path: str) -> list[str]:
     """A story's lines: `-` is standard input, anything else a file."""
     if path == STDIN:
-        return decode_lines(sys.stdin.buffer.read(), STDIN_NAME)
+        return decode_lines(_read_whole(sys.stdin.buffer, STDIN_NAME), STDIN_NAME)
     return read_lines(path)
 
 
 def read_lines(path: str) -> list[str]:
-    """A story file's lines, refusing a missing file, a directory, NUL bytes and non-UTF-8 with a position."""
+    """A story file's lines, refusing a missing file, a directory, NUL bytes, non-UTF-8 and
+    lines or files past the `InputLimits`, with a position."""
     try:
-        data = Path(path).read_bytes()
+        with Path(path).open("rb") as opened:
+            data = _read_whole(opened, path)
     except OSError as error:
         raise _unreadable(path, error, STORY) from None
     return decode_lines(data, path)
+
+
+def _read_whole(stream: BinaryIO, source: str) -> bytes:
+    """All of a story, or a `TomError` as soon as it passes the size limit (`/dev/zero` never ends)."""
+    limit = InputLimits.from_environment().input_bytes
+    data = stream.read(limit + 1)
+    if len(data) > limit:
+        raise TomError(
+            f"the input is larger than {limit} bytes",
+            source=source,
+            hint=f"is this a story? to read bigger ones, set {INPUT_ENV} to more bytes",
+        )
+    return data
 
 
 def open_binary(path: str, kind: SourceKind) -> BinaryIO:
@@ -78,12 +138,82 @@ def open_binary(path: str, kind: SourceKind) -> BinaryIO:
 
 def decode_lines(data: bytes, source: str) -> list[str]:
     """A whole story's bytes as lines of text (a leading byte-order mark dropped)."""
-    return _decode(data, source, STORY, "file").splitlines()
+    limit = InputLimits.from_environment().line_bytes
+    for number, raw in enumerate(data.split(b"\n"), start=1):
+        if too_long(raw, limit):
+            raise line_too_long(source, number, limit)
+    return split_lines(_decode(data, source, STORY, "file"))
+
+
+def split_lines(text: str) -> list[str]:
+    """Lines ended by `\n` or `\r\n` only (unlike `str.splitlines`, which also ends them at a form
+    feed, U+2028 and others: characters that belong to the line)."""
+    lines = text.split("\n")
+    if lines[-1] == "":
+        lines.pop()
+    return [line.removesuffix("\r") for line in lines]
 
 
 def decode_line(raw: bytes, source: str, line: int, kind: SourceKind) -> str:
     """One line of a stream as text, without its line break; the error is placed on that line."""
-    return _decode(raw, source, kind, "line", line).rstrip("\r\n")
+    return _decode(raw, source, kind, "line", line).removesuffix("\n").removesuffix("\r")
+
+
+class Overlong:
+    """Where a line past the `InputLimits` was: its bytes are skipped, not held."""
+
+
+OVERLONG = Overlong()
+
+
+def bounded_lines(stream: BinaryIO) -> Iterator[bytes | Overlong]:
+    """Each line of a binary stream, with its line break, as it arrives; `OVERLONG` for a line
+    longer than the `InputLimits`."""
+    limit = InputLimits.from_environment().line_bytes
+    while line := stream.readline(limit + 2):  # the limit, and "\r\n"
+        if not too_long(line, limit):
+            yield line
+            continue
+        while line and not line.endswith(b"\n"):
+            line = stream.readline(1 << 16)
+        yield OVERLONG
+
+
+def too_long(line: bytes, limit: int) -> bool:
+    """Is a line (with or without its line break) longer than `limit` bytes?"""
+    return len(line.removesuffix(b"\n").removesuffix(b"\r")) > limit
+
+
+def line_too_long(source: str, line: int, limit: int) -> TomError:
+    """The refusal of a line past `InputLimits.line_bytes`, placed where it passes the limit."""
+    return TomError(
+        f"the line is longer than {limit} bytes",
+        column=limit + 1,
+        source=source,
+        line=line,
+        hint=f"to read longer lines, set {LINE_ENV} to more bytes",
+    )
+
+
+def json_value(text: str) -> object:
+    """`json.loads`, but JSON nested too deeply to decode is a `json.JSONDecodeError` like any
+    other bad line (not a RecursionError that ends the stream)."""
+    try:
+        return json.loads(text)
+    except RecursionError:
+        raise json.JSONDecodeError("nested too deeply", text, 0) from None
+
+
+def json_prefix(text: str) -> tuple[object, int]:
+    """The JSON value at the start of `text` and where it ends (`JSONDecoder.raw_decode`), too
+    deep nesting being a `json.JSONDecodeError`."""
+    try:
+        return _DECODER.raw_decode(text)
+    except RecursionError:
+        raise json.JSONDecodeError("nested too deeply", text, 0) from None
+
+
+_DECODER = json.JSONDecoder()
 
 
 def _decode(data: bytes, source: str, kind: SourceKind, unit: str, line: int = 1) -> str:

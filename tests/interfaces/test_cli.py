@@ -3,17 +3,25 @@
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 
 import pytest
 
+import tomcli
 from tests.support.storytelling import SCENARIOS
 
 
-def tom(*args: str, stdin: bytes | None = None) -> subprocess.CompletedProcess:
+def tom(
+    *args: str, stdin: bytes | None = None, env: dict[str, str] | None = None
+) -> subprocess.CompletedProcess:
     return subprocess.run(
-        [sys.executable, "-m", "tomcli", *args], input=stdin, capture_output=True, timeout=60
+        [sys.executable, "-m", "tomcli", *args],
+        input=stdin,
+        capture_output=True,
+        timeout=60,
+        env={**os.environ, **(env or {})},
     )
 
 
@@ -113,10 +121,70 @@ def test_an_error_keeps_the_answers_before_it(tmp_path):
     assert f"{story}:4:1: error: B is not in the room" in result.stderr.decode()
 
 
-def test_check_of_a_directory_without_stories_fails(tmp_path):
-    result = tom("check", str(tmp_path))
-    assert result.returncode == 1 and "no .tom files" in result.stderr.decode()
-    assert result.stdout.decode().splitlines()[-1] == "0 passed, 1 failed"
+def test_check_of_a_directory_without_stories_is_a_usage_error(tmp_path):
+    """Nothing to check is not "1 failed": it says so, checks nothing, and exits 2."""
+    (tmp_path / "notes.txt").write_text("A enters.\n")
+    result = tom("check", str(tmp_path), str(SCENARIOS / "sally_anne.tom"))
+    assert result.returncode == 2 and result.stdout == b""
+    assert result.stderr.decode() == f"error: '{tmp_path}' has no .tom files under it; nothing to check\n"
+
+
+def test_check_warns_of_a_story_without_expectations(tmp_path):
+    story = tmp_path / "plain.tom"
+    story.write_text("A enters.\nDoes A see A?\n")
+    result = tom("check", str(story), str(SCENARIOS / "sally_anne.tom"))
+    assert result.returncode == 0
+    assert result.stderr.decode() == f"warning: {story} has no expectations ('Question? => answer')\n"
+
+
+def test_run_says_how_many_lines_of_the_story_were_not_read(tmp_path):
+    story = tmp_path / "half.tom"
+    story.write_text("A enters.\nB leaves.\nA leaves.\n\nDoes A see A?\n")
+    err = tom("run", str(story)).stderr.decode()
+    assert err.startswith(f"{story}:2:1: error: B is not in the room")
+    assert err.endswith("\n  2 more lines of this story not read\n")  # the blank line aside
+    story.write_text("A enters.\nB leaves.\n")
+    assert "not read" not in tom("run", str(story)).stderr.decode()
+
+
+def test_one_file_may_hold_several_stories_each_told_on_its_own(tmp_path):
+    """`---` ends a story: the next starts from nothing, and a refused line ends only its own story."""
+    story = tmp_path / "two.tom"
+    story.write_text(
+        "A enters.\nB leaves.\nDoes A see A? => yes\n---\n"
+        "B enters.\nDoes B see B? => yes\nDoes B see A? => no\n"
+    )
+    result = tom("check", str(story))
+    err = result.stderr.decode()
+    assert result.returncode == 1 and result.stdout.decode().splitlines()[-1] == "1 passed, 2 failed"
+    assert err.startswith(f"{story}:2:1: error: B is not in the room")
+    assert "1 more line of this story not read" in err
+    assert f"{story}:7:12: error: no agent called 'A' in the story" in err  # A was in the other story
+
+
+def test_json_with_the_console_asked_for_says_the_console_is_replaced():
+    story = str(SCENARIOS / "sally_anne.tom")
+    warned = tom("run", "--json", "--say", "console", story)
+    assert warned.returncode == 0 and all(line.startswith(b"{") for line in warned.stdout.splitlines())
+    assert warned.stderr.decode() == "warning: --json prints JSON records in place of the console's answers\n"
+    assert tom("run", "--json", story).stderr == b""
+
+
+def test_version():
+    result = tom("--version")
+    assert result.returncode == 0 and result.stdout.decode() == f"tom {tomcli.__version__}\n"
+
+
+def test_shell_completion_is_offered_for_bash_zsh_and_fish():
+    assert "--install-completion" in tom("--help").stdout.decode()
+    named = {"_TYPER_COMPLETE_TEST_DISABLE_SHELL_DETECTION": "1"}  # take the shell's name, not the parent's
+    for shell, marker in (
+        ("bash", "complete -o default -F _tom_completion tom"),
+        ("zsh", "#compdef tom"),
+        ("fish", "complete --command tom"),
+    ):
+        result = tom("--show-completion", shell, env=named)
+        assert result.returncode == 0 and marker in result.stdout.decode(), shell
 
 
 def test_help_lists_every_command():

@@ -2,24 +2,30 @@
 
 from __future__ import annotations
 
+import io
+import random
+import re
 import struct
 import xml.etree.ElementTree as ET
+from itertools import combinations, pairwise
 from pathlib import Path
 
 import pytest
 from rich.console import Console
 
+from tests.support.programs import requires
 from tests.support.storytelling import SCENARIOS
 from tomcli.interfaces.draw import (
     Replay,
     Snapshot,
     evolution_graph,
+    maximal_cliques,
     merged_edges,
     observability_lines,
     state_graph,
     state_table,
-    write_picture,
 )
+from tomcli.interfaces.draw_files import write_picture
 from tomcli.logic.formulas import Sees, believes_chain, in_atom
 from tomcli.sources import read_lines
 
@@ -85,6 +91,7 @@ def svg_drawing(path: Path) -> tuple[dict[str, str], dict[str, str]]:
     return nodes, edges
 
 
+@requires("dot", "graphviz")
 def test_the_pictures_of_figures_3_and_4(tmp_path):
     nodes, edges = svg_drawing(write_picture(state_graph(end_state("sally_anne.tom")), tmp_path / "f3.svg"))
     assert nodes == {"w0": "double w0 / In(red cube, box 2)", "w1": "w1 / In(red cube, box 1)"}
@@ -117,6 +124,7 @@ def test_dot_marks_the_actual_world_and_merges_agents_on_one_edge():
     assert "2 worlds (2 before contraction)" in source
 
 
+@requires("dot", "graphviz")
 def test_svg_parses_and_names_every_world_and_agent(tmp_path):
     snapshot = end_state("second_order.tom")
     path = write_picture(state_graph(snapshot), tmp_path / "figure4.svg")
@@ -127,6 +135,7 @@ def test_svg_parses_and_names_every_world_and_agent(tmp_path):
     assert "In(red cube, box 1)" in texts
 
 
+@requires("dot", "graphviz")
 def test_png_has_the_signature_and_a_sane_size(tmp_path):
     path = write_picture(state_graph(end_state("sally_anne.tom")), tmp_path / "figure3.png")
     data = path.read_bytes()
@@ -135,6 +144,7 @@ def test_png_has_the_signature_and_a_sane_size(tmp_path):
     assert 100 <= width <= 4000 and 50 <= height <= 4000
 
 
+@requires("dot", "graphviz")
 def test_steps_draw_s0_to_s4_with_each_action_between(tmp_path):
     replay = Replay.of_lines("<test>", enumerate(read_lines(str(SCENARIOS / "sally_anne.tom")), start=1))
     snapshots = replay.steps()
@@ -150,11 +160,87 @@ def test_steps_draw_s0_to_s4_with_each_action_between(tmp_path):
     assert "s3: 2 worlds (2 before contraction)" in texts
 
 
+def boxes(path: Path, kind: str) -> dict[str, tuple[float, float, float, float]]:
+    """Each SVG group of a class (`cluster`, `node`): its title -> (left, top, right, bottom)."""
+    found = {}
+    for group in ET.parse(path).getroot().iter(f"{SVG}g"):
+        shape = group.find(f"{SVG}path")
+        if group.get("class") == kind and shape is not None:
+            points = [
+                tuple(map(float, pair.split(",")))
+                for pair in re.findall(r"-?[\d.]+,-?[\d.]+", shape.get("d"))
+            ]
+            xs, ys = [x for x, _ in points], [y for _, y in points]
+            found[group.findtext(f"{SVG}title")] = (min(xs), min(ys), max(xs), max(ys))
+    return found
+
+
+def test_steps_lie_on_one_line_with_each_action_in_a_box_between_two_states(tmp_path):
+    """Issue 12: the second-order task drifted down like a staircase, labels over captions."""
+    story = SCENARIOS / "second_order.tom"
+    snapshots = Replay.of_lines("<test>", enumerate(read_lines(str(story)), start=1)).steps()
+    path = write_picture(evolution_graph(snapshots), tmp_path / "steps.svg")
+    states = boxes(path, "cluster")
+    actions = {title: box for title, box in boxes(path, "node").items() if title.endswith("_action")}
+    assert len(states) == len(snapshots) and len(actions) == len(snapshots) - 1
+    assert max(top for _, top, _, _ in states.values()) < min(bottom for _, _, _, bottom in states.values())
+    tallest = max(bottom - top for _, top, _, bottom in states.values())
+    height = float(ET.parse(path).getroot().get("height", "0pt").removesuffix("pt"))
+    assert height < 1.5 * tallest + 60  # one row and the caption, not a staircase
+    for before, after in pairwise(snapshots):
+        left, right, action = (
+            states[f"cluster_{before.name}"],
+            states[f"cluster_{after.name}"],
+            actions[f"{after.name}_action"],
+        )
+        assert left[2] < action[0] and action[2] < right[0]  # between the two states, over neither
+
+
 def test_groups_who_all_see_each_other_and_lists_one_way_sight():
     everyone = {Sees(i, j) for i in "ABC" for j in "ABC" if i != j}
     assert observability_lines(everyone) == ["A ⇄ B ⇄ C"]
     assert observability_lines({Sees("A", "B"), Sees("B", "A"), Sees("C", "A")}) == ["A ⇄ B", "C ◁ A"]
     assert observability_lines(set()) == []
+
+
+def brute_force_cliques(neighbours: dict[str, set[str]]) -> list[list[str]]:
+    agents = sorted(neighbours)
+    cliques = [
+        set(group)
+        for size in range(2, len(agents) + 1)
+        for group in combinations(agents, size)
+        if all(b in neighbours[a] for a, b in combinations(group, 2))
+    ]
+    return sorted(sorted(c) for c in cliques if not any(c < other for other in cliques))
+
+
+@pytest.mark.parametrize("seed", range(40))
+def test_the_groups_are_the_maximal_cliques_however_sight_is_tangled(seed):
+    chance = random.Random(seed)
+    agents = [f"A{i}" for i in range(chance.randint(1, 9))]
+    neighbours: dict[str, set[str]] = {}
+    for a, b in combinations(agents, 2):
+        if chance.random() < 0.6:
+            neighbours.setdefault(a, set()).add(b)
+            neighbours.setdefault(b, set()).add(a)
+    assert maximal_cliques(neighbours) == brute_force_cliques(neighbours)
+
+
+def test_rooms_of_agents_who_all_see_each_other_are_one_group_each():
+    rooms = [[f"A{i}" for i in range(40)], [f"B{i}" for i in range(30)]]
+    neighbours = {a: set(room) - {a} for room in rooms for a in room}
+    assert maximal_cliques(neighbours) == [sorted(room) for room in rooms]
+
+
+def test_sixty_agents_in_one_world_draw_and_show():
+    """Who sees whom is not searched for: 60 agents who all see each other are one group."""
+    names = ", ".join(f"A{i}" for i in range(59)) + " and A59"
+    story = [f"{names} are in the room.", "A0 puts the red cube in box 1.", "A59 leaves the room."]
+    snapshot = Replay.of_lines("<test>", enumerate(story, start=1)).final()
+    assert len(snapshot.state.model.worlds) == 1
+    lines = state_graph(snapshot).source
+    assert " ⇄ ".join(sorted(f"A{i}" for i in range(59))) in lines
+    Console(file=io.StringIO(), width=200).print(state_table(snapshot))
 
 
 def test_the_table_lists_each_world_its_atoms_and_who_points_where():
@@ -171,6 +257,7 @@ def test_the_table_lists_each_world_its_atoms_and_who_points_where():
 @pytest.mark.parametrize(
     ("story", "picture"), [("sally_anne.tom", "sally_anne.svg"), ("second_order.tom", "second_order.svg")]
 )
+@requires("dot", "graphviz")
 def test_the_readme_pictures_are_what_tom_draw_draws_now(story, picture, tmp_path):
     fresh = write_picture(state_graph(end_state(story)), tmp_path / picture)
     assert sorted(svg_texts(SCENARIOS.parent / "docs" / picture)) == sorted(svg_texts(fresh))

@@ -2,11 +2,15 @@
 
 from __future__ import annotations
 
+import json
+import re
+import struct
 import xml.etree.ElementTree as ET
 
 import pytest
 from typer.testing import CliRunner
 
+from tests.support.programs import requires
 from tests.support.storytelling import SCENARIOS
 
 SVG_TEXT = "{http://www.w3.org/2000/svg}text"
@@ -31,6 +35,7 @@ def test_observability_is_shown_compactly_or_hidden(draw, tmp_path):
 
 @pytest.mark.parametrize("story", sorted(SCENARIOS.glob("*.tom")), ids=lambda p: p.name)
 @pytest.mark.parametrize("steps", [False, True], ids=["end", "steps"])
+@requires("dot", "graphviz")
 def test_every_scenario_draws(draw, story, steps, tmp_path):
     out = tmp_path / "picture.svg"
     result = draw(str(story), "-o", str(out), *(["--steps"] if steps else []))
@@ -53,7 +58,7 @@ def test_without_dot_it_says_how_to_install_and_writes_dot(draw, tmp_path, monke
     ("args", "code", "says"),
     [
         (["--at", "99"], 2, "the story has 40 lines"),
-        (["-o", "out.pdf"], 2, "name it out.svg, out.png or out.dot"),
+        (["-o", "out.bmp"], 2, "'.bmp': use .svg, .png, .pdf, .dot or .json"),
     ],
 )
 def test_bad_options_are_usage_errors(draw, args, code, says):
@@ -72,6 +77,7 @@ def test_a_bad_story_is_reported_with_its_line(draw, tmp_path):
     assert not (tmp_path / "bad.svg").exists()
 
 
+@requires("dot", "graphviz")
 def test_default_output_is_the_story_name_here_and_stdin_works(draw, tom_app, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     assert draw(str(SCENARIOS / "second_order.tom")).exit_code == 0
@@ -87,3 +93,67 @@ def test_an_unwritable_output_is_a_clear_error(draw, tmp_path):
     result = draw(str(SCENARIOS / "sally_anne.tom"), "-o", str(tmp_path / "no" / "such" / "dir.svg"))
     assert result.exit_code == 1
     assert "cannot write" in result.output and "Traceback" not in result.output
+
+
+@requires("dot", "graphviz")
+def test_pdf_and_a_chosen_resolution(draw, tmp_path):
+    story = str(SCENARIOS / "sally_anne.tom")
+    assert draw(story, "-o", str(tmp_path / "s4.pdf")).exit_code == 0
+    assert (tmp_path / "s4.pdf").read_bytes().startswith(b"%PDF-")
+    sizes = []
+    for dpi in ("72", "216"):
+        assert draw(story, "--dpi", dpi, "-o", str(tmp_path / f"s4-{dpi}.png")).exit_code == 0
+        sizes.append(struct.unpack(">II", (tmp_path / f"s4-{dpi}.png").read_bytes()[16:24]))
+    assert 2.5 < sizes[1][0] / sizes[0][0] < 3.5  # three times the resolution, three times the width
+    assert draw(story, "--dpi", "0", "-o", str(tmp_path / "x.png")).exit_code == 2
+
+
+def test_json_holds_worlds_atoms_relations_and_the_actual_world(draw, tmp_path):
+    assert draw(str(SCENARIOS / "sally_anne.tom"), "-o", str(tmp_path / "s4.json")).exit_code == 0
+    model = json.loads((tmp_path / "s4.json").read_text())
+    assert model["schema"] == "tomcli-model/1"
+    (state,) = model["states"]
+    assert state["name"] == "s4" and state["actual"] == "w0" and state["agents"] == ["A", "B"]
+    assert state["worlds"] == [
+        {"id": "w0", "atoms": [{"In": ["red cube", "box 2"]}]},
+        {"id": "w1", "atoms": [{"In": ["red cube", "box 1"]}]},
+    ]
+    assert state["relations"] == {"A": [["w0", "w1"], ["w1", "w1"]], "B": [["w0", "w0"], ["w1", "w1"]]}
+    assert state["worlds_before_contraction"] == 2 and "ranks" not in state
+
+
+def test_json_of_the_steps_names_each_action(draw, tmp_path):
+    assert draw(str(SCENARIOS / "sally_anne.tom"), "--steps", "-o", str(tmp_path / "all.json")).exit_code == 0
+    states = json.loads((tmp_path / "all.json").read_text())["states"]
+    assert [s["name"] for s in states] == ["s0", "s1", "s2", "s3", "s4"]
+    assert "action" not in states[0] and states[1]["action"] == "A: +In(red cube, box 1)"
+    assert {"Sees": ["A", "B"]} in states[0]["worlds"][0]["atoms"]
+
+
+def test_plausibility_pictures_show_each_less_plausible_world_with_its_rank(draw, tmp_path):
+    story = tmp_path / "told.tom"
+    story.write_text(
+        "Sally and Anne are in the room.\nSally puts the marble in the basket.\nSally leaves the room.\n"
+        "Anne moves the marble to the box.\nSally enters the room.\n"
+        "Anne tells Sally that the marble is in the box.\n"
+    )
+    assert draw(str(story), "-o", str(tmp_path / "told.dot")).exit_code == 0
+    dot = (tmp_path / "told.dot").read_text()
+    assert re.search(r'label="Sally 1" color=gray50 style=dashed', dot), dot
+    assert draw(str(story), "-o", str(tmp_path / "told.json")).exit_code == 0
+    (state,) = json.loads((tmp_path / "told.json").read_text())["states"]
+    worlds = {world["id"]: world["atoms"] for world in state["worlds"]}
+    ranked = state["ranks"]["Sally"]
+    assert ranked and all(rank >= 1 for _, _, rank in ranked)
+    # Sally believes the marble is in the box, and ranks the basket below it.
+    assert any({"In": ["marble", "basket"]} in worlds[to] for _, to, _ in ranked)
+
+
+@pytest.mark.parametrize("output", [None, "story.svg", "./story.svg"])
+def test_an_output_that_is_the_input_is_refused(draw, tmp_path, monkeypatch, output):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "story.svg").write_text("A enters.\n")
+    result = draw("story.svg", *(["-o", output] if output else []))
+    assert result.exit_code == 2
+    assert "is also an input" in result.output
+    assert (tmp_path / "story.svg").read_text() == "A enters.\n"

@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
+import json
 import xml.etree.ElementTree as ET
 
 import pytest
 from rich.console import Console
 
+from tests.support.programs import requires
 from tomcli.interfaces.shell.commands import COMMANDS, load_command_modules, run_command
 from tomcli.interfaces.shell.state import ShellState
 
@@ -37,6 +39,7 @@ def test_draw_and_show_are_registered_with_help():
     assert "who points where" in COMMANDS["show"].help
 
 
+@requires("dot", "graphviz")
 def test_draw_writes_the_current_state_and_prints_its_path(shell, tmp_path):
     target = tmp_path / "now.svg"
     run_command(shell, f":draw {target}")
@@ -45,6 +48,7 @@ def test_draw_writes_the_current_state_and_prints_its_path(shell, tmp_path):
     assert {"w0", "w1", "In(red cube, box 2)", "In(red cube, box 1)", "A", "B", "A, B"} <= texts
 
 
+@requires("dot", "graphviz")
 def test_draw_without_a_name_writes_state_svg_here(shell, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     run_command(shell, ":draw")
@@ -68,10 +72,23 @@ def test_show_prints_each_world_its_atoms_and_where_each_agent_points(shell):
 
 
 def test_bad_arguments_are_errors_and_the_shell_goes_on(shell, tmp_path):
-    run_command(shell, f":draw {tmp_path / 'state.pdf'}")
+    run_command(shell, f":draw {tmp_path / 'state.bmp'}")
     run_command(shell, ":show everything")
     text = output(shell)
-    assert "unknown picture format '.pdf'" in text
+    assert "unknown picture format '.bmp'" in text
     assert "':show' takes no argument" in text
     assert shell.failures == 2 and shell.running
-    assert not (tmp_path / "state.pdf").exists()
+    assert not (tmp_path / "state.bmp").exists()
+
+
+def test_draw_writes_json(shell, tmp_path):
+    run_command(shell, f":draw {tmp_path / 'now.json'}")
+    (state,) = json.loads((tmp_path / "now.json").read_text())["states"]
+    assert state["name"] == "s4" and state["actual"] == "w0" and len(state["worlds"]) == 2
+    assert "wrote" in output(shell) and shell.failures == 0
+
+
+@requires("dot", "graphviz")
+def test_draw_writes_pdf(shell, tmp_path):
+    run_command(shell, f":draw {tmp_path / 'now.pdf'}")
+    assert (tmp_path / "now.pdf").read_bytes().startswith(b"%PDF-")

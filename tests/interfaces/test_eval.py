@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import itertools
 import json
+import re
 from pathlib import Path
 
 import pytest
@@ -210,11 +211,14 @@ def test_eval_json_and_disagreements(tomi_file, tmp_path, tom_app):
         "passed": False,
     }
     written = report.read_text()
-    assert written.startswith(
-        f"# {tomi_file}:16  question 3  second_order_0_no_tom\nAva entered the garage.\n"
-    )
-    assert (
-        "Where does Ava think that Ben searches for the lime? => green_bin   # tom: Ava believes" in written
+    assert written == (
+        f"# {tomi_file}:16  question 3  second_order_0_no_tom\n"
+        "The containers are open.\nAgents trust everyone.\n"  # the settings it was scored under
+        "Ava entered the garage.\nBen entered the garage.\nThe lime is in the red_box.\n"
+        "Ben exited the garage.\nAva moved the lime to the green_bin.\nAva exited the garage.\n"
+        "Ben entered the garage.\n"
+        "Where does Ava think that Ben searches for the lime? => green_bin   # tom: Ava believes"
+        " Ben will look for the lime in the red_box.\n"
     )
     assert "Mia" not in written  # only the disagreeing story
 
@@ -247,3 +251,150 @@ def test_tomi_agrees_with_every_sound_label():
         obj = example.question.rsplit("the ", 1)[1].rstrip("?")
         (reality,) = evaluator._session(example).feed(f"Where is the {obj} really?")
         assert reality.answer.value == (example.gold,)
+
+
+# ---------------------------------------------------------------- refusals
+
+REFUSED = """\
+1 Ava entered the garage.
+2 The lime is in the red_box.
+3 Ava hung out in the garage.
+4 Where is the lime really?\tred_box\t1
+5 Where was the lime at the beginning?\tred_box\t1
+1 Ben entered the den.
+2 Ben hung out in the den.
+3 Where is Ben really?\tden\t1
+1 Ava entered the garage.
+2 The lime is in the red_box.
+3 Where is the lime hiding?\tred_box\t1
+"""
+
+
+@pytest.fixture
+def refused_file(tmp_path: Path) -> Path:
+    path = tmp_path / "refused.txt"
+    path.write_text(REFUSED)
+    return path
+
+
+def test_refusals_are_counted_apart_shown_and_summed_up_by_shape(tomi_file, refused_file, tom_app):
+    result = runner.invoke(tom_app, ["eval", "tomi", str(tomi_file), str(refused_file)])
+    lines = result.stdout.splitlines()
+    assert result.exit_code == 1
+    assert lines[0].split() == ["question", "type", "passed", "refused", "total", "accuracy"]
+    assert lines[lines.index("refused sentences, by shape:") - 1].split() == ["total", "3", "4", "8", "37.5%"]
+    assert lines[-4:] == [
+        "refused sentences, by shape:",
+        '      2 × "<Agent> hung out in the <room>."',  # one per story, however many questions it has
+        '      1 × "Where is the <object> hiding?"',
+        "3 passed, 1 failed, 4 refused",
+    ]
+    errors = [line for line in result.stderr.splitlines() if ": error: " in line]
+    assert errors == [
+        f"{refused_file}:3:5: error: unexpected word 'hung'",
+        f"{refused_file}:7:5: error: unexpected word 'hung'",
+        f"{refused_file}:11:14: error: no object or container called 'lime hiding' in the story",
+    ]
+
+
+def test_only_the_first_few_refusals_are_shown(tmp_path, tom_app):
+    path = tmp_path / "many.txt"
+    path.write_text(
+        "".join(f"1 Ava entered the garage.\n2 Ava sat down {n}.\n3 Is Ava here?\tyes\t1\n" for n in range(8))
+    )
+    result = runner.invoke(tom_app, ["eval", "tomi", str(path)])
+    assert sum(": error: " in line for line in result.stderr.splitlines()) == 5
+    assert result.stderr.splitlines()[-1] == "… 3 more refusals not shown (--json lists them all)"
+    assert result.stdout.splitlines()[-1] == "0 passed, 0 failed, 8 refused"
+
+
+def test_json_records_carry_the_refusal_with_its_column(refused_file, tom_app):
+    result = runner.invoke(tom_app, ["eval", "tomi", str(refused_file), "--json"])
+    records = [json.loads(line) for line in result.stdout.splitlines()]
+    assert [(r["error_line"], r["error_column"]) for r in records] == [(3, 5), (3, 5), (7, 5), (11, 14)]
+    assert records[0]["error"].startswith(f"{refused_file}:3:5: error: unexpected word 'hung'")
+    assert records[0]["passed"] is False and records[0]["answer"] is None
+    assert result.stderr.splitlines()[-1] == "0 passed, 0 failed, 4 refused"  # the summary on stderr
+
+
+def test_the_summary_as_json(tomi_file, refused_file, tmp_path, tom_app):
+    out = tmp_path / "summary.json"
+    runner.invoke(tom_app, ["eval", "tomi", str(tomi_file), str(refused_file), "--summary-json", str(out)])
+    written = json.loads(out.read_text())
+    assert written["types"]["second_order_0_no_tom"] == {"passed": 0, "failed": 1, "refused": 0, "total": 1}
+    assert written["types"]["reality"] == {"passed": 1, "failed": 0, "refused": 2, "total": 3}
+    assert written["total"] == {"passed": 3, "failed": 1, "refused": 4, "total": 8}
+    assert written["refused_shapes"] == {
+        "<Agent> hung out in the <room>.": 2,
+        "Where is the <object> hiding?": 1,
+    }
+    assert written["unreadable_files"] == []
+
+
+def test_an_unreadable_file_is_reported_and_the_others_are_read(tomi_file, tmp_path, tom_app):
+    bad = tmp_path / "bad.txt"
+    bad.write_text("Jack entered the hallway.\n")
+    result = runner.invoke(tom_app, ["eval", "tomi", str(bad), str(tomi_file)])
+    assert result.exit_code == 1 and f"{bad}:1:1: error: a bAbI line starts with its number" in result.stderr
+    assert result.stdout.splitlines()[-1] == "3 passed, 1 failed"
+
+
+def test_the_shape_of_a_refused_sentence():
+    from tomcli.interfaces.shapes import refused_sentence, sentence_shape
+    from tomcli.story.session import Session
+
+    session = Session("s", open_containers=True)
+    session.feed("Jackson entered the TV_room. The apple is in the green_box.")
+    error = TomError("x", column=36, text="Jackson hung out. Mila moved the apple to the green box now.")
+    assert refused_sentence(error) == "Mila moved the apple to the green box now."
+    assert sentence_shape("Mila moved the apple to the green box now.", session.story.world) == (
+        "<Agent> moved the <object> to the <container> now."
+    )
+    assert sentence_shape("Jackson hung out in the tv room.", session.story.world) == (
+        "<Agent> hung out in the <room>."
+    )
+    assert refused_sentence(TomError("x", text="Only one.")) == "Only one."
+
+
+# ---------------------------------------------------------------- disagreements replayed, outputs
+
+
+def test_disagreements_are_stories_that_check_replays_failing_as_reported(
+    tomi_file, refused_file, tmp_path, tom_app
+):
+    """Each disagreement is a story of its own, with its settings: `tom check` fails each one
+    exactly as `tom eval` reported it (a wrong answer as the same answer, a refusal as the same error)."""
+    report = tmp_path / "disagreements.tom"
+    evaluated = runner.invoke(
+        tom_app, ["eval", "tomi", str(tomi_file), str(refused_file), "--disagreements", str(report)]
+    )
+    written = report.read_text()
+    assert written.count("\n---\n") == 4  # five blocks
+    checked = runner.invoke(
+        tom_app, ["check", str(report)]
+    )  # closed containers by default: the file says open
+    assert checked.exit_code == 1 and checked.stdout.splitlines()[-1] == "0 passed, 5 failed"
+    reported = re.findall(r"# tom: (.*)", written)
+    got = re.findall(r"^  got:      .* \((.*)\)$", checked.stdout, re.MULTILINE)
+    assert got == [reported[0]] == ["Ava believes Ben will look for the lime in the red_box."]
+    refused = [line for line in checked.stderr.splitlines() if ": error: " in line]
+    assert [line.split(": error: ")[1] for line in refused] == [r.split(": error: ")[1] for r in reported[1:]]
+    assert evaluated.stdout.splitlines()[-1] == "3 passed, 1 failed, 4 refused"
+
+
+@pytest.mark.parametrize("option", ["--disagreements", "--summary-json"])
+def test_an_output_that_is_an_input_is_refused_before_anything_is_written(tomi_file, option, tom_app):
+    before = tomi_file.read_text()
+    same_file = str(tomi_file.parent / "." / tomi_file.name)
+    result = runner.invoke(tom_app, ["eval", "tomi", str(tomi_file), option, same_file])
+    assert result.exit_code == 2 and result.stdout == ""
+    assert result.stderr == f"error: {option} '{same_file}' is also an input; writing it would destroy it\n"
+    assert tomi_file.read_text() == before
+
+
+def test_an_output_in_a_missing_folder_is_a_usage_error(tomi_file, tmp_path, tom_app):
+    result = runner.invoke(
+        tom_app, ["eval", "tomi", str(tomi_file), "--summary-json", str(tmp_path / "no" / "s.json")]
+    )
+    assert result.exit_code == 2 and "cannot write --summary-json" in result.stderr
+    assert "No such file or directory" in result.stderr

@@ -13,7 +13,7 @@ from tests.support.storytelling import SHARED
 from tomcli.errors import TomError
 from tomcli.interfaces.evaluate import Evaluator
 from tomcli.interfaces.formats import formats
-from tomcli.interfaces.formats.hitom import question_type, read_hitom, story_lines
+from tomcli.interfaces.formats.hitom import question_type, story_lines
 
 HITOM = SHARED / "data" / "hitom" / "Hi-ToM_data.json"
 
@@ -56,7 +56,7 @@ def small(tmp_path):
 
 
 def test_rows_become_examples_typed_by_copy_order_and_telling(small):
-    examples = list(read_hitom(str(small)))
+    examples = list(formats()["hitom"].read(str(small)))
     assert [e.question_type for e in examples] == [
         "CoT order 1 Tell",
         "MC order 1 Tell",
@@ -78,7 +78,7 @@ def test_the_reader_is_registered_with_tom_eval():
 
 def test_answers_follow_the_story_and_hitoms_trust_rule(small):
     evaluator = Evaluator(open_containers=True)
-    outcomes = [evaluator.outcome(e) for e in read_hitom(str(small))]
+    outcomes = [evaluator.outcome(e) for e in formats()["hitom"].read(str(small))]
     # Anne left before Bob, so she believes him; the MC copy's label ignores the telling.
     assert [o.passed for o in outcomes] == [True, False, True, True]
     assert outcomes[1].answer == ("blue_container",)
@@ -106,7 +106,7 @@ def test_bad_files_are_refused_with_a_hint(tmp_path, content, message):
     path = tmp_path / "bad.json"
     path.write_text(content)
     with pytest.raises(TomError, match=message) as caught:
-        list(read_hitom(str(path)))
+        list(formats()["hitom"].read(str(path)))
     assert caught.value.hint
 
 
@@ -131,7 +131,7 @@ def test_hitom_is_matched_wherever_the_two_label_copies_agree():
     (README: another object's container, open containers ignored on re-entry)."""
     evaluator = Evaluator(open_containers=True)
     passed, total = Counter(), Counter()
-    for example in read_hitom(str(HITOM)):
+    for example in formats()["hitom"].read(str(HITOM)):
         total[example.question_type] += 1
         passed[example.question_type] += evaluator.outcome(example).passed
     assert sum(total.values()) == 1200 and len(total) == 20

@@ -97,6 +97,46 @@ def test_undecodable_bytes_are_not_understood_and_the_stream_goes_on():
     assert "Traceback" not in result.stderr.decode()
 
 
+def test_several_sentences_on_a_line_keep_their_agents():
+    result = listen(
+        stdin="Sally and Anne are in the room. Anne leaves.\nSally puts the cube in box 1. Anne enters.\n"
+        "Where does Anne believe the cube is?\n"
+    )
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.decode().splitlines() == [
+        "Where does Anne believe the cube is?",
+        "  Anne believes the cube is not in any box.",
+    ]
+
+
 def test_unknown_input_format_is_a_usage_error():
     result = listen("--input", "mp3", stdin="")
     assert result.returncode == 2 and b"unknown input format 'mp3'" in result.stderr
+
+
+def test_a_sentence_understood_but_impossible_gets_the_reason():
+    result = listen("--say", "jsonl", stdin="sally enters\nanne leaves\nanne flies away\n")
+    records = [json.loads(line) for line in result.stdout.decode().splitlines()]
+    assert [(r["line"], r["kind"], r["say"]) for r in records] == [
+        (2, "refused", "Sorry, Anne is not in the room, so cannot leave it."),
+        (3, "not understood", "Sorry, I did not understand that."),
+    ]
+
+
+def test_a_stray_brace_in_vosk_loses_nothing_after_it():
+    vosk = '{\n{\n  "text" : "a enters"\n}\n{\n  "text" : "does a see a"\n}\n'
+    result = listen("--input", "vosk", stdin=vosk)
+    assert result.returncode == 0 and result.stdout.decode() == "Does A see A\n  Yes.\n"
+    assert "line 1: not Vosk JSON" in result.stderr.decode()
+
+
+def test_hostile_lines_never_stop_the_listener():
+    deep = "[" * 1000 + "]" * 1000 + "\n"
+    for form in ("text", "jsonl", "vosk"):
+        text = "a enters\n" if form == "text" else '{"text": "a enters"}\n'
+        ask = "does a see a\n" if form == "text" else '{"text": "does a see a"}\n'
+        huge = "x" * 70_000 + "\n"
+        result = listen("--input", form, stdin=deep + huge + text + ask)
+        assert b"Traceback" not in result.stderr, form
+        assert result.returncode == 0 and result.stdout.decode().endswith("Does A see A\n  Yes.\n"), form
+        assert "line 2: longer than 65536 bytes; skipped" in result.stderr.decode(), form

@@ -16,7 +16,7 @@ import threading
 import pytest
 
 from tests.support.storytelling import SCENARIOS
-from tomcli.interfaces.sinks import PepperSink, Voice
+from tomcli.interfaces.sinks import UNHEARD_EXIT, PepperSink, Voice
 from tomcli.story.session import Session
 
 qi = pytest.importorskip("qi", reason="the NAOqi library: pip install 'tomcli[pepper]'")
@@ -118,6 +118,14 @@ def test_an_unreachable_robot_warns_once_and_the_console_goes_on():
     assert result.returncode == 0
     assert result.stderr.count("warning: pepper:") == 1
     assert url in result.stderr and "answers still go to console" in result.stderr
+    assert result.stdout.count("\n  ") == len(expected_sayings(SCENARIOS / "sally_anne.tom"))
+
+
+def test_when_the_only_sink_fails_the_answers_go_to_the_console_and_the_exit_code_says_so():
+    url = f"tcp://127.0.0.1:{_free_port()}"
+    result = tom("run", "--say", "pepper", "--robot", url, str(SCENARIOS / "sally_anne.tom"))
+    assert result.returncode == UNHEARD_EXIT == 3
+    assert "answers go to the console (will retry)" in result.stderr
     assert result.stdout.count("\n  ") == len(expected_sayings(SCENARIOS / "sally_anne.tom"))
 
 

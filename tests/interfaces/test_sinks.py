@@ -6,7 +6,9 @@ import json
 
 import pytest
 
+from tests.support.programs import requires
 from tomcli.interfaces.sinks import (
+    UNHEARD_EXIT,
     ConsoleSink,
     EspeakSink,
     JsonlSink,
@@ -43,10 +45,21 @@ def test_jsonl_prints_the_run_json_schema(replies, capsys):
     assert set(records[0]) == {"file", "line", "question", "formula", "answer", "say"}
 
 
+@requires("espeak-ng", "espeak-ng")
 def test_espeak_really_runs_espeak_ng(replies, tmp_path):
     wav = tmp_path / "said.wav"
     EspeakSink(f"espeak-ng -w {wav}").speak(replies[0])
     assert wav.read_bytes()[:4] == b"RIFF" and wav.stat().st_size > 1000
+
+
+def test_a_test_needing_a_missing_program_skips_naming_its_package():
+    mark = requires("espeak-ng-that-is-not-installed", "espeak-ng")
+    assert mark.args == (True,)
+    assert mark.kwargs["reason"] == (
+        "needs espeak-ng-that-is-not-installed: "
+        "install the Debian package espeak-ng (apt-get install espeak-ng)"
+    )
+    assert requires("sh", "dash").args == (False,)
 
 
 def test_espeak_missing_is_a_clear_failure(replies):
@@ -86,6 +99,75 @@ def test_a_failing_sink_warns_once_the_others_go_on_and_it_recovers(replies, cap
     with voice:
         pass
     assert flaky.closed
+
+
+def test_a_reply_no_sink_takes_goes_to_the_console_and_is_counted(replies, capsys):
+    warnings: list[str] = []
+    voice = Voice([Flaky()], warnings.append)
+    assert voice.exit_code() == 0
+    voice.speak(replies)
+    assert warnings == ["flaky: unplugged; answers go to the console (will retry)"]
+    assert capsys.readouterr().out.splitlines()[1] == "  The cube is in box 1."
+    assert voice.unheard == 2 and voice.exit_code() == UNHEARD_EXIT and voice.exit_code(failed=True) == 1
+
+
+def test_a_voice_without_sinks_is_silent_on_purpose(replies, capsys):
+    voice = Voice([])
+    voice.speak(replies)
+    assert capsys.readouterr().out == "" and voice.exit_code() == 0
+
+
+def test_an_announcement_not_made_is_logged_with_its_reason_and_never_said(capsys):
+    session = Session("<test>", log_silence=True)
+    session.feed("Sally and Anne are in the room. Sally puts the cube in box 1.")
+    (quiet,) = session.feed("Sally: I have come to pick up the cube.")
+    (reach,) = session.feed("Anne reaches for box 1.")
+    assert quiet.kind == reach.kind == "silent" and quiet.say == ""
+    voice = Voice([ConsoleSink(), JsonlSink(), Flaky()])
+    voice.speak([quiet, reach])
+    out = capsys.readouterr().out
+    records = [json.loads(line) for line in out.splitlines()]  # the console says nothing
+    assert records[0] == {
+        "file": "<test>",
+        "line": 2,
+        "question": "Sally: I have come to pick up the cube",
+        "formula": "In(cube, x) ∧ ¬B_Sally In(cube, x)",
+        "answer": [],
+        "say": "",
+        "kind": "silent",
+        "reason": "Sally knows where the cube is.",
+    }
+    assert records[1]["reason"] == "Anne holds no false belief about what is in box 1."
+    assert voice.unheard == 0 and voice.down == set()  # nobody was meant to hear it
+    unlogged = Session("<test>")
+    unlogged.feed("A enters. A puts the cube in box 1.")
+    assert unlogged.feed("A: I have come to pick up the cube.") == []  # off by default
+
+
+def test_run_json_logs_the_silences(tom_app, tmp_path):
+    from typer.testing import CliRunner
+
+    story = tmp_path / "quiet.tom"
+    story.write_text("Sally enters.\nSally puts the cube in box 1.\nSally reaches for box 1.\n")
+    plain = CliRunner().invoke(tom_app, ["run", str(story)])
+    assert plain.exit_code == 0 and plain.stdout == ""
+    logged = CliRunner().invoke(tom_app, ["run", "--json", str(story)])
+    (record,) = [json.loads(line) for line in logged.stdout.splitlines()]
+    assert (
+        record["kind"] == "silent"
+        and record["reason"] == "Sally holds no false belief about what is in box 1."
+    )
+
+
+@pytest.mark.parametrize(
+    ("command", "says"), [('espeak-ng "x', "No closing quotation"), (" ", "names no program")]
+)
+def test_a_malformed_espeak_command_is_a_setting_error(monkeypatch, command, says):
+    monkeypatch.setenv("TOM_ESPEAK", command)
+    with pytest.raises(SinkSettingError, match=says) as refused:
+        voice_settings("console,espeak")
+    assert refused.value.option == "TOM_ESPEAK"
+    assert voice_settings("console").sinks == ("console",)  # only a voice that speaks needs it
 
 
 def test_sink_names_are_checked():

@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from tomcli.errors import TomError
-from tomcli.interfaces.stories import replay, story_files, tell_lines
+from tomcli.interfaces.stories import Refusal, replay, story_files, tell_lines
 from tomcli.story.session import Session
 
 
@@ -35,3 +35,20 @@ def test_story_files_expand_directories_and_keep_the_rest(tmp_path):
     empty.mkdir()
     found = list(story_files([str(tmp_path / "sub"), "-", str(empty), str(tmp_path / "b.tom")]))
     assert found == [str(tmp_path / "sub" / "a.tom"), "-", str(empty), str(tmp_path / "b.tom")]
+
+
+def test_replay_ends_a_story_at_its_refused_line_saying_how_much_was_not_read(tmp_path):
+    story = tmp_path / "s.tom"
+    story.write_text("A enters.\nB leaves.\nDoes A see A? => yes\n\n---\nB enters.\nDoes B see B? => yes\n")
+    refusal, reply = replay(str(story))
+    assert isinstance(refusal, Refusal) and refusal.unread == 1  # up to the `---`, blank lines aside
+    assert (refusal.error.source, refusal.error.line) == (str(story), 2)
+    assert refusal.render() == refusal.error.render() + "\n  1 more line of this story not read"
+    assert (reply.line, reply.passed) == (7, True)  # the next story, numbered as the file is
+
+
+def test_a_story_refused_at_its_last_line_has_nothing_unread(tmp_path):
+    story = tmp_path / "s.tom"
+    story.write_text("A enters.\nB leaves.\n")
+    (refusal,) = replay(str(story))
+    assert refusal.unread == 0 and refusal.render() == refusal.error.render()

@@ -123,3 +123,86 @@ def test_a_live_stream_is_answered_while_it_is_still_open():
         assert time.monotonic() - started < 10
         live.stdin.close()
         assert live.wait(timeout=30) == 0
+
+
+def test_a_frames_file_read_as_events_says_to_use_frames():
+    frames = SCENARIOS / "second_order.frames.jsonl"
+    result = tom(str(frames))
+    err = result.stderr.decode()
+    assert result.returncode == 1 and err.count("error:") == 1 and err.count("warning:") == 1
+    assert f"{frames}:2: error: the stream holds frames of 3-D positions, not events" in err
+    assert err.endswith(f"hint: a frames file is read through the triggers: tom track {frames} --frames\n")
+    piped = tom(stdin=frames.read_bytes())
+    assert piped.returncode == 1 and "tom track - --frames" in piped.stderr.decode()
+
+
+def test_frames_is_a_flag_before_or_after_the_file():
+    frames = str(SCENARIOS / "sally_anne.frames.jsonl")
+    after, before = tom(frames, "--frames", "--check"), tom("--frames", frames, "--check")
+    assert after.returncode == 0 and after.stdout == before.stdout
+    assert after.stdout.decode().endswith("6 passed, 0 failed\n")
+    assert tom("a.jsonl", "b.jsonl").stderr.count(b"give one stream") == 1
+
+
+def answers(result: subprocess.CompletedProcess) -> list[dict]:
+    """The JSON records without where they came from (a file and line of each stream)."""
+    records = [json.loads(line) for line in result.stdout.decode().splitlines()]
+    return [{k: v for k, v in record.items() if k not in ("file", "line")} for record in records]
+
+
+def test_events_out_replays_as_the_same_answers(tmp_path):
+    events = tmp_path / "derived.jsonl"
+    frames = str(SCENARIOS / "second_order.frames.jsonl")
+    from_frames = tom(frames, "--frames", "--events-out", str(events), "--say", "jsonl")
+    assert from_frames.returncode == 0, from_frames.stderr
+    assert b"frames, 36 events, 2 warnings" in from_frames.stderr
+    lines = events.read_text(encoding="utf-8").splitlines()
+    assert len(lines) == 36 and json.loads(lines[0])["event"] == "entities"
+    replayed = tom(str(events), "--say", "jsonl")
+    assert replayed.returncode == 0 and answers(replayed) == answers(from_frames) != []
+    assert replayed.stderr.decode().endswith(": 36 events, 0 warnings\n")
+    assert tom(str(events), "--check").stdout.decode().endswith("7 passed, 0 failed\n")
+
+
+def test_events_out_never_overwrites_the_stream(tmp_path):
+    stream = tmp_path / "events.jsonl"
+    stream.write_bytes((SCENARIOS / "sally_anne.events.jsonl").read_bytes())
+    result = tom(str(stream), "--events-out", str(stream))
+    assert result.returncode == 2 and b"is also an input" in result.stderr
+    assert stream.read_bytes() == (SCENARIOS / "sally_anne.events.jsonl").read_bytes()
+
+
+def test_not_a_number_is_refused_for_every_size_and_time():
+    for option in ("--window", "--radius", "--debounce", "--reach", "--lost-after"):
+        for value in ("nan", "inf"):
+            result = tom("--frames", "-", option, value, stdin=b"")
+            assert result.returncode == 2 and b"not a number of seconds or metres" in result.stderr, option
+    opening = tom("--frames", "-", "--opening", "0.2,nan,0.2", stdin=b"")
+    assert opening.returncode == 2 and b"three sizes in metres" in opening.stderr
+
+
+def test_hostile_lines_are_warnings_and_the_stream_goes_on():
+    deep = b"[" * 1000 + b"]" * 1000 + b"\n"
+    huge = b'{"t": 1, "event": "ask", "text": "' + b"x" * 70_000 + b'"}\n'
+    events = (
+        b'{"t": 1, "event": "appear", "entity": "sally"}\n'
+        b'{"t": 1e308, "event": "appear", "entity": "anne"}\n'
+        b'{"t": 2, "event": "ask", "text": "Does Sally see Sally?", "note": "\xe2\x80\xa8", "expect": true}\n'
+    )
+    for args in ((), ("--frames",)):
+        result = tom(*args, "--check", stdin=deep + huge + events)
+        err = result.stderr.decode()
+        assert b"Traceback" not in result.stderr and result.returncode == 0, err
+        assert result.stdout.decode().endswith("1 passed, 0 failed\n")
+        assert "<stdin>:1:1: warning: not JSON: nested too deeply" in err
+        assert "<stdin>:2:65537: warning: the line is longer than 65536 bytes" in err
+        assert "<stdin>:4:2: warning: 't' must be a number of seconds" in err
+
+
+def test_events_out_that_cannot_be_written_is_a_clear_error(tmp_path):
+    stream = str(SCENARIOS / "sally_anne.events.jsonl")
+    nowhere = tom(stream, "--events-out", str(tmp_path / "no" / "such.jsonl"))
+    assert nowhere.returncode == 2 and b"cannot write --events-out" in nowhere.stderr
+    full = tom(stream, "--events-out", "/dev/full", "--quiet")
+    assert full.returncode == 1 and full.stderr.count(b"No space left on device") == 1
+    assert b"Traceback" not in nowhere.stderr + full.stderr

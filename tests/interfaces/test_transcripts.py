@@ -47,6 +47,10 @@ AGENTS = ["Sally", "Anne"]
         ),
         ("i'm looking for the red cube", AGENTS, "I'm looking for the red cube"),
         ("uh um", AGENTS, ""),
+        # several sentences on one line: each is repaired by itself
+        ("Sally is in the room. Anne enters.", [], "Sally is in the room. Anne enters."),
+        ("sally and anne are in the room. anne leaves.", [], "Sally and Anne are in the room. Anne leaves."),
+        ("robot, sally enters. so where is the cube?", [], "Sally enters. Where is the cube?"),
     ],
 )
 def test_normalise(heard, agents, text):
@@ -144,3 +148,35 @@ def test_json_lines_that_are_not_text_records_are_reported():
         "line 1: expected an object with a string 'text'; skipped",
         "line 2: expected an object with a string 'text'; skipped",
     ]
+
+
+def test_a_stray_line_in_vosk_loses_nothing_after_it():
+    lines = ["{\n", "{\n", '  "text" : "sally enters"\n', "}\n", '{"text": "where is the cube"}\n']
+    lines += ["[[[[\n", '{"text": "anne leaves"}\n']
+    warnings: list[str] = []
+    assert list(utterances(lines, "vosk", warnings.append)) == [
+        (2, "sally enters"),
+        (5, "where is the cube"),
+        (7, "anne leaves"),
+    ]
+    assert warnings == [
+        "line 1: not Vosk JSON (Expecting property name enclosed in double quotes); "
+        "skipped to the next object",
+        "line 6: not Vosk JSON (Expecting ',' delimiter); skipped to the next object",
+    ]
+
+
+@pytest.mark.parametrize("form", ["jsonl", "vosk"])
+def test_json_nested_too_deeply_is_one_bad_line(form):
+    warnings: list[str] = []
+    lines = ["[" * 100_000 + "]" * 100_000 + "\n", '{"text": "sally enters"}\n']
+    assert list(utterances(lines, form, warnings.append)) == [(2, "sally enters")]
+    assert len(warnings) == 1 and "nested too deeply" in warnings[0]
+
+
+def test_a_vosk_object_that_never_ends_is_dropped_at_the_line_limit(monkeypatch):
+    monkeypatch.setenv("TOM_MAX_LINE_BYTES", "100")
+    warnings: list[str] = []
+    lines = ['{"words": [\n', *(["1,\n"] * 100), "2]}\n", '{"text": "sally enters"}\n']
+    assert list(utterances(lines, "vosk", warnings.append)) == [(103, "sally enters")]
+    assert warnings[0] == "line 1: a JSON object longer than 100 bytes; skipped"

@@ -274,3 +274,75 @@ def test_rendered_error_has_caret_under_column():
 
 def test_grammar_file_is_the_top_level_one_or_packaged():
     assert grammar_path().name == "tom.lark" and grammar_path().parent.name == "grammar"
+
+
+# ---------------------------------------------------------------- articles and hints (issue 12)
+
+
+@pytest.mark.parametrize(
+    ("text", "statement"),
+    [
+        (
+            "Sally puts a ball in a box.",
+            ast.Put(ast.Name("Sally"), ast.Name("ball"), ast.Name("box")),
+        ),
+        (
+            "Sally puts an apple into an old box.",
+            ast.Put(ast.Name("Sally"), ast.Name("apple"), ast.Name("old box")),
+        ),
+        ("a ball is in a box.", ast.Fact(ast.Name("ball"), ast.Name("box"))),
+        ("Sally enters a kitchen.", ast.Enter(ast.Name("Sally"), ast.Name("kitchen"))),
+    ],
+)
+def test_a_and_an_are_articles_like_the(text, statement):
+    assert parse_line(text) == (statement,)
+
+
+@pytest.mark.parametrize(
+    ("text", "statement"),
+    [
+        ("A enters.", ast.Enter(ast.Name("A"), None)),
+        ("An enters.", ast.Enter(ast.Name("An"), None)),
+        ("Ella saw a cat.", ast.Aside("sighting")),
+        ("Ella saw A cat.", ast.Aside("sighting")),
+    ],
+)
+def test_capital_a_is_still_an_agent_and_sightings_keep_their_article(text, statement):
+    assert parse_line(text) == (statement,)
+
+
+def test_a_and_a_b_are_still_agents_in_a_group():
+    (presence,) = parse_line("A, B and C are in the room.")
+    assert isinstance(presence, ast.Presence)
+    assert [a.text for a in presence.agents] == ["A", "B", "C"]
+
+
+@pytest.mark.parametrize(
+    ("text", "suggested"),
+    [
+        ("Where does A beleive the cube is?", "believe"),
+        ("Where does A beleives the cube is?", "believes"),
+        ("Where does A thnk the cube is?", "think"),
+        ("Sally entrs the room.", "enters"),
+    ],
+)
+def test_did_you_mean_offers_the_form_that_fits_the_position(text, suggested):
+    assert error_of(text).hint == f"did you mean '{suggested}'?"
+
+
+@pytest.mark.parametrize(
+    ("text", "agent"),
+    [
+        ("sally enters.", "Sally"),
+        ("sally puts the ball in the box.", "Sally"),
+        ("anne secretly watches Sally.", "Anne"),
+        ("bob came into the room.", "Bob"),
+    ],
+)
+def test_a_lowercase_agent_opening_a_line_gets_the_capital_hint(text, agent):
+    assert error_of(text).hint == f"agent names are capitalised: write '{agent}'"
+
+
+@pytest.mark.parametrize("text", ["the ball jumps.", "box jumps.", "where sally."])
+def test_no_capital_hint_without_a_verb_or_for_a_keyword(text):
+    assert "capitalised" not in (error_of(text).hint or "")

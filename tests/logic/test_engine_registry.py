@@ -109,9 +109,9 @@ def test_moving_replays_the_history_on_the_new_engine(monkeypatch):
     created: list[str] = []
     real = engines.create
 
-    def counting(name, agents, facts):
+    def counting(name, agents, facts, together=()):
         created.append(name)
-        return real(name, agents, facts)
+        return real(name, agents, facts, together)
 
     monkeypatch.setattr("tomcli.story.story.create", counting)
     session = tell((SCENARIOS / "sally_anne.tom").read_text().split("# Example 4")[0])

@@ -3,11 +3,15 @@
 from __future__ import annotations
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
+from tests.support.random_stories import CONTAINERS, OBJECTS, plan_story
 from tests.support.storytelling import tell
 from tomcli.logic.actions import Action, Assignment, PresenceChange
 from tomcli.logic.engines import factory
 from tomcli.logic.engines.explicit import ExplicitEngine
+from tomcli.logic.engines.general import GeneralEngine
 from tomcli.logic.engines.view import FastPathError, ViewEngine
 from tomcli.logic.formulas import Atom, Believes, Not, Sees, Var, believes_chain, in_atom
 from tomcli.logic.queries import answer
@@ -149,3 +153,29 @@ def test_view_engine_shortcut_for_belief_chains_matches_the_semantics():
         assert engine.holds(formula) == holds(engine, 0, formula)
     with pytest.raises(OpenFormulaError):
         engine.holds(Believes("A", in_atom("cube", Var("x"))))
+
+
+STEPS = st.lists(st.tuples(*(st.integers(0, 9) for _ in range(4))), max_size=12)
+
+
+@settings(max_examples=40, deadline=None)
+@given(STEPS, st.booleans())
+def test_an_agent_named_late_on_the_general_engine_is_as_if_replayed(steps, publicly):
+    """Issue 16 #2: `GeneralEngine.add_agent` joins an "unaware" world instead of replaying the
+    history; every belief, to depth 2, is the one a replay with every agent from the start gives."""
+    plan = plan_story({"A", "B"}, {"red cube": "box 1"}, steps)
+    telling = f"A {'announces' if publicly else 'tells B'} that the red cube is in the basket."
+    session = tell("\n".join([*plan.setup_lines(), telling, *(e.sentence() for e in plan.events)]), "general")
+    story = session.story
+    replayed = GeneralEngine(list(story.world.agents), story.initial_facts)
+    for action in story.actions:
+        replayed.apply(action)
+    agents = list(story.world.agents)
+    atoms = [in_atom(o, c) for o in OBJECTS for c in CONTAINERS] + [
+        Sees(i, j) for i in agents for j in agents
+    ]
+    chains = [[], *([a] for a in agents), *([a, b] for a in agents for b in agents if a != b)]
+    for chain in chains:
+        for atom in atoms:
+            formula = believes_chain(chain, atom)
+            assert story.engine.holds(formula) == replayed.holds(formula), formula

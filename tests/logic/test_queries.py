@@ -3,10 +3,29 @@
 from __future__ import annotations
 
 from collections.abc import Callable
+from itertools import product
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
-from tomcli.logic.formulas import And, Atom, Believes, Formula, Not, Sees, Var, believes_chain, in_atom
+from tomcli.errors import TomError
+from tomcli.logic import queries
+from tomcli.logic.formulas import (
+    And,
+    Atom,
+    Believes,
+    Formula,
+    Not,
+    Or,
+    Sees,
+    Var,
+    believes_chain,
+    in_atom,
+    substitute,
+    terms,
+    variables,
+)
 from tomcli.logic.models import EpistemicModel, EpistemicState
 from tomcli.logic.queries import answer
 
@@ -112,3 +131,78 @@ def test_constants_no_true_atom_holds_are_tried_once_with_the_same_answer(query)
     calls.clear()
     assert answer(counted, query, CONSTANTS, AGENTS, constants_at(state)) == plain
     assert len(calls) < tried
+
+
+def brute_force(state: EpistemicState, query: Formula, constants: list[str], agents: list[str]) -> set:
+    """Definition 4 word for word: every tuple of `(O ∪ A)^n` (agents only where only they may stand)."""
+    agent_only = {term for term, only in terms(query) if only and isinstance(term, Var)}
+    open_vars = variables(query)
+    domains = [agents if var in agent_only else constants + agents for var in open_vars]
+    return {
+        values
+        for values in product(*domains)
+        if state.holds(substitute(query, dict(zip(open_vars, values, strict=True))))
+    }
+
+
+NAMES = ["cube", "ball", "box 1", "box 2", "box 3"]
+TERMS = st.sampled_from([*NAMES, Var("x"), Var("y"), Var("z")])
+AGENT_TERMS = st.sampled_from(["A", "B", Var("x"), Var("w")])
+LITERALS = st.one_of(
+    st.builds(lambda a, b: in_atom(a, b), TERMS, TERMS),
+    st.builds(Sees, AGENT_TERMS, AGENT_TERMS),
+)
+FORMULAS = st.recursive(
+    LITERALS,
+    lambda inner: st.one_of(
+        st.builds(Not, inner),
+        st.builds(And, inner, inner),
+        st.builds(Or, inner, inner),
+        st.builds(Believes, AGENT_TERMS, inner),
+    ),
+    max_leaves=5,
+)
+
+
+@st.composite
+def states(draw) -> EpistemicState:
+    """A random two-agent model of up to three worlds, labelled with `In` and `◁` atoms."""
+    worlds = tuple(range(draw(st.integers(1, 3))))
+    located = [in_atom(o, c) for o in NAMES for c in NAMES if o != c][:8]
+    atoms = [*located, Sees("A", "B"), Sees("B", "A")]
+    labels = {w: frozenset(draw(st.sets(st.sampled_from(atoms), max_size=4))) for w in worlds}
+    pairs = st.sets(st.tuples(st.sampled_from(worlds), st.sampled_from(worlds)), min_size=1)
+    return EpistemicState(EpistemicModel(worlds, {"A": draw(pairs), "B": draw(pairs)}, labels), 0)
+
+
+@settings(max_examples=150, deadline=None)
+@given(states(), FORMULAS)
+def test_joined_and_narrowed_answers_are_definition_4s(state, query):
+    """Solving conjuncts apart and joining them, with alike constants tried once, changes no answer."""
+    try:
+        got = answer(state.holds, query, NAMES, ["A", "B"], constants_at(state))
+    except TomError:
+        return  # only for answers over MAX_TUPLES, which these small cases never reach
+    assert got == brute_force(state, query, NAMES, ["A", "B"])
+
+
+def test_an_answer_too_long_to_list_is_refused_with_its_size(monkeypatch):
+    monkeypatch.setattr(queries, "MAX_TUPLES", 10)
+    with pytest.raises(TomError, match="this query has 35 answers"):
+        ask(Not(in_atom(X, Y)))
+    with pytest.raises(TomError, match="this query has 1,225 answers"):  # counted, never listed
+        ask(And(Not(in_atom(X, Y)), Not(in_atom(Var("z"), Var("w")))))
+
+
+def test_conjuncts_without_shared_variables_are_solved_apart():
+    """Six one-variable conjuncts cost six small searches, not |O ∪ A|^6 evaluations (issue 16)."""
+    state, calls = s4(), []
+
+    def counted(formula: Formula) -> bool:
+        calls.append(formula)
+        return state.holds(formula)
+
+    beliefs = And(Believes("A", in_atom(CUBE, Y)), Believes("B", in_atom(CUBE, Var("z"))))
+    query = And(in_atom(CUBE, X), beliefs)
+    assert answer(counted, query, CONSTANTS, AGENTS, constants_at(state)) == {("box 2", "box 1", "box 2")}
+    assert len(calls) <= 3 * 3

@@ -10,10 +10,11 @@ from tests.support.storytelling import SCENARIOS, tell
 from tomcli.language import ast
 from tomcli.language.parser import parse_line
 from tomcli.logic import engines
+from tomcli.perception import bridge as bridge_module
 from tomcli.perception.bridge import Bridge, agent_display, expect_value
 from tomcli.perception.events import Event
 from tomcli.story.render import show
-from tomcli.story.session import Reply
+from tomcli.story.session import Limits, Reply
 
 DECLARATION = {
     "event": "entities",
@@ -306,3 +307,65 @@ def test_expect_fields_read_as_the_story_languages_expectations(expect, text):
     assert show(expect_value(json.loads(json.dumps(expect)))) == text
     (asked,) = parse_line(f"Where is the cube? => {text}")
     assert asked.expected is not None
+
+
+def test_things_taken_for_persons_cost_no_retelling(monkeypatch):
+    """Issue 16 #1: sightings of an entity of unknown kind wait; a thing's are forgotten, untold."""
+    made: list[object] = []
+    real = bridge_module.Story
+    monkeypatch.setattr(bridge_module, "Story", lambda *args: made.append(args) or real(*args))
+    things = [f"thing {k}" for k in range(20)]
+    robot = Robot(appear("sally"), *map(appear, things))
+    made.clear()
+    robot.tell(*(put("sally", "box 1", thing) for thing in things))
+    assert made == [], "no retelling"
+    assert list(robot.bridge.story.world.agents) == ["Sally"]
+    assert len(robot.warnings) == len(things)
+    assert robot.ask("Where does Sally believe thing 7 is?") == ("box 1",)
+
+
+def test_a_person_whose_kind_comes_late_is_told_in_where_it_appeared():
+    """Anne is held when she appears; when she acts she is told in before Sally's moves, which she saw."""
+    robot = Robot(appear("sally"), appear("anne"), pickup("sally"), put("sally", "box 1"), disappear("sally"))
+    robot.tell(pickup("anne"), put("anne", "box 2"))
+    assert robot.warnings == []
+    assert robot.ask("Where does Anne believe that Sally believes the red cube is?") == ("box 1",)
+    assert robot.bridge.story.statements[:2] == (
+        ast.Enter(ast.Name("Sally"), None),
+        ast.Enter(ast.Name("Anne"), None),
+    )
+
+
+def test_a_question_tells_in_the_held_and_a_later_correction_retells():
+    robot = Robot(appear("sally"), appear("crate"))
+    assert robot.ask("Does Sally see Crate?") is True
+    assert list(robot.bridge.story.world.agents) == ["Sally", "Crate"]
+    robot.tell(put("sally", "crate"))
+    assert robot.warnings == [
+        "'crate' was taken for a person when it appeared: the story was retold without it"
+    ]
+    assert list(robot.bridge.story.world.agents) == ["Sally"]
+
+
+def test_a_held_entity_is_tracked_like_a_person():
+    robot = Robot(appear("ghost"), appear("ghost"), disappear("ghost"), disappear("ghost"))
+    assert robot.warnings == [
+        "appear(ghost) at t=2.00: Ghost is already tracked; ignored",
+        "disappear(ghost) at t=4.00: Ghost was not tracked; ignored",
+    ]
+
+
+def test_a_question_past_the_timeout_is_a_warning_and_the_stream_goes_on(monkeypatch):
+    """`tom track --timeout` (issue 16): the event's question is not answered; the story is kept."""
+    import time
+
+    warnings: list[str] = []
+    replies: list[Reply] = []
+    bridge = Bridge(lambda n: warnings.append(n.message), replies.append, Limits(timeout=0.05))
+    monkeypatch.setattr(bridge_module, "ask", lambda story, question: time.sleep(30))
+    bridge.handle(Event(1.0, "appear", {"entity": "sally", "kind": "agent"}, "s", 1))
+    bridge.handle(Event(2.0, "ask", {"text": "Does Sally see Sally?"}, "s", 2))
+    assert warnings == ['ask("Does Sally see Sally?") at t=2.00: not answered: it took longer than 0.05 s']
+    monkeypatch.undo()
+    bridge.handle(Event(3.0, "ask", {"text": "Does Sally see Sally?"}, "s", 3))
+    assert [r.answer.value for r in replies] == [True]

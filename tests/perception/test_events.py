@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import os
 import sys
 import types
@@ -9,7 +10,16 @@ import types
 import pytest
 
 from tomcli.errors import TomError
-from tomcli.perception.events import Event, EventCleaner, Notice, event_from, json_record, stream_lines
+from tomcli.perception.events import (
+    MAX_HELD,
+    MAX_REMEMBERED,
+    Event,
+    EventCleaner,
+    Notice,
+    event_from,
+    json_record,
+    stream_lines,
+)
 
 
 def parse(text: str) -> Event:
@@ -221,3 +231,79 @@ def test_release_by_an_estimated_clock_leaves_the_stamped_time():
     stream = Stream().push(event(1.0))
     assert [e.t for e in stream.cleaner.release(1.5)] == [1.0]
     assert stream.cleaner.now == 1.0
+
+
+# ---------------------------------------------------------------- hostile input, bounded memory
+
+
+def test_json_nested_too_deeply_is_one_bad_line():
+    error = refusal("[" * 100_000 + "]" * 100_000)
+    assert error.message == "not JSON: nested too deeply" and error.line == 3
+
+
+def test_a_raw_line_separator_inside_a_json_string_is_part_of_the_line(tmp_path):
+    path = tmp_path / "s.jsonl"
+    line = '{"t": 1, "event": "ask", "text": "Where\u2028is\u0085it?"}'
+    path.write_text(line + '\n{"t": 2}\n', encoding="utf-8")
+    lines = list(stream_lines(str(path)))
+    assert [n for n, _ in lines] == [1, 2]
+    assert parse(str(lines[0][1])).data["text"] == "Where\u2028is\u0085it?"
+
+
+def test_a_line_past_the_limit_is_an_error_for_that_line_only(tmp_path, monkeypatch):
+    monkeypatch.setenv("TOM_MAX_LINE_BYTES", "64")
+    path = tmp_path / "s.jsonl"
+    path.write_bytes(b'{"a": 1}\n' + b"x" * 100_000 + b'\n{"b": 2}\n')
+    lines = list(stream_lines(str(path)))
+    assert [n for n, _ in lines] == [1, 2, 3] and lines[2][1] == '{"b": 2}'
+    assert isinstance(lines[1][1], TomError) and lines[1][1].message == "the line is longer than 64 bytes"
+    assert "TOM_MAX_LINE_BYTES" in (lines[1][1].hint or "")
+
+
+def test_a_live_line_past_the_limit_is_dropped_as_it_comes(monkeypatch):
+    monkeypatch.setenv("TOM_MAX_LINE_BYTES", "64")
+    read, write = os.pipe()
+    monkeypatch.setattr(
+        sys, "stdin", types.SimpleNamespace(buffer=types.SimpleNamespace(fileno=lambda: read))
+    )
+    lines = stream_lines("-", idle=0.05)
+    os.write(write, b"y" * 50)
+    assert next(lines) == (0, None)
+    os.write(write, b"y" * 50)  # past the limit, and still no line break: not held
+    overlong = next(lines)
+    assert overlong[0] == 1 and isinstance(overlong[1], TomError)
+    os.write(write, b"y" * 1000 + b'\n{"a": 1}\n')
+    assert next(lines) == (2, '{"a": 1}')
+    os.close(write)
+    assert list(lines) == []
+    os.close(read)
+
+
+def test_an_absurd_time_stamp_is_refused_and_a_jump_is_dropped():
+    assert refusal('{"t": 1e308, "event": "appear", "entity": "a"}').message.startswith(
+        "'t' must be a number of seconds (at most 1e+10"
+    )
+    stream = Stream().push(event(1.0), event(1e9), event(2.0, "pickup"))
+    assert stream.finish() == [(1.0, "appear"), (2.0, "pickup")]  # nothing came late
+    assert stream.warnings == [
+        "appear(sally) at t=1000000000.00 is 1e+09 s after the stream's clock (t=1.00): "
+        "taken for a broken time stamp and dropped"
+    ]
+
+
+def test_the_cleaner_holds_and_remembers_a_bounded_number_of_events():
+    stream = Stream()
+    crowd = [Event(5.0, "appear", {"entity": f"p{i}"}, "s", i) for i in range(MAX_HELD + 10)]
+    stream.push(*crowd)
+    assert [e.data["entity"] for e in stream.out] == [f"p{i}" for i in range(10)]  # the oldest, early
+    assert len(stream.warnings) == 1 and "more than 4096 events" in stream.warnings[0]
+    many = [Event(10.0 + i, "appear", {"entity": f"q{i}"}, "s", i) for i in range(3 * MAX_REMEMBERED)]
+    stream.push(*many)
+    assert len(stream.cleaner._seen) <= MAX_REMEMBERED + 1
+    assert stream.finish()[-1] == (10.0 + 3 * MAX_REMEMBERED - 1, "appear")
+
+
+def test_an_event_reads_back_from_its_json():
+    line = '{"t": 2.5, "event": "appear", "entity": "red cube", "kind": "object", "expect": ["x"]}'
+    event = parse(line)
+    assert parse(json.dumps(event.to_json())) == event

@@ -8,7 +8,7 @@ import time
 from tests.support.storytelling import SCENARIOS
 from tomcli.errors import TomError
 from tomcli.language import ast
-from tomcli.perception.events import stream_lines
+from tomcli.perception.events import Event, stream_lines
 from tomcli.perception.pipeline import Tracker
 from tomcli.story.session import Reply
 
@@ -120,3 +120,21 @@ def test_a_quiet_live_stream_still_answers():
     time.sleep(0.35)
     tracker.idle()
     assert [r.answer.value for r in replies] == [True]
+
+
+def test_a_frame_in_an_event_stream_says_to_read_frames():
+    tracker, _, warnings = replay(
+        "e.jsonl", lines=['{"t": 0.02, "entities": {}}', '{"t": 0.04, "entities": {}}']
+    )
+    assert tracker.first_frame == 1 and warnings == ["the line names no event"] * 2
+
+
+def test_every_event_told_to_the_story_is_seen_in_order():
+    told: list[Event] = []
+    tracker = Tracker("frames", lambda reply: None, lambda notice: None, frames=True, on_event=told.append)
+    for number, text in stream_lines(str(SCENARIOS / "sally_anne.frames.jsonl")):
+        tracker.feed(number, text)
+    tracker.finish()
+    assert len(told) == tracker.bridge.events and told[0].kind == "entities"
+    assert [e.t for e in told[1:]] == sorted(e.t for e in told[1:])
+    assert [e.kind for e in told].count("ask") == 6

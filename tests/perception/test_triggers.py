@@ -153,3 +153,22 @@ def test_a_declared_agent_seen_as_a_point_is_still_an_agent():
     scene.triggers.declare(Event(0, "entities", {"agents": ["robot arm"]}))
     assert [e.data["kind"] for e in scene.triggers.step(frame(0.02, robot_arm=[0, 0, 1]))] == ["agent"]
     assert scene.warnings == []
+
+
+def test_an_absurd_frame_time_is_refused_and_a_jump_is_dropped():
+    with pytest.raises(TomError, match="'t' must be a number of seconds"):
+        frame_from({"t": 1e308, "entities": {}}, '{"t": 1e308}', "f", 9)
+    scene = Scene()
+    scene.step(1.0, box_1=BOX)
+    assert scene.step(1e9, box_1=BOX) == [] and scene.step(1.02, box_1=BOX) == []
+    assert scene.warnings == ["frame at t=1000000000.000 jumps from t=1.000: dropped"]
+    assert scene.triggers.frames == 2  # the frames after the jump are not late
+
+
+def test_what_is_kept_of_an_entity_goes_when_it_is_lost():
+    scene = Scene()
+    for i in range(100):
+        scene.step(i * 0.5, box_1=BOX, **{f"p{i}": {"head": [0, 1, 1.6]}, f"vase{i}": [0, 0, 0]})
+    triggers = scene.triggers
+    assert set(triggers.last_seen) == set(triggers.tracked) == {"box 1", "p99", "vase99"}
+    assert set(triggers.position) == {"box 1", "vase99"} and len(scene.warnings) == 100

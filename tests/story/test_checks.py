@@ -29,6 +29,8 @@ REFUSED = [
     "Bob is in the room.",
     "The marble is in the box.",
     "Anne puts the box in the box.",
+    "Anne puts the basket in the marble.",
+    "Anne moves the basket to the marble.",
     "Anne secretly watches Anne.",
     "Sally stops watching.",
     "Anne stops watching Bob.",
@@ -92,3 +94,56 @@ def test_the_bridge_asks_the_same_checks(monkeypatch):
         bridge.handle(Event(number, kind, data, "s", number))
     assert asked == ["Sally", "Anne"]
     assert warnings == ["pickup(anne, cube) at t=2.00 skipped: Anne picks up but is not tracked"]
+
+
+# ------------------------------------------------ nothing inside itself, no room in a box (issue 12)
+
+
+@pytest.mark.parametrize(
+    ("story", "line", "message"),
+    [
+        (
+            "Sally enters.\nSally puts the ball in the box.",
+            "Sally puts the box in the ball.",
+            "the box would end up inside itself: the box in the ball, the ball in the box",
+        ),
+        (
+            "Sally enters.\nSally puts the ball in the box.\nSally puts the box in the crate.",
+            "Sally moves the crate to the ball.",
+            "the crate would end up inside itself: the crate in the ball, the ball in the box, "
+            "the box in the crate",
+        ),
+        ("", "The ball is in the ball.", "the ball cannot go inside itself"),
+    ],
+)
+def test_a_thing_never_ends_up_inside_itself(story, line, message):
+    session = tell(story)
+    told = session.story.statements
+    with pytest.raises(TomError) as caught:
+        session.feed(line)
+    assert caught.value.message == message
+    assert caught.value.column == line.rindex(line.split(" the ")[-1].rstrip(".")) + 1
+    assert session.story.statements == told
+
+
+def test_a_chain_that_does_not_loop_back_is_accepted():
+    session = tell("Sally enters.\nSally puts the ball in the box.\nSally puts the box in the crate.")
+    session.feed("Sally puts the marble in the ball.")
+    assert session.story.world.location == {"ball": "box", "box": "crate", "marble": "ball"}
+
+
+@pytest.mark.parametrize(
+    "line",
+    [
+        "The kitchen is in the box.",
+        "Sally puts the kitchen in the box.",
+        "Sally moves the kitchen to the box.",
+    ],
+)
+def test_a_room_never_goes_inside_a_container(line):
+    session = tell("Sally entered the kitchen.")
+    with pytest.raises(TomError) as caught:
+        session.feed(line)
+    assert caught.value.message == "the kitchen is a room, so it cannot go inside anything"
+    assert caught.value.column == line.index("kitchen") + 1
+    assert "kitchen" not in session.story.world.things

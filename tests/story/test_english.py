@@ -165,3 +165,14 @@ def test_announcements():
         english.reach("marble", (), HOUSEHOLD)
         == "If you are looking for the marble, it is not in any container now."
     )
+
+
+def test_presence_in_words():
+    from tomcli.story import english
+
+    assert english.present("room", ()) == "Nobody is in the room."
+    assert english.present("kitchen", ("Sally",)) == "Sally is in the kitchen."
+    assert english.present("room", ("Sally", "Anne", "Bob")) == "Sally, Anne and Bob are in the room."
+    assert english.where_agent("Sally", "hall", named_rooms=True) == "Sally is in the hall."
+    assert english.where_agent("Sally", None, named_rooms=True) == "Sally is not in any room."
+    assert english.where_agent("Sally", None, named_rooms=False) == "Sally is not in the room."

@@ -8,7 +8,7 @@ from tests.support.storytelling import answer, one, tell
 from tomcli.errors import TomError
 from tomcli.language import ast
 from tomcli.logic import engines
-from tomcli.story.session import Session
+from tomcli.story.session import Limits, Session
 from tomcli.story.story import Story, Told
 
 STORY = """Sally and Anne are in the room.
@@ -67,9 +67,9 @@ def created(monkeypatch) -> list[str]:
     made: list[str] = []
     real = engines.create
 
-    def counting(name, agents, facts):
+    def counting(name, agents, facts, together=()):
         made.append(name)
-        return real(name, agents, facts)
+        return real(name, agents, facts, together)
 
     monkeypatch.setattr("tomcli.story.story.create", counting)
     return made
@@ -95,7 +95,6 @@ def created(monkeypatch) -> list[str]:
         (ROOMS, "Mia moved the plum to the blue_crate.", "the green_tub is in the sun_room, and Mia"),
         (ROOMS, "The plum is in the front_yard.", "an object, not a container"),
         (ROOMS, "The green_tub is in the front_yard.", "containers do not move"),
-        (ROOMS, "Mia entered the green_tub.", "not a room"),
         (ROOMS, "Mia entered the room.", "say which one"),
     ],
 )
@@ -203,3 +202,71 @@ def test_the_trust_policy_survives_a_rereading(created):
     assert created and session.story.world.rooms.container_room == {"box": "kitchen", "crate": "kitchen"}
     assert session.story.conversation.policy is ast.TrustPolicy.nobody
     assert answer(session, "Does Mia believe the plum is in the box?") is False
+
+
+def test_a_sentence_past_the_bound_on_worlds_is_refused_and_the_story_kept():
+    """`--max-worlds` (issue 16): the telling that would pass it is an error for its line only,
+    refused before the model is built."""
+    session = Session(limits=Limits(max_worlds=40))
+    lines = [
+        "A, B, C and D are in the room.",
+        "A puts the marble in box 1.",
+        *(
+            f"{'ABCD'[k % 4]} tells {'ABCD'[(k + 1) % 4]} that the marble is in box {k % 3}."
+            for k in range(8)
+        ),
+    ]
+    with pytest.raises(
+        TomError, match=r"too large: [\d,]+ (worlds|entries in the agents' rankings), more than"
+    ):
+        for line in lines:
+            before = copied(snapshot(session.story))
+            session.feed(line)
+    assert snapshot(session.story) == before
+    assert answer(session, "Where is the marble?") == ("box 1",)
+
+
+def test_running_out_of_memory_is_an_error_for_that_line(monkeypatch):
+    session = tell(STORY)
+    before = copied(snapshot(session.story))
+
+    def exhausted(story, question):
+        raise MemoryError
+
+    monkeypatch.setattr("tomcli.story.session.ask", exhausted)
+    with pytest.raises(TomError, match="needs more memory than there is"):
+        session.feed("Sally enters the room. Where is the marble?")
+    assert snapshot(session.story) == before
+
+
+def test_a_line_past_the_timeout_is_refused_and_rolled_back(monkeypatch):
+    """`--timeout` (issue 16): the alarm interrupts the line; what it told is taken back."""
+    import time
+
+    session = Session(limits=Limits(timeout=0.05))
+    session.feed("Sally and Anne are in the room.")
+    before = copied(snapshot(session.story))
+    monkeypatch.setattr("tomcli.story.session.ask", lambda story, question: time.sleep(30))
+    with pytest.raises(TomError, match=r"took longer than 0\.05 s"):
+        session.feed("Sally puts the marble in the basket. Where is the marble?")
+    assert snapshot(session.story) == before
+    monkeypatch.undo()
+    session.feed("Sally puts the marble in the basket.")  # the session goes on, with no alarm left
+    assert answer(session, "Where is the marble?") == ("basket",)
+
+
+def test_a_name_repeated_in_a_presence_list_is_refused_pointing_at_it():
+    with pytest.raises(TomError, match="A is named twice") as refused:
+        Session().feed("A, A and A are in the room.")
+    assert refused.value.column == 4
+
+
+def test_a_refusal_after_a_long_story_replays_nothing(created):
+    """Issue 16 #11: a refused line costs its checks, however long the story (benchmarks/limits.py)."""
+    session = tell("A and B are in the room.\nA puts the cube in box 0.")
+    for k in range(200):
+        session.feed(f"A moves the cube to box {(k + 1) % 3}.")
+    created.clear()
+    with pytest.raises(TomError):
+        session.feed("A puts the cube in box 7.")
+    assert created == []

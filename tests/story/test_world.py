@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import pytest
 
+from tests.support.storytelling import tell
 from tomcli.errors import TomError
 from tomcli.language import ast
 from tomcli.logic.actions import Action, Assignment, Witnessed
@@ -31,7 +32,7 @@ def test_naming_counts_only_new_names():
 def test_rooms_once_named_stay_named():
     world = World()
     world.add_room("kitchen")
-    assert world.rooms.named is True and world.rooms.known == {"kitchen"} and "kitchen" in world.things
+    assert world.rooms.named is True and world.rooms.known == {"kitchen"} and "kitchen" in world.room_names
     assert changes(world, lambda: world.add_room("kitchen")) == 0
     unnamed = World()
     unnamed.add_room(UNNAMED)
@@ -88,3 +89,24 @@ def test_unknown_names_point_at_the_closest():
     with pytest.raises(TomError, match="no agent called 'Sallly'") as caught:
         world.resolve_agent(ast.Name("Sallly", (3, 9)))
     assert caught.value.hint == "did you mean 'Sally'?" and caught.value.column == 3
+
+
+def test_a_question_names_a_room_the_story_told_of_or_the_one_room():
+    world = tell("Sally entered the kitchen.").story.world
+    assert world.resolve_room("kitchen", ast.Name("kitchen")) == "kitchen"
+    assert world.resolve_room(UNNAMED, None) == UNNAMED
+    with pytest.raises(TomError) as caught:
+        world.resolve_room("kitchn", ast.Name("kitchn", (15, 21)))
+    assert (caught.value.message, caught.value.hint, caught.value.column) == (
+        "no room called 'kitchn' in the story",
+        "did you mean 'kitchen'?",
+        15,
+    )
+
+
+def test_lookalike_is_asked_of_new_names_only():
+    world = tell("Sally enters.\nSally puts the ball in box 1.").story.world
+    assert world.lookalike("teh ball", agent=False) == "the ball"
+    assert world.lookalike("ball", agent=False) is None
+    assert world.lookalike("Salyl", agent=True) == "Sally"
+    assert world.lookalike("Sally", agent=True) is None

@@ -48,13 +48,15 @@ class State:
         affected = {fact[1] for _, fact in changes if fact[0] == "sees"}
         return frozenset(watching | affected)
 
-    def update(self, actor: str, changes: frozenset[Change]) -> State:
-        """`s ⊗ i:X` of Definition 3, unreachable worlds omitted.
+    def update(
+        self, actor: str, changes: frozenset[Change], observers: frozenset[str] | None = None
+    ) -> State:
+        """`s ⊗ i:X` of Definition 3, unreachable worlds omitted; `observers` given: that set instead.
 
         The worlds of W × {c1, c2} are explored from the actual one, (w0, c2), along R'
         as Definition 3 defines it; only those reached are labelled and kept.
         """
-        watching = self.observers(actor, changes)
+        watching = self.observers(actor, changes) if observers is None else observers
         added = {fact for positive, fact in changes if positive}
         removed = {fact for positive, fact in changes if not positive}
         successors = self._successors()
@@ -192,13 +194,15 @@ class LiteralStory:
         seeing = {sees(i, j) for i in self.present for j in self.present if i != j}
         self.state = State.single(self.agents, frozenset(self.facts | seeing))
 
-    def act(self, actor: str, changes: set[Change]) -> None:
+    def act(self, actor: str, changes: set[Change], observers: frozenset[str] | None = None) -> None:
+        """`i:X`, observed as Definition 3 says, or by exactly `observers` if they are given."""
         if self.state is None:
             self.begin()
         assert self.state is not None
         frozen = frozenset(changes)
-        self.steps.append(Step(actor, frozen, self.state.observers(actor, frozen)))
-        self.state = self.state.update(actor, frozen)
+        watching = self.state.observers(actor, frozen) if observers is None else observers
+        self.steps.append(Step(actor, frozen, watching))
+        self.state = self.state.update(actor, frozen, watching)
 
     def presence(self, actor: str) -> None:
         """`i: {+j◁k | j,k ∈ Φ} ∪ {-j◁k | (j,k) ∈ Φ×(A−Φ) ∪ (A−Φ)×Φ}`."""

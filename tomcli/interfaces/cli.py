@@ -8,15 +8,18 @@ so that `tom run` starts without importing them.
 
 from __future__ import annotations
 
+import errno
+import os
 import sys
 from functools import cache
+from typing import Annotated, NoReturn
 
 import typer
 
+from tomcli import __version__
 from tomcli.interfaces.story_commands import check, run
 
 app = typer.Typer(
-    add_completion=False,
     pretty_exceptions_enable=False,
     help="Track what every agent in a story believes, to any depth, with Dynamic Epistemic Logic.",
     context_settings={"help_option_names": ["-h", "--help"]},
@@ -25,10 +28,24 @@ app.command()(run)
 app.command()(check)
 
 FAST_COMMANDS = (["run"], ["check"])  # `sys.argv[1:2]` of the commands attached alone
+# How a broken standard output fails a write: a closed pipe, a full disk, a gone terminal.
+STDOUT_FAILURES = {errno.EPIPE, errno.ENOSPC, errno.EDQUOT, errno.EFBIG, errno.EIO, errno.EBADF}
+
+
+def _print_version(wanted: bool) -> None:
+    if wanted:
+        print(f"tom {__version__}")
+        raise typer.Exit()
 
 
 @app.callback(invoke_without_command=True)
-def _no_command(context: typer.Context) -> None:
+def _no_command(
+    context: typer.Context,
+    version: Annotated[
+        bool,
+        typer.Option("--version", callback=_print_version, is_eager=True, help="Print the version and exit."),
+    ] = False,
+) -> None:
     """With no command, `tom` starts the interactive shell."""
     if context.invoked_subcommand is None:
         from tomcli.interfaces.shell_command import shell
@@ -53,6 +70,27 @@ def attach_other_commands() -> None:
 
 
 def main() -> None:
+    """Run the command.  A standard output that cannot be written (closed, a full disk) is one line
+    on stderr and exit 1; a reader that stopped reading (`tom run … | head`) ends it quietly, exit 1."""
+    if sys.stdout is None:  # started with `>&-`
+        _stop("standard output is closed")
     if sys.argv[1:2] not in FAST_COMMANDS:
         attach_other_commands()
-    app()
+    try:
+        try:
+            app(prog_name="tom")  # also as `python -m tomcli`, so completion scripts name `tom`
+        finally:
+            sys.stdout.flush()
+    except OSError as error:
+        if error.errno not in STDOUT_FAILURES or error.filename is not None:
+            raise
+        _stop(None if error.errno == errno.EPIPE else f"cannot write to standard output: {error.strerror}")
+
+
+def _stop(message: str | None) -> NoReturn:
+    """Say why on stderr and stop, without letting Python's last flush of stdout fail again."""
+    if message:
+        print(f"error: {message}", file=sys.stderr)
+    if sys.stdout is not None:
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+    raise SystemExit(1)

@@ -3,44 +3,45 @@
 A story is replayed on the explicit engine (Definition 3), each state is minimised by
 bisimulation contraction, and worlds become nodes labelled with their true atoms (the
 actual world a double circle) with one edge per pair of worlds carrying every agent
-whose accessibility goes that way.  The same states can be shown as a rich table.
+whose accessibility goes that way.  The same states can be shown as a rich table;
+`draw_files.py` writes them as pictures or (`draw_json.py`) as data.
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass, field, replace
 from itertools import pairwise
-from pathlib import Path
 
 import graphviz
 from rich.table import Table
 
-from tomcli.errors import TomError
 from tomcli.logic.actions import Action, ActionSpec, PresenceChange
 from tomcli.logic.bisimulation import Contraction, contract
 from tomcli.logic.edge_conditioned import GeneralSpec
-from tomcli.logic.engines import BeliefEngine, create, preferring
+from tomcli.logic.engines import BeliefEngine, RankingEngine, create, preferring
 from tomcli.logic.formulas import Atom, Sees
 from tomcli.logic.models import EpistemicState, Label, World
+from tomcli.logic.plausibility import PlausibilityModel
 from tomcli.story.session import Session
 
-FORMATS = {".svg": "svg", ".png": "png", ".dot": "dot", ".gv": "dot"}
-INSTALL_DOT = (
-    "Graphviz's 'dot' program is needed for SVG and PNG: install it with "
-    "'sudo apt-get install graphviz' (Debian/Ubuntu), 'brew install graphviz' (macOS) "
-    "or from https://graphviz.org/download/"
-)
+Ranks = Mapping[tuple[str, World, World], int]  # (agent, from, to) -> rank 1, 2, …
 
 
 @dataclass(frozen=True)
 class Snapshot:
-    """State s_n, minimised, and the action (with the story line that caused it) that led to it."""
+    """State s_n, minimised, and the action (with the story line that caused it) that led to it.
+
+    `agents` are in story order.  On plausibility models `ranks` holds the worlds an agent
+    cannot rule out but finds less plausible than its beliefs: (agent, from, to) -> rank.
+    """
 
     index: int
     contraction: Contraction
+    agents: tuple[str, ...]
     action: str | None = None
     cause: str | None = None
+    ranks: Ranks = field(default_factory=dict)
 
     @property
     def name(self) -> str:
@@ -54,6 +55,35 @@ class Snapshot:
         """`s4: 2 worlds (3 before contraction)`: how much bisimulation contraction merged."""
         size, before = self.contraction.size, self.contraction.original_size
         return f"{self.name}: {size} world{'' if size == 1 else 's'} ({before} before contraction)"
+
+
+def snapshot(
+    index: int,
+    engine: BeliefEngine,
+    agents: Iterable[str],
+    action: str | None = None,
+    cause: str | None = None,
+) -> Snapshot:
+    """The engine's state now, minimised; with the ranks below belief if it ranks worlds."""
+    contraction = contract(engine.explicit_state())
+    ranks = {}
+    if isinstance(engine, RankingEngine):
+        ranks = lower_ranks(engine.plausibility_model(), contraction)
+    return Snapshot(index, contraction, tuple(agents), action, cause, ranks)
+
+
+def lower_ranks(model: PlausibilityModel, contraction: Contraction) -> dict[tuple[str, World, World], int]:
+    """Each agent's less plausible worlds, between the drawn (merged) worlds: the best rank wins,
+    and a pair the agent already links by belief (rank 0) gets no second edge."""
+    block = contraction.block_of
+    ranks: dict[tuple[str, World, World], int] = {}
+    for agent, rows in model.rankings.items():
+        for world, ranking in enumerate(rows):
+            top = min(ranking.values())
+            for other, rank in ranking.items():
+                key = (agent, block[world], block[other])
+                ranks[key] = min(rank - top, ranks.get(key, rank - top))
+    return {key: rank for key, rank in ranks.items() if rank > 0}
 
 
 @dataclass
@@ -91,19 +121,18 @@ class Replay:
 
     def final(self) -> Snapshot:
         """The state after the last line, as the engine holds it."""
-        return Snapshot(len(self.session.story.actions), contract(self.engine.explicit_state()))
+        story = self.session.story
+        return snapshot(len(story.actions), self.engine, story.world.agents)
 
     def steps(self) -> list[Snapshot]:
         """s0, s1, …: the initial state and the state after each action, replayed one by one."""
         story = self.session.story
         agents = list(story.world.agents)
         stepper = create(story.engine_name, agents, story.initial_facts)
-        snapshots = [Snapshot(0, contract(stepper.explicit_state()))]
+        snapshots = [snapshot(0, stepper, agents)]
         for index, (spec, cause) in enumerate(zip(story.actions, self.causes, strict=True), start=1):
             stepper.apply(spec)
-            snapshots.append(
-                Snapshot(index, contract(stepper.explicit_state()), describe_action(spec, agents), cause)
-            )
+            snapshots.append(snapshot(index, stepper, agents, describe_action(spec, agents), cause))
         return snapshots
 
 
@@ -135,28 +164,57 @@ def observability_lines(seeing: set[Sees]) -> list[str]:
     """`A ⇄ B ⇄ C` for agents who all see each other; `A ◁ B` for one-way sight."""
     mutual: dict[str, set[str]] = {}
     for atom in seeing:
-        if Sees(atom.observed, atom.observer) in seeing:
+        if atom.observer != atom.observed and Sees(atom.observed, atom.observer) in seeing:
             mutual.setdefault(str(atom.observer), set()).add(str(atom.observed))
-    groups = _maximal_cliques(mutual)
+    groups = maximal_cliques(mutual)
     one_way = sorted(str(atom) for atom in seeing if Sees(atom.observed, atom.observer) not in seeing)
     return [" ⇄ ".join(group) for group in groups] + one_way
 
 
-def _maximal_cliques(neighbours: dict[str, set[str]]) -> list[list[str]]:
-    """Bron–Kerbosch: the maximal groups of agents who pairwise see each other."""
+def maximal_cliques(neighbours: Mapping[str, set[str]]) -> list[list[str]]:
+    """The maximal groups (two or more, each sorted) of agents who pairwise see each other.
+
+    Presence is public, so sight usually splits into rooms whose agents all see each other:
+    a connected part in which everyone sees everyone is one group, found in linear time.
+    Only parts that watching made irregular are searched (Bron–Kerbosch with pivoting).
+    """
+    found: list[list[str]] = []
+    for part in _connected_parts(neighbours):
+        if all(len(neighbours[agent]) == len(part) - 1 for agent in part):
+            found.append(sorted(part))
+        else:
+            found.extend(_searched_cliques(neighbours, part))
+    return sorted(group for group in found if len(group) > 1)
+
+
+def _connected_parts(neighbours: Mapping[str, set[str]]) -> Iterator[set[str]]:
+    unseen = set(neighbours)
+    while unseen:
+        part, frontier = set(), [unseen.pop()]
+        while frontier:
+            agent = frontier.pop()
+            part.add(agent)
+            frontier.extend(neighbours[agent] & unseen)
+            unseen -= neighbours[agent]
+        yield part
+
+
+def _searched_cliques(neighbours: Mapping[str, set[str]], part: set[str]) -> list[list[str]]:
+    """Bron–Kerbosch with Tomita's pivot: never branch on a neighbour of the best-connected agent."""
     found: list[list[str]] = []
 
     def extend(clique: set[str], candidates: set[str], excluded: set[str]) -> None:
         if not candidates and not excluded:
             found.append(sorted(clique))
             return
-        for agent in sorted(candidates):
+        pivot = max(candidates | excluded, key=lambda agent: len(candidates & neighbours[agent]))
+        for agent in sorted(candidates - neighbours[pivot]):
             extend(clique | {agent}, candidates & neighbours[agent], excluded & neighbours[agent])
             candidates = candidates - {agent}
             excluded = excluded | {agent}
 
-    extend(set(), set(neighbours), set())
-    return sorted(group for group in found if len(group) > 1)
+    extend(set(), set(part), set())
+    return found
 
 
 def merged_edges(state: EpistemicState) -> dict[tuple[World, World], list[str]]:
@@ -165,6 +223,14 @@ def merged_edges(state: EpistemicState) -> dict[tuple[World, World], list[str]]:
     for agent in sorted(state.model.agents):
         for edge in sorted(state.model.relations[agent]):
             edges.setdefault(edge, []).append(agent)
+    return edges
+
+
+def ranked_edges(ranks: Ranks) -> dict[tuple[World, World, int], list[str]]:
+    """The ranks below belief as edges: each (from, to, rank) with the sorted agents who give it."""
+    edges: dict[tuple[World, World, int], list[str]] = {}
+    for (agent, source, target), rank in sorted(ranks.items()):
+        edges.setdefault((source, target, rank), []).append(agent)
     return edges
 
 
@@ -179,32 +245,32 @@ def state_graph(snapshot: Snapshot, hide_observability: bool = False) -> graphvi
 
 
 def evolution_graph(snapshots: list[Snapshot], hide_observability: bool = False) -> graphviz.Digraph:
-    """s0, s1, … side by side, the action α_n on the arrow from s_(n-1) to s_n (Figure 3)."""
+    """s0, s1, … in one row, the action α_n in a box between s_(n-1) and s_n (Figure 3).
+
+    Each action is a node of its own, not an edge label, so its text never lies over a
+    state's caption.  Each state has an invisible entry before its worlds and exit after
+    them; the arrows run exit → action → entry between neighbouring ranks, so they never
+    detour around a state and the states stay on one line instead of drifting downward.
+    """
     graph = _new_graph(f"{snapshots[0].name} … {snapshots[-1].name}: each state minimised")
     graph.attr(compound="true")
     for snapshot in snapshots:
         with graph.subgraph(name=f"cluster_{snapshot.name}") as cluster:
             cluster.attr(label=snapshot.summary(), style="rounded", color="gray60")
             _add_state(cluster, snapshot, f"{snapshot.name}_", hide_observability)
+            for world in snapshot.state.model.worlds:
+                node = _node_id(f"{snapshot.name}_", world)
+                cluster.edge(f"{snapshot.name}_entry", node, style="invis", weight="0")
+                cluster.edge(node, f"{snapshot.name}_exit", style="invis", weight="0")
+            for end in ("entry", "exit"):
+                cluster.node(f"{snapshot.name}_{end}", label="", shape="point", style="invis", width="0")
     for before, after in pairwise(snapshots):
-        # Invisible edges put every world of s_(n-1) left of s_n, so the states stay in one row.
-        for world in before.state.model.worlds:
-            graph.edge(
-                _node_id(f"{before.name}_", world),
-                _node_id(f"{after.name}_", after.state.actual),
-                style="invis",
-            )
-        text = f"α{after.index} = {after.action}"
-        graph.edge(
-            _node_id(f"{before.name}_", before.state.actual),
-            _node_id(f"{after.name}_", after.state.actual),
-            label=_wrap(text) + (f"\n({after.cause})" if after.cause else ""),
-            ltail=f"cluster_{before.name}",
-            lhead=f"cluster_{after.name}",
-            style="bold",
-            color="gray30",
-            fontsize="9",
-        )
+        action = f"{after.name}_action"
+        text = _wrap(f"α{after.index} = {after.action}") + (f"\n({after.cause})" if after.cause else "")
+        graph.node(action, label=text, shape="box", style="rounded,filled", fillcolor="gray96", fontsize="9")
+        spine = {"style": "bold", "color": "gray30", "weight": "100"}
+        graph.edge(f"{before.name}_exit", action, ltail=f"cluster_{before.name}", **spine)
+        graph.edge(action, f"{after.name}_entry", lhead=f"cluster_{after.name}", **spine)
     return graph
 
 
@@ -224,6 +290,11 @@ def _add_state(graph: graphviz.Digraph, snapshot: Snapshot, prefix: str, hide_ob
         graph.node(_node_id(prefix, world), label="\n".join(lines), shape=shape)
     for (source, target), agents in merged_edges(state).items():
         graph.edge(_node_id(prefix, source), _node_id(prefix, target), label=", ".join(agents))
+    for (source, target, rank), agents in ranked_edges(snapshot.ranks).items():
+        label = ", ".join(f"{agent} {rank}" for agent in agents)
+        graph.edge(
+            _node_id(prefix, source), _node_id(prefix, target), label=label, style="dashed", color="gray50"
+        )
 
 
 def _node_id(prefix: str, world: World) -> str:
@@ -242,60 +313,14 @@ def _wrap(text: str, width: int = 40) -> str:
     return "\n".join([*lines, current])
 
 
-# ---------------------------------------------------------------- files
-
-
-class DotMissing(Exception):
-    """`dot` is not installed; the DOT text was written to `written` instead."""
-
-    def __init__(self, written: Path) -> None:
-        super().__init__(INSTALL_DOT)
-        self.written = written
-
-
-def output_format(path: Path) -> str:
-    """The format a file name asks for, or a `TomError` naming the ones there are."""
-    try:
-        return FORMATS[path.suffix.lower()]
-    except KeyError:
-        raise TomError(
-            f"cannot draw to '{path}': unknown picture format '{path.suffix or '(none)'}'",
-            expected=", ".join(sorted(FORMATS)),
-            hint="name the output file out.svg, out.png or out.dot",
-        ) from None
-
-
-def write_picture(graph: graphviz.Digraph, path: Path) -> Path:
-    """Write SVG/PNG with `dot`, or the DOT text; without `dot`, write DOT and raise `DotMissing`."""
-    kind = output_format(path)
-    if kind == "dot":
-        return _write(path, graph.source.encode("utf-8"))
-    try:
-        data = graph.pipe(format=kind)
-    except graphviz.ExecutableNotFound:
-        raise DotMissing(_write(path.with_suffix(".dot"), graph.source.encode("utf-8"))) from None
-    return _write(path, data)
-
-
-def _write(path: Path, data: bytes) -> Path:
-    try:
-        path.write_bytes(data)
-    except OSError as error:
-        raise TomError(
-            f"cannot write '{path}': {error.strerror}",
-            source=str(path),
-            hint="check that the folder exists and is writable",
-        ) from None
-    return path
-
-
 # ---------------------------------------------------------------- terminal
 
 
 def state_table(snapshot: Snapshot, hide_observability: bool = False) -> Table:
-    """Each world, its true atoms, and for each agent the worlds it considers possible from there."""
+    """Each world, its true atoms, and for each agent (in story order) the worlds it considers
+    possible from there."""
     state = snapshot.state
-    agents = sorted(state.model.agents)
+    agents = snapshot.agents
     table = Table(title=snapshot.summary(), title_justify="left")
     table.add_column("world", style="bold")
     table.add_column("true atoms")

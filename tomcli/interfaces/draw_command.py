@@ -1,4 +1,4 @@
-"""`tom draw`: a story's epistemic state (or its whole evolution) as SVG, PNG or DOT."""
+"""`tom draw`: a story's epistemic state (or its whole evolution) as SVG, PNG, PDF, DOT or JSON."""
 
 from __future__ import annotations
 
@@ -9,7 +9,12 @@ import typer
 
 Story = Annotated[str, typer.Argument(help="The story file (.tom); '-' reads standard input.")]
 AtLine = Annotated[int | None, typer.Option("--at", min=1, help="The state after line AT (default: the end)")]
-Output = Annotated[str | None, typer.Option("--output", "-o", help="out.svg, out.png or out.dot [STORY.svg]")]
+Output = Annotated[
+    str | None, typer.Option("--output", "-o", help="out.svg, .png, .pdf, .dot or .json [STORY.svg]")
+]
+Dpi = Annotated[
+    float | None, typer.Option("--dpi", min=1, max=2400, help="Resolution of PNG (and the scale of SVG/PDF).")
+]
 HideSight = Annotated[bool, typer.Option("--no-observability", help="Hide who sees whom in the worlds.")]
 Steps = Annotated[bool, typer.Option("--steps", help="s0, s1, … side by side with the actions between them.")]
 
@@ -18,33 +23,35 @@ def draw(
     file: Story,
     at: AtLine = None,
     output: Output = None,
+    dpi: Dpi = None,
     no_observability: HideSight = False,
     steps: Steps = False,
 ) -> None:
     """Draw the epistemic state as the paper's figures do, bisimilar worlds merged."""
     from tomcli.errors import TomError
     from tomcli.interfaces import draw as pictures
+    from tomcli.interfaces import draw_files
+    from tomcli.interfaces.outputs import refuse_inputs_as_outputs
     from tomcli.interfaces.stories import report
     from tomcli.sources import STDIN, source_name, story_lines
 
     target = Path(output) if output else Path(("story" if file == STDIN else Path(file).stem) + ".svg")
-    if target.suffix.lower() not in pictures.FORMATS:
-        raise typer.BadParameter(f"'{target}': name it out.svg, out.png or out.dot", param_hint="'--output'")
+    if target.suffix.lower() not in draw_files.FORMATS:
+        raise typer.BadParameter(f"'{target.suffix}': use {draw_files.SUFFIXES}", param_hint="'--output'")
+    refuse_inputs_as_outputs({"--output" if output else "the picture (name it with -o)": target}, [file])
     try:
         lines = story_lines(file)
         if at is not None and at > len(lines):
             raise typer.BadParameter(f"the story has {len(lines)} lines", param_hint="'--at'")
         replay = pictures.Replay.of_lines(source_name(file), enumerate(lines[:at], start=1))
         snapshots = replay.steps() if steps else [replay.final()]
-        if steps:
-            graph = pictures.evolution_graph(snapshots, no_observability)
-        else:
-            graph = pictures.state_graph(snapshots[0], no_observability)
-        written = pictures.write_picture(graph, target)
+        written = draw_files.write_drawing(
+            snapshots, target, steps=steps, hide_observability=no_observability, dpi=dpi
+        )
     except TomError as error:
         report(error)
         raise typer.Exit(1) from None
-    except pictures.DotMissing as missing:
+    except draw_files.DotMissing as missing:
         typer.echo(f"error: {missing}\nwrote the DOT text to {missing.written} instead", err=True)
         raise typer.Exit(1) from None
     typer.echo(f"wrote {written}")

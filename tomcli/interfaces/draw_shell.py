@@ -5,7 +5,8 @@ from __future__ import annotations
 from pathlib import Path
 
 from tomcli.errors import TomError
-from tomcli.interfaces.draw import INSTALL_DOT, DotMissing, Replay, state_graph, state_table, write_picture
+from tomcli.interfaces.draw import Replay, state_table
+from tomcli.interfaces.draw_files import INSTALL_DOT, DotMissing, write_drawing
 from tomcli.interfaces.shell.commands import command
 from tomcli.interfaces.shell.state import ShellState
 
@@ -13,13 +14,16 @@ DEFAULT_PICTURE = "state.svg"
 
 
 @command(
-    "draw", "[FILE]", f"write the current state as .svg, .png or .dot (default {DEFAULT_PICTURE})", path=True
+    "draw",
+    "[FILE]",
+    f"write the current state as .svg, .png, .pdf, .dot or .json (default {DEFAULT_PICTURE})",
+    path=True,
 )
 def draw_state(shell: ShellState, argument: str) -> None:
     path = Path(argument or DEFAULT_PICTURE).expanduser()
     snapshot = Replay.of_session(shell.session).final()
     try:
-        written = write_picture(state_graph(snapshot), path)
+        written = write_drawing([snapshot], path)
     except DotMissing as missing:
         raise TomError(
             f"cannot draw '{path}' without Graphviz: wrote the DOT text to {missing.written}",

@@ -3,41 +3,53 @@ the gold labels, per question type.
 
 The formats (`tomi`, `jsonl`, …) are readers registered in `tomcli.interfaces.formats`;
 that package's docstring says how to add one.  A story read once answers all of its
-questions (ToMi repeats each story for six question types).
+questions (ToMi repeats each story for six question types).  A story or question the
+language cannot read is *refused*: counted apart from wrong answers, its first few errors
+shown, and the refused sentences counted by shape at the end of the summary.
 """
 
 from __future__ import annotations
 
+import json
 import sys
 from collections import Counter
-from contextlib import nullcontext
-from dataclasses import dataclass
+from contextlib import ExitStack
+from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated, NoReturn, TextIO
+from typing import TYPE_CHECKING, Annotated, TextIO
 
 import typer
 
 from tomcli.errors import TomError
-from tomcli.interfaces.formats import Example, Format
+from tomcli.interfaces.formats import Example, Fields, Format
 from tomcli.interfaces.options import Containers
-from tomcli.language.vocabulary import answer
+from tomcli.interfaces.outputs import atomic_output, refuse_inputs_as_outputs, usage_error
+from tomcli.interfaces.stories import STORY_BREAK, report
+from tomcli.interfaces.terminal import progress, red
+from tomcli.language.vocabulary import POLICY_SENTENCES, answer
 from tomcli.story.render import as_json
 
 if TYPE_CHECKING:
     from tomcli.story.session import Session
 
 Value = bool | tuple  # an answer's value: yes/no, or names
+SHOWN_REFUSALS = 5  # refusals shown with their error as they happen; `--json` has them all
+SHOWN_SHAPES = 20  # shapes of refused sentences listed in the summary
 
 
 @dataclass(frozen=True)
 class Outcome:
-    """A benchmark question answered, or the reason it could not be."""
+    """A benchmark question answered, or the reason it could not be (it was refused)."""
 
     example: Example
     answer: Value | None  # None when the story or question could not be read
     say: str
     passed: bool
-    error: str | None = None
+    refusal: TomError | None = None
+
+    @property
+    def error(self) -> str | None:
+        return None if self.refusal is None else self.refusal.render()
 
     def to_json(self) -> dict:
         e = self.example
@@ -52,8 +64,10 @@ class Outcome:
             "say": self.say,
             "passed": self.passed,
         }
-        if self.error:
+        if self.refusal is not None:
             record["error"] = self.error
+            record["error_line"] = self.refusal.line
+            record["error_column"] = self.refusal.column
         return record
 
 
@@ -65,25 +79,34 @@ def gold_expected(gold: str) -> bool | tuple[tuple[str, ...], ...]:
     return tuple((name.strip(),) for name in gold.split(",") if name.strip())
 
 
+@dataclass
 class Evaluator:
-    """Answers examples, reading each distinct story once."""
+    """Answers examples, reading each distinct story once; counts the refused sentences by shape."""
 
-    def __init__(self, open_containers: bool) -> None:
-        self.open_containers = open_containers
-        self._stories: dict[tuple, Session | TomError] = {}  # a story's session, or why it stopped
+    open_containers: bool
+    shapes: Counter[str] = field(default_factory=Counter)  # one count per refused story or question
+    _stories: dict[tuple, Session | TomError] = field(default_factory=dict)  # a session, or why it stopped
 
     def outcome(self, example: Example) -> Outcome:
         from tomcli.story.session import matches
 
         session = self._session(example)
         if isinstance(session, TomError):
-            return Outcome(example, None, "", False, session.render())
+            return Outcome(example, None, "", False, session)
         try:
             replies = session.feed(example.question, example.line)
         except TomError as error:
-            return Outcome(example, None, "", False, error.render())
+            self._count_shape(error, session)
+            return Outcome(example, None, "", False, error)
         if len(replies) != 1:
-            return Outcome(example, None, "", False, f"{example.source}:{example.line}: not one question")
+            several = TomError(
+                "not one question",
+                source=example.source,
+                line=example.line,
+                text=example.question,
+                hint="a benchmark question is one question",
+            )
+            return Outcome(example, None, "", False, several)
         answer = replies[0].answer
         return Outcome(example, answer.value, answer.say, matches(answer.value, gold_expected(example.gold)))
 
@@ -100,41 +123,108 @@ class Evaluator:
                     session.feed(text, number)
                 self._stories[key] = session
             except TomError as error:
+                self._count_shape(error, session)
                 self._stories[key] = error
         return self._stories[key]
 
+    def _count_shape(self, error: TomError, session: Session) -> None:
+        from tomcli.interfaces.shapes import refused_sentence, sentence_shape
 
-def summary(outcomes: list[Outcome]) -> list[str]:
-    """Accuracy per question type, the total, and the closing `N passed, N failed`."""
-    total: Counter[str] = Counter()
-    passed: Counter[str] = Counter()
+        self.shapes[sentence_shape(refused_sentence(error), session.story.world)] += 1
+
+
+@dataclass(frozen=True)
+class Score:
+    """One question type's (or the total's) counts."""
+
+    passed: int = 0
+    refused: int = 0
+    total: int = 0
+
+    @property
+    def failed(self) -> int:
+        return self.total - self.passed - self.refused
+
+    def plus(self, outcome: Outcome) -> Score:
+        return Score(
+            self.passed + outcome.passed, self.refused + (outcome.refusal is not None), self.total + 1
+        )
+
+    def to_json(self) -> dict:
+        return {"passed": self.passed, "failed": self.failed, "refused": self.refused, "total": self.total}
+
+
+def scores(outcomes: list[Outcome]) -> tuple[dict[str, Score], Score]:
+    """The counts per question type, in sorted order, and in all."""
+    by_type: dict[str, Score] = {}
+    total = Score()
     for o in outcomes:
         kind = o.example.question_type
-        total[kind] += 1
-        passed[kind] += o.passed
-    width = max([len("question type"), *map(len, total)])
-    lines = [f"{'question type':<{width}}  {'passed':>7}  {'total':>7}  accuracy"]
-    for kind in sorted(total):
-        lines.append(_row(kind, passed[kind], total[kind], width))
-    ok, count = sum(passed.values()), sum(total.values())
-    lines.append(_row("total", ok, count, width))
-    lines.append(f"{ok} passed, {count - ok} failed")
-    return lines
+        by_type[kind] = by_type.get(kind, Score()).plus(o)
+        total = total.plus(o)
+    return dict(sorted(by_type.items())), total
 
 
-def _row(kind: str, passed: int, total: int, width: int) -> str:
-    accuracy = f"{100 * passed / total:.1f}%" if total else "-"
-    return f"{kind:<{width}}  {passed:>7}  {total:>7}  {accuracy:>8}"
+def summary(
+    outcomes: list[Outcome], shapes: Counter[str] | None = None, stream: TextIO | None = None
+) -> list[str]:
+    """Accuracy per question type, the total, the refused sentences by shape (if any), and the
+    closing `N passed, N failed` (`, N refused` if any); `stream` is where it goes, for colour."""
+    by_type, total = scores(outcomes)
+    refusals = total.refused > 0
+    width = max([len("question type"), *map(len, by_type)])
+    refused_column = f"  {'refused':>7}" if refusals else ""
+    lines = [f"{'question type':<{width}}  {'passed':>7}{refused_column}  {'total':>7}  accuracy"]
+    for kind, score in [*by_type.items(), ("total", total)]:
+        accuracy = f"{100 * score.passed / score.total:.1f}%" if score.total else "-"
+        refused = f"  {score.refused:>7}" if refusals else ""
+        lines.append(f"{kind:<{width}}  {score.passed:>7}{refused}  {score.total:>7}  {accuracy:>8}")
+    if shapes:
+        lines.append("refused sentences, by shape:")
+        lines.extend(f'{count:>7} × "{shape}"' for shape, count in shapes.most_common(SHOWN_SHAPES))
+        if len(shapes) > SHOWN_SHAPES:
+            lines.append(f"  … and {len(shapes) - SHOWN_SHAPES} more shapes (--json lists every refusal)")
+    failed = red(f"{total.failed} failed", stream) if total.failed else "0 failed"
+    closing = f"{total.passed} passed, {failed}"
+    if refusals:
+        closing += f", {red(f'{total.refused} refused', stream)}"
+    return [*lines, closing]
 
 
-def write_disagreement(out: TextIO, o: Outcome) -> None:
-    """The whole story and the question, as story-language lines a person can check."""
-    e = o.example
-    out.write(f"# {e.source}:{e.line}  question {e.index}  {e.question_type}\n")
-    for _, text in e.story:
-        out.write(f"{text}\n")
-    got = o.error.splitlines()[0] if o.error else o.say
-    out.write(f"{e.question} => {e.gold}   # tom: {got}\n\n")
+def summary_json(outcomes: list[Outcome], shapes: Counter[str], unreadable: list[str]) -> dict:
+    """`--summary-json`: the counts per question type and in all, the refused shapes, unreadable files."""
+    by_type, total = scores(outcomes)
+    return {
+        "types": {kind: score.to_json() for kind, score in by_type.items()},
+        "total": total.to_json(),
+        "refused_shapes": dict(shapes.most_common()),
+        "unreadable_files": unreadable,
+    }
+
+
+class Disagreements:
+    """`--disagreements FILE`: each disagreement as a story of its own, with the settings it was
+    scored under, ending `question => gold   # tom: answer`; `tom check FILE` replays them all."""
+
+    def __init__(self, out: TextIO, open_containers: bool) -> None:
+        self.out = out
+        self.settings = (
+            f"The containers are {'open' if open_containers else 'closed'}.",
+            POLICY_SENTENCES["everyone"],  # what the evaluator assumes; the story's own sentence wins
+        )
+        self.written = 0
+
+    def write(self, o: Outcome) -> None:
+        e = self.out.write
+        example = o.example
+        if self.written:
+            e(f"{STORY_BREAK}\n")
+        e(f"# {example.source}:{example.line}  question {example.index}  {example.question_type}\n")
+        for text in [*self.settings, *(text for _, text in example.story)]:
+            e(f"{text}\n")
+        got = o.error.splitlines()[0] if o.error else o.say
+        e(f"{example.question} => {example.gold}   # tom: {got}\n")
+        self.written += 1
 
 
 def evaluate(
@@ -147,56 +237,102 @@ def evaluate(
     ] = False,
     disagreements: Annotated[
         Path | None,
-        typer.Option("--disagreements", help="Write each disagreement, with its whole story, here."),
+        typer.Option(
+            "--disagreements", metavar="FILE", help="Write each disagreement as a story `tom check` replays."
+        ),
+    ] = None,
+    summary_file: Annotated[
+        Path | None,
+        typer.Option("--summary-json", metavar="FILE", help="Write the counts per question type as JSON."),
     ] = None,
     containers: Annotated[
         Containers | None,
         typer.Option("--containers", help="Override the format's default (the benchmarks assume open)."),
     ] = None,
+    story_field: Annotated[
+        str, typer.Option("--story-field", "--story-column", help="The story's JSON field or CSV column.")
+    ] = Fields.story,
+    question_field: Annotated[
+        str, typer.Option("--question-field", "--question-column", help="The question's field or column.")
+    ] = Fields.question,
+    answer_field: Annotated[
+        str, typer.Option("--answer-field", "--answer-column", help="The gold answer's field or column.")
+    ] = Fields.answer,
+    type_field: Annotated[
+        str, typer.Option("--type-field", "--type-column", help="The question type's field or column.")
+    ] = Fields.question_type,
 ) -> None:
     """Answer every question of a benchmark file and score the answers against its gold labels."""
     from tomcli.interfaces.formats import formats
 
     known = formats()
     if format_name not in known:
-        _usage(f"unknown format '{format_name}'; known: {', '.join(sorted(known))}")
-    chosen = known[format_name]
+        usage_error(f"unknown format '{format_name}'; known: {', '.join(sorted(known))}")
+    refuse_inputs_as_outputs({"--disagreements": disagreements, "--summary-json": summary_file}, files)
+    chosen = replace(known[format_name], fields=Fields(story_field, question_field, answer_field, type_field))
     open_containers = chosen.open_containers if containers is None else containers is Containers.open
-    try:
-        out = open(disagreements, "w", encoding="utf-8") if disagreements else nullcontext()  # noqa: SIM115
-    except OSError as error:
-        _usage(f"cannot write '{disagreements}': {error.strerror}")
-    with out as handle:
-        outcomes, readable = _score(chosen, files, Evaluator(open_containers), json_out, handle)
-    print("\n".join(summary(outcomes)), file=sys.stderr if json_out else sys.stdout)
-    raise typer.Exit(0 if readable and all(o.passed for o in outcomes) else 1)
+    evaluator = Evaluator(open_containers)
+    with ExitStack() as outputs:
+        written = (
+            Disagreements(
+                outputs.enter_context(atomic_output(disagreements, "--disagreements")), open_containers
+            )
+            if disagreements
+            else None
+        )
+        summary_out = (
+            outputs.enter_context(atomic_output(summary_file, "--summary-json")) if summary_file else None
+        )
+        outcomes, unreadable = _score(chosen, files, evaluator, json_out, written)
+        stream = sys.stderr if json_out else sys.stdout
+        print("\n".join(summary(outcomes, evaluator.shapes, stream)), file=stream)
+        if summary_out is not None:
+            json.dump(
+                summary_json(outcomes, evaluator.shapes, unreadable),
+                summary_out,
+                ensure_ascii=False,
+                indent=2,
+            )
+            summary_out.write("\n")
+    raise typer.Exit(0 if not unreadable and all(o.passed for o in outcomes) else 1)
 
 
 def _score(
-    chosen: Format, files: list[str], evaluator: Evaluator, json_out: bool, out: TextIO | None
-) -> tuple[list[Outcome], bool]:
-    """Every file's outcomes, printed or written as asked; False if some file was unreadable."""
-    import json
-
-    from tomcli.interfaces.stories import report
-
+    chosen: Format, files: list[str], evaluator: Evaluator, json_out: bool, written: Disagreements | None
+) -> tuple[list[Outcome], list[str]]:
+    """Every file's outcomes, printed or written as asked, the first few refusals shown; and the
+    files that could not be read (each reported, the others read on)."""
     outcomes: list[Outcome] = []
-    readable = True
-    for path in files:
-        try:
-            for example in chosen.read(path):
-                outcome = evaluator.outcome(example)
-                outcomes.append(outcome)
-                if json_out:
-                    print(json.dumps(outcome.to_json(), ensure_ascii=False))
-                if out is not None and not outcome.passed:
-                    write_disagreement(out, outcome)
-        except TomError as error:
-            report(error)
-            readable = False
-    return outcomes, readable
+    unreadable: list[str] = []
+    shown: set[str] = set()
+    with progress("answering", None) as advance:
+        for path in files:
+            try:
+                for example in chosen.read(path):
+                    outcome = evaluator.outcome(example)
+                    outcomes.append(outcome)
+                    _show_refusal(outcome, shown)
+                    if json_out:
+                        print(json.dumps(outcome.to_json(), ensure_ascii=False))
+                    if written is not None and not outcome.passed:
+                        written.write(outcome)
+                    advance()
+            except TomError as error:
+                report(error)
+                unreadable.append(path)
+    if len(shown) > SHOWN_REFUSALS:
+        print(
+            f"… {len(shown) - SHOWN_REFUSALS} more refusals not shown (--json lists them all)",
+            file=sys.stderr,
+        )
+    return outcomes, unreadable
 
 
-def _usage(message: str) -> NoReturn:
-    print(f"error: {message}", file=sys.stderr)
-    raise typer.Exit(2)
+def _show_refusal(outcome: Outcome, shown: set[str]) -> None:
+    """The first few distinct refusals on stderr, as they come; the rest only counted."""
+    error = outcome.error
+    if error is None or error in shown:
+        return
+    shown.add(error)
+    if len(shown) <= SHOWN_REFUSALS:
+        print(error, file=sys.stderr)

@@ -11,12 +11,23 @@ stderr, and changes nothing: the stream goes on.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from dataclasses import dataclass
-from typing import Annotated
+from typing import Annotated, BinaryIO
 
 import typer
 
-from tomcli.interfaces.options import AnimatedOption, RobotOption, SayOption, StoryOption, checked_voice
+from tomcli.interfaces.options import (
+    AnimatedOption,
+    MaxWorldsOption,
+    RobotOption,
+    SayOption,
+    StoryOption,
+    StrictOption,
+    TimeoutOption,
+    checked_voice,
+)
+from tomcli.logic.engines import MAX_WORLDS
 
 SORRY = "Sorry, I did not understand that."
 
@@ -31,6 +42,22 @@ class Apology:
     reason: str
     kind: str = "not understood"
     say: str = SORRY
+
+    @classmethod
+    def to(cls, text: str, source: str, line: int, heard: str, reason: str) -> Apology:
+        """The apology for `text` (what was `heard`, normalised): a line of story sentences that
+        parses was understood, and refused as impossible, so the robot says why."""
+        from tomcli.errors import TomError
+        from tomcli.language import ast
+        from tomcli.language.parser import parse_line
+
+        try:
+            items = parse_line(text)
+        except TomError:
+            return cls(source, line, heard, reason)
+        if any(isinstance(item, ast.Asked | ast.Announcing) for item in items):
+            return cls(source, line, heard, reason)  # a name misheard in a question, most likely
+        return cls(source, line, heard, reason, "refused", f"Sorry, {reason}.")
 
     def to_json(self) -> dict:
         return {
@@ -71,36 +98,57 @@ def listen(
     say: SayOption = "console",
     robot: RobotOption = None,
     animated: AnimatedOption = False,
+    strict: StrictOption = False,
+    max_worlds: MaxWorldsOption = MAX_WORLDS,
+    timeout: TimeoutOption = None,
 ) -> None:
     """Answer questions from a speech recogniser's transcript on standard input."""
-    import io
     import sys
 
     from tomcli.errors import TomError
     from tomcli.interfaces.sinks import open_voice
-    from tomcli.interfaces.stories import report, tell_lines
+    from tomcli.interfaces.stories import report, tell_lines, warn_of_slips
     from tomcli.interfaces.transcripts import normalise, utterances
     from tomcli.sources import STDIN_NAME, read_lines
-    from tomcli.story.session import Session
+    from tomcli.story.session import Limits, Session
 
-    session = Session(STDIN_NAME, speaker=speaker)
+    session = Session(
+        STDIN_NAME, speaker=speaker, log_silence=True, strict=strict, limits=Limits(max_worlds, timeout)
+    )
     try:
         if story:
             list(tell_lines(session, story, read_lines(story)))  # its questions are not answered aloud
     except TomError as error:
         report(error)
         raise typer.Exit(1) from None
-    stdin = io.TextIOWrapper(sys.stdin.buffer, encoding="utf-8", errors="replace")
     with open_voice(checked_voice(say, robot, animated)) as voice:
-        for number, heard in utterances(stdin, input_format, _warn):
+        for number, heard in utterances(heard_lines(sys.stdin.buffer), input_format, _warn):
             text = normalise(heard, session.story.world.agents)
             if not text:
                 continue
             try:
-                voice.speak(session.feed(text, number))
+                replies = session.feed(text, number)
+                warn_of_slips(session)
+                voice.speak(replies)
             except TomError as error:
                 report(error)
-                voice.speak([Apology("<stdin>", number, heard, error.message)])
+                voice.speak([Apology.to(text, "<stdin>", number, heard, error.message)])
+    raise typer.Exit(voice.exit_code())
+
+
+def heard_lines(stream: BinaryIO) -> Iterator[str]:
+    """The recogniser's lines as text, each with its line break; bytes that are not UTF-8 become
+    U+FFFD (the utterance is then not understood), and a line past the limit is a warning and an
+    empty line, so that the lines after it keep their numbers."""
+    from tomcli.sources import LINE_ENV, InputLimits, Overlong, bounded_lines
+
+    for number, raw in enumerate(bounded_lines(stream), start=1):
+        if isinstance(raw, Overlong):
+            limit = InputLimits.from_environment().line_bytes
+            _warn(f"line {number}: longer than {limit} bytes; skipped (set {LINE_ENV} to read longer lines)")
+            yield "\n"
+        else:
+            yield raw.decode("utf-8", errors="replace")
 
 
 def _warn(message: str) -> None:

@@ -81,3 +81,29 @@ TrustOption = Annotated[
     ),
 ]
 StoryOption = Annotated[str | None, typer.Option("--story", metavar="FILE", help="Load a story file first.")]
+MaxWorldsOption = Annotated[
+    int,
+    typer.Option(
+        "--max-worlds",
+        min=1,
+        metavar="N",
+        help="Refuse a sentence that would make the belief model hold more than N worlds.",
+    ),
+]
+TimeoutOption = Annotated[
+    float | None,
+    typer.Option(
+        "--timeout",
+        min=0.001,
+        metavar="SECONDS",
+        help="Refuse a sentence or question that takes longer (the story so far is kept).",
+    ),
+]
+StrictOption = Annotated[
+    bool,
+    typer.Option(
+        "--strict",
+        help="Refuse a new name one typo away from a known one ('teh ball' after 'the ball'); "
+        "without it, such a name is warned of.",
+    ),
+]

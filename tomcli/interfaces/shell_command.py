@@ -4,7 +4,14 @@ from __future__ import annotations
 
 import typer
 
-from tomcli.interfaces.options import AnimatedOption, RobotOption, SayOption, StoryOption, checked_voice
+from tomcli.interfaces.options import (
+    AnimatedOption,
+    RobotOption,
+    SayOption,
+    StoryOption,
+    StrictOption,
+    checked_voice,
+)
 
 
 def shell(
@@ -12,8 +19,9 @@ def shell(
     robot: RobotOption = None,
     animated: AnimatedOption = False,
     story: StoryOption = None,
+    strict: StrictOption = False,
 ) -> None:
     """Tell a story line by line and ask about it (what `tom` with no command does)."""
     from tomcli.interfaces.shell.app import start
 
-    raise typer.Exit(start(checked_voice(say, robot, animated), story))
+    raise typer.Exit(start(checked_voice(say, robot, animated), story, strict))

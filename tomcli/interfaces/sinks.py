@@ -3,7 +3,9 @@
 `tom run`, `tom shell` and `tom listen` take `--say console,jsonl,espeak,pepper`.  A sink
 that fails (robot unreachable, espeak missing, connection dropped) is reported once; the
 other sinks go on, and the failed one is tried again on later answers, so it comes back
-by itself when it can.  Heavy or optional imports (`qi`) happen only when a sink opens.
+by itself when it can.  An answer no sink could take is printed on the console instead,
+and the command ends with `UNHEARD_EXIT`.  Heavy or optional imports (`qi`) happen only
+when a sink opens.
 """
 
 from __future__ import annotations
@@ -16,9 +18,13 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass
 from typing import Any, Protocol
 
+from tomcli.story.announcements import SILENT
+
 SINK_NAMES = ("console", "jsonl", "espeak", "pepper")
 NAOQI_PORT = 9559
 ESPEAK_ENV = "TOM_ESPEAK"  # the espeak command line, e.g. "espeak-ng -v en-us -s 140"
+UNHEARD_EXIT = 3  # the exit code of a command some of whose answers no sink could take
+LOGS = frozenset({"jsonl"})  # the sinks that record an announcement not made (`SILENT`) and why
 
 
 class SinkFailure(Exception):
@@ -88,9 +94,7 @@ class EspeakSink:
     name = "espeak"
 
     def __init__(self, command: str | None = None) -> None:
-        import shlex
-
-        self.command = shlex.split(command or os.environ.get(ESPEAK_ENV) or "espeak-ng")
+        self.command = espeak_command(command)
 
     def speak(self, reply: Spoken) -> None:
         import shutil
@@ -176,6 +180,21 @@ class PepperSink:
         self._session = self._service = None
 
 
+def espeak_command(command: str | None = None) -> list[str]:
+    """The espeak command line (`command`, else `TOM_ESPEAK`, else `espeak-ng`), split as a shell
+    would; raises `SinkSettingError` for one that is not a command line."""
+    import shlex
+
+    text = command or os.environ.get(ESPEAK_ENV) or "espeak-ng"
+    try:
+        words = shlex.split(text)
+    except ValueError as error:  # an unclosed quotation mark
+        raise SinkSettingError(f"{ESPEAK_ENV}={text!r} is not a command line: {error}", ESPEAK_ENV) from None
+    if not words:
+        raise SinkSettingError(f"{ESPEAK_ENV}={text!r} names no program, e.g. 'espeak-ng -s 140'", ESPEAK_ENV)
+    return words
+
+
 def _import_qi() -> Any:
     try:
         import qi
@@ -198,31 +217,49 @@ def robot_url(text: str) -> str:
 
 
 class Voice:
-    """Every reply to every sink; a failing sink is reported once per outage, the others go on."""
+    """Every reply to every sink; a failing sink is reported once per outage, the others go on.
+
+    A reply that no sink could take is not lost: it goes to the console, and `unheard`
+    counts it, so that the command can end with `UNHEARD_EXIT` (see `exit_code`).
+    """
 
     def __init__(self, sinks: Iterable[Sink], warn: Callable[[str], None] | None = None) -> None:
         self.sinks = list(sinks)
         self.warn = warn or _warn_on_stderr
         self.down: set[str] = set()
+        self.unheard = 0
 
     def speak(self, replies: Iterable[Spoken]) -> None:
         for reply in replies:
-            for sink in self.sinks:
-                self._speak_one(sink, reply)
+            if reply.kind == SILENT:
+                for sink in (s for s in self.sinks if s.name in LOGS):
+                    self._speak_one(sink, reply)
+                continue
+            taken = [self._speak_one(sink, reply) for sink in self.sinks]
+            if taken and not any(taken):
+                self.unheard += 1
+                ConsoleSink().speak(reply)
 
-    def _speak_one(self, sink: Sink, reply: Spoken) -> None:
+    def exit_code(self, failed: bool = False) -> int:
+        """1 for a command that `failed`, else `UNHEARD_EXIT` if an answer reached no sink, else 0."""
+        return 1 if failed else UNHEARD_EXIT if self.unheard else 0
+
+    def _speak_one(self, sink: Sink, reply: Spoken) -> bool:
         try:
             sink.speak(reply)
         except SinkFailure as failure:
             if sink.name not in self.down:
                 self.down.add(sink.name)
                 others = [s.name for s in self.sinks if s.name not in self.down]
-                going_on = f"; answers still go to {', '.join(others)}" if others else ""
-                self.warn(f"{sink.name}: {failure}{going_on} (will retry)")
-            return
+                going_on = (
+                    f"answers still go to {', '.join(others)}" if others else "answers go to the console"
+                )
+                self.warn(f"{sink.name}: {failure}; {going_on} (will retry)")
+            return False
         if sink.name in self.down:
             self.down.discard(sink.name)
             self.warn(f"{sink.name}: working again")
+        return True
 
     def close(self) -> None:
         for sink in self.sinks:
@@ -273,6 +310,8 @@ def voice_settings(say: str, robot: str | None = None, animated: bool = False) -
             "--say pepper needs the robot's address: --robot tcp://HOST:9559 (or set TOM_ROBOT_URL)",
             "--robot",
         )
+    if "espeak" in names:
+        espeak_command()
     return VoiceSettings(tuple(names), robot, animated)
 
 

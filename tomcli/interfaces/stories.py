@@ -1,15 +1,38 @@
-"""Telling story files: the loops the commands and the shell share."""
+"""Telling story files: the loops the commands and the shell share.
+
+A file `tom run` and `tom check` read may hold several stories, each ended by a line `---`
+(as `tom eval --disagreements` writes them): each is told from the start, on its own, and a
+refused line ends only its own story.
+"""
 
 from __future__ import annotations
 
 import sys
-from collections.abc import Iterable, Iterator
+from collections.abc import Iterable, Iterator, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 
 from tomcli.errors import TomError
 from tomcli.language import ast
 from tomcli.sources import STDIN, source_name, story_lines
-from tomcli.story.session import Reply, Session
+from tomcli.story.lookalikes import as_warning
+from tomcli.story.session import NO_LIMITS, Limits, Reply, Session
+
+STORY_BREAK = "---"  # a line of its own between two stories of one file
+
+
+@dataclass(frozen=True)
+class Refusal:
+    """A story stopped at a refused line, and how many lines of it (blank ones aside) were not read."""
+
+    error: TomError
+    unread: int
+
+    def render(self) -> str:
+        if not self.unread:
+            return self.error.render()
+        lines = "line" if self.unread == 1 else "lines"
+        return f"{self.error.render()}\n  {self.unread} more {lines} of this story not read"
 
 
 def tell_lines(session: Session, source: str, lines: Iterable[str]) -> Iterator[Reply]:
@@ -17,19 +40,56 @@ def tell_lines(session: Session, source: str, lines: Iterable[str]) -> Iterator[
     the first refused line stops it with a `TomError` placed in `source` at that line."""
     for number, text in enumerate(lines, start=1):
         try:
-            yield from session.feed(text, number)
+            replies = session.feed(text, number)
         except TomError as error:
             raise error.at(source, number, text) from None
+        warn_of_slips(session, source)
+        yield from replies
 
 
 def replay(
-    path: str, open_containers: bool = False, trust: ast.TrustPolicy = ast.TrustPolicy.everyone
-) -> Iterator[Reply]:
-    """Every answer of one story file (`-`: standard input), in order; stops with `TomError`
-    at the first bad line."""
+    path: str,
+    open_containers: bool = False,
+    trust: ast.TrustPolicy = ast.TrustPolicy.everyone,
+    log_silence: bool = False,
+    strict: bool = False,
+    limits: Limits = NO_LIMITS,
+) -> Iterator[Reply | Refusal]:
+    """Every answer of a story file (`-`: standard input), in order, each story of it told on its
+    own; a refused line ends its story with a `Refusal`.  A file that cannot be read raises `TomError`.
+    `log_silence`: announcements not made come as SILENT replies too (see `Session`); `strict`: a new
+    name one typo away from a known one is refused (without it, warned of on stderr); `limits`: the
+    bounds on a line's worlds and time (`--max-worlds`, `--timeout`)."""
     source = source_name(path)
-    session = Session(source, open_containers=open_containers, trust=trust)
-    yield from tell_lines(session, source, story_lines(path))
+    lines = story_lines(path)
+    for start, end in _stories(lines):
+        session = Session(
+            source,
+            open_containers=open_containers,
+            trust=trust,
+            log_silence=log_silence,
+            strict=strict,
+            limits=limits,
+        )
+        for number in range(start, end):
+            try:
+                replies = session.feed(lines[number], number + 1)
+                warn_of_slips(session)
+                yield from replies
+            except TomError as error:
+                unread = sum(1 for text in lines[number + 1 : end] if text.strip())
+                yield Refusal(error.at(source, number + 1, lines[number]), unread)
+                break
+
+
+def _stories(lines: Sequence[str]) -> Iterator[tuple[int, int]]:
+    """Each story's lines, as a range of indices, between the `---` lines."""
+    start = 0
+    for index, text in enumerate(lines):
+        if text.strip() == STORY_BREAK:
+            yield start, index
+            start = index + 1
+    yield start, len(lines)
 
 
 def story_files(paths: list[str]) -> Iterator[str]:
@@ -43,5 +103,11 @@ def story_files(paths: list[str]) -> Iterator[str]:
             yield path
 
 
-def report(error: TomError) -> None:
+def report(error: TomError | Refusal) -> None:
     print(error.render(), file=sys.stderr)
+
+
+def warn_of_slips(session: Session, source: str | None = None) -> None:
+    """The new names of the line told last that look like typos of known ones, on stderr."""
+    for slip in session.warnings:
+        print(as_warning(slip.at(source) if source else slip), file=sys.stderr)

@@ -5,29 +5,72 @@ on standard error, and the count comes at the end.
 
 from __future__ import annotations
 
+import json
+import math
 import sys
-from typing import Annotated
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager, suppress
+from pathlib import Path
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 
-from tomcli.interfaces.options import AnimatedOption, RobotOption, SayOption, checked_voice
+from tomcli.errors import TomError
+from tomcli.interfaces.options import (
+    AnimatedOption,
+    MaxWorldsOption,
+    RobotOption,
+    SayOption,
+    TimeoutOption,
+    checked_voice,
+)
+from tomcli.interfaces.outputs import refuse_inputs_as_outputs, usage_error
 from tomcli.interfaces.sinks import open_voice
+from tomcli.logic.engines import MAX_WORLDS
+
+if TYPE_CHECKING:
+    from tomcli.perception.events import Event
+
+
+def _finite(value: float) -> float:
+    """Seconds and metres are numbers: `nan` and `inf` would make every comparison with them false."""
+    if not math.isfinite(value):
+        raise typer.BadParameter(f"{value} is not a number of seconds or metres; give a finite number")
+    return value
+
 
 Stream = Annotated[
-    str | None, typer.Argument(metavar="[FILE|-]", help="JSON Lines events (default '-': standard input).")
-]
-Frames = Annotated[
-    str | None,
-    typer.Option(
-        "--frames", metavar="FILE|-", help="Read frames of 3-D positions instead, via the triggers."
+    list[str] | None,
+    typer.Argument(
+        metavar="[FILE|-]",
+        help="The stream (default '-': standard input): JSON Lines events, or frames with --frames.",
     ),
 ]
-Debounce = Annotated[float, typer.Option(min=0, help="Seconds an entity may be lost yet not have left.")]
+Frames = Annotated[
+    bool,
+    typer.Option("--frames", help="The stream holds frames of 3-D positions, for the triggers."),
+]
+EventsOut = Annotated[
+    str | None,
+    typer.Option(
+        "--events-out",
+        metavar="FILE",
+        help="Write the events told to the story (the triggers' events, cleaned) as JSON Lines, to replay.",
+    ),
+]
+Debounce = Annotated[
+    float,
+    typer.Option(min=0, callback=_finite, help="Seconds an entity may be lost yet not have left."),
+]
 Window = Annotated[
-    float, typer.Option(min=0, help="Seconds of stream time within which late events are put back in order.")
+    float,
+    typer.Option(
+        min=0, callback=_finite, help="Seconds of stream time within which late events are put back in order."
+    ),
 ]
 Radius = Annotated[
-    float, typer.Option(min=0, help="Metres: a cube's bounding sphere (a hand in it takes it).")
+    float,
+    typer.Option(min=0, callback=_finite, help="Metres: a cube's bounding sphere (a hand in it takes it)."),
 ]
 Opening = Annotated[
     str,
@@ -35,8 +78,14 @@ Opening = Annotated[
         metavar="X,Y,Z", help="Metres: the bounding box at a box's opening (one number for a cube)."
     ),
 ]
-Reach = Annotated[float, typer.Option(min=0, help="Metres: an empty hand this near a box reaches for it.")]
-LostAfter = Annotated[float, typer.Option(min=0, help="Seconds unseen before tracking is lost (--frames).")]
+Reach = Annotated[
+    float,
+    typer.Option(min=0, callback=_finite, help="Metres: an empty hand this near a box reaches for it."),
+]
+LostAfter = Annotated[
+    float,
+    typer.Option(min=0, callback=_finite, help="Seconds unseen before tracking is lost (--frames)."),
+]
 Check = Annotated[
     bool,
     typer.Option(
@@ -48,7 +97,8 @@ Quiet = Annotated[bool, typer.Option("--quiet", "-q", help="Count the warnings w
 
 def track(
     stream: Stream = None,
-    frames: Frames = None,
+    frames: Frames = False,
+    events_out: EventsOut = None,
     debounce: Debounce = 0.5,
     window: Window = 0.3,
     radius: Radius = 0.06,
@@ -60,18 +110,21 @@ def track(
     say: SayOption = "console",
     robot: RobotOption = None,
     animated: AnimatedOption = False,
+    max_worlds: MaxWorldsOption = MAX_WORLDS,
+    timeout: TimeoutOption = None,
 ) -> None:
     """Follow a perception stream: events (Section 5.1) or 3-D frames through triggers (Section 4)."""
-    from tomcli.errors import TomError
     from tomcli.interfaces.stories import report
     from tomcli.perception.events import Notice, stream_lines
-    from tomcli.perception.pipeline import Tracker
+    from tomcli.perception.pipeline import Tracker, frames_hint
     from tomcli.perception.triggers import Geometry
     from tomcli.sources import STDIN, source_name
+    from tomcli.story.session import Limits
 
-    if stream is not None and frames is not None:
-        raise typer.BadParameter("give either an event stream or --frames, not both", param_hint="'--frames'")
-    path = frames if frames is not None else stream or STDIN
+    if len(stream or []) > 1:
+        what = "either an event stream or --frames FILE, not both" if frames else "one stream"
+        raise typer.BadParameter(f"give {what}", param_hint="'[FILE|-]'")
+    path = (stream or [STDIN])[0]
     source = source_name(path)
     geometry = Geometry(radius, _box_size(opening), reach, lost_after)
 
@@ -79,9 +132,19 @@ def track(
         if not quiet:
             print(notice.render(), file=sys.stderr, flush=True)
 
-    with open_voice(checked_voice(say, robot, animated)) as voice:
+    if events_out is not None:
+        refuse_inputs_as_outputs({"--events-out": Path(events_out)}, [path])
+    with open_voice(checked_voice(say, robot, animated)) as voice, _events_file(events_out) as record:
         tracker = Tracker(
-            source, lambda reply: voice.speak([reply]), warn, frames is not None, geometry, window, debounce
+            source,
+            lambda reply: voice.speak([reply]),
+            warn,
+            frames,
+            geometry,
+            window,
+            debounce,
+            on_event=record,
+            limits=Limits(max_worlds, timeout),
         )
         try:
             for number, text in stream_lines(path, idle=min(window, debounce) / 2 or 0.05):
@@ -89,6 +152,13 @@ def track(
                     tracker.idle()
                 else:
                     tracker.feed(number, text)
+                if tracker.first_frame is not None:
+                    raise TomError(
+                        "the stream holds frames of 3-D positions, not events",
+                        source=source,
+                        line=tracker.first_frame,
+                        hint=frames_hint(source),
+                    )
         except TomError as error:
             report(error)
             raise typer.Exit(1) from None
@@ -96,7 +166,7 @@ def track(
             print("interrupted: applying what was held back", file=sys.stderr)
         tracker.finish()
     checks = tracker.bridge.checks
-    seen = f"{tracker.triggers.frames} frames, " if frames is not None else ""
+    seen = f"{tracker.triggers.frames} frames, " if frames else ""
     events = tracker.bridge.events
     print(
         f"{source}: {seen}{events} event{'' if events == 1 else 's'}, {tracker.warnings} "
@@ -109,7 +179,34 @@ def track(
             print(f"  expected: {failed.expected}\n  got:      {failed.got}")
         failures = sum(not c.passed for c in checks)
         print(f"{len(checks) - failures} passed, {failures} failed")
-        raise typer.Exit(1 if failures else 0)
+        raise typer.Exit(voice.exit_code(failures > 0))
+    raise typer.Exit(voice.exit_code())
+
+
+@contextmanager
+def _events_file(path: str | None) -> Iterator[Callable[[Event], None] | None]:
+    """`--events-out`: each event told to the story, written as one JSON line as it happens (so a
+    live recording that is cut off still has everything up to then)."""
+    if path is None:
+        yield None
+        return
+    try:
+        handle = Path(path).open("w", encoding="utf-8")  # noqa: SIM115 (closed below)
+    except OSError as error:
+        usage_error(f"cannot write --events-out '{path}': {error.strerror}")
+
+    def write(event: Event) -> None:
+        try:
+            handle.write(json.dumps(event.to_json(), ensure_ascii=False) + "\n")
+            handle.flush()
+        except OSError as error:  # a full disk: the stream stops, saying why
+            raise TomError(f"cannot write --events-out '{path}': {error.strerror}", source=path) from None
+
+    try:
+        yield write
+    finally:
+        with suppress(OSError):  # each line was flushed, or `write` has said why not
+            handle.close()
 
 
 def _box_size(text: str) -> tuple[float, float, float]:
@@ -120,7 +217,7 @@ def _box_size(text: str) -> tuple[float, float, float]:
         sizes = []
     if len(sizes) == 1:
         sizes *= 3
-    if len(sizes) != 3 or min(sizes) <= 0:
+    if len(sizes) != 3 or not all(math.isfinite(size) and size > 0 for size in sizes):
         raise typer.BadParameter(
             f"'{text}': give three sizes in metres, like 0.2,0.2,0.12", param_hint="'--opening'"
         )

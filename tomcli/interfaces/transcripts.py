@@ -17,6 +17,7 @@ from collections.abc import Callable, Iterable, Iterator
 from functools import cache
 
 from tomcli.language import vocabulary
+from tomcli.sources import InputLimits, json_prefix, json_value
 
 FILLERS = {"um", "umm", "uh", "uhh", "uhm", "er", "erm", "ah", "hmm", "mm", "mhm", "okay", "ok", "please"}
 OPENERS = {"so", "well", "now", "and", "then", "alright", "right"}  # fillers only at the start
@@ -77,8 +78,23 @@ def normalise(text: str, agents: Iterable[str] = ()) -> str:
     """The utterance in the story language (maybe still wrong; the parser will say)."""
     known = {a.lower(): a for a in agents}
     words = _TOKEN.findall(_split_digits(re.sub(r"\[[^\]]*\]|\([^)]*\)", " ", text.lower())))
-    words = _drop_openers(_drop_wake_word([w for w in words if w not in FILLERS]))
-    words = _numbers(_joined(words))
+    spoken = [w for w in words if w not in FILLERS]
+    return " ".join(filter(None, (_sentence(words, known) for words in _sentences(spoken))))
+
+
+def _sentences(words: list[str]) -> list[list[str]]:
+    """A line's words cut after each `.` and `?`: recognisers often write several sentences a line."""
+    sentences: list[list[str]] = [[]]
+    for word in words:
+        sentences[-1].append(word)
+        if word in (".", "?"):
+            sentences.append([])
+    return [sentence for sentence in sentences if sentence]
+
+
+def _sentence(words: list[str], known: dict[str, str]) -> str:
+    """One sentence in the story language: each gets its own capitals, lists and speaker."""
+    words = _numbers(_joined(_drop_openers(_drop_wake_word(words))))
     return _spell([LAST_WORDS.get(w, w) for w in _capitalise(words, known)])
 
 
@@ -219,7 +235,7 @@ def _json_lines(lines: Iterable[str], warn: Callable[[str], None]) -> Iterator[t
         if not line.strip():
             continue
         try:
-            record = json.loads(line)
+            record = json_value(line)
         except json.JSONDecodeError as error:
             warn(f"line {number}: not a JSON object ({error.msg}); skipped")
             continue
@@ -231,28 +247,63 @@ def _json_lines(lines: Iterable[str], warn: Callable[[str], None]) -> Iterator[t
             yield number, text
 
 
+_NEXT_OBJECT = re.compile(r"\n\s*[{\[]")  # Vosk starts each object on a line of its own
+
+
 def _vosk(lines: Iterable[str], warn: Callable[[str], None]) -> Iterator[tuple[int, str]]:
     """Vosk prints each result as a JSON object over several lines; decode each when complete."""
-    decoder = json.JSONDecoder()
-    buffer, start = "", 1
+    reader = _VoskReader(warn)
     for number, line in enumerate(lines, start=1):
-        if not buffer.strip():
-            buffer, start = "", number
-        buffer += line
-        while buffer.strip():
-            text = buffer.lstrip()
+        yield from reader.take(number, line)
+    yield from reader.take(None, "")
+
+
+class _VoskReader:
+    """What has arrived of Vosk's next object, and the line it starts on.  A broken object is
+    skipped up to the next line that opens one, so one stray line loses nothing after it; an
+    object that grows past the line limit is dropped."""
+
+    def __init__(self, warn: Callable[[str], None]) -> None:
+        self.warn = warn
+        self.limit = InputLimits.from_environment().line_bytes
+        self.buffer, self.start = "", 1
+
+    def take(self, number: int | None, line: str) -> Iterator[tuple[int, str]]:
+        """Add line `number` (None: the input has ended); yield each final text now complete."""
+        if number is not None and not self.buffer.strip():
+            self.buffer, self.start = "", number
+        self.buffer += line
+        while self.buffer.strip():
+            text = self.buffer.lstrip()
             try:
-                record, end = decoder.raw_decode(text)
+                record, end = json_prefix(text)
             except json.JSONDecodeError as error:
                 if not text.startswith(("{", "[")):
-                    warn(f"line {start}: not Vosk JSON ({error.msg}); skipped")
-                    buffer = ""
+                    self.warn(f"line {self.start}: not Vosk JSON ({error.msg}); skipped")
+                    self.buffer = ""
+                elif number is None or error.pos < len(text.rstrip()):  # broken, not still arriving
+                    self._resume(text, error.msg, ended=number is None)
+                    continue
+                elif len(text) > self.limit:
+                    self.warn(f"line {self.start}: a JSON object longer than {self.limit} bytes; skipped")
+                    self.buffer = ""
                 break  # an object still arriving
-            buffer = text[end:]
+            self.buffer = text[end:]
             for item in record if isinstance(record, list) else [record]:
                 said = _final_text(item)
                 if said:
-                    yield start, said
-            start = number
-    if buffer.strip():
-        warn(f"line {start}: the input ends inside a JSON object; skipped")
+                    yield self.start, said
+            self.start = number or self.start
+
+    def _resume(self, text: str, why: str, ended: bool) -> None:
+        """Skip a broken object (or one the input `ended` inside): to the next line that opens
+        one, or, if none, all of it."""
+        resume = _NEXT_OBJECT.search(text)
+        if resume is None:
+            problem = "the input ends inside a JSON object" if ended else f"not Vosk JSON ({why})"
+            self.warn(f"line {self.start}: {problem}; skipped")
+            self.buffer = ""
+            return
+        self.warn(f"line {self.start}: not Vosk JSON ({why}); skipped to the next object")
+        self.start += text[: resume.start() + 1].count("\n")
+        self.buffer = text[resume.start() :]

@@ -194,7 +194,32 @@ class Stay:
     span: Span = field(default=(0, 0), compare=False)
 
 
-Benchmark = Together | Look | Setting | Aside | Stay
+# ---------------------------------------------------------------- witnesses named by the sentence (issue 13)
+
+
+@dataclass(frozen=True, slots=True)
+class Observed:
+    """`Diego moved the scarf to the bin and Amir witnessed it` / `… but Amir did not notice`.
+
+    `seen`: observed by the actor and those named; otherwise by whoever sees the actor but those named.
+    """
+
+    action: Put | Remove | Move
+    witnesses: tuple[Name, ...]
+    seen: bool
+    span: Span = field(default=(0, 0), compare=False)
+
+
+@dataclass(frozen=True, slots=True)
+class Noticed:
+    """`Both Diego and Amir noticed that the scarf is in the basket.`: a fact seen by exactly those named."""
+
+    witnesses: tuple[Name, ...]
+    fact: InProp
+    span: Span = field(default=(0, 0), compare=False)
+
+
+Benchmark = Together | Look | Setting | Aside | Stay | Observed | Noticed
 
 Statement = Enter | Leave | Put | Remove | Move | Fact | Presence | Gaze | Conversation | Benchmark
 
@@ -270,13 +295,30 @@ class Knows:
 
 
 @dataclass(frozen=True, slots=True)
+class KnowsThat:
+    """`Does [B believe that] A know that p?`: knowledge as true belief, `p ∧ B_A p`."""
+
+    believers: tuple[Name, ...]
+    agent: Name
+    proposition: Proposition
+
+
+@dataclass(frozen=True, slots=True)
+class InRoom:
+    """Presence: `Who is in the room?` (no agent), `Where is Sally?` (no room), `Is Sally in the room?`."""
+
+    agent: Name | None
+    room: Name | None
+
+
+@dataclass(frozen=True, slots=True)
 class WhereWas:
     """`Where was the potato at the beginning?`: memory, from the story's history."""
 
     obj: Name
 
 
-Question = Where | Whether | WhatIn | Who | Formal | Knows | WhereWas
+Question = Where | Whether | WhatIn | Who | Formal | Knows | KnowsThat | InRoom | WhereWas
 
 Expected = bool | tuple[tuple[str, ...], ...]
 

@@ -8,7 +8,8 @@ what a rule needs of its children (a question's columns, say) travels up with th
 from __future__ import annotations
 
 import difflib
-from dataclasses import dataclass
+import re
+from dataclasses import dataclass, replace
 from functools import cache, lru_cache
 from typing import Any, Generic, TypeVar, cast
 
@@ -76,6 +77,14 @@ def _each(kind: type[Moving], children: Children) -> Moving | ast.Together:
     span = _span([*group, *children])
     each: tuple[Moving, ...] = tuple(kind(agent, rooms[0] if rooms else None, span) for agent in group)
     return each[0] if len(each) == 1 else ast.Together(each, span)
+
+
+@dataclass(frozen=True, slots=True)
+class _Witnesses:
+    """A witness clause on its way up to its action: `and Amir witnessed it` (seen) or `did not`."""
+
+    witnesses: tuple[ast.Name, ...]
+    seen: bool
 
 
 class _Believer(ast.Name):
@@ -198,6 +207,19 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
         room = _of(children, ast.Name)[-1]
         return ast.Presence(group, room, (group[0].span[0], room.span[1]))
 
+    def witnessed(self, children: Children) -> ast.Observed:
+        action, clause = children
+        return ast.Observed(action, clause.value.witnesses, clause.value.seen, _span([action, clause]))
+
+    def witnesses(self, children: Children) -> _Spanned[_Witnesses]:
+        group: tuple[ast.Name, ...] = next(c for c in children if isinstance(c, tuple))
+        seen = not any(isinstance(t, Token) and t.type == "NOT" for t in children)
+        return _Spanned(_Witnesses(group, seen), _span([*group, *children]))
+
+    def noticed(self, children: Children) -> ast.Noticed:
+        group: tuple[ast.Name, ...] = next(c for c in children if isinstance(c, tuple))
+        return ast.Noticed(group, children[-1], _span([*group, *children]))
+
     # ------------------------------------------------------------ watching, telling, trust
     def secret_watch(self, children: Children) -> ast.Watch:
         watcher, watched = _agents(children)
@@ -257,6 +279,20 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
         agent = _agents(children)[-1]
         knows = ast.Knows(_believers(children), agent, _things(children)[-1])
         return _Spanned(knows, _span(children))
+
+    def whether_knows_that(self, children: Children) -> _Spanned[ast.Question]:
+        agent = _agents(children)[0]
+        knows = ast.KnowsThat(_believers(children), agent, children[-1])
+        return _Spanned(knows, _span(children))
+
+    def where_agent(self, children: Children) -> _Spanned[ast.Question]:
+        return _Spanned(ast.InRoom(_agents(children)[0], None), _span(children))
+
+    def who_in(self, children: Children) -> _Spanned[ast.Question]:
+        return _Spanned(ast.InRoom(None, _of(children, ast.Name)[-1]), _span(children))
+
+    def whether_present(self, children: Children) -> _Spanned[ast.Question]:
+        return _Spanned(ast.InRoom(_agents(children)[0], _of(children, ast.Name)[-1]), _span(children))
 
     def whether_in(self, children: Children) -> _Spanned[ast.Question]:
         obj, container = _of(children, ast.Name)
@@ -410,6 +446,22 @@ def _expected(terminals: set[str]) -> str:
 
 def syntax_error(text: str, error: UnexpectedInput) -> TomError:
     """Turn Lark's exception into a message a story writer understands."""
+    found = _described(text, error)
+    agent = _lowercase_agent(text)
+    return replace(found, hint=f"agent names are capitalised: write '{agent}'") if agent else found
+
+
+def _lowercase_agent(text: str) -> str | None:
+    """`sally enters.`: a line that opens with a lowercase name and a verb means an agent: `Sally`."""
+    first, _, rest = text.strip().partition(" ")
+    if not (first.isalpha() and first.islower()) or first in vocabulary.KEYWORDS:
+        return None
+    rest = " ".join(rest.lower().split())
+    fits = any(re.match(re.escape(form) + r"\b", rest) for form in vocabulary.verb_forms())
+    return first.capitalize() if fits else None
+
+
+def _described(text: str, error: UnexpectedInput) -> TomError:
     column = getattr(error, "column", None)
     if isinstance(error, UnexpectedEOF) or (
         isinstance(error, UnexpectedToken) and error.token.type == "$END"
@@ -468,7 +520,11 @@ def syntax_error(text: str, error: UnexpectedInput) -> TomError:
 
 
 def _word_hint(word: str, expected: set[str]) -> str | None:
-    close = difflib.get_close_matches(word.lower(), vocabulary.SUGGESTED, n=1, cutoff=0.6)
+    """A "did you mean": first among the forms that fit here (`believe` after `does`), then any."""
+    fitting = [form for terminal in sorted(expected) for form in vocabulary.forms(terminal)]
+    close = difflib.get_close_matches(word.lower(), fitting, n=1, cutoff=0.6) or difflib.get_close_matches(
+        word.lower(), vocabulary.SUGGESTED, n=1, cutoff=0.6
+    )
     if close:
         return f"did you mean '{close[0]}'?"
     if expected & {"ENTER", "LEAVE", "PUT", "MOVE"}:

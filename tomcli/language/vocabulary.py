@@ -73,6 +73,7 @@ TERMINALS: dict[str, Terminal] = {
     "NOT": Terminal("'not'"),
     "AND": Terminal("'and'"),
     "THE": Terminal("'the'"),
+    "INDEFINITE": Terminal("'a'"),
     "THAT": Terminal("'that'"),
     # watching, telling, trust (issue 8)
     "SECRETLY": Terminal("'secretly'", verb=True),
@@ -103,6 +104,13 @@ TERMINALS: dict[str, Terminal] = {
     "STAYED": Terminal("'made no movements and stayed in'", verb=True),
     "FOR": Terminal("'for'"),
     "MINUTES": Terminal("'minutes'"),
+    # witnesses named by the sentence, names as written (issue 13)
+    "WITNESS": Terminal("'witnessed' or 'noticed'", verb=True, suggested=("witnessed", "noticed")),
+    "ACTION": Terminal("'the action' or 'it'"),
+    "BOTH": Terminal("'both'"),
+    "BUT": Terminal("'but'"),
+    "NOW": Terminal("'now'"),
+    "HYPHEN": Terminal("'-'"),
     # questions
     "WHERE": Terminal("'where'"),
     "WHAT": Terminal("'what'"),
@@ -156,6 +164,15 @@ def verb_forms() -> tuple[str, ...]:
     patterns = _terminal_patterns()
     forms = (form for name, t in TERMINALS.items() if t.verb for form in spellings(patterns[name]))
     return tuple(dict.fromkeys(forms))
+
+
+def forms(terminal: str) -> tuple[str, ...]:
+    """Every phrase a keyword terminal accepts (`believes`, `believe`, …); none for a name or a symbol."""
+    pattern = _terminal_patterns().get(terminal)
+    try:
+        return spellings(pattern) if pattern is not None else ()
+    except ValueError:
+        return ()
 
 
 @cache
@@ -265,6 +282,7 @@ QUESTION_OPENINGS = (
     "Is the ",
     "Does ",
     "What is in ",
+    "Who is in the ",
     "What does ",
     "Who believes that ",
     "I have come to pick up the ",

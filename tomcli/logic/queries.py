@@ -1,20 +1,74 @@
 """Model queries (Definition 4): `φ(x1, …, xn)^s`, the tuples of constants making φ true.
 
 Trying every tuple of `(O ∪ A)^n` costs `|O ∪ A|^n` evaluations, which an office of a
-hundred agents makes slow.  Definition 4's answer is kept exactly with one observation:
-if no atom true in any world has constant c at the argument where a variable x stands,
-then every atom φ(…, c, …) gets from x is false in every world, whatever c is.  All such
-constants of x are alike: one of them is evaluated, and stands for them all.
+hundred agents makes slow.  Definition 4's answer is kept exactly with two observations:
+
+- If no atom true in any world has constant c at the argument where a variable x stands,
+  then every atom φ(…, c, …) gets from x is false in every world, whatever c is.  All such
+  constants of x are alike: one of them is evaluated, and stands for them all (a *cell*).
+- A conjunction is true of a tuple iff each conjunct is true of its part of it, so each
+  conjunct is solved over its own variables only and the answers are joined; conjuncts
+  that share no variable are a product, counted before anything is listed.
+
+An answer is kept as rows of cells (sets of constants) until it is listed, so that its size
+is known first: one with more than `MAX_TUPLES` tuples is refused with that size.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Iterator
+from dataclasses import dataclass
 from itertools import product
+from math import prod
 
-from tomcli.logic.formulas import BINARY, Atom, Formula, Not, Var, split_beliefs, substitute, terms, variables
+from tomcli.errors import TomError
+from tomcli.logic.formulas import (
+    BINARY,
+    And,
+    Atom,
+    Formula,
+    Not,
+    Var,
+    split_beliefs,
+    substitute,
+    terms,
+    variables,
+)
 
 Occurs = Callable[[str, int], Iterable[str]]
+Cell = frozenset[str]  # constants a variable may take that the query cannot tell apart
+MAX_TUPLES = 100_000  # an answer longer than this is refused, not listed
+
+
+@dataclass(frozen=True)
+class Relation:
+    """Tuples over `variables`: the union of the products of each row's cells (rows are disjoint)."""
+
+    variables: tuple[Var, ...]
+    rows: tuple[tuple[Cell, ...], ...]
+
+    @property
+    def size(self) -> int:
+        return sum(prod(len(cell) for cell in row) for row in self.rows)
+
+    def joined(self, other: Relation) -> Relation:
+        """The tuples on which both agree: shared variables take the cells' intersections."""
+        extra = tuple(v for v in other.variables if v not in self.variables)
+        shared = [(self.variables.index(v), k) for k, v in enumerate(other.variables) if v in self.variables]
+        rest = [k for k, v in enumerate(other.variables) if v in extra]
+        rows = []
+        for mine in self.rows:
+            for theirs in other.rows:
+                row = list(mine)
+                for at, k in shared:
+                    row[at] = mine[at] & theirs[k]
+                if all(row[at] for at, _ in shared):
+                    rows.append((*row, *(theirs[k] for k in rest)))
+        return Relation(self.variables + extra, tuple(rows))
+
+    def tuples(self) -> Iterator[tuple[str, ...]]:
+        for row in self.rows:
+            yield from product(*(sorted(cell) for cell in row))
 
 
 def answer(
@@ -29,36 +83,77 @@ def answer(
     A variable standing where only an agent may (`B_x`, `x ◁ y`) ranges over agents only,
     since anything else there would not be a formula.  `occurs(P, k)` (an engine's
     `constants_at`), when given, lets constants that no true atom has there be tried once.
+    Raises `TomError` (with the count) for an answer of more than `MAX_TUPLES` tuples.
     """
     open_vars = variables(query)
     agent_vars = {t for t, agent_only in terms(query) if agent_only and isinstance(t, Var)}
-    only_agents = set(agents)
-    everything = set(constants) | only_agents
-    places = _argument_places(query) if occurs is not None else {}
-    domains: list[list[str]] = []
-    alike: dict[int, tuple[str, set[str]]] = {}  # variable number -> representative, whom it stands for
-    for number, var in enumerate(open_vars):
+    only_agents = frozenset(agents)
+    everything = frozenset(constants) | only_agents
+
+    def cells(var: Var, formula: Formula) -> list[Cell]:
         if var in agent_vars or occurs is None:
-            domains.append(sorted(only_agents if var in agent_vars else everything))
-            continue
+            return [frozenset({c}) for c in sorted(only_agents if var in agent_vars else everything)]
         seen: set[str] = set()
-        for predicate, position in places[var]:
+        for predicate, position in _argument_places(formula).get(var, ()):
             seen.update(occurs(predicate, position))
         seen &= everything
         others = everything - seen
-        domain = sorted(seen)
-        if others:
-            alike[number] = (min(others), others)
-            domain.append(alike[number][0])
-        domains.append(domain)
-    found: set[tuple[str, ...]] = set()
-    for values in product(*domains):
-        if holds(substitute(query, dict(zip(open_vars, values, strict=True)))):
-            choices = [
-                sorted(alike[k][1]) if k in alike and v == alike[k][0] else [v] for k, v in enumerate(values)
-            ]
-            found.update(product(*choices))
-    return found
+        return [frozenset({c}) for c in sorted(seen)] + ([others] if others else [])
+
+    def solved(formula: Formula) -> Relation:
+        own = variables(formula)
+        rows = tuple(
+            row
+            for row in product(*(cells(var, formula) for var in own))
+            if holds(substitute(formula, {var: min(cell) for var, cell in zip(own, row, strict=True)}))
+        )
+        return Relation(own, rows)
+
+    components: list[Relation] = []
+    for group in _connected(_conjuncts(query)):
+        if not variables(group[0]):
+            if not all(holds(conjunct) for conjunct in group):
+                return set()
+            continue
+        relation = solved(group[0])
+        for conjunct in group[1:]:
+            relation = relation.joined(solved(conjunct))
+        components.append(relation)
+    size = prod(relation.size for relation in components)
+    if size > MAX_TUPLES:
+        raise TomError(
+            f"this query has {size:,} answers, more than the {MAX_TUPLES:,} that are listed",
+            hint="name some of its constants instead of asking for every one",
+        )
+    order = [var for relation in components for var in relation.variables]
+    place = [order.index(var) for var in open_vars]
+    return {
+        tuple(flat[k] for k in place)
+        for parts in product(*(list(relation.tuples()) for relation in components))
+        for flat in [tuple(c for part in parts for c in part)]
+    }
+
+
+def _conjuncts(query: Formula) -> list[Formula]:
+    """`φ1 ∧ φ2 ∧ …` as its conjuncts (a formula that is no conjunction is its one conjunct)."""
+    if isinstance(query, And):
+        return _conjuncts(query.left) + _conjuncts(query.right)
+    return [query]
+
+
+def _connected(conjuncts: list[Formula]) -> list[list[Formula]]:
+    """Conjuncts grouped so that those sharing a variable (directly or not) are together;
+    the closed ones form one group of their own."""
+    closed = [c for c in conjuncts if not variables(c)]
+    groups: list[tuple[set[Var], list[Formula]]] = []
+    for conjunct in conjuncts:
+        own = set(variables(conjunct))
+        if not own:
+            continue
+        touching = [g for g in groups if g[0] & own]
+        merged = (own.union(*(g[0] for g in touching)), [f for g in touching for f in g[1]] + [conjunct])
+        groups = [g for g in groups if not g[0] & own] + [merged]
+    return ([closed] if closed else []) + [formulas for _, formulas in groups]
 
 
 def _argument_places(query: Formula) -> dict[Var, set[tuple[str, int]]]:

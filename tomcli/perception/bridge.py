@@ -7,8 +7,12 @@
 
 Entities are told apart by an `entities` line, a `kind` on `appear`, or first use.  An
 entity that appears before anything says what it is is taken for a person (Appear(i) of
-Section 5.1); if it then turns out to be a cube or a box, the story is retold without its
-entering and leaving, which changed nothing but who sees whom.
+Section 5.1), but its appearing and disappearing are held back, each with its place in the
+story, until its kind is known: a cube or a box is then forgotten at no cost, a person told
+in at those places (retelling the story only if something was told since).  A question, or
+anyone reading `story`, tells the entities still held in as persons; should one of those turn
+out to be a thing, the story is retold without its entering and leaving, which changed nothing
+but who sees whom.  So a stream of things first taken for persons costs each event a constant.
 """
 
 from __future__ import annotations
@@ -26,11 +30,12 @@ from tomcli.story.english import the
 from tomcli.story.names import name_key
 from tomcli.story.questions import Answer, ask
 from tomcli.story.render import show
-from tomcli.story.session import Reply
+from tomcli.story.session import NO_LIMITS, Limits, LineTimeout, Reply, time_limit
 from tomcli.story.story import Story
 
 Respond = Callable[[Reply], None]
 IGNORED = "ignored"  # what an appearance is when it cannot be used
+HELD = "held"  # what an entity of no known kind is: its appearing and disappearing wait
 SILENCE = "(silence)"
 
 
@@ -40,19 +45,44 @@ def agent_display(text: str) -> str:
     return key[:1].upper() + key[1:]
 
 
+@dataclass(slots=True)
+class Held:
+    """An appearing or disappearing of an entity of no known kind yet, not told yet: it goes
+    before the story's sentence number `position` (and after held ones of lower `order`)."""
+
+    position: int
+    order: int
+    event: Event
+    statement: ast.Enter | ast.Leave
+
+
 @dataclass
 class Bridge:
     """Holds the story a stream tells, and the robot's view of who holds which cube."""
 
     warn: Warn
     respond: Respond
-    story: Story = field(default_factory=Story)
+    limits: Limits = NO_LIMITS  # `--max-worlds` and `--timeout`, for each event
     kinds: dict[str, str] = field(default_factory=dict)  # name key -> agent | object | container
     closed: set[str] = field(default_factory=set)  # kinds an entities line listed completely
     holder: dict[str, str] = field(default_factory=dict)  # object -> the agent holding it
-    assumed: set[str] = field(default_factory=set)  # entities taken for agents on sight only
+    held: dict[str, list[Held]] = field(default_factory=dict)  # name key -> its sightings not told
+    assumed: set[str] = field(default_factory=set)  # entities told in as persons on sight only
     checks: list[Check] = field(default_factory=list)  # events' `expect` fields, and what came
     events: int = 0
+
+    def __post_init__(self) -> None:
+        self._story = Story()
+        self._story.max_worlds = self.limits.max_worlds
+
+    @property
+    def story(self) -> Story:
+        """The story told so far, with the entities still held told in as the persons they are
+        taken for (a question needs them; a later correction retells the story without them)."""
+        if self.held:
+            self.assumed.update(self.held)
+            self._release(list(self.held))
+        return self._story
 
     # ------------------------------------------------------------------ events
     def handle(self, event: Event) -> None:
@@ -69,7 +99,9 @@ class Bridge:
 
     def _appear(self, event: Event) -> None:
         kind = self._kind_on_sight(event)
-        if kind == "agent":
+        if kind == HELD:
+            self._hold(event, ast.Enter(ast.Name(agent_display(event["entity"])), None))
+        elif kind == "agent":
             agent = agent_display(event["entity"])
             if self._tracked(agent):
                 self.warn(Notice.about(event, f"{event.describe()}: {agent} is already tracked; ignored"))
@@ -78,7 +110,9 @@ class Bridge:
 
     def _disappear(self, event: Event) -> None:
         kind = self._kind_on_sight(event)
-        if kind == "agent":
+        if kind == HELD:
+            self._hold(event, ast.Leave(ast.Name(agent_display(event["entity"])), None))
+        elif kind == "agent":
             agent = agent_display(event["entity"])
             if not self._tracked(agent):
                 self.warn(Notice.about(event, f"{event.describe()}: {agent} was not tracked; ignored"))
@@ -135,7 +169,13 @@ class Bridge:
             return
         expected = None if asked.expected is None else show(asked.expected)
         try:
-            answer = ask(self.story, asked.question)
+            with time_limit(self.limits.timeout):
+                answer = ask(self.story, asked.question)
+        except (LineTimeout, MemoryError) as error:
+            self.warn(
+                Notice.about(event, f"{event.describe()}: not answered: {_exhausted(error, self.limits)}")
+            )
+            return
         except TomError as error:
             self.warn(
                 Notice(
@@ -193,14 +233,18 @@ class Bridge:
     def _tell(self, event: Event, statement: ast.Statement) -> bool:
         """Tell the story a sentence; a refused one is a warning and changes nothing."""
         try:
-            self.story.tell(statement)
+            with time_limit(self.limits.timeout):
+                self._story.tell(statement)
         except TomError as error:
             self.warn(Notice.about(event, f"{event.describe()} skipped: {error.message}"))
+            return False
+        except (LineTimeout, MemoryError) as error:
+            self.warn(Notice.about(event, f"{event.describe()} skipped: {_exhausted(error, self.limits)}"))
             return False
         return True
 
     def _tracked(self, agent: str) -> bool:
-        return checks.is_present(self.story.world, agent)
+        return checks.is_present(self._story.world, agent)
 
     def _acting(self, event: Event, doing: str) -> str | None:
         """The agent of an action, who must be tracked (in the room) to act."""
@@ -230,6 +274,8 @@ class Bridge:
             return given if self._learn(event, name, given) else IGNORED
         if key in self.kinds or key in self.assumed:
             return self.kinds.get(key, "agent")
+        if key in self.held:
+            return HELD
         if self.closed >= set(DECLARED.values()):
             self.warn(
                 Notice.about(
@@ -241,8 +287,7 @@ class Bridge:
             return IGNORED
         if "agent" in self.closed:
             return IGNORED  # every agent was declared: a thing, whose sightings change nobody's beliefs
-        self.assumed.add(key)
-        return "agent"
+        return HELD
 
     def _learn(self, event: Event, name: str, kind: str) -> bool:
         """Record that `name` is of `kind`; warn and refuse if it clashes or was not declared."""
@@ -250,6 +295,10 @@ class Bridge:
         known = self.kinds.get(key)
         if known == kind or (kind == "agent" and key in self.assumed):
             self.assumed.discard(key)
+            self.kinds[key] = kind
+            return True
+        if kind == "agent" and key in self.held:
+            self._release([key])
             self.kinds[key] = kind
             return True
         if known is not None:
@@ -266,21 +315,83 @@ class Bridge:
                 )
             )
             return False
-        if key in self.assumed:
+        if key in self.held:
+            del self.held[key]  # its sightings were never told: nothing to take back
+            self._mistaken(event, name)
+        elif key in self.assumed:
             self.assumed.discard(key)
             self._retell_without(event, name)
+            self._mistaken(event, name)
         self.kinds[key] = kind
         return True
+
+    # ------------------------------------------------------------------ held sightings
+    def _hold(self, event: Event, statement: ast.Enter | ast.Leave) -> None:
+        """Keep an appearing or disappearing of an entity of no known kind, with its place."""
+        key, agent = name_key(event["entity"]), statement.agent.text
+        entries = self.held.get(key, [])
+        # Present as far as the story's own check goes (told in) or as its held sightings go.
+        present = self._tracked(agent) or (bool(entries) and isinstance(entries[-1].statement, ast.Enter))
+        if isinstance(statement, ast.Enter) == present:
+            self.warn(
+                Notice.about(
+                    event,
+                    f"{event.describe()}: {agent} "
+                    + ("is already tracked; ignored" if present else "was not tracked; ignored"),
+                )
+            )
+            return
+        self.held.setdefault(key, entries).append(Held(self._story.mark(), self.events, event, statement))
+
+    def _release(self, keys: list[str]) -> None:
+        """Tell the held sightings of these entities, as a person's, each at its place."""
+        released = sorted((entry for key in keys for entry in self.held.pop(key)), key=lambda e: e.order)
+        waiting = [*released, *(entry for entries in self.held.values() for entry in entries)]
+        statements = list(self._story.statements)
+        told_since = any(entry.position < len(statements) for entry in released)
+        for entry in released:
+            statements.insert(entry.position, entry.statement)
+            for other in waiting:  # the sentences after this place move up by one
+                if (other.position, other.order) > (entry.position, entry.order):
+                    other.position += 1
+        if told_since:
+            self._story = self._retold(statements, {id(e.statement): e.event for e in released})
+            return
+        for entry in released:
+            self._tell(entry.event, entry.statement)
+
+    def _retold(self, statements: list[ast.Statement], events: dict[int, Event]) -> Story:
+        """A new story told these sentences; only a held one (whose event `events` gives) can be
+        refused, since the others were told in this order before."""
+        old = self._story
+        story = Story(old.engines, old.open_containers, old.trust, old.strict)
+        story.max_worlds = old.max_worlds
+        for statement in statements:
+            try:
+                story.tell(statement)
+            except TomError as error:
+                event = events.get(id(statement))
+                if event is None:
+                    raise
+                self.warn(Notice.about(event, f"{event.describe()} skipped: {error.message}"))
+        return story
 
     def _retell_without(self, event: Event, name: str) -> None:
         """`name` was taken for an agent when it appeared, but is a thing: tell the story
         again without its entering and leaving (it never did anything else)."""
         key = name_key(name)
-        story = Story(self.story.engines)
-        for statement in self.story.statements:
-            if not (isinstance(statement, ast.Enter | ast.Leave) and name_key(statement.agent.text) == key):
-                story.tell(statement)
-        self.story = story
+        self._story = self._retold(
+            [
+                statement
+                for statement in self._story.statements
+                if not (
+                    isinstance(statement, ast.Enter | ast.Leave) and name_key(statement.agent.text) == key
+                )
+            ],
+            {},
+        )
+
+    def _mistaken(self, event: Event, name: str) -> None:
         self.warn(
             Notice.about(
                 event,
@@ -291,8 +402,8 @@ class Bridge:
 
     def _display(self, name: str, kind: str) -> str:
         if kind == "agent":
-            return self.story.world.agents.get(name) or agent_display(name)
-        return self.story.world.things.get(name) or name_key(name)
+            return self._story.world.agents.get(name) or agent_display(name)
+        return self._story.world.things.get(name) or name_key(name)
 
 
 @dataclass(frozen=True)
@@ -303,6 +414,12 @@ class Check:
     expected: str
     got: str
     passed: bool
+
+
+def _exhausted(error: LineTimeout | MemoryError, limits: Limits) -> str:
+    if isinstance(error, LineTimeout):
+        return f"it took longer than {limits.timeout:g} s"
+    return "it needs more memory than there is"
 
 
 def _a(kind: str) -> str:

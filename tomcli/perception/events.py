@@ -15,12 +15,24 @@ import math
 import os
 import select
 import sys
+from collections import deque
 from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass, field
 from typing import TypeGuard
 
 from tomcli.errors import TomError
-from tomcli.sources import EVENTS, decode_line, open_binary
+from tomcli.sources import (
+    EVENTS,
+    OVERLONG,
+    InputLimits,
+    Overlong,
+    bounded_lines,
+    decode_line,
+    json_value,
+    line_too_long,
+    open_binary,
+    too_long,
+)
 from tomcli.story.names import NameTable, name_key
 
 FIELDS: dict[str, tuple[str, ...]] = {
@@ -65,6 +77,10 @@ class Event:
         """Equal for an event the tracker sent twice."""
         return json.dumps([self.t, self.kind, self.data], sort_keys=True, ensure_ascii=False)
 
+    def to_json(self) -> dict:
+        """The event as a line of an events file: `event_from` reads it back as the same event."""
+        return {"t": self.t, "event": self.kind, **self.data}
+
     def describe(self) -> str:
         """`put(sally, red cube, box 1) at t=2.40`."""
         args = ", ".join(str(self.data.get(f, "?")) for f in FIELDS[self.kind] if f != "text")
@@ -95,6 +111,11 @@ class Notice:
 
 
 Warn = Callable[[Notice], None]
+MAX_HELD = 4096  # events waiting in the reordering window at once
+MAX_REMEMBERED = 4096  # recent events a repeat is recognised among
+MAX_JUMP = 86400.0  # seconds a time stamp may run ahead of the stream's clock (a day)
+MAX_TIME = 1e10  # seconds: epoch time stamps are below it (for three centuries)
+WITHIN = f"(at most {MAX_TIME:g} from 0)"
 
 
 # ---------------------------------------------------------------- reading lines
@@ -102,18 +123,19 @@ Warn = Callable[[Notice], None]
 
 def stream_lines(path: str, idle: float | None = None) -> Iterator[tuple[int, str | TomError | None]]:
     """Each line of a file (`-`: standard input) as it arrives; a line that is not UTF-8
-    text comes as a `TomError` for that line only, so a live stream goes on.
+    text, or too long (`sources.InputLimits`), comes as a `TomError` for that line only, so a
+    live stream goes on.
 
     With `idle`, standard input that stays silent that many seconds yields `(n, None)`, so
     that events held back for reordering still come out while a live tracker is quiet.
     """
     source = "<stdin>" if path == "-" else path
     opened = None if path == "-" else open_binary(path, EVENTS)
-    raws: Iterator[bytes | None]
+    raws: Iterator[bytes | Overlong | None]
     if opened is not None:
-        raws = iter(opened)
+        raws = bounded_lines(opened)
     else:
-        raws = _live(sys.stdin.buffer.fileno(), idle) if idle else iter(sys.stdin.buffer)
+        raws = _live(sys.stdin.buffer.fileno(), idle) if idle else bounded_lines(sys.stdin.buffer)
     number = 0
     try:
         for raw in raws:
@@ -121,15 +143,20 @@ def stream_lines(path: str, idle: float | None = None) -> Iterator[tuple[int, st
                 yield number, None
                 continue
             number += 1
-            yield number, _decode(raw, source, number)
+            if isinstance(raw, Overlong):
+                yield number, line_too_long(source, number, InputLimits.from_environment().line_bytes)
+            else:
+                yield number, _decode(raw, source, number)
     finally:
         if opened is not None:
             opened.close()
 
 
-def _live(fd: int, idle: float) -> Iterator[bytes | None]:
-    """Lines from a file descriptor as they come, and `None` for each `idle` seconds of silence."""
-    pending = b""
+def _live(fd: int, idle: float) -> Iterator[bytes | Overlong | None]:
+    """Lines from a file descriptor as they come (`OVERLONG` for one past the limit, whose bytes
+    are dropped as they come), and `None` for each `idle` seconds of silence."""
+    limit = InputLimits.from_environment().line_bytes
+    pending, skipping = b"", False
     while True:
         ready, _, _ = select.select([fd], [], [], idle)
         if not ready:
@@ -137,11 +164,19 @@ def _live(fd: int, idle: float) -> Iterator[bytes | None]:
             continue
         chunk = os.read(fd, 1 << 16)
         if not chunk:
-            if pending:
-                yield pending
+            if pending and not skipping:
+                yield OVERLONG if too_long(pending, limit) else pending
             return
         *lines, pending = (pending + chunk).split(b"\n")
-        yield from (line + b"\n" for line in lines)
+        for line in lines:
+            if skipping:  # the end of a line already reported
+                skipping = False
+                continue
+            yield OVERLONG if too_long(line, limit) else line + b"\n"
+        if too_long(pending, limit):
+            if not skipping:
+                yield OVERLONG
+            pending, skipping = b"", True
 
 
 def _decode(raw: bytes, source: str, line: int) -> str | TomError:
@@ -157,7 +192,7 @@ def json_record(text: str, source: str, line: int) -> dict | None:
     if not text.strip():
         return None
     try:
-        record = json.loads(text)
+        record = json_value(text)
     except json.JSONDecodeError as error:
         raise TomError(
             f"not JSON: {error.msg.lower()}",
@@ -208,9 +243,11 @@ def event_from(record: dict, text: str, source: str = "<stdin>", line: int | Non
             hint=f"did you mean '{close}'?" if close else None,
         )
     t = record.get("t", 0.0 if kind == "entities" else None)
-    if not is_seconds_or_metres(t):
+    if not is_time_stamp(t):
         raise fail(
-            f"the {kind} event has no time stamp" if t is None else "'t' must be a number of seconds",
+            f"the {kind} event has no time stamp"
+            if t is None
+            else f"'t' must be a number of seconds {WITHIN}",
             "t" if t is not None else "event",
             expected='"t": seconds',
             hint=f"for example {EXAMPLE}",
@@ -241,6 +278,16 @@ def event_from(record: dict, text: str, source: str = "<stdin>", line: int | Non
 def is_seconds_or_metres(value: object) -> TypeGuard[int | float]:
     """A finite JSON number (not `true`, which Python counts as 1)."""
     return isinstance(value, int | float) and not isinstance(value, bool) and math.isfinite(value)
+
+
+def is_time_stamp(value: object) -> TypeGuard[int | float]:
+    """Seconds, within `MAX_TIME` of 0 (a clock's epoch seconds are; `1e308` is no time)."""
+    return is_seconds_or_metres(value) and abs(value) <= MAX_TIME
+
+
+def jumps(clock: float, t: float) -> bool:
+    """Is `t` too far past a stream's `clock` (the latest time stamp seen) to be a real time?"""
+    return clock > -math.inf and t > clock + MAX_JUMP
 
 
 def _declaration(record: dict, fail: Callable[..., TomError]) -> dict[str, list[str]]:
@@ -285,6 +332,10 @@ class EventCleaner:
     is released, so that events arriving a little out of order can be sorted back; a
     `disappear` waits `debounce` seconds, and if the same entity appears again meanwhile,
     neither event happened.  Events wait behind a held `disappear`, so the order is kept.
+
+    Its memory is bounded on an endless stream: at most `MAX_HELD` events wait (beyond, the
+    oldest go early), repeats are recognised among the last `MAX_REMEMBERED` events, and a
+    time stamp `MAX_JUMP` seconds past the stream's clock is taken for a broken one.
     """
 
     def __init__(self, warn: Warn, window: float = 0.3, debounce: float = 0.5) -> None:
@@ -296,14 +347,28 @@ class EventCleaner:
         self._cancelled: set[int] = set()
         self._now = -math.inf
         self._released = -math.inf
-        self._seen: dict[str, float] = {}
+        self._seen: set[str] = set()
+        self._seen_order: deque[tuple[float, str]] = deque()  # (time stamp, key), oldest first
+        self._crowded = False  # more than MAX_HELD events waited: said once until they fit again
 
     def push(self, event: Event) -> list[Event]:
         """Take one event; return the events now due, in time order."""
-        if event.key in self._seen:
+        key = event.key
+        if key in self._seen:
             self.warn(Notice.about(event, f"{event.describe()} was sent twice: the repeat is dropped"))
             return []
-        self._seen[event.key] = event.t
+        if jumps(self._now, event.t):
+            self.warn(
+                Notice.about(
+                    event,
+                    f"{event.describe()} is {event.t - self._now:.3g} s after the stream's clock "
+                    f"(t={self._now:.2f}): taken for a broken time stamp and dropped",
+                    hint=f"time stamps may jump ahead by at most {MAX_JUMP:g} s",
+                )
+            )
+            return []
+        self._seen.add(key)
+        self._seen_order.append((event.t, key))
         due: list[Event] = []
         if event.t < self._released:
             self.warn(
@@ -322,7 +387,7 @@ class EventCleaner:
                     Notice.about(event, f"{event.describe()} came after t={self._now:.2f}: put back in order")
                 )
             heapq.heappush(self._heap, (event.t, next(self._order), event))
-        return due + self.advance(event.t)
+        return due + self._overflow() + self.advance(event.t)
 
     def advance(self, now: float) -> list[Event]:
         """Stream time has reached `now` (a frame, or an event): release what is due."""
@@ -383,6 +448,34 @@ class EventCleaner:
         )
         return True
 
+    def _overflow(self) -> list[Event]:
+        """Release the oldest events early while more than `MAX_HELD` wait (said once a time)."""
+        if len(self._heap) <= MAX_HELD:
+            self._crowded = False
+            return []
+        if not self._crowded:
+            self._crowded = True
+            _, _, event = self._heap[0]
+            self.warn(
+                Notice.about(
+                    event,
+                    f"more than {MAX_HELD} events within the reordering window: the oldest are "
+                    "applied early, without waiting for late ones",
+                )
+            )
+        due: list[Event] = []
+        while len(self._heap) > MAX_HELD:
+            _, order, event = heapq.heappop(self._heap)
+            if order in self._cancelled:
+                self._cancelled.discard(order)
+                continue
+            self._released = max(self._released, event.t)
+            due.append(event)
+        return due
+
     def _forget(self, before: float) -> None:
-        if len(self._seen) > 256:
-            self._seen = {key: t for key, t in self._seen.items() if t >= before}
+        """Forget the events older than `before` (and beyond the last MAX_REMEMBERED): no repeat
+        comes that late."""
+        order = self._seen_order
+        while order and (order[0][0] < before or len(order) > MAX_REMEMBERED):
+            self._seen.discard(order.popleft()[1])

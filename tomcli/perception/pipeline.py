@@ -15,6 +15,14 @@ from tomcli.errors import TomError
 from tomcli.perception.bridge import Bridge, Respond
 from tomcli.perception.events import Event, EventCleaner, Notice, event_from, json_record
 from tomcli.perception.triggers import Geometry, Triggers, frame_from
+from tomcli.sources import STDIN_NAME
+from tomcli.story.session import NO_LIMITS, Limits
+
+
+def frames_hint(source: str) -> str:
+    """How to read a frames file that was read as events."""
+    stream = "-" if source == STDIN_NAME else source
+    return f"a frames file is read through the triggers: tom track {stream} --frames"
 
 
 @dataclass
@@ -29,15 +37,19 @@ class Tracker:
     window: float = 0.3
     debounce: float = 0.5
     warnings: int = 0
+    on_event: Callable[[Event], None] | None = None  # sees each event as the story is told it
+    first_frame: int | None = None  # the line of the first frame in a stream read as events
+    limits: Limits = NO_LIMITS  # `--max-worlds` and `--timeout`, for each event
 
     def __post_init__(self) -> None:
         self._heard = time.monotonic()  # when the last line came
-        self.bridge = Bridge(self._warn, self.respond)
+        self.bridge = Bridge(self._warn, self.respond, self.limits)
         self.cleaner = EventCleaner(self._warn, self.window, self.debounce)
         self.triggers = Triggers(self._warn, self.geometry, self.source)
 
     def feed(self, line: int, text: str | TomError) -> None:
-        """One line of the stream; a bad line is a warning and changes nothing."""
+        """One line of the stream; a bad line is a warning and changes nothing.  A frame in a
+        stream read as events is one too, and `first_frame` says where it was."""
         self._heard = time.monotonic()
         try:
             if isinstance(text, TomError):
@@ -50,13 +62,24 @@ class Tracker:
                 self._take(self.triggers.step(frame))
                 self._apply(self.cleaner.advance(frame.t))
                 return
+            if "event" not in record and isinstance(record.get("entities"), dict):
+                self.first_frame = self.first_frame or line
+                raise TomError(
+                    "the line names no event",
+                    column=1,
+                    source=self.source,
+                    line=line,
+                    text=text,
+                    expected="an event: this line is a frame of 3-D positions",
+                    hint=frames_hint(self.source),
+                )
             event = event_from(record, text, self.source, line)
         except TomError as error:
             self._warn(Notice(error.message, self.source, line, error.hint, error))
             return
         if event.kind == "entities":  # a declaration is about names, not time: it holds at once
             self.triggers.declare(event)
-            self.bridge.handle(event)
+            self._apply([event])
         else:
             self._take([event])
 
@@ -75,6 +98,8 @@ class Tracker:
 
     def _apply(self, events: list[Event]) -> None:
         for event in events:
+            if self.on_event is not None:
+                self.on_event(event)
             self.bridge.handle(event)
 
     def _warn(self, notice: Notice) -> None:

@@ -21,7 +21,7 @@ import math
 from dataclasses import dataclass, field
 
 from tomcli.errors import TomError
-from tomcli.perception.events import Event, Notice, Warn, is_seconds_or_metres
+from tomcli.perception.events import WITHIN, Event, Notice, Warn, is_seconds_or_metres, is_time_stamp, jumps
 from tomcli.story.names import name_key
 
 Point = tuple[float, float, float]
@@ -70,9 +70,9 @@ def frame_from(record: dict, text: str, source: str = "<stdin>", line: int | Non
         )
 
     t = record.get("t")
-    if not is_seconds_or_metres(t):
+    if not is_time_stamp(t):
         raise fail(
-            "the frame has no time stamp" if t is None else "'t' must be a number of seconds",
+            "the frame has no time stamp" if t is None else f"'t' must be a number of seconds {WITHIN}",
             "t" if "t" in record else None,
             expected='"t": seconds',
         )
@@ -148,8 +148,14 @@ class Triggers:
 
     def step(self, frame: Frame) -> list[Event]:
         """Check every trigger against one frame; the events it produces, in order."""
-        if frame.t <= self._clock:
-            what = "repeats" if frame.t == self._clock else "came after"
+        if frame.t <= self._clock or jumps(self._clock, frame.t):
+            what = (
+                "repeats"
+                if frame.t == self._clock
+                else "came after"
+                if frame.t < self._clock
+                else "jumps from"
+            )
             self.warn(
                 Notice(
                     f"frame at t={frame.t:.3f} {what} t={self._clock:.3f}: dropped", self.source, frame.line
@@ -208,6 +214,12 @@ class Triggers:
             if box is not None:
                 del self.held[name]
                 events.append(self._event(frame, "put", agent=holder, object=name, container=box))
+        # What is kept of an entity no longer seen (a box's place aside) goes, so that an endless
+        # stream of new ids keeps memory bounded.
+        del self.last_seen[name]
+        self._unknown.discard(name)
+        if name not in self.boxes:
+            self.position.pop(name, None)
         return [*events, self._event(frame, "disappear", entity=name)]
 
     def _hands(self, frame: Frame, agent: str, hands: list[Point]) -> list[Event]:

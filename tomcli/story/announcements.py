@@ -4,17 +4,31 @@
 i knows where c is and the robot stays quiet, otherwise it says "c is in In(c, x)^s".
 Agent i reaching for box b runs `ψ(x) := ¬In(x, b) ∧ B_i In(x, b)` and, for each c in
 `ψ(x)^s`, says "If you are looking for c, it is now in In(c, x)^s".  Both are ordinary
-model queries (Definition 4), built and run by `tomcli.story.questions`.
+model queries (Definition 4), built and run by `tomcli.story.questions`.  When the robot
+stays quiet, `silence` says why, so that a log can show the decision.
 """
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 from tomcli.errors import pointing_at
 from tomcli.language import ast
+from tomcli.logic.formulas import Formula
 from tomcli.story import checks, english
 from tomcli.story.english import the
 from tomcli.story.questions import Answer, pick_up_query, reach_query, solutions, whereabouts
 from tomcli.story.story import Story
+
+SILENT = "silent"  # the kind of a reply for an announcement not made: only a log records it
+
+
+@dataclass(frozen=True)
+class Silence:
+    """An announcement the robot chose not to make: the query that found nothing, and why."""
+
+    formula: Formula
+    reason: str  # "Sally knows where the red cube is."
 
 
 def announce_pick_up(story: Story, agent: str, obj: str) -> list[Answer]:
@@ -52,7 +66,7 @@ def announce(story: Story, item: ast.Announcing, speaker: str | None = None) -> 
                 hint=f"to say {agent} wants it, write '{agent}: I have come to pick up the {container}.'",
             )
         return announce_reach(story, agent, container)
-    name = item.speaker or (ast.Name(speaker) if speaker else None)
+    name = _speaker(item, speaker)
     if name is None:
         raise pointing_at(
             "who is speaking?",
@@ -69,3 +83,20 @@ def announce(story: Story, item: ast.Announcing, speaker: str | None = None) -> 
             hint=f"to ask what is in it, write 'What is in {the(obj)}?'",
         )
     return announce_pick_up(story, agent, obj)
+
+
+def silence(story: Story, item: ast.Announcing, speaker: str | None = None) -> Silence:
+    """Why `announce` said nothing to `item` (which it has checked): nobody holds the false belief."""
+    if isinstance(item, ast.Reach):
+        agent = story.world.resolve_agent(item.agent)
+        container = story.world.resolve_thing(item.container)
+        return Silence(reach_query(agent, container), english.no_false_belief_in(agent, container))
+    name = _speaker(item, speaker)
+    assert name is not None, "announce refuses an intent that names no speaker"
+    agent, obj = story.world.resolve_agent(name), story.world.resolve_thing(item.obj)
+    return Silence(pick_up_query(agent, obj), english.knows_where(agent, obj))
+
+
+def _speaker(item: ast.Intent, speaker: str | None) -> ast.Name | None:
+    """Who says an intent: the name it gives, else the session's speaker."""
+    return item.speaker or (ast.Name(speaker) if speaker else None)

@@ -108,10 +108,7 @@ def room(world: World, name: ast.Name | None) -> str:
                 "this story names its rooms: say which one", name, hint=f"e.g. '... the {first}.'"
             )
         return UNNAMED
-    found = world.things.get(name.text) or name.text
-    if found in world.objects or found in world.containers:
-        raise pointing_at(f"the {found} is an object or container, not a room", name)
-    return found
+    return world.room_names.get(name.text) or name.text
 
 
 def reachable(world: World, agent_name: ast.Name, containers: Sequence[ast.Name | None]) -> None:
@@ -161,10 +158,47 @@ def setup(started: bool, name: ast.Name, what: str) -> None:
         )
 
 
+def different_agents(names: Sequence[ast.Name]) -> None:
+    """Refuse a list that names one agent twice (`A, A and B are in the room.`)."""
+    seen: set[str] = set()
+    for name in names:
+        if name_key(name.text) in seen:
+            raise pointing_at(f"{name.text} is named twice", name, hint="name each agent once")
+        seen.add(name_key(name.text))
+
+
 def distinct(obj: ast.Name, container: ast.Name) -> None:
     """Refuse putting something inside itself."""
     if name_key(obj.text) == name_key(container.text):
         raise pointing_at(f"the {obj.text} cannot go inside itself", container)
+
+
+def acyclic(world: World, obj: ast.Name, container: ast.Name) -> None:
+    """Refuse putting a thing into what is inside it: nothing ends up inside itself."""
+    thing, chain = world.things.get(obj.text), [world.things.get(container.text) or container.text]
+    if thing is None:
+        return
+    while chain[-1] in world.location and len(chain) <= len(world.location):
+        chain.append(world.location[chain[-1]])
+        if chain[-1] == thing:
+            links = zip([thing, *chain], chain, strict=False)
+            inside = ", ".join(f"{the(inner)} in {the(outer)}" for inner, outer in links)
+            raise pointing_at(
+                f"the {thing} would end up inside itself: {inside}",
+                container,
+                hint=f"take {the(chain[0])} out of {the(chain[1])} first",
+            )
+
+
+def not_a_room(world: World, name: ast.Name) -> None:
+    """Refuse a room inside a container: rooms hold containers, never the other way round."""
+    found = world.room_names.get(name.text)
+    if found is not None:
+        raise pointing_at(
+            f"the {found} is a room, so it cannot go inside anything",
+            name,
+            hint=f"rooms hold agents and containers, e.g. 'The box is in the {found}.'",
+        )
 
 
 def unplaced(world: World, s: ast.Put) -> None:

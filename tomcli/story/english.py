@@ -87,6 +87,20 @@ def where_was(obj: str, first: str | None) -> str:
     return f"At the beginning, the {obj} was {inside}."
 
 
+def present(room: str, agents: Sequence[str]) -> str:
+    """`Who is in the room?`: reality, since presence is public."""
+    if not agents:
+        return f"Nobody is in the {room}."
+    return f"{listing(agents)} {'is' if len(agents) == 1 else 'are'} in the {room}."
+
+
+def where_agent(agent: str, room: str | None, named_rooms: bool) -> str:
+    """`Where is Sally?`: the room she is in, or none."""
+    if room is not None:
+        return f"{agent} is in the {room}."
+    return f"{agent} is not in {'any room' if named_rooms else 'the room'}."
+
+
 def what_in(believers: Sequence[str], container: str, objects: Sequence[str]) -> str:
     """`What [does A believe] is in b?`."""
     if objects:
@@ -129,6 +143,16 @@ def reach(obj: str, places: Sequence[str], containers: Collection[str]) -> str:
         else f"it is not in any {container_noun(containers)} now"
     )
     return f"If you are looking for the {obj}, {now}."
+
+
+def knows_where(agent: str, obj: str) -> str:
+    """Why nothing is said to someone who came for `obj`: she believes where it really is."""
+    return f"{agent} knows where {the(obj)} is."
+
+
+def no_false_belief_in(agent: str, container: str) -> str:
+    """Why nothing is said to someone reaching for `container`."""
+    return f"{agent} holds no false belief about what is in {the(container)}."
 
 
 def _prefix(believers: Sequence[str], lead: str = "") -> str:

@@ -3,14 +3,17 @@
 from __future__ import annotations
 
 import difflib
+import re
 from collections.abc import Iterator
 from functools import lru_cache
+
+_HYPHEN = re.compile(r"\s*-\s*")
 
 
 @lru_cache(maxsize=65536)  # a story says the same names again and again
 def name_key(text: str) -> str:
-    """`green_bucket`, `green bucket` and `the green bucket` are one name."""
-    words = text.replace("_", " ").split()
+    """`green_bucket`, `green bucket`, `the Green Bucket` are one name; so are `t-shirt` and `t - shirt`."""
+    words = _HYPHEN.sub("-", text).replace("_", " ").split()
     if words and words[0].lower() == "the" and len(words) > 1:
         words = words[1:]
     return " ".join(words).lower()

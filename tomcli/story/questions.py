@@ -16,11 +16,13 @@ from tomcli.language import ast
 from tomcli.logic import queries
 from tomcli.logic.formulas import (
     And,
+    Atom,
     Believes,
     Formula,
     Not,
     Or,
     Sees,
+    Term,
     Var,
     believes_chain,
     in_atom,
@@ -28,10 +30,11 @@ from tomcli.logic.formulas import (
     terms,
     variables,
 )
-from tomcli.story import english
+from tomcli.story import checks, english
 from tomcli.story.story import Story
 
 X = Var("x")
+PRESENT = "Present"
 Value = bool | tuple[str, ...] | tuple[tuple[str, ...], ...]
 
 
@@ -62,6 +65,10 @@ def ask(story: Story, question: ast.Question) -> Answer:
         return _who(story, question)
     if isinstance(question, ast.Knows):
         return _knows(story, question)
+    if isinstance(question, ast.KnowsThat):
+        return _knows_that(story, question)
+    if isinstance(question, ast.InRoom):
+        return _in_room(story, question)
     if isinstance(question, ast.WhereWas):
         return _where_was(story, question)
     return _formal(story, question.formula)
@@ -128,6 +135,38 @@ def _knows(story: Story, q: ast.Knows) -> Answer:
     formula = believes_chain(believers, reduce(And, parts))
     value = story.engine.holds(formula)
     return Answer(formula, value, english.yes_no(value))
+
+
+def _knows_that(story: Story, q: ast.KnowsThat) -> Answer:
+    """`Does A know that p?`: knowledge is true belief, `p ∧ B_A p` (under the chain of believers)."""
+    believers = _believers(story, q.believers)
+    agent, proposition = story.world.resolve_agent(q.agent), _proposition(story, q.proposition)
+    formula = believes_chain(believers, And(proposition, Believes(agent, proposition)))
+    value = story.engine.holds(formula)
+    return Answer(formula, value, english.yes_no(value))
+
+
+def present_query(agent: Term, room: Term) -> Formula:
+    """`Present(i, r)`: i ∈ Φ_r.  Presence is public (Section 5.1), so it is read from reality."""
+    return Atom(PRESENT, (agent, room))
+
+
+def _in_room(story: Story, q: ast.InRoom) -> Answer:
+    """`Who is in r?`, `Where is i?`, `Is i in r?`: `Present(x, r)`, `Present(i, x)`, `Present(i, r)`."""
+    world = story.world
+    if q.agent is None:
+        room = world.resolve_room(checks.room(world, q.room), q.room)
+        agents = tuple(a for a in world.agents if world.room_of(a) == room)
+        return Answer(present_query(X, room), agents, english.present(room, agents))
+    agent = world.resolve_agent(q.agent)
+    here = world.room_of(agent)
+    if q.room is None:
+        found = (here,) if here is not None else ()
+        return Answer(
+            present_query(agent, X), found, english.where_agent(agent, here, bool(world.rooms.named))
+        )
+    room = world.resolve_room(checks.room(world, q.room), q.room)
+    return Answer(present_query(agent, room), here == room, english.yes_no(here == room))
 
 
 def _where_was(story: Story, q: ast.WhereWas) -> Answer:

@@ -8,7 +8,8 @@
   `i moves c to b` is the pickup followed by the put.
 - Before the first event, `A and B are in the room.` and `The c is in the b.` describe
   the initial state s0 (the agents present see each other); after it, a fact is narrated
-  (`tomcli.story.rooms.narrated`).  `The b is in the r.` places a container in a room.
+  (`tomcli.story.rooms.narrated`) and, with named rooms, `A is in the r.` is exactly
+  `A enters the r.` unless A is there.  `The b is in the r.` places a container in a room.
 - `X looked in the C.` and, with open containers, entering a room show the true `In`
   facts of those containers.
 
@@ -27,6 +28,7 @@ from tomcli.logic.formulas import Sees, in_atom
 from tomcli.story import checks
 from tomcli.story.handlers import StoryContext, handles
 from tomcli.story.rooms import UNNAMED, entering, leaving, narrated, seeing
+from tomcli.story.world import World
 
 
 # X of put and removal actions, made once: stories repeat them, and an engine recognises
@@ -96,12 +98,26 @@ def stay(story: StoryContext, s: ast.Stay) -> None:
 
 @handles(ast.Presence)
 def presence(story: StoryContext, s: ast.Presence) -> None:
+    """Who is where before the first event; after it, with named rooms, narrated presence."""
+    if story.started and story.world.rooms.named:
+        _narrated_presence(story, s)
+        return
     checks.setup(story.started, s.agents[0], "who is in the room")
+    checks.different_agents(s.agents)
     room = checks.room(story.world, s.room)
     story.world.add_room(room)
     for name in s.agents:
         story.world.start_in(story.agent(name), room)
     story.restart()
+
+
+def _narrated_presence(story: StoryContext, s: ast.Presence) -> None:
+    """`Alexander is in the hall.` mid-story: exactly `Alexander entered the hall.` if he was not."""
+    room = checks.room(story.world, s.room)
+    for name in s.agents:
+        agent = story.world.agents.get(name.text)
+        if agent is None or story.world.room_of(agent) != room:
+            story.tell_part(ast.Enter(name, s.room, s.span))
 
 
 # ---------------------------------------------------------------------- objects
@@ -113,6 +129,8 @@ def put(story: StoryContext, s: ast.Put) -> None:
     checks.present(world, s.agent, "put anything anywhere")
     checks.unplaced(world, s)
     checks.distinct(s.obj, s.container)
+    checks.not_a_room(world, s.obj)
+    checks.acyclic(world, s.obj, s.container)
     checks.reachable(world, s.agent, [s.container])
     use(story, s.agent, [s.container])
     agent, obj, container = story.agent(s.agent), story.obj(s.obj), story.container(s.container)
@@ -139,6 +157,8 @@ def move(story: StoryContext, s: ast.Move) -> None:
     if s.source is not None:
         checks.located(world, world.resolve_thing(s.obj), s.source)
     checks.distinct(s.obj, s.target)
+    checks.not_a_room(world, s.obj)
+    checks.acyclic(world, s.obj, s.target)
     used = [_source(story, s.obj), s.target]
     checks.reachable(world, s.agent, used)
     use(story, s.agent, used)
@@ -152,18 +172,26 @@ def move(story: StoryContext, s: ast.Move) -> None:
 def fact(story: StoryContext, s: ast.Fact) -> None:
     """Where a container is, where an object is at the start, or a fact narrated mid-story."""
     world = story.world
-    if (
-        world.things.get(s.container.text) in world.rooms.known
-        or world.things.get(s.obj.text) in world.containers
-    ):
+    names_a_room = s.container.text in world.room_names and not _object_in_container(world, s)
+    if names_a_room or world.things.get(s.obj.text) in world.containers:
         _placement(story, s)
     elif story.started:
-        _narrate(story, s)
+        narrate(story, s)
     else:
         checks.initially(world, s)
+        checks.distinct(s.obj, s.container)
+        checks.not_a_room(world, s.obj)
+        checks.acyclic(world, s.obj, s.container)
         obj, container = story.obj(s.obj), story.container(s.container)
         world.locate(obj, container)
         story.restart()
+
+
+def _object_in_container(world: World, s: ast.Fact) -> bool:
+    """`The apple is in the pantry.` with a pantry that is a room and a container: the container
+    (but `The pantry is in the pantry.` places the container pantry in the room)."""
+    obj, container = world.things.get(s.obj.text), world.things.get(s.container.text)
+    return container in world.containers and obj not in world.containers
 
 
 def _placement(story: StoryContext, s: ast.Fact) -> None:
@@ -176,12 +204,16 @@ def _placement(story: StoryContext, s: ast.Fact) -> None:
         story.place(container, room)
 
 
-def _narrate(story: StoryContext, s: ast.Fact) -> None:
-    """`The o is in the c.` mid-story: seen by the agents where c is; refused if it contradicts."""
+def narrate(story: StoryContext, s: ast.Fact, witnesses: frozenset[str] | None = None) -> None:
+    """`The o is in the c.` mid-story: seen by `witnesses`, by default the agents where c is;
+    refused if it contradicts reality."""
     checks.narration(story.world, s)
+    checks.not_a_room(story.world, s.obj)
+    checks.acyclic(story.world, s.obj, s.container)
     obj, container = story.obj(s.obj), story.container(s.container)
     every = sorted(story.world.containers)
-    story.act(narrated(obj, container, every, _witnesses(story, container)))
+    seen_by = _witnesses(story, container) if witnesses is None else witnesses
+    story.act(narrated(obj, container, every, seen_by))
 
 
 def _witnesses(story: StoryContext, container: str) -> frozenset[str]:

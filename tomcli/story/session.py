@@ -6,13 +6,17 @@ the sentences of the line told before it, so bad input never loses the story so 
 
 from __future__ import annotations
 
+import signal
+import threading
+from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 
 from tomcli.errors import TomError
 from tomcli.language import ast
 from tomcli.language.parser import parse_line
-from tomcli.logic.engines import DEFAULT_ENGINES
-from tomcli.story.announcements import announce
+from tomcli.logic.engines import DEFAULT_ENGINES, MAX_WORLDS
+from tomcli.story.announcements import SILENT, announce, silence
 from tomcli.story.names import name_key
 from tomcli.story.questions import Answer, ask
 from tomcli.story.render import Shown, as_json
@@ -28,7 +32,8 @@ class Reply:
     question: str
     answer: Answer
     expected: ast.Expected | None = None
-    kind: str = "answer"  # or "announcement" (Section 6.3), which the robot says unasked
+    kind: str = "answer"  # or "announcement" (Section 6.3), which the robot says unasked, or SILENT
+    reason: str | None = None  # why a SILENT announcement was not made
 
     @property
     def say(self) -> str:
@@ -54,6 +59,8 @@ class Reply:
             record["passed"] = self.passed
         if self.kind != "answer":
             record["kind"] = self.kind
+        if self.reason is not None:
+            record["reason"] = self.reason
         return record
 
 
@@ -66,6 +73,17 @@ def matches(value: Shown, expected: ast.Expected) -> bool:
     return got == want
 
 
+@dataclass(frozen=True)
+class Limits:
+    """What one line may cost: a sentence or question past either is refused, the story kept."""
+
+    max_worlds: int = MAX_WORLDS  # worlds the belief engine may hold (`--max-worlds`)
+    timeout: float | None = None  # seconds a line may take (`--timeout`; None: no limit)
+
+
+NO_LIMITS = Limits()  # the defaults: the bound on worlds, and no time limit
+
+
 @dataclass
 class Session:
     """The story so far and the lines that built it."""
@@ -75,12 +93,17 @@ class Session:
     speaker: str | None = None  # who says an intent that names nobody ("I have come to pick up …")
     open_containers: bool = False  # `--containers open`; the story's own setting sentence wins
     trust: ast.TrustPolicy = ast.TrustPolicy.everyone  # `--trust`; the story's `Agents trust …` wins
+    log_silence: bool = False  # also reply SILENT, with the reason, to an announcement not made (for logs)
+    strict: bool = False  # `--strict`: a new name one slip from a known one is an error, not a warning
+    limits: Limits = NO_LIMITS  # `--max-worlds`, `--timeout`
     story: Story = field(init=False)
+    warnings: tuple[TomError, ...] = field(init=False, default=())  # the last line's, placed (`as_warning`)
     accepted: list[tuple[int, str]] = field(init=False, default_factory=list)  # (number, text) told
     _marks: list[int] = field(init=False, default_factory=list)  # the story's mark before each
 
     def __post_init__(self) -> None:
-        self.story = Story(self.engines, self.open_containers, self.trust)
+        self.story = Story(self.engines, self.open_containers, self.trust, strict=self.strict)
+        self.story.max_worlds = self.limits.max_worlds
 
     def feed(self, text: str, line: int | None = None) -> list[Reply]:
         """Tell or ask everything on one line; raise `TomError` (placed) and change nothing."""
@@ -90,22 +113,22 @@ class Session:
         except TomError as error:
             raise error.at(self.source, line, text) from None
         replies: list[Reply] = []
+        slips: list[TomError] = []
+        self.warnings = ()
         mark = self.story.mark()
         try:
-            for item in items:
-                if isinstance(item, ast.Asked):
-                    question = _question_text(text, item.span)
-                    replies.append(
-                        Reply(self.source, line, question, ask(self.story, item.question), item.expected)
-                    )
-                elif isinstance(item, ast.Announcing):
-                    trigger = _question_text(text, item.span)
-                    replies.extend(
-                        Reply(self.source, line, trigger, said, kind="announcement")
-                        for said in announce(self.story, item, self.speaker)
-                    )
-                else:
-                    self.story.tell(item)
+            with time_limit(self.limits.timeout):
+                for item in items:
+                    if isinstance(item, ast.Asked):
+                        question = _question_text(text, item.span)
+                        replies.append(
+                            Reply(self.source, line, question, ask(self.story, item.question), item.expected)
+                        )
+                    elif isinstance(item, ast.Announcing):
+                        replies.extend(self._announce(line, _question_text(text, item.span), item))
+                    else:
+                        self.story.tell(item)
+                        slips.extend(self.story.lookalikes)
         except TomError as error:
             self.story.rollback(mark)
             raise error.at(self.source, line, text) from None
@@ -119,10 +142,34 @@ class Session:
                 text=text,
                 hint="ask it in smaller steps",
             ) from None
+        except (LineTimeout, MemoryError) as error:
+            self.story.rollback(mark)
+            raise TomError(
+                f"this line took longer than {self.limits.timeout:g} s: it was not taken"
+                if isinstance(error, LineTimeout)
+                else "this line needs more memory than there is: it was not taken",
+                column=1,
+                source=self.source,
+                line=line,
+                text=text,
+                hint="the story so far is intact; "
+                + ("raise --timeout" if isinstance(error, LineTimeout) else "try --max-worlds lower"),
+            ) from None
+        self.warnings = tuple(slip.at(self.source, line, text) for slip in slips)
         if self.story.mark() > mark:
             self.accepted.append((line, text))
             self._marks.append(mark)
         return replies
+
+    def _announce(self, line: int, trigger: str, item: ast.Announcing) -> list[Reply]:
+        """What the robot announces to an intent or a reach, or a SILENT reply saying why not."""
+        said = announce(self.story, item, self.speaker)
+        if said or not self.log_silence:
+            return [Reply(self.source, line, trigger, answer, kind="announcement") for answer in said]
+        quiet = silence(self.story, item, self.speaker)
+        return [
+            Reply(self.source, line, trigger, Answer(quiet.formula, (), ""), kind=SILENT, reason=quiet.reason)
+        ]
 
     def mark(self) -> int:
         """A point to come back to with `rollback`: the number of lines accepted."""
@@ -133,6 +180,30 @@ class Session:
         if mark < len(self.accepted):
             self.story.rollback(self._marks[mark])
             del self.accepted[mark:], self._marks[mark:]
+
+
+class LineTimeout(Exception):
+    """A line ran past the session's `timeout` (raised by the alarm, caught by `feed`)."""
+
+
+@contextmanager
+def time_limit(seconds: float | None) -> Iterator[None]:
+    """Raise `LineTimeout` in the block after `seconds` (on the main thread, where signals
+    arrive; elsewhere, or with no limit, the block runs unbounded)."""
+    if not seconds or threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def expire(signum: int, frame: object) -> None:
+        raise LineTimeout
+
+    previous = signal.signal(signal.SIGALRM, expire)
+    signal.setitimer(signal.ITIMER_REAL, seconds)
+    try:
+        yield
+    finally:
+        signal.setitimer(signal.ITIMER_REAL, 0)
+        signal.signal(signal.SIGALRM, previous)
 
 
 def _question_text(text: str, span: ast.Span) -> str:

@@ -23,11 +23,20 @@ from typing import TYPE_CHECKING
 
 from tomcli.errors import TomError
 from tomcli.language import ast
-from tomcli.logic.engines import DEFAULT_ENGINES, BeliefEngine, check_names, create
-from tomcli.logic.formulas import Formula, GroundAtom
-from tomcli.story import sentences, telling  # noqa: F401  (importing them registers their handlers)
+from tomcli.logic.engines import (
+    DEFAULT_ENGINES,
+    MAX_WORLDS,
+    BeliefEngine,
+    ModelTooLarge,
+    check_names,
+    create,
+    sight_facts,
+)
+from tomcli.logic.formulas import Formula, GroundAtom, in_atom
+from tomcli.story import sentences, telling, witnesses  # noqa: F401  (importing them registers their handlers)
 from tomcli.story.conversation import Conversation
 from tomcli.story.handlers import AFTER_ACTION, handler_for
+from tomcli.story.lookalikes import slip
 from tomcli.story.world import World
 
 if TYPE_CHECKING:
@@ -53,11 +62,15 @@ class Story:
         engines: Iterable[str] = DEFAULT_ENGINES,
         open_containers: bool = False,
         trust: ast.TrustPolicy = ast.TrustPolicy.everyone,
+        strict: bool = False,
     ) -> None:
         self.engines = check_names(engines)
+        self.strict = strict  # refuse a new name one slip from a known one, rather than warn of it
+        self._lookalikes: list[TomError] = []  # the slips of the sentence told last (`lookalikes`)
         self.open_containers = open_containers  # the setting a story starts with (its sentence wins)
         self.trust = trust  # the trust policy a story starts with (its sentence wins)
         self._changes = 0
+        self._max_worlds = MAX_WORLDS
         self._begin({})
 
     def _begin(self, placed: Mapping[str, str]) -> None:
@@ -72,9 +85,10 @@ class Story:
         self._ends = array("l")
         self._started = False
         self._events = 0
-        self._initial_facts: tuple[GroundAtom, ...] = ()
+        self._initial_facts: tuple[GroundAtom, ...] = ()  # where things are in s0
+        self._together: tuple[tuple[str, ...], ...] = ()  # who sees whom in s0, by rooms
         self._engine_name = self.engines[0]
-        self._engine = create(self._engine_name, [], [])
+        self._engine = self._created(self._engine_name)
         self._changes += 1
 
     # ------------------------------------------------------------------ reading
@@ -97,6 +111,15 @@ class Story:
         return self._engine_name
 
     @property
+    def max_worlds(self) -> int:
+        """The most worlds an update may build (`--max-worlds`): a sentence past it is refused."""
+        return self._max_worlds
+
+    @max_worlds.setter
+    def max_worlds(self, bound: int) -> None:
+        self._max_worlds = self._engine.max_worlds = bound
+
+    @property
     def started(self) -> bool:
         return self._started
 
@@ -107,7 +130,7 @@ class Story:
     @property
     def initial_facts(self) -> tuple[GroundAtom, ...]:
         """s0's true atoms: where things are and who sees whom before the first event."""
-        return self._initial_facts
+        return (*self._initial_facts, *sight_facts(self._together))
 
     @property
     def history(self) -> tuple[Told, ...]:
@@ -131,8 +154,14 @@ class Story:
         return self._engine.holds(formula)
 
     # ------------------------------------------------------------------ telling
+    @property
+    def lookalikes(self) -> tuple[TomError, ...]:
+        """The new names of the sentence told last that look like slips of known ones, as warnings."""
+        return tuple(self._lookalikes)
+
     def tell(self, statement: ast.Statement) -> None:
         """Apply one story sentence, or raise `TomError` and change nothing."""
+        self._lookalikes = []
         before = self._revision()
         try:
             self.tell_part(statement)
@@ -158,9 +187,11 @@ class Story:
 
     def _retell(self, statements: Sequence[ast.Statement], placed: Mapping[str, str] | None = None) -> None:
         """Tell these sentences again from the start: the one way the story is rebuilt."""
+        slips = self._lookalikes  # of the sentence being told, not of those told again
         self._begin(dict(placed or {}))
         for statement in statements:
             self.tell(statement)
+        self._lookalikes = slips
 
     def _revision(self) -> tuple[int, int, int]:
         """Changes so far: equal before and after a sentence iff it changed nothing."""
@@ -168,14 +199,20 @@ class Story:
 
     # ------------------------------------------------------------------ for the handlers
     def act(self, action: GeneralSpec) -> None:
-        if not self._engine.supports(action):
-            self._move_engine(action)
-        self._changes += 1
-        self._started = True
-        self._events += 1
-        self._world.happened(action)
-        self._actions.append(action)
-        self._engine.apply(action)
+        try:
+            if not self._engine.supports(action):
+                self._move_engine(action)
+            self._changes += 1
+            self._started = True
+            self._events += 1
+            self._world.happened(action)
+            self._actions.append(action)
+            self._engine.apply(action)
+        except ModelTooLarge as error:  # raised before the engine changed (`BeliefEngine.max_worlds`)
+            raise TomError(
+                f"this makes the model too large: {error}",
+                hint="raise the bound with --max-worlds, or tell the story with fewer private events",
+            ) from None
         for hook in AFTER_ACTION:
             hook(self, action)
 
@@ -183,15 +220,27 @@ class Story:
         known = self._world.agents.get(name.text)
         if known is not None:
             return known
+        self._new_name(name, agent=True)
         agent = self._world.name_agent(name.text)
         self._engine.add_agent(agent)
         return agent
 
     def obj(self, name: ast.Name) -> str:
+        self._new_name(name, agent=False)
         return self._world.name_object(name.text)
 
     def container(self, name: ast.Name) -> str:
+        self._new_name(name, agent=False)
         return self._world.name_container(name.text)
+
+    def _new_name(self, name: ast.Name, agent: bool) -> None:
+        """A name about to be used: if it is new and one slip from a known one, warn (strict: refuse)."""
+        known = self._world.lookalike(name.text, agent)
+        if known is None:
+            return
+        if self.strict:
+            raise slip(name, known)
+        self._lookalikes.append(slip(name, known))
 
     def place(self, container: str, room: str) -> None:
         """Fix a container's room, re-reading the story if a narrated fact guessed another.
@@ -206,16 +255,27 @@ class Story:
     def restart(self) -> None:
         """Rebuild the initial state s0 from the facts and presence stated so far."""
         self._changes += 1
-        self._initial_facts = self._world.initial_facts()
+        world = self._world
+        self._initial_facts = tuple(in_atom(o, c) for o, c in world.location.items())
+        rooms: dict[str | None, list[str]] = {}
+        for agent in world.initial_present:
+            rooms.setdefault(world.rooms.agent_room.get(agent), []).append(agent)
+        self._together = tuple(tuple(group) for group in rooms.values())
         self._engine_name = self.engines[0]
-        self._engine = create(self._engine_name, list(self._world.agents), self._initial_facts)
+        self._engine = self._created(self._engine_name)
+
+    def _created(self, name: str) -> BeliefEngine:
+        """A new engine of that name on s0 (who sees whom given by rooms, not n² facts)."""
+        engine = create(name, list(self._world.agents), self._initial_facts, self._together)
+        engine.max_worlds = self._max_worlds
+        return engine
 
     def _move_engine(self, action: GeneralSpec) -> None:
         """Move to the first engine of the list that supports every action so far and this one."""
         for name in self.engines:
             if name == self._engine_name:
                 continue
-            engine = create(name, list(self._world.agents), self._initial_facts)
+            engine = self._created(name)
             if _replayed(engine, self._actions) and engine.supports(action):
                 self._engine, self._engine_name = engine, name
                 return

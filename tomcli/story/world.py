@@ -15,7 +15,8 @@ from tomcli.errors import TomError, pointing_at
 from tomcli.language import ast
 from tomcli.logic.actions import Action, Witnessed
 from tomcli.logic.formulas import GroundAtom, Sees, in_atom
-from tomcli.story.names import NameTable
+from tomcli.story.lookalikes import Lookalikes
+from tomcli.story.names import NameTable, name_key
 from tomcli.story.rooms import UNNAMED, Rooms
 
 if TYPE_CHECKING:
@@ -28,7 +29,10 @@ class World:
 
     open_containers: bool = False  # entering a room shows what its containers hold
     agents: NameTable = field(default_factory=NameTable)
-    things: NameTable = field(default_factory=NameTable)  # objects, containers and rooms share one namespace
+    things: NameTable = field(default_factory=NameTable)  # objects and containers share one namespace
+    agent_lookalikes: Lookalikes = field(default_factory=Lookalikes)  # finds `Sallly` near `Sally`
+    thing_lookalikes: Lookalikes = field(default_factory=Lookalikes)  # finds `teh ball` near `ball`
+    room_names: NameTable = field(default_factory=NameTable)  # rooms have their own: `the pantry` may be both
     objects: set[str] = field(default_factory=set)
     containers: set[str] = field(default_factory=set)
     present: set[str] = field(default_factory=set)
@@ -47,11 +51,22 @@ class World:
         return agent
 
     def resolve_thing(self, name: ast.Name) -> str:
-        """An object or container a question names: it must have been mentioned."""
-        thing = self.things.get(name.text)
+        """An object or container (or room) a question names: it must have been mentioned."""
+        thing = self.things.get(name.text) or self.room_names.get(name.text)
         if thing is None:
             raise _unknown(name, "object or container", self.things)
         return thing
+
+    def resolve_room(self, room: str, name: ast.Name | None) -> str:
+        """A room a question names (as `checks.room` read it): the one room, or one the story told of."""
+        if room == UNNAMED or room in self.rooms.known:
+            return room
+        raise _unknown(name or ast.Name(room), "room", self.room_names)
+
+    def lookalike(self, text: str, agent: bool) -> str | None:
+        """The known name a new name is one slip from (`teh ball`: `the ball`); None if it is known."""
+        table, index = (self.agents, self.agent_lookalikes) if agent else (self.things, self.thing_lookalikes)
+        return None if text in table else index.near(name_key(text))
 
     def room_of(self, agent: str) -> str | None:
         """The agent's room: a named one, the paper's single room, or None (outside)."""
@@ -72,15 +87,15 @@ class World:
 
     # ------------------------------------------------------------------ naming
     def name_agent(self, text: str) -> str:
-        return self._named(self.agents, text)
+        return self._named(self.agents, text, self.agent_lookalikes)
 
     def name_object(self, text: str) -> str:
-        obj = self._named(self.things, text)
+        obj = self._named(self.things, text, self.thing_lookalikes)
         self._add(self.objects, obj)
         return obj
 
     def name_container(self, text: str) -> str:
-        container = self._named(self.things, text)
+        container = self._named(self.things, text, self.thing_lookalikes)
         self._add(self.containers, container)
         return container
 
@@ -90,7 +105,7 @@ class World:
             self.rooms.named = room != UNNAMED
             self.revision += 1
         if room != UNNAMED and room not in self.rooms.known:
-            self._named(self.things, room)
+            self._named(self.room_names, room)
             self.rooms.known.add(room)
             self.revision += 1
 
@@ -151,10 +166,13 @@ class World:
         self.open_containers = open_containers
         self.revision += 1
 
-    def _named(self, table: NameTable, text: str) -> str:
+    def _named(self, table: NameTable, text: str, lookalikes: Lookalikes | None = None) -> str:
         size = len(table)
         name = table.add(text)
-        self.revision += len(table) - size
+        if len(table) > size:
+            self.revision += 1
+            if lookalikes is not None:
+                lookalikes.add(name_key(text), name)
         return name
 
     def _add(self, sort: set[str], name: str) -> None:

@@ -51,3 +51,35 @@ def test_commands_and_their_arguments(tmp_path):
     (tmp_path / "story.tom").write_text("")
     assert ("ory.tom", 0) in completions(f":load {tmp_path}/st")
     assert completions(":nosuch x") == set()
+
+
+ROOMS_STORY = (
+    "Sally is in the kitchen.\nAnne is in the hall.\nThe box is in the kitchen.\n"
+    "Sally puts the ball in the box.\nThe basket is in the hall."
+)
+
+
+def test_after_the_only_names_that_fit_complete_never_the_room():
+    """Issue 12: `Where is the ` + Tab completed to "the room."."""
+    assert {text for text, _ in completions("Where is the ")} == {"red cube", "box 1"}
+    assert {text for text, _ in completions("Anne moves the ")} == {"red cube", "box 1"}
+    assert completions("Anne moves the r") == {("red cube", -1)}
+
+
+def test_to_the_offers_containers_not_believes_that():
+    found = completions("Anne moves the red cube to the b")
+    assert found == {("box 1", -1)}
+    assert completions("Anne moves the red cube to the q") == set()
+    assert ("into ", -3) in completions("Sally puts the red cube int")  # a whole name: the sentence goes on
+
+
+def test_rooms_complete_where_a_room_stands():
+    assert {text for text, _ in completions("Sally leaves the ", ROOMS_STORY)} == {"hall", "kitchen"}
+    assert completions("Anne enters the k", ROOMS_STORY) == {("kitchen", -1)}
+    assert {text for text, _ in completions("Anne puts the ball in the ", ROOMS_STORY)} == {
+        "box",
+        "basket",
+        "hall",
+        "kitchen",
+    }
+    assert {text for text, _ in completions("Sally enters the ")} == {"room"}  # the one room

@@ -9,6 +9,7 @@ import time
 
 import pytest
 
+from tests.support.programs import requires
 from tests.support.storytelling import ROOT
 
 STORY = (
@@ -43,11 +44,11 @@ def test_batch_mode_survives_bad_bytes_and_says_to_sinks():
     assert result.stdout.startswith(b'{"file": "<shell>", "line": 3,')
 
 
-def test_a_real_terminal(tmp_path):
-    name = f"tomcli-test-{os.getpid()}"  # also the name of a private tmux server socket
+def terminal(tmp_path, tom_command: str):
+    """A private tmux server running `tom_command` in a 120×40 pane: (tmux, screen_shows, name)."""
+    name = f"tomcli-test-{os.getpid()}-{tmp_path.name}"  # also the name of a private tmux server socket
     env = {key: value for key, value in os.environ.items() if key not in ("COLUMNS", "LINES")}
     env.update(XDG_STATE_HOME=str(tmp_path), TERM="xterm-256color")  # the pane's own size counts
-    tom_command = f"{sys.executable} -m tomcli"
 
     def tmux(*args: str) -> str:
         return subprocess.run(
@@ -64,6 +65,41 @@ def test_a_real_terminal(tmp_path):
         raise AssertionError(f"{text!r} never appeared; the screen was:\n{shown}")
 
     tmux("new-session", "-d", "-s", name, "-x", "120", "-y", "40", "-c", str(ROOT), tom_command)
+    return tmux, screen_shows, name, env
+
+
+# A shell with one more command, `:sleep-test`, that runs until Ctrl-C stops it.
+SLEEPY_SHELL = (
+    "import time; from tomcli.interfaces.shell.commands import command; "
+    "command('sleep-test', '', 'wait')(lambda shell, argument: time.sleep(600)); "
+    "import sys; sys.argv = ['tom', 'shell']; from tomcli.interfaces.cli import main; main()"
+)
+
+
+@requires("tmux", "tmux")
+def test_ctrl_c_stops_a_long_command_and_keeps_the_story(tmp_path):
+    """Issue 12: Ctrl-C during a long `:show` closed the shell (exit 130) and lost the story."""
+    tmux, screen_shows, name, env = terminal(tmp_path, f'{sys.executable} -c "{SLEEPY_SHELL}"')
+    try:
+        screen_shows("tom>")
+        tmux("send-keys", "-t", name, "Sally enters.", "Enter")
+        tmux("send-keys", "-t", name, "Sally puts the marble in the basket.", "Enter")
+        tmux("send-keys", "-t", name, ":sleep-test", "Enter")
+        screen_shows("tom> :sleep-test")
+        time.sleep(0.5)  # not a timing assertion: Ctrl-C at the prompt would also leave the story alone
+        tmux("send-keys", "-t", name, "C-c")
+        screen_shows("interrupted: the story is as it was (2 lines)")
+        tmux("send-keys", "-t", name, "Where is the marble?", "Enter")
+        screen_shows("The marble is in the basket.")
+    finally:
+        subprocess.run(
+            ["tmux", "-L", name, "kill-server"], capture_output=True, env=env
+        )  # our own server only
+
+
+@requires("tmux", "tmux")
+def test_a_real_terminal(tmp_path):
+    tmux, screen_shows, name, env = terminal(tmp_path, f"{sys.executable} -m tomcli")
     try:
         screen_shows("tom>")
         for line in (
@@ -99,3 +135,10 @@ def test_a_real_terminal(tmp_path):
             ["tmux", "-L", name, "kill-server"], capture_output=True, env=env
         )  # our own server only
     assert "Where does Sally believe the marble is?" in (tmp_path / "tomcli" / "history").read_text()
+    kept = (tmp_path / "tomcli" / "unsaved.tom").read_text().splitlines()  # left unsaved: kept
+    assert kept[1:] == [
+        "Sally and Anne are in the room.",
+        "Sally puts the marble in the basket.",
+        "Sally leaves.",
+        "Anne moves the marble to the box.",
+    ]

@@ -1,6 +1,6 @@
 """Readers of benchmark files for `tom eval`: each format turns a file into `Example`s.
 
-Formats are pluggable.  A reader is a function `(path) -> Iterator[Example]`, registered
+Formats are pluggable.  A reader is a function `(path, fields) -> Iterator[Example]`, registered
 under its format's name by the `reader` decorator, in a module of this package listed in
 `MODULES` (imported only when `tom eval` runs).  To add a format, e.g. Hi-ToM:
 
@@ -8,7 +8,7 @@ under its format's name by the `reader` decorator, in a module of this package l
     from tomcli.interfaces.formats import Example, reader
 
     @reader("hitom", open_containers=True, description="Hi-ToM's JSON stories")
-    def read_hitom(path: str) -> Iterator[Example]:
+    def read_hitom(path: str, fields: Fields) -> Iterator[Example]:
         ...  # yield one Example per question, its story as (file line, sentence) pairs
 
 and add "hitom" to `MODULES`.  `open_containers` is the format's default for
@@ -19,10 +19,14 @@ A reader raises `TomError` (with file, line and a hint) for input it cannot read
 from __future__ import annotations
 
 import importlib
-from collections.abc import Callable, Iterator
-from dataclasses import dataclass
+import re
+from collections.abc import Callable, Iterable, Iterator
+from dataclasses import dataclass, field
 
-MODULES = ("tomi", "jsonl", "hitom")
+from tomcli.sources import split_lines
+
+MODULES = ("tomi", "jsonl", "hitom", "csv")
+LINE_NUMBER = re.compile(r"^\s*(\d+)\s+(?=\S)")  # bAbI's `1 Mila entered the den.`
 
 
 @dataclass(frozen=True)
@@ -38,15 +42,36 @@ class Example:
     index: int  # the question's number in the file, from 1
 
 
-Reader = Callable[[str], Iterator[Example]]
+@dataclass(frozen=True)
+class Fields:
+    """Which field (JSON Lines) or column (CSV) holds each part of an example; other formats fix theirs."""
+
+    story: str = "story"
+    question: str = "question"
+    answer: str = "answer"
+    question_type: str = "question_type"
+
+
+Reader = Callable[[str, Fields], Iterator[Example]]
 
 
 @dataclass(frozen=True)
 class Format:
     name: str
-    read: Reader
+    reader: Reader
     open_containers: bool
     description: str
+    fields: Fields = field(default_factory=Fields)
+
+    def read(self, path: str) -> Iterator[Example]:
+        return self.reader(path, self.fields)
+
+
+def story_sentences(story: object) -> list[str]:
+    """A story given as text (one sentence a line) or as a list, bAbI's line numbers left out."""
+    lines: Iterable[object] = story if isinstance(story, list) else split_lines(str(story))
+    sentences = (LINE_NUMBER.sub("", str(line)).strip() for line in lines)
+    return [sentence for sentence in sentences if sentence]
 
 
 FORMATS: dict[str, Format] = {}

@@ -1,5 +1,5 @@
-"""One JSON object per line: `story` (text, or a list of sentences), `question`, `answer`,
-and optionally `question_type`."""
+"""One JSON object per line: `story` (text, or a list of sentences, bAbI's line numbers
+allowed), `question`, `answer`, and optionally `question_type` (field names: `--story-field` …)."""
 
 from __future__ import annotations
 
@@ -7,14 +7,13 @@ import json
 from collections.abc import Iterator
 
 from tomcli.errors import TomError
-from tomcli.interfaces.formats import Example, reader
+from tomcli.interfaces.formats import Example, Fields, reader, story_sentences
 from tomcli.sources import read_lines
-
-FIELDS = ("story", "question", "answer")
 
 
 @reader("jsonl", open_containers=True, description="JSON lines with story, question, answer, question_type")
-def read_jsonl(path: str) -> Iterator[Example]:
+def read_jsonl(path: str, fields: Fields) -> Iterator[Example]:
+    required = (fields.story, fields.question, fields.answer)
     count = 0
     for number, text in enumerate(read_lines(path), start=1):
         if not text.strip():
@@ -30,29 +29,28 @@ def read_jsonl(path: str) -> Iterator[Example]:
                 text=text,
                 hint="one JSON object per line",
             ) from None
-        missing = [name for name in FIELDS if not isinstance(record, dict) or name not in record]
+        missing = [name for name in required if not isinstance(record, dict) or name not in record]
         if missing:
             raise TomError(
                 f"a record without {', '.join(missing)}",
                 source=path,
                 line=number,
-                hint='each line needs {"story": ..., "question": ..., "answer": ...}',
+                hint=f"each line needs {', '.join(required)} (other names: --story-field, …)",
             )
-        story = record["story"]
-        sentences = story if isinstance(story, list) else str(story).splitlines()
         count += 1
         yield Example(
-            story=tuple((number, str(sentence)) for sentence in sentences),
-            question=str(record["question"]).strip(),
-            gold=_gold(record["answer"]),
-            question_type=str(record.get("question_type") or "question"),
+            story=tuple((number, sentence) for sentence in story_sentences(record[fields.story])),
+            question=str(record[fields.question]).strip(),
+            gold=gold_label(record[fields.answer]),
+            question_type=str(record.get(fields.question_type) or "question"),
             source=path,
             line=number,
             index=count,
         )
 
 
-def _gold(answer: object) -> str:
+def gold_label(answer: object) -> str:
+    """A gold answer as text: yes/no for a boolean, names joined by commas for a list."""
     if isinstance(answer, bool):
         return "yes" if answer else "no"
     if isinstance(answer, list):

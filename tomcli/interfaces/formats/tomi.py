@@ -13,7 +13,7 @@ from collections.abc import Iterator
 from pathlib import Path
 
 from tomcli.errors import TomError
-from tomcli.interfaces.formats import Example, reader
+from tomcli.interfaces.formats import Example, Fields, reader
 from tomcli.sources import read_lines
 
 FORMS = (
@@ -45,7 +45,7 @@ def trace_types(path: str) -> list[str] | None:
 @reader(
     "tomi", open_containers=True, description="bAbI-style numbered lines (ToMi, ToM-bAbI), .trace for types"
 )
-def read_tomi(path: str) -> Iterator[Example]:
+def read_tomi(path: str, fields: Fields) -> Iterator[Example]:
     types = trace_types(path)
     story: list[tuple[int, str]] = []
     count = 0
@@ -64,11 +64,11 @@ def read_tomi(path: str) -> Iterator[Example]:
             )
         if head == "1":
             story = []
-        sentence, *fields = rest.split("\t")
+        sentence, *after_tabs = rest.split("\t")
         if not sentence.rstrip().endswith("?"):
             story.append((number, sentence))
             continue
-        if not fields or not fields[0].strip():
+        if not after_tabs or not after_tabs[0].strip():
             raise TomError(
                 "a question without its answer",
                 column=len(text) + 1,
@@ -86,4 +86,4 @@ def read_tomi(path: str) -> Iterator[Example]:
                 hint="each question needs its line in the .trace file",
             )
         kind = types[count - 1] if types is not None else question_form(sentence)
-        yield Example(tuple(story), sentence.strip(), fields[0].strip(), kind, path, number, count)
+        yield Example(tuple(story), sentence.strip(), after_tabs[0].strip(), kind, path, number, count)

@@ -1,9 +1,11 @@
 """The shell's main loop: a prompt with history and completion, or batch mode for pipes.
 
 Every line is a story sentence, a question (the grammar of `.tom` files) or a
-`:command`.  A refused line prints its error and changes nothing.  When standard input
-is not a terminal the shell reads it line by line: no prompt, no colours, errors on
-stderr, and exit status 1 if any line was refused.
+`:command`.  A refused line prints its error and changes nothing; Ctrl-C stops a long
+line or command and leaves the story as it was before it.  Leaving with a story that was
+not saved keeps it in the state directory, and says where.  When standard input is not a
+terminal the shell reads it line by line: no prompt, no colours, errors on stderr, and
+exit status 1 if any line was refused.
 """
 
 from __future__ import annotations
@@ -19,12 +21,21 @@ from prompt_toolkit.input import Input
 from prompt_toolkit.output import Output
 
 from tomcli.errors import TomError
-from tomcli.interfaces.shell.commands import load_command_modules, run_command
+from tomcli.interfaces.shell.commands import changes_story, load_command_modules, run_command
 from tomcli.interfaces.shell.completer import StoryCompleter
-from tomcli.interfaces.shell.history import open_history
-from tomcli.interfaces.shell.state import ScreenSink, ShellState, screen
+from tomcli.interfaces.shell.history import autosave_path, open_history
+from tomcli.interfaces.shell.state import SHELL_SOURCE, ScreenSink, ShellState, screen
 from tomcli.interfaces.sinks import VoiceSettings, open_voice
-from tomcli.sources import SHELL_INPUT, STDIN_NAME, decode_line
+from tomcli.sources import (
+    SHELL_INPUT,
+    STDIN_NAME,
+    InputLimits,
+    Overlong,
+    bounded_lines,
+    decode_line,
+    line_too_long,
+)
+from tomcli.story.session import Session
 
 PROMPT = HTML("<ansicyan><b>tom></b></ansicyan> ")
 WELCOME = (
@@ -43,17 +54,46 @@ def handle(shell: ShellState, line: str) -> None:
         shell.tell(line.rstrip("\r\n"))
 
 
+def interruptible(shell: ShellState, line: str) -> None:
+    """`handle`, but Ctrl-C returns to the prompt with the story as it was before the line."""
+    mark = shell.session.mark()
+    try:
+        handle(shell, line)
+    except KeyboardInterrupt:
+        if changes_story(line):
+            shell.restore(mark)
+        told = len(shell.session.accepted)
+        shell.warn(f"interrupted: the story is as it was ({told} line{'s' * (told != 1)})")
+
+
+def keep_unsaved(shell: ShellState) -> None:
+    """On leaving: a story never saved goes to the state directory, and the shell says where."""
+    if not (shell.unsaved and shell.session.accepted):
+        return
+    path = autosave_path()
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        told = shell.save(path)
+    except (OSError, TomError) as error:
+        shell.warn(f"the story was not saved, and could not be kept: {error}")
+        return
+    shell.note(
+        f"the story ({told} line{'s' * (told != 1)}) was not saved: it is kept in {path} "
+        f"(':load {path}' or 'tom shell --story {path}' brings it back)",
+        style="yellow",
+    )
+
+
 def interactive(
     shell: ShellState,
     history: History | None = None,
     input: Input | None = None,
     output: Output | None = None,
 ) -> int:
-    """The prompt loop; Ctrl-C drops the line being typed, Ctrl-D (or `:quit`) leaves."""
+    """The prompt loop; Ctrl-C drops the line being typed (or stops the one running), Ctrl-D
+    (or `:quit`) leaves, keeping an unsaved story."""
     if history is None:
-        history, problem = open_history()
-        if problem:
-            shell.warn(problem)
+        history = open_history(shell.warn)
     prompt: PromptSession[str] = PromptSession(
         history=history,
         auto_suggest=AutoSuggestFromHistory(),
@@ -69,14 +109,17 @@ def interactive(
             continue
         except EOFError:
             break
-        handle(shell, line)
+        interruptible(shell, line)
+    keep_unsaved(shell)
     return 0
 
 
 def batch(shell: ShellState, stream: BinaryIO) -> int:
     """Standard input that is not a terminal: every line in turn, answers only."""
-    for raw in stream:
+    for raw in bounded_lines(stream):
         try:
+            if isinstance(raw, Overlong):
+                raise line_too_long(STDIN_NAME, shell.entries + 1, InputLimits.from_environment().line_bytes)
             line = decode_line(raw, STDIN_NAME, shell.entries + 1, SHELL_INPUT)
         except TomError as error:
             shell.entries += 1
@@ -88,11 +131,15 @@ def batch(shell: ShellState, stream: BinaryIO) -> int:
     return 1 if shell.failures else 0
 
 
-def start(voice: VoiceSettings, story: str | None) -> int:
-    """`tom shell`: prompt on a terminal, batch mode otherwise."""
+def start(voice: VoiceSettings, story: str | None, strict: bool = False) -> int:
+    """`tom shell`: prompt on a terminal, batch mode otherwise; `strict` refuses names that look
+    like typos."""
     is_batch = not sys.stdin.isatty()
     shell = ShellState(
-        console=screen(is_batch), errors_to=screen(is_batch, stderr=True) if is_batch else None
+        session=Session(SHELL_SOURCE, strict=strict),
+        console=screen(is_batch),
+        errors_to=screen(is_batch, stderr=True) if is_batch else None,
+        batch=is_batch,
     )
     shell.voice = open_voice(voice, console=ScreenSink(shell), warn=shell.warn)
     load_command_modules()

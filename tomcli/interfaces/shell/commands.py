@@ -15,7 +15,8 @@ one before it starts.  A handler gets the text after the command's name, strippe
 (maybe empty).  It prints with `shell.console` (a rich Console) or `shell.note`, and
 raises `TomError` for a bad argument: the shell prints the error and goes on.
 `usage` names the arguments for `:help`; `choices` or `path=True` make the argument
-complete on Tab.
+complete on Tab; `changes_story=True` says the command changes the story in steps, so that
+Ctrl-C in the middle of it puts the story back as it was.
 """
 
 from __future__ import annotations
@@ -23,8 +24,7 @@ from __future__ import annotations
 import difflib
 import importlib
 from collections.abc import Callable
-from dataclasses import dataclass
-from datetime import UTC, datetime
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from rich.table import Table
@@ -33,6 +33,7 @@ from tomcli.errors import TomError
 from tomcli.interfaces.shell.state import ShellState
 from tomcli.interfaces.stories import tell_lines
 from tomcli.language import ast
+from tomcli.language.parser import parse_line
 from tomcli.sources import read_lines
 from tomcli.story.questions import ask
 from tomcli.story.render import show
@@ -55,6 +56,7 @@ class Command:
     aliases: tuple[str, ...] = ()
     choices: tuple[str, ...] = ()
     path: bool = False
+    changes_story: bool = False
 
     @property
     def synopsis(self) -> str:
@@ -73,6 +75,7 @@ def command(
     aliases: tuple[str, ...] = (),
     choices: tuple[str, ...] = (),
     path: bool = False,
+    changes_story: bool = False,
 ) -> Callable[[Handler], Handler]:
     """Register the decorated function as `:name`; a second registration of a name is a bug."""
 
@@ -80,7 +83,7 @@ def command(
         for key in (name, *aliases):
             if key in COMMANDS or key in _BY_ALIAS:
                 raise ValueError(f"the shell command ':{key}' is registered twice")
-        COMMANDS[name] = Command(name, usage, help, handler, aliases, choices, path)
+        COMMANDS[name] = Command(name, usage, help, handler, aliases, choices, path, changes_story)
         _BY_ALIAS.update(dict.fromkeys(aliases, name))
         return handler
 
@@ -114,6 +117,17 @@ def run_command(shell: ShellState, line: str) -> None:
         shell.error(error)
 
 
+def changes_story(line: str) -> bool:
+    """Whether a line may change the story: every sentence, and the commands registered so."""
+    text = line.strip()
+    if not text.startswith(":"):
+        return bool(text)
+    try:
+        return find(text[1:].partition(" ")[0]).changes_story
+    except TomError:
+        return False
+
+
 # ---------------------------------------------------------------- the built-in commands
 
 
@@ -129,18 +143,31 @@ def _help(shell: ShellState, argument: str) -> None:
 
 
 @command(
-    "load", "FILE", "run a story file into the session (all of it, or nothing if a line is wrong)", path=True
+    "load",
+    "FILE",
+    "run a story file into the session (all of it, or nothing if a line is wrong)",
+    path=True,
+    changes_story=True,
 )
 def _load(shell: ShellState, argument: str) -> None:
     path = _path_argument(argument, "load")
+    try:
+        lines = read_lines(path)
+    except TomError as error:
+        if error.line is not None:  # the file opened, but its text is not a story's
+            raise
+        hint = "check the file's name (Tab completes it); ':load' reads one .tom story file"
+        raise replace(error, hint=hint) from None
     before = shell.session.mark()
     try:
-        replies = list(tell_lines(shell.session, path, read_lines(path)))
+        replies = list(tell_lines(shell.session, path, lines))
     except TomError:
         shell.session.rollback(before)
         shell.note("nothing was loaded", style="yellow")
         raise
     shell.voice.speak(replies)
+    if before == 0:  # the story is all in that file
+        shell.saved = list(shell.session.accepted)
     told = shell.session.mark() - before
     shell.note(f"loaded {told} line{'s' * (told != 1)} from {path}")
 
@@ -148,30 +175,36 @@ def _load(shell: ShellState, argument: str) -> None:
 @command("save", "FILE", "write the story so far as a .tom file that replays to the same state", path=True)
 def _save(shell: ShellState, argument: str) -> None:
     path = Path(_path_argument(argument, "save")).expanduser()
-    stamp = datetime.now(UTC).strftime("%Y-%m-%d %H:%M UTC")
-    text = "".join(f"{line}\n" for _, line in shell.session.accepted)
-    try:
-        path.write_text(f"# Saved by the tom shell, {stamp}.\n{text}", encoding="utf-8")
-    except OSError as error:
-        raise TomError(
-            f"cannot write '{path}': {error.strerror}", hint="check that the folder exists and is writable"
-        ) from None
-    shell.note(f"saved {len(shell.session.accepted)} lines to {path}")
+    shell.note(f"saved {shell.save(path)} lines to {path}")
 
 
-@command("undo", "", "take back the last story sentence")
+@command("undo", "", "take back the last story sentence", changes_story=True)
 def _undo(shell: ShellState, argument: str) -> None:
-    if not shell.session.accepted:
+    session = shell.session
+    if not session.accepted:
         raise TomError("nothing to undo: the story is empty")
-    _, last = shell.session.accepted[-1]
-    shell.session.rollback(shell.session.mark() - 1)
-    shell.note(f"took back: {last}")
+    number, line = session.accepted[-1]
+    kept, taken = _without_last_sentence(line)
+    session.rollback(session.mark() - 1)
+    if kept:
+        session.feed(kept, number)  # the line's earlier sentences, which it told before
+    shell.note(f"took back: {taken}")
+
+
+def _without_last_sentence(line: str) -> tuple[str, str]:
+    """A told line split before its last story sentence: (what stays, what is taken back)."""
+    statements = [item for item in parse_line(line) if not isinstance(item, ast.Asked | ast.Announcing)]
+    start, end = statements[-1].span
+    if len(statements) == 1:
+        return "", line.strip()
+    stop = "." if line[end - 1 : end] == "." else ""
+    return line[: start - 1].rstrip(), line[start - 1 : end - 1].strip() + stop
 
 
 @command("reset", "", "forget the whole story and start again")
 def _reset(shell: ShellState, argument: str) -> None:
     old = shell.session
-    shell.session = Session(old.source, old.engines, speaker=old.speaker)
+    shell.session = Session(old.source, old.engines, speaker=old.speaker, strict=old.strict)
     shell.note("the story is empty again")
 
 
@@ -203,7 +236,17 @@ def _speaker(shell: ShellState, argument: str) -> None:
                 f"'{argument}' is not an agent's name",
                 hint="agent names are capitalised words: ':speaker Sally'",
             )
-        shell.session.speaker = argument
+        agents = shell.session.story.world.agents
+        known = agents.get(argument)
+        if known is None:
+            closest = agents.closest(argument)
+            raise TomError(
+                f"'{argument}' is not an agent of the story",
+                expected=", ".join(agents) or "an agent the story has named",
+                hint=(f"did you mean ':speaker {closest}'? " if closest else "")
+                + ("':speaker off' names nobody" if len(agents) else "tell the story first: 'Sally enters.'"),
+            )
+        shell.session.speaker = known
     shell.note(f"the speaker is {shell.session.speaker or 'not set'}")
 
 

@@ -1,8 +1,13 @@
 """Tab completion: sentence openings, `:commands`, every name the story has used so far, and,
-after an agent's name, every form of every verb the grammar knows."""
+after an agent's name, every form of every verb the grammar knows.
+
+After "the", only names complete, the kind that fits the word before it: rooms after
+`enters the`, containers and rooms after `in the`/`to the`, objects and containers elsewhere.
+"""
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable, Iterable, Iterator
 
 from prompt_toolkit.completion import CompleteEvent, Completer, Completion, PathCompleter
@@ -12,6 +17,13 @@ from tomcli.errors import TomError
 from tomcli.interfaces.shell.commands import COMMANDS, find
 from tomcli.language import vocabulary
 from tomcli.story.story import Story
+from tomcli.story.world import World
+
+# The word before "the" says what may follow it.
+ROOM_VERBS = frozenset({"enters", "enter", "entered", "leaves", "leave", "left", "exits", "exit"})
+PLACE_WORDS = frozenset({"in", "into", "inside", "to", "from", "of", "onto", "out"})
+DEFAULT_ROOM = "room"
+_AFTER_THE = re.compile(r"^(?:.*\s)?(\S+)\s+the\s+([^.?!,:;]*)$", re.IGNORECASE)  # the last "the"
 
 
 class StoryCompleter(Completer):
@@ -35,6 +47,10 @@ class StoryCompleter(Completer):
             yield from _prefixed(before.lstrip(), openings, "sentence")
             if before.strip():
                 yield from _prefixed(before.lstrip(), [f":{name} " for name in COMMANDS], "command")
+            return
+        after_the = _names_after_the(before, story.world)
+        if after_the is not None:
+            yield from after_the
             return
         names = [(a, "agent") for a in story.world.agents]
         names += [(t, "container" if t in story.world.containers else "object") for t in story.world.things]
@@ -66,6 +82,34 @@ def _prefixed(typed: str, candidates: Iterable[str], meta: str) -> Iterator[Comp
     for candidate in candidates:
         if candidate.lower().startswith(low) and candidate != typed:
             yield Completion(candidate, start_position=-len(typed), display_meta=meta)
+
+
+def _names_after_the(before: str, world: World) -> list[Completion] | None:
+    """`Where is the ` + Tab: the objects and containers; `Anne enters the k`: the rooms.
+
+    None where the cursor is not in a name after "the" (the words typed since are no part
+    of a name): then the rest of the sentence completes as usual.
+    """
+    found = _AFTER_THE.search(before)
+    if found is None:
+        return None
+    word, typed = found.group(1).lower(), found.group(2)
+    containers = [(t, "container") for t in world.things if t in world.containers]
+    rooms = [(room, "room") for room in sorted(world.rooms.known) or [DEFAULT_ROOM]]
+    if word in ROOM_VERBS:
+        names = rooms
+    elif word in PLACE_WORDS:
+        names = containers + rooms
+    else:
+        names = [(t, "container" if t in world.containers else "object") for t in world.things]
+    low = typed.lower()
+    if " " in low and not any(name.lower().startswith(low) for name, _ in names):
+        return None
+    return [
+        Completion(name, start_position=-len(typed), display_meta=meta)
+        for name, meta in names
+        if name.lower().startswith(low) and name.lower() != low
+    ]
 
 
 def _suffix_matches(before: str, names: list[tuple[str, str]]) -> Iterator[Completion]:

@@ -1,12 +1,15 @@
-"""Where the shell keeps what was typed: `$XDG_STATE_HOME/tomcli/history`.
+"""Where the shell keeps its files: `$XDG_STATE_HOME/tomcli/` (history, and an unsaved story).
 
 The XDG base directory specification puts history in the state directory, which falls
-back to `~/.local/state` when `XDG_STATE_HOME` is unset or not absolute.
+back to `~/.local/state` when `XDG_STATE_HOME` is unset or not absolute.  A history file
+that cannot be read or written (a directory, a full disk) costs one warning: the shell goes
+on with the history of this session only.
 """
 
 from __future__ import annotations
 
 import os
+from collections.abc import Callable, Iterable
 from pathlib import Path
 
 from prompt_toolkit.history import FileHistory, History, InMemoryHistory
@@ -28,12 +31,54 @@ def history_path() -> Path:
     return state_directory() / "history"
 
 
-def open_history() -> tuple[History, str | None]:
-    """The file history, or (if the directory cannot be made) one in memory and why."""
+def autosave_path() -> Path:
+    """Where a story the user left without saving is kept."""
+    return state_directory() / "unsaved.tom"
+
+
+def open_history(warn: Callable[[str], None]) -> History:
+    """The file history, or (if the file cannot be made) one in memory, with a warning why."""
     path = history_path()
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
+        if path.is_dir():
+            raise IsADirectoryError(21, "it is a directory")
         path.touch(exist_ok=True)
     except OSError as error:
-        return InMemoryHistory(), f"history is not kept: cannot write {path} ({error.strerror})"
-    return FileHistory(str(path)), None
+        warn(_not_kept(path, error))
+        return InMemoryHistory()
+    return KeptHistory(path, warn)
+
+
+class KeptHistory(FileHistory):
+    """A `FileHistory` that, when the file fails, warns once and keeps this session's lines in memory."""
+
+    def __init__(self, path: Path, warn: Callable[[str], None]) -> None:
+        super().__init__(str(path))
+        self.path = path
+        self.warn = warn
+        self.failed = False
+
+    def load_history_strings(self) -> Iterable[str]:
+        try:
+            return list(super().load_history_strings())
+        except OSError as error:
+            self._fail(error)
+            return []
+
+    def store_string(self, string: str) -> None:
+        if self.failed:
+            return
+        try:
+            super().store_string(string)
+        except OSError as error:
+            self._fail(error)
+
+    def _fail(self, error: OSError) -> None:
+        if not self.failed:
+            self.failed = True
+            self.warn(_not_kept(self.path, error))
+
+
+def _not_kept(path: Path, error: OSError) -> str:
+    return f"history is not kept: cannot write {path} ({error.strerror or error})"

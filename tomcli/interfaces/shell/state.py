@@ -2,13 +2,17 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
+from datetime import UTC, datetime
+from pathlib import Path
 
 from rich.console import Console
 from rich.text import Text
 
 from tomcli.errors import TomError
+from tomcli.interfaces.replace_file import replace_file
 from tomcli.interfaces.sinks import Spoken, Voice
+from tomcli.story.lookalikes import as_warning
 from tomcli.story.session import Reply, Session
 
 SHELL_SOURCE = "<shell>"
@@ -38,18 +42,55 @@ class ShellState:
     voice: Voice = field(default_factory=lambda: Voice([]))
     show_formula: bool = False
     running: bool = True
-    entries: int = 0  # lines typed so far: the line number in error messages
+    batch: bool = False  # reading a pipe: lines are numbered as the input numbers them
+    entries: int = 0  # lines read so far, `:commands` included
     failures: int = 0
+    saved: list[tuple[int, str]] = field(default_factory=list)  # the story as last saved or loaded
+
+    @property
+    def line_number(self) -> int:
+        """The number of the line being told: in batch mode its line in the input; at the prompt
+        the number it takes in `:history` (so `:commands` typed in between do not count)."""
+        return self.entries if self.batch else len(self.session.accepted) + 1
+
+    @property
+    def unsaved(self) -> bool:
+        return self.session.accepted != self.saved
 
     def tell(self, text: str) -> bool:
         """Tell or ask one line; if it is refused, print why, and nothing changes."""
         try:
-            replies = self.session.feed(text, self.entries)
+            replies = self.session.feed(text, self.line_number)
         except TomError as error:
             self.error(error)
             return False
+        for slip in self.session.warnings:
+            (self.errors_to or self.console).print(Text(as_warning(slip), style="yellow"))
         self.voice.speak(replies)
         return True
+
+    def restore(self, mark: int) -> None:
+        """After Ctrl-C: the session with its first `mark` lines, retold from their text, since an
+        interrupted sentence may have left the story half changed."""
+        fresh = replace(self.session)  # the same settings, an empty story
+        for number, text in self.session.accepted[:mark]:
+            fresh.feed(text, number)
+        self.session = fresh
+
+    def save(self, path: Path) -> int:
+        """Write the story so far as a `.tom` file, whole or not at all; the number of lines written."""
+        stamp = datetime.now(UTC).strftime("%Y-%m-%d %H:%M UTC")
+        lines = list(self.session.accepted)
+        text = "".join(f"{line}\n" for _, line in lines)
+        try:
+            replace_file(path, f"# Saved by the tom shell, {stamp}.\n{text}".encode())
+        except OSError as error:
+            raise TomError(
+                f"cannot write '{path}': {error.strerror}",
+                hint="check that the folder exists and is writable (the old file, if any, is unchanged)",
+            ) from None
+        self.saved = lines
+        return len(lines)
 
     def error(self, error: TomError) -> None:
         self.failures += 1

@@ -20,15 +20,16 @@ Engines are imported when first used, so that start-up does not pay for the gene
 from __future__ import annotations
 
 import importlib
-from collections.abc import Callable, Iterable
+from collections.abc import Callable, Iterable, Iterator
 from functools import cache
 from typing import TYPE_CHECKING, Protocol, cast, runtime_checkable
 
-from tomcli.logic.formulas import Formula, GroundAtom
+from tomcli.logic.formulas import Formula, GroundAtom, Sees
 
 if TYPE_CHECKING:
     from tomcli.logic.edge_conditioned import GeneralSpec
     from tomcli.logic.models import EpistemicState
+    from tomcli.logic.plausibility import PlausibilityModel
 
 # name -> "module:class", imported on first use
 ENGINES: dict[str, str] = {
@@ -38,6 +39,7 @@ ENGINES: dict[str, str] = {
     "general": "tomcli.logic.engines.general:GeneralEngine",
 }
 DEFAULT_ENGINES = ("view", "general")  # the fast engine, then the one that takes every action
+MAX_WORLDS = 100_000  # the default bound on the worlds an engine may hold (`--max-worlds`)
 
 
 @runtime_checkable
@@ -66,12 +68,38 @@ class BeliefEngine(Protocol):
     def explicit_state(self) -> EpistemicState:
         """The state as a Kripke model (Definition 2), for drawing; its size may be exponential."""
 
+    max_worlds: int | None
+    """The most worlds an update may build (`--max-worlds`); past it, `apply` raises
+    `ModelTooLarge` before building any and leaves the state as it was.  None: no bound."""
 
-EngineFactory = Callable[[Iterable[str], Iterable[GroundAtom]], BeliefEngine]
+
+Together = Iterable[tuple[str, ...]]  # groups of agents who see each other in s0 (`i ◁ j` for i ≠ j)
+EngineFactory = Callable[[Iterable[str], Iterable[GroundAtom], Together], BeliefEngine]
+
+
+@runtime_checkable
+class RankingEngine(Protocol):
+    """An engine whose worlds carry plausibility ranks (telling), which a picture may show."""
+
+    def plausibility_model(self) -> PlausibilityModel:
+        """The reachable plausibility model; world `actual` of `explicit_state` is its world 0."""
 
 
 class UnsupportedAction(ValueError):
     """`apply` was given an action the engine does not support (the story asks `supports` first)."""
+
+
+class ModelTooLarge(ValueError):
+    """An update would build more worlds than the engine's `max_worlds`."""
+
+    def __init__(self, size: int, bound: int, what: str = "worlds") -> None:
+        super().__init__(f"{size:,} {what}, more than the {bound:,} allowed")
+
+
+def check_size(worlds: int, bound: int | None, what: str = "worlds") -> None:
+    """Raise `ModelTooLarge` if an update that builds `worlds` worlds (or `what`) passes the bound."""
+    if bound is not None and worlds > bound:
+        raise ModelTooLarge(worlds, bound, what)
 
 
 class UnknownEngine(ValueError):
@@ -97,9 +125,21 @@ def factory(name: str) -> EngineFactory:
     return cast(EngineFactory, getattr(importlib.import_module(module), attribute))
 
 
-def create(name: str, agents: Iterable[str], facts: Iterable[GroundAtom]) -> BeliefEngine:
-    """A new engine of that name on the single-world initial state with these facts."""
-    return factory(name)(agents, facts)
+def create(
+    name: str, agents: Iterable[str], facts: Iterable[GroundAtom], together: Together = ()
+) -> BeliefEngine:
+    """A new engine of that name on the single-world initial state with these facts.
+
+    `together` says who sees whom in s0 by groups, so that a thousand agents in a room are
+    not a million `i ◁ j` facts for an engine that does not need them spelled out.
+    """
+    return factory(name)(agents, facts, together)
+
+
+def sight_facts(together: Together) -> Iterator[Sees[str]]:
+    """The `i ◁ j` facts (i ≠ j) that groups of agents seeing each other stand for."""
+    for group in together:
+        yield from (Sees(i, j) for i in group for j in group if i != j)
 
 
 def preferring(name: str) -> tuple[str, ...]:

@@ -6,7 +6,7 @@ from collections.abc import Iterable
 from typing import TYPE_CHECKING
 
 from tomcli.logic.actions import Action, ActionSpec, PresenceChange, Witnessed
-from tomcli.logic.engines import UnsupportedAction
+from tomcli.logic.engines import Together, UnsupportedAction, check_size, sight_facts
 from tomcli.logic.formulas import Atom, Formula, GroundAtom
 from tomcli.logic.models import EpistemicState, product_update
 
@@ -17,11 +17,12 @@ if TYPE_CHECKING:
 class ExplicitEngine:
     """Definition 3 on explicit models; replays its history when a new agent is named."""
 
-    def __init__(self, agents: Iterable[str], facts: Iterable[GroundAtom]) -> None:
+    def __init__(self, agents: Iterable[str], facts: Iterable[GroundAtom], together: Together = ()) -> None:
         self.agents: list[str] = list(dict.fromkeys(agents))
-        self.facts = frozenset(facts)
+        self.facts = frozenset(facts) | frozenset(sight_facts(together))
         self.history: list[ActionSpec] = []
         self.state = EpistemicState.single_world(self.agents, self.facts)
+        self.max_worlds: int | None = None
 
     def add_agent(self, agent: str) -> None:
         if agent in self.agents:
@@ -38,6 +39,7 @@ class ExplicitEngine:
     def apply(self, action: GeneralSpec) -> None:
         if not isinstance(action, (Action, PresenceChange, Witnessed)):
             raise UnsupportedAction(f"{type(self).__name__} cannot apply {action}")
+        check_size(2 * len(self.state.model.worlds), self.max_worlds)  # Definition 3's two copies
         self.history.append(action)
         self.state = self._update(self.state, self._concrete(action))
 

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from collections.abc import Iterable
 
-from tomcli.logic.actions import Action, Witnessed
+from tomcli.logic.actions import Action, PresenceChange, Witnessed
 from tomcli.logic.edge_conditioned import (
     GeneralSpec,
     Tell,
@@ -19,37 +19,56 @@ from tomcli.logic.edge_conditioned import (
     tell_update,
     witnessed_update,
 )
+from tomcli.logic.engines import Together, check_size, sight_facts
 from tomcli.logic.formulas import Atom, Formula, GroundAtom, Sees
 from tomcli.logic.models import EpistemicModel, EpistemicState
 from tomcli.logic.plausibility import PlausibilityModel, World
 from tomcli.logic.semantics import holds
 
+# Memory goes to the rankings (each agent's, at each world, over the worlds it considers), which
+# can grow with the square of the worlds: they get a bound of their own, this many per world.
+RANKED_PER_WORLD = 100
+
 
 class GeneralEngine:
-    """A `BeliefEngine` for every action kind; replays its history when an agent is named."""
+    """A `BeliefEngine` for every action kind.
 
-    def __init__(self, agents: Iterable[str], facts: Iterable[GroundAtom]) -> None:
+    An agent named late was, as `add_agent` says, there from the start out of everyone's
+    sight.  Replaying the history with it would have it observe exactly the public presence
+    changes (it is in their obs(X), Section 5.1) and nothing else, and no one else's beliefs
+    would change.  So its one possibility, at every world, is a world `unaware` that everyone
+    believes to be the only one: s0 changed by the presence changes so far.  That world is
+    kept up to date (its label) and joined to the model when an agent is named, with no replay.
+    """
+
+    def __init__(self, agents: Iterable[str], facts: Iterable[GroundAtom], together: Together = ()) -> None:
         self.agents: list[str] = list(dict.fromkeys(agents))
-        self.facts = frozenset(facts)
-        self.history: list[GeneralSpec] = []
+        self.facts = frozenset(facts) | frozenset(sight_facts(together))
+        self.unaware = self.facts  # s0 changed by the presence changes so far
         self.model = PlausibilityModel.single_world(self.agents, self.facts)
         self.actual: World = 0
         self.watched: Watched = frozenset()
+        self.max_worlds: int | None = None
 
     def add_agent(self, agent: str) -> None:
         if agent in self.agents:
             return
         self.agents.append(agent)
-        self.model, self.actual = PlausibilityModel.single_world(self.agents, self.facts), 0
-        self.watched = frozenset()
-        for spec in self.history:
-            self._update(spec)
+        model = self.model
+        unaware = len(model)
+        only = {unaware: 0}
+        rankings = {other: [*rows, only] for other, rows in model.rankings.items()}
+        rankings[agent] = [only] * (unaware + 1)
+        joined = PlausibilityModel([*model.labels, self.unaware], rankings)
+        self.model, self.actual = joined.contracted(self.actual)
 
     def supports(self, action: GeneralSpec) -> bool:
         return True
 
     def apply(self, action: GeneralSpec) -> None:
-        self.history.append(action)
+        self._check_room(action)
+        if isinstance(action, PresenceChange) and action.present:
+            self.unaware = action.expand(self.agents).apply_to(self.unaware)
         self._update(action)
 
     def holds(self, formula: Formula) -> bool:
@@ -67,6 +86,9 @@ class GeneralEngine:
             if isinstance(atom, Atom) and atom.predicate == predicate and position < len(atom.args)
         )
 
+    def plausibility_model(self) -> PlausibilityModel:
+        return self.model
+
     def explicit_state(self) -> EpistemicState:
         """The plausibility model by its belief relation: `B_i` quantifies over i's most
         plausible worlds (`PlausibilityModel.successors`), so those are i's edges."""
@@ -77,6 +99,21 @@ class GeneralEngine:
             for agent in model.agents
         }
         return EpistemicState(EpistemicModel(worlds, relations, dict(enumerate(model.labels))), self.actual)
+
+    def _check_room(self, action: GeneralSpec) -> None:
+        """Refuse (`ModelTooLarge`) an update whose rankings could pass the bound, before it is made.
+
+        A telling builds a SKIP copy of each world, and a DONE and a HIDDEN copy per claim (at
+        most the claim and its alternatives) and acceptance set; its rankings are at most twice
+        as many times the present ones.  Another update builds a SKIP and a DONE copy."""
+        if self.max_worlds is None:
+            return
+        ranked = sum(len(ranking) for rows in self.model.rankings.values() for ranking in rows)
+        copies = 2  # per world
+        if isinstance(action, Tell):
+            copies = 1 + 2 * (1 + len(action.alternatives)) * len(action.acceptance_sets(self.agents))
+        check_size(copies * len(self.model), self.max_worlds)
+        check_size(2 * copies * ranked, RANKED_PER_WORLD * self.max_worlds, "entries in the agents' rankings")
 
     def _update(self, spec: GeneralSpec) -> None:
         if isinstance(spec, Tell):

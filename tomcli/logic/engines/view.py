@@ -15,7 +15,7 @@ from collections.abc import Iterable, Iterator
 from typing import TYPE_CHECKING
 
 from tomcli.logic.actions import Action, Assignment, PresenceChange, Witnessed, obs
-from tomcli.logic.engines import UnsupportedAction
+from tomcli.logic.engines import Together, UnsupportedAction, sight_facts
 from tomcli.logic.formulas import Atom, Formula, GroundAtom, Not, Sees, is_ground, split_beliefs
 from tomcli.logic.semantics import holds
 
@@ -61,11 +61,12 @@ class ViewEngine:
     and the view's agents' flips to the last assignment every agent of the view observed.
     """
 
-    def __init__(self, agents: Iterable[str], facts: Iterable[GroundAtom]) -> None:
+    def __init__(self, agents: Iterable[str], facts: Iterable[GroundAtom], together: Together = ()) -> None:
         self.agents: list[str] = []
         self._bit: dict[str, int] = {}
         self._flips: list[array] = []
         self.initial = frozenset(facts)
+        self._initial_room: dict[str, int] = {}  # agent -> its group of `together`, seeing each other
         self._logs: dict[GroundAtom, tuple[array, bytearray]] = {}
         self._occurs: dict[tuple[str, int], set[str]] = {}
         self._time = 0  # number of ontic actions so far
@@ -77,12 +78,18 @@ class ViewEngine:
         self._changes = 0
         self._local_sight = False  # some action assigned `i ◁ j` (named rooms): no public Φ then
         self._plans: dict[frozenset[Assignment], Plan] = {}
+        self.max_worlds: int | None = None  # never reached: views are worked out, not built
         for agent in agents:
             self.add_agent(agent)
+        groups = [group for group in together if len(group) > 1]
+        if any(isinstance(fact, Sees) for fact in self.initial):
+            self.initial |= frozenset(sight_facts(groups))
+            groups = []
         for fact in self.initial:
             if isinstance(fact, Atom):
                 self._note(fact)
         self._adopt_initial_clique()
+        self._adopt_initial_groups(groups)
 
     # ---------------------------------------------------------------- updates
     def add_agent(self, agent: str) -> None:
@@ -222,7 +229,7 @@ class ViewEngine:
         if log is None or not log[0]:  # never assigned yet (`_plan` makes a log before its first entry)
             if isinstance(atom, Sees):
                 return self._sees(atom.observer, atom.observed)
-            return atom in self.initial
+            return self._initially(atom)
         times, values = log
         flips = [self._flips[k] for k in _bits(view)]
         entry = len(times) - 1
@@ -233,13 +240,13 @@ class ViewEngine:
                 count = bisect_right(changes, earliest)
                 if not count & 1:  # not observing at `earliest`
                     if not count:
-                        return atom in self.initial
+                        return self._initially(atom)
                     earliest = changes[count - 1] - 1
             if earliest == time:
                 return bool(values[entry])
             entry = bisect_right(times, earliest) - 1
             if entry < 0:
-                return atom in self.initial
+                return self._initially(atom)
             time = times[entry]
 
     # ---------------------------------------------------------------- observability
@@ -248,8 +255,17 @@ class ViewEngine:
             return True
         mine, theirs = self._group_of(observer), self._group_of(observed)
         if mine is None and theirs is None:
-            return Sees(observer, observed) in self.initial
+            return self._initially(Sees(observer, observed))
         return mine == theirs
+
+    def _initially(self, atom: GroundAtom) -> bool:
+        """Is the atom true in s0?"""
+        if atom in self.initial:
+            return True
+        if not isinstance(atom, Sees) or atom.observer == atom.observed:
+            return False
+        room = self._initial_room.get(atom.observer)
+        return room is not None and room == self._initial_room.get(atom.observed)
 
     def _group_of(self, agent: str) -> int | None:
         index = self._bit.get(agent)
@@ -268,6 +284,17 @@ class ViewEngine:
             self._phi_group = 0
             self._phi = sum(1 << self._index(agent) for agent in clique)
             self._phi_names = clique
+
+    def _adopt_initial_groups(self, groups: list[tuple[str, ...]]) -> None:
+        """Groups seeing each other in s0, without their `i ◁ j` facts: one is a Φ, as a clique
+        of facts is; several (named rooms) are groups -1, -2, … that presence has not changed."""
+        for number, group in enumerate(groups, start=1):
+            for agent in group:
+                self._initial_room[agent] = number
+                self._group[self._index(agent)] = -number
+        if len(groups) == 1:
+            self._group.clear()
+            self._phi_group, self._phi, self._phi_names = 0, self._mask(groups[0]), frozenset(groups[0])
 
     def _mask(self, agents: Iterable[str]) -> int:
         return sum(1 << self._index(agent) for agent in agents)

@@ -1,0 +1,209 @@
+"""What the shell keeps safe: Ctrl-C, leaving unsaved, `:undo` by sentence, line numbers, `:save`."""
+
+from __future__ import annotations
+
+import errno
+import os
+from pathlib import Path
+
+import pytest
+
+from tests.interfaces.shell.test_shell import SALLY_ANNE, lines, new_shell, typed
+from tomcli.interfaces.shell.app import interactive, interruptible
+from tomcli.interfaces.shell.commands import COMMANDS, command, run_command
+from tomcli.interfaces.shell.history import autosave_path, history_path, open_history
+from tomcli.story.story import Story
+
+
+def told(shell) -> list[str]:
+    return [text for _, text in shell.session.accepted]
+
+
+def test_ctrl_c_in_a_sentence_puts_back_the_half_changed_story(monkeypatch):
+    """Issue 12: Ctrl-C during a long line closed the shell (exit 130) and lost the story."""
+    shell = new_shell()
+    for line in SALLY_ANNE:
+        interruptible(shell, line)
+    original = Story.tell
+
+    def interrupted(story: Story, statement) -> None:
+        monkeypatch.setattr(Story, "tell", original)  # once
+        story.tell_part(statement)  # the story changes, then Ctrl-C arrives before the history does
+        raise KeyboardInterrupt
+
+    monkeypatch.setattr(Story, "tell", interrupted)
+    interruptible(shell, "Sally enters the room.")
+    assert "interrupted: the story is as it was (4 lines)" in shell.console.export_text()
+    assert told(shell) == SALLY_ANNE and shell.session.story.world.present == {"Anne"}
+    assert shell.running
+    interruptible(shell, "Where does Sally believe the marble is?")
+    assert "Sally believes the marble is in the basket." in shell.console.export_text()
+
+
+def test_ctrl_c_in_a_command_returns_to_the_prompt():
+    @command("slow-test", "", "a command that the user interrupts")
+    def slow(shell, argument: str) -> None:
+        raise KeyboardInterrupt
+
+    try:
+        shell, out = typed(lines(*SALLY_ANNE, ":slow-test", "Where is the marble?"))
+    finally:
+        del COMMANDS["slow-test"]
+    assert "interrupted: the story is as it was (4 lines)" in out
+    assert "The marble is in the box." in out and told(shell) == SALLY_ANNE
+
+
+def test_ctrl_c_while_loading_loads_nothing(monkeypatch, tmp_path):
+    story = tmp_path / "story.tom"
+    story.write_text("\n".join(SALLY_ANNE) + "\n")
+    shell = new_shell()
+    interruptible(shell, "Bob enters.")
+    calls = []
+    original = Story.tell
+
+    def interrupted_at_the_third(story: Story, statement) -> None:
+        calls.append(statement)
+        if len(calls) == 3:
+            monkeypatch.setattr(Story, "tell", original)
+            raise KeyboardInterrupt
+        original(story, statement)
+
+    monkeypatch.setattr(Story, "tell", interrupted_at_the_third)
+    interruptible(shell, f":load {story}")
+    assert told(shell) == ["Bob enters."] and set(shell.session.story.world.agents) == {"Bob"}
+
+
+def test_leaving_an_unsaved_story_keeps_it_and_says_where(private_state_directory):
+    _, out = typed(lines(*SALLY_ANNE))
+    kept = autosave_path()
+    assert kept == private_state_directory / "unsaved.tom"
+    assert f"it is kept in {kept}" in out and f":load {kept}" in out
+    assert kept.read_text().splitlines()[1:] == SALLY_ANNE
+    again, _ = typed(lines(f":load {kept}", "Where is the marble?"))
+    assert told(again) == SALLY_ANNE
+
+
+def test_a_saved_or_empty_story_leaves_quietly(tmp_path):
+    _, out = typed(lines(*SALLY_ANNE, f":save {tmp_path / 'story.tom'}"))
+    assert "kept in" not in out and not autosave_path().exists()
+    _, out = typed(lines(":help"))
+    assert "kept in" not in out and not autosave_path().exists()
+    _, out = typed(lines(f":load {tmp_path / 'story.tom'}"))
+    assert "kept in" not in out
+
+
+def test_save_over_an_existing_file_on_a_full_disk_keeps_the_old_file(tmp_path, monkeypatch):
+    """Issue 16: the old file was replaced by a 4 KB fragment."""
+    saved = tmp_path / "story.tom"
+    saved.write_text("# the old story\nSally enters.\n")
+    shell = new_shell()
+    for line in SALLY_ANNE:
+        shell.tell(line)
+
+    real_fdopen = os.fdopen
+
+    class FullDisk:
+        """A file that takes the first 16 bytes, then fails as a full disk does."""
+
+        def __init__(self, *args, **kwargs) -> None:
+            self.file = real_fdopen(*args, **kwargs)
+
+        def __enter__(self):
+            return self
+
+        def __exit__(self, *exc) -> None:
+            self.file.close()
+
+        @property
+        def buffer(self):  # bytes go to the same failing file
+            return self
+
+        def write(self, data: bytes) -> int:
+            self.file.write(data[:16].decode())
+            self.file.flush()
+            raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+
+    monkeypatch.setattr(os, "fdopen", FullDisk)
+    run_command(shell, f":save {saved}")
+    monkeypatch.undo()
+    out = shell.console.export_text()
+    assert "cannot write" in out and "No space left on device" in out
+    assert saved.read_text() == "# the old story\nSally enters.\n"
+    assert list(tmp_path.iterdir()) == [saved]  # no temporary file left behind
+
+
+def test_undo_takes_back_one_sentence_of_a_line_of_two():
+    """Issue 12: `:undo` took back a whole line; the README says the last sentence."""
+    shell, out = typed(
+        lines(
+            *SALLY_ANNE[:2],
+            "Sally leaves the room. Anne moves the marble to the box.",
+            ":undo",
+            "Where is the marble?",
+            ":history",
+            ":undo",
+            ":history",
+        )
+    )
+    assert "took back: Anne moves the marble to the box." in out
+    assert "The marble is in the basket." in out
+    assert "   3  Sally leaves the room.\n" in out
+    assert "took back: Sally leaves the room." in out
+    assert told(shell) == SALLY_ANNE[:2] and shell.session.story.world.present == {"Sally", "Anne"}
+
+
+def test_error_positions_and_history_count_the_same_lines():
+    """Issue 12: a typo after `:history` was line 4 while `:history` showed it as line 3."""
+    _, out = typed(lines(*SALLY_ANNE[:2], ":history", ":formula on", "Sally mvoes the marble.", ":history"))
+    assert "<shell>:3:7: error: unexpected word 'mvoes'" in out
+    assert "   2  Sally puts the marble in the basket." in out
+
+
+def test_speaker_must_be_an_agent_of_the_story():
+    shell, out = typed(
+        lines(":speaker Sally", *SALLY_ANNE, ":speaker Bob", ":speaker Sallie", ":speaker Anne")
+    )
+    assert "'Sally' is not an agent of the story" in out and "tell the story first" in out
+    assert "'Bob' is not an agent of the story" in out and "expected: Sally, Anne" in out
+    assert "did you mean ':speaker Sally'?" in out
+    assert shell.session.speaker == "Anne" and shell.failures == 3
+
+
+def test_load_of_a_missing_file_hints_about_load_not_standard_input(tmp_path):
+    _, out = typed(lines(f":load {tmp_path / 'nosuch.tom'}"))
+    assert "no such file" in out and "':load' reads one .tom story file" in out
+    assert "'-'" not in out
+
+
+def test_a_history_file_that_is_a_directory_warns_once_and_the_shell_goes_on():
+    """Issue 16: "Unhandled exception in event loop" at every prompt."""
+    history_path().mkdir(parents=True)
+    shell = new_shell()
+    from prompt_toolkit.input import create_pipe_input
+    from prompt_toolkit.output import DummyOutput
+
+    with create_pipe_input() as pipe:
+        pipe.send_text(lines(*SALLY_ANNE, "Where is the marble?") + "\x04")
+        interactive(shell, open_history(shell.warn), input=pipe, output=DummyOutput())
+    out = shell.console.export_text()
+    assert out.count("history is not kept") == 1 and "The marble is in the box." in out
+
+
+@pytest.mark.parametrize("agents", [12])
+def test_show_lists_agents_in_story_order(agents):
+    from tomcli.interfaces.shell.commands import load_command_modules
+
+    load_command_modules()
+    names = [f"A{i}" for i in range(agents)]
+    shell = new_shell()
+    shell.tell(", ".join(names[:-1]) + f" and {names[-1]} are in the room.")
+    run_command(shell, ":show")
+    header = next(row for row in shell.console.export_text().splitlines() if "A0 →" in row)
+    assert [cell.strip().removesuffix(" →") for cell in header.split("┃")[3:-1]] == names
+
+
+def test_saved_text_is_what_was_told(tmp_path):
+    shell = new_shell()
+    for line in SALLY_ANNE:
+        shell.tell(line)
+    assert shell.save(Path(tmp_path / "s.tom")) == 4 and not shell.unsaved

@@ -1,0 +1,154 @@
+"""What `tom` writes besides its answers: JUnit XML, files written whole or not at all, never over
+an input; a progress bar and colour on a terminal only; and a standard output that cannot be written."""
+
+from __future__ import annotations
+
+import os
+import pty
+import subprocess
+import sys
+from pathlib import Path
+from xml.etree import ElementTree
+
+import pytest
+
+from tests.support.storytelling import SCENARIOS
+from tomcli.interfaces.outputs import atomic_output
+
+SALLY = str(SCENARIOS / "sally_anne.tom")
+TOM = [sys.executable, "-m", "tomcli"]
+
+
+def test_junit_has_one_testcase_per_expectation_and_an_error_per_refusal(tmp_path):
+    story = tmp_path / "story.tom"
+    story.write_text(
+        "A enters.\nDoes A see A? => yes\nDoes A see A? => no\n---\nB leaves.\nDoes B see B? => yes\n"
+    )
+    report = tmp_path / "report.xml"
+    result = subprocess.run([*TOM, "check", str(story), SALLY, "--junit", str(report)], capture_output=True)
+    assert result.returncode == 1
+    suites = ElementTree.parse(report).getroot()
+    (suite,) = suites
+    cases = suite.findall("testcase")
+    expectations = sum("=>" in line for line in Path(SALLY).read_text().splitlines())
+    assert len(cases) == 3 + expectations
+    assert suites.attrib["tests"] == suite.attrib["tests"] == str(len(cases))
+    assert (suite.attrib["failures"], suite.attrib["errors"]) == ("1", "1")
+    first, wrong, refused = cases[:3]
+    assert first.attrib == {
+        "classname": str(story),
+        "name": "line 2: Does A see A?",
+        "file": str(story),
+        "line": "2",
+    }
+    assert list(first) == []
+    (failure,) = wrong
+    assert failure.tag == "failure" and failure.text == "expected: no\ngot:      yes (Yes.)"
+    (error,) = refused
+    assert error.tag == "error" and error.attrib["message"].startswith(
+        f"{story}:5:1: error: B is not in the room"
+    )
+    assert all(case.attrib["classname"] == SALLY and not list(case) for case in cases[3:])
+
+
+def test_an_output_that_is_an_input_is_refused(tmp_path):
+    story = tmp_path / "story.tom"
+    story.write_text("A enters.\nDoes A see A? => yes\n")
+    result = subprocess.run([*TOM, "check", str(story), "--junit", str(story)], capture_output=True)
+    assert result.returncode == 2 and b"is also an input" in result.stderr
+    assert story.read_text() == "A enters.\nDoes A see A? => yes\n"
+
+
+def test_a_file_is_replaced_only_once_it_is_written_whole(tmp_path):
+    old = tmp_path / "out.txt"
+    old.write_text("before\n")
+    old.chmod(0o640)
+    with pytest.raises(KeyboardInterrupt), atomic_output(old, "--out") as handle:
+        handle.write("half")
+        raise KeyboardInterrupt
+    assert old.read_text() == "before\n" and os.listdir(tmp_path) == ["out.txt"]  # no temporary left
+    with atomic_output(old, "--out") as handle:
+        handle.write("after\n")
+    assert old.read_text() == "after\n" and os.listdir(tmp_path) == ["out.txt"]
+    assert old.stat().st_mode & 0o777 == 0o640  # the file's own permissions kept
+
+
+# ---------------------------------------------------------------- on a terminal, and not
+
+
+def on_a_terminal(*args: str) -> str:
+    """What the command writes when stdout and stderr are a terminal."""
+    leader, follower = pty.openpty()
+    env = {key: value for key, value in os.environ.items() if key not in ("NO_COLOR", "TERM")}
+    process = subprocess.Popen([*TOM, *args], stdout=follower, stderr=follower, env={**env, "TERM": "xterm"})
+    os.close(follower)
+    written = b""
+    while True:
+        try:
+            chunk = os.read(leader, 65536)
+        except OSError:  # the terminal is gone once the command has exited
+            break
+        if not chunk:
+            break
+        written += chunk
+    process.wait(timeout=60)
+    os.close(leader)
+    return written.decode()
+
+
+def test_check_shows_a_progress_bar_and_a_red_fail_on_a_terminal_only(tmp_path):
+    story = tmp_path / "wrong.tom"
+    story.write_text("A enters.\nDoes A see A? => no\n")
+    shown = on_a_terminal("check", str(story), str(SCENARIOS))
+    assert "checking" in shown and "\x1b[31mFAIL\x1b[0m" in shown and "\x1b[31m1 failed\x1b[0m" in shown
+    piped = subprocess.run([*TOM, "check", str(story), str(SCENARIOS)], capture_output=True)
+    assert b"\x1b" not in piped.stdout + piped.stderr and b"checking" not in piped.stderr
+    assert piped.stdout.decode().splitlines()[0] == f"FAIL {story}:2: Does A see A?"
+
+
+def test_eval_shows_a_progress_bar_on_a_terminal_only(tmp_path):
+    data = tmp_path / "s.txt"
+    data.write_text("1 Ava entered the garage.\n2 Is Ava in the garage?\tno\t1\n")
+    shown = on_a_terminal("eval", "tomi", str(data))
+    assert "answering" in shown and "\x1b[31m1 failed\x1b[0m" in shown
+    piped = subprocess.run([*TOM, "eval", "tomi", str(data)], capture_output=True)
+    assert b"\x1b" not in piped.stdout + piped.stderr and piped.stderr == b""
+
+
+# ---------------------------------------------------------------- standard output unusable
+
+COMMANDS = [["run", SALLY], ["check", SALLY], ["eval", "tomi", "{tomi}"], ["--help"]]
+
+
+def with_tomi_file(command: list[str], folder: Path) -> list[str]:
+    data = folder / "s.txt"
+    data.write_text("1 Ava entered the garage.\n2 Is Ava in the garage?\tyes\t1\n")
+    return [str(data) if word == "{tomi}" else word for word in command]
+
+
+@pytest.mark.parametrize("command", COMMANDS, ids=lambda c: c[0])
+def test_a_full_standard_output_is_one_line_of_error(command, tmp_path):
+    with open("/dev/full", "w") as full:
+        result = subprocess.run(
+            [*TOM, *with_tomi_file(command, tmp_path)], stdout=full, stderr=subprocess.PIPE
+        )
+    assert result.returncode == 1
+    assert result.stderr.decode() == "error: cannot write to standard output: No space left on device\n"
+
+
+@pytest.mark.parametrize("command", COMMANDS, ids=lambda c: c[0])
+def test_a_closed_standard_output_is_one_line_of_error(command, tmp_path):
+    closing = ["sh", "-c", 'exec "$@" >&-', "sh"]
+    result = subprocess.run([*closing, *TOM, *with_tomi_file(command, tmp_path)], capture_output=True)
+    assert result.returncode == 1 and result.stderr.decode() == "error: standard output is closed\n"
+
+
+def test_a_reader_that_stops_reading_ends_the_command_quietly(tmp_path):
+    """`tom run … | head -1`: no error, no traceback, and not exit 0 (the answers were not all taken)."""
+    story = tmp_path / "long.tom"
+    story.write_text("A enters.\n" + "Does A see A?\n" * 20000)
+    process = subprocess.Popen([*TOM, "run", str(story)], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    assert process.stdout is not None and process.stderr is not None
+    process.stdout.read(10)
+    process.stdout.close()
+    assert process.wait(timeout=60) == 1 and process.stderr.read() == b""

@@ -1,0 +1,44 @@
+"""A new name one typo away from a known one (issue 12): `run`, `check`, `listen` and `shell` warn
+on stderr and go on; with `--strict` each refuses the line."""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+
+import pytest
+
+TYPO = b"Sally enters.\nSally puts the ball in box 1.\nSally moves teh ball to box 2.\nWhere is the ball?\n"
+WARNING = "3:13: warning: 'teh ball' is a new name, one typo away from 'the ball'"
+ERROR = "3:13: error: 'teh ball' is a new name, one typo away from 'the ball'"
+
+
+def tom(*args: str, stdin: bytes) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, "-m", "tomcli", *args], input=stdin, capture_output=True, timeout=60, env=os.environ
+    )
+
+
+@pytest.mark.parametrize("command", [["run", "-"], ["listen"], ["shell"]])
+def test_a_typo_is_warned_of_on_stderr_and_the_story_goes_on(command):
+    result = tom(*command, stdin=TYPO)
+    assert result.returncode == 0, result.stderr
+    assert WARNING in result.stderr.decode()
+    assert "The ball is in box 1." in result.stdout.decode()
+
+
+@pytest.mark.parametrize("command", [["run", "-"], ["check", "-"], ["listen"], ["shell"]])
+def test_strict_makes_the_typo_an_error(command):
+    result = tom(*command, "--strict", stdin=TYPO)
+    assert ERROR in result.stderr.decode()
+    assert "warning:" not in result.stderr.decode()
+    if command[0] != "listen":  # listen apologises and listens on
+        assert result.returncode == 1
+
+
+def test_check_warns_of_a_typo_without_failing():
+    story = TYPO.replace(b"Where is the ball?", b"Where is the ball? => box 1")
+    result = tom("check", "-", stdin=story)
+    assert result.returncode == 0, result.stdout
+    assert WARNING in result.stderr.decode()

@@ -1,0 +1,162 @@
+"""The question forms people ask (issue 12): who is where, knowing that, and where one thinks another
+will look; each on the fast view engine and on the general one, and the scenario that uses them all."""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.support.storytelling import SCENARIOS, question, tell
+from tomcli.errors import TomError
+from tomcli.language import ast
+from tomcli.story.questions import Answer, ask
+
+FALSE_BELIEF = """
+Sally and Anne are in the room.
+Sally puts the cube in box 1.
+Sally leaves.
+Anne moves the cube to box 2.
+"""
+ROOMS = """
+Sally entered the kitchen.
+Anne entered the hall.
+Bob entered the kitchen.
+"""
+
+
+@pytest.fixture(params=["view", "general"])
+def engine(request) -> str:
+    return request.param
+
+
+def asked(story_text: str, engine: str, text: str) -> Answer:
+    return ask(tell(story_text, engine).story, question(text))
+
+
+@pytest.mark.parametrize(
+    ("text", "formula", "value", "say"),
+    [
+        ("Who is in the room?", "Present(x, room)", ("Anne",), "Anne is in the room."),
+        ("Is Sally in the room?", "Present(Sally, room)", False, "No."),
+        ("Is Anne in the room?", "Present(Anne, room)", True, "Yes."),
+        ("Where is Sally?", "Present(Sally, x)", (), "Sally is not in the room."),
+        ("Where is Anne?", "Present(Anne, x)", ("room",), "Anne is in the room."),
+        (
+            "Does Anne know that the cube is in box 2?",
+            "In(cube, box 2) ∧ B_Anne In(cube, box 2)",
+            True,
+            "Yes.",
+        ),
+        ("Does Sally know the cube is in box 2?", "In(cube, box 2) ∧ B_Sally In(cube, box 2)", False, "No."),
+        (
+            "Does Sally know that the cube is in box 1?",
+            "In(cube, box 1) ∧ B_Sally In(cube, box 1)",
+            False,
+            "No.",
+        ),
+        (
+            "Does Anne believe that Sally knows the cube is in box 1?",
+            "B_Anne (In(cube, box 1) ∧ B_Sally In(cube, box 1))",
+            False,
+            "No.",
+        ),
+        ("Does Anne know that Sally sees Anne?", "Sally ◁ Anne ∧ B_Anne Sally ◁ Anne", False, "No."),
+        (
+            "Where does Sally think Anne will look for the cube?",
+            "B_Sally B_Anne In(cube, x)",
+            ("box 1",),
+            "Sally believes Anne will look for the cube in box 1.",
+        ),
+        (
+            "Where does Anne think that Sally will look for the cube?",
+            "B_Anne B_Sally In(cube, x)",
+            ("box 1",),
+            "Anne believes Sally will look for the cube in box 1.",
+        ),
+    ],
+)
+def test_questions_in_the_one_room(engine, text, formula, value, say):
+    answer = asked(FALSE_BELIEF, engine, text)
+    assert (str(answer.formula), answer.value, answer.say) == (formula, value, say)
+
+
+@pytest.mark.parametrize(
+    ("text", "value", "say"),
+    [
+        ("Who is in the kitchen?", ("Sally", "Bob"), "Sally and Bob are in the kitchen."),
+        ("Who is in the hall?", ("Anne",), "Anne is in the hall."),
+        ("Is Anne in the kitchen?", False, "No."),
+        ("Is Bob in the kitchen?", True, "Yes."),
+        ("Where is Anne?", ("hall",), "Anne is in the hall."),
+    ],
+)
+def test_presence_with_named_rooms(engine, text, value, say):
+    answer = asked(ROOMS, engine, text)
+    assert (answer.value, answer.say) == (value, say)
+
+
+def test_presence_follows_comings_and_goings(engine):
+    session = tell(ROOMS + "Anne exited the hall.\nSally exited the kitchen.", engine)
+    assert ask(session.story, question("Who is in the hall?")).say == "Nobody is in the hall."
+    assert ask(session.story, question("Where is Anne?")).say == "Anne is not in any room."
+    assert ask(session.story, question("Who is in the kitchen?")).value == ("Bob",)
+
+
+def test_who_is_in_the_room_before_anyone_came():
+    answer = asked("", "view", "Who is in the room?")
+    assert (answer.value, answer.say) == ((), "Nobody is in the room.")
+
+
+@pytest.mark.parametrize(
+    ("story", "text", "message", "hint"),
+    [
+        (ROOMS, "Who is in the kitchn?", "no room called 'kitchn'", "did you mean 'kitchen'?"),
+        (ROOMS, "Who is in the room?", "this story names its rooms", "e.g. '... the hall.'"),
+        (FALSE_BELIEF, "Who is in the kitchen?", "one unnamed room", "name every room"),
+        (FALSE_BELIEF, "Where is Bob?", "no agent called 'Bob'", None),
+        (FALSE_BELIEF, "Does Bob know that the cube is in box 2?", "no agent called 'Bob'", None),
+    ],
+)
+def test_presence_questions_refuse_names_the_story_never_told(story, text, message, hint):
+    with pytest.raises(TomError) as caught:
+        asked(story, "view", text)
+    assert message in caught.value.message
+    assert hint is None or hint in (caught.value.hint or "")
+
+
+@pytest.mark.parametrize(
+    ("text", "node"),
+    [
+        ("Who is in the room?", ast.InRoom(None, ast.Name("room"))),
+        ("Who is in the kitchen?", ast.InRoom(None, ast.Name("kitchen"))),
+        ("Is Sally in the room?", ast.InRoom(ast.Name("Sally"), ast.Name("room"))),
+        ("Where is Sally?", ast.InRoom(ast.Name("Sally"), None)),
+        (
+            "Does Anne know that the cube is in box 2?",
+            ast.KnowsThat((), ast.Name("Anne"), ast.InProp(ast.Name("cube"), ast.Name("box 2"))),
+        ),
+        (
+            "Does Bob believe Anne knows the cube is in box 2?",
+            ast.KnowsThat(
+                (ast.Name("Bob"),), ast.Name("Anne"), ast.InProp(ast.Name("cube"), ast.Name("box 2"))
+            ),
+        ),
+        (
+            "Where does Sally think Anne will look for the cube?",
+            ast.Where((ast.Name("Sally"), ast.Name("Anne")), ast.Name("cube"), looks=True),
+        ),
+    ],
+)
+def test_each_form_parses_to_its_node(text, node):
+    assert question(text) == node
+
+
+@pytest.mark.parametrize("name", ["questions_people_ask", "questions_people_ask_rooms"])
+def test_the_scenarios_of_these_questions_hold_on_both_engines(name):
+    lines = (SCENARIOS / f"{name}.tom").read_text().splitlines()
+    values = {}
+    for engine in ("view", "general"):
+        session = tell("", engine)
+        replies = [r for n, line in enumerate(lines, 1) for r in session.feed(line, n)]
+        assert replies and all(r.passed for r in replies if r.expected is not None)
+        values[engine] = [r.answer.value for r in replies]
+    assert values["view"] == values["general"]

@@ -1,0 +1,60 @@
+"""CSV with a header: a story column (text, one sentence a line, or a Python/JSON list literal;
+bAbI's line numbers allowed) and question, answer and question-type columns (`--story-column` …)."""
+
+from __future__ import annotations
+
+import ast
+import csv
+import io
+import json
+from collections.abc import Iterator
+
+from tomcli.errors import TomError
+from tomcli.interfaces.formats import Example, Fields, reader, story_sentences
+from tomcli.interfaces.formats.jsonl import gold_label
+from tomcli.sources import read_lines
+
+
+@reader("csv", open_containers=True, description="CSV with story, question, answer, question_type columns")
+def read_csv(path: str, fields: Fields) -> Iterator[Example]:
+    rows = csv.DictReader(io.StringIO("\n".join(read_lines(path))))
+    required = (fields.story, fields.question, fields.answer)
+    missing = [name for name in required if name not in (rows.fieldnames or [])]
+    if missing:
+        raise TomError(
+            f"no column {', '.join(missing)}",
+            source=path,
+            line=1,
+            hint=f"the header names the columns; other names: --story-column, --question-column, … "
+            f"(this file has: {', '.join(rows.fieldnames or [])})",
+        )
+    for index, row in enumerate(rows, start=1):
+        line = rows.line_num
+        yield Example(
+            story=tuple((line, sentence) for sentence in story_sentences(_story(row[fields.story]))),
+            question=str(row[fields.question]).strip(),
+            gold=gold_label(_literal(row[fields.answer])),
+            question_type=str(row.get(fields.question_type) or "question"),
+            source=path,
+            line=line,
+            index=index,
+        )
+
+
+def _story(cell: str) -> object:
+    """A story cell: a list literal (`['1 Mila entered the den.', …]`) or the text itself."""
+    value = _literal(cell)
+    return value if isinstance(value, list) else cell
+
+
+def _literal(cell: str) -> object:
+    """A cell written as a JSON or Python literal (a list, a boolean), else the text."""
+    text = cell.strip()
+    if text[:1] not in "[{" and text not in ("True", "False", "true", "false"):
+        return cell
+    for parse in (json.loads, ast.literal_eval):
+        try:
+            return parse(text)
+        except (ValueError, SyntaxError):
+            continue
+    return cell
