@@ -2,6 +2,7 @@
 
     .venv/bin/python benchmarks/scale.py            # the full table (about 25 minutes)
     .venv/bin/python benchmarks/scale.py --quick    # small sizes only
+    .venv/bin/python benchmarks/scale.py --tom-run  # only `tom run` end to end and its start-up
 
 Random stories (fixed seed): agents entering and leaving, objects put, moved and removed
 among five containers; then random questions of depth 1-5 (`Where does i1 believe that
@@ -240,11 +241,17 @@ def story_text(sentences: int, agents: int = 100) -> str:
 
 
 def time_tom_run(path: str, runs: int) -> list[float]:
-    tom = str(Path(sys.executable).with_name("tom"))
+    return time_command([str(Path(sys.executable).with_name("tom")), "run", path], runs)
+
+
+def time_command(command: list[str], runs: int) -> list[float]:
+    """Wall times of a command, with `PYTHONDONTWRITEBYTECODE=1` (as in CI and containers, where
+    an editable install compiles its modules at every start)."""
+    environment = {**os.environ, "PYTHONDONTWRITEBYTECODE": "1"}
     walls = []
     for _ in range(runs):
         started = time.perf_counter()
-        subprocess.run([tom, "run", path], check=True, stdout=subprocess.DEVNULL)
+        subprocess.run(command, check=True, stdout=subprocess.DEVNULL, env=environment)
         walls.append(time.perf_counter() - started)
     return walls
 
@@ -273,11 +280,16 @@ def main() -> None:
     parser.add_argument("--quick", action="store_true", help="sizes up to 10^4 events and 100 agents")
     parser.add_argument("--budget", type=float, default=60.0, help="seconds the literal one may take")
     parser.add_argument("--runs", type=int, default=3, help="runs of fast rows and `tom run` (medians)")
+    parser.add_argument("--tom-run", action="store_true", help="only the `tom run` figures (a minute)")
     parser.add_argument("--row", nargs=3, metavar=("KIND", "AGENTS", "EVENTS"), help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.row:
         kind, agents, events = args.row[0], int(args.row[1]), int(args.row[2])
         print(json.dumps((run_fast if kind == "fast" else run_literal)(agents, events, args.budget)))
+        return
+    if args.tom_run:
+        print(f"machine: {machine()}")
+        _tom_run_rows(args.runs)
         return
     agent_counts = [n for n in AGENT_COUNTS if n <= 100] if args.quick else AGENT_COUNTS
     event_counts = [e for e in EVENT_COUNTS if e <= 10**4] if args.quick else EVENT_COUNTS
@@ -356,9 +368,11 @@ def _tom_run_rows(runs: int) -> None:
         short_story = Path(folder) / "ten.tom"
         short_story.write_text(story_text(10, agents=2), encoding="utf-8")
         walls = time_tom_run(str(short_story), max(runs, 10))
+        bare = time_command([sys.executable, "-c", "pass"], max(runs, 10))
         print(
             f"tom run, 10 lines: start-up median {statistics.median(walls):.3f} s, "
-            f"best {min(walls):.3f} s over {len(walls)} runs"
+            f"best {min(walls):.3f} s over {len(walls)} runs; "
+            f"{statistics.median(walls) - statistics.median(bare):.3f} s above bare `python -c pass` (median)"
         )
 
 

@@ -1,56 +1,172 @@
-"""How fast the general engine (tomcli/logic/edge_conditioned.py) follows watching and telling.
+"""How fast the general engine (tomcli/logic/edge_conditioned.py) follows watching and telling,
+against the code of an earlier commit in the same run.
 
-    .venv/bin/python benchmarks/telling.py
+    .venv/bin/python benchmarks/telling.py [--against COMMIT]
 
-Stories of k agents in one room who leave one by one after moving a marble, then tell
-each other where it is (every agent tells the next, then announces), 10 to 200 tellings,
-under Hi-ToM's trust rule.  Prints the tellings, the worlds of the final plausibility
-model, the time to tell the story, and the time to answer a fourth-order question.
+Each story runs in a process of its own (so its peak memory, ru_maxrss, is its own), once
+on this tree and once on COMMIT's (default: the last commit before the issue-14 engine work,
+extracted with `git archive` into a temporary directory; nothing in git changes).  Stories:
+
+- `bystanders N×k`: N agents in one room, one false belief, then k private tellings, each
+  followed by someone stepping out and back (the issue's worst case);
+- `watching 30×100`: 30 agents move the marble and leave one by one, every third watching
+  the next through the window, then 100 private tellings among them out of sight;
+- `marble 5×k`: five agents leave one by one, then tell each other where the marble is
+  (every tenth telling an announcement), under Hi-ToM's trust rule;
+- `tom eval hitom` on the shared Hi-ToM file (wall time of the whole command).
+
+Prints, per story and tree, the worlds of the final plausibility model, CPU seconds and peak
+MB, and where an update would pass `--max-worlds` (the default bound) the line refused (the
+model then is the one before it), or "> T s".
 """
 
 from __future__ import annotations
 
+import argparse
+import json
+import resource
+import subprocess
+import sys
+import tempfile
 import time
+from collections.abc import Callable
+from pathlib import Path
 
-from tomcli.story.session import Session
+ROOT = Path(__file__).resolve().parent.parent
+AGAINST = "c4ee9d0"  # the engine before issue 14
+HITOM = ROOT.parent / "shared" / "data" / "hitom" / "Hi-ToM_data.json"
+TIMEOUT = 120  # seconds per story and tree
 
-AGENTS = ("Ann", "Bob", "Cat", "Dan", "Eve")
+
+def bystanders(agents: int, tellings: int) -> list[str]:
+    names = [f"A{i}" for i in range(agents)]
+    lines = [
+        ", ".join(names[:-1]) + f" and {names[-1]} are in the room.",
+        "A0 puts the marble in box 1.",
+        "A1 leaves the room.",
+        "A0 moves the marble to box 2.",
+        "A1 enters the room.",
+    ]
+    for t in range(tellings):
+        lines.append(f"A{t % agents} tells A{(t + 3) % agents} that the marble is in box {t % 3 + 1}.")
+        stepping = names[(t + 5) % agents]
+        lines += [f"{stepping} leaves the room.", f"{stepping} enters the room."]
+    return lines
 
 
-def story(tellings: int) -> list[str]:
+def watching(agents: int, tellings: int) -> list[str]:
+    names = [f"A{i}" for i in range(agents)]
     lines = [
         "Agents trust those who left after them.",
-        f"{', '.join(AGENTS[:-1])} and {AGENTS[-1]} are in the room.",
+        ", ".join(names[:-1]) + f" and {names[-1]} are in the room.",
+        "A0 puts the marble in box 1.",
+    ]
+    for i, name in enumerate(names):
+        lines += [f"{name} moves the marble to box {i % 3 + 1}.", f"{name} leaves the room."]
+        if i % 3 == 1 and i + 1 < agents:
+            lines.append(f"{name} watches {names[i + 1]} through the window.")
+    for t in range(tellings):
+        lines.append(
+            f"{names[t % agents]} tells {names[(t * 7 + 1) % agents]} that the marble is in box {t % 3 + 1}."
+        )
+    return lines
+
+
+def marble(agents: int, tellings: int) -> list[str]:
+    names = ("Ann", "Bob", "Cat", "Dan", "Eve")[:agents]
+    lines = [
+        "Agents trust those who left after them.",
+        f"{', '.join(names[:-1])} and {names[-1]} are in the room.",
     ]
     lines.append("Ann puts the marble in box 1.")
-    for number, agent in enumerate(AGENTS):
+    for number, agent in enumerate(names):
         lines += [f"{agent} moves the marble to box {number % 3 + 1}.", f"{agent} leaves the room."]
     for t in range(tellings):
-        speaker, listener = AGENTS[t % 5], AGENTS[(t + 1) % 5]
+        speaker, listener = names[t % agents], names[(t + 1) % agents]
         lines.append(f"{speaker} tells {listener} that the marble is in box {t % 3 + 1}.")
         if t % 10 == 9:
             lines.append(f"{speaker} announces that the marble is in box {(t + 1) % 3 + 1}.")
     return lines
 
 
-def main() -> None:
-    question = "Where does Ann think Bob thinks Cat thinks Dan thinks the marble is?"
-    for tellings in (10, 50, 200):
-        lines = story(tellings)
-        start = time.perf_counter()
-        session = Session("<benchmark>")
+STORIES: dict[str, Callable[[], list[str]]] = {
+    "bystanders 5×3": lambda: bystanders(5, 3),
+    "bystanders 7×4": lambda: bystanders(7, 4),
+    "bystanders 9×4": lambda: bystanders(9, 4),
+    "bystanders 10×20": lambda: bystanders(10, 20),
+    "watching 30×100": lambda: watching(30, 100),
+    "marble 5×10": lambda: marble(5, 10),
+    "marble 5×50": lambda: marble(5, 50),
+    "marble 5×200": lambda: marble(5, 200),
+}
+
+
+def tell_story(name: str) -> dict[str, object]:
+    """In the child process: tell the story on the tree first on sys.path."""
+    from tomcli.errors import TomError
+    from tomcli.story.session import Session
+
+    start = time.process_time()
+    session = Session("<benchmark>")
+    outcome = ""
+    lines = STORIES[name]()
+    told = 0
+    try:
         for line in lines:
             session.feed(line)
-        told = time.perf_counter() - start
-        start = time.perf_counter()
-        (reply,) = session.feed(question)
-        asked = time.perf_counter() - start
-        worlds = len(session.story.engine.model)  # type: ignore[attr-defined]
-        print(
-            f"{tellings:>4} tellings  {worlds:>4} worlds  story {told * 1000:8.1f} ms"
-            f"  ({told / len(lines) * 1000:.2f} ms a line)  4th-order question {asked * 1000:.2f} ms"
-            f"  -> {reply.answer.say}"
-        )
+            told += 1
+    except TomError as error:
+        outcome = f"refused: line {told + 1}/{len(lines)}" if "too large" in str(error) else str(error)
+    model = getattr(session.story.engine, "model", None)
+    return {
+        "worlds": len(model) if model is not None else 1,
+        "seconds": time.process_time() - start,
+        "mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss // 1024,
+        "outcome": outcome,
+    }
+
+
+def run_story(tree: Path, name: str) -> str:
+    command = [sys.executable, str(Path(__file__).resolve()), "--tree", str(tree), "--story", name]
+    try:
+        done = subprocess.run(command, capture_output=True, text=True, timeout=TIMEOUT, check=True)
+    except subprocess.TimeoutExpired:
+        return f"{'':>7}  > {TIMEOUT} s"
+    row = json.loads(done.stdout)
+    return f"{row['worlds']:>7}  {row['seconds']:7.2f} s  {row['mb']:6} MB  {row['outcome']}".rstrip()
+
+
+def run_hitom(tree: Path) -> str:
+    command = [sys.executable, "-m", "tomcli", "eval", "hitom", str(HITOM)]
+    start = time.perf_counter()
+    done = subprocess.run(command, capture_output=True, text=True, cwd=tree, timeout=TIMEOUT)
+    elapsed = time.perf_counter() - start
+    return f"{done.stdout.strip().splitlines()[-1]}, {elapsed:.2f} s wall"
+
+
+def extracted(commit: str, into: Path) -> Path:
+    archive = subprocess.run(["git", "archive", commit], cwd=ROOT, capture_output=True, check=True).stdout
+    subprocess.run(["tar", "-x", "-C", str(into)], input=archive, check=True)
+    return into
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--against", default=AGAINST)
+    parser.add_argument("--tree", type=Path)
+    parser.add_argument("--story")
+    arguments = parser.parse_args()
+    if arguments.story:  # the child process
+        sys.path.insert(0, str(arguments.tree))
+        print(json.dumps(tell_story(arguments.story)))
+        return
+    with tempfile.TemporaryDirectory() as temporary:
+        old = extracted(arguments.against, Path(temporary))
+        print(f"{'':<18} {'this tree: worlds, CPU, peak':<52} {arguments.against}: worlds, CPU, peak")
+        for name in STORIES:
+            print(f"{name:<18} {run_story(ROOT, name):<52} {run_story(old, name)}", flush=True)
+        if HITOM.exists():
+            print(f"{'tom eval hitom':<18} {run_hitom(ROOT):<52} {run_hitom(old)}")
 
 
 if __name__ == "__main__":

@@ -104,18 +104,34 @@ def test_tom_babi_observer_ids_after_a_tab_are_dropped(tmp_path):
 def test_unreadable_tomi_lines_are_placed_errors(tmp_path, text, message):
     path = tmp_path / "bad.txt"
     path.write_text(text)
-    with pytest.raises(TomError) as caught:
-        list(TOMI.read(str(path)))
-    assert caught.value.message == message and caught.value.line == 1
+    [unread] = TOMI.read(str(path))
+    assert unread.refusal is not None
+    assert unread.refusal.message == message and unread.refusal.line == 1 and unread.line == 1
+
+
+def test_a_bad_tomi_line_refuses_its_story_s_questions_and_reading_goes_on(tmp_path):
+    path = tmp_path / "bad.txt"
+    path.write_text(
+        "1 Jack entered the hallway.\nJack moved the milk.\n2 Where is Jack?\thallway\t1\n"
+        "1 Ann entered the den.\n2 Where is Ann?\tden\t1\n"
+    )
+    bad_line, its_question, next_story = TOMI.read(str(path))
+    assert bad_line.refusal is not None and bad_line.refusal.line == 2
+    assert its_question.refusal is not None and "(line 2)" in its_question.refusal.message
+    assert next_story.refusal is None and next_story.question == "Where is Ann?"
+    assert [o.passed for o in map(Evaluator(open_containers=True).outcome, [its_question, next_story])] == [
+        False,
+        True,
+    ]
 
 
 def test_a_short_trace_is_refused(tmp_path):
     path = tmp_path / "short.txt"
     path.write_text(STORY)
     (tmp_path / "short.trace").write_text("a,memory,b\n")
-    with pytest.raises(TomError) as caught:
-        list(TOMI.read(str(path)))
-    assert "only 1 lines" in caught.value.message and caught.value.line == 8
+    first, *rest = TOMI.read(str(path))
+    assert first.refusal is None and rest and all(e.refusal is not None for e in rest)
+    assert "only 1 lines" in rest[0].refusal.message and rest[0].refusal.line == 8
 
 
 def test_jsonl_records(tmp_path):
@@ -147,9 +163,10 @@ def test_jsonl_records(tmp_path):
 def test_bad_jsonl_is_a_placed_error(tmp_path, text, message):
     path = tmp_path / "bad.jsonl"
     path.write_text(text)
-    with pytest.raises(TomError) as caught:
-        list(formats()["jsonl"].read(str(path)))
-    assert message in caught.value.message and caught.value.line == 1
+    [unread] = formats()["jsonl"].read(str(path))
+    assert unread.refusal is not None and message in unread.refusal.message and unread.refusal.line == 1
+    outcome = Evaluator(open_containers=True).outcome(unread)
+    assert not outcome.passed and outcome.refusal is unread.refusal
 
 
 # ---------------------------------------------------------------- scoring
@@ -333,10 +350,28 @@ def test_the_summary_as_json(tomi_file, refused_file, tmp_path, tom_app):
 
 def test_an_unreadable_file_is_reported_and_the_others_are_read(tomi_file, tmp_path, tom_app):
     bad = tmp_path / "bad.txt"
-    bad.write_text("Jack entered the hallway.\n")
+    bad.write_bytes(b"1 Jack\xff entered the hallway.\n")
     result = runner.invoke(tom_app, ["eval", "tomi", str(bad), str(tomi_file)])
-    assert result.exit_code == 1 and f"{bad}:1:1: error: a bAbI line starts with its number" in result.stderr
+    assert result.exit_code == 1 and f"{bad}:1:7: error: the file is not valid UTF-8" in result.stderr
     assert result.stdout.splitlines()[-1] == "3 passed, 1 failed"
+
+
+def test_a_bad_record_is_refused_and_the_rest_of_its_file_is_read(tomi_file, tmp_path, tom_app):
+    bad = tmp_path / "bad.txt"
+    bad.write_text("Jack entered the hallway.\n" + tomi_file.read_text())
+    result = runner.invoke(tom_app, ["eval", "tomi", str(bad), "--json"])
+    assert result.exit_code == 1 and f"{bad}:1:1: error: a bAbI line starts with its number" in result.stderr
+    records = [json.loads(line) for line in result.stdout.splitlines()]
+    assert [r["passed"] for r in records] == [False, True, True, False, True]
+    assert records[0]["type"] == "unreadable" and records[0]["error_line"] == 1
+    assert result.stderr.rstrip().endswith("3 passed, 1 failed, 1 refused")
+    deep = tmp_path / "deep.jsonl"
+    good = {"story": "Ava entered the garage. The lime is in the red_box.", "question": "Where is the lime?"}
+    deep.write_text("[" * 30_000 + "]" * 30_000 + "\n" + json.dumps({**good, "answer": "red_box"}) + "\n")
+    result = runner.invoke(tom_app, ["eval", "jsonl", str(deep)])
+    assert result.exit_code == 1 and "not JSON: nested too deeply" in result.stderr
+    assert "Traceback" not in result.output
+    assert result.stdout.splitlines()[-1] == "1 passed, 0 failed, 1 refused"
 
 
 def test_the_shape_of_a_refused_sentence():
@@ -398,3 +433,29 @@ def test_an_output_in_a_missing_folder_is_a_usage_error(tomi_file, tmp_path, tom
     )
     assert result.exit_code == 2 and "cannot write --summary-json" in result.stderr
     assert "No such file or directory" in result.stderr
+
+
+@pytest.mark.parametrize("options", [[], ["--json"]])
+def test_every_number_of_jobs_gives_what_one_job_gives(tomi_file, refused_file, tmp_path, options, tom_app):
+    files = [str(tomi_file), str(refused_file), str(tomi_file)]
+    results, summaries = [], []
+    for jobs in ("1", "2", "5"):
+        out = tmp_path / f"summary-{jobs}.json"
+        result = runner.invoke(
+            tom_app, ["eval", "tomi", *files, *options, "--jobs", jobs, "--summary-json", str(out)]
+        )
+        results.append((result.exit_code, result.stdout, result.stderr))
+        summaries.append(out.read_text())
+    assert results[0][0] == 1 and "refused sentences, by shape:" in results[0][2 if options else 1]
+    assert results[1:] == [results[0], results[0]]
+    assert summaries[1:] == [summaries[0], summaries[0]]
+
+
+def test_jobs_split_only_where_the_story_changes(tomi_file):
+    from tomcli.interfaces.evaluate import _story_chunks
+
+    examples = list(TOMI.read(str(tomi_file))) * 3
+    for jobs in range(1, 8):
+        chunks = _story_chunks(examples, jobs)
+        assert [e for chunk in chunks for e in chunk] == examples
+        assert all(a[-1].story != b[0].story for a, b in itertools.pairwise(chunks))

@@ -98,8 +98,7 @@ def test_story_lines_keep_only_numbered_sentences():
         ("[1, 2]", "not Hi-ToM's JSON"),
         ("{oops", "not Hi-ToM's JSON"),
         ('{"data": 5}', "expected an object with a 'data' list"),
-        ('{"data": [{"story": "1 A entered the hall."}]}', "row 1 has no"),
-        ('{"data": [7]}', "row 1 is not an object"),
+        ("[" * 30_000 + "]" * 30_000, "not Hi-ToM's JSON: nested too deeply"),
     ],
 )
 def test_bad_files_are_refused_with_a_hint(tmp_path, content, message):
@@ -108,6 +107,20 @@ def test_bad_files_are_refused_with_a_hint(tmp_path, content, message):
     with pytest.raises(TomError, match=message) as caught:
         list(formats()["hitom"].read(str(path)))
     assert caught.value.hint
+
+
+@pytest.mark.parametrize(
+    ("content", "message"),
+    [
+        ('{"data": [{"story": "1 A entered the hall."}]}', "row 1 has no"),
+        ('{"data": [7]}', "row 1 is not an object"),
+    ],
+)
+def test_bad_rows_are_refused_records_with_a_hint(tmp_path, content, message):
+    path = tmp_path / "bad.json"
+    path.write_text(content)
+    [unread] = formats()["hitom"].read(str(path))
+    assert unread.refusal is not None and message in unread.refusal.message and unread.refusal.hint
 
 
 def test_tom_eval_hitom_prints_the_scores(small, tmp_path):

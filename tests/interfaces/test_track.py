@@ -34,12 +34,25 @@ def test_the_event_recordings_pass_their_checks():
 def test_frames_go_through_the_triggers_to_a_jsonl_sink():
     result = tom("--frames", str(SCENARIOS / "second_order.frames.jsonl"), "--say", "jsonl")
     assert result.returncode == 0, result.stderr
-    records = [json.loads(line) for line in result.stdout.decode().splitlines()]
+    logged = [json.loads(line) for line in result.stdout.decode().splitlines()]
+    records = [r for r in logged if r.get("kind") != "silent"]
     assert all(r["passed"] for r in records) and len(records) == 7
     by_question = {r["question"]: r for r in records}
     assert by_question["Where does A believe that B believes the red cube is?"]["answer"] == ["box 1"]
     assert by_question["B_A B_B In(red cube, x)"]["formula"] == "B_A B_B In(red cube, x)"
     assert b"frames, 36 events, 2 warnings" in result.stderr
+
+
+def test_announcements_not_made_are_logged_as_silent_with_the_reason():
+    """As `tom run --json` does: a JSON Lines log shows each decision to stay quiet, the console not."""
+    stream = str(SCENARIOS / "sally_anne.events.jsonl")
+    logged = [json.loads(line) for line in tom(stream, "--say", "jsonl").stdout.decode().splitlines()]
+    silent = [r for r in logged if r.get("kind") == "silent"]
+    assert [(r["question"], r["reason"], r["say"], r["answer"]) for r in silent] == [
+        ("Anne reaches for box 2", "Anne holds no false belief about what is in box 2.", "", [])
+    ]
+    assert silent[0]["line"] == 27 and silent[0]["formula"] == "¬In(x, box 2) ∧ B_Anne In(x, box 2)"
+    assert b"Anne reaches for box 2" not in tom(stream).stdout
 
 
 def test_standard_input_is_the_default_stream():

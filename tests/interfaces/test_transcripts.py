@@ -51,6 +51,16 @@ AGENTS = ["Sally", "Anne"]
         ("Sally is in the room. Anne enters.", [], "Sally is in the room. Anne enters."),
         ("sally and anne are in the room. anne leaves.", [], "Sally and Anne are in the room. Anne leaves."),
         ("robot, sally enters. so where is the cube?", [], "Sally enters. Where is the cube?"),
+        # real people's names, as the grammar reads them: other letters, hyphens, apostrophes
+        ("zoë enters the room", [], "Zoë enters the room"),
+        ("mary-ann puts the cube in box one", [], "Mary-Ann puts the cube in box 1"),
+        ("zoë and mary-ann are in the room", [], "Zoë and Mary-Ann are in the room"),
+        ("o'brien leaves", [], "O'Brien leaves"),
+        ("where does zoë think the cube is", ["Zoë"], "Where does Zoë think the cube is"),
+        ("anne moves the cube to box twenty-two", AGENTS, "Anne moves the cube to box 22"),
+        # `no one` is nobody, not a number
+        ("agents trust no one", [], "agents trust no one"),
+        ("who believes the cube is in box one? no one", AGENTS, "Who believes the cube is in box 1? No one"),
     ],
 )
 def test_normalise(heard, agents, text):
@@ -66,6 +76,9 @@ def test_normalise(heard, agents, text):
         "who believes that the red cube is in box two",
         "is the red cube in box one",
         "okay sally leaves the room. anne moves the red cube to box two.",
+        "zoë and mary-ann are in the room. mary-ann puts the red cube in box one.",
+        "where does o'brien think zoë believes the red cube is",
+        "agents trust no one",
     ],
 )
 def test_normalised_text_parses(heard):

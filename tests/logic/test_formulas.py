@@ -6,6 +6,7 @@ import dataclasses
 
 import pytest
 
+from tests.support.example_2 import X, Y
 from tomcli.logic.formulas import (
     VARIABLE_NAME,
     And,
@@ -27,7 +28,6 @@ from tomcli.logic.formulas import (
     variables,
 )
 
-X, Y = Var("x"), Var("y")
 P, Q = in_atom("red cube", "box 1"), in_atom("red cube", "box 2")
 
 

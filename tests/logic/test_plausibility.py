@@ -8,6 +8,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from tests.support.paper_stories import AGENTS, CONTAINERS, OBJECTS, paper_stories
+from tomcli.logic.actions import Assignment, Witnessed
+from tomcli.logic.edge_conditioned import witnessed_update
 from tomcli.logic.engines import preferring
 from tomcli.logic.engines.general import GeneralEngine
 from tomcli.logic.formulas import And, Believes, Formula, Implies, Not, believes_chain, in_atom
@@ -63,6 +65,112 @@ def test_contraction_merges_indistinguishable_worlds_and_keeps_answers():
     assert len(small) == 2
     formula = Believes("A", in_atom("c", "b"))
     assert holds(small, actual, formula) == holds(model, 0, formula) is True
+
+
+BOX_1, BOX_2 = in_atom("c", "box 1"), in_atom("c", "box 2")
+
+
+@st.composite
+def plausibility_models(draw) -> PlausibilityModel:
+    """Up to six worlds over two atoms; agents A and B rank some worlds at each (ranks 0 to 2)."""
+    size = draw(st.integers(1, 6))
+    atoms = st.frozensets(st.sampled_from([BOX_1, BOX_2]))
+    labels = [draw(atoms) for _ in range(size)]
+    ranking = st.dictionaries(st.integers(0, size - 1), st.integers(0, 2), min_size=1)
+    shared = [draw(ranking) for _ in range(3)]  # rows shared by several worlds, as updates make them
+    row = st.one_of(st.sampled_from(shared), ranking)
+    return PlausibilityModel(labels, {agent: [draw(row) for _ in range(size)] for agent in ("A", "B")})
+
+
+def literal_contracted(model: PlausibilityModel, actual: int) -> tuple[PlausibilityModel, int]:
+    """Partition refinement as first written: every world's signature recomputed each round
+    until the number of blocks stays the same; rows built from (block, dense rank) pairs."""
+
+    def block_ranking(ranking, block):
+        best: dict[int, int] = {}
+        for other, rank in ranking.items():
+            if rank < best.get(block[other], rank + 1):
+                best[block[other]] = rank
+        dense = {r: i for i, r in enumerate(sorted(set(best.values())))}
+        return tuple(sorted((b, dense[r]) for b, r in best.items()))
+
+    def numbered(values):
+        seen: dict = {}
+        return [seen.setdefault(v, len(seen)) for v in values]
+
+    agents = sorted(model.rankings)
+    block = numbered(model.labels)
+    while True:
+        signatures = [
+            (block[w], *(block_ranking(model.rankings[a][w], block) for a in agents))
+            for w in range(len(model))
+        ]
+        refined = numbered(signatures)
+        if max(refined) == max(block):
+            break
+        block = refined
+    representative = {block[actual]: actual}
+    for w in range(len(model)):
+        representative.setdefault(block[w], w)
+    order = {actual: 0}
+    for w in sorted(representative.values()):
+        order.setdefault(w, len(order))
+    rankings = {
+        agent: [
+            {order[representative[b]]: r for b, r in block_ranking(model.rankings[agent][w], block)}
+            for w in order
+        ]
+        for agent in model.rankings
+    }
+    return PlausibilityModel([model.labels[w] for w in order], rankings), 0
+
+
+def same_model(left: PlausibilityModel, right: PlausibilityModel) -> bool:
+    """Equal labels and rankings, worlds numbered alike and rows in the same order."""
+    rows = {agent: [list(ranking.items()) for ranking in table] for agent, table in left.rankings.items()}
+    return left.labels == right.labels and rows == {
+        agent: [list(ranking.items()) for ranking in table] for agent, table in right.rankings.items()
+    }
+
+
+@settings(max_examples=300, deadline=None)
+@given(plausibility_models(), st.integers(0, 5))
+def test_contraction_is_the_literal_partition_refinement(model, actual):
+    actual %= len(model)
+    fast, at = model.contracted(actual)
+    literal, literal_at = literal_contracted(model, actual)
+    assert at == literal_at and same_model(fast, literal)
+
+
+@settings(max_examples=300, deadline=None)
+@given(plausibility_models(), st.integers(0, 5))
+def test_the_minimal_model_is_the_reachable_part_contracted(model, actual):
+    actual %= len(model)
+    fast, at = model.minimal(actual)
+    reachable, reachable_at = model.reachable_part(actual)
+    literal, literal_at = literal_contracted(reachable, reachable_at)
+    assert at == literal_at and same_model(fast, literal)
+
+
+@settings(max_examples=300, deadline=None)
+@given(plausibility_models(), st.sampled_from([BOX_1, BOX_2]), st.booleans())
+def test_an_event_everyone_observes_gives_the_two_copy_product(model, atom, positive):
+    """The shortcut for public events (`_public`) against Definition 3's two copies, contracted."""
+    model, actual = model.reachable_part(0)[0].contracted(0)
+    event = Witnessed(frozenset({Assignment(atom, positive)}), frozenset(model.agents))
+    n = len(model)
+    labels = model.labels + [event.apply_to(label) for label in model.labels]
+    done = {
+        agent: [{v + n: r for v, r in ranking.items()} for ranking in table]
+        for agent, table in model.rankings.items()
+    }
+    product = PlausibilityModel(
+        labels, {agent: model.rankings[agent] + done[agent] for agent in model.agents}
+    )
+    reachable, at = product.reachable_part(actual + n)
+    literal, literal_at = literal_contracted(reachable, at)
+    fast, fast_at = witnessed_update(model, actual, event)
+    assert fast_at == literal_at and same_model(fast, literal)
 
 
 def every_belief(engine: GeneralEngine, agents: list[str]) -> list[Formula]:

@@ -9,6 +9,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from tests.support.example_2 import CUBE, X, Y, example_2
 from tomcli.errors import TomError
 from tomcli.logic import queries
 from tomcli.logic.formulas import (
@@ -29,24 +30,13 @@ from tomcli.logic.formulas import (
 from tomcli.logic.models import EpistemicModel, EpistemicState
 from tomcli.logic.queries import answer
 
-X, Y = Var("x"), Var("y")
-CUBE = "red cube"
 CONSTANTS = [CUBE, "box 1", "box 2", "box 3"]
 AGENTS = ["A", "B"]
 
 
 def s4() -> EpistemicState:
     """Example 2, with A and B seeing each other again at the end (so `Sees` has answers too)."""
-    sight = {Sees("A", "B"), Sees("B", "A")}
-    model = EpistemicModel(
-        worlds=(0, 1),
-        relations={"A": frozenset({(0, 1), (1, 1)}), "B": frozenset({(0, 0), (1, 1)})},
-        labels={
-            0: frozenset({in_atom(CUBE, "box 2"), *sight}),
-            1: frozenset({in_atom(CUBE, "box 1"), *sight}),
-        },
-    )
-    return EpistemicState(model, 0)
+    return example_2({Sees("A", "B"), Sees("B", "A")})
 
 
 def constants_at(state: EpistemicState) -> Callable[[str, int], frozenset[str]]:

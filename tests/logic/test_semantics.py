@@ -6,6 +6,7 @@ from collections.abc import Iterable
 
 import pytest
 
+from tests.support.example_2 import CUBE, IN_BOX_1, IN_BOX_2, W_L, W_R, example_2
 from tomcli.logic.formulas import (
     And,
     Believes,
@@ -21,20 +22,6 @@ from tomcli.logic.formulas import (
 )
 from tomcli.logic.models import EpistemicModel, EpistemicState
 from tomcli.logic.semantics import OpenFormulaError, holds
-
-CUBE = "red cube"
-IN_BOX_1, IN_BOX_2 = in_atom(CUBE, "box 1"), in_atom(CUBE, "box 2")
-W_L, W_R = 0, 1
-
-
-def example_2() -> EpistemicState:
-    """s4 of Figure 3: the cube is in box 2 (w_l, actual), but A's only possibility is w_r (box 1)."""
-    model = EpistemicModel(
-        worlds=(W_L, W_R),
-        relations={"A": frozenset({(W_L, W_R), (W_R, W_R)}), "B": frozenset({(W_L, W_L), (W_R, W_R)})},
-        labels={W_L: frozenset({IN_BOX_2}), W_R: frozenset({IN_BOX_1})},
-    )
-    return EpistemicState(model, W_L)
 
 
 def test_example_2_a_believes_the_cube_is_in_box_1_though_it_is_in_box_2():

@@ -66,8 +66,7 @@ def put(who: str, container: str, obj: str = "red cube") -> dict:
     return {"event": "put", "agent": who, "object": obj, "container": container}
 
 
-SALLY_ANNE = [
-    DECLARATION,
+UNDECLARED_SALLY_ANNE = [  # the story of Sally and Anne, with nothing declared
     appear("sally"),
     appear("anne"),
     pickup("sally"),
@@ -76,6 +75,7 @@ SALLY_ANNE = [
     pickup("anne"),
     put("anne", "box 2"),
 ]
+SALLY_ANNE = [DECLARATION, *UNDECLARED_SALLY_ANNE]
 
 
 def test_events_are_the_cores_statements():
@@ -196,15 +196,7 @@ def test_things_seen_change_no_beliefs():
 
 
 def test_an_undeclared_entity_appearing_is_taken_for_a_person():
-    robot = Robot(
-        appear("sally"),
-        appear("anne"),
-        pickup("sally"),
-        put("sally", "box 1"),
-        disappear("sally"),
-        pickup("anne"),
-        put("anne", "box 2"),
-    )
+    robot = Robot(*UNDECLARED_SALLY_ANNE)
     assert robot.warnings == []
     assert robot.ask("Where does Anne believe that Sally believes the red cube is?") == ("box 1",)
     assert robot.ask("Does Anne see Sally?") is False
@@ -291,6 +283,23 @@ def test_intents_and_reaching_are_announced_only_for_false_beliefs():
         "Where is the red cube?",
     ]
     assert [c.passed for c in robot.bridge.checks] == [True, True]
+    assert robot.warnings == []
+
+
+def test_announcements_not_made_are_silent_replies_for_logs():
+    robot = Robot(*SALLY_ANNE, appear("sally"))
+    robot.bridge.log_silence = True
+    robot.replies.clear()
+    robot.tell(
+        {"event": "reach", "agent": "anne", "container": "box 2"},
+        {"event": "say", "speaker": "anne", "text": "I want to get the red cube"},
+        {"event": "reach", "agent": "sally", "container": "box 2"},
+    )
+    assert [(r.kind, r.question, r.reason, r.say) for r in robot.replies] == [
+        ("silent", "Anne reaches for box 2", "Anne holds no false belief about what is in box 2.", ""),
+        ("silent", "Anne: I want to get the red cube", "Anne knows where the red cube is.", ""),
+        ("silent", "Sally reaches for box 2", "Sally holds no false belief about what is in box 2.", ""),
+    ]
     assert robot.warnings == []
 
 

@@ -49,15 +49,13 @@ def test_arriving_departing_and_where_agents_are():
     assert world.room_of("Sally") is None and world.present == {"Anne"}
 
 
-def test_the_setup_makes_the_initial_facts():
+def test_the_setup_lists_who_starts_in_the_story_once():
     world = World()
     world.start_in("A", "hall")
     world.start_in("B", "hall")
     world.start_in("C", "den")
     world.start_in("A", "hall")  # said twice, listed once
-    world.locate("cube", "box")
     assert world.initial_present == ["A", "B", "C"]
-    assert set(world.initial_facts()) == {in_atom("cube", "box"), Sees("A", "B"), Sees("B", "A")}
 
 
 def test_actions_change_where_things_really_are():

@@ -11,10 +11,13 @@ shown, and the refused sentences counted by shape at the end of the summary.
 from __future__ import annotations
 
 import json
+import multiprocessing
+import os
 import sys
 from collections import Counter
+from collections.abc import Iterator
 from contextlib import ExitStack
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, TextIO
 
@@ -90,7 +93,7 @@ class Evaluator:
     def outcome(self, example: Example) -> Outcome:
         from tomcli.story.session import matches
 
-        session = self._session(example)
+        session = example.refusal or self._session(example)
         if isinstance(session, TomError):
             return Outcome(example, None, "", False, session)
         try:
@@ -261,6 +264,10 @@ def evaluate(
     type_field: Annotated[
         str, typer.Option("--type-field", "--type-column", help="The question type's field or column.")
     ] = Fields.question_type,
+    jobs: Annotated[
+        int | None,
+        typer.Option("--jobs", "-j", min=1, help="Processes that answer at once (default: one per core)."),
+    ] = None,
 ) -> None:
     """Answer every question of a benchmark file and score the answers against its gold labels."""
     from tomcli.interfaces.formats import formats
@@ -283,7 +290,8 @@ def evaluate(
         summary_out = (
             outputs.enter_context(atomic_output(summary_file, "--summary-json")) if summary_file else None
         )
-        outcomes, unreadable = _score(chosen, files, evaluator, json_out, written)
+        processes = jobs or os.cpu_count() or 1
+        outcomes, unreadable = _score(chosen, files, evaluator, processes, json_out, written)
         stream = sys.stderr if json_out else sys.stdout
         print("\n".join(summary(outcomes, evaluator.shapes, stream)), file=stream)
         if summary_out is not None:
@@ -298,7 +306,12 @@ def evaluate(
 
 
 def _score(
-    chosen: Format, files: list[str], evaluator: Evaluator, json_out: bool, written: Disagreements | None
+    chosen: Format,
+    files: list[str],
+    evaluator: Evaluator,
+    jobs: int,
+    json_out: bool,
+    written: Disagreements | None,
 ) -> tuple[list[Outcome], list[str]]:
     """Every file's outcomes, printed or written as asked, the first few refusals shown; and the
     files that could not be read (each reported, the others read on)."""
@@ -307,25 +320,94 @@ def _score(
     shown: set[str] = set()
     with progress("answering", None) as advance:
         for path in files:
+            examples: list[Example] = []
+            unread: TomError | None = None
             try:
-                for example in chosen.read(path):
-                    outcome = evaluator.outcome(example)
-                    outcomes.append(outcome)
-                    _show_refusal(outcome, shown)
-                    if json_out:
-                        print(json.dumps(outcome.to_json(), ensure_ascii=False))
-                    if written is not None and not outcome.passed:
-                        written.write(outcome)
-                    advance()
+                examples.extend(chosen.read(path))
             except TomError as error:
-                report(error)
                 unreadable.append(path)
+                unread = error
+            for outcome in answered(evaluator, examples, jobs):
+                outcomes.append(outcome)
+                _show_refusal(outcome, shown)
+                if json_out:
+                    print(json.dumps(outcome.to_json(), ensure_ascii=False))
+                if written is not None and not outcome.passed:
+                    written.write(outcome)
+                advance()
+            if unread is not None:
+                report(unread)
     if len(shown) > SHOWN_REFUSALS:
         print(
             f"… {len(shown) - SHOWN_REFUSALS} more refusals not shown (--json lists them all)",
             file=sys.stderr,
         )
     return outcomes, unreadable
+
+
+def answered(evaluator: Evaluator, examples: list[Example], jobs: int) -> Iterator[Outcome]:
+    """The examples' outcomes in order, answered by `jobs` forked processes.  Each process takes
+    whole runs of questions about one story, so each story is still read once, and the refused
+    shapes add up to what one process counts.  (Where processes cannot fork, one process answers.)"""
+    chunks = _story_chunks(examples, jobs)
+    if len(chunks) < 2 or "fork" not in multiprocessing.get_all_start_methods():
+        yield from map(evaluator.outcome, examples)
+        return
+    from tomcli.language.parser import parse_line
+
+    parse_line("")  # build the parser before forking, not once in every process
+    global _SHARED  # a forked process finds its examples here: nothing but answers is pickled
+    _SHARED = (evaluator.open_containers, chunks)
+    try:
+        with multiprocessing.get_context("fork").Pool(len(chunks)) as pool:
+            for chunk, (answers, shapes) in zip(
+                chunks, pool.imap(_answer_chunk, range(len(chunks))), strict=True
+            ):
+                evaluator.shapes.update(shapes)
+                for example, (value, say, passed, refusal) in zip(chunk, answers, strict=True):
+                    yield Outcome(example, value, say, passed, None if refusal is None else _error(*refusal))
+    finally:
+        _SHARED = None
+
+
+_SHARED: tuple[bool, list[list[Example]]] | None = None
+Answered = tuple[Value | None, str, bool, tuple[type[TomError], dict] | None]  # an Outcome, to pickle
+
+
+def _story_chunks(examples: list[Example], jobs: int) -> list[list[Example]]:
+    """About `jobs` chunks of consecutive examples, cut only where the story changes."""
+    if jobs < 2 or len(examples) < 2:
+        return [examples] if examples else []
+    size = -(-len(examples) // jobs)
+    chunks: list[list[Example]] = [[]]
+    for example in examples:
+        last = chunks[-1]
+        if len(last) >= size and (last[-1].source, last[-1].story) != (example.source, example.story):
+            chunks.append([])
+        chunks[-1].append(example)
+    return chunks
+
+
+def _answer_chunk(number: int) -> tuple[list[Answered], Counter[str]]:
+    """One process's share, the chunk `number`: its answers, and the shapes of what it refused.
+    A refusal travels as its fields (an error made by `dataclasses.replace` would not unpickle)."""
+    assert _SHARED is not None
+    open_containers, chunks = _SHARED
+    evaluator = Evaluator(open_containers)
+    answers: list[Answered] = []
+    for example in chunks[number]:
+        o = evaluator.outcome(example)
+        refusal = None if o.refusal is None else (type(o.refusal), _fields(o.refusal))
+        answers.append((o.answer, o.say, o.passed, refusal))
+    return answers, evaluator.shapes
+
+
+def _fields(error: TomError) -> dict:
+    return {f.name: getattr(error, f.name) for f in fields(error)}
+
+
+def _error(kind: type[TomError], values: dict) -> TomError:
+    return kind(**values)
 
 
 def _show_refusal(outcome: Outcome, shown: set[str]) -> None:

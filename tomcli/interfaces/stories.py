@@ -54,12 +54,14 @@ def replay(
     log_silence: bool = False,
     strict: bool = False,
     limits: Limits = NO_LIMITS,
+    explain: bool = False,
 ) -> Iterator[Reply | Refusal]:
     """Every answer of a story file (`-`: standard input), in order, each story of it told on its
     own; a refused line ends its story with a `Refusal`.  A file that cannot be read raises `TomError`.
     `log_silence`: announcements not made come as SILENT replies too (see `Session`); `strict`: a new
     name one typo away from a known one is refused (without it, warned of on stderr); `limits`: the
-    bounds on a line's worlds and time (`--max-worlds`, `--timeout`)."""
+    bounds on a line's worlds and time (`--max-worlds`, `--timeout`); `explain`: each answer comes
+    with its explanation (`--explain`)."""
     source = source_name(path)
     lines = story_lines(path)
     for start, end in _stories(lines):
@@ -70,6 +72,7 @@ def replay(
             log_silence=log_silence,
             strict=strict,
             limits=limits,
+            explain=explain,
         )
         for number in range(start, end):
             try:

@@ -29,7 +29,7 @@ from tomcli.interfaces.outputs import atomic_output, refuse_inputs_as_outputs, u
 from tomcli.interfaces.sinks import json_instead_of_console, open_voice, sink_names
 from tomcli.interfaces.stories import Refusal, replay, report, story_files
 from tomcli.interfaces.terminal import progress, red
-from tomcli.language.ast import TrustPolicy
+from tomcli.language.ast import Said, TrustPolicy
 from tomcli.logic.engines import MAX_WORLDS
 from tomcli.sources import STDIN, source_name
 from tomcli.story.render import show
@@ -48,6 +48,13 @@ def run(
     strict: StrictOption = False,
     max_worlds: MaxWorldsOption = MAX_WORLDS,
     timeout: TimeoutOption = None,
+    explain: Annotated[
+        bool,
+        typer.Option(
+            "--explain",
+            help="Follow each answer with why: the events each agent saw and missed (JSON: 'because').",
+        ),
+    ] = False,
 ) -> None:
     """Tell each story and answer its questions."""
     given = context.get_parameter_source("say") is not ParameterSource.DEFAULT
@@ -66,6 +73,7 @@ def run(
                     log_silence=True,
                     strict=strict,
                     limits=Limits(max_worlds, timeout),
+                    explain=explain,
                 )
                 for told in told_lines:
                     if isinstance(told, Refusal):
@@ -140,7 +148,10 @@ def _checked(reply: Reply, verbose: bool) -> Case:
         if verbose:
             print(f"ok   {where}: {reply.question}")
         return case
-    expected, got = show(reply.expected), f"{show(reply.answer.value)} ({reply.answer.say})"  # type: ignore[arg-type]
+    if isinstance(reply.expected, Said):
+        expected, got = f'"{reply.expected.text}"', f'"{reply.answer.say}"'
+    else:
+        expected, got = show(reply.expected), f"{show(reply.answer.value)} ({reply.answer.say})"  # type: ignore[arg-type]
     print(f"{red('FAIL')} {where}: {reply.question}")
     print(f"  expected: {expected}")
     print(f"  got:      {got}")

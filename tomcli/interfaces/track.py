@@ -11,7 +11,7 @@ import sys
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager, suppress
 from pathlib import Path
-from typing import TYPE_CHECKING, Annotated
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
@@ -39,6 +39,11 @@ def _finite(value: float) -> float:
     return value
 
 
+def _measure(help_text: str) -> Any:
+    """A `tom track` option of seconds or metres: a finite number, not negative."""
+    return typer.Option(min=0, callback=_finite, help=help_text)
+
+
 Stream = Annotated[
     list[str] | None,
     typer.Argument(
@@ -58,34 +63,17 @@ EventsOut = Annotated[
         help="Write the events told to the story (the triggers' events, cleaned) as JSON Lines, to replay.",
     ),
 ]
-Debounce = Annotated[
-    float,
-    typer.Option(min=0, callback=_finite, help="Seconds an entity may be lost yet not have left."),
-]
-Window = Annotated[
-    float,
-    typer.Option(
-        min=0, callback=_finite, help="Seconds of stream time within which late events are put back in order."
-    ),
-]
-Radius = Annotated[
-    float,
-    typer.Option(min=0, callback=_finite, help="Metres: a cube's bounding sphere (a hand in it takes it)."),
-]
+Debounce = Annotated[float, _measure("Seconds an entity may be lost yet not have left.")]
+Window = Annotated[float, _measure("Seconds of stream time within which late events are put back in order.")]
+Radius = Annotated[float, _measure("Metres: a cube's bounding sphere (a hand in it takes it).")]
 Opening = Annotated[
     str,
     typer.Option(
         metavar="X,Y,Z", help="Metres: the bounding box at a box's opening (one number for a cube)."
     ),
 ]
-Reach = Annotated[
-    float,
-    typer.Option(min=0, callback=_finite, help="Metres: an empty hand this near a box reaches for it."),
-]
-LostAfter = Annotated[
-    float,
-    typer.Option(min=0, callback=_finite, help="Seconds unseen before tracking is lost (--frames)."),
-]
+Reach = Annotated[float, _measure("Metres: an empty hand this near a box reaches for it.")]
+LostAfter = Annotated[float, _measure("Seconds unseen before tracking is lost (--frames).")]
 Check = Annotated[
     bool,
     typer.Option(
@@ -145,6 +133,7 @@ def track(
             debounce,
             on_event=record,
             limits=Limits(max_worlds, timeout),
+            log_silence=True,
         )
         try:
             for number, text in stream_lines(path, idle=min(window, debounce) / 2 or 0.05):

@@ -71,14 +71,15 @@ def keywords() -> frozenset[str]:
     )
 
 
-_TOKEN = re.compile(r"[a-z0-9_']+|[.?:,]")
+# A word keeps its letters in any script, and the hyphens and apostrophes inside it (Zoë, Mary-Ann, O'Brien).
+_TOKEN = re.compile(r"[\w'’]+(?:-[\w'’]+)*|[.?:,]")
 
 
 def normalise(text: str, agents: Iterable[str] = ()) -> str:
     """The utterance in the story language (maybe still wrong; the parser will say)."""
     known = {a.lower(): a for a in agents}
     words = _TOKEN.findall(_split_digits(re.sub(r"\[[^\]]*\]|\([^)]*\)", " ", text.lower())))
-    spoken = [w for w in words if w not in FILLERS]
+    spoken = [part for w in words if w not in FILLERS for part in _number_parts(w)]
     return " ".join(filter(None, (_sentence(words, known) for words in _sentences(spoken))))
 
 
@@ -96,6 +97,12 @@ def _sentence(words: list[str], known: dict[str, str]) -> str:
     """One sentence in the story language: each gets its own capitals, lists and speaker."""
     words = _numbers(_joined(_drop_openers(_drop_wake_word(words))))
     return _spell([LAST_WORDS.get(w, w) for w in _capitalise(words, known)])
+
+
+def _number_parts(word: str) -> list[str]:
+    """`twenty-two` is two number words; any other hyphenated word (`mary-ann`) stays one."""
+    parts = word.split("-")
+    return parts if len(parts) > 1 and all(p in NUMBERS or p in TENS for p in parts) else [word]
 
 
 def _split_digits(text: str) -> str:
@@ -135,10 +142,12 @@ def _joined(words: list[str]) -> list[str]:
 
 
 def _numbers(words: list[str]) -> list[str]:
-    """`box twenty one` is `box 21`."""
+    """`box twenty one` is `box 21`; `no one` is nobody, not a number."""
     out: list[str] = []
     for word in words:
-        if word in NUMBERS and out and out[-1] in TENS:
+        if word == "one" and out[-1:] == ["no"]:
+            out.append(word)
+        elif word in NUMBERS and out and out[-1] in TENS:
             out[-1] = str(TENS[out[-1]] + NUMBERS[word])
         elif word in NUMBERS:
             out.append(str(NUMBERS[word]))
@@ -152,17 +161,26 @@ def _capitalise(words: list[str], known: dict[str, str]) -> list[str]:
     out = list(words)
     verbs = agent_verbs()
     for i, word in enumerate(words):
-        if not word.isalpha():
+        if not _NAME_WORD.fullmatch(word):
             continue
         before = words[i - 1] if i else ""
         after = words[i + 1] if i + 1 < len(words) else ""
         positioned = after in verbs or before in vocabulary.BEFORE_AGENT or after == ":"
         one_letter_agent = len(word) == 1 and word != "i" and after in verbs  # `a enters`
         if (word in known and len(word) > 1) or (positioned and word not in keywords()) or one_letter_agent:
-            out[i] = known.get(word, word.capitalize())
+            out[i] = known.get(word, _capitalised(word))
         elif positioned and word in known:  # a one-letter agent ('a') only where an agent stands
             out[i] = known[word]
     return _speaker_prefix(_room_list(_listed(out), known))
+
+
+# A name as the grammar's AGENT reads it: letters, joined by hyphens or apostrophes (not a possessive 's).
+_NAME_WORD = re.compile(r"[^\W\d_]+(?:[-'’][^\W\d_]+)*(?<!'s)(?<!’s)")
+
+
+def _capitalised(name: str) -> str:
+    """`mary-ann` is `Mary-Ann`, `o'brien` is `O'Brien`: each part of a name gets its capital."""
+    return re.sub(r"(^|[-'’])(\w)", lambda match: match[1] + match[2].upper(), name)
 
 
 def _listed(words: list[str]) -> list[str]:
@@ -184,7 +202,7 @@ def _room_list(words: list[str], known: dict[str, str]) -> list[str]:
         return words
     if [w for w in words[verb + 2 :] if w not in (".", "?")] not in (["room"], ["the", "room"]) or verb == 0:
         return words
-    names = [known.get(w, w.capitalize()) for w in words[:verb] if w not in ("and", ",")]
+    names = [known.get(w, _capitalised(w)) for w in words[:verb] if w not in ("and", ",")]
     if not all(n[:1].isupper() and (len(n) == 1 or n.lower() not in keywords()) for n in names):
         return words
     listed = names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1]

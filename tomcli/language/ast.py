@@ -318,9 +318,26 @@ class WhereWas:
     obj: Name
 
 
-Question = Where | Whether | WhatIn | Who | Formal | Knows | KnowsThat | InRoom | WhereWas
+@dataclass(frozen=True, slots=True)
+class Why:
+    """`Why does A believe [B thinks] p?`, `Why will A look for c in b?`, `Why is c in b?` (no believers);
+    with no proposition, `Why?`: the answer before it."""
 
-Expected = bool | tuple[tuple[str, ...], ...]
+    believers: tuple[Name, ...]
+    proposition: Proposition | None
+
+
+Question = Where | Whether | WhatIn | Who | Formal | Knows | KnowsThat | InRoom | WhereWas | Why
+
+
+@dataclass(frozen=True, slots=True)
+class Said:
+    """An expectation on the English itself: `=> "Sally saw … (line 2)."`."""
+
+    text: str
+
+
+Expected = bool | tuple[tuple[str, ...], ...] | Said
 
 
 @dataclass(frozen=True, slots=True)

@@ -7,12 +7,15 @@ what a rule needs of its children (a question's columns, say) travels up with th
 
 from __future__ import annotations
 
-import difflib
+import hashlib
+import os
 import re
+import sys
 from dataclasses import dataclass, replace
 from functools import cache, lru_cache
 from typing import Any, Generic, TypeVar, cast
 
+import lark
 from lark import Lark, Token, Transformer
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
@@ -304,6 +307,26 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
     def who(self, children: Children) -> _Spanned[ast.Question]:
         return _Spanned(ast.Who(_believers(children), children[-1]), _span(children))
 
+    def why_believes(self, children: Children) -> _Spanned[ast.Question]:
+        return _Spanned(ast.Why(_believers(children), children[-1]), _span(children))
+
+    def why_is(self, children: Children) -> _Spanned[ast.Question]:
+        obj, container = _of(children, ast.Name)
+        return _Spanned(ast.Why((), ast.InProp(obj, container, span=_span(children))), _span(children))
+
+    def why_is_not(self, children: Children) -> _Spanned[ast.Question]:
+        obj, container = _of(children, ast.Name)
+        return _Spanned(ast.Why((), ast.InProp(obj, container, True, _span(children))), _span(children))
+
+    def why_looks(self, children: Children) -> _Spanned[ast.Question]:
+        """`Why will A look for c in b?`: A believes c is in b."""
+        believers = _believers(children) + tuple(_agents(children))
+        obj, container = _things(children)[-2:]
+        return _Spanned(ast.Why(believers, ast.InProp(obj, container)), _span(children))
+
+    def why_last(self, children: Children) -> _Spanned[ast.Question]:
+        return _Spanned(ast.Why((), None), _span(children))
+
     def formal(self, children: Children) -> _Spanned[ast.Question]:
         formula: _Spanned[f.Formula] = children[0]
         return _Spanned(ast.Formal(formula.value), formula.span)
@@ -323,6 +346,9 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
     # ------------------------------------------------------------ expectations
     def expectation(self, children: Children) -> ast.Expected:
         values = [c for c in children if not (isinstance(c, Token) and c.type in ("EXPECT", "AND"))]
+        said = [str(v)[1:-1] for v in values if isinstance(v, Token) and v.type == "SAID"]
+        if said:
+            return ast.Said(" ".join(said))
         flat = [v if isinstance(v, tuple) else (str(v),) for v in values]
         if len(flat) == 1 and len(flat[0]) == 1:
             meaning = vocabulary.answer(flat[0][0])
@@ -380,13 +406,14 @@ class StoryParser:
     """The grammar, built once with a transformer of its own: `parse` gives a line's items."""
 
     def __init__(self) -> None:
+        grammar = vocabulary.grammar_path().read_text(encoding="utf-8")
         self._lark = Lark(
-            vocabulary.grammar_path().read_text(encoding="utf-8"),
+            grammar,
             parser="lalr",
             lexer="contextual",
             transformer=StoryTransformer(),
             maybe_placeholders=False,
-            cache=True,
+            cache=grammar_cache_path(grammar),
         )
 
     def parse(self, text: str) -> tuple[ast.Item, ...]:
@@ -400,6 +427,20 @@ class StoryParser:
             raise TomError(
                 "this line nests too deeply to read", column=1, hint="split the question into smaller ones"
             ) from None
+
+
+def grammar_cache_path(grammar: str) -> str | bool:
+    """Where Lark keeps the built parser between runs: a user cache directory that outlives `$TMPDIR`,
+    one file per grammar, Lark and Python version (Lark checks the hash inside too).  Where that
+    directory cannot be made, Lark's own temporary file."""
+    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
+    folder = os.path.join(base, "tomcli")
+    try:
+        os.makedirs(folder, exist_ok=True)
+    except OSError:
+        return True
+    key = f"{grammar}{lark.__version__}{sys.version_info[:2]}"
+    return os.path.join(folder, f"grammar-{hashlib.sha256(key.encode()).hexdigest()[:16]}.lark-cache")
 
 
 @cache
@@ -521,6 +562,8 @@ def _described(text: str, error: UnexpectedInput) -> TomError:
 
 def _word_hint(word: str, expected: set[str]) -> str | None:
     """A "did you mean": first among the forms that fit here (`believe` after `does`), then any."""
+    import difflib  # only a line with a slip needs it
+
     fitting = [form for terminal in sorted(expected) for form in vocabulary.forms(terminal)]
     close = difflib.get_close_matches(word.lower(), fitting, n=1, cutoff=0.6) or difflib.get_close_matches(
         word.lower(), vocabulary.SUGGESTED, n=1, cutoff=0.6

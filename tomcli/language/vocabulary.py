@@ -115,6 +115,7 @@ TERMINALS: dict[str, Terminal] = {
     "WHERE": Terminal("'where'"),
     "WHAT": Terminal("'what'"),
     "WHO": Terminal("'who'"),
+    "WHY": Terminal("'why'"),
     "DOES": Terminal("'does'"),
     "WILL": Terminal("'will'"),
     "KNOW": Terminal("'knows'", verb=True),
@@ -123,6 +124,7 @@ TERMINALS: dict[str, Terminal] = {
     "REALLY": Terminal("'really'"),
     "AT_BEGINNING": Terminal("'at the beginning'"),
     "EXPECT": Terminal("'=>'"),
+    "SAID": Terminal("a sentence in double quotes"),
     # formal queries (Definition 4)
     "BELIEF": Terminal("a belief operator like B_A"),
     "PREDICATE": Terminal("a predicate like In("),
@@ -285,6 +287,7 @@ QUESTION_OPENINGS = (
     "Who is in the ",
     "What does ",
     "Who believes that ",
+    "Why does ",
     "I have come to pick up the ",
 )
 AGENT_OPENINGS = (  # `{}` is each agent of the story
@@ -322,7 +325,7 @@ BEFORE_AGENT = frozenset(
 
 # Words that are never an agent's name, besides the verbs (recognisers hear some that no sentence uses).
 KEYWORDS = frozenset(
-    {"the", "a", "an", "where", "what", "who", "whom", "which", "does", "do", "did", "will", "would"}
+    {"the", "a", "an", "where", "what", "who", "whom", "which", "why", "does", "do", "did", "will", "would"}
     | {"is", "are", "was", "were", "in", "into", "inside", "from", "to", "not", "and", "that"}
     | {"it", "i", "box", "room", "nothing", "nobody", "everyone", "anyone", "there", "here", "this"}
 )

@@ -169,15 +169,35 @@ def _product(
 ) -> tuple[PlausibilityModel, World]:
     """Copies SKIP (0…n-1) and DONE (n…2n-1); an observer at a DONE world sees it happen."""
     n = len(model)
+    observing = {agent: [observes(agent, w) for w in range(n)] for agent in model.agents}
+    if all(all(worlds) for worlds in observing.values()):
+        return _public(model, actual, event)
     labels = model.labels + [event.apply_to(label) for label in model.labels]
     rankings: dict[str, list[dict[World, int]]] = {}
     for agent, per_world in model.rankings.items():
         done = [
-            {v + n: r for v, r in ranking.items()} if observes(agent, w) else ranking
-            for w, ranking in enumerate(per_world)
+            {v + n: r for v, r in ranking.items()} if sees else ranking
+            for sees, ranking in zip(observing[agent], per_world, strict=True)
         ]
         rankings[agent] = per_world + done  # rows are shared, never changed in place
-    return _minimal(PlausibilityModel(labels, rankings), actual + n)
+    return PlausibilityModel(labels, rankings).minimal(actual + n)
+
+
+def _public(
+    model: PlausibilityModel, actual: World, event: Action | Witnessed
+) -> tuple[PlausibilityModel, World]:
+    """`_product` when everyone observes the event in every world: only the DONE copy is reachable,
+    and it is the state itself with the event applied to its labels (no rows are copied).
+
+    The state is contracted, so its worlds stay pairwise apart unless the event makes two of
+    their labels one; only then is it contracted again.  Either way the worlds are numbered
+    as `_product` would number them.
+    """
+    labels = [event.apply_to(label) for label in model.labels]
+    relabelled = PlausibilityModel(labels, model.rankings)
+    if len(set(labels)) < len(set(model.labels)):
+        return relabelled.minimal(actual)
+    return relabelled.reachable_part(actual)
 
 
 def tell_update(
@@ -197,8 +217,9 @@ def tell_update(
         for _ in sets:
             labels += model.labels + [repaired(label) for label in model.labels]
 
-    def copy(world: World, said: int, which: int, accepting: frozenset[str]) -> World:
-        return world + (1 + 2 * (said * len(sets) + sets.index(accepting)) + (which == HIDDEN)) * n
+    def offset(said: int, which: int, accepting: frozenset[str]) -> World:
+        """Where the copy of the state for that claim, kind and set of accepting hearers starts."""
+        return (1 + 2 * (said * len(sets) + sets.index(accepting)) + (which == HIDDEN)) * n
 
     sincere = [
         [holds(model, v, c.formula) and holds(model, v, Believes(tell.speaker, c.formula)) for v in range(n)]
@@ -214,17 +235,17 @@ def tell_update(
         if agent in bystanders[w]:
             key = (agent, w, presumed)
             if key not in overheard:
-                anything = range(len(claims))
-                overheard[key] = {copy(v, c, DONE, presumed): r for c in anything for v, r in ranking.items()}
+                shifts = [offset(c, DONE, presumed) for c in range(len(claims))]
+                overheard[key] = {v + shift: r for shift in shifts for v, r in ranking.items()}
             return overheard[key]
         if agent not in hearers[w]:
             return ranking
-        if agent == tell.speaker:
-            return {copy(v, said, which, presumed): r for v, r in ranking.items()}
-        if agent not in presumed:
-            return {copy(v, said, DONE, presumed): r for v, r in ranking.items()}
-        keys = {copy(v, said, DONE, presumed): (not sincere[said][v], 0, r) for v, r in ranking.items()}
-        keys |= {copy(v, said, HIDDEN, presumed): (False, 1, r) for v, r in ranking.items()}
+        done = offset(said, which if agent == tell.speaker else DONE, presumed)
+        if agent == tell.speaker or agent not in presumed:
+            return {v + done: r for v, r in ranking.items()}
+        hidden = offset(said, HIDDEN, presumed)
+        keys = {v + done: (not sincere[said][v], 0, r) for v, r in ranking.items()}
+        keys |= {v + hidden: (False, 1, r) for v, r in ranking.items()}
         return normalised(keys)
 
     rankings: dict[str, list[dict[World, int]]] = {}
@@ -236,10 +257,4 @@ def tell_update(
                 for which in (DONE, HIDDEN):
                     rows += [row(agent, w, mine, said, which, presumed) for w, mine in enumerate(per_world)]
         rankings[agent] = rows
-    return _minimal(PlausibilityModel(labels, rankings), copy(actual, 0, DONE, tell.accepting))
-
-
-def _minimal(model: PlausibilityModel, actual: World) -> tuple[PlausibilityModel, World]:
-    """The part reachable from the actual world, bisimilar worlds merged."""
-    reachable, actual = model.reachable_part(actual)
-    return reachable.contracted(actual)
+    return PlausibilityModel(labels, rankings).minimal(actual + offset(0, DONE, tell.accepting))

@@ -22,7 +22,6 @@ from __future__ import annotations
 
 from collections.abc import Callable, Hashable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
-from functools import partial
 from typing import Generic, TypeVar
 
 from tomcli.logic.formulas import Formula, GroundAtom
@@ -99,16 +98,12 @@ class PlausibilityModel:
         return frozenset(self.rankings[agent][world])
 
     def reachable_part(self, actual: World) -> tuple[PlausibilityModel, World]:
-        """The worlds some chain of agents' rankings reaches from the actual one, renumbered."""
-        number = {actual: 0}
-        queue = [actual]
-        while queue:
-            world = queue.pop()
-            for per_world in self.rankings.values():
-                for other in per_world[world]:
-                    if other not in number:
-                        number[other] = len(number)
-                        queue.append(other)
+        """The worlds some chain of agents' rankings reaches from the actual one, renumbered.
+
+        A model that is its own reachable part, already so numbered, is returned as it is."""
+        number = self._reachable(actual)
+        if len(number) == len(self) and all(w == i for w, i in number.items()):
+            return self, 0
         return self._renumbered(number), 0
 
     def contracted(self, actual: World) -> tuple[PlausibilityModel, World]:
@@ -117,28 +112,69 @@ class PlausibilityModel:
         Two worlds stay together while they have the same label and, per agent, rank the
         blocks they consider in the same order (a block's rank is its best member's).
         """
+        return self._contracted(range(len(self)), actual), 0
+
+    def minimal(self, actual: World) -> tuple[PlausibilityModel, World]:
+        """`reachable_part`, then `contracted`, without building the reachable part's rows."""
+        return self._contracted(list(self._reachable(actual)), 0), 0
+
+    def _reachable(self, actual: World) -> dict[World, World]:
+        """The reachable worlds, numbered from the actual one (0) in the order a search finds them."""
+        number = {actual: 0}
+        queue = [actual]
+        followed: set[int] = set()  # rows already followed (rows are shared by many worlds)
+        while queue:
+            world = queue.pop()
+            for per_world in self.rankings.values():
+                ranking = per_world[world]
+                if id(ranking) in followed:
+                    continue
+                followed.add(id(ranking))
+                for other in ranking:
+                    if other not in number:
+                        number[other] = len(number)
+                        queue.append(other)
+        return number
+
+    def _contracted(self, worlds: Sequence[World], actual: int) -> PlausibilityModel:
+        """The contraction of the model on `worlds` (closed under the rankings), numbered as
+        `contracted` numbers the worlds of that model renumbered 0, 1, … in this order, with
+        `worlds[actual]` the actual world.
+
+        Refinement stops as soon as every world is a block of its own: nothing can merge.
+        Each distinct ranking object is looked at once per round, however many worlds share it.
+        """
+        size = len(worlds)
         agents = sorted(self.rankings)
-        block = _numbered([self.labels[w] for w in range(len(self))])
-        while True:
-            blocked = _Shared(partial(_block_ranking, block=block))
-            signatures = [
-                (block[w], *(blocked(self.rankings[agent][w]) for agent in agents)) for w in range(len(self))
-            ]
-            refined = _numbered(signatures)
-            if max(refined, default=-1) == max(block, default=-1):
+        rows, columns = _distinct_rows([[self.rankings[agent][w] for w in worlds] for agent in agents])
+        grouped = [_levels(ranking) for ranking in rows]
+        block = _numbered([self.labels[w] for w in worlds])
+        count = max(block, default=-1) + 1
+        of_world = [0] * len(self)  # each world's block, by its number in this model
+        for w, b in zip(worlds, block, strict=True):
+            of_world[w] = b
+        while count < size:
+            reached = [_block_levels(levels, of_world) for levels in grouped]
+            per_agent = ([reached[i] for i in column] for column in columns)
+            refined = _numbered(list(zip(block, *per_agent, strict=True)))
+            refined_count = max(refined) + 1
+            if refined_count == count:
                 break
-            block = refined
-        representative: dict[int, World] = {block[actual]: actual}
-        for w in range(len(self)):
-            representative.setdefault(block[w], w)
+            block, count = refined, refined_count
+            for w, b in zip(worlds, block, strict=True):
+                of_world[w] = b
+        representative: dict[int, int] = {block[actual]: actual}
+        for i in range(size):
+            representative.setdefault(block[i], i)
         order = {actual: 0}
-        for w in sorted(representative.values()):
-            order.setdefault(w, len(order))
-        labels = [self.labels[w] for w in order]
-        blocked = _Shared(partial(_block_ranking, block=block))
-        merged = _Shared(lambda ranking: {order[representative[b]]: r for b, r in blocked(ranking)})
-        rankings = {agent: [merged(self.rankings[agent][w]) for w in order] for agent in self.rankings}
-        return PlausibilityModel(labels, rankings), 0
+        for i in sorted(representative.values()):
+            order.setdefault(i, len(order))
+        labels = [self.labels[worlds[i]] for i in order]
+        renumbered = [order[representative[b]] for b in range(count)]  # each block's world
+        merged = [_merged_row(_block_levels(levels, of_world), renumbered) for levels in grouped]
+        by_agent = dict(zip(agents, columns, strict=True))
+        rankings = {agent: [merged[by_agent[agent][i]] for i in order] for agent in self.rankings}
+        return PlausibilityModel(labels, rankings)
 
     def _renumbered(self, number: Mapping[World, World]) -> PlausibilityModel:
         old = sorted(number, key=number.__getitem__)
@@ -167,18 +203,55 @@ class _Shared(Generic[T]):
         return self.done[key]
 
 
-def _block_ranking(ranking: Ranking, block: list[int]) -> tuple[tuple[int, int], ...]:
-    """The blocks a ranking reaches, each with the dense rank of its best member."""
-    best: dict[int, int] = {}
-    for other, rank in ranking.items():
-        b = block[other]
-        if rank < best.get(b, rank + 1):
-            best[b] = rank
-    ranks = sorted(set(best.values()))
-    if len(ranks) == 1:
-        return tuple(sorted((b, 0) for b in best))
-    dense = {r: i for i, r in enumerate(ranks)}
-    return tuple(sorted((b, dense[r]) for b, r in best.items()))
+def _levels(ranking: Ranking) -> tuple[tuple[World, ...], ...]:
+    """The worlds of a ranking grouped by rank, most plausible first."""
+    if len(set(ranking.values())) == 1:
+        return (tuple(ranking),)
+    ranks: dict[int, list[World]] = {}
+    for world, rank in ranking.items():
+        ranks.setdefault(rank, []).append(world)
+    return tuple(tuple(ranks[rank]) for rank in sorted(ranks))
+
+
+def _block_levels(levels: tuple[tuple[World, ...], ...], block: list[int]) -> tuple[frozenset[int], ...]:
+    """The blocks a ranking (given by its `_levels`) reaches, grouped by their best member's rank."""
+    if len(levels) == 1:
+        return (frozenset(map(block.__getitem__, levels[0])),)
+    seen: set[int] = set()
+    reached = []
+    for level in levels:
+        new = frozenset(map(block.__getitem__, level)) - seen
+        if new:
+            reached.append(new)
+            seen |= new
+    return tuple(reached)
+
+
+def _merged_row(reached: tuple[frozenset[int], ...], renumbered: list[World]) -> dict[World, int]:
+    """A ranking of blocks (`_block_levels`) as a ranking of their worlds, in order of block."""
+    if len(reached) == 1:
+        return dict.fromkeys([renumbered[b] for b in sorted(reached[0])], 0)
+    ranked = sorted((b, rank) for rank, level in enumerate(reached) for b in level)
+    return {renumbered[b]: rank for b, rank in ranked}
+
+
+def _distinct_rows(tables: Iterable[list[dict[World, int]]]) -> tuple[list[Ranking], list[list[int]]]:
+    """The distinct ranking objects of some agents' rows, and per agent each world's row among them.
+
+    Updates copy a row unchanged into many worlds (an agent that did not observe an action, a
+    bystander) and never change rows in place, so one object stands for many worlds."""
+    rows: list[Ranking] = []
+    index: dict[int, int] = {}
+    columns = []
+    for table in tables:
+        column = []
+        for ranking in table:
+            i = index.setdefault(id(ranking), len(rows))
+            if i == len(rows):
+                rows.append(ranking)
+            column.append(i)
+        columns.append(column)
+    return rows, columns
 
 
 def _numbered(values: Sequence[Hashable]) -> list[int]:

@@ -25,7 +25,7 @@ from tomcli.language import ast
 from tomcli.language.parser import parse_line
 from tomcli.perception.events import DECLARED, Event, Notice, Warn
 from tomcli.story import checks
-from tomcli.story.announcements import announce, announce_reach
+from tomcli.story.announcements import SILENT, Silence, announce, announce_reach, reach_silence, silence
 from tomcli.story.english import the
 from tomcli.story.names import name_key
 from tomcli.story.questions import Answer, ask
@@ -63,6 +63,7 @@ class Bridge:
     warn: Warn
     respond: Respond
     limits: Limits = NO_LIMITS  # `--max-worlds` and `--timeout`, for each event
+    log_silence: bool = False  # also respond SILENT, with the reason, to an announcement not made (for logs)
     kinds: dict[str, str] = field(default_factory=dict)  # name key -> agent | object | container
     closed: set[str] = field(default_factory=set)  # kinds an entities line listed completely
     holder: dict[str, str] = field(default_factory=dict)  # object -> the agent holding it
@@ -145,7 +146,9 @@ class Bridge:
         answers = (
             announce_reach(self.story, agent, container) if container in self.story.world.containers else []
         )
-        self._speak(event, f"{agent} reaches for {the(container)}", answers)
+        self._speak(
+            event, f"{agent} reaches for {the(container)}", answers, lambda: reach_silence(agent, container)
+        )
 
     def _say(self, event: Event) -> None:
         """What a person says: an intent (Section 6.3) is announced on, a question answered."""
@@ -159,7 +162,9 @@ class Bridge:
             except TomError as error:
                 self.warn(Notice.about(event, f"{event.describe()}: {error.message}", error.hint))
                 return
-            self._speak(event, f"{speaker}: {event['text']}", answers)
+            self._speak(
+                event, f"{speaker}: {event['text']}", answers, lambda: silence(self.story, item, speaker)
+            )
 
     def _ask(self, event: Event) -> None:
         text = event["text"]
@@ -167,7 +172,10 @@ class Bridge:
         asked = self._parse(event, line, (ast.Asked,))
         if not isinstance(asked, ast.Asked):
             return
-        expected = None if asked.expected is None else show(asked.expected)
+        if isinstance(asked.expected, ast.Said):
+            expected: str | None = asked.expected.text
+        else:
+            expected = None if asked.expected is None else show(asked.expected)
         try:
             with time_limit(self.limits.timeout):
                 answer = ask(self.story, asked.question)
@@ -177,15 +185,7 @@ class Bridge:
             )
             return
         except TomError as error:
-            self.warn(
-                Notice(
-                    error.message,
-                    event.source,
-                    event.line,
-                    error.hint,
-                    error.at(event.source, event.line, text),
-                )
-            )
+            self._warn_at(event, error, text)
             if expected is not None:
                 self.checks.append(Check(event, expected, f"no answer: {error.message}", False))
             return
@@ -209,25 +209,36 @@ class Bridge:
                     hint="story sentences come as their own events: appear, pickup, put",
                 )
         except TomError as error:
-            self.warn(
-                Notice(
-                    error.message,
-                    event.source,
-                    event.line,
-                    error.hint,
-                    error.at(event.source, event.line, line),
-                )
-            )
+            self._warn_at(event, error, line)
             return None
         return items[0]
 
-    def _speak(self, event: Event, what: str, answers: list[Answer]) -> None:
-        """Announcements go out like answers; an `expect` field is the sentence to be said."""
+    def _warn_at(self, event: Event, error: TomError, text: str) -> None:
+        """A warning about the story-language `text` an event holds, pointing into it."""
+        self.warn(
+            Notice(
+                error.message, event.source, event.line, error.hint, error.at(event.source, event.line, text)
+            )
+        )
+
+    def _speak(
+        self,
+        event: Event,
+        what: str,
+        answers: list[Answer],
+        why_silent: Callable[[], Silence],
+    ) -> None:
+        """Announcements go out like answers; an `expect` field is the sentence to be said.
+        With `log_silence`, an announcement not made goes out as a SILENT reply saying why."""
         if "expect" in event.data:
             expected, said = expectation_sentence(event.data["expect"]), " ".join(a.say for a in answers)
             self.checks.append(Check(event, expected or SILENCE, said or SILENCE, said == expected))
         for answer in answers:
             self.respond(Reply(event.source, event.line or 0, what, answer))
+        if not answers and self.log_silence:
+            quiet = why_silent()
+            empty = Answer(quiet.formula, (), "")
+            self.respond(Reply(event.source, event.line or 0, what, empty, kind=SILENT, reason=quiet.reason))
 
     # ------------------------------------------------------------------ telling
     def _tell(self, event: Event, statement: ast.Statement) -> bool:

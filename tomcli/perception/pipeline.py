@@ -40,10 +40,11 @@ class Tracker:
     on_event: Callable[[Event], None] | None = None  # sees each event as the story is told it
     first_frame: int | None = None  # the line of the first frame in a stream read as events
     limits: Limits = NO_LIMITS  # `--max-worlds` and `--timeout`, for each event
+    log_silence: bool = False  # announcements not made come as SILENT replies too (see `Bridge`)
 
     def __post_init__(self) -> None:
         self._heard = time.monotonic()  # when the last line came
-        self.bridge = Bridge(self._warn, self.respond, self.limits)
+        self.bridge = Bridge(self._warn, self.respond, self.limits, self.log_silence)
         self.cleaner = EventCleaner(self._warn, self.window, self.debounce)
         self.triggers = Triggers(self._warn, self.geometry, self.source)
 

@@ -89,12 +89,16 @@ def silence(story: Story, item: ast.Announcing, speaker: str | None = None) -> S
     """Why `announce` said nothing to `item` (which it has checked): nobody holds the false belief."""
     if isinstance(item, ast.Reach):
         agent = story.world.resolve_agent(item.agent)
-        container = story.world.resolve_thing(item.container)
-        return Silence(reach_query(agent, container), english.no_false_belief_in(agent, container))
+        return reach_silence(agent, story.world.resolve_thing(item.container))
     name = _speaker(item, speaker)
     assert name is not None, "announce refuses an intent that names no speaker"
     agent, obj = story.world.resolve_agent(name), story.world.resolve_thing(item.obj)
     return Silence(pick_up_query(agent, obj), english.knows_where(agent, obj))
+
+
+def reach_silence(agent: str, container: str) -> Silence:
+    """Why nothing is said to `agent` reaching for `container`: she holds no false belief about it."""
+    return Silence(reach_query(agent, container), english.no_false_belief_in(agent, container))
 
 
 def _speaker(item: ast.Intent, speaker: str | None) -> ast.Name | None:

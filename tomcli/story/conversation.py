@@ -91,15 +91,18 @@ class Conversation:
         (which records where the story's initial agents are) only the actor is looked at.
         Whoever moved stops watching.
         """
-        actor = action.actor if isinstance(action, (Action, PresenceChange)) else None
         if not self.rooms:
-            candidates = list(world.agents)
-        else:
-            candidates = [actor] if actor is not None and actor in world.agents else []
-        for agent in candidates:
-            before, now = self.rooms.get(agent), world.room_of(agent)
-            if now == before:
-                continue
+            for agent in list(world.agents):
+                self._note_room(world, agent, events)
+            return
+        actor = action.actor if isinstance(action, (Action, PresenceChange)) else None
+        if actor is not None and self.rooms.get(actor) != world.room_of(actor) and actor in world.agents:
+            self._note_room(world, actor, events)
+
+    def _note_room(self, world: World, agent: str, events: int) -> None:
+        """If the agent is in another room than at the last event: its stays, and it stops watching."""
+        before, now = self.rooms.get(agent), world.room_of(agent)
+        if now != before:
             if before is not None:
                 self.stays[(agent, before)][-1][1] = events
             if now is not None:

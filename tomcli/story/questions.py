@@ -71,6 +71,12 @@ def ask(story: Story, question: ast.Question) -> Answer:
         return _in_room(story, question)
     if isinstance(question, ast.WhereWas):
         return _where_was(story, question)
+    if isinstance(question, ast.Why):
+        raise TomError(
+            "a 'Why' question is answered from the story's lines, which only a session keeps",
+            column=None,
+            hint="ask it in a story file, the shell or `tom listen`",
+        )
     return _formal(story, question.formula)
 
 

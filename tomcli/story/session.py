@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import signal
 import threading
+from bisect import bisect_right
 from collections.abc import Iterator
 from contextlib import contextmanager
 from dataclasses import dataclass, field
@@ -16,6 +17,7 @@ from tomcli.errors import TomError
 from tomcli.language import ast
 from tomcli.language.parser import parse_line
 from tomcli.logic.engines import DEFAULT_ENGINES, MAX_WORLDS
+from tomcli.story import explain as explaining
 from tomcli.story.announcements import SILENT, announce, silence
 from tomcli.story.names import name_key
 from tomcli.story.questions import Answer, ask
@@ -34,13 +36,19 @@ class Reply:
     expected: ast.Expected | None = None
     kind: str = "answer"  # or "announcement" (Section 6.3), which the robot says unasked, or SILENT
     reason: str | None = None  # why a SILENT announcement was not made
+    because: explaining.Explanation | None = None  # the events that decided it (`Why?`, `--explain`)
+    say_because: bool = False  # `--explain`: the answer is said with its explanation after it
 
     @property
     def say(self) -> str:
+        if self.say_because and self.because is not None:
+            return f"{self.answer.say} {self.because.say}"
         return self.answer.say
 
     @property
     def passed(self) -> bool | None:
+        if isinstance(self.expected, ast.Said):
+            return self.answer.say == self.expected.text
         return None if self.expected is None else matches(self.answer.value, self.expected)
 
     def to_json(self) -> dict:
@@ -52,11 +60,15 @@ class Reply:
             "answer": as_json(self.answer.value),
             "say": self.answer.say,
         }
-        if self.expected is not None:
+        if isinstance(self.expected, ast.Said):
+            record["expected"], record["passed"] = self.expected.text, self.passed
+        elif self.expected is not None:
             record["expected"] = as_json(
                 sorted(self.expected) if isinstance(self.expected, tuple) else self.expected
             )
             record["passed"] = self.passed
+        if self.because is not None:
+            record["because"] = [event.to_json() for event in self.because.because]
         if self.kind != "answer":
             record["kind"] = self.kind
         if self.reason is not None:
@@ -64,7 +76,7 @@ class Reply:
         return record
 
 
-def matches(value: Shown, expected: ast.Expected) -> bool:
+def matches(value: Shown, expected: bool | tuple[tuple[str, ...], ...]) -> bool:
     """Compare an answer with an expectation, names compared however they are spelled."""
     if isinstance(expected, bool) or isinstance(value, bool):
         return value == expected
@@ -96,10 +108,15 @@ class Session:
     log_silence: bool = False  # also reply SILENT, with the reason, to an announcement not made (for logs)
     strict: bool = False  # `--strict`: a new name one slip from a known one is an error, not a warning
     limits: Limits = NO_LIMITS  # `--max-worlds`, `--timeout`
+    explain: bool = False  # `--explain`: every answer about where things are gets its explanation
     story: Story = field(init=False)
+    last: explaining.Target | None = field(init=False, default=None)  # what the last answer rests on (`Why?`)
     warnings: tuple[TomError, ...] = field(init=False, default=())  # the last line's, placed (`as_warning`)
     accepted: list[tuple[int, str]] = field(init=False, default_factory=list)  # (number, text) told
     _marks: list[int] = field(init=False, default_factory=list)  # the story's mark before each
+    _clock: list[int] = field(
+        init=False, default_factory=list
+    )  # per sentence told, `explaining.clock` after it
 
     def __post_init__(self) -> None:
         self.story = Story(self.engines, self.open_containers, self.trust, strict=self.strict)
@@ -120,20 +137,18 @@ class Session:
             with time_limit(self.limits.timeout):
                 for item in items:
                     if isinstance(item, ast.Asked):
-                        question = _question_text(text, item.span)
-                        replies.append(
-                            Reply(self.source, line, question, ask(self.story, item.question), item.expected)
-                        )
+                        replies.append(self._ask(line, text, mark, item))
                     elif isinstance(item, ast.Announcing):
                         replies.extend(self._announce(line, _question_text(text, item.span), item))
                     else:
                         self.story.tell(item)
+                        self._clock.append(explaining.clock(self.story))
                         slips.extend(self.story.lookalikes)
         except TomError as error:
-            self.story.rollback(mark)
+            self._rollback_story(mark)
             raise error.at(self.source, line, text) from None
         except RecursionError:
-            self.story.rollback(mark)
+            self._rollback_story(mark)
             raise TomError(
                 "this question nests too deeply to answer",
                 column=1,
@@ -143,7 +158,7 @@ class Session:
                 hint="ask it in smaller steps",
             ) from None
         except (LineTimeout, MemoryError) as error:
-            self.story.rollback(mark)
+            self._rollback_story(mark)
             raise TomError(
                 f"this line took longer than {self.limits.timeout:g} s: it was not taken"
                 if isinstance(error, LineTimeout)
@@ -160,6 +175,31 @@ class Session:
             self.accepted.append((line, text))
             self._marks.append(mark)
         return replies
+
+    def _ask(self, line: int, text: str, mark: int, item: ast.Asked) -> Reply:
+        """Answer a question (a `Why …?` from the engine's records), with its explanation if asked for."""
+        question = _question_text(text, item.span)
+        placing = self._placing(line, text, mark)
+        if isinstance(item.question, ast.Why):
+            why = explaining.why(self.story, item.question, self.last, placing, self._clock)
+            answer = Answer(why.formula, why.holds, why.say)
+            return Reply(self.source, line, question, answer, item.expected, because=why.explanation)
+        answer = ask(self.story, item.question)
+        self.last = explaining.target_of(answer.formula, answer.value)
+        if not (self.explain and self.last):
+            return Reply(self.source, line, question, answer, item.expected)
+        because = explaining.explain(self.story, self.last, placing, self._clock)
+        return Reply(self.source, line, question, answer, item.expected, because=because, say_because=True)
+
+    def _placing(self, line: int, text: str, mark: int) -> explaining.Placing:
+        """Each sentence's line number and line text (those from `mark` on are on the line being fed)."""
+
+        def place(statement: int) -> tuple[int, str]:
+            if statement >= mark:
+                return line, text
+            return self.accepted[bisect_right(self._marks, statement) - 1]
+
+        return place
 
     def _announce(self, line: int, trigger: str, item: ast.Announcing) -> list[Reply]:
         """What the robot announces to an intent or a reach, or a SILENT reply saying why not."""
@@ -178,8 +218,12 @@ class Session:
     def rollback(self, mark: int) -> None:
         """Take back every line accepted since `mark` (`rollback(mark() - 1)` undoes the last)."""
         if mark < len(self.accepted):
-            self.story.rollback(self._marks[mark])
+            self._rollback_story(self._marks[mark])
             del self.accepted[mark:], self._marks[mark:]
+
+    def _rollback_story(self, mark: int) -> None:
+        self.story.rollback(mark)
+        del self._clock[mark:]
 
 
 class LineTimeout(Exception):

@@ -14,7 +14,7 @@ from typing import TYPE_CHECKING
 from tomcli.errors import TomError, pointing_at
 from tomcli.language import ast
 from tomcli.logic.actions import Action, Witnessed
-from tomcli.logic.formulas import GroundAtom, Sees, in_atom
+from tomcli.logic.formulas import Sees
 from tomcli.story.lookalikes import Lookalikes
 from tomcli.story.names import NameTable, name_key
 from tomcli.story.rooms import UNNAMED, Rooms
@@ -77,13 +77,6 @@ class World:
         if room == UNNAMED:
             return sorted(self.containers)
         return self.rooms.containers_in(room, self.containers)
-
-    def initial_facts(self) -> tuple[GroundAtom, ...]:
-        """s0 as the setup describes it: where things are, and who sees whom in each room."""
-        together = self.rooms.agent_room.get
-        present = self.initial_present
-        seeing = [Sees(i, j) for i in present for j in present if i != j and together(i) == together(j)]
-        return (*(in_atom(o, c) for o, c in self.location.items()), *seeing)
 
     # ------------------------------------------------------------------ naming
     def name_agent(self, text: str) -> str:

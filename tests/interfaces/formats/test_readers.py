@@ -65,8 +65,9 @@ def test_json_lines_field_names_are_the_user_s(tmp_path, tom_app):
     result = runner.invoke(tom_app, ["eval", "jsonl", str(path), *options])
     assert result.exit_code == 0, result.output
     assert "first_order" in result.output and "1 passed, 0 failed" in result.output
-    with pytest.raises(TomError, match="a record without story, question, answer"):
-        list(formats()["jsonl"].read(str(path)))
+    [unread] = formats()["jsonl"].read(str(path))
+    assert unread.refusal is not None and unread.question_type == "unreadable"
+    assert "a record without story, question, answer" in unread.refusal.message
 
 
 def test_csv_stories_as_text_or_list_literals(tmp_path, tom_app):
@@ -129,8 +130,11 @@ def test_a_hitom_prompt_without_its_answer_is_refused(tmp_path):
     folder = tmp_path / "No_Tell" / "MC" / "length_1" / "sample_1"
     folder.mkdir(parents=True)
     (folder / "order_0.txt").write_text(PROMPT.replace("Answer: green_drawer\n", ""))
-    with pytest.raises(TomError, match="no Answer line"):
-        list(formats()["hitom"].read(str(tmp_path)))
+    (tmp_path / "Tell" / "MC" / "length_1" / "sample_1").mkdir(parents=True)
+    (tmp_path / "Tell" / "MC" / "length_1" / "sample_1" / "order_0.txt").write_text(PROMPT)
+    unread, good = formats()["hitom"].read(str(tmp_path))
+    assert unread.refusal is not None and "no Answer line" in unread.refusal.message
+    assert unread.refusal.source == str(folder / "order_0.txt") and good.refusal is None
     empty = tmp_path / "empty"
     empty.mkdir()
     with pytest.raises(TomError, match=r"no order_M\.txt files"):
@@ -151,3 +155,18 @@ def test_the_shared_tomi_split_scores_at_least_as_before():
 @pytest.mark.skipif(not HITOM.is_file(), reason="Hi-ToM is not in ../shared/data/hitom")
 def test_the_shared_hitom_file_scores_at_least_as_before():
     assert sum(passed("hitom", HITOM)) >= 997  # of 1,200, before issue 13
+
+
+def test_a_bad_csv_row_is_refused_and_the_rows_after_it_are_read(tmp_path):
+    path = tmp_path / "s.csv"
+    with path.open("w", newline="", encoding="utf-8") as handle:
+        writer = csv.writer(handle)
+        writer.writerow(["story", "question", "answer"])
+        writer.writerow(["only a story"])
+        writer.writerow(["[" * 30_000, QUESTION, "box"])
+        writer.writerow([NUMBERED, QUESTION, "box"])
+    short, deep, good = formats()["csv"].read(str(path))
+    assert short.refusal is not None and short.refusal.message == "a row without question, answer"
+    assert short.refusal.line == 2 and short.refusal.hint
+    assert deep.refusal is not None and "nested too deeply" in deep.refusal.message and deep.refusal.line == 3
+    assert good.refusal is None and (good.line, good.index) == (4 + NUMBERED.count("\n"), 3)

@@ -17,6 +17,8 @@ from tomcli.interfaces.shell.app import handle, interactive
 from tomcli.interfaces.shell.commands import COMMANDS, command, find, run_command
 from tomcli.interfaces.shell.state import ScreenSink, ShellState
 from tomcli.interfaces.sinks import Voice
+from tomcli.language import ast
+from tomcli.story.session import Limits, Session
 
 SALLY_ANNE = [
     "Sally and Anne are in the room.",
@@ -110,6 +112,31 @@ def test_undo_reset_and_history():
     assert "   3  Sally leaves the room." in out
     assert "the story is empty again" in out and "the story is empty" in out
     assert "nothing to undo" in out and shell.session.accepted == []
+
+
+def test_reset_keeps_the_settings_the_shell_was_started_with():
+    shell = new_shell()
+    shell.session = Session(
+        open_containers=True,
+        trust=ast.TrustPolicy.nobody,
+        strict=True,
+        speaker="Sally",
+        limits=Limits(max_worlds=77, timeout=9.0),
+    )
+    handle(shell, "Sally enters.")
+    before = shell.session
+    handle(shell, ":reset")
+    after = shell.session
+    assert after is not before and after.accepted == [] and after.story.mark() == 0
+    assert (after.open_containers, after.trust, after.strict, after.speaker, after.limits) == (
+        True,
+        ast.TrustPolicy.nobody,
+        True,
+        "Sally",
+        Limits(max_worlds=77, timeout=9.0),
+    )
+    assert after.story.open_containers and after.story.trust is ast.TrustPolicy.nobody
+    assert after.story.strict and after.story.max_worlds == 77
 
 
 def test_formula_on_shows_the_query_behind_every_answer():

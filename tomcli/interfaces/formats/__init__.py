@@ -13,7 +13,9 @@ under its format's name by the `reader` decorator, in a module of this package l
 
 and add "hitom" to `MODULES`.  `open_containers` is the format's default for
 `--containers` (the benchmarks assume that entering a room shows what its containers hold).
-A reader raises `TomError` (with file, line and a hint) for input it cannot read.
+A reader raises `TomError` (with file, line and a hint) for a file it cannot read at all; a
+record it cannot read (a bad JSON line, a bad CSV row) it yields as `unreadable(error, index)`
+and reads on, so that `tom eval` counts that record as refused and scores the rest.
 """
 
 from __future__ import annotations
@@ -23,10 +25,12 @@ import re
 from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass, field
 
+from tomcli.errors import TomError
 from tomcli.sources import split_lines
 
 MODULES = ("tomi", "jsonl", "hitom", "csv")
 LINE_NUMBER = re.compile(r"^\s*(\d+)\s+(?=\S)")  # bAbI's `1 Mila entered the den.`
+UNREADABLE = "unreadable"  # the question type of a record a reader could not read
 
 
 @dataclass(frozen=True)
@@ -40,6 +44,12 @@ class Example:
     source: str
     line: int  # the question's line in the file
     index: int  # the question's number in the file, from 1
+    refusal: TomError | None = field(default=None, compare=False)  # why the record could not be read
+
+
+def unreadable(error: TomError, index: int) -> Example:
+    """A record the reader could not read, placed by `error`: `tom eval` counts it as refused."""
+    return Example((), "", "", UNREADABLE, error.source or "", error.line or 0, index, error)
 
 
 @dataclass(frozen=True)

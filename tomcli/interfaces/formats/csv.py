@@ -10,7 +10,7 @@ import json
 from collections.abc import Iterator
 
 from tomcli.errors import TomError
-from tomcli.interfaces.formats import Example, Fields, reader, story_sentences
+from tomcli.interfaces.formats import Example, Fields, reader, story_sentences, unreadable
 from tomcli.interfaces.formats.jsonl import gold_label
 from tomcli.sources import read_lines
 
@@ -28,9 +28,33 @@ def read_csv(path: str, fields: Fields) -> Iterator[Example]:
             hint=f"the header names the columns; other names: --story-column, --question-column, … "
             f"(this file has: {', '.join(rows.fieldnames or [])})",
         )
-    for index, row in enumerate(rows, start=1):
-        line = rows.line_num
-        yield Example(
+    index = 0
+    while True:
+        index += 1
+        try:
+            row = next(rows, None)
+            if row is None:
+                return
+            example = _example(path, fields, row, rows.line_num, index)
+        except csv.Error as error:
+            example = unreadable(TomError(f"not CSV: {error}", source=path, line=rows.line_num), index)
+        except TomError as error:
+            example = unreadable(error, index)
+        yield example
+
+
+def _example(path: str, fields: Fields, row: dict[str, str], line: int, index: int) -> Example:
+    """One row's example; a row short of a needed cell, or too deeply nested to read, is refused."""
+    missing = [name for name in (fields.story, fields.question, fields.answer) if row.get(name) is None]
+    if missing:
+        raise TomError(
+            f"a row without {', '.join(missing)}",
+            source=path,
+            line=line,
+            hint="each row has a cell for every column of the header",
+        )
+    try:
+        return Example(
             story=tuple((line, sentence) for sentence in story_sentences(_story(row[fields.story]))),
             question=str(row[fields.question]).strip(),
             gold=gold_label(_literal(row[fields.answer])),
@@ -39,6 +63,10 @@ def read_csv(path: str, fields: Fields) -> Iterator[Example]:
             line=line,
             index=index,
         )
+    except (RecursionError, MemoryError):
+        raise TomError(
+            "a cell nested too deeply to read", source=path, line=line, hint="stories are text or lists"
+        ) from None
 
 
 def _story(cell: str) -> object:

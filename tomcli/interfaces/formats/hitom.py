@@ -21,9 +21,9 @@ from collections.abc import Iterator
 from pathlib import Path
 
 from tomcli.errors import TomError
-from tomcli.interfaces.formats import Example, Fields, reader
+from tomcli.interfaces.formats import Example, Fields, reader, unreadable
 from tomcli.language.vocabulary import POLICY_SENTENCES
-from tomcli.sources import read_lines, split_lines
+from tomcli.sources import json_value, read_lines, split_lines
 
 FIELDS = ("story", "question", "answer", "question_order", "deception", "prompting_type")
 COPIES = {"VP": "MC", "CoTP": "CoT"}  # vanilla (multiple-choice) prompting, chain of thought
@@ -51,21 +51,31 @@ def read_hitom(path: str, fields: Fields) -> Iterator[Example]:
         return
     rows = _rows(path, "\n".join(read_lines(path)))
     for index, row in enumerate(rows, start=1):
-        if not isinstance(row, dict):
-            raise TomError(
-                f"row {index} is not an object",
-                source=path,
-                hint=f"each row is an object with {', '.join(FIELDS)}",
-            )
-        missing = [name for name in FIELDS if name not in row]
-        if missing:
-            raise TomError(
-                f"row {index} has no {', '.join(missing)}",
-                source=path,
-                hint=f"each row needs {', '.join(FIELDS)}",
-            )
+        try:
+            example = _row_example(path, row, index)
+        except TomError as error:
+            example = unreadable(error, index)
+        yield example
+
+
+def _row_example(path: str, row: object, index: int) -> Example:
+    """One row of the `data` list; a row that is not a whole Hi-ToM row is refused."""
+    if not isinstance(row, dict):
+        raise TomError(
+            f"row {index} is not an object",
+            source=path,
+            hint=f"each row is an object with {', '.join(FIELDS)}",
+        )
+    missing = [name for name in FIELDS if name not in row]
+    if missing:
+        raise TomError(
+            f"row {index} has no {', '.join(missing)}",
+            source=path,
+            hint=f"each row needs {', '.join(FIELDS)}",
+        )
+    try:
         story = story_lines(str(row["story"]))
-        yield Example(
+        return Example(
             story=story,
             question=str(row["question"]).strip(),
             gold=str(row["answer"]).strip(),
@@ -74,6 +84,10 @@ def read_hitom(path: str, fields: Fields) -> Iterator[Example]:
             line=story[-1][0] + 1,
             index=index,
         )
+    except RecursionError:
+        raise TomError(
+            f"row {index} is nested too deeply to read", source=path, hint="fields are text"
+        ) from None
 
 
 def _read_folder(path: str) -> Iterator[Example]:
@@ -85,7 +99,11 @@ def _read_folder(path: str) -> Iterator[Example]:
             "no order_M.txt files in this folder", source=path, hint="e.g. Tell/CoT/length_1/sample_1/"
         )
     for index, file in enumerate(sorted(files, key=_natural), start=1):
-        yield _prompt_example(str(file), index)
+        try:
+            example = _prompt_example(str(file), index)
+        except TomError as error:
+            example = unreadable(error, index)
+        yield example
 
 
 def _natural(path: Path) -> list[int | str]:
@@ -123,7 +141,7 @@ def _prompt_example(path: str, index: int) -> Example:
 def _rows(path: str, text: str) -> list:
     """The file's `data` list, or a `TomError` that says what a Hi-ToM file looks like."""
     try:
-        document = json.loads(text)
+        document = json_value(text)
     except json.JSONDecodeError as error:
         problem = f"{error.msg} at line {error.lineno}"
     else:

@@ -37,7 +37,6 @@ from tomcli.language.parser import parse_line
 from tomcli.sources import read_lines
 from tomcli.story.questions import ask
 from tomcli.story.render import show
-from tomcli.story.session import Session
 
 Handler = Callable[[ShellState, str], None]
 
@@ -203,8 +202,7 @@ def _without_last_sentence(line: str) -> tuple[str, str]:
 
 @command("reset", "", "forget the whole story and start again")
 def _reset(shell: ShellState, argument: str) -> None:
-    old = shell.session
-    shell.session = Session(old.source, old.engines, speaker=old.speaker, strict=old.strict)
+    shell.session = replace(shell.session)  # the same settings (containers, trust, limits, …), a new story
     shell.note("the story is empty again")
 
 
@@ -224,6 +222,14 @@ def _formula(shell: ShellState, argument: str) -> None:
     if switch:
         shell.show_formula = switch == "on"
     shell.note(f"formulas are {'on' if shell.show_formula else 'off'}")
+
+
+@command("why", "[QUESTION]", "why the last answer (or QUESTION's) is so: the events seen and missed")
+def _why(shell: ShellState, argument: str) -> None:
+    question = argument.strip().rstrip("?").strip()
+    if question[:4].lower() == "why ":
+        question = question[4:]
+    shell.tell(f"Why {question}?" if question else "Why?")
 
 
 @command("speaker", "[NAME|off]", "who says 'I have come to pick up …' when a line names nobody")

@@ -249,6 +249,23 @@ class ViewEngine:
                 return self._initially(atom)
             time = times[entry]
 
+    # ---------------------------------------------------------------- records (for explanations)
+    @property
+    def time(self) -> int:
+        """How many actions `i:X` (or `Witnessed` X) have been applied: the next one's time."""
+        return self._time
+
+    def assignments(self, atom: GroundAtom) -> Iterator[tuple[int, bool]]:
+        """The atom's log, newest first: (time, value) of each action that assigned it."""
+        times, values = self._logs.get(atom) or ((), b"")
+        for entry in range(len(times) - 1, -1, -1):
+            yield times[entry], bool(values[entry])
+
+    def observed(self, agent: str, time: int) -> bool:
+        """Did the agent observe the action of that time (an odd number of flips up to it)?"""
+        index = self._bit.get(agent)
+        return index is not None and bool(bisect_right(self._flips[index], time) & 1)
+
     # ---------------------------------------------------------------- observability
     def _sees(self, observer: str, observed: str) -> bool:
         if observer == observed:
