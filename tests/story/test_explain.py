@@ -15,11 +15,11 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from typer.testing import CliRunner
 
-from tests.story.test_rooms import CHAINS, OBJECTS, PLACED, SETUP, Literal, _plan
 from tests.support.random_stories import AGENTS as PAPER_AGENTS
 from tests.support.random_stories import CONTAINERS as PAPER_CONTAINERS
 from tests.support.random_stories import OBJECTS as PAPER_OBJECTS
 from tests.support.random_stories import stories
+from tests.support.room_stories import CHAINS, OBJECTS, PLACED, SETUP, Literal, plan
 from tomcli.errors import TomError
 from tomcli.language import ast
 from tomcli.language.parser import parse_line
@@ -172,7 +172,7 @@ def test_tom_run_explain(tmp_path):
 
 
 def test_the_shell_why_command():
-    from tests.interfaces.shell.test_shell import new_shell
+    from tests.support.shell import new_shell
     from tomcli.interfaces.shell.commands import run_command
 
     shell = new_shell()
@@ -237,7 +237,7 @@ def test_explanations_are_faithful_on_random_stories_of_the_paper(plan, chain_dr
     st.lists(st.tuples(st.integers(0, 2), st.integers(0, 5), st.integers(0, 5)), max_size=14), st.booleans()
 )
 def test_explanations_are_faithful_on_random_stories_with_rooms(draws, open_containers):
-    lines = SETUP + _plan(draws, Literal(open_containers))
+    lines = SETUP + plan(draws, Literal(open_containers))
     session = told("\n".join(lines), open_containers=open_containers)
     named = set(session.story.world.agents)
     for chain in (chain for chain in CHAINS if set(chain) <= named):

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from tests.interfaces.shell.test_shell import SALLY_ANNE, lines, new_shell, typed
+from tests.support.shell import SALLY_ANNE, lines, new_shell, typed
 from tomcli.interfaces.shell.app import interactive, interruptible
 from tomcli.interfaces.shell.commands import COMMANDS, command, run_command
 from tomcli.interfaces.shell.history import autosave_path, history_path, open_history
