@@ -236,6 +236,9 @@ def test_eval_json_and_disagreements(tomi_file, tmp_path, tom_app):
         "Ben entered the garage.\n"
         "Where does Ava think that Ben searches for the lime? => green_bin   # tom: Ava believes"
         " Ben will look for the lime in the red_box.\n"
+        "# why: Ava and Ben both saw that the lime was in the red_box (line 11). Ben did not see Ava"
+        " move the lime to the green_bin (line 13): Ben had left the garage (line 12). Ava did not see"
+        " Ben come in and see inside the red_box (line 15): Ava had left the garage (line 14).\n"
     )
     assert "Mia" not in written  # only the disagreeing story
 

@@ -2,19 +2,22 @@
 
 from __future__ import annotations
 
+import copy
 import dataclasses
 import inspect
+import pickle
 
 import pytest
 
 from tomcli.language import ast
+from tomcli.language.node import Node
 
 NODES = [
     node
     for _, node in inspect.getmembers(ast, inspect.isclass)
-    if dataclasses.is_dataclass(node) and node.__module__ == ast.__name__
+    if issubclass(node, Node) and node.__module__ == ast.__name__
 ]
-WITH_SPAN = [node for node in NODES if "span" in {f.name for f in dataclasses.fields(node)}]
+WITH_SPAN = [node for node in NODES if "span" in node.fields]
 
 
 def test_the_module_has_nodes_to_check():
@@ -24,16 +27,15 @@ def test_the_module_has_nodes_to_check():
 
 @pytest.mark.parametrize("node", NODES, ids=lambda node: node.__name__)
 def test_every_node_is_frozen_and_slotted(node):
-    params = node.__dataclass_params__
-    assert params.frozen
+    assert node.__setattr__ is Node.__setattr__ and node.__delattr__ is Node.__delattr__
     assert "__slots__" in node.__dict__
+    assert node.__slots__ == node.fields
 
 
 @pytest.mark.parametrize("node", WITH_SPAN, ids=lambda node: node.__name__)
 def test_spans_are_left_out_of_equality_and_default_to_nowhere(node):
-    span = next(f for f in dataclasses.fields(node) if f.name == "span")
-    assert not span.compare
-    assert span.default == (0, 0)
+    assert "span" not in node.compared
+    assert node.defaults["span"] == (0, 0)
 
 
 def test_a_name_is_its_text_wherever_it_was_written():
@@ -71,3 +73,21 @@ def test_questions_compare_by_content():
     asked = ast.Asked(where, (("basket",),), (1, 40))
     assert asked == ast.Asked(where, (("basket",),))
     assert asked != ast.Asked(where, None)
+
+
+def test_nodes_show_every_field_and_survive_pickling_and_copying():
+    put = ast.Put(ast.Name("Sally", (1, 6)), ast.Name("marble"), ast.Name("basket"), (1, 38))
+    assert repr(ast.Name("Sally", (1, 6))) == "Name(text='Sally', span=(1, 6))"
+    assert repr(put).startswith("Put(agent=Name(text='Sally', span=(1, 6)), obj=Name(text='marble'")
+    for again in (pickle.loads(pickle.dumps(put)), copy.copy(put), copy.deepcopy(put)):
+        assert again == put and again.span == (1, 38) and again.agent.span == (1, 6)
+
+
+def test_nodes_take_their_fields_by_position_or_keyword_and_refuse_others():
+    assert ast.InProp(ast.Name("marble"), ast.Name("box"), negated=True).negated
+    assert ast.Where(believers=(), obj=ast.Name("marble")).looks is False
+    with pytest.raises(TypeError):
+        ast.Name()  # type: ignore[call-arg]
+    with pytest.raises(TypeError):
+        ast.Name("Sally", mood="happy")  # type: ignore[call-arg]
+    assert ast.Name("Sally") != "Sally" and ast.Name("Sally") != ast.Aside("Sally")

@@ -244,3 +244,89 @@ def test_explanations_are_faithful_on_random_stories_with_rooms(draws, open_cont
         for obj in OBJECTS:
             for container in PLACED:
                 _assert_faithful(session, Target(chain, in_atom(obj, container)))
+
+
+def test_explaining_reads_single_sentences_and_never_copies_the_history(monkeypatch):
+    session = told(SALLY_ANNE)
+    assert session.story.statement(3) == session.story.statements[3]
+
+    def copied(story):
+        raise AssertionError("an explanation copied Story.statements")
+
+    monkeypatch.setattr(type(session.story), "statements", property(copied))
+    assert say(session, "Why does Sally believe the cube is in box 1?") == f"{SALLY_SAW} {SALLY_MISSED}"
+
+
+def test_why_after_a_reach_explains_the_false_belief_the_robot_spoke_to():
+    session = told(SALLY_ANNE + "\nSally enters the room.")
+    (announcement,) = session.feed("Sally reaches for box 1")
+    assert announcement.kind == "announcement"
+    (reply,) = session.feed("Why?")
+    assert reply.say == f"{SALLY_SAW} {SALLY_MISSED}"
+    assert str(reply.answer.formula) == str(Target(("Sally",), in_atom("cube", "box 1")).formula)
+
+
+def test_why_after_a_pick_up_explains_where_the_speaker_believes_it_is():
+    session = told(SALLY_ANNE + "\nSally enters the room.")
+    session.feed("Sally: I have come to pick up the cube")
+    assert say(session, "Why?") == f"{SALLY_SAW} {SALLY_MISSED}"
+
+
+def test_why_after_a_reach_for_two_objects_explains_each():
+    session = told(
+        """Sally and Anne are in the room.
+        Sally puts the cube in box 1.
+        Sally puts the ball in box 1.
+        Sally leaves the room.
+        Anne moves the cube to box 2.
+        Anne moves the ball to box 2.
+        Sally enters the room."""
+    )
+    assert len(session.feed("Sally reaches for box 1")) == 2
+    (reply,) = session.feed("Why?")
+    assert reply.say == (
+        "Sally saw Sally put the ball in box 1 (line 3). Sally did not see Anne move the ball to box 2 "
+        "(line 6): Sally had left the room (line 4). Sally saw Sally put the cube in box 1 (line 2). "
+        "Sally did not see Anne move the cube to box 2 (line 5): Sally had left the room (line 4)."
+    )
+    assert reply.answer.value is True and len(reply.because.because) == 4
+
+
+def test_the_explain_benchmark_tells_its_office_and_explains_every_question():
+    from benchmarks.explain import office_session, question
+    from benchmarks.scale import office_questions
+
+    session = office_session(12, 400)
+    for believers, obj, box in office_questions(12)[:20]:
+        session.feed(question(believers, obj, box or "box 1"))
+        (why,) = session.feed("Why?")
+        assert why.because is not None and why.because.available and why.say.endswith(".")
+
+
+def test_why_after_a_pick_up_the_speaker_believes_nowhere_explains_what_she_missed():
+    session = told(
+        "Sally and Anne are in the room.\nSally leaves the room.\n"
+        "Anne puts the cube in box 1.\nSally enters the room."
+    )
+    session.feed("Sally: I have come to pick up the cube")
+    (reply,) = session.feed("Why?")
+    assert str(reply.answer.formula) == "B_Sally ¬In(cube, box 1)"
+    assert reply.say == (
+        "At the start, the cube was not in box 1. Sally did not see Anne put the cube in box 1 (line 3): "
+        "Sally had left the room (line 2)."
+    )
+
+
+def test_a_removal_is_told_as_its_sentence_said_it():
+    """`-In(cube, x)` for every container: the explanation names the container the sentence named."""
+    session = Session("<why>")
+    lines = ["A and B are in the room.", "A puts the cube in box 1.", "A leaves."]
+    for line in [*lines, "B moves the cube to box 2.", "B takes the cube out of box 2."]:
+        session.feed(line)
+    session.feed("Where does A believe the cube is?")
+    (why,) = session.feed("Why?")
+    assert "A did not see B take the cube out of box 2 (line 5)" in why.say, why.say
+    for line in ["A enters.", "B puts the cube in box 3.", "B picks up the cube."]:
+        session.feed(line)
+    (reply,) = session.feed("Why is the cube not in box 3?")
+    assert reply.say.endswith("B picked up the cube (line 8)."), reply.say

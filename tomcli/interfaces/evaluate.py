@@ -49,6 +49,7 @@ class Outcome:
     say: str
     passed: bool
     refusal: TomError | None = None
+    because: str = ""  # a wrong answer's explanation (`Why?`), for `--disagreements`
 
     @property
     def error(self) -> str | None:
@@ -111,7 +112,9 @@ class Evaluator:
             )
             return Outcome(example, None, "", False, several)
         answer = replies[0].answer
-        return Outcome(example, answer.value, answer.say, matches(answer.value, gold_expected(example.gold)))
+        passed = matches(answer.value, gold_expected(example.gold))
+        because = "" if passed else _because(session, example)
+        return Outcome(example, answer.value, answer.say, passed, because=because)
 
     def _session(self, example: Example) -> Session | TomError:
         from tomcli.story.session import Session
@@ -134,6 +137,15 @@ class Evaluator:
         from tomcli.interfaces.shapes import refused_sentence, sentence_shape
 
         self.shapes[sentence_shape(refused_sentence(error), session.story.world)] += 1
+
+
+def _because(session: Session, example: Example) -> str:
+    """Why the question just answered got its answer (empty if it cannot be explained)."""
+    try:
+        (why,) = session.feed("Why?", example.line)
+    except TomError:  # the answer rests on no belief about where something is (a yes/no about sight)
+        return ""
+    return why.say if why.because is not None and why.because.available else ""
 
 
 @dataclass(frozen=True)
@@ -227,6 +239,8 @@ class Disagreements:
             e(f"{text}\n")
         got = o.error.splitlines()[0] if o.error else o.say
         e(f"{example.question} => {example.gold}   # tom: {got}\n")
+        if o.because:
+            e(f"# why: {o.because}\n")
         self.written += 1
 
 
@@ -364,14 +378,15 @@ def answered(evaluator: Evaluator, examples: list[Example], jobs: int) -> Iterat
                 chunks, pool.imap(_answer_chunk, range(len(chunks))), strict=True
             ):
                 evaluator.shapes.update(shapes)
-                for example, (value, say, passed, refusal) in zip(chunk, answers, strict=True):
-                    yield Outcome(example, value, say, passed, None if refusal is None else _error(*refusal))
+                for example, (value, say, passed, refusal, because) in zip(chunk, answers, strict=True):
+                    error = None if refusal is None else _error(*refusal)
+                    yield Outcome(example, value, say, passed, error, because)
     finally:
         _SHARED = None
 
 
 _SHARED: tuple[bool, list[list[Example]]] | None = None
-Answered = tuple[Value | None, str, bool, tuple[type[TomError], dict] | None]  # an Outcome, to pickle
+Answered = tuple[Value | None, str, bool, tuple[type[TomError], dict] | None, str]  # an Outcome, to pickle
 
 
 def _story_chunks(examples: list[Example], jobs: int) -> list[list[Example]]:
@@ -398,7 +413,7 @@ def _answer_chunk(number: int) -> tuple[list[Answered], Counter[str]]:
     for example in chunks[number]:
         o = evaluator.outcome(example)
         refusal = None if o.refusal is None else (type(o.refusal), _fields(o.refusal))
-        answers.append((o.answer, o.say, o.passed, refusal))
+        answers.append((o.answer, o.say, o.passed, refusal, o.because))
     return answers, evaluator.shapes
 
 

@@ -6,20 +6,20 @@ story layer can point at the exact word of a line when it refuses a sentence.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 from enum import StrEnum
 
+from tomcli.language.node import Node
 from tomcli.logic.formulas import Formula
 
 Span = tuple[int, int]  # 1-based start column, end column (exclusive)
+NOWHERE: Span = (0, 0)  # the span of a node made by hand, not read from a line
 
 
-@dataclass(frozen=True, slots=True)
-class Name:
+class Name(Node):
     """A name as written: an agent (`Sally`) or an object/container/room (`red cube`)."""
 
     text: str
-    span: Span = field(default=(0, 0), compare=False)
+    span: Span = NOWHERE
 
     def __str__(self) -> str:
         return self.text
@@ -28,97 +28,87 @@ class Name:
 # ---------------------------------------------------------------- story sentences
 
 
-@dataclass(frozen=True, slots=True)
-class Enter:
+class Enter(Node):
     agent: Name
     room: Name | None
-    span: Span = field(default=(0, 0), compare=False)
+    span: Span = NOWHERE
 
 
-@dataclass(frozen=True, slots=True)
-class Leave:
+class Leave(Node):
     agent: Name
     room: Name | None
-    span: Span = field(default=(0, 0), compare=False)
+    span: Span = NOWHERE
 
 
-@dataclass(frozen=True, slots=True)
-class Put:
+class Put(Node):
     agent: Name
     obj: Name
     container: Name
-    span: Span = field(default=(0, 0), compare=False)
+    span: Span = NOWHERE
 
 
-@dataclass(frozen=True, slots=True)
-class Remove:
+class Remove(Node):
     """`removes … from …`, `takes … out of …`, or `picks up …` (no container named)."""
 
     agent: Name
     obj: Name
     container: Name | None
-    span: Span = field(default=(0, 0), compare=False)
+    span: Span = NOWHERE
 
 
-@dataclass(frozen=True, slots=True)
-class Move:
+class Move(Node):
     """A removal, then a put: two actions by the same agent (Section 6.2)."""
 
     agent: Name
     obj: Name
     source: Name | None
     target: Name
-    span: Span = field(default=(0, 0), compare=False)
+    span: Span = NOWHERE
 
 
-@dataclass(frozen=True, slots=True)
-class Fact:
+class Fact(Node):
     """`The red cube is in box 1.`: common knowledge in the initial state."""
 
     obj: Name
     container: Name
-    span: Span = field(default=(0, 0), compare=False)
+    span: Span = NOWHERE
 
 
-@dataclass(frozen=True, slots=True)
-class Presence:
+class Presence(Node):
     """`A, B and C are in the room.`: present from the start, seeing each other."""
 
     agents: tuple[Name, ...]
     room: Name
-    span: Span = field(default=(0, 0), compare=False)
+    span: Span = NOWHERE
 
 
 # ---------------------------------------------------------------- watching, telling, trust (issue 8)
 
 
-@dataclass(frozen=True, slots=True)
-class Watch:
+class Watch(Node):
     """`Sally secretly watches Anne.` (nobody notices) / `Sally watches Anne through the window.`"""
 
     watcher: Name
     watched: Name
     secret: bool
-    span: Span = field(default=(0, 0), compare=False)
+    span: Span = NOWHERE
 
 
-@dataclass(frozen=True, slots=True)
-class StopWatching:
+class StopWatching(Node):
     """`Sally stops watching [Anne].`"""
 
     watcher: Name
     watched: Name | None
-    span: Span = field(default=(0, 0), compare=False)
+    span: Span = NOWHERE
 
 
-@dataclass(frozen=True, slots=True)
-class Tell:
+class Tell(Node):
     """`Anne [privately] tells Sally that …`; `listener` None: `Anne announces / publicly claimed that …`."""
 
     speaker: Name
     listener: Name | None
     claim: Proposition
-    span: Span = field(default=(0, 0), compare=False)
+    span: Span = NOWHERE
 
 
 class TrustPolicy(StrEnum):
@@ -129,12 +119,11 @@ class TrustPolicy(StrEnum):
     hitom = "hitom"
 
 
-@dataclass(frozen=True, slots=True)
-class Trust:
+class Trust(Node):
     """`Agents trust everyone | nobody | those who left after them.` (Hi-ToM's rule)."""
 
     policy: TrustPolicy
-    span: Span = field(default=(0, 0), compare=False)
+    span: Span = NOWHERE
 
 
 Conversation = Watch | StopWatching | Tell | Trust
@@ -142,63 +131,56 @@ Conversation = Watch | StopWatching | Tell | Trust
 # ---------------------------------------------------------------- rooms, looking, asides (issue 7)
 
 
-@dataclass(frozen=True, slots=True)
-class Together:
+class Together(Node):
     """`Liam, Jack and Hannah entered the pantry.`: the same sentence for each, in order."""
 
     statements: tuple[Enter, ...] | tuple[Leave, ...]
-    span: Span = field(default=(0, 0), compare=False)
+    span: Span = NOWHERE
 
 
-@dataclass(frozen=True, slots=True)
-class Gaze:
+class Gaze(Node):
     """`Sally looks away.` / `Sally looks back.`: she stops / starts seeing the others in her room."""
 
     agent: Name
     away: bool
-    span: Span = field(default=(0, 0), compare=False)
+    span: Span = NOWHERE
 
 
-@dataclass(frozen=True, slots=True)
-class Look:
+class Look(Node):
     """`Aria looked in the green_box.`: Aria sees what is in it; whoever sees Aria sees that."""
 
     agent: Name
     container: Name
-    span: Span = field(default=(0, 0), compare=False)
+    span: Span = NOWHERE
 
 
-@dataclass(frozen=True, slots=True)
-class Setting:
+class Setting(Node):
     """`The containers are open.` / `closed`: whether entering a room shows what they hold."""
 
     name: Name
     open_containers: bool
-    span: Span = field(default=(0, 0), compare=False)
+    span: Span = NOWHERE
 
 
-@dataclass(frozen=True, slots=True)
-class Aside:
+class Aside(Node):
     """A sentence that changes no belief: `Ella loves the asparagus`, `Phone rang.`"""
 
     kind: str
-    span: Span = field(default=(0, 0), compare=False)
+    span: Span = NOWHERE
 
 
-@dataclass(frozen=True, slots=True)
-class Stay:
+class Stay(Node):
     """`Jack made no movements and stayed in the porch for 1 minute.`: nothing happens."""
 
     agent: Name
     room: Name
-    span: Span = field(default=(0, 0), compare=False)
+    span: Span = NOWHERE
 
 
 # ---------------------------------------------------------------- witnesses named by the sentence (issue 13)
 
 
-@dataclass(frozen=True, slots=True)
-class Observed:
+class Observed(Node):
     """`Diego moved the scarf to the bin and Amir witnessed it` / `… but Amir did not notice`.
 
     `seen`: observed by the actor and those named; otherwise by whoever sees the actor but those named.
@@ -207,16 +189,15 @@ class Observed:
     action: Put | Remove | Move
     witnesses: tuple[Name, ...]
     seen: bool
-    span: Span = field(default=(0, 0), compare=False)
+    span: Span = NOWHERE
 
 
-@dataclass(frozen=True, slots=True)
-class Noticed:
+class Noticed(Node):
     """`Both Diego and Amir noticed that the scarf is in the basket.`: a fact seen by exactly those named."""
 
     witnesses: tuple[Name, ...]
     fact: InProp
-    span: Span = field(default=(0, 0), compare=False)
+    span: Span = NOWHERE
 
 
 Benchmark = Together | Look | Setting | Aside | Stay | Observed | Noticed
@@ -227,26 +208,23 @@ Statement = Enter | Leave | Put | Remove | Move | Fact | Presence | Gaze | Conve
 # ---------------------------------------------------------------- questions
 
 
-@dataclass(frozen=True, slots=True)
-class InProp:
+class InProp(Node):
     obj: Name
     container: Name
     negated: bool = False
-    span: Span = field(default=(0, 0), compare=False)
+    span: Span = NOWHERE
 
 
-@dataclass(frozen=True, slots=True)
-class SeesProp:
+class SeesProp(Node):
     observer: Name
     observed: Name
-    span: Span = field(default=(0, 0), compare=False)
+    span: Span = NOWHERE
 
 
 Proposition = InProp | SeesProp
 
 
-@dataclass(frozen=True, slots=True)
-class Where:
+class Where(Node):
     """`Where is c?`, `Where does A believe [B thinks] c is?`, `Where will A look for c?`."""
 
     believers: tuple[Name, ...]
@@ -254,39 +232,34 @@ class Where:
     looks: bool = False
 
 
-@dataclass(frozen=True, slots=True)
-class Whether:
+class Whether(Node):
     """A yes/no question: `Does A believe … c is in b?`, `Is c in b?`, `Does A see B?`."""
 
     believers: tuple[Name, ...]
     proposition: Proposition
 
 
-@dataclass(frozen=True, slots=True)
-class WhatIn:
+class WhatIn(Node):
     """`What does A believe is in b?` / `What is in b?`."""
 
     believers: tuple[Name, ...]
     container: Name
 
 
-@dataclass(frozen=True, slots=True)
-class Who:
+class Who(Node):
     """`Who believes [that] [B believes] c is in b?`: the first believer is the unknown."""
 
     believers: tuple[Name, ...]
     proposition: Proposition
 
 
-@dataclass(frozen=True, slots=True)
-class Formal:
+class Formal(Node):
     """A formula of Definition 1 with variables, asked directly (Definition 4)."""
 
     formula: Formula
 
 
-@dataclass(frozen=True, slots=True)
-class Knows:
+class Knows(Node):
     """`Does [B believe that] A know where c is?`: A's belief about c is true and certain."""
 
     believers: tuple[Name, ...]
@@ -294,8 +267,7 @@ class Knows:
     obj: Name
 
 
-@dataclass(frozen=True, slots=True)
-class KnowsThat:
+class KnowsThat(Node):
     """`Does [B believe that] A know that p?`: knowledge as true belief, `p ∧ B_A p`."""
 
     believers: tuple[Name, ...]
@@ -303,23 +275,20 @@ class KnowsThat:
     proposition: Proposition
 
 
-@dataclass(frozen=True, slots=True)
-class InRoom:
+class InRoom(Node):
     """Presence: `Who is in the room?` (no agent), `Where is Sally?` (no room), `Is Sally in the room?`."""
 
     agent: Name | None
     room: Name | None
 
 
-@dataclass(frozen=True, slots=True)
-class WhereWas:
+class WhereWas(Node):
     """`Where was the potato at the beginning?`: memory, from the story's history."""
 
     obj: Name
 
 
-@dataclass(frozen=True, slots=True)
-class Why:
+class Why(Node):
     """`Why does A believe [B thinks] p?`, `Why will A look for c in b?`, `Why is c in b?` (no believers);
     with no proposition, `Why?`: the answer before it."""
 
@@ -330,8 +299,7 @@ class Why:
 Question = Where | Whether | WhatIn | Who | Formal | Knows | KnowsThat | InRoom | WhereWas | Why
 
 
-@dataclass(frozen=True, slots=True)
-class Said:
+class Said(Node):
     """An expectation on the English itself: `=> "Sally saw … (line 2)."`."""
 
     text: str
@@ -340,34 +308,31 @@ class Said:
 Expected = bool | tuple[tuple[str, ...], ...] | Said
 
 
-@dataclass(frozen=True, slots=True)
-class Asked:
+class Asked(Node):
     """A question as it stands on a line, with the answer the story expects, if any."""
 
     question: Question
     expected: Expected | None
-    span: Span = field(default=(0, 0), compare=False)
+    span: Span = NOWHERE
 
 
 # ---------------------------------------------------------------- helpful announcements (Section 6.3)
 
 
-@dataclass(frozen=True, slots=True)
-class Intent:
+class Intent(Node):
     """`Sally: I have come to pick up the red cube.`; no speaker: whoever the shell says speaks."""
 
     speaker: Name | None
     obj: Name
-    span: Span = field(default=(0, 0), compare=False)
+    span: Span = NOWHERE
 
 
-@dataclass(frozen=True, slots=True)
-class Reach:
+class Reach(Node):
     """`Sally reaches for box 1.`: she means to take something she believes is in it."""
 
     agent: Name
     container: Name
-    span: Span = field(default=(0, 0), compare=False)
+    span: Span = NOWHERE
 
 
 Announcing = Intent | Reach

@@ -22,10 +22,20 @@ from typing import Protocol, cast
 from tomcli.errors import TomError
 from tomcli.language import ast
 from tomcli.logic.actions import Action, Witnessed
-from tomcli.logic.formulas import Atom, Formula, GroundAtom, Not, Var, believes_chain, in_atom, split_beliefs
+from tomcli.logic.formulas import (
+    And,
+    Atom,
+    Believes,
+    Formula,
+    GroundAtom,
+    Not,
+    Var,
+    believes_chain,
+    in_atom,
+    split_beliefs,
+)
 from tomcli.story import english
 from tomcli.story.story import Story
-from tomcli.story.world import World
 
 Placing = Callable[[int], tuple[int, str]]  # a statement's index -> its line number and the line's text
 Clock = Sequence[int]  # per statement told, the fast engine's `time` after it (`clock` records it)
@@ -107,8 +117,8 @@ def explain(story: Story, target: Target, placing: Placing, times: Clock | None 
     engine = _records(story)
     if engine is None:
         return Explanation(target, (), UNAVAILABLE, available=False)
-    statements = story.statements
-    if times is None or len(times) != len(statements) or (times and times[-1] != engine.time):
+    told = story.mark()
+    if times is None or len(times) != told or (times and times[-1] != engine.time):
         times = _clock_from_history(story)
     if (times[-1] if times else 0) != engine.time:
         return Explanation(target, (), UNAVAILABLE, available=False)
@@ -129,22 +139,23 @@ def explain(story: Story, target: Target, placing: Placing, times: Clock | None 
         said.append(_from_the_start(story, target.atom, bool(missed), placing, times))
     else:
         index = owner(seen_time)
-        line, sentence = _sentence(statements[index], placing(index))
-        base, past = _event(statements[index], target.atom, sentence)
+        line, sentence = _sentence(story.statement(index), placing(index))
+        base, past = _event(story.statement(index), target.atom, sentence)
         who = _together(view)
         reason = f"{who} saw it" if view else "it happened"
         because.append(Because(line, sentence, True, reason, (seen_time,)))
         said.append(
             f"{who} saw {base} (line {line})." if view else f"{english.capitalise(past)} (line {line})."
         )
+    whereabouts = _Whereabouts(story)
     by_sentence: dict[int, list[int]] = {}  # one sentence may make several actions (taken out, put in)
     for time in reversed(missed):
         by_sentence.setdefault(owner(time), []).append(time)
     for index, made in by_sentence.items():
-        line, sentence = _sentence(statements[index], placing(index))
-        base, _past = _event(statements[index], target.atom, sentence)
+        line, sentence = _sentence(story.statement(index), placing(index))
+        base, _past = _event(story.statement(index), target.atom, sentence)
         missing = [agent for agent in view if not engine.observed(agent, made[0])]
-        reasons = "; ".join(_reason(story.world, statements, agent, index, placing) for agent in missing)
+        reasons = "; ".join(_reason(story, agent, index, placing, whereabouts) for agent in missing)
         because.append(Because(line, sentence, False, reasons, tuple(made)))
         said.append(f"{english.listing(missing)} did not see {base} (line {line}): {reasons}.")
     return Explanation(target, tuple(because), " ".join(said))
@@ -165,6 +176,29 @@ def target_of(formula: Formula, value: object) -> Target | None:
     return Target(believers, in_atom(obj, container), negated)
 
 
+def announced(story: Story, formula: Formula, value: object) -> Target | None:
+    """What an announcement (Section 6.3) rests on: the listener's belief `B_i In(o, c)`.
+
+    A reach `¬In(x, b) ∧ B_i In(x, b)` found o (`value`): i believes o is in b.  A pick-up
+    `In(c, x) ∧ ¬B_i In(c, x)` rests on where i does believe c is (if i believes it nowhere,
+    on `B_i ¬In(c, x)` at the place x where c is).
+    """
+    if not isinstance(formula, And):
+        return None
+    if isinstance(formula.right, Believes):  # a reach: B_i In(x, b), x found
+        return target_of(formula.right, value)
+    wrong = formula.right.operand if isinstance(formula.right, Not) else None
+    if not (isinstance(wrong, Believes) and isinstance(wrong.agent, str) and isinstance(formula.left, Atom)):
+        return None
+    from tomcli.story.questions import X, solutions  # questions imports nothing of this module
+
+    obj = formula.left.args[0]
+    places = solutions(story, Believes(wrong.agent, in_atom(str(obj), X)))
+    if places:
+        return Target((wrong.agent,), in_atom(str(obj), places[0]))
+    return target_of(Believes(wrong.agent, Not(formula.left)), value)
+
+
 @dataclass(frozen=True)
 class Why:
     """A `Why …?` answered: whether its premise holds, the English, and the explanation given."""
@@ -176,18 +210,22 @@ class Why:
 
 
 def why(
-    story: Story, question: ast.Why, last: Target | None, placing: Placing, times: Clock | None = None
+    story: Story, question: ast.Why, last: Sequence[Target], placing: Placing, times: Clock | None = None
 ) -> Why:
-    """`Why does A believe p?` (or, with no proposition, the answer before it): the premise, then why."""
+    """`Why does A believe p?` (or, with no proposition, what the answer or announcement before it
+    rests on, one target per object announced): the premise, then why."""
     if question.proposition is None:
-        if last is None:
+        if not last:
             raise TomError(
                 "there is no answer before this 'Why?' that I can explain",
                 column=None,
                 hint="ask where something is, or whether someone believes it is somewhere, first",
             )
-        explanation = explain(story, last, placing, times)
-        return Why(last.formula, story.holds(last.formula), explanation.say, explanation)
+        explanation = _joined([explain(story, target, placing, times) for target in last])
+        formula = explanation.target.formula
+        for target in last[1:]:
+            formula = And(formula, target.formula)
+        return Why(formula, story.holds(formula), explanation.say, explanation)
     proposition = question.proposition
     if not isinstance(proposition, ast.InProp):
         raise TomError(
@@ -205,6 +243,19 @@ def why(
         explanation = explain(story, target, placing, times)
         return Why(target.formula, True, explanation.say, explanation)
     return _false_premise(story, target, placing, times)
+
+
+def _joined(explanations: Sequence[Explanation]) -> Explanation:
+    """Several explanations said one after the other (a reach announces each object it found)."""
+    first, *others = explanations
+    if not others:
+        return first
+    return Explanation(
+        first.target,
+        tuple(event for explanation in explanations for event in explanation.because),
+        " ".join(explanation.say for explanation in explanations),
+        all(explanation.available for explanation in explanations),
+    )
 
 
 def _false_premise(story: Story, target: Target, placing: Placing, times: Clock | None) -> Why:
@@ -242,31 +293,63 @@ def _flat(statement: ast.Statement) -> tuple[ast.Statement, ...]:
     return statement.statements if isinstance(statement, ast.Together) else (statement,)
 
 
-def _reason(
-    world: World, statements: Sequence[ast.Statement], agent: str, index: int, placing: Placing
-) -> str:
+Outing = ast.Leave | ast.Gaze | ast.Enter  # a sentence that can take an agent out of sight
+
+
+class _Whereabouts:
+    """Each agent's last sentence before a point that took it out of sight (left, looked, entered).
+
+    The missed sentences are asked about oldest first, so each agent's search back stops where
+    its search for the sentence before began: one pass per agent, not one per missed sentence.
+    """
+
+    def __init__(self, story: Story) -> None:
+        self._story = story
+        self._known: dict[str, tuple[int, tuple[int, Outing] | None]] = {}  # searched before, found
+
+    def before(self, agent: str, index: int) -> tuple[int, Outing] | None:
+        searched, found = self._known.get(agent, (0, None))
+        if index < searched:
+            searched, found = 0, None
+        for earlier in range(index - 1, searched - 1, -1):
+            outing = self._outing(agent, earlier)
+            if outing is not None:
+                found = (earlier, outing)
+                break
+        self._known[agent] = (index, found)
+        return found
+
+    def _outing(self, agent: str, index: int) -> Outing | None:
+        agents = self._story.world.agents
+        for sentence in _flat(self._story.statement(index)):
+            if (
+                isinstance(sentence, (ast.Leave, ast.Gaze, ast.Enter))
+                and agents.get(sentence.agent.text) == agent
+            ):
+                return sentence
+        return None
+
+
+def _reason(story: Story, agent: str, index: int, placing: Placing, whereabouts: _Whereabouts) -> str:
     """Why `agent` did not observe the action of sentence `index`, from the sentences before it."""
-    told = statements[index]
+    told = story.statement(index)
     if isinstance(told, (ast.Observed, ast.Noticed)):
-        named = {world.agents.get(name.text) for name in told.witnesses}
+        named = {story.world.agents.get(name.text) for name in told.witnesses}
         seen = told.seen if isinstance(told, ast.Observed) else True
         if (agent in named) != seen:
             return f"{agent} did not witness it (line {placing(index)[0]})"
-    actor = _actor(told)
-    for earlier in range(index - 1, -1, -1):
-        for sentence in _flat(statements[earlier]):
-            if isinstance(sentence, ast.Leave) and world.agents.get(sentence.agent.text) == agent:
-                room = english.the(sentence.room.text) if sentence.room else "the room"
-                return f"{agent} had left {room} (line {placing(earlier)[0]})"
-            if isinstance(sentence, ast.Gaze) and world.agents.get(sentence.agent.text) == agent:
-                if sentence.away:
-                    return f"{agent} had looked away (line {placing(earlier)[0]})"
-                return f"{agent} did not see {actor or 'it'}"
-            if isinstance(sentence, ast.Enter) and world.agents.get(sentence.agent.text) == agent:
-                if sentence.room is not None:
-                    return f"{agent} was in {english.the(sentence.room.text)} (line {placing(earlier)[0]})"
-                return f"{agent} did not see {actor or 'it'}"
-    return f"{agent} was not there"
+    found = whereabouts.before(agent, index)
+    if found is None:
+        return f"{agent} was not there"
+    earlier, sentence = found
+    if isinstance(sentence, ast.Leave):
+        room = english.the(sentence.room.text) if sentence.room else "the room"
+        return f"{agent} had left {room} (line {placing(earlier)[0]})"
+    if isinstance(sentence, ast.Gaze) and sentence.away:
+        return f"{agent} had looked away (line {placing(earlier)[0]})"
+    if isinstance(sentence, ast.Enter) and sentence.room is not None:
+        return f"{agent} was in {english.the(sentence.room.text)} (line {placing(earlier)[0]})"
+    return f"{agent} did not see {_actor(told) or 'it'}"
 
 
 def _actor(statement: ast.Statement) -> str | None:
@@ -289,10 +372,13 @@ def _event(statement: ast.Statement, atom: Atom[str], sentence: str) -> tuple[st
     if isinstance(statement, ast.Move):
         target = english.the(statement.target.text)
         return f"{statement.agent} move {obj} to {target}", f"{statement.agent} moved {obj} to {target}"
-    if isinstance(statement, ast.Remove):
+    if isinstance(statement, ast.Remove):  # as the sentence said it: the atom's container may be another
+        if statement.container is None:
+            return f"{statement.agent} pick up {obj}", f"{statement.agent} picked up {obj}"
+        source = english.the(statement.container.text)
         return (
-            f"{statement.agent} take {obj} out of {container}",
-            f"{statement.agent} took {obj} out of {container}",
+            f"{statement.agent} take {obj} out of {source}",
+            f"{statement.agent} took {obj} out of {source}",
         )
     if isinstance(statement, ast.Look):
         return f"{statement.agent} look in {container}", f"{statement.agent} looked in {container}"
@@ -325,7 +411,8 @@ def _from_the_start(story: Story, atom: Atom[str], changed: bool, placing: Placi
 def _setup_line(story: Story, atom: Atom[str], placing: Placing, times: Clock) -> int | None:
     """The line of the set-up sentence (`The cube is in box 1.`, before any event) that placed the object."""
     things = story.world.things
-    for index, fact in enumerate(story.statements):
+    for index in range(story.mark()):
+        fact = story.statement(index)
         if times[index]:
             return None
         if (

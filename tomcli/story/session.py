@@ -110,7 +110,8 @@ class Session:
     limits: Limits = NO_LIMITS  # `--max-worlds`, `--timeout`
     explain: bool = False  # `--explain`: every answer about where things are gets its explanation
     story: Story = field(init=False)
-    last: explaining.Target | None = field(init=False, default=None)  # what the last answer rests on (`Why?`)
+    last: tuple[explaining.Target, ...] = field(init=False, default=())  # what the last answer or
+    # announcement rests on, one target per object (`Why?`)
     warnings: tuple[TomError, ...] = field(init=False, default=())  # the last line's, placed (`as_warning`)
     accepted: list[tuple[int, str]] = field(init=False, default_factory=list)  # (number, text) told
     _marks: list[int] = field(init=False, default_factory=list)  # the story's mark before each
@@ -185,10 +186,11 @@ class Session:
             answer = Answer(why.formula, why.holds, why.say)
             return Reply(self.source, line, question, answer, item.expected, because=why.explanation)
         answer = ask(self.story, item.question)
-        self.last = explaining.target_of(answer.formula, answer.value)
-        if not (self.explain and self.last):
+        target = explaining.target_of(answer.formula, answer.value)
+        self.last = (target,) if target else ()
+        if not (self.explain and target):
             return Reply(self.source, line, question, answer, item.expected)
-        because = explaining.explain(self.story, self.last, placing, self._clock)
+        because = explaining.explain(self.story, target, placing, self._clock)
         return Reply(self.source, line, question, answer, item.expected, because=because, say_because=True)
 
     def _placing(self, line: int, text: str, mark: int) -> explaining.Placing:
@@ -204,6 +206,9 @@ class Session:
     def _announce(self, line: int, trigger: str, item: ast.Announcing) -> list[Reply]:
         """What the robot announces to an intent or a reach, or a SILENT reply saying why not."""
         said = announce(self.story, item, self.speaker)
+        if said:
+            targets = (explaining.announced(self.story, answer.formula, answer.value) for answer in said)
+            self.last = tuple(target for target in targets if target)
         if said or not self.log_silence:
             return [Reply(self.source, line, trigger, answer, kind="announcement") for answer in said]
         quiet = silence(self.story, item, self.speaker)

@@ -145,6 +145,10 @@ class Story:
     def statements(self) -> tuple[ast.Statement, ...]:
         return tuple(self._told)
 
+    def statement(self, index: int) -> ast.Statement:
+        """The sentence told `index`-th (from 0), without copying the history as `statements` does."""
+        return self._told[index]
+
     @property
     def actions(self) -> tuple[GeneralSpec, ...]:
         """Every action so far, in order: the engine in use has applied exactly these."""

@@ -1,0 +1,95 @@
+"""What `Why?` costs against the answer it explains (issue 15), on the scale benchmark's office.
+
+    .venv/bin/python benchmarks/explain.py                      # 100 agents × 10^6 events
+    .venv/bin/python benchmarks/explain.py --events 100000      # a smaller story
+
+The random office of benchmarks/scale.py (agents entering and leaving, objects put, moved and
+removed among five containers), told as English sentences through a `Session` (the way `tom run`
+and the shell tell it, so that each explanation names the story's lines); then random questions
+of depth 1-5 (`Does i1 think that … ik believes the c is in b?`), each followed by `Why?`.
+Each timing is the best of three (benchmarks/scale.py's `timed`).
+"""
+
+from __future__ import annotations
+
+import argparse
+import gc
+import statistics
+import sys
+import time
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from benchmarks.scale import office_events, office_questions, timed  # noqa: E402
+
+if TYPE_CHECKING:
+    from tomcli.story.session import Session
+
+QUESTIONS = 20  # each asked, and explained, three times
+
+
+def sentence(kind: str, agent: str, obj: str, box: str) -> str:
+    """One office event as the story language says it."""
+    return {
+        "enter": f"{agent} enters the room.",
+        "leave": f"{agent} leaves the room.",
+        "put": f"{agent} puts the {obj} in {box}.",
+        "move": f"{agent} moves the {obj} to {box}.",
+        "remove": f"{agent} takes the {obj} out of {{box}}.",
+    }[kind]
+
+
+def question(believers: tuple[str, ...], obj: str, box: str) -> str:
+    """`Does i1 think that … ik believes the c is in b?`: always a belief about a place, so `Why?` has one."""
+    first, *others = believers
+    nested = "".join(f" that {agent} believes" for agent in others)
+    return f"Does {first} think{nested} the {obj} is in {box}?"
+
+
+def office_session(agents: int, events: int) -> Session:
+    """The random office told line by line, as `tom run` would tell its file."""
+    from tomcli.story.session import Session
+
+    session = Session("<office>")
+    inside: dict[str, str] = {}  # where each object is: a removal names its container
+    for number, (kind, agent, obj, box) in enumerate(office_events(agents, events), 1):
+        text = sentence(kind, agent, obj, box)
+        if kind == "remove":
+            text = text.format(box=inside.pop(obj))
+        elif kind in ("put", "move"):
+            inside[obj] = box
+        session.feed(text, number)
+    return session
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--agents", type=int, default=100)
+    parser.add_argument("--events", type=int, default=10**6)
+    parser.add_argument("--questions", type=int, default=QUESTIONS)
+    arguments = parser.parse_args()
+
+    started = time.perf_counter()
+    session = office_session(arguments.agents, arguments.events)
+    telling = time.perf_counter() - started
+    gc.collect()
+    answering, explaining = [], []
+    for believers, obj, box in office_questions(arguments.agents)[: arguments.questions]:
+        asked = question(believers, obj, box or "box 1")
+        seconds, _ = timed(session.feed, asked)
+        answering.append(seconds)
+        seconds, _ = timed(session.feed, "Why?")
+        explaining.append(seconds)
+    answer_ms, why_ms = 1000 * statistics.fmean(answering), 1000 * statistics.fmean(explaining)
+    print(f"{arguments.agents} agents × {arguments.events:,} events, told in {telling:.0f} s")
+    print(f"{'':8}{'mean ms':>10}{'worst ms':>10}")
+    print(f"{'answer':8}{answer_ms:>10.3f}{1000 * max(answering):>10.3f}")
+    print(f"{'Why?':8}{why_ms:>10.3f}{1000 * max(explaining):>10.3f}")
+    print(f"Why? costs {why_ms / answer_ms:.1f} × the answer (means)")
+
+
+if __name__ == "__main__":
+    main()
