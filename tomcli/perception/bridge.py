@@ -25,7 +25,7 @@ from tomcli.language import ast
 from tomcli.language.parser import parse_line
 from tomcli.perception.events import DECLARED, Event, Notice, Warn
 from tomcli.story import checks
-from tomcli.story.announcements import SILENT, Silence, announce, announce_reach, reach_silence, silence
+from tomcli.story.announcements import Silence, announce, announce_reach, reach_silence, silence
 from tomcli.story.english import the
 from tomcli.story.names import name_key
 from tomcli.story.questions import Answer, ask
@@ -236,9 +236,7 @@ class Bridge:
         for answer in answers:
             self.respond(Reply(event.source, event.line or 0, what, answer))
         if not answers and self.log_silence:
-            quiet = why_silent()
-            empty = Answer(quiet.formula, (), "")
-            self.respond(Reply(event.source, event.line or 0, what, empty, kind=SILENT, reason=quiet.reason))
+            self.respond(Reply.silent(event.source, event.line or 0, what, why_silent()))
 
     # ------------------------------------------------------------------ telling
     def _tell(self, event: Event, statement: ast.Statement) -> bool:

@@ -18,7 +18,7 @@ from tomcli.language import ast
 from tomcli.language.parser import parse_line
 from tomcli.logic.engines import DEFAULT_ENGINES, MAX_WORLDS
 from tomcli.story import explain as explaining
-from tomcli.story.announcements import SILENT, announce, silence
+from tomcli.story.announcements import SILENT, Silence, announce, silence
 from tomcli.story.names import name_key
 from tomcli.story.questions import Answer, ask
 from tomcli.story.render import Shown, as_json
@@ -38,6 +38,11 @@ class Reply:
     reason: str | None = None  # why a SILENT announcement was not made
     because: explaining.Explanation | None = None  # the events that decided it (`Why?`, `--explain`)
     say_because: bool = False  # `--explain`: the answer is said with its explanation after it
+
+    @classmethod
+    def silent(cls, source: str, line: int, trigger: str, quiet: Silence) -> Reply:
+        """An announcement the robot chose not to make, with the reason (for logs)."""
+        return cls(source, line, trigger, Answer(quiet.formula, (), ""), kind=SILENT, reason=quiet.reason)
 
     @property
     def say(self) -> str:
@@ -211,10 +216,7 @@ class Session:
             self.last = tuple(target for target in targets if target)
         if said or not self.log_silence:
             return [Reply(self.source, line, trigger, answer, kind="announcement") for answer in said]
-        quiet = silence(self.story, item, self.speaker)
-        return [
-            Reply(self.source, line, trigger, Answer(quiet.formula, (), ""), kind=SILENT, reason=quiet.reason)
-        ]
+        return [Reply.silent(self.source, line, trigger, silence(self.story, item, self.speaker))]
 
     def mark(self) -> int:
         """A point to come back to with `rollback`: the number of lines accepted."""
