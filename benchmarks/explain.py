@@ -7,7 +7,9 @@ The random office of benchmarks/scale.py (agents entering and leaving, objects p
 removed among five containers), told as English sentences through a `Session` (the way `tom run`
 and the shell tell it, so that each explanation names the story's lines); then random questions
 of depth 1-5 (`Does i1 think that … ik believes the c is in b?`), each followed by `Why?`.
-Each timing is the best of three (benchmarks/scale.py's `timed`).
+Each timing is the best of three (benchmarks/scale.py's `timed`); `first Why?` is the first time
+each is explained, which also reads the sentences back to the agents' outings that no
+explanation before it reached (`tomcli.story.explain` keeps what it has read).
 """
 
 from __future__ import annotations
@@ -72,22 +74,28 @@ def main() -> None:
     parser.add_argument("--questions", type=int, default=QUESTIONS)
     arguments = parser.parse_args()
 
+    from tomcli.language.parser import parse_line
+
     started = time.perf_counter()
     session = office_session(arguments.agents, arguments.events)
     telling = time.perf_counter() - started
     gc.collect()
-    answering, explaining = [], []
+    parse_line("Why?")  # the parser's cache warm, as it is for the questions (timed best of three)
+    answering, first, explaining = [], [], []
     for believers, obj, box in office_questions(arguments.agents)[: arguments.questions]:
         asked = question(believers, obj, box or "box 1")
         seconds, _ = timed(session.feed, asked)
         answering.append(seconds)
+        started = time.perf_counter()
+        session.feed("Why?")
+        first.append(time.perf_counter() - started)
         seconds, _ = timed(session.feed, "Why?")
         explaining.append(seconds)
     answer_ms, why_ms = 1000 * statistics.fmean(answering), 1000 * statistics.fmean(explaining)
     print(f"{arguments.agents} agents × {arguments.events:,} events, told in {telling:.0f} s")
-    print(f"{'':8}{'mean ms':>10}{'worst ms':>10}")
-    print(f"{'answer':8}{answer_ms:>10.3f}{1000 * max(answering):>10.3f}")
-    print(f"{'Why?':8}{why_ms:>10.3f}{1000 * max(explaining):>10.3f}")
+    print(f"{'':12}{'mean ms':>10}{'worst ms':>10}")
+    for name, seconds in (("answer", answering), ("first Why?", first), ("Why?", explaining)):
+        print(f"{name:12}{1000 * statistics.fmean(seconds):>10.3f}{1000 * max(seconds):>10.3f}")
     print(f"Why? costs {why_ms / answer_ms:.1f} × the answer (means)")
 
 

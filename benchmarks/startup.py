@@ -1,9 +1,11 @@
 """Start-up of `tom run` on a ten-line story, above a bare `python -c pass` (issue 14: at most 0.15 s).
 
-Both run with `PYTHONDONTWRITEBYTECODE=1` (tomcli's own modules are then compiled at every start),
-alternately in the same run, and each is timed by the CPU time of the child process: the machine
-is shared, so wall time says more about the neighbours than about `tom`.  `--against DIR` also runs
-the `tomcli` package found in DIR (a copy of an older tree), alternately with the others.
+All run with `PYTHONDONTWRITEBYTECODE=1`, where Python keeps no bytecode of tomcli's own modules and
+`tom` keeps it in its cache directory instead (`tomcli/bytecode.py`): `tom run` is timed with that
+cache warm, cold (emptied before each run, as at the first run after a change) and turned off.  They
+run alternately in the same run, with a cache directory of their own, and each is timed by the CPU
+time of the child process: the machine is shared, so wall time says more about the neighbours than
+about `tom`.  `--against DIR` also runs the `tomcli` package found in DIR (a copy of an older tree).
 
     .venv/bin/python benchmarks/startup.py [--runs 21] [--against /tmp/before]
 """
@@ -13,6 +15,7 @@ from __future__ import annotations
 import argparse
 import os
 import resource
+import shutil
 import statistics
 import subprocess
 import sys
@@ -45,26 +48,35 @@ def main() -> None:
     arguments.add_argument("--runs", type=int, default=21)
     arguments.add_argument("--against", type=Path, help="a directory holding another tomcli package")
     options = arguments.parse_args()
-    env = {**os.environ, "PYTHONDONTWRITEBYTECODE": "1"}
     with tempfile.TemporaryDirectory() as folder:
+        env = {**os.environ, "PYTHONDONTWRITEBYTECODE": "1", "XDG_CACHE_HOME": str(Path(folder, "cache"))}
+        env.pop("TOM_NO_BYTECODE_CACHE", None)
+        bytecode = Path(folder, "cache", "tomcli", "bytecode")
         story = Path(folder, "story.tom")
         story.write_text(STORY, encoding="utf-8")
         tom = [sys.executable, "-m", "tomcli", "run", str(story)]
-        commands = {"python -c pass": ([sys.executable, "-c", "pass"], env), "tom run": (tom, env)}
+        commands = {  # label: (command, environment, whether the bytecode cache is emptied first)
+            "python -c pass": ([sys.executable, "-c", "pass"], env, False),
+            "tom run, bytecode cache warm": (tom, env, False),
+            "tom run, bytecode cache cold": (tom, env, True),
+            "tom run, bytecode cache off": (tom, {**env, "TOM_NO_BYTECODE_CACHE": "1"}, False),
+        }
         if options.against:
             older = {**env, "PYTHONPATH": str(options.against.resolve())}
-            commands[f"tom run ({options.against})"] = (tom, older)
-        for argv, environment in commands.values():  # warm the file cache and Lark's grammar cache
+            commands[f"tom run ({options.against})"] = (tom, older, False)
+        for argv, environment, _ in commands.values():  # warm the file cache and Lark's grammar cache
             cpu_seconds(argv, environment, folder)
         times: dict[str, list[float]] = {label: [] for label in commands}
         for _ in range(options.runs):
-            for label, (argv, environment) in commands.items():
+            for label, (argv, environment, cold) in commands.items():
+                if cold:
+                    shutil.rmtree(bytecode, ignore_errors=True)
                 times[label].append(cpu_seconds(argv, environment, folder))
     bare = statistics.median(times["python -c pass"])
     for label, taken in times.items():
         median = statistics.median(taken)
         above = median - bare
-        print(f"{label:<32} median CPU {median:.3f} s, best {min(taken):.3f} s, above bare {above:+.3f} s")
+        print(f"{label:<36} median CPU {median:.3f} s, best {min(taken):.3f} s, above bare {above:+.3f} s")
     print(f"({options.runs} runs each, alternately, PYTHONDONTWRITEBYTECODE=1)")
 
 

@@ -13,7 +13,9 @@ extracted with `git archive` into a temporary directory; nothing in git changes)
   the next through the window, then 100 private tellings among them out of sight;
 - `marble 5×k`: five agents leave one by one, then tell each other where the marble is
   (every tenth telling an announcement), under Hi-ToM's trust rule;
-- `tom eval hitom` on the shared Hi-ToM file (wall time of the whole command).
+- `tom eval hitom` on the shared Hi-ToM file and `tom eval tomi` on the shared ToMi validation
+  split (wall time of the whole command, best of three runs, with its default `--jobs`: one
+  process per core).
 
 Prints, per story and tree, the worlds of the final plausibility model, CPU seconds and peak
 MB, and where an update would pass `--max-worlds` (the default bound) the line refused (the
@@ -35,7 +37,9 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 AGAINST = "c4ee9d0"  # the engine before issue 14
 HITOM = ROOT.parent / "shared" / "data" / "hitom" / "Hi-ToM_data.json"
+TOMI = ROOT.parent / "shared" / "data" / "tomi" / "fb_all_val.txt"
 TIMEOUT = 120  # seconds per story and tree
+EVAL_RUNS = 3  # runs of each `tom eval`, the best wall time kept
 
 
 def bystanders(agents: int, tellings: int) -> list[str]:
@@ -136,12 +140,16 @@ def run_story(tree: Path, name: str) -> str:
     return f"{row['worlds']:>7}  {row['seconds']:7.2f} s  {row['mb']:6} MB  {row['outcome']}".rstrip()
 
 
-def run_hitom(tree: Path) -> str:
-    command = [sys.executable, "-m", "tomcli", "eval", "hitom", str(HITOM)]
-    start = time.perf_counter()
-    done = subprocess.run(command, capture_output=True, text=True, cwd=tree, timeout=TIMEOUT)
-    elapsed = time.perf_counter() - start
-    return f"{done.stdout.strip().splitlines()[-1]}, {elapsed:.2f} s wall"
+def run_eval(tree: Path, format_name: str, path: Path) -> str:
+    """The closing line of `tom eval`, and the best wall time of `EVAL_RUNS` runs (other work on
+    a shared machine only ever adds to a wall time)."""
+    command = [sys.executable, "-m", "tomcli", "eval", format_name, str(path)]
+    walls = []
+    for _ in range(EVAL_RUNS):
+        start = time.perf_counter()
+        done = subprocess.run(command, capture_output=True, text=True, cwd=tree, timeout=TIMEOUT)
+        walls.append(time.perf_counter() - start)
+    return f"{done.stdout.strip().splitlines()[-1]}, {min(walls):.2f} s wall"
 
 
 def extracted(commit: str, into: Path) -> Path:
@@ -165,8 +173,10 @@ def main() -> None:
         print(f"{'':<18} {'this tree: worlds, CPU, peak':<52} {arguments.against}: worlds, CPU, peak")
         for name in STORIES:
             print(f"{name:<18} {run_story(ROOT, name):<52} {run_story(old, name)}", flush=True)
-        if HITOM.exists():
-            print(f"{'tom eval hitom':<18} {run_hitom(ROOT):<52} {run_hitom(old)}")
+        for format_name, path in (("hitom", HITOM), ("tomi", TOMI)):
+            if path.exists():
+                here, before = (run_eval(tree, format_name, path) for tree in (ROOT, old))
+                print(f"{f'tom eval {format_name}':<18} {here:<52} {before}")
 
 
 if __name__ == "__main__":

@@ -213,9 +213,8 @@ OTHER_COMMAND_MODULES = (
 )
 
 
-@pytest.mark.parametrize("command", ["run", "check"])
-def test_run_and_check_start_without_the_other_commands(command):
-    """`tom run` and `tom check` are what scripts call: they must not pay for the other commands."""
+def modules_loaded_by(command: str) -> set[str]:
+    """The modules `tom COMMAND sally_anne.tom` has imported when it ends."""
     program = (
         "import sys\n"
         f"sys.argv = ['tom', {command!r}, {str(SCENARIOS / 'sally_anne.tom')!r}]\n"
@@ -225,6 +224,18 @@ def test_run_and_check_start_without_the_other_commands(command):
     )
     result = subprocess.run([sys.executable, "-c", program], capture_output=True, timeout=60)
     assert result.returncode == 0
-    loaded = set(result.stderr.decode().split())
+    return set(result.stderr.decode().split())
+
+
+@pytest.mark.parametrize("command", ["run", "check"])
+def test_run_and_check_start_without_the_other_commands(command):
+    """`tom run` and `tom check` are what scripts call: they must not pay for the other commands."""
+    loaded = modules_loaded_by(command)
     assert "tomcli.interfaces.story_commands" in loaded
     assert loaded.isdisjoint([*OTHER_COMMAND_MODULES, "prompt_toolkit", "graphviz", "rich"])
+
+
+def test_run_starts_without_what_only_check_needs():
+    loaded = modules_loaded_by("run")
+    check_only = ["tomcli.interfaces.check_command", "tomcli.interfaces.junit", "tomcli.interfaces.outputs"]
+    assert "tomcli.interfaces.story_commands" in loaded and loaded.isdisjoint(check_only)

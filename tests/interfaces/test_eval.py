@@ -454,11 +454,77 @@ def test_every_number_of_jobs_gives_what_one_job_gives(tomi_file, refused_file, 
     assert summaries[1:] == [summaries[0], summaries[0]]
 
 
-def test_jobs_split_only_where_the_story_changes(tomi_file):
-    from tomcli.interfaces.evaluate import _story_chunks
+def test_examples_are_answered_story_by_story_wherever_a_story_is_told(tomi_file):
+    from tomcli.interfaces.evaluate import _stories
 
     examples = list(TOMI.read(str(tomi_file))) * 3
-    for jobs in range(1, 8):
-        chunks = _story_chunks(examples, jobs)
-        assert [e for chunk in chunks for e in chunk] == examples
-        assert all(a[-1].story != b[0].story for a, b in itertools.pairwise(chunks))
+    stories = _stories(examples)
+    assert sorted(i for story in stories for i in story) == list(range(len(examples)))
+    assert [story[0] for story in stories] == sorted(story[0] for story in stories)
+    for story in stories:
+        assert len({tuple(text for _, text in examples[i].story) for i in story}) == 1
+    assert len(stories) == len({e.story for e in examples}) == 2
+
+
+REPEATED = """1 Ava entered the garage.
+2 The lime is in the red_box.
+3 Ava exited the garage.
+4 Ben entered the garage.
+5 Ben moved the lime to the green_bin.
+6 Where will Ava look for the lime?\tred_box\t1
+1 Ava entered the garage.
+2 The lime is in the red_box.
+3 Ava exited the garage.
+4 Ben entered the garage.
+5 Ben moved the lime to the green_bin.
+6 Where will Ava look for the lime?\tgreen_bin\t1
+1 Ava entered the garage.
+2 The lime is in the red_box.
+3 Ava exited the garage.
+4 Ben entered the garage.
+5 Ben moved the lime to the green_bin.
+6 Where is the lime hiding?\tgreen_bin\t1
+1 Ava entered the garage.
+2 The lime is in the red_box.
+3 Ava exited the garage.
+4 Ben entered the garage.
+5 Ben moved the lime to the green_bin.
+6 Where is the lime really?\tgreen_bin\t1
+"""
+
+
+def test_a_story_told_again_on_other_lines_answers_as_if_read_on_its_own_lines(tmp_path):
+    path = tmp_path / "repeated.txt"
+    path.write_text(REPEATED)
+    examples = list(TOMI.read(str(path)))
+    shared = Evaluator(open_containers=True)
+    together = [shared.outcome(e) for e in examples]
+    alone = [Evaluator(open_containers=True).outcome(e) for e in examples]
+
+    def seen(o):
+        return (o.answer, o.say, o.passed, o.error, o.because)
+
+    assert [seen(o) for o in together] == [seen(o) for o in alone]
+    assert [o.passed for o in together] == [True, False, False, True]
+    assert "(line 8)" in together[1].because and together[2].error.startswith(f"{path}:18:")
+    assert sum(shared.shapes.values()) == 1  # the refused question, counted once
+
+
+def test_the_refused_shapes_add_up_in_file_order_for_every_number_of_jobs(tmp_path, tom_app):
+    """Two shapes refused once each: their order in the summary is the order they are met in."""
+    path = tmp_path / "interleaved.jsonl"
+    stories = ["Ava entered the garage. Ava hung out in the garage.", "Ben entered the den."]
+    records = [
+        {"story": stories[1], "question": "Where is Ben?", "answer": "den"},
+        {"story": stories[0], "question": "Where is Ava?", "answer": "garage"},
+        {"story": stories[1], "question": "Where is Ben hiding?", "answer": "den"},
+    ]  # answered story by story, Ben's question would be refused first
+    path.write_text("".join(json.dumps(r) + "\n" for r in records))
+    evaluator = Evaluator(open_containers=True)
+    in_order = [evaluator.outcome(e) for e in formats()["jsonl"].read(str(path))]
+    expected = summary(in_order, evaluator.shapes)
+    first, second = evaluator.shapes  # each refused once: the summary lists them as met
+    assert "hung out" in first and "hiding" in second
+    for jobs in ("1", "2", "3"):
+        result = runner.invoke(tom_app, ["eval", "jsonl", str(path), "--jobs", jobs])
+        assert result.stdout.splitlines() == expected

@@ -3,8 +3,11 @@
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
+
+from tests.support.speech import recording_espeak, said_lines
 
 WHISPER = """\
  Um, Sally and Anne are in the room.
@@ -17,12 +20,13 @@ WHISPER = """\
 """
 
 
-def listen(*args: str, stdin: str) -> subprocess.CompletedProcess:
+def listen(*args: str, stdin: str, env: dict | None = None) -> subprocess.CompletedProcess:
     return subprocess.run(
         [sys.executable, "-m", "tomcli", "listen", *args],
         input=stdin.encode(),
         capture_output=True,
         timeout=60,
+        env=env,
     )
 
 
@@ -140,3 +144,25 @@ def test_hostile_lines_never_stop_the_listener():
         assert b"Traceback" not in result.stderr, form
         assert result.returncode == 0 and result.stdout.decode().endswith("Does A see A\n  Yes.\n"), form
         assert "line 2: longer than 65536 bytes; skipped" in result.stderr.decode(), form
+
+
+def test_why_is_spoken_short_and_printed_whole(tmp_path):
+    command, said = recording_espeak(tmp_path)
+    heard = WHISPER.split(" Robot,")[0] + (
+        " where does sally think the red cube is\n why\n"
+        " why does sally believe the red cube is in box two\n"
+        " sally enters the room\n sally reaches for box one\n why\n"
+    )
+    result = listen("--say", "console,espeak", stdin=heard, env={**os.environ, "TOM_ESPEAK": command})
+    assert result.returncode == 0, result.stderr.decode()
+    missed = "did not see Anne move the red cube to box 2"
+    assert said_lines(said) == [
+        "Sally believes the red cube is in box 1.",
+        f"Sally {missed}: Sally had left the room.",
+        f"No. Sally believes the red cube is in box 1. Sally {missed}: Sally had left the room.",
+        "If you are looking for the red cube, it is now in box 2.",
+        f"You {missed}: you had left the room.",
+    ]
+    out = result.stdout.decode()
+    assert f"  Sally saw Sally put the red cube in box 1 (line 2). Sally {missed} (line 4)" in out
+    assert f"  You put the red cube in box 1 (line 2). You {missed} (line 4): you had left" in out

@@ -16,7 +16,7 @@ import threading
 import pytest
 
 from tests.support.storytelling import SCENARIOS
-from tomcli.interfaces.sinks import UNHEARD_EXIT, PepperSink, Voice
+from tomcli.interfaces.sinks import UNHEARD_EXIT, PepperSink, Voice, spoken
 from tomcli.story.session import Session
 
 qi = pytest.importorskip("qi", reason="the NAOqi library: pip install 'tomcli[pepper]'")
@@ -104,6 +104,19 @@ def test_announcements_are_spoken_only_for_a_false_belief(robot, tmp_path):
         "The red cube is in box 2.",
         "If you are looking for the red cube, it is now in box 2.",
     ]
+
+
+def test_pepper_says_each_explanation_short(robot):
+    story = SCENARIOS / "sally_anne_why.tom"
+    result = tom("run", "--say", "console,pepper", "--robot", robot.url, str(story))
+    assert result.returncode == 0, result.stderr
+    session = Session(str(story))
+    replies = [reply for line in story.read_text().splitlines() for reply in session.feed(line)]
+    assert robot.speech.said == [spoken(reply) for reply in replies]
+    assert "A did not see B move the red cube to box 2: A had left the room." in robot.speech.said
+    assert robot.speech.said[-1] == "You did not see B move the red cube to box 2: you had left the room."
+    assert all("(line" not in said for said in robot.speech.said)
+    assert "(line 7)" in result.stdout  # the console keeps the long form
 
 
 def _free_port() -> int:

@@ -12,7 +12,7 @@ from tomcli.logic.actions import Action, Assignment, PresenceChange
 from tomcli.logic.engines import factory
 from tomcli.logic.engines.explicit import ExplicitEngine
 from tomcli.logic.engines.general import GeneralEngine
-from tomcli.logic.engines.view import FastPathError, ViewEngine
+from tomcli.logic.engines.view import FastPathError, ViewEngine, _bits, _changed
 from tomcli.logic.formulas import Atom, Believes, Not, Sees, Var, believes_chain, in_atom
 from tomcli.logic.queries import answer
 from tomcli.logic.semantics import OpenFormulaError, holds
@@ -179,3 +179,19 @@ def test_an_agent_named_late_on_the_general_engine_is_as_if_replayed(steps, publ
         for atom in atoms:
             formula = believes_chain(chain, atom)
             assert story.engine.holds(formula) == replayed.holds(formula), formula
+
+
+# ---------------------------------------------------------------- the view engine's shortcuts (issue 14)
+
+presences = st.frozensets(st.sampled_from(["A", "B", "C", "D", "E"]))
+
+
+@settings(max_examples=300, deadline=None)
+@given(st.sampled_from(["A", "B", "C", "D", "E", "F"]), presences, presences)
+def test_who_entered_or_left_phi_is_the_symmetric_difference(actor, before, after):
+    assert sorted(_changed(actor, before, after)) == sorted(before ^ after)
+
+
+@given(st.integers(0, 2**70))
+def test_the_agents_of_a_view_are_its_bits_lowest_first(mask):
+    assert list(_bits(mask)) == [k for k in range(mask.bit_length()) if mask >> k & 1]

@@ -8,11 +8,11 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from tests.support.paper_stories import AGENTS, CONTAINERS, OBJECTS, paper_stories
-from tomcli.logic.actions import Assignment, Witnessed
-from tomcli.logic.edge_conditioned import witnessed_update
+from tomcli.logic.actions import Action, Assignment, Witnessed
+from tomcli.logic.edge_conditioned import ontic_update, witnessed_update
 from tomcli.logic.engines import preferring
 from tomcli.logic.engines.general import GeneralEngine
-from tomcli.logic.formulas import And, Believes, Formula, Implies, Not, believes_chain, in_atom
+from tomcli.logic.formulas import And, Believes, Formula, Implies, Not, Sees, believes_chain, in_atom
 from tomcli.logic.plausibility import PlausibilityModel, conservative_upgrade, normalised, radical_upgrade
 from tomcli.logic.semantics import holds
 from tomcli.story.session import Session
@@ -169,7 +169,7 @@ def test_an_event_everyone_observes_gives_the_two_copy_product(model, atom, posi
     )
     reachable, at = product.reachable_part(actual + n)
     literal, literal_at = literal_contracted(reachable, at)
-    fast, fast_at = witnessed_update(model, actual, event)
+    fast, fast_at = witnessed_update(model, actual, event, step=0)
     assert fast_at == literal_at and same_model(fast, literal)
 
 
@@ -236,3 +236,60 @@ def test_conditional_belief_is_plain_belief_when_nothing_is_told(lines, obj, giv
         )
         ranks = {r for ranking in engine.model.rankings[agent] for r in ranking.values()}
         assert ranks == {0}, "without telling every considered world is most plausible"
+
+
+SIGHT = [Sees("A", "B"), Sees("B", "A"), BOX_1]
+
+
+@st.composite
+def sighted_models(draw) -> PlausibilityModel:
+    """Contracted models whose worlds disagree on who sees whom (as after unnoticed watching)."""
+    size = draw(st.integers(1, 5))
+    labels = [draw(st.frozensets(st.sampled_from(SIGHT))) for _ in range(size)]
+    ranking = st.dictionaries(st.integers(0, size - 1), st.integers(0, 1), min_size=1)
+    model = PlausibilityModel(labels, {agent: [draw(ranking) for _ in range(size)] for agent in ("A", "B")})
+    return model.reachable_part(0)[0].contracted(0)[0]
+
+
+@settings(max_examples=300, deadline=None)
+@given(
+    sighted_models(),
+    st.sampled_from(["A", "B"]),
+    st.booleans(),
+    st.frozensets(st.sampled_from([("A", "B"), ("B", "A")])),
+    st.booleans(),
+)
+def test_an_action_s_observers_are_decided_per_world_only_for_watched_pairs(
+    model, actor, positive, watched, secret
+):
+    """`ontic_update` (observers decided once per agent unless its sight of the actor is watched)
+    against Definition 3's two copies with every observer decided world by world, contracted."""
+    action = Action(actor, frozenset({Assignment(BOX_1, positive)}))
+    n = len(model)
+
+    def observes(agent: str, world: int) -> bool:
+        if secret:
+            return agent == actor
+        return agent == actor or model.value(world if (agent, actor) in watched else 0, Sees(agent, actor))
+
+    labels = model.labels + [action.apply_to(label) for label in model.labels]
+    rankings = {
+        agent: table
+        + [
+            {v + n: r for v, r in ranking.items()} if observes(agent, w) else ranking
+            for w, ranking in enumerate(table)
+        ]
+        for agent, table in model.rankings.items()
+    }
+    reachable, at = PlausibilityModel(labels, rankings).reachable_part(n)
+    literal, literal_at = literal_contracted(reachable, at)
+    fast, fast_at = ontic_update(model, 0, action, watched, secret, step=0)
+    assert fast_at == literal_at and same_model(fast, literal)
+
+
+def test_contraction_makes_rows_alike_one_object_so_later_updates_do_their_work_once():
+    labels = [frozenset({BOX_1}), frozenset({BOX_2})]
+    model = PlausibilityModel(labels, {"A": [{0: 0, 1: 0}, {0: 0, 1: 0}], "B": [{0: 0}, {1: 0}]})
+    contracted, _ = model.contracted(0)
+    first, second = contracted.rankings["A"]
+    assert first == second == {0: 0, 1: 0} and first is second

@@ -31,6 +31,21 @@ def test_listing(items, said):
     assert english.listing(iter(items)) == said
 
 
+@pytest.mark.parametrize(
+    ("predicate", "to_sally", "of_sally"),
+    [
+        ("had left the room", "you had left the room", "Sally had left the room"),
+        ("was in the hall", "you were in the hall", "Sally was in the hall"),
+        ("was not there", "you were not there", "Sally was not there"),
+        ("did not see Anne", "you did not see Anne", "Sally did not see Anne"),
+    ],
+)
+def test_a_clause_said_to_its_agent_is_in_the_second_person(predicate, to_sally, of_sally):
+    assert english.clause("Sally", predicate, "Sally") == to_sally
+    assert english.clause("Sally", predicate, "Anne") == english.clause("Sally", predicate) == of_sally
+    assert (english.addressed("Sally", "Sally"), english.addressed("Anne", "Sally")) == ("you", "Anne")
+
+
 def test_capitalise_keeps_the_rest():
     assert english.capitalise("box 1 is empty") == "Box 1 is empty"
     assert english.capitalise("") == ""

@@ -35,6 +35,11 @@ Sally leaves the room.
 Anne moves the cube to box 2."""
 SALLY_SAW = "Sally saw Sally put the cube in box 1 (line 2)."
 SALLY_MISSED = "Sally did not see Anne move the cube to box 2 (line 4): Sally had left the room (line 3)."
+TO_SALLY = (  # the same explanation, said to Sally after the robot spoke to her (Section 6.3)
+    "You put the cube in box 1 (line 2). "
+    "You did not see Anne move the cube to box 2 (line 4): you had left the room (line 3)."
+)
+TO_SALLY_SHORT = "You did not see Anne move the cube to box 2: you had left the room."
 
 
 def told(text: str, open_containers: bool = False, explain: bool = False) -> Session:
@@ -127,9 +132,19 @@ def test_a_line_of_several_sentences_names_its_own_line():
     )
 
 
-def test_stories_on_the_general_engine_say_the_explanation_is_not_available():
+def test_stories_on_the_general_engine_are_explained_from_its_records():
+    """(tests/story/test_explain_general.py has the general engine's explanations.)"""
     session = told(f"{SALLY_ANNE}\nSally enters the room.\nAnne tells Sally that the cube is in box 2.")
-    assert say(session, "Why does Sally believe the cube is in box 2?") == UNAVAILABLE
+    assert say(session, "Why does Sally believe the cube is in box 2?") == (
+        "Sally believed Anne: Anne told Sally that the cube is in box 2 (line 6)."
+    )
+
+
+def test_an_engine_without_records_says_the_explanation_is_not_available():
+    session = Session("<test>", engines=("explicit",))
+    for number, line in enumerate(SALLY_ANNE.splitlines(), start=1):
+        session.feed(line, number)
+    assert say(session, "Why does Sally believe the cube is in box 1?") == UNAVAILABLE
 
 
 def test_the_english_expectation_of_a_story_file():
@@ -246,6 +261,50 @@ def test_explanations_are_faithful_on_random_stories_with_rooms(draws, open_cont
                 _assert_faithful(session, Target(chain, in_atom(obj, container)))
 
 
+@settings(max_examples=30, deadline=None)
+@given(
+    st.lists(st.tuples(st.integers(0, 2), st.integers(0, 5), st.integers(0, 5)), max_size=14), st.booleans()
+)
+def test_an_explanation_is_the_same_whatever_was_explained_before(draws, open_containers):
+    """The outings kept between explanations (read lazily, per engine) never change what one says."""
+    text = "\n".join(SETUP + plan(draws, Literal(open_containers)))
+    sessions = [told(text, open_containers=open_containers) for _ in range(2)]
+    named = set(sessions[0].story.world.agents)
+    targets = [
+        Target(chain, in_atom(obj, container))
+        for chain in CHAINS
+        if set(chain) <= named
+        for obj in OBJECTS
+        for container in PLACED
+    ]
+
+    def said(session: Session, target: Target) -> tuple[str, str | None]:
+        explanation = explain(session.story, target, lambda index: (index + 1, ""))
+        return explanation.say, explanation.short
+
+    forward = [said(sessions[0], target) for target in targets]
+    backward = [said(sessions[1], target) for target in reversed(targets)]
+    assert forward == backward[::-1]
+
+
+def test_the_outings_kept_follow_a_story_taken_back_and_told_on():
+    session = told(SALLY_ANNE)
+    assert say(session, "Why does Sally believe the cube is in box 1?") == f"{SALLY_SAW} {SALLY_MISSED}"
+    session.rollback(session.mark() - 2)
+    for number, line in enumerate(["Sally looks away.", "Anne moves the cube to box 2."], start=3):
+        session.feed(line, number)
+    looked_away = "Sally did not see Anne move the cube to box 2 (line 4): Sally had looked away (line 3)."
+    assert say(session, "Why does Sally believe the cube is in box 1?") == f"{SALLY_SAW} {looked_away}"
+    for number, line in enumerate(
+        ["Sally looks back.", "Sally leaves the room.", "Anne moves the cube to box 3."], start=5
+    ):
+        session.feed(line, number)
+    assert say(session, "Why does Sally believe the cube is in box 1?") == (
+        f"{SALLY_SAW} {looked_away} Sally did not see Anne move the cube to box 3 (line 7): "
+        "Sally had left the room (line 6)."
+    )
+
+
 def test_explaining_reads_single_sentences_and_never_copies_the_history(monkeypatch):
     session = told(SALLY_ANNE)
     assert session.story.statement(3) == session.story.statements[3]
@@ -262,14 +321,30 @@ def test_why_after_a_reach_explains_the_false_belief_the_robot_spoke_to():
     (announcement,) = session.feed("Sally reaches for box 1")
     assert announcement.kind == "announcement"
     (reply,) = session.feed("Why?")
-    assert reply.say == f"{SALLY_SAW} {SALLY_MISSED}"
+    assert reply.say == TO_SALLY
+    assert reply.because.spoken == TO_SALLY_SHORT
     assert str(reply.answer.formula) == str(Target(("Sally",), in_atom("cube", "box 1")).formula)
+
+
+def test_an_announcement_is_explained_to_its_listener_from_the_same_records():
+    """Second person for the one the robot spoke to; the records, and ordinary questions, unchanged."""
+    session = told(SALLY_ANNE + "\nSally enters the room.")
+    asked = say(session, "Why does Sally believe the cube is in box 1?")
+    session.feed("Does Sally believe the cube is in box 1?")
+    (question,) = session.feed("Why?")
+    session.feed("Sally reaches for box 1")
+    (announced,) = session.feed("Why?")
+    assert asked == question.say == f"{SALLY_SAW} {SALLY_MISSED}"
+    assert announced.say == TO_SALLY
+    assert announced.to_json()["because"] == question.to_json()["because"]
+    assert announced.because.because == question.because.because
+    assert say(session, "Why does Sally believe the cube is in box 1?") == f"{SALLY_SAW} {SALLY_MISSED}"
 
 
 def test_why_after_a_pick_up_explains_where_the_speaker_believes_it_is():
     session = told(SALLY_ANNE + "\nSally enters the room.")
     session.feed("Sally: I have come to pick up the cube")
-    assert say(session, "Why?") == f"{SALLY_SAW} {SALLY_MISSED}"
+    assert say(session, "Why?") == TO_SALLY
 
 
 def test_why_after_a_reach_for_two_objects_explains_each():
@@ -285,9 +360,13 @@ def test_why_after_a_reach_for_two_objects_explains_each():
     assert len(session.feed("Sally reaches for box 1")) == 2
     (reply,) = session.feed("Why?")
     assert reply.say == (
-        "Sally saw Sally put the ball in box 1 (line 3). Sally did not see Anne move the ball to box 2 "
-        "(line 6): Sally had left the room (line 4). Sally saw Sally put the cube in box 1 (line 2). "
-        "Sally did not see Anne move the cube to box 2 (line 5): Sally had left the room (line 4)."
+        "You put the ball in box 1 (line 3). You did not see Anne move the ball to box 2 "
+        "(line 6): you had left the room (line 4). You put the cube in box 1 (line 2). "
+        "You did not see Anne move the cube to box 2 (line 5): you had left the room (line 4)."
+    )
+    assert reply.because.spoken == (
+        "You did not see Anne move the ball to box 2: you had left the room. "
+        "You did not see Anne move the cube to box 2: you had left the room."
     )
     assert reply.answer.value is True and len(reply.because.because) == 4
 
@@ -312,8 +391,8 @@ def test_why_after_a_pick_up_the_speaker_believes_nowhere_explains_what_she_miss
     (reply,) = session.feed("Why?")
     assert str(reply.answer.formula) == "B_Sally ¬In(cube, box 1)"
     assert reply.say == (
-        "At the start, the cube was not in box 1. Sally did not see Anne put the cube in box 1 (line 3): "
-        "Sally had left the room (line 2)."
+        "At the start, the cube was not in box 1. You did not see Anne put the cube in box 1 (line 3): "
+        "you had left the room (line 2)."
     )
 
 

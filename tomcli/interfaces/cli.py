@@ -1,9 +1,9 @@
 """The `tom` command: the one module that attaches the commands to the app; nothing imports it
 but the entry point.
 
-Each command is a function defined in its own module and knows nothing of the app.  `tom run`
-and `tom check` are always attached; the others only when one of them may be the command,
-so that `tom run` starts without importing them.
+Each command is a function defined in its own module and knows nothing of the app.  `tom run` is
+always attached; `tom check` alone when it is the command, and the others only when one of them
+may be the command, so that `tom run` and `tom check` start without importing the rest.
 """
 
 from __future__ import annotations
@@ -17,7 +17,7 @@ from typing import Annotated, NoReturn
 import typer
 
 from tomcli import __version__
-from tomcli.interfaces.story_commands import check, run
+from tomcli.interfaces.story_commands import run
 
 app = typer.Typer(
     pretty_exceptions_enable=False,
@@ -25,9 +25,7 @@ app = typer.Typer(
     context_settings={"help_option_names": ["-h", "--help"]},
 )
 app.command()(run)
-app.command()(check)
 
-FAST_COMMANDS = (["run"], ["check"])  # `sys.argv[1:2]` of the commands attached alone
 # How a broken standard output fails a write: a closed pipe, a full disk, a gone terminal.
 STDOUT_FAILURES = {errno.EPIPE, errno.ENOSPC, errno.EDQUOT, errno.EFBIG, errno.EIO, errno.EBADF}
 
@@ -54,8 +52,17 @@ def _no_command(
 
 
 @cache
+def attach_check() -> None:
+    """Attach `tom check` (it imports the JUnit writer and the output files, which `tom run` never needs)."""
+    from tomcli.interfaces.check_command import check
+
+    app.command()(check)
+
+
+@cache
 def attach_other_commands() -> None:
-    """Attach every command besides `run` and `check` (each module keeps its heavy imports lazy)."""
+    """Attach every command besides `run` (each module keeps its heavy imports lazy)."""
+    attach_check()
     from tomcli.interfaces.draw_command import draw
     from tomcli.interfaces.evaluate import evaluate
     from tomcli.interfaces.listen import listen
@@ -74,7 +81,10 @@ def main() -> None:
     on stderr and exit 1; a reader that stopped reading (`tom run … | head`) ends it quietly, exit 1."""
     if sys.stdout is None:  # started with `>&-`
         _stop("standard output is closed")
-    if sys.argv[1:2] not in FAST_COMMANDS:
+    command = sys.argv[1:2]
+    if command == ["check"]:
+        attach_check()
+    elif command != ["run"]:
         attach_other_commands()
     try:
         try:

@@ -4,7 +4,8 @@ A story is replayed on the explicit engine (Definition 3), each state is minimis
 bisimulation contraction, and worlds become nodes labelled with their true atoms (the
 actual world a double circle) with one edge per pair of worlds carrying every agent
 whose accessibility goes that way.  The same states can be shown as a rich table;
-`draw_files.py` writes them as pictures or (`draw_json.py`) as data.
+`draw_files.py` writes them as pictures or (`draw_json.py`) as data, and `draw_why.py`
+gives the path of worlds a question follows, which pictures, tables and data all show.
 """
 
 from __future__ import annotations
@@ -15,7 +16,9 @@ from itertools import pairwise
 
 import graphviz
 from rich.table import Table
+from rich.text import Text
 
+from tomcli.interfaces.draw_why import Highlight
 from tomcli.logic.actions import Action, ActionSpec, PresenceChange
 from tomcli.logic.bisimulation import Contraction, contract
 from tomcli.logic.edge_conditioned import GeneralSpec
@@ -34,6 +37,7 @@ class Snapshot:
 
     `agents` are in story order.  On plausibility models `ranks` holds the worlds an agent
     cannot rule out but finds less plausible than its beliefs: (agent, from, to) -> rank.
+    `why` is a question whose path of worlds the drawing highlights (`tom draw --why`).
     """
 
     index: int
@@ -42,6 +46,7 @@ class Snapshot:
     action: str | None = None
     cause: str | None = None
     ranks: Ranks = field(default_factory=dict)
+    why: Highlight | None = None
 
     @property
     def name(self) -> str:
@@ -238,8 +243,9 @@ def ranked_edges(ranks: Ranks) -> dict[tuple[World, World, int], list[str]]:
 
 
 def state_graph(snapshot: Snapshot, hide_observability: bool = False) -> graphviz.Digraph:
-    """One epistemic state, captioned with its name and size."""
-    graph = _new_graph(snapshot.summary())
+    """One epistemic state, captioned with its name and size (and the question it highlights)."""
+    caption = [snapshot.summary(), *(snapshot.why.caption() if snapshot.why else [])]
+    graph = _new_graph("\n".join(_wrap(line, 90, between=" ") for line in caption))
     _add_state(graph, snapshot, "", hide_observability)
     return graph
 
@@ -283,13 +289,19 @@ def _new_graph(caption: str) -> graphviz.Digraph:
 
 
 def _add_state(graph: graphviz.Digraph, snapshot: Snapshot, prefix: str, hide_observability: bool) -> None:
-    state = snapshot.state
+    state, why = snapshot.state, snapshot.why
     for world in state.model.worlds:
         lines = [world_name(world), *label_lines(state.model.labels[world], hide_observability)]
         shape = "doublecircle" if world == state.actual else "circle"
-        graph.node(_node_id(prefix, world), label="\n".join(lines), shape=shape)
+        style = _world_on_path(why, world) if why else {}
+        verdict = why.verdict(world) if why else None
+        lines += [verdict] if verdict else []
+        graph.node(_node_id(prefix, world), label="\n".join(lines), shape=shape, **style)
     for (source, target), agents in merged_edges(state).items():
-        graph.edge(_node_id(prefix, source), _node_id(prefix, target), label=", ".join(agents))
+        steps = why.uses((source, target)) if why else ""
+        label = ", ".join(agents) + (f"\n[{steps}]" if steps else "")
+        style = PATH_STYLE if steps else {}
+        graph.edge(_node_id(prefix, source), _node_id(prefix, target), label=label, **style)
     for (source, target, rank), agents in ranked_edges(snapshot.ranks).items():
         label = ", ".join(f"{agent} {rank}" for agent in agents)
         graph.edge(
@@ -297,17 +309,31 @@ def _add_state(graph: graphviz.Digraph, snapshot: Snapshot, prefix: str, hide_ob
         )
 
 
+PATH_STYLE = {"color": "#c0392b", "fontcolor": "#c0392b", "penwidth": "2.5"}
+HOLDS_FILL, FAILS_FILL = "#d4efdf", "#fadbd8"
+
+
+def _world_on_path(why: Highlight, world: World) -> dict[str, str]:
+    """Bold red for a world the question's chain passes; filled green or pink where it ends."""
+    if not why.visits(world):
+        return {}
+    style = dict(PATH_STYLE)
+    if why.verdict(world) is not None:
+        style.update(style="filled", fillcolor=HOLDS_FILL if why.holds_at(world) else FAILS_FILL)
+    return style
+
+
 def _node_id(prefix: str, world: World) -> str:
     return f"{prefix}{world_name(world)}"
 
 
-def _wrap(text: str, width: int = 40) -> str:
-    """Break a long action after commas so the arrows between states stay narrow."""
+def _wrap(text: str, width: int = 40, between: str = ", ") -> str:
+    """Break a long action after commas (a caption between words) so the picture stays narrow."""
     lines, current = [], ""
-    for part in text.split(", "):
-        candidate = f"{current}, {part}" if current else part
+    for part in text.split(between):
+        candidate = f"{current}{between}{part}" if current else part
         if current and len(candidate) > width:
-            lines.append(current + ",")
+            lines.append(current + between.rstrip())
             candidate = part
         current = candidate
     return "\n".join([*lines, current])
@@ -318,17 +344,27 @@ def _wrap(text: str, width: int = 40) -> str:
 
 def state_table(snapshot: Snapshot, hide_observability: bool = False) -> Table:
     """Each world, its true atoms, and for each agent (in story order) the worlds it considers
-    possible from there."""
-    state = snapshot.state
+    possible from there; with a question, when its chain stands at each world and φ where it ends."""
+    state, why = snapshot.state, snapshot.why
     agents = snapshot.agents
-    table = Table(title=snapshot.summary(), title_justify="left")
+    caption = Text("\n".join(why.caption())) if why else None  # plain text: a question may hold "[…]"
+    table = Table(title=snapshot.summary(), title_justify="left", caption=caption, caption_justify="left")
     table.add_column("world", style="bold")
     table.add_column("true atoms")
     for agent in agents:
         table.add_column(f"{agent} →", justify="center")
+    if why:
+        table.add_column("why: step (φ)")
     for world in state.model.worlds:
         name = world_name(world) + (" (actual)" if world == state.actual else "")
         atoms = "\n".join(label_lines(state.model.labels[world], hide_observability)) or "—"
         reach = [", ".join(map(world_name, sorted(state.model.successors(world, a)))) or "—" for a in agents]
-        table.add_row(name, atoms, *reach)
+        path = [_path_cell(why, world)] if why else []
+        table.add_row(name, atoms, *reach, *path, style="bold red" if why and why.visits(world) else None)
     return table
+
+
+def _path_cell(why: Highlight, world: World) -> str:
+    """`start, 1: B (φ true)`: when the question's chain stands at the world, and φ if it ends there."""
+    verdict = why.verdict(world)
+    return (why.visits(world) or "—") + (f" ({verdict})" if verdict else "")

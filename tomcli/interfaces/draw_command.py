@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
 from pathlib import Path
 from typing import Annotated
 
@@ -17,6 +18,14 @@ Dpi = Annotated[
 ]
 HideSight = Annotated[bool, typer.Option("--no-observability", help="Hide who sees whom in the worlds.")]
 Steps = Annotated[bool, typer.Option("--steps", help="s0, s1, … side by side with the actions between them.")]
+Why = Annotated[
+    str | None,
+    typer.Option(
+        "--why",
+        metavar="QUESTION",
+        help="Highlight the worlds and edges the question follows, and its answer.",
+    ),
+]
 
 
 def draw(
@@ -26,18 +35,25 @@ def draw(
     dpi: Dpi = None,
     no_observability: HideSight = False,
     steps: Steps = False,
+    why: Why = None,
 ) -> None:
     """Draw the epistemic state as the paper's figures do, bisimilar worlds merged."""
     from tomcli.errors import TomError
     from tomcli.interfaces import draw as pictures
     from tomcli.interfaces import draw_files
+    from tomcli.interfaces.draw_why import highlight
     from tomcli.interfaces.outputs import refuse_inputs_as_outputs
     from tomcli.interfaces.stories import report
+    from tomcli.logic.engines import DEFAULT_ENGINES
     from tomcli.sources import STDIN, source_name, story_lines
 
     target = Path(output) if output else Path(("story" if file == STDIN else Path(file).stem) + ".svg")
     if target.suffix.lower() not in draw_files.FORMATS:
         raise typer.BadParameter(f"'{target.suffix}': use {draw_files.SUFFIXES}", param_hint="'--output'")
+    if why is not None and steps:
+        raise typer.BadParameter(
+            "--why highlights one state: leave out --steps (--at LINE picks the state)", param_hint="'--why'"
+        )
     refuse_inputs_as_outputs({"--output" if output else "the picture (name it with -o)": target}, [file])
     try:
         lines = story_lines(file)
@@ -45,6 +61,9 @@ def draw(
             raise typer.BadParameter(f"the story has {len(lines)} lines", param_hint="'--at'")
         replay = pictures.Replay.of_lines(source_name(file), enumerate(lines[:at], start=1))
         snapshots = replay.steps() if steps else [replay.final()]
+        if why is not None:
+            path = highlight(snapshots[-1].state, replay.session, why, engines=DEFAULT_ENGINES)
+            snapshots[-1] = replace(snapshots[-1], why=path)
         written = draw_files.write_drawing(
             snapshots, target, steps=steps, hide_observability=no_observability, dpi=dpi
         )
@@ -57,3 +76,5 @@ def draw(
     typer.echo(f"wrote {written}")
     for snapshot in snapshots:
         typer.echo(f"  {snapshot.summary()}")
+        if snapshot.why is not None:
+            typer.echo(f"  {snapshot.why.question} {snapshot.why.say}")

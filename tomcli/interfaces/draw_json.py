@@ -1,7 +1,8 @@
 """`tom draw -o model.json`: the drawn states as data, for other programs (schema in README).
 
 The same minimised states the pictures show: worlds with their true atoms, each agent's
-accessibility relation, the actual world, and on plausibility models the ranks below belief.
+accessibility relation, the actual world, on plausibility models the ranks below belief, and
+with `--why` the path of worlds a question follows.
 """
 
 from __future__ import annotations
@@ -9,7 +10,9 @@ from __future__ import annotations
 from typing import Any
 
 from tomcli.interfaces.draw import Snapshot, world_name
-from tomcli.logic.formulas import Atom, GroundAtom
+from tomcli.interfaces.draw_why import Highlight
+from tomcli.logic.formulas import Atom, GroundAtom, variables
+from tomcli.story.render import as_json
 
 SCHEMA = "tomcli-model/1"
 
@@ -44,7 +47,33 @@ def state_json(snapshot: Snapshot) -> dict[str, Any]:
     if snapshot.action is not None:
         record["action"] = snapshot.action
         record["cause"] = snapshot.cause
+    if snapshot.why is not None:
+        record["why"] = why_json(snapshot.why)
     return record
+
+
+def why_json(why: Highlight) -> dict[str, Any]:
+    """`tom draw --why`: the question, its answer as `tom run --json` has it, the path and φ at its ends."""
+    followed = why.followed
+    open_vars = variables(followed.inner)
+    ends = []
+    for world, found in followed.found.items():
+        verdict = {"values": as_json(sorted(found))} if open_vars else {"holds": bool(found)}
+        ends.append({"world": world_name(world), **verdict})
+    return {
+        "question": why.question,
+        "formula": str(why.reply.answer.formula),
+        "answer": as_json(why.reply.answer.value),
+        "say": why.say,
+        "chain": list(followed.chain),
+        "inner": str(followed.inner),
+        "start": world_name(followed.path.start),
+        "path": [
+            {"agent": step.agent, "edges": [[world_name(w), world_name(v)] for w, v in sorted(step.edges)]}
+            for step in followed.path.steps
+        ],
+        "ends": ends,
+    }
 
 
 def atom_json(atom: GroundAtom) -> dict[str, Any]:

@@ -10,13 +10,14 @@ shown, and the refused sentences counted by shape at the end of the summary.
 
 from __future__ import annotations
 
+import gc
 import json
 import multiprocessing
 import os
 import sys
 from collections import Counter
-from collections.abc import Iterator
-from contextlib import ExitStack
+from collections.abc import Iterable, Iterator
+from contextlib import ExitStack, contextmanager
 from dataclasses import dataclass, field, fields, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, TextIO
@@ -38,6 +39,7 @@ if TYPE_CHECKING:
 Value = bool | tuple  # an answer's value: yes/no, or names
 SHOWN_REFUSALS = 5  # refusals shown with their error as they happen; `--json` has them all
 SHOWN_SHAPES = 20  # shapes of refused sentences listed in the summary
+BATCHES_PER_JOB = 50  # the work is dealt out in about this many batches per process
 
 
 @dataclass(frozen=True)
@@ -85,36 +87,30 @@ def gold_expected(gold: str) -> bool | tuple[tuple[str, ...], ...]:
 
 @dataclass
 class Evaluator:
-    """Answers examples, reading each distinct story once; counts the refused sentences by shape."""
+    """Answers examples, reading each distinct story once; counts the refused sentences by shape.
+
+    A story's answers do not depend on the numbers of its lines, so a story told again on other
+    lines (ToMi repeats each story for its six questions) is not read again for an answer that
+    passes.  An answer that fails or is refused is given from the story read on its own lines,
+    since its explanation and its error cite them."""
 
     open_containers: bool
     shapes: Counter[str] = field(default_factory=Counter)  # one count per refused story or question
     _stories: dict[tuple, Session | TomError] = field(default_factory=dict)  # a session, or why it stopped
+    _told: dict[tuple, Session] = field(default_factory=dict)  # a session read, by its sentences' texts
 
     def outcome(self, example: Example) -> Outcome:
-        from tomcli.story.session import matches
-
+        if example.refusal is None and (example.source, example.story) not in self._stories:
+            told = self._told.get(_sentences(example))
+            if told is not None:
+                outcome = _answer(example, told, Counter())
+                if outcome.passed:
+                    return outcome
         session = example.refusal or self._session(example)
-        if isinstance(session, TomError):
-            return Outcome(example, None, "", False, session)
-        try:
-            replies = session.feed(example.question, example.line)
-        except TomError as error:
-            self._count_shape(error, session)
-            return Outcome(example, None, "", False, error)
-        if len(replies) != 1:
-            several = TomError(
-                "not one question",
-                source=example.source,
-                line=example.line,
-                text=example.question,
-                hint="a benchmark question is one question",
-            )
-            return Outcome(example, None, "", False, several)
-        answer = replies[0].answer
-        passed = matches(answer.value, gold_expected(example.gold))
-        because = "" if passed else _because(session, example)
-        return Outcome(example, answer.value, answer.say, passed, because=because)
+        outcome = _answer(example, session, self.shapes)
+        if outcome.passed or isinstance(session, TomError) or outcome.refusal is not None:
+            return outcome
+        return replace(outcome, because=_because(session, example))
 
     def _session(self, example: Example) -> Session | TomError:
         from tomcli.story.session import Session
@@ -123,20 +119,53 @@ class Evaluator:
         if key not in self._stories:
             if len(self._stories) > 64:
                 self._stories.clear()
+                self._told.clear()
             session = Session(example.source, open_containers=self.open_containers)
             try:
                 for number, text in example.story:
                     session.feed(text, number)
                 self._stories[key] = session
+                self._told.setdefault(_sentences(example), session)
             except TomError as error:
-                self._count_shape(error, session)
+                self.shapes[_shape(error, session)] += 1
                 self._stories[key] = error
         return self._stories[key]
 
-    def _count_shape(self, error: TomError, session: Session) -> None:
-        from tomcli.interfaces.shapes import refused_sentence, sentence_shape
 
-        self.shapes[sentence_shape(refused_sentence(error), session.story.world)] += 1
+def _answer(example: Example, session: Session | TomError, shapes: Counter[str]) -> Outcome:
+    """The answer from that session, unexplained; a refused question's shape is counted in `shapes`."""
+    from tomcli.story.session import matches
+
+    if isinstance(session, TomError):
+        return Outcome(example, None, "", False, session)
+    try:
+        replies = session.feed(example.question, example.line)
+    except TomError as error:
+        shapes[_shape(error, session)] += 1
+        return Outcome(example, None, "", False, error)
+    if len(replies) != 1:
+        several = TomError(
+            "not one question",
+            source=example.source,
+            line=example.line,
+            text=example.question,
+            hint="a benchmark question is one question",
+        )
+        return Outcome(example, None, "", False, several)
+    answer = replies[0].answer
+    return Outcome(example, answer.value, answer.say, matches(answer.value, gold_expected(example.gold)))
+
+
+def _shape(error: TomError, session: Session) -> str:
+    """The shape of the sentence refused with `error`, counted in the summary."""
+    from tomcli.interfaces.shapes import refused_sentence, sentence_shape
+
+    return sentence_shape(refused_sentence(error), session.story.world)
+
+
+def _sentences(example: Example) -> tuple:
+    """The example's story as its file and sentences, whatever lines they are on."""
+    return (example.source, tuple(text for _, text in example.story))
 
 
 def _because(session: Session, example: Example) -> str:
@@ -360,61 +389,143 @@ def _score(
 
 
 def answered(evaluator: Evaluator, examples: list[Example], jobs: int) -> Iterator[Outcome]:
-    """The examples' outcomes in order, answered by `jobs` forked processes.  Each process takes
-    whole runs of questions about one story, so each story is still read once, and the refused
-    shapes add up to what one process counts.  (Where processes cannot fork, one process answers.)"""
-    chunks = _story_chunks(examples, jobs)
-    if len(chunks) < 2 or "fork" not in multiprocessing.get_all_start_methods():
-        yield from map(evaluator.outcome, examples)
-        return
-    from tomcli.language.parser import parse_line
+    """The examples' outcomes, in order.  They are answered story by story, so that each story is
+    read once wherever its questions stand in the file; with `jobs` > 1 by forked processes, each
+    taking the next batch of stories, longest first, whenever it is done with one (`_batches`: a
+    few long stories at the end of a file then do not keep one process busy while the others
+    wait).  The refused shapes are added up in the examples' order, as one process answering in
+    order counts them.  (Where processes cannot fork, one process answers.)"""
+    with _fewer_collections():
+        stories = _stories(examples)
+        if jobs < 2 or len(stories) < 2 or "fork" not in multiprocessing.get_all_start_methods():
+            answers = (
+                (story, _answer_story(evaluator.open_containers, [examples[i] for i in story]))
+                for story in stories
+            )
+            yield from _in_order(answers, evaluator.shapes)
+            return
+        from tomcli.language.parser import parse_line
+        from tomcli.story import session  # noqa: F401  (imported once, before forking)
 
-    parse_line("")  # build the parser before forking, not once in every process
-    global _SHARED  # a forked process finds its examples here: nothing but answers is pickled
-    _SHARED = (evaluator.open_containers, chunks)
+        parse_line("")  # build the parser before forking, not once in every process
+        global _SHARED  # a forked process finds its examples here: nothing but answers is pickled
+        _SHARED = (evaluator.open_containers, examples, stories)
+        try:
+            with multiprocessing.get_context("fork").Pool(min(jobs, len(stories))) as pool:
+                batches = pool.imap_unordered(_answer_shared, _batches(examples, stories, jobs))
+                told = (story for batch in batches for story in batch)
+                answers = ((stories[n], _unpacked(examples, stories[n], packed)) for n, packed in told)
+                yield from _in_order(answers, evaluator.shapes)
+        finally:
+            _SHARED = None
+
+
+@contextmanager
+def _fewer_collections() -> Iterator[None]:
+    """Answering makes and drops many small models, and at Python's default pace the cycle
+    collector takes a tenth of the time to look at them: collect less often while answering.
+    What exists before is frozen (not looked at again; forked processes share it untouched)."""
+    threshold = gc.get_threshold()
+    gc.freeze()
+    gc.set_threshold(20_000, *threshold[1:])
     try:
-        with multiprocessing.get_context("fork").Pool(len(chunks)) as pool:
-            for chunk, (answers, shapes) in zip(
-                chunks, pool.imap(_answer_chunk, range(len(chunks))), strict=True
-            ):
-                evaluator.shapes.update(shapes)
-                for example, (value, say, passed, refusal, because) in zip(chunk, answers, strict=True):
-                    error = None if refusal is None else _error(*refusal)
-                    yield Outcome(example, value, say, passed, error, because)
+        yield
     finally:
-        _SHARED = None
+        gc.set_threshold(*threshold)
+        gc.unfreeze()
 
 
-_SHARED: tuple[bool, list[list[Example]]] | None = None
+Story = list[int]  # the positions of one story's examples among all examples, in order
+Counted = tuple[str, ...]  # the shapes of what was refused while answering one example
 Answered = tuple[Value | None, str, bool, tuple[type[TomError], dict] | None, str]  # an Outcome, to pickle
+_SHARED: tuple[bool, list[Example], list[Story]] | None = None
 
 
-def _story_chunks(examples: list[Example], jobs: int) -> list[list[Example]]:
-    """About `jobs` chunks of consecutive examples, cut only where the story changes."""
-    if jobs < 2 or len(examples) < 2:
-        return [examples] if examples else []
-    size = -(-len(examples) // jobs)
-    chunks: list[list[Example]] = [[]]
-    for example in examples:
-        last = chunks[-1]
-        if len(last) >= size and (last[-1].source, last[-1].story) != (example.source, example.story):
-            chunks.append([])
-        chunks[-1].append(example)
-    return chunks
+def _stories(examples: list[Example]) -> list[Story]:
+    """The examples grouped by story (told on any lines), in the order of each story's first example."""
+    stories: dict[tuple, Story] = {}
+    for i, example in enumerate(examples):
+        stories.setdefault(_sentences(example), []).append(i)
+    return list(stories.values())
 
 
-def _answer_chunk(number: int) -> tuple[list[Answered], Counter[str]]:
-    """One process's share, the chunk `number`: its answers, and the shapes of what it refused.
-    A refusal travels as its fields (an error made by `dataclasses.replace` would not unpickle)."""
-    assert _SHARED is not None
-    open_containers, chunks = _SHARED
+def _cost(examples: list[Example], story: Story) -> int:
+    """How long a story takes to answer, roughly: its sentences and questions."""
+    return len(examples[story[0]].story) + len(story)
+
+
+def _batches(examples: list[Example], stories: list[Story], jobs: int) -> list[list[int]]:
+    """The stories' numbers, longest first, in batches that a process takes one at a time: each
+    about a `BATCHES_PER_JOB`-th of a process's share of the work, so a long story goes alone and
+    short ones together (fewer round trips), and the last, shortest ones even out the end."""
+    costs = [_cost(examples, story) for story in stories]
+    target = sum(costs) / (jobs * BATCHES_PER_JOB)
+    batches: list[list[int]] = []
+    weight = target
+    for n in sorted(range(len(stories)), key=lambda n: -costs[n]):
+        if weight >= target:
+            batches.append([])
+            weight = 0
+        batches[-1].append(n)
+        weight += costs[n]
+    return batches
+
+
+def _answer_story(open_containers: bool, examples: list[Example]) -> list[tuple[Outcome, Counted]]:
+    """One story's examples answered in order, each with the shapes counted in answering it."""
     evaluator = Evaluator(open_containers)
-    answers: list[Answered] = []
-    for example in chunks[number]:
-        o = evaluator.outcome(example)
-        refusal = None if o.refusal is None else (type(o.refusal), _fields(o.refusal))
-        answers.append((o.answer, o.say, o.passed, refusal, o.because))
-    return answers, evaluator.shapes
+    answers = []
+    for example in examples:
+        outcome = evaluator.outcome(example)
+        answers.append((outcome, tuple(evaluator.shapes.elements())))
+        evaluator.shapes.clear()
+    return answers
+
+
+def _answer_shared(batch: list[int]) -> list[tuple[int, list[tuple[Answered, Counted]]]]:
+    """In a forked process: the stories of `_SHARED` numbered in `batch`, their outcomes packed
+    to travel back."""
+    assert _SHARED is not None
+    open_containers, examples, stories = _SHARED
+    answered = []
+    for n in batch:
+        told = _answer_story(open_containers, [examples[i] for i in stories[n]])
+        answered.append((n, [(_packed(outcome), shapes) for outcome, shapes in told]))
+    return answered
+
+
+def _in_order(
+    answers: Iterable[tuple[Story, list[tuple[Outcome, Counted]]]], shapes: Counter[str]
+) -> Iterator[Outcome]:
+    """The outcomes of stories answered in any order, in the examples' order as soon as each is
+    due; the shapes counted for each are added to `shapes` as it is given."""
+    ready: dict[int, tuple[Outcome, Counted]] = {}
+    due = 0
+    for story, told in answers:
+        ready.update(zip(story, told, strict=True))
+        while due in ready:
+            outcome, counted = ready.pop(due)
+            shapes.update(counted)
+            yield outcome
+            due += 1
+
+
+def _packed(o: Outcome) -> Answered:
+    """An outcome without its example; a refusal travels as its fields (an error made by
+    `dataclasses.replace` would not unpickle)."""
+    refusal = None if o.refusal is None else (type(o.refusal), _fields(o.refusal))
+    return (o.answer, o.say, o.passed, refusal, o.because)
+
+
+def _unpacked(
+    examples: list[Example], story: Story, packed: list[tuple[Answered, Counted]]
+) -> list[tuple[Outcome, Counted]]:
+    """A story's outcomes as `_answer_shared` packed them, with their examples again."""
+    told = []
+    for i, ((value, say, passed, refusal, because), shapes) in zip(story, packed, strict=True):
+        error = None if refusal is None else _error(*refusal)
+        told.append((Outcome(examples[i], value, say, passed, error, because), shapes))
+    return told
 
 
 def _fields(error: TomError) -> dict:

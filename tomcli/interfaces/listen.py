@@ -42,6 +42,7 @@ class Apology:
     reason: str
     kind: str = "not understood"
     say: str = SORRY
+    because: None = None  # an apology explains nothing
 
     @classmethod
     def to(cls, text: str, source: str, line: int, heard: str, reason: str) -> Apology:

@@ -5,7 +5,8 @@ that fails (robot unreachable, espeak missing, connection dropped) is reported o
 other sinks go on, and the failed one is tried again on later answers, so it comes back
 by itself when it can.  An answer no sink could take is printed on the console instead,
 and the command ends with `UNHEARD_EXIT`.  Heavy or optional imports (`qi`) happen only
-when a sink opens.
+when a sink opens.  The voices (espeak, Pepper) say an explanation short (`spoken`); the
+text sinks print it whole.
 """
 
 from __future__ import annotations
@@ -16,9 +17,12 @@ import sys
 import time
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass
-from typing import Any, Protocol
+from typing import TYPE_CHECKING, Any, Protocol
 
 from tomcli.story.announcements import SILENT
+
+if TYPE_CHECKING:
+    from tomcli.story.explain import Explanation
 
 SINK_NAMES = ("console", "jsonl", "espeak", "pepper")
 NAOQI_PORT = 9559
@@ -51,7 +55,21 @@ class Spoken(Protocol):
     @property
     def say(self) -> str: ...
 
+    @property
+    def because(self) -> Explanation | None: ...  # the explanation `say` ends with (`Why?`, `--explain`)
+
     def to_json(self) -> dict: ...
+
+
+def spoken(reply: Spoken) -> str:
+    """What a voice says: the reply with its explanation in the short form (the last decisive event
+    and why it was missed, no line numbers), where text gives every event with its lines.  A reply's
+    text ends with its explanation: a `Why?` answer is its explanation (after "No. …" for a false
+    premise), and `--explain` puts it after the answer."""
+    because = reply.because
+    if because is None or not reply.say.endswith(because.say):
+        return reply.say
+    return reply.say.removesuffix(because.say) + because.spoken
 
 
 class Sink(Protocol):
@@ -89,7 +107,8 @@ class JsonlSink:
 
 
 class EspeakSink:
-    """Speaks with Debian's `espeak-ng`, one subprocess per answer, waiting for it to finish."""
+    """Speaks with Debian's `espeak-ng`, one subprocess per answer, waiting for it to finish (an
+    explanation short: `spoken`)."""
 
     name = "espeak"
 
@@ -105,7 +124,7 @@ class EspeakSink:
             raise SinkFailure(f"'{program}' is not installed (Debian/Ubuntu: apt-get install espeak-ng)")
         try:
             done = subprocess.run(
-                [*self.command, "--", reply.say], capture_output=True, text=True, timeout=120, check=False
+                [*self.command, "--", spoken(reply)], capture_output=True, text=True, timeout=120, check=False
             )
         except (OSError, subprocess.TimeoutExpired) as error:
             raise SinkFailure(f"'{program}' failed: {error}") from None
@@ -120,7 +139,8 @@ class EspeakSink:
 
 
 class PepperSink:
-    """Pepper's `ALTextToSpeech.say` (or `ALAnimatedSpeech.say`) through the NAOqi library `qi`.
+    """Pepper's `ALTextToSpeech.say` (or `ALAnimatedSpeech.say`) through the NAOqi library `qi`
+    (an explanation short: `spoken`).
 
     Connects on the first answer; after a failure it waits `retry_interval` seconds before
     trying again, so an unreachable robot does not slow every answer down.
@@ -142,7 +162,7 @@ class PepperSink:
     def speak(self, reply: Spoken) -> None:
         service = self._connected()
         try:
-            service.say(reply.say)
+            service.say(spoken(reply))
         except RuntimeError as error:
             self._drop()
             raise SinkFailure(f"lost the robot at {self.url}: {error}") from None

@@ -20,6 +20,8 @@ rankings (`plausibility.py`), so that being told something can change an agent's
 With no watching and no telling, the rankings never leave rank 0 and every observer is
 Definition 3's: answers equal the core engines' (tests/story/test_secret_watching.py).
 The engine that applies these updates is `tomcli.logic.engines.general.GeneralEngine`.
+Each update is the engine's `step`-th action: every world it makes records its event
+(`tomcli.logic.histories`), so an explanation reads off the events on a world's path.
 """
 
 from __future__ import annotations
@@ -29,7 +31,9 @@ from dataclasses import dataclass
 
 from tomcli.logic.actions import Action, ActionSpec, Assignment, Witnessed, obs
 from tomcli.logic.formulas import Believes, Formula, Sees
-from tomcli.logic.plausibility import PlausibilityModel, World, normalised
+from tomcli.logic.histories import DONE as HAPPENED
+from tomcli.logic.histories import Said, copies
+from tomcli.logic.plausibility import PerRanking, PlausibilityModel, World, normalised
 from tomcli.logic.semantics import holds
 
 DONE, HIDDEN = 2, 3  # copies of a telling: it happened / it happened and a missed change made it true
@@ -56,6 +60,17 @@ Watched = frozenset[tuple[str, str]]  # (watcher, watched) pairs: the edge-condi
 def sees(model: PlausibilityModel, actual: World, world: World, watched: Watched, k: str, i: str) -> bool:
     """`k ◁ i` as the observers of i's action are decided: in `world` if watched, else in the actual world."""
     return k == i or model.value(world if (k, i) in watched else actual, Sees(k, i))
+
+
+def seeing(model: PlausibilityModel, actual: World, watched: Watched, i: str) -> list[frozenset[str]]:
+    """Per world, the agents k with `sees(…, k, i)` there: only the watched pairs differ between worlds."""
+    varying = [k for k in model.agents if (k, i) in watched]
+    fixed = frozenset(
+        k for k in model.agents if k not in varying and sees(model, actual, actual, watched, k, i)
+    )
+    if not varying:
+        return [fixed] * len(model)
+    return [fixed | {k for k in varying if sees(model, actual, w, watched, k, i)} for w in range(len(model))]
 
 
 @dataclass(frozen=True, slots=True)
@@ -103,21 +118,17 @@ class Tell:
     known: frozenset[tuple[str, str]] | None = None  # None: every hearer knows who accepts
     alternatives: tuple[Claim, ...] = ()
 
-    def hearers(
-        self, model: PlausibilityModel, actual: World, world: World, watched: Watched
-    ) -> frozenset[str]:
+    def hearers(self, seeing: frozenset[str]) -> frozenset[str]:
+        """Who hears it, at a world where `seeing` see the speaker."""
         if self.listeners is not None:
             return self.listeners | {self.speaker}
-        return frozenset(k for k in model.agents if sees(model, actual, world, watched, k, self.speaker))
+        return seeing
 
-    def bystanders(
-        self, model: PlausibilityModel, actual: World, world: World, watched: Watched, hearers: frozenset[str]
-    ) -> frozenset[str]:
+    def bystanders(self, seeing: frozenset[str], hearers: frozenset[str]) -> frozenset[str]:
         """Who sees the speaker tell but does not hear it (no one, for an announcement)."""
         if self.listeners is None:
             return frozenset()
-        seeing = (k for k in model.agents if sees(model, actual, world, watched, k, self.speaker))
-        return frozenset(seeing) - hearers
+        return seeing - hearers
 
     def presumed(self, hearer: str, accepting: frozenset[str]) -> frozenset[str]:
         """Who `hearer` takes to accept the claim, when in fact `accepting` do."""
@@ -144,39 +155,55 @@ GeneralSpec = ActionSpec | WatchAction | Tell
 
 
 def ontic_update(
-    model: PlausibilityModel, actual: World, action: Action, watched: Watched, secret: bool = False
+    model: PlausibilityModel,
+    actual: World,
+    action: Action,
+    watched: Watched,
+    secret: bool = False,
+    *,
+    step: int,
 ) -> tuple[PlausibilityModel, World]:
     """Definition 3, with the observers among watched pairs decided in each world."""
     extra = obs(action.assignments) | {action.actor}
+    worlds = range(len(model))
 
-    def observes(agent: str, world: World) -> bool:
+    def observes(agent: str) -> list[bool]:
+        """At each world; only a watched pair's sight differs from world to world."""
         if secret:
-            return agent == action.actor
-        return agent in extra or sees(model, actual, world, watched, agent, action.actor)
+            return [agent == action.actor] * len(worlds)
+        if agent in extra or (agent, action.actor) not in watched:
+            return [agent in extra or sees(model, actual, actual, watched, agent, action.actor)] * len(worlds)
+        return [sees(model, actual, w, watched, agent, action.actor) for w in worlds]
 
-    return _product(model, actual, action, observes)
+    return _product(model, actual, action, observes, step)
 
 
 def witnessed_update(
-    model: PlausibilityModel, actual: World, event: Witnessed
+    model: PlausibilityModel, actual: World, event: Witnessed, *, step: int
 ) -> tuple[PlausibilityModel, World]:
     """A narrated change seen by a fixed set of agents (the same in every world)."""
-    return _product(model, actual, event, lambda agent, _world: agent in event.observers)
+    return _product(model, actual, event, lambda agent: [agent in event.observers] * len(model), step)
 
 
 def _product(
-    model: PlausibilityModel, actual: World, event: Action | Witnessed, observes: Callable[[str, World], bool]
+    model: PlausibilityModel,
+    actual: World,
+    event: Action | Witnessed,
+    observes: Callable[[str], list[bool]],
+    step: int,
 ) -> tuple[PlausibilityModel, World]:
-    """Copies SKIP (0…n-1) and DONE (n…2n-1); an observer at a DONE world sees it happen."""
+    """Copies SKIP (0…n-1) and DONE (n…2n-1); an observer at a DONE world sees it happen
+    (`observes(agent)`: whether it does, at each world)."""
     n = len(model)
-    observing = {agent: [observes(agent, w) for w in range(n)] for agent in model.agents}
+    observing = {agent: observes(agent) for agent in model.agents}
     if all(all(worlds) for worlds in observing.values()):
-        return _public(model, actual, event)
-    labels = model.labels + [event.apply_to(label) for label in model.labels]
+        return _public(model, actual, event, step)
+    labels = model.labels + copies(model.labels, step, HAPPENED, event.assignments)
+    shifted = PerRanking(lambda ranking: {v + n: r for v, r in ranking.items()})  # a row's DONE copy
     rankings: dict[str, list[dict[World, int]]] = {}
     for agent, per_world in model.rankings.items():
         done = [
-            {v + n: r for v, r in ranking.items()} if sees else ranking
+            shifted(ranking) if sees else ranking
             for sees, ranking in zip(observing[agent], per_world, strict=True)
         ]
         rankings[agent] = per_world + done  # rows are shared, never changed in place
@@ -184,7 +211,7 @@ def _product(
 
 
 def _public(
-    model: PlausibilityModel, actual: World, event: Action | Witnessed
+    model: PlausibilityModel, actual: World, event: Action | Witnessed, step: int
 ) -> tuple[PlausibilityModel, World]:
     """`_product` when everyone observes the event in every world: only the DONE copy is reachable,
     and it is the state itself with the event applied to its labels (no rows are copied).
@@ -193,7 +220,7 @@ def _public(
     their labels one; only then is it contracted again.  Either way the worlds are numbered
     as `_product` would number them.
     """
-    labels = [event.apply_to(label) for label in model.labels]
+    labels = copies(model.labels, step, HAPPENED, event.assignments)
     relabelled = PlausibilityModel(labels, model.rankings)
     if len(set(labels)) < len(set(model.labels)):
         return relabelled.minimal(actual)
@@ -201,21 +228,23 @@ def _public(
 
 
 def tell_update(
-    model: PlausibilityModel, actual: World, tell: Tell, watched: Watched
+    model: PlausibilityModel, actual: World, tell: Tell, watched: Watched, *, step: int
 ) -> tuple[PlausibilityModel, World]:
     """The telling as described in `Tell`: a SKIP copy, then DONE and HIDDEN copies per claim and set."""
     n = len(model)
     sets = tell.acceptance_sets(model.agents)
-    hearers = [tell.hearers(model, actual, w, watched) for w in range(n)]
-    bystanders = [tell.bystanders(model, actual, w, watched, hearers[w]) for w in range(n)]
+    seen_by = seeing(model, actual, watched, tell.speaker)
+    hearers = [tell.hearers(s) for s in seen_by]
+    bystanders = [tell.bystanders(s, h) for s, h in zip(seen_by, hearers, strict=True)]
     claims = [Claim(tell.claim, tell.repair)]
     if any(bystanders):
         claims += [c for c in tell.alternatives if c != claims[0]]
     labels = list(model.labels)
     for claim in claims:
-        repaired = Action(tell.speaker, claim.repair).apply_to
-        for _ in sets:
-            labels += model.labels + [repaired(label) for label in model.labels]
+        for accepting in sets:
+            labels += copies(model.labels, step, Said(claim.formula, claim.repair, accepting, hidden=False))
+            made_true = Said(claim.formula, claim.repair, accepting, hidden=True)
+            labels += copies(model.labels, step, made_true, claim.repair)
 
     def offset(said: int, which: int, accepting: frozenset[str]) -> World:
         """Where the copy of the state for that claim, kind and set of accepting hearers starts."""
@@ -226,30 +255,42 @@ def tell_update(
         for c in claims
     ]
 
-    overheard: dict[tuple[str, World, frozenset[str]], dict[World, int]] = {}  # shared by the copies of w
+    made: dict[tuple, dict[World, int]] = {}  # each row once per ranking object and way of making it
 
     def row(
         agent: str, w: World, ranking: dict[World, int], said: int, which: int, presumed: frozenset[str]
     ) -> dict[World, int]:
         """`agent`'s ranking at that copy of world w (a hearer is in `presumed` iff it accepts)."""
         if agent in bystanders[w]:
-            key = (agent, w, presumed)
-            if key not in overheard:
+            key: tuple = (id(ranking), presumed)  # the same at every copy of w
+            if key not in made:
                 shifts = [offset(c, DONE, presumed) for c in range(len(claims))]
-                overheard[key] = {v + shift: r for shift in shifts for v, r in ranking.items()}
-            return overheard[key]
+                made[key] = {v + shift: r for shift in shifts for v, r in ranking.items()}
+            return made[key]
         if agent not in hearers[w]:
             return ranking
+        plain = agent == tell.speaker or agent not in presumed
         done = offset(said, which if agent == tell.speaker else DONE, presumed)
-        if agent == tell.speaker or agent not in presumed:
-            return {v + done: r for v, r in ranking.items()}
-        hidden = offset(said, HIDDEN, presumed)
+        key = (id(ranking), said, done, plain)
+        if key not in made:
+            made[key] = (
+                {v + done: r for v, r in ranking.items()} if plain else believed(ranking, said, presumed)
+            )
+        return made[key]
+
+    def believed(ranking: dict[World, int], said: int, presumed: frozenset[str]) -> dict[World, int]:
+        """An accepting hearer's ranking: the sincere "said" copies first, then "missed change" ones."""
+        done, hidden = offset(said, DONE, presumed), offset(said, HIDDEN, presumed)
         keys = {v + done: (not sincere[said][v], 0, r) for v, r in ranking.items()}
         keys |= {v + hidden: (False, 1, r) for v, r in ranking.items()}
         return normalised(keys)
 
+    involved = frozenset().union(*hearers, *bystanders)  # who hears or sees it said in some world
     rankings: dict[str, list[dict[World, int]]] = {}
     for agent, per_world in model.rankings.items():
+        if agent not in involved:  # it keeps its row at every copy of every world
+            rankings[agent] = per_world * (1 + 2 * len(claims) * len(sets))
+            continue
         rows = list(per_world)
         for said in range(len(claims)):
             for accepting in sets:

@@ -142,7 +142,9 @@ class PlausibilityModel:
         `worlds[actual]` the actual world.
 
         Refinement stops as soon as every world is a block of its own: nothing can merge.
-        Each distinct ranking object is looked at once per round, however many worlds share it.
+        Each distinct ranking object is looked at once per round, however many worlds share it,
+        and rankings alike in the result are one object, so the next update's work on them (the
+        copies it makes, the next contraction) is done once too.
         """
         size = len(worlds)
         agents = sorted(self.rankings)
@@ -153,6 +155,7 @@ class PlausibilityModel:
         of_world = [0] * len(self)  # each world's block, by its number in this model
         for w, b in zip(worlds, block, strict=True):
             of_world[w] = b
+        reached = None  # each row's `_block_levels` in the partition `block`, once computed
         while count < size:
             reached = [_block_levels(levels, of_world) for levels in grouped]
             per_agent = ([reached[i] for i in column] for column in columns)
@@ -160,9 +163,11 @@ class PlausibilityModel:
             refined_count = max(refined) + 1
             if refined_count == count:
                 break
-            block, count = refined, refined_count
+            block, count, reached = refined, refined_count, None
             for w, b in zip(worlds, block, strict=True):
                 of_world[w] = b
+        if reached is None:
+            reached = [_block_levels(levels, of_world) for levels in grouped]
         representative: dict[int, int] = {block[actual]: actual}
         for i in range(size):
             representative.setdefault(block[i], i)
@@ -171,7 +176,13 @@ class PlausibilityModel:
             order.setdefault(i, len(order))
         labels = [self.labels[worlds[i]] for i in order]
         renumbered = [order[representative[b]] for b in range(count)]  # each block's world
-        merged = [_merged_row(_block_levels(levels, of_world), renumbered) for levels in grouped]
+        built: dict[tuple[frozenset[int], ...], dict[World, int]] = {}  # rows alike are one object
+        merged = []
+        for blocks in reached:
+            row = built.get(blocks)
+            if row is None:
+                row = built[blocks] = _merged_row(blocks, renumbered)
+            merged.append(row)
         by_agent = dict(zip(agents, columns, strict=True))
         rankings = {agent: [merged[by_agent[agent][i]] for i in order] for agent in self.rankings}
         return PlausibilityModel(labels, rankings)
@@ -179,12 +190,12 @@ class PlausibilityModel:
     def _renumbered(self, number: Mapping[World, World]) -> PlausibilityModel:
         old = sorted(number, key=number.__getitem__)
         labels = [self.labels[w] for w in old]
-        renumbered = _Shared(lambda ranking: {number[v]: r for v, r in ranking.items()})
+        renumbered = PerRanking(lambda ranking: {number[v]: r for v, r in ranking.items()})
         rankings = {agent: [renumbered(rows[w]) for w in old] for agent, rows in self.rankings.items()}
         return PlausibilityModel(labels, rankings)
 
 
-class _Shared(Generic[T]):
+class PerRanking(Generic[T]):
     """A function of rankings computed once per ranking *object*, so shared rows stay shared.
 
     Updates copy a row unchanged into many copies of the state (an agent that did not
@@ -246,8 +257,10 @@ def _distinct_rows(tables: Iterable[list[dict[World, int]]]) -> tuple[list[Ranki
     for table in tables:
         column = []
         for ranking in table:
-            i = index.setdefault(id(ranking), len(rows))
-            if i == len(rows):
+            key = id(ranking)
+            i = index.get(key)
+            if i is None:
+                i = index[key] = len(rows)
                 rows.append(ranking)
             column.append(i)
         columns.append(column)

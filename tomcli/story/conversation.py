@@ -31,6 +31,8 @@ class Conversation:
     stays: dict[tuple[str, str], list[list[float]]] = field(default_factory=dict)  # (agent, room) ->
     # [entered, left] per stay, as event numbers (left is infinite while it is there)
     revision: int = 0
+    # `World.moves` when every agent's room here was last known to be the world's (`settled`)
+    _in_step: int = field(default=-1, init=False)
 
     def trusts(self, listener: str, speaker: str, room: str) -> bool:
         """Does `listener` believe what `speaker` claims about something in `room`?"""
@@ -84,24 +86,37 @@ class Conversation:
         self.revision += 1
         return self.watches[watcher].pop(watched)
 
+    def settled(self, world: World) -> bool:
+        """Nothing to follow after an event: no watches, and nobody has arrived or departed since
+        every room here was known to be the world's (so `moved` would note nothing)."""
+        return not self.watches and world.moves == self._in_step and bool(self.rooms)
+
     def moved(self, world: World, action: GeneralSpec, events: int) -> None:
         """Note who changed rooms at the latest event (and when they left).
 
         Only an action's own actor can have changed rooms by it, so after the first event
-        (which records where the story's initial agents are) only the actor is looked at.
+        (which records where the story's initial agents are) only the actor is looked at,
+        and not even it while nobody has arrived or departed since every room here was right.
         Whoever moved stops watching.
         """
         if not self.rooms:
             for agent in list(world.agents):
-                self._note_room(world, agent, events)
+                self._note_room(agent, world.room_of(agent), events)
+            self._in_step = world.moves
+            return
+        if world.moves == self._in_step:
             return
         actor = action.actor if isinstance(action, (Action, PresenceChange)) else None
-        if actor is not None and self.rooms.get(actor) != world.room_of(actor) and actor in world.agents:
-            self._note_room(world, actor, events)
+        if actor is not None:
+            now = world.room_of(actor)
+            if self.rooms.get(actor) != now and actor in world.agents:
+                self._note_room(actor, now, events)
+        if world.moves == self._in_step + 1 and world.last_moved == actor:  # the one move since: noted
+            self._in_step = world.moves
 
-    def _note_room(self, world: World, agent: str, events: int) -> None:
+    def _note_room(self, agent: str, now: str | None, events: int) -> None:
         """If the agent is in another room than at the last event: its stays, and it stops watching."""
-        before, now = self.rooms.get(agent), world.room_of(agent)
+        before = self.rooms.get(agent)
         if now != before:
             if before is not None:
                 self.stays[(agent, before)][-1][1] = events

@@ -8,10 +8,12 @@ only choose the words.  Error messages use `the` too.
 from __future__ import annotations
 
 from collections.abc import Collection, Iterable, Sequence
+from functools import lru_cache
 
 from tomcli.logic.formulas import Atom, Formula, Not, Sees
 
 
+@lru_cache(maxsize=4096)  # explanations say the same few names over and over
 def the(name: str) -> str:
     """`box 1` reads well bare; `basket` wants an article."""
     return name if name.split()[-1].isdigit() else f"the {name}"
@@ -27,6 +29,19 @@ def listing(items: Iterable[str]) -> str:
 
 def capitalise(text: str) -> str:
     return text[:1].upper() + text[1:]
+
+
+def addressed(agent: str, listener: str | None) -> str:
+    """An agent as the robot names it when it speaks to `listener`: `you` for the listener."""
+    return "you" if agent == listener else agent
+
+
+def clause(agent: str, predicate: str, listener: str | None = None) -> str:
+    """`Sally had left the room`; said to Sally, `you had left the room` (`was` becomes `were`)."""
+    if agent != listener:
+        return f"{agent} {predicate}"
+    verb, _, rest = predicate.partition(" ")
+    return f"you {'were' if verb == 'was' else verb} {rest}"
 
 
 def container_noun(containers: Collection[str]) -> str:

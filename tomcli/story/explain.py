@@ -14,10 +14,12 @@ had left the room, was in another room, looked away, or a witness sentence left 
 
 from __future__ import annotations
 
-from bisect import bisect_right
+import importlib
+from bisect import bisect_left, bisect_right
 from collections.abc import Callable, Iterator, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Protocol, cast
+from weakref import WeakKeyDictionary
 
 from tomcli.errors import TomError
 from tomcli.language import ast
@@ -40,8 +42,8 @@ from tomcli.story.story import Story
 Placing = Callable[[int], tuple[int, str]]  # a statement's index -> its line number and the line's text
 Clock = Sequence[int]  # per statement told, the fast engine's `time` after it (`clock` records it)
 UNAVAILABLE = (
-    "I cannot explain this yet: the story has watching or telling, and only the fast engine "
-    "keeps the records an explanation is read from."
+    "I cannot explain this: the engine in use keeps no records an explanation is read from "
+    "(the fast and the general engine do)."
 )
 
 
@@ -58,11 +60,16 @@ class Records(Protocol):
 
 @dataclass(frozen=True)
 class Target:
-    """What an answer rests on: the literal φ = [¬]In(o, c) at the view of `believers`."""
+    """What an answer rests on: the literal φ = [¬]In(o, c) at the view of `believers`.
+
+    `listener` is the agent an announcement was said to (Section 6.3): the robot explains it to
+    them as well, in the second person (`You did not see Anne move …`).
+    """
 
     believers: tuple[str, ...]
     atom: Atom[str]
     negated: bool = False
+    listener: str | None = None
 
     @property
     def formula(self) -> Formula:
@@ -88,19 +95,26 @@ class Because:
 
 @dataclass(frozen=True)
 class Explanation:
-    """The decisive events of a target, oldest first, and the English that says them."""
+    """The decisive events of a target, oldest first, and the English that says them: `say` names
+    every event with its lines (for text), `short` only the last one, without line numbers (for a
+    voice: the event that set the atom as it is now, and why the view missed it; None: `say`)."""
 
     target: Target
     because: tuple[Because, ...]
     say: str
     available: bool = True
+    short: str | None = None
+
+    @property
+    def spoken(self) -> str:
+        """What a voice says of it (`tomcli.interfaces.sinks`)."""
+        return self.short or self.say
 
 
 def clock(story: Story) -> int:
     """The fast engine's `time` now (-1 on another engine): recorded after each sentence, it says
     which sentence made each action time without reading the whole history."""
-    engine = _records(story)
-    return -1 if engine is None else engine.time
+    return cast("Records", story.engine).time if story.engine_name == "view" else -1
 
 
 def _records(story: Story) -> Records | None:
@@ -116,49 +130,70 @@ def explain(story: Story, target: Target, placing: Placing, times: Clock | None 
     """
     engine = _records(story)
     if engine is None:
-        return Explanation(target, (), UNAVAILABLE, available=False)
+        return _elsewhere(story, target, placing)
     told = story.mark()
     if times is None or len(times) != told or (times and times[-1] != engine.time):
-        times = _clock_from_history(story)
+        times = clock_from_history(story)
     if (times[-1] if times else 0) != engine.time:
         return Explanation(target, (), UNAVAILABLE, available=False)
 
-    def owner(time: int) -> int:
-        return bisect_right(times, time)
-
     view = tuple(dict.fromkeys(target.believers))
-    seen_time, missed = None, []
+    observed = engine.observed
+    seen_time = None
+    # The sentences of the assignments some agent of the view did not observe, newest first: one
+    # sentence may make several actions (taken out, put in), and tells who missed the first.
+    by_sentence: dict[int, tuple[list[str], list[int]]] = {}
     for time, _value in engine.assignments(target.atom):
-        if all(engine.observed(agent, time) for agent in view):
+        missing = [agent for agent in view if not observed(agent, time)]
+        if not missing:
             seen_time = time
             break
-        missed.append(time)
+        index = bisect_right(times, time)
+        later = by_sentence.get(index)
+        by_sentence[index] = (missing, [time] if later is None else [time, *later[1]])
+    words = _Words(story, target)
     because: list[Because] = []
     said: list[str] = []
     if seen_time is None:
-        said.append(_from_the_start(story, target.atom, bool(missed), placing, times))
+        said.append(from_the_start(story, target.atom, bool(by_sentence), placing, times))
+        short = from_the_start(story, target.atom, bool(by_sentence), placing, times, lines=False)
     else:
-        index = owner(seen_time)
-        line, sentence = _sentence(story.statement(index), placing(index))
-        base, past = _event(story.statement(index), target.atom, sentence)
-        who = _together(view)
-        reason = f"{who} saw it" if view else "it happened"
+        index = bisect_right(times, seen_time)  # the sentence that made it
+        statement = story.statement(index)
+        line, sentence = sentence_of(statement, placing(index))
+        seen = words.seen(view, words.event(statement, sentence))
+        reason = f"{together(view)} saw it" if view else "it happened"
         because.append(Because(line, sentence, True, reason, (seen_time,)))
-        said.append(
-            f"{who} saw {base} (line {line})." if view else f"{english.capitalise(past)} (line {line})."
-        )
-    whereabouts = _Whereabouts(story)
-    by_sentence: dict[int, list[int]] = {}  # one sentence may make several actions (taken out, put in)
-    for time in reversed(missed):
-        by_sentence.setdefault(owner(time), []).append(time)
-    for index, made in by_sentence.items():
-        line, sentence = _sentence(story.statement(index), placing(index))
-        base, _past = _event(story.statement(index), target.atom, sentence)
-        missing = [agent for agent in view if not engine.observed(agent, made[0])]
-        reasons = "; ".join(_reason(story, agent, index, placing, whereabouts) for agent in missing)
-        because.append(Because(line, sentence, False, reasons, tuple(made)))
-        said.append(f"{english.listing(missing)} did not see {base} (line {line}): {reasons}.")
-    return Explanation(target, tuple(because), " ".join(said))
+        said.append(f"{seen} (line {line}).")
+        short = f"{seen}."
+    if by_sentence:
+        why_missed = _Reasons(story, placing, engine)
+        for index, (missing, made) in reversed(by_sentence.items()):
+            statement = story.statement(index)
+            line, sentence = sentence_of(statement, placing(index))
+            event = words.event(statement, sentence)
+            reasons = [why_missed.of(agent, index, statement) for agent in missing]
+            recorded = "; ".join(map(_clause, reasons))
+            because.append(Because(line, sentence, False, recorded, tuple(made)))
+            said.append(words.missed(missing, event, reasons, line, recorded))
+        short = words.missed(missing, event, reasons)  # the newest missed sentence's, said short
+    return Explanation(target, tuple(because), " ".join(said), short=short)
+
+
+# Explanations read from other engines' records, by engine name; imported when first used, as engines are.
+EXPLAINERS = {"general": "tomcli.story.explain_general:explain_general"}
+
+
+def _elsewhere(story: Story, target: Target, placing: Placing) -> Explanation:
+    """The explanation from the records of the engine in use, if it keeps them (`EXPLAINERS`)."""
+    found = EXPLAINERS.get(story.engine_name)
+    if found is None:
+        return Explanation(target, (), UNAVAILABLE, available=False)
+    module, name = found.split(":")
+    explainer: Callable[[Story, Target, Placing], Explanation] = getattr(
+        importlib.import_module(module), name
+    )
+    return explainer(story, target, placing)
 
 
 def target_of(formula: Formula, value: object) -> Target | None:
@@ -181,8 +216,13 @@ def announced(story: Story, formula: Formula, value: object) -> Target | None:
 
     A reach `¬In(x, b) ∧ B_i In(x, b)` found o (`value`): i believes o is in b.  A pick-up
     `In(c, x) ∧ ¬B_i In(c, x)` rests on where i does believe c is (if i believes it nowhere,
-    on `B_i ¬In(c, x)` at the place x where c is).
+    on `B_i ¬In(c, x)` at the place x where c is).  The robot said it to i, so i is the listener.
     """
+    target = _announced(story, formula, value)
+    return None if target is None else replace(target, listener=target.believers[0])
+
+
+def _announced(story: Story, formula: Formula, value: object) -> Target | None:
     if not isinstance(formula, And):
         return None
     if isinstance(formula.right, Believes):  # a reach: B_i In(x, b), x found
@@ -255,6 +295,7 @@ def _joined(explanations: Sequence[Explanation]) -> Explanation:
         tuple(event for explanation in explanations for event in explanation.because),
         " ".join(explanation.say for explanation in explanations),
         all(explanation.available for explanation in explanations),
+        " ".join(explanation.spoken for explanation in explanations),
     )
 
 
@@ -273,7 +314,7 @@ def _false_premise(story: Story, target: Target, placing: Placing, times: Clock 
 # ------------------------------------------------------------------ the story's records
 
 
-def _clock_from_history(story: Story) -> list[int]:
+def clock_from_history(story: Story) -> list[int]:
     """The clock worked out afresh: the fast engine counts each `i:X` and `Witnessed` X it applies."""
     times, time = [], 0
     for told in story.history:
@@ -282,74 +323,148 @@ def _clock_from_history(story: Story) -> list[int]:
     return times
 
 
-def _sentence(statement: ast.Statement, place: tuple[int, str]) -> tuple[int, str]:
+def sentence_of(statement: ast.Statement, place: tuple[int, str]) -> tuple[int, str]:
     """The line number and the sentence as written on it."""
     line, text = place
     start, end = statement.span
     return line, (text[start - 1 : end - 1].strip() if start else text.strip())
 
 
-def _flat(statement: ast.Statement) -> tuple[ast.Statement, ...]:
-    return statement.statements if isinstance(statement, ast.Together) else (statement,)
-
-
 Outing = ast.Leave | ast.Gaze | ast.Enter  # a sentence that can take an agent out of sight
+OUTINGS = (ast.Leave, ast.Gaze, ast.Enter)
+_OUTING_KINDS = frozenset({*OUTINGS, ast.Together})  # the sentences that may hold an outing
 
 
-class _Whereabouts:
-    """Each agent's last sentence before a point that took it out of sight (left, looked, entered).
+class _Outings:
+    """Where each agent's outings are among the story's sentences (leaving, looking away or back,
+    entering: what can take it out of sight), read only as far as explanations have looked.
 
-    The missed sentences are asked about oldest first, so each agent's search back stops where
-    its search for the sentence before began: one pass per agent, not one per missed sentence.
+    Kept between explanations, one per engine (`outings`): the sentences low…high-1 have been
+    read, from the first sentence asked about on; asked about a later one, it reads up to it,
+    and it reads back twice as far each time it must look further back.  So explaining costs
+    the missed events it names, not the sentences between them, however many agents the view
+    has (the first explanation that reaches a sentence reads it once).
     """
 
-    def __init__(self, story: Story) -> None:
-        self._story = story
-        self._known: dict[str, tuple[int, tuple[int, Outing] | None]] = {}  # searched before, found
+    def __init__(self) -> None:
+        self.low = self.high = 0
+        self._at: dict[str, tuple[list[int], list[Outing]]] = {}  # agent -> its outings read, in order
+        self._names: dict[str, str | None] = {}  # each name as written, resolved once (names repeat)
 
-    def before(self, agent: str, index: int) -> tuple[int, Outing] | None:
-        searched, found = self._known.get(agent, (0, None))
-        if index < searched:
-            searched, found = 0, None
-        for earlier in range(index - 1, searched - 1, -1):
-            outing = self._outing(agent, earlier)
-            if outing is not None:
-                found = (earlier, outing)
-                break
-        self._known[agent] = (index, found)
-        return found
+    def last(self, story: Story, agent: str, index: int) -> tuple[int, int, Outing] | None:
+        """The agent's last outing before sentence `index`: its index, the index up to which it
+        is the last (the agent's next outing, or as far as read), and the sentence."""
+        if self.low == self.high:  # nothing read yet: start reading where asked
+            self.low = self.high = index
+        if index > self.high:
+            self._read(story, self.high, index)
+            self.high = index
+        while True:
+            indexes, sentences = self._at.get(agent, ([], []))
+            before = bisect_left(indexes, index)
+            if before:
+                until = indexes[before] if before < len(indexes) else self.high
+                return indexes[before - 1], until, sentences[before - 1]
+            if self.low == 0:
+                return None
+            low = max(0, self.low - max(64, self.high - self.low))
+            self._read(story, low, self.low)
+            self.low = low
 
-    def _outing(self, agent: str, index: int) -> Outing | None:
-        agents = self._story.world.agents
-        for sentence in _flat(self._story.statement(index)):
-            if (
-                isinstance(sentence, (ast.Leave, ast.Gaze, ast.Enter))
-                and agents.get(sentence.agent.text) == agent
-            ):
-                return sentence
+    def _read(self, story: Story, start: int, end: int) -> None:
+        """Note every agent's outings among sentences start…end-1 (before or after those read)."""
+        read: dict[str, tuple[list[int], list[Outing]]] = {}
+        statement, agents, names = story.statement, story.world.agents, self._names
+        for index in range(start, end):
+            told = statement(index)
+            if type(told) not in _OUTING_KINDS:  # most sentences: a set look-up says so fastest
+                continue
+            for sentence in told.statements if isinstance(told, ast.Together) else (told,):
+                if isinstance(sentence, OUTINGS):
+                    text = sentence.agent.text
+                    if text not in names:
+                        names[text] = agents.get(text)
+                    agent = names[text]
+                    if agent is not None:
+                        indexes, sentences = read.setdefault(agent, ([], []))
+                        indexes.append(index)
+                        sentences.append(sentence)
+        later = start >= self.high
+        for agent, (indexes, sentences) in read.items():
+            known, outings = self._at.get(agent, ([], []))
+            self._at[agent] = (
+                ([*known, *indexes], [*outings, *sentences])
+                if later
+                else ([*indexes, *known], [*sentences, *outings])
+            )
+
+
+_OUTINGS: WeakKeyDictionary[object, _Outings] = WeakKeyDictionary()  # engine -> its story's outings
+
+
+def outings(story: Story, engine: Records) -> _Outings:
+    """The outings read so far of the story on this engine: a story told again (taken back, re-read)
+    has a new engine (`Story._begin`), so a story's outings are never read from another history."""
+    known = _OUTINGS.get(engine)
+    if known is None or known.high > story.mark():
+        known = _OUTINGS[engine] = _Outings()
+    return known
+
+
+Reason = tuple[str, str, int | None]  # who missed it, what kept them from seeing it, and its line
+
+
+class _Reasons:
+    """Why an agent did not observe the action of a sentence, from the sentences before it.
+
+    For one explanation: an agent that stayed out misses many sentences for one outing, found
+    once, with its words and line, for all the sentences up to the agent's next outing."""
+
+    def __init__(self, story: Story, placing: Placing, engine: Records) -> None:
+        self._story, self._placing = story, placing
+        self._outings = outings(story, engine)
+        # agent -> its last outing found, the sentence up to which it is the last, and what it says
+        self._stays: dict[str, tuple[int, int, tuple[str, int] | None]] = {}
+
+    def of(self, agent: str, index: int, told: ast.Statement) -> Reason:
+        """Why `agent` did not observe the action of `told`, the sentence told `index`-th."""
+        story = self._story
+        if isinstance(told, (ast.Observed, ast.Noticed)):
+            named = {story.world.agents.get(name.text) for name in told.witnesses}
+            seen = told.seen if isinstance(told, ast.Observed) else True
+            if (agent in named) != seen:
+                return agent, "did not witness it", self._placing(index)[0]
+        stay = self._stays.get(agent)
+        if stay is None or not stay[0] < index <= stay[1]:
+            found = self._outings.last(story, agent, index)
+            if found is None:
+                return agent, "was not there", None
+            earlier, until, sentence = found
+            stay = self._stays[agent] = (earlier, until, self._absence(earlier, sentence))
+        away = stay[2]
+        if away is None:
+            return agent, f"did not see {_actor(told) or 'it'}", None
+        return agent, away[0], away[1]
+
+    def _absence(self, earlier: int, sentence: Outing) -> tuple[str, int] | None:
+        """What an outing says of an agent's absence (`had left the room`) and its line, if anything."""
+        if isinstance(sentence, ast.Leave):
+            room = english.the(sentence.room.text) if sentence.room else "the room"
+            return f"had left {room}", self._placing(earlier)[0]
+        if isinstance(sentence, ast.Gaze) and sentence.away:
+            return "had looked away", self._placing(earlier)[0]
+        if isinstance(sentence, ast.Enter) and sentence.room is not None:
+            return f"was in {english.the(sentence.room.text)}", self._placing(earlier)[0]
         return None
 
 
-def _reason(story: Story, agent: str, index: int, placing: Placing, whereabouts: _Whereabouts) -> str:
-    """Why `agent` did not observe the action of sentence `index`, from the sentences before it."""
-    told = story.statement(index)
-    if isinstance(told, (ast.Observed, ast.Noticed)):
-        named = {story.world.agents.get(name.text) for name in told.witnesses}
-        seen = told.seen if isinstance(told, ast.Observed) else True
-        if (agent in named) != seen:
-            return f"{agent} did not witness it (line {placing(index)[0]})"
-    found = whereabouts.before(agent, index)
-    if found is None:
-        return f"{agent} was not there"
-    earlier, sentence = found
-    if isinstance(sentence, ast.Leave):
-        room = english.the(sentence.room.text) if sentence.room else "the room"
-        return f"{agent} had left {room} (line {placing(earlier)[0]})"
-    if isinstance(sentence, ast.Gaze) and sentence.away:
-        return f"{agent} had looked away (line {placing(earlier)[0]})"
-    if isinstance(sentence, ast.Enter) and sentence.room is not None:
-        return f"{agent} was in {english.the(sentence.room.text)} (line {placing(earlier)[0]})"
-    return f"{agent} did not see {_actor(told) or 'it'}"
+def _clause(reason: Reason, listener: str | None = None, lines: bool = True) -> str:
+    """`Sally had left the room (line 3)`; said to Sally, `you had left the room …`."""
+    agent, why, line = reason
+    if listener is None and lines and line is not None:  # as the records say it: the common case
+        return f"{agent} {why} (line {line})"
+    said = english.clause(agent, why, listener)
+    return f"{said} (line {line})" if lines and line is not None else said
 
 
 def _actor(statement: ast.Statement) -> str | None:
@@ -361,48 +476,118 @@ def _actor(statement: ast.Statement) -> str | None:
     return None
 
 
-def _event(statement: ast.Statement, atom: Atom[str], sentence: str) -> tuple[str, str]:
+Event = tuple[str | None, str, str]  # who did it (None: a fact), after "saw" (`move …`), done (`moved …`)
+
+
+def event_words(statement: ast.Statement, atom: Atom[str], sentence: str) -> tuple[str, str]:
     """The event in words: after "saw" (`Sally put the cube in box 1`) and on its own (`… put …`)."""
+    obj, container = (english.the(str(arg)) for arg in atom.args)
+    subject, base, past = _event(statement, obj, container, sentence, str)
+    return _whole(subject, base), _whole(subject, past)
+
+
+def _event(
+    statement: ast.Statement, obj: str, container: str, sentence: str, name: Callable[[ast.Name], str]
+) -> Event:
+    """The event of a sentence about the atom `In(obj, container)`, its agents said by `name`."""
     if isinstance(statement, ast.Observed):
         statement = statement.action
-    obj, container = english.the(str(atom.args[0])), english.the(str(atom.args[1]))
     if isinstance(statement, ast.Put):
-        done = f"{statement.agent} put {obj} in {english.the(statement.container.text)}"
-        return done, done
+        done = f"put {obj} in {english.the(statement.container.text)}"
+        return name(statement.agent), done, done
     if isinstance(statement, ast.Move):
         target = english.the(statement.target.text)
-        return f"{statement.agent} move {obj} to {target}", f"{statement.agent} moved {obj} to {target}"
+        return name(statement.agent), f"move {obj} to {target}", f"moved {obj} to {target}"
     if isinstance(statement, ast.Remove):  # as the sentence said it: the atom's container may be another
         if statement.container is None:
-            return f"{statement.agent} pick up {obj}", f"{statement.agent} picked up {obj}"
+            return name(statement.agent), f"pick up {obj}", f"picked up {obj}"
         source = english.the(statement.container.text)
-        return (
-            f"{statement.agent} take {obj} out of {source}",
-            f"{statement.agent} took {obj} out of {source}",
-        )
+        return name(statement.agent), f"take {obj} out of {source}", f"took {obj} out of {source}"
     if isinstance(statement, ast.Look):
-        return f"{statement.agent} look in {container}", f"{statement.agent} looked in {container}"
+        return name(statement.agent), f"look in {container}", f"looked in {container}"
     if isinstance(statement, (ast.Enter, ast.Together)):  # open containers: entering shows them
         entering = statement.statements if isinstance(statement, ast.Together) else (statement,)
-        who = english.listing(str(sentence.agent) for sentence in entering)
-        return f"{who} come in and see inside {container}", f"{who} came in and saw inside {container}"
+        who = english.listing(name(sentence.agent) for sentence in entering)
+        return who, f"come in and see inside {container}", f"came in and saw inside {container}"
     if isinstance(statement, (ast.Fact, ast.Noticed)):
-        return f"that {obj} was in {container}", f"{obj} was in {container}"
-    return f'"{sentence}"', f'"{sentence}"'
+        return None, f"that {obj} was in {container}", f"{obj} was in {container}"
+    return None, f'"{sentence}"', f'"{sentence}"'
 
 
-def _together(view: tuple[str, ...]) -> str:
-    if len(view) <= 1:
-        return english.listing(view)
-    return f"{english.listing(view)} {'both' if len(view) == 2 else 'all'}"
+def _whole(subject: str | None, predicate: str) -> str:
+    return predicate if subject is None else f"{subject} {predicate}"
 
 
-def _from_the_start(story: Story, atom: Atom[str], changed: bool, placing: Placing, times: Clock) -> str:
+class _Words:
+    """The English of one explanation: the atom's names worked out once, and every agent named as
+    the listener hears it (`you` for the one an announcement was said to, if any)."""
+
+    def __init__(self, story: Story, target: Target) -> None:
+        self._agents = story.world.agents
+        self._listener = target.listener
+        obj, container = target.atom.args
+        self._obj, self._container = english.the(str(obj)), english.the(str(container))
+
+    def event(self, statement: ast.Statement, sentence: str) -> Event:
+        return _event(statement, self._obj, self._container, sentence, self._name)
+
+    def seen(self, view: tuple[str, ...], event: Event) -> str:
+        """`Sally saw Sally put the cube in box 1` (to Sally: `You put …`), or `Anne moved …` for no view."""
+        subject, base, past = event
+        if not view:
+            return english.capitalise(_whole(subject, past))
+        if subject == "you" and view == (self._listener,):
+            return f"You {past}"
+        return self._sentence(f"{together(view, self._listener)} saw {_whole(subject, base)}")
+
+    def missed(
+        self,
+        missing: Sequence[str],
+        event: Event,
+        reasons: Sequence[Reason],
+        line: int | None = None,
+        recorded: str = "",
+    ) -> str:
+        """`Sally did not see Anne move the cube to box 2 (line 4): Sally had left the room (line 3).`;
+        without a `line`, the short form: no line numbers.  `recorded` is the reasons as the records
+        say them (in the third person, with lines), said as they are if there is no listener."""
+        subject, base, _past = event
+        if recorded and self._listener is None and line is not None:  # the common case
+            return (
+                f"{english.listing(missing)} did not see {_whole(subject, base)} (line {line}): {recorded}."
+            )
+        who = english.listing([english.addressed(agent, self._listener) for agent in missing])
+        heard = "; ".join(_clause(reason, self._listener, line is not None) for reason in reasons)
+        at = "" if line is None else f" (line {line})"
+        return self._sentence(f"{who} did not see {_whole(subject, base)}{at}: {heard}.")
+
+    def _name(self, name: ast.Name) -> str:
+        """An agent as its sentence wrote it, or `you`."""
+        if self._listener is not None and self._agents.get(name.text) == self._listener:
+            return "you"
+        return name.text
+
+    def _sentence(self, text: str) -> str:
+        """Said to a listener, a sentence may start with `you`."""
+        return text if self._listener is None else english.capitalise(text)
+
+
+def together(view: Sequence[str], listener: str | None = None) -> str:
+    """`Sally`, `Sally and Anne both`, `A, B and C all` (the listener among them: `you`)."""
+    named = view if listener is None else [english.addressed(agent, listener) for agent in view]
+    if len(named) <= 1:
+        return english.listing(named)
+    return f"{english.listing(named)} {'both' if len(named) == 2 else 'all'}"
+
+
+def from_the_start(
+    story: Story, atom: Atom[str], changed: bool, placing: Placing, times: Clock, *, lines: bool = True
+) -> str:
     """φ's value in s0, when the view saw no assignment to it (with the set-up line that said so)."""
     initially = atom in story.initial_facts
     obj, container = english.the(str(atom.args[0])), english.the(str(atom.args[1]))
     start = f"At the start, {obj} was {'' if initially else 'not '}in {container}"
-    if initially:
+    if initially and lines:
         line = _setup_line(story, atom, placing, times)
         start += f" (line {line})" if line else ""
     return start + ("." if changed else ", and nothing has changed that.")

@@ -31,8 +31,8 @@ from tomcli.story.rooms import UNNAMED, entering, leaving, narrated, seeing
 from tomcli.story.world import World
 
 
-# X of put and removal actions, made once: stories repeat them, and an engine recognises
-# the very same X again (its hash is kept) without comparing assignments.
+# Put and removal actions, made once: stories repeat them (no new object per event), and an
+# engine recognises the very same X again (its hash is kept) without comparing assignments.
 @lru_cache(maxsize=65536)
 def put_assignments(obj: str, container: str) -> frozenset[Assignment]:
     """`put(i, c, b)` is `i: +In(c, b)` (Section 5.1)."""
@@ -45,8 +45,14 @@ def removal_assignments(obj: str, containers: frozenset[str]) -> frozenset[Assig
     return frozenset(Assignment(in_atom(obj, x), False) for x in containers)
 
 
-def _removal(story: StoryContext, agent: str, obj: str) -> Action:
-    return Action(agent, removal_assignments(obj, frozenset(story.world.containers)))
+@lru_cache(maxsize=65536)
+def put_action(agent: str, obj: str, container: str) -> Action:
+    return Action(agent, put_assignments(obj, container))
+
+
+@lru_cache(maxsize=65536)
+def removal_action(agent: str, obj: str, containers: frozenset[str]) -> Action:
+    return Action(agent, removal_assignments(obj, containers))
 
 
 # ---------------------------------------------------------------------- comings and goings
@@ -76,11 +82,12 @@ def leave(story: StoryContext, s: ast.Leave) -> None:
     world = story.world
     room = checks.room(world, s.room)
     agent = checks.leaving(world, s.agent, room)
-    occupants = world.rooms.occupants(room)
-    world.depart(agent)
     if room == UNNAMED:
+        world.depart(agent)
         story.act(PresenceChange(agent, frozenset(world.present)))
     else:
+        occupants = world.rooms.occupants(room)  # before i left
+        world.depart(agent)
         story.act(leaving(agent, occupants))
 
 
@@ -134,7 +141,7 @@ def put(story: StoryContext, s: ast.Put) -> None:
     checks.reachable(world, s.agent, [s.container])
     use(story, s.agent, [s.container])
     agent, obj, container = story.agent(s.agent), story.obj(s.obj), story.container(s.container)
-    story.act(Action(agent, put_assignments(obj, container)))
+    story.act(put_action(agent, obj, container))
 
 
 @handles(ast.Remove)
@@ -143,11 +150,12 @@ def remove(story: StoryContext, s: ast.Remove) -> None:
     checks.present(world, s.agent, "take anything")
     if s.container is not None:
         checks.located(world, world.resolve_thing(s.obj), s.container)
-    source = [_source(story, s.obj)]
-    checks.reachable(world, s.agent, source)
-    use(story, s.agent, source)
+    if world.rooms.named:  # only named rooms put a container out of reach (`_source` costs a name)
+        source = [_source(story, s.obj)]
+        checks.reachable(world, s.agent, source)
+        use(story, s.agent, source)
     agent, obj = story.agent(s.agent), story.obj(s.obj)
-    story.act(_removal(story, agent, obj))
+    story.act(removal_action(agent, obj, story.world.containers))
 
 
 @handles(ast.Move)
@@ -159,13 +167,14 @@ def move(story: StoryContext, s: ast.Move) -> None:
     checks.distinct(s.obj, s.target)
     checks.not_a_room(world, s.obj)
     checks.acyclic(world, s.obj, s.target)
-    used = [_source(story, s.obj), s.target]
-    checks.reachable(world, s.agent, used)
-    use(story, s.agent, used)
+    if world.rooms.named:  # as in `remove`
+        used = [_source(story, s.obj), s.target]
+        checks.reachable(world, s.agent, used)
+        use(story, s.agent, used)
     agent, obj = story.agent(s.agent), story.obj(s.obj)
     container = story.container(s.target)
-    story.act(_removal(story, agent, obj))
-    story.act(Action(agent, put_assignments(obj, container)))
+    story.act(removal_action(agent, obj, story.world.containers))
+    story.act(put_action(agent, obj, container))
 
 
 @handles(ast.Fact)

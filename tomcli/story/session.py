@@ -8,9 +8,10 @@ from __future__ import annotations
 
 import signal
 import threading
+from array import array
 from bisect import bisect_right
 from collections.abc import Iterator
-from contextlib import contextmanager
+from contextlib import AbstractContextManager, contextmanager, nullcontext
 from dataclasses import dataclass, field
 
 from tomcli.errors import TomError
@@ -118,7 +119,8 @@ class Session:
     last: tuple[explaining.Target, ...] = field(init=False, default=())  # what the last answer or
     # announcement rests on, one target per object (`Why?`)
     warnings: tuple[TomError, ...] = field(init=False, default=())  # the last line's, placed (`as_warning`)
-    accepted: list[tuple[int, str]] = field(init=False, default_factory=list)  # (number, text) told
+    _numbers: array = field(init=False, default_factory=lambda: array("l"))  # of the lines told (`accepted`)
+    _texts: list[str] = field(init=False, default_factory=list)
     _marks: list[int] = field(init=False, default_factory=list)  # the story's mark before each
     _clock: list[int] = field(
         init=False, default_factory=list
@@ -130,7 +132,7 @@ class Session:
 
     def feed(self, text: str, line: int | None = None) -> list[Reply]:
         """Tell or ask everything on one line; raise `TomError` (placed) and change nothing."""
-        line = line if line is not None else len(self.accepted) + 1
+        line = line if line is not None else len(self._texts) + 1
         try:
             items = parse_line(text)
         except TomError as error:
@@ -140,16 +142,11 @@ class Session:
         self.warnings = ()
         mark = self.story.mark()
         try:
-            with time_limit(self.limits.timeout):
-                for item in items:
-                    if isinstance(item, ast.Asked):
-                        replies.append(self._ask(line, text, mark, item))
-                    elif isinstance(item, ast.Announcing):
-                        replies.extend(self._announce(line, _question_text(text, item.span), item))
-                    else:
-                        self.story.tell(item)
-                        self._clock.append(explaining.clock(self.story))
-                        slips.extend(self.story.lookalikes)
+            if self.limits.timeout:
+                with time_limit(self.limits.timeout):
+                    self._feed_items(line, text, mark, items, replies, slips)
+            else:  # (as `time_limit(None)` would, without its cost on every line)
+                self._feed_items(line, text, mark, items, replies, slips)
         except TomError as error:
             self._rollback_story(mark)
             raise error.at(self.source, line, text) from None
@@ -176,11 +173,37 @@ class Session:
                 hint="the story so far is intact; "
                 + ("raise --timeout" if isinstance(error, LineTimeout) else "try --max-worlds lower"),
             ) from None
-        self.warnings = tuple(slip.at(self.source, line, text) for slip in slips)
+        self.warnings = tuple(slip.at(self.source, line, text) for slip in slips) if slips else ()
         if self.story.mark() > mark:
-            self.accepted.append((line, text))
+            self._numbers.append(line)
+            self._texts.append(text)
             self._marks.append(mark)
         return replies
+
+    def _feed_items(
+        self,
+        line: int,
+        text: str,
+        mark: int,
+        items: tuple[ast.Item, ...],
+        replies: list[Reply],
+        slips: list[TomError],
+    ) -> None:
+        """Tell or ask the line's items in order, collecting the replies and the slips of names."""
+        for item in items:
+            if isinstance(item, ast.Asked):
+                replies.append(self._ask(line, text, mark, item))
+            elif isinstance(item, ast.Announcing):
+                replies.extend(self._announce(line, _question_text(text, item.span), item))
+            else:
+                slips += self.story.tell(item)
+                self._clock.append(explaining.clock(self.story))
+
+    @property
+    def accepted(self) -> list[tuple[int, str]]:
+        """(number, text) of each line told, in order (kept as a number and a text: a tuple a line
+        would keep the garbage collector busy on long stories)."""
+        return list(zip(self._numbers, self._texts, strict=True))
 
     def _ask(self, line: int, text: str, mark: int, item: ast.Asked) -> Reply:
         """Answer a question (a `Why …?` from the engine's records), with its explanation if asked for."""
@@ -204,7 +227,8 @@ class Session:
         def place(statement: int) -> tuple[int, str]:
             if statement >= mark:
                 return line, text
-            return self.accepted[bisect_right(self._marks, statement) - 1]
+            told = bisect_right(self._marks, statement) - 1
+            return self._numbers[told], self._texts[told]
 
         return place
 
@@ -220,13 +244,13 @@ class Session:
 
     def mark(self) -> int:
         """A point to come back to with `rollback`: the number of lines accepted."""
-        return len(self.accepted)
+        return len(self._texts)
 
     def rollback(self, mark: int) -> None:
         """Take back every line accepted since `mark` (`rollback(mark() - 1)` undoes the last)."""
-        if mark < len(self.accepted):
+        if mark < len(self._texts):
             self._rollback_story(self._marks[mark])
-            del self.accepted[mark:], self._marks[mark:]
+            del self._numbers[mark:], self._texts[mark:], self._marks[mark:]
 
     def _rollback_story(self, mark: int) -> None:
         self.story.rollback(mark)
@@ -237,14 +261,19 @@ class LineTimeout(Exception):
     """A line ran past the session's `timeout` (raised by the alarm, caught by `feed`)."""
 
 
-@contextmanager
-def time_limit(seconds: float | None) -> Iterator[None]:
+def time_limit(seconds: float | None) -> AbstractContextManager[None]:
     """Raise `LineTimeout` in the block after `seconds` (on the main thread, where signals
     arrive; elsewhere, or with no limit, the block runs unbounded)."""
     if not seconds or threading.current_thread() is not threading.main_thread():
-        yield
-        return
+        return _UNBOUNDED
+    return _alarm(seconds)
 
+
+_UNBOUNDED = nullcontext()  # reusable: it does nothing
+
+
+@contextmanager
+def _alarm(seconds: float) -> Iterator[None]:
     def expire(signum: int, frame: object) -> None:
         raise LineTimeout
 

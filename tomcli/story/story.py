@@ -75,15 +75,16 @@ class Story:
 
     def _begin(self, placed: Mapping[str, str]) -> None:
         """Start from nothing (but the rooms of containers in `placed`)."""
-        self._world = World(self.open_containers)
-        self._world.rooms.container_room.update(placed)
-        self._conversation = Conversation(self.trust)
+        # Reality as told, and what watching and telling remember: plain attributes (the handlers
+        # read them on every sentence), replaced only here.
+        self.world = World(self.open_containers)
+        self.world.rooms.container_room.update(placed)
+        self.conversation = Conversation(self.trust)
         # The history, kept flat (millions of small objects would keep the garbage collector
         # busy): the sentences told, every action in order, and where each sentence's actions end.
         self._told: list[ast.Statement] = []
         self._actions: list[GeneralSpec] = []
         self._ends = array("l")
-        self._started = False
         self._events = 0
         self._initial_facts: tuple[GroundAtom, ...] = ()  # where things are in s0
         self._together: tuple[tuple[str, ...], ...] = ()  # who sees whom in s0, by rooms
@@ -92,14 +93,6 @@ class Story:
         self._changes += 1
 
     # ------------------------------------------------------------------ reading
-    @property
-    def world(self) -> World:
-        return self._world
-
-    @property
-    def conversation(self) -> Conversation:
-        return self._conversation
-
     @property
     def engine(self) -> BeliefEngine:
         """The engine in use (the story's answers come from it)."""
@@ -121,7 +114,7 @@ class Story:
 
     @property
     def started(self) -> bool:
-        return self._started
+        return self._events > 0
 
     @property
     def events(self) -> int:
@@ -158,23 +151,20 @@ class Story:
         return self._engine.holds(formula)
 
     # ------------------------------------------------------------------ telling
-    @property
-    def lookalikes(self) -> tuple[TomError, ...]:
-        """The new names of the sentence told last that look like slips of known ones, as warnings."""
-        return tuple(self._lookalikes)
-
-    def tell(self, statement: ast.Statement) -> None:
-        """Apply one story sentence, or raise `TomError` and change nothing."""
+    def tell(self, statement: ast.Statement) -> tuple[TomError, ...]:
+        """Apply one story sentence, or raise `TomError` and change nothing.  Returns its new names
+        that look like slips of known ones, as warnings (mostly none)."""
         self._lookalikes = []
         before = self._revision()
         try:
-            self.tell_part(statement)
+            handler_for(statement)(self, statement)
         except Exception:
             if self._revision() != before:
                 self._retell(self.statements)
             raise
         self._told.append(statement)
         self._ends.append(len(self._actions))
+        return tuple(self._lookalikes)
 
     def tell_part(self, statement: ast.Statement) -> None:
         """Handle one sentence as part of the one being told (no history entry of its own)."""
@@ -197,19 +187,18 @@ class Story:
             self.tell(statement)
         self._lookalikes = slips
 
-    def _revision(self) -> tuple[int, int, int]:
-        """Changes so far: equal before and after a sentence iff it changed nothing."""
-        return self._changes, self._world.revision, self._conversation.revision
+    def _revision(self) -> tuple[int, int, int, int]:
+        """Changes so far: equal before and after a sentence iff it changed nothing (an action
+        counts in `_events`, a new start in `_changes`)."""
+        return self._changes, self._events, self.world.revision, self.conversation.revision
 
     # ------------------------------------------------------------------ for the handlers
     def act(self, action: GeneralSpec) -> None:
         try:
             if not self._engine.supports(action):
                 self._move_engine(action)
-            self._changes += 1
-            self._started = True
             self._events += 1
-            self._world.happened(action)
+            self.world.happened(action)
             self._actions.append(action)
             self._engine.apply(action)
         except ModelTooLarge as error:  # raised before the engine changed (`BeliefEngine.max_worlds`)
@@ -221,25 +210,31 @@ class Story:
             hook(self, action)
 
     def agent(self, name: ast.Name) -> str:
-        known = self._world.agents.get(name.text)
+        known = self.world.agents.get(name.text)
         if known is not None:
             return known
         self._new_name(name, agent=True)
-        agent = self._world.name_agent(name.text)
+        agent = self.world.name_agent(name.text)
         self._engine.add_agent(agent)
         return agent
 
     def obj(self, name: ast.Name) -> str:
+        known = self.world.things.get(name.text)
+        if known is not None and known in self.world.objects:
+            return known
         self._new_name(name, agent=False)
-        return self._world.name_object(name.text)
+        return self.world.name_object(name.text)
 
     def container(self, name: ast.Name) -> str:
+        known = self.world.things.get(name.text)
+        if known is not None and known in self.world.containers:
+            return known
         self._new_name(name, agent=False)
-        return self._world.name_container(name.text)
+        return self.world.name_container(name.text)
 
     def _new_name(self, name: ast.Name, agent: bool) -> None:
         """A name about to be used: if it is new and one slip from a known one, warn (strict: refuse)."""
-        known = self._world.lookalike(name.text, agent)
+        known = self.world.lookalike(name.text, agent)
         if known is None:
             return
         if self.strict:
@@ -252,14 +247,14 @@ class Story:
         A fact narrated before its container was placed was seen by a guessed room;
         containers do not move, so the story is re-read as if that room had been known.
         """
-        guess = self._world.place(container, room)
+        guess = self.world.place(container, room)
         if guess is not None and guess != room:
-            self._retell(self.statements, self._world.rooms.container_room)
+            self._retell(self.statements, self.world.rooms.container_room)
 
     def restart(self) -> None:
         """Rebuild the initial state s0 from the facts and presence stated so far."""
         self._changes += 1
-        world = self._world
+        world = self.world
         self._initial_facts = tuple(in_atom(o, c) for o, c in world.location.items())
         rooms: dict[str | None, list[str]] = {}
         for agent in world.initial_present:
@@ -270,7 +265,7 @@ class Story:
 
     def _created(self, name: str) -> BeliefEngine:
         """A new engine of that name on s0 (who sees whom given by rooms, not n² facts)."""
-        engine = create(name, list(self._world.agents), self._initial_facts, self._together)
+        engine = create(name, list(self.world.agents), self._initial_facts, self._together)
         engine.max_worlds = self._max_worlds
         return engine
 

@@ -125,8 +125,10 @@ def follow_watches(story: StoryContext, action: GeneralSpec) -> None:
     that stops the watcher seeing the watched (Section 5.1 does, publicly) is followed by
     the watcher resuming, as unnoticed as it began.
     """
-    conversation = story.conversation
-    conversation.moved(story.world, action, story.events)
+    conversation, world = story.conversation, story.world
+    if conversation.settled(world):  # most events: then nothing below would change anything
+        return
+    conversation.moved(world, action, story.events)
     if not conversation.watches or not isinstance(action, (Action, PresenceChange)):
         return
     concrete = action.expand(list(story.world.agents)) if isinstance(action, PresenceChange) else action

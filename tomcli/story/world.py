@@ -9,11 +9,12 @@ already changed something (and so must be undone) or was refused before it did.
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from functools import lru_cache
 from typing import TYPE_CHECKING
 
 from tomcli.errors import TomError, pointing_at
 from tomcli.language import ast
-from tomcli.logic.actions import Action, Witnessed
+from tomcli.logic.actions import Action, Assignment, Witnessed
 from tomcli.logic.formulas import Sees
 from tomcli.story.lookalikes import Lookalikes
 from tomcli.story.names import NameTable, name_key
@@ -34,13 +35,15 @@ class World:
     thing_lookalikes: Lookalikes = field(default_factory=Lookalikes)  # finds `teh ball` near `ball`
     room_names: NameTable = field(default_factory=NameTable)  # rooms have their own: `the pantry` may be both
     objects: set[str] = field(default_factory=set)
-    containers: set[str] = field(default_factory=set)
+    containers: frozenset[str] = frozenset()  # one set while no container is added (removals name them all)
     present: set[str] = field(default_factory=set)
     location: dict[str, str] = field(default_factory=dict)  # reality: object -> container
     first_location: dict[str, str] = field(default_factory=dict)  # memory: where each object was first
     rooms: Rooms = field(default_factory=Rooms)
     initial_present: list[str] = field(default_factory=list)  # who the setup puts in the room(s), in order
     revision: int = 0  # how many changes the world has seen
+    moves: int = 0  # how many times an agent arrived or departed (`Conversation.moved` follows them)
+    last_moved: str | None = None  # who did, the last time
 
     # ------------------------------------------------------------------ reading
     def resolve_agent(self, name: ast.Name) -> str:
@@ -89,7 +92,9 @@ class World:
 
     def name_container(self, text: str) -> str:
         container = self._named(self.things, text, self.thing_lookalikes)
-        self._add(self.containers, container)
+        if container not in self.containers:
+            self.containers |= {container}
+            self.revision += 1
         return container
 
     def add_room(self, room: str) -> None:
@@ -107,11 +112,16 @@ class World:
         self.present.add(agent)
         if room != UNNAMED:
             self.rooms.enter(agent, room)
-        self.revision += 1
+        self._moved(agent)
 
     def depart(self, agent: str) -> None:
         self.present.discard(agent)
         self.rooms.leave(agent)
+        self._moved(agent)
+
+    def _moved(self, agent: str) -> None:
+        self.moves += 1
+        self.last_moved = agent
         self.revision += 1
 
     def start_in(self, agent: str, room: str) -> None:
@@ -130,15 +140,11 @@ class World:
         """Reality after an action: the `In` facts it assigns (claims and sight change none)."""
         if not isinstance(action, (Action, Witnessed)):
             return
-        for assignment in action.assignments:
-            atom = assignment.atom
-            if isinstance(atom, Sees):
-                continue
-            obj, container = atom.args
-            if assignment.positive:
+        for obj, container, cleared in placements(action.assignments):
+            if container is not None:
                 self.location[obj] = container
                 self.first_location.setdefault(obj, container)
-            elif self.location.get(obj) == container:
+            elif self.location.get(obj) in cleared:
                 del self.location[obj]
         self.revision += 1
 
@@ -172,6 +178,28 @@ class World:
         if name not in sort:
             sort.add(name)
             self.revision += 1
+
+
+Placement = tuple[str, str | None, frozenset[str]]  # object, container it is put in | containers it leaves
+
+
+@lru_cache(maxsize=65536)  # stories repeat their actions
+def placements(assignments: frozenset[Assignment]) -> tuple[Placement, ...]:
+    """X's `In` assignments, in X's order, as they change reality (sight places nothing): each
+    `+In(o, c)` puts o in c; each run of `-In(o, x)` in a row takes o out of whichever x it is in
+    (a removal's run names every container: one lookup, not one a container)."""
+    changes: list[Placement] = []
+    for assignment in assignments:
+        if isinstance(assignment.atom, Sees):
+            continue
+        obj, container = assignment.atom.args
+        if assignment.positive:
+            changes.append((obj, container, frozenset()))
+        elif changes and changes[-1][0] == obj and changes[-1][1] is None:
+            changes[-1] = (obj, None, changes[-1][2] | {container})
+        else:
+            changes.append((obj, None, frozenset({container})))
+    return tuple(changes)
 
 
 def _unknown(name: ast.Name, kind: str, table: NameTable) -> TomError:

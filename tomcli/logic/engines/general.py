@@ -21,6 +21,7 @@ from tomcli.logic.edge_conditioned import (
 )
 from tomcli.logic.engines import Together, check_size, sight_facts
 from tomcli.logic.formulas import Atom, Formula, GroundAtom, Sees
+from tomcli.logic.histories import DONE, copies
 from tomcli.logic.models import EpistemicModel, EpistemicState
 from tomcli.logic.plausibility import PlausibilityModel, World
 from tomcli.logic.semantics import holds
@@ -39,6 +40,9 @@ class GeneralEngine:
     would change.  So its one possibility, at every world, is a world `unaware` that everyone
     believes to be the only one: s0 changed by the presence changes so far.  That world is
     kept up to date (its label) and joined to the model when an agent is named, with no replay.
+
+    `steps` counts the actions applied: the worlds each one makes record it by that number
+    (`tomcli.logic.histories`), which is its index among the story's actions.
     """
 
     def __init__(self, agents: Iterable[str], facts: Iterable[GroundAtom], together: Together = ()) -> None:
@@ -49,6 +53,7 @@ class GeneralEngine:
         self.actual: World = 0
         self.watched: Watched = frozenset()
         self.max_worlds: int | None = None
+        self.steps = 0
 
     def add_agent(self, agent: str) -> None:
         if agent in self.agents:
@@ -68,8 +73,9 @@ class GeneralEngine:
     def apply(self, action: GeneralSpec) -> None:
         self._check_room(action)
         if isinstance(action, PresenceChange) and action.present:
-            self.unaware = action.expand(self.agents).apply_to(self.unaware)
+            (self.unaware,) = copies([self.unaware], self.steps, DONE, action.expand(self.agents).assignments)
         self._update(action)
+        self.steps += 1
 
     def holds(self, formula: Formula) -> bool:
         return holds(self.model, self.actual, formula)
@@ -117,7 +123,9 @@ class GeneralEngine:
 
     def _update(self, spec: GeneralSpec) -> None:
         if isinstance(spec, Tell):
-            self.model, self.actual = tell_update(self.model, self.actual, spec, self.watched)
+            self.model, self.actual = tell_update(
+                self.model, self.actual, spec, self.watched, step=self.steps
+            )
         elif isinstance(spec, WatchAction):
             pairs = {
                 (a.atom.observer, a.atom.observed)
@@ -126,10 +134,12 @@ class GeneralEngine:
             }
             self.watched |= pairs
             self.model, self.actual = ontic_update(
-                self.model, self.actual, spec.action, self.watched, secret=spec.secret
+                self.model, self.actual, spec.action, self.watched, secret=spec.secret, step=self.steps
             )
         elif isinstance(spec, Witnessed):
-            self.model, self.actual = witnessed_update(self.model, self.actual, spec)
+            self.model, self.actual = witnessed_update(self.model, self.actual, spec, step=self.steps)
         else:
             action = spec if isinstance(spec, Action) else spec.expand(self.agents)
-            self.model, self.actual = ontic_update(self.model, self.actual, action, self.watched)
+            self.model, self.actual = ontic_update(
+                self.model, self.actual, action, self.watched, step=self.steps
+            )

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from array import array
 from bisect import bisect_right
-from collections.abc import Iterable, Iterator
+from collections.abc import Iterable, Iterator, Sequence
 from typing import TYPE_CHECKING
 
 from tomcli.logic.actions import Action, Assignment, PresenceChange, Witnessed, obs
@@ -33,11 +33,27 @@ PLAN_CACHE = 65536  # distinct assignment sets remembered
 Plan = tuple[bool, int, list[tuple[array, bytearray, bool]]]  # assigns i ◁ j?, obs(X), (log, value)s
 
 
-def _bits(mask: int) -> Iterator[int]:
+def _bits(mask: int) -> Sequence[int]:
+    """The agents of a set, lowest first (a set of one, as after most presence changes: no loop)."""
+    if not mask & (mask - 1):
+        return (mask.bit_length() - 1,) if mask else ()
+    bits = []
     while mask:
         low = mask & -mask
-        yield low.bit_length() - 1
+        bits.append(low.bit_length() - 1)
         mask ^= low
+    return bits
+
+
+def _changed(actor: str, before: frozenset[str], after: frozenset[str]) -> Iterable[str]:
+    """The agents in one of two Φs but not both: mostly the actor alone, who entered or left
+    (which a subset test shows without building the symmetric difference)."""
+    grew = len(after) - len(before)
+    if grew == 1 and actor in after and actor not in before and before <= after:
+        return (actor,)
+    if grew == -1 and actor in before and actor not in after and after <= before:
+        return (actor,)
+    return after.symmetric_difference(before)
 
 
 class ViewEngine:
@@ -110,11 +126,11 @@ class ViewEngine:
         return not sight
 
     def apply(self, action: GeneralSpec) -> None:
-        if not isinstance(action, (Action, PresenceChange, Witnessed)):
-            raise FastPathError(f"observers differ between worlds: {action}")
         if isinstance(action, PresenceChange):
-            self._presence(action.present)
+            self._presence(action.actor, action.present)
             return
+        if not isinstance(action, (Action, Witnessed)):
+            raise FastPathError(f"observers differ between worlds: {action}")
         plan = self._plans.get(action.assignments) or self._plan(action.assignments)
         sight, affected, entries = plan
         if sight and not self._local_sight:
@@ -139,17 +155,19 @@ class ViewEngine:
             raise FastPathError("observability assigned by an action after public presence changes")
         self._local_sight = True
 
-    def _presence(self, present: frozenset[str]) -> None:
+    def _presence(self, actor: str, present: frozenset[str]) -> None:
         """Φ's agents see each other and nobody outside; pairs outside Φ are untouched."""
         if not present:
             return  # X is empty: no world's labels change
         if self._local_sight:
             raise FastPathError("a public presence change after observability assigned by actions")
         phi = self._phi
-        for agent in present.symmetric_difference(self._phi_names):
+        for agent in _changed(actor, self._phi_names, present):
             phi ^= 1 << self._index(agent)
-        for dropped in _bits(self._phi & ~phi):
-            self._group[dropped] = self._phi_group
+        dropped = self._phi & ~phi
+        if dropped:
+            for index in _bits(dropped):
+                self._group[index] = self._phi_group
         self._changes += 1
         self._phi, self._phi_group, self._phi_names = phi, self._changes, present
 
@@ -180,7 +198,9 @@ class ViewEngine:
 
     def _observers(self, actor: str) -> int:
         """`{k | s ⊨ k ◁ i} ∪ {i}` as a bitmask."""
-        index = self._index(actor)
+        index = self._bit.get(actor)
+        if index is None:
+            index = self._index(actor)
         if self._local_sight:
             seeing = (k for k, agent in enumerate(self.agents) if self.value(0, Sees(agent, actor)))
             return (1 << index) | sum(1 << k for k in seeing)
