@@ -7,9 +7,11 @@ The random office of benchmarks/scale.py (agents entering and leaving, objects p
 removed among five containers), told as English sentences through a `Session` (the way `tom run`
 and the shell tell it, so that each explanation names the story's lines); then random questions
 of depth 1-5 (`Does i1 think that … ik believes the c is in b?`), each followed by `Why?`.
-Each timing is the best of three (benchmarks/scale.py's `timed`); `first Why?` is the first time
-each is explained, which also reads the sentences back to the agents' outings that no
-explanation before it reached (`tomcli.story.explain` keeps what it has read).
+Each timing is the best of three (benchmarks/scale.py's `timed`), but `first answer` and `first
+Why?`, the first time each question is answered and explained, timed once (with what it reads
+not yet in the processor's caches; the first `Why?` also reads the sentences back to the agents'
+outings that no explanation before it reached: `tomcli.story.explain` keeps what it has read).
+Each question's first and later explanations are compared: they must be the same.
 """
 
 from __future__ import annotations
@@ -81,22 +83,38 @@ def main() -> None:
     telling = time.perf_counter() - started
     gc.collect()
     parse_line("Why?")  # the parser's cache warm, as it is for the questions (timed best of three)
-    answering, first, explaining = [], [], []
+    first_answering, answering, first, explaining = [], [], [], []
     for believers, obj, box in office_questions(arguments.agents)[: arguments.questions]:
         asked = question(believers, obj, box or "box 1")
+        started = time.perf_counter()
+        session.feed(asked)
+        first_answering.append(time.perf_counter() - started)
         seconds, _ = timed(session.feed, asked)
         answering.append(seconds)
         started = time.perf_counter()
-        session.feed("Why?")
+        (said,) = session.feed("Why?")
         first.append(time.perf_counter() - started)
-        seconds, _ = timed(session.feed, "Why?")
+        seconds, again = timed(session.feed, "Why?")
         explaining.append(seconds)
-    answer_ms, why_ms = 1000 * statistics.fmean(answering), 1000 * statistics.fmean(explaining)
+        if said.because != again[0].because:  # what explanations keep between them changes nothing
+            raise SystemExit(f"{asked} explained twice differently: {said.say!r}, {again[0].say!r}")
     print(f"{arguments.agents} agents × {arguments.events:,} events, told in {telling:.0f} s")
-    print(f"{'':12}{'mean ms':>10}{'worst ms':>10}")
-    for name, seconds in (("answer", answering), ("first Why?", first), ("Why?", explaining)):
-        print(f"{name:12}{1000 * statistics.fmean(seconds):>10.3f}{1000 * max(seconds):>10.3f}")
-    print(f"Why? costs {why_ms / answer_ms:.1f} × the answer (means)")
+    print(f"{'':12}{'median ms':>10}{'mean ms':>10}{'worst ms':>10}")
+    rows = (
+        ("first answer", first_answering),
+        ("answer", answering),
+        ("first Why?", first),
+        ("Why?", explaining),
+    )
+    for name, seconds in rows:
+        typical, mean, worst = (1000 * f(seconds) for f in (statistics.median, statistics.fmean, max))
+        print(f"{name:12}{typical:>10.3f}{mean:>10.3f}{worst:>10.3f}")
+    answer, first_answer = statistics.median(answering), statistics.median(first_answering)
+    print(
+        f"Why? costs {statistics.median(explaining) / answer:.1f} × the answer (medians); the first time, "
+        f"{statistics.median(first) / first_answer:.1f} × the answer's first time "
+        f"({statistics.median(first) / answer:.1f} × the answer)"
+    )
 
 
 if __name__ == "__main__":

@@ -139,9 +139,11 @@ def open_binary(path: str, kind: SourceKind) -> BinaryIO:
 def decode_lines(data: bytes, source: str) -> list[str]:
     """A whole story's bytes as lines of text (a leading byte-order mark dropped)."""
     limit = InputLimits.from_environment().line_bytes
-    for number, raw in enumerate(data.split(b"\n"), start=1):
-        if too_long(raw, limit):
-            raise line_too_long(source, number, limit)
+    raws = data.split(b"\n")
+    if max(map(len, raws)) > limit:  # only then can a line be too long (one pass in C, not a call a line)
+        for number, raw in enumerate(raws, start=1):
+            if too_long(raw, limit):
+                raise line_too_long(source, number, limit)
     return split_lines(_decode(data, source, STORY, "file"))
 
 
@@ -151,7 +153,7 @@ def split_lines(text: str) -> list[str]:
     lines = text.split("\n")
     if lines[-1] == "":
         lines.pop()
-    return [line.removesuffix("\r") for line in lines]
+    return [line.removesuffix("\r") for line in lines] if "\r" in text else lines
 
 
 def decode_line(raw: bytes, source: str, line: int, kind: SourceKind) -> str:

@@ -227,6 +227,7 @@ def _assert_faithful(session: Session, target: Target) -> None:
     explanation = explain(session.story, target, lambda index: (index + 1, ""))
     assert explanation.available
     answer = session.story.holds(target.formula)
+    assert explanation.holds == answer  # read from the records, as `Why?` says it
     seen = [event for event in explanation.because if event.seen]
     assert len(seen) <= 1 and all(not event.seen for event in explanation.because[1 if seen else 0 :])
     assert _replayed_without(session, explanation, keep_missed=False) == answer, target
@@ -285,6 +286,28 @@ def test_an_explanation_is_the_same_whatever_was_explained_before(draws, open_co
     forward = [said(sessions[0], target) for target in targets]
     backward = [said(sessions[1], target) for target in reversed(targets)]
     assert forward == backward[::-1]
+
+
+@settings(max_examples=60, deadline=None)
+@given(stories, st.integers(0, 6))
+def test_who_missed_each_assignment_is_what_the_engine_says_of_each_one(plan, chain_draw):
+    """`ViewEngine.unobserved` (flips leapfrogged) against `assignments` and `observed` one by one."""
+    session = told("\n".join(plan.lines()))
+    engine = session.story.engine
+    named = [*session.story.world.agents, "Nobody"]  # an agent the engine never heard of misses all
+    chains = [(), *((a,) for a in named), *((a, b) for a in named for b in named if a != b)]
+    chain = chains[chain_draw % len(chains)]
+    for obj in PAPER_OBJECTS:
+        for container in PAPER_CONTAINERS:
+            atom = in_atom(obj, container)
+            expected, seen = [], None
+            for time, value in engine.assignments(atom):
+                missing = sum(1 << j for j, agent in enumerate(chain) if not engine.observed(agent, time))
+                if not missing:
+                    seen = (time, value)
+                    break
+                expected.append((time, missing))
+            assert engine.unobserved(atom, chain) == (expected, seen)
 
 
 def test_the_outings_kept_follow_a_story_taken_back_and_told_on():

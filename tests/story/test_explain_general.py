@@ -102,7 +102,21 @@ def test_a_telling_not_trusted_says_the_policy():
     session = told("Agents trust nobody.\n" + LIE.replace("crate", "box") + "\nSally enters the room.")
     answer = say(session, "Why does Sally believe the marble is in the basket?")
     assert answer.endswith(
-        "Sally heard Anne tell Sally that the marble is in the box (line 6) but did not believe it: "
+        "Anne told Sally that the marble is in the box (line 6), but Sally did not believe it: "
+        "agents trust nobody (line 1)."
+    ), answer
+    assert "Sally heard Anne tell Sally" not in answer
+
+
+def test_a_hearer_told_in_public_heard_the_announcement():
+    session = told(
+        "Agents trust nobody.\n"
+        + WINDOW.replace("Sally watches Anne through the window", "Sally enters the room")
+        + "\nAnne announces that the marble is in the crate."
+    )
+    answer = say(session, "Why does Sally believe the marble is in the basket?")
+    assert answer.endswith(
+        "Sally heard Anne announce that the marble is in the crate (line 7) but did not believe it: "
         "agents trust nobody (line 1)."
     ), answer
 
@@ -112,7 +126,7 @@ def test_a_trust_policy_no_file_has_is_named_without_a_line():
     session = told("Agents trust nobody.\n" + LIE.replace("crate", "box") + "\nSally enters the room.")
     target = Target(("Sally",), in_atom("marble", "basket"))
     explanation = explain(session.story, target, lambda index: (index, ""))
-    assert explanation.say.endswith("but did not believe it: agents trust nobody."), explanation.say
+    assert explanation.say.endswith("but Sally did not believe it: agents trust nobody."), explanation.say
 
 
 def test_a_bystander_saw_them_talk_but_did_not_hear_what():
@@ -252,3 +266,55 @@ def test_explanations_are_faithful_on_the_general_engine_with_named_rooms(draws,
         for obj in rooms.OBJECTS:
             for container in rooms.PLACED:
                 _assert_faithful(session, Target(chain, in_atom(obj, container)))
+
+
+# ---------------------------------------------------------------- said to the listener (Section 6.3)
+
+
+def _why_after(lines: list[str], engines: tuple[str, ...]) -> Explanation:
+    session = Session("<test>", engines=engines)
+    for number, line in enumerate(lines, start=1):
+        session.feed(line, number)
+    (reply,) = session.feed("Why?")
+    assert reply.because is not None
+    return reply.because
+
+
+def test_after_an_announcement_the_listener_is_told_in_the_second_person_as_on_the_fast_engine():
+    lines = [*LIE.splitlines()[:4], "Sally enters the room.", "Sally reaches for the basket."]
+    general, fast = _why_after(lines, ("general",)), _why_after(lines, ("view",))
+    assert (
+        general.say
+        == fast.say
+        == (
+            "You put the marble in the basket (line 2). You did not see Anne move the marble to the box "
+            "(line 4): you had left the room (line 3)."
+        )
+    )
+    assert (
+        general.spoken
+        == fast.spoken
+        == "You did not see Anne move the marble to the box: you had left the room."
+    )
+    assert [event.reason for event in general.because] == ["Sally saw it", "Sally had left the room (line 3)"]
+
+
+def test_a_lie_the_listener_believed_is_told_to_them():
+    lines = [*LIE.splitlines(), "Sally enters the room.", "Sally reaches for the crate."]
+    explanation = _why_after(lines, ("general",))
+    assert explanation.spoken == "You believed Anne: Anne told you that the marble is in the crate."
+    assert [event.reason for event in explanation.because] == ["Sally believed it"]
+
+
+def test_a_yes_resting_on_several_most_plausible_worlds_is_explained_faithfully_by_the_first():
+    """Bob does not know what Anne told Sally: his most plausible worlds differ in Sally's belief,
+    and in each the marble is in the basket.  The explanation follows the first; replaying only its
+    events still gives yes (`_assert_faithful`)."""
+    session = told(
+        "Sally, Anne and Bob are in the room.\nSally puts the marble in the basket.\n"
+        "Anne privately told Sally that the marble is in the box."
+    )
+    target = Target(("Bob",), in_atom("marble", "basket"))
+    model = session.story.engine.plausibility_model()
+    assert session.story.holds(target.formula) and len(model.successors(0, "Bob")) > 1
+    _assert_faithful(session, target)

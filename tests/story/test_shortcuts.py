@@ -1,6 +1,6 @@
 """The story layer's shortcuts (issue 14, the front door): each gives exactly what the plain way gives.
 
-- `Conversation.settled` / the `World.moves` gate of `Conversation.moved`: rooms are followed only
+- the `World.moves` gate of `follow_watches` and `Conversation.moved`: rooms are followed only
   after someone arrived or departed, compared with following them after every action;
 - `placements`: reality after an action, one run of removals at a time, compared with the
   assignments applied one by one;
@@ -72,7 +72,8 @@ def lines(draw: st.DrawFn) -> list[str]:
 
 
 def moved_after_every_action(self: Conversation, world: World, action, events: int) -> None:
-    """`Conversation.moved` without its gate, as it was: the actor looked at after every action."""
+    """`Conversation.moved` without its gate, as it was: the actor looked at after every action.
+    It never sets `in_step`, so the gate of `follow_watches` never holds either."""
     if not self.rooms:
         for agent in list(world.agents):
             self._note_room(agent, world.room_of(agent), events)
@@ -101,7 +102,6 @@ def told(story: list[str]) -> list[object]:
 def test_rooms_followed_only_after_someone_moved_as_after_every_action(story):
     fast = told(story)
     with pytest.MonkeyPatch.context() as patched:
-        patched.setattr(Conversation, "settled", lambda self, world: False)
         patched.setattr(Conversation, "moved", moved_after_every_action)
         plain = told(story)
     assert fast == plain

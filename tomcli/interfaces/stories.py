@@ -77,20 +77,26 @@ def replay(
                 limits=limits,
                 explain=explain,
             )
-            for number in range(start, end):
-                try:
-                    replies = session.feed(lines[number], number + 1)
-                    if session.warnings:
-                        warn_of_slips(session)
-                    if replies:
-                        yield from replies
-                except TomError as error:
-                    unread = sum(1 for text in lines[number + 1 : end] if text.strip())
-                    yield Refusal(error.at(source, number + 1, lines[number]), unread)
-                    break
+            yield from _replies_of(session, lines, start, end)
+            del session  # freed now, not scanned by the first collection after `collecting_seldom`
 
 
-SELDOM = 100_000  # new objects between two runs of the garbage collector while a file is told
+def _replies_of(session: Session, lines: Sequence[str], start: int, end: int) -> Iterator[Reply | Refusal]:
+    """The replies to the lines `start`…`end-1` of a file, told to `session`; a refused line ends them."""
+    for number in range(start, end):
+        try:
+            replies = session.feed(lines[number], number + 1)
+            if session.warnings:
+                warn_of_slips(session)
+            if replies:
+                yield from replies
+        except TomError as error:
+            unread = sum(1 for text in lines[number + 1 : end] if text.strip())
+            yield Refusal(error.at(session.source, number + 1, lines[number]), unread)
+            return
+
+
+SELDOM = 1_000_000  # new objects between two runs of the garbage collector while a file is told
 _telling: list[tuple[int, int, int]] = []  # the collector's thresholds before, once per file being told
 
 

@@ -20,8 +20,9 @@ class Assignment:
         return f"{'+' if self.positive else '-'}{self.atom}"
 
 
-class _Assigning:
-    """What an action and a witnessed change share: assignments X, and what X does to a world."""
+class Assigning:
+    """What an action and a witnessed change share: assignments X, and what X does to a world
+    (`Action` and `Witnessed` are its only kinds: one `isinstance` test asks for either)."""
 
     __slots__ = ()
     assignments: frozenset[Assignment]
@@ -34,7 +35,7 @@ class _Assigning:
 
 
 @dataclass(frozen=True, slots=True)
-class Action(_Assigning):
+class Action(Assigning):
     """`i:X`: agent i brings about the assignments X."""
 
     actor: str
@@ -46,7 +47,7 @@ class Action(_Assigning):
 
 
 @dataclass(frozen=True, slots=True)
-class Witnessed(_Assigning):
+class Witnessed(Assigning):
     """X with no agent acting, observed by exactly `observers` (a narrated fact, seen by those present).
 
     Definition 3 with the observer set `{k | s ⊨ k ◁ i} ∪ obs(X)` given instead of computed:

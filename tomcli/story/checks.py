@@ -28,7 +28,7 @@ def is_present(world: World, agent: str) -> bool:
 
 def present(world: World, name: ast.Name, doing: str) -> None:
     """Refuse an action by an agent who is not in any room."""
-    if is_present(world, name.text):
+    if world.agents.get(name.text) in world.present:  # `is_present`, without a call: every action asks
         return
     who = world.agents.get(name.text) or name.text
     named = sorted(world.rooms.known) if world.rooms.named else []
@@ -175,9 +175,10 @@ def distinct(obj: ast.Name, container: ast.Name) -> None:
 
 def acyclic(world: World, obj: ast.Name, container: ast.Name) -> None:
     """Refuse putting a thing into what is inside it: nothing ends up inside itself."""
-    thing, chain = world.things.get(obj.text), [world.things.get(container.text) or container.text]
+    thing = world.things.get(obj.text)
     if thing is None:
         return
+    chain = [world.things.get(container.text) or container.text]
     while chain[-1] in world.location and len(chain) <= len(world.location):
         chain.append(world.location[chain[-1]])
         if chain[-1] == thing:

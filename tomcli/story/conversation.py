@@ -7,6 +7,7 @@ event numbers): Hi-ToM's trust rule believes a speaker who left a room after the
 from __future__ import annotations
 
 import math
+from array import array
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
@@ -16,6 +17,9 @@ from tomcli.story.world import World
 
 if TYPE_CHECKING:
     from tomcli.logic.edge_conditioned import GeneralSpec
+
+
+_STILL_THERE = math.inf  # when an agent that is in a room left it
 
 
 @dataclass
@@ -28,11 +32,31 @@ class Conversation:
     policy: ast.TrustPolicy = ast.TrustPolicy.everyone
     watches: dict[str, dict[str, bool]] = field(default_factory=dict)  # watcher -> watched -> secret
     rooms: dict[str, str | None] = field(default_factory=dict)  # agent -> its room, as of the last event
-    stays: dict[tuple[str, str], list[list[float]]] = field(default_factory=dict)  # (agent, room) ->
-    # [entered, left] per stay, as event numbers (left is infinite while it is there)
     revision: int = 0
-    # `World.moves` when every agent's room here was last known to be the world's (`settled`)
-    _in_step: int = field(default=-1, init=False)
+    # `World.moves` when every agent's room here was last known to be the world's (`moved`)
+    in_step: int = field(default=-1, init=False)
+    # Each change of room as it is noted: who, from which room, to which, at which event, in four
+    # flat columns (a story moves its agents all the time and tells seldom, so `stays` is worked out
+    # from these when asked for; a tuple or list a change would keep the garbage collector busy)
+    _movers: list[str] = field(default_factory=list, init=False)
+    _left_rooms: list[str | None] = field(default_factory=list, init=False)
+    _entered_rooms: list[str | None] = field(default_factory=list, init=False)
+    _moved_at: array = field(default_factory=lambda: array("l"), init=False)
+    _stays: dict[tuple[str, str], list[list[float]]] = field(default_factory=dict, init=False, compare=False)
+    _read: int = field(default=0, init=False, compare=False)  # how many changes are in `_stays`
+
+    @property
+    def stays(self) -> dict[tuple[str, str], list[list[float]]]:
+        """(agent, room) -> [entered, left] per stay, as event numbers (left is infinite while there)."""
+        stays, read = self._stays, self._read
+        columns = (self._movers, self._left_rooms, self._entered_rooms, self._moved_at)
+        for agent, before, now, events in zip(*(column[read:] for column in columns), strict=True):
+            if before is not None:
+                stays[agent, before][-1][1] = events
+            if now is not None:
+                stays.setdefault((agent, now), []).append([events, _STILL_THERE])
+        self._read = len(self._movers)
+        return stays
 
     def trusts(self, listener: str, speaker: str, room: str) -> bool:
         """Does `listener` believe what `speaker` claims about something in `room`?"""
@@ -66,7 +90,7 @@ class Conversation:
         left = [
             (visits[-1][1], room)
             for (agent, room), visits in self.stays.items()
-            if agent == speaker and visits[-1][1] < math.inf
+            if agent == speaker and visits[-1][1] < _STILL_THERE
         ]
         return max(left)[1] if left else None
 
@@ -86,11 +110,6 @@ class Conversation:
         self.revision += 1
         return self.watches[watcher].pop(watched)
 
-    def settled(self, world: World) -> bool:
-        """Nothing to follow after an event: no watches, and nobody has arrived or departed since
-        every room here was known to be the world's (so `moved` would note nothing)."""
-        return not self.watches and world.moves == self._in_step and bool(self.rooms)
-
     def moved(self, world: World, action: GeneralSpec, events: int) -> None:
         """Note who changed rooms at the latest event (and when they left).
 
@@ -102,26 +121,25 @@ class Conversation:
         if not self.rooms:
             for agent in list(world.agents):
                 self._note_room(agent, world.room_of(agent), events)
-            self._in_step = world.moves
+            self.in_step = world.moves
             return
-        if world.moves == self._in_step:
+        moves = world.moves
+        if moves == self.in_step:
             return
         actor = action.actor if isinstance(action, (Action, PresenceChange)) else None
-        if actor is not None:
-            now = world.room_of(actor)
-            if self.rooms.get(actor) != now and actor in world.agents:
-                self._note_room(actor, now, events)
-        if world.moves == self._in_step + 1 and world.last_moved == actor:  # the one move since: noted
-            self._in_step = world.moves
+        if actor is not None and world.agents.get(actor) is not None:
+            self._note_room(actor, world.room_of(actor), events)
+        if moves == self.in_step + 1 and world.last_moved == actor:  # the one move since: noted
+            self.in_step = moves
 
     def _note_room(self, agent: str, now: str | None, events: int) -> None:
         """If the agent is in another room than at the last event: its stays, and it stops watching."""
         before = self.rooms.get(agent)
         if now != before:
-            if before is not None:
-                self.stays[(agent, before)][-1][1] = events
-            if now is not None:
-                self.stays.setdefault((agent, now), []).append([events, math.inf])
+            self._movers.append(agent)
+            self._left_rooms.append(before)
+            self._entered_rooms.append(now)
+            self._moved_at.append(events)
             self.rooms[agent] = now
             self.watches.pop(agent, None)
             self.revision += 1

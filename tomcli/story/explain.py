@@ -16,7 +16,7 @@ from __future__ import annotations
 
 import importlib
 from bisect import bisect_left, bisect_right
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, replace
 from typing import Protocol, cast
 from weakref import WeakKeyDictionary
@@ -48,14 +48,15 @@ UNAVAILABLE = (
 
 
 class Records(Protocol):
-    """What an explanation reads of the fast engine (`view`): its clock, an atom's log, who observed what."""
+    """What an explanation reads of the fast engine (`view`): its clock, and an atom's log down to the
+    last assignment a view observed, with who missed each later one (`ViewEngine.unobserved`)."""
 
     @property
     def time(self) -> int: ...
 
-    def assignments(self, atom: GroundAtom) -> Iterator[tuple[int, bool]]: ...
-
-    def observed(self, agent: str, time: int) -> bool: ...
+    def unobserved(
+        self, atom: GroundAtom, agents: Sequence[str]
+    ) -> tuple[list[tuple[int, int]], tuple[int, bool] | None]: ...
 
 
 @dataclass(frozen=True)
@@ -104,6 +105,7 @@ class Explanation:
     say: str
     available: bool = True
     short: str | None = None
+    holds: bool | None = None  # whether the target holds, as the records say (None: not read from them)
 
     @property
     def spoken(self) -> str:
@@ -138,27 +140,25 @@ def explain(story: Story, target: Target, placing: Placing, times: Clock | None 
         return Explanation(target, (), UNAVAILABLE, available=False)
 
     view = tuple(dict.fromkeys(target.believers))
-    observed = engine.observed
-    seen_time = None
+    unobserved, all_saw = engine.unobserved(target.atom, view)
     # The sentences of the assignments some agent of the view did not observe, newest first: one
     # sentence may make several actions (taken out, put in), and tells who missed the first.
-    by_sentence: dict[int, tuple[list[str], list[int]]] = {}
-    for time, _value in engine.assignments(target.atom):
-        missing = [agent for agent in view if not observed(agent, time)]
-        if not missing:
-            seen_time = time
-            break
-        index = bisect_right(times, time)
+    by_sentence: dict[int, tuple[int, list[int]]] = {}
+    index = len(times)  # an older assignment's sentence is no later than a newer one's
+    for time, who in unobserved:
+        index = bisect_right(times, time, 0, index)
         later = by_sentence.get(index)
-        by_sentence[index] = (missing, [time] if later is None else [time, *later[1]])
+        by_sentence[index] = (who, [time] if later is None else [time, *later[1]])
     words = _Words(story, target)
     because: list[Because] = []
     said: list[str] = []
-    if seen_time is None:
+    if all_saw is None:
+        value = target.atom in story.initial_facts
         said.append(from_the_start(story, target.atom, bool(by_sentence), placing, times))
         short = from_the_start(story, target.atom, bool(by_sentence), placing, times, lines=False)
     else:
-        index = bisect_right(times, seen_time)  # the sentence that made it
+        seen_time, value = all_saw
+        index = bisect_right(times, seen_time, 0, index)  # the sentence that made it
         statement = story.statement(index)
         line, sentence = sentence_of(statement, placing(index))
         seen = words.seen(view, words.event(statement, sentence))
@@ -168,16 +168,23 @@ def explain(story: Story, target: Target, placing: Placing, times: Clock | None 
         short = f"{seen}."
     if by_sentence:
         why_missed = _Reasons(story, placing, engine)
-        for index, (missing, made) in reversed(by_sentence.items()):
+        agents: dict[int, tuple[list[str], str]] = {}  # each set of agents of the view, named and listed
+        for index, (who, made) in reversed(by_sentence.items()):
+            missing, listed = agents.get(who) or agents.setdefault(who, _members(view, who))
             statement = story.statement(index)
             line, sentence = sentence_of(statement, placing(index))
             event = words.event(statement, sentence)
-            reasons = [why_missed.of(agent, index, statement) for agent in missing]
-            recorded = "; ".join(map(_clause, reasons))
+            reasons, recorded = why_missed.all(missing, index, statement)
             because.append(Because(line, sentence, False, recorded, tuple(made)))
-            said.append(words.missed(missing, event, reasons, line, recorded))
-        short = words.missed(missing, event, reasons)  # the newest missed sentence's, said short
-    return Explanation(target, tuple(because), " ".join(said), short=short)
+            said.append(words.missed(missing, event, reasons, line, recorded, listed))
+        short = words.missed(missing, event, reasons, listed=listed)  # the newest missed sentence's, short
+    return Explanation(target, tuple(because), " ".join(said), short=short, holds=value != target.negated)
+
+
+def _members(agents: Sequence[str], chosen: int) -> tuple[list[str], str]:
+    """The agents a set names (bit j: `agents[j]`), in their order, and listed in English."""
+    named = [agent for position, agent in enumerate(agents) if chosen >> position & 1]
+    return named, english.listing(named)
 
 
 # Explanations read from other engines' records, by engine name; imported when first used, as engines are.
@@ -261,11 +268,14 @@ def why(
                 column=None,
                 hint="ask where something is, or whether someone believes it is somewhere, first",
             )
-        explanation = _joined([explain(story, target, placing, times) for target in last])
+        explanations = [explain(story, target, placing, times) for target in last]
+        explanation = _joined(explanations)
         formula = explanation.target.formula
         for target in last[1:]:
             formula = And(formula, target.formula)
-        return Why(formula, story.holds(formula), explanation.say, explanation)
+        holds = [explained.holds for explained in explanations]
+        answer = all(holds) if None not in holds else story.holds(formula)  # the records say it
+        return Why(formula, answer, explanation.say, explanation)
     proposition = question.proposition
     if not isinstance(proposition, ast.InProp):
         raise TomError(
@@ -424,7 +434,37 @@ class _Reasons:
         self._story, self._placing = story, placing
         self._outings = outings(story, engine)
         # agent -> its last outing found, the sentence up to which it is the last, and what it says
-        self._stays: dict[str, tuple[int, int, tuple[str, int] | None]] = {}
+        # (the reason and the records' words for it, if it says why the agent was away)
+        self._stays: dict[str, tuple[int, int, tuple[Reason, str] | None]] = {}
+        # the agents `all` was last asked about, the sentences after and up to which their stays
+        # hold (the latest outing among them, the earliest next one), and what it said of them
+        self._last: tuple[Sequence[str], int, int, tuple[list[Reason], str]] | None = None
+
+    def all(self, missing: Sequence[str], index: int, told: ast.Statement) -> tuple[list[Reason], str]:
+        """Why each of `missing` did not observe the action of `told`, and as the records say it."""
+        if isinstance(told, (ast.Observed, ast.Noticed)):
+            reasons = [self.of(agent, index, told) for agent in missing]
+            return reasons, "; ".join(map(_clause, reasons))
+        last = self._last  # the same agents, still in the stays found last: the same reasons
+        if last is not None and last[1] < index <= last[2] and last[0] == missing:
+            return last[3]
+        since, until, said = -1, index, []
+        for agent in missing:
+            stay = self._stays.get(agent)  # most sentences an agent missed are in the stay found last
+            if stay is None or not stay[0] < index <= stay[1]:
+                stay = self._stay(agent, index)
+            if stay is None or stay[2] is None:  # not away: why depends on the sentence
+                reasons = [self.of(agent, index, told) for agent in missing]
+                return reasons, "; ".join(map(_clause, reasons))
+            said.append(stay[2])
+            since, until = max(since, stay[0]), stay[1] if len(said) == 1 else min(until, stay[1])
+        found = (
+            ([said[0][0]], said[0][1])
+            if len(said) == 1
+            else ([reason for reason, _ in said], "; ".join(recorded for _, recorded in said))
+        )
+        self._last = (missing, since, until, found)
+        return found
 
     def of(self, agent: str, index: int, told: ast.Statement) -> Reason:
         """Why `agent` did not observe the action of `told`, the sentence told `index`-th."""
@@ -434,17 +474,29 @@ class _Reasons:
             seen = told.seen if isinstance(told, ast.Observed) else True
             if (agent in named) != seen:
                 return agent, "did not witness it", self._placing(index)[0]
+        stay = self._stay(agent, index)
+        if stay is None:
+            return agent, "was not there", None
+        if stay[2] is None:
+            return agent, f"did not see {_actor(told) or 'it'}", None
+        return stay[2][0]
+
+    def _stay(self, agent: str, index: int) -> tuple[int, int, tuple[Reason, str] | None] | None:
+        """The agent's last outing before sentence `index`, as far as it is the last, and what it says."""
         stay = self._stays.get(agent)
         if stay is None or not stay[0] < index <= stay[1]:
-            found = self._outings.last(story, agent, index)
+            found = self._outings.last(self._story, agent, index)
             if found is None:
-                return agent, "was not there", None
+                return None
             earlier, until, sentence = found
-            stay = self._stays[agent] = (earlier, until, self._absence(earlier, sentence))
-        away = stay[2]
-        if away is None:
-            return agent, f"did not see {_actor(told) or 'it'}", None
-        return agent, away[0], away[1]
+            away = self._absence(earlier, sentence)
+            reason = None if away is None else (agent, *away)
+            stay = self._stays[agent] = (
+                earlier,
+                until,
+                None if reason is None else (reason, _clause(reason)),
+            )
+        return stay
 
     def _absence(self, earlier: int, sentence: Outing) -> tuple[str, int] | None:
         """What an outing says of an agent's absence (`had left the room`) and its line, if anything."""
@@ -479,11 +531,14 @@ def _actor(statement: ast.Statement) -> str | None:
 Event = tuple[str | None, str, str]  # who did it (None: a fact), after "saw" (`move …`), done (`moved …`)
 
 
-def event_words(statement: ast.Statement, atom: Atom[str], sentence: str) -> tuple[str, str]:
-    """The event in words: after "saw" (`Sally put the cube in box 1`) and on its own (`… put …`)."""
+def event_words(
+    statement: ast.Statement, atom: Atom[str], sentence: str, name: Callable[[ast.Name], str] = str
+) -> tuple[str | None, str, str]:
+    """The event in words: who did it (None: a fact), after "saw" (`Sally put the cube in box 1`)
+    and on its own (`… put …`), its agents said by `name` (as written, by default)."""
     obj, container = (english.the(str(arg)) for arg in atom.args)
-    subject, base, past = _event(statement, obj, container, sentence, str)
-    return _whole(subject, base), _whole(subject, past)
+    subject, base, past = _event(statement, obj, container, sentence, name)
+    return subject, _whole(subject, base), _whole(subject, past)
 
 
 def _event(
@@ -547,16 +602,19 @@ class _Words:
         reasons: Sequence[Reason],
         line: int | None = None,
         recorded: str = "",
+        listed: str = "",
     ) -> str:
         """`Sally did not see Anne move the cube to box 2 (line 4): Sally had left the room (line 3).`;
         without a `line`, the short form: no line numbers.  `recorded` is the reasons as the records
-        say them (in the third person, with lines), said as they are if there is no listener."""
+        say them (in the third person, with lines), said as they are if there is no listener, and
+        `listed` the missing listed (`Sally and Anne`), both worked out once by the caller."""
         subject, base, _past = event
-        if recorded and self._listener is None and line is not None:  # the common case
-            return (
-                f"{english.listing(missing)} did not see {_whole(subject, base)} (line {line}): {recorded}."
-            )
-        who = english.listing([english.addressed(agent, self._listener) for agent in missing])
+        if recorded and listed and self._listener is None and line is not None:  # the common case
+            return f"{listed} did not see {_whole(subject, base)} (line {line}): {recorded}."
+        if listed and self._listener is None:
+            who = listed
+        else:
+            who = english.listing([english.addressed(agent, self._listener) for agent in missing])
         heard = "; ".join(_clause(reason, self._listener, line is not None) for reason in reasons)
         at = "" if line is None else f" (line {line})"
         return self._sentence(f"{who} did not see {_whole(subject, base)}{at}: {heard}.")

@@ -21,8 +21,8 @@ Nothing here is guessed apart from the engine: the events are the worlds' own re
 from __future__ import annotations
 
 import re
-from collections.abc import Sequence
-from dataclasses import dataclass
+from collections.abc import Iterable
+from dataclasses import dataclass, replace
 from typing import Protocol, cast
 
 from tomcli.language import ast
@@ -68,17 +68,24 @@ def explain_general(story: Story, target: Target, placing: Placing) -> Explanati
     literal = Not(target.atom) if target.negated else target.atom
     steps = Steps(actions, story.world.agents, story.initial_facts)
     path = event_path(engine.plausibility_model(), 0, target.believers, literal, steps)
-    return _Path(story, target, path, placing).explanation()
+    explanation = _Path(story, target, path, placing).explanation()
+    if target.listener is None:
+        return explanation
+    # Said to the one the robot spoke to, in the second person; the records stay as they are.
+    addressed = _Path(story, target, path, placing, target.listener).explanation()
+    return replace(addressed, because=explanation.because)
 
 
 @dataclass
 class _Path:
-    """The events along one deciding path, and the story that says which sentence made each step."""
+    """The events along one deciding path, and the story that says which sentence made each step;
+    said to `listener` (`you`), if any."""
 
     story: Story
     target: Target
     path: EventPath
     placing: Placing
+    listener: str | None = None
 
     def __post_init__(self) -> None:
         self.owner = [index for index, told in enumerate(self.story.history) for _ in told.actions]
@@ -133,25 +140,33 @@ class _Path:
         statement, line, sentence = self._sentence(step)
         spec = self.actions[step]
         if isinstance(spec, Tell):
-            believers = english.listing(self._believers(step) or self.view)
+            believers = self._listed(self._believers(step) or self.view)
             bystanders = self._bystanders(spec, step)
             event = self.taken[-1][step]
             if bystanders and isinstance(event, Said):  # they do not know what was said: w_k's claim
                 believed = f"if it was that {english.describe(event.claim)}, {believers} believed it"
-                reason = f"{_something(spec, bystanders)}: {believed}"
+                reason = f"{self._something(spec, bystanders)}: {believed}"
                 because.append(Because(line, sentence, True, reason, (step,)))  # seen, not heard
-                said.append(f"{_something(spec, bystanders, line)}: {believed}.")
+                said.append(english.capitalise(f"{self._something(spec, bystanders, line)}: {believed}."))
                 return
             because.append(Because(line, sentence, True, f"{believers} believed it", (step,)))
-            said.append(f"{believers} believed {spec.speaker}: {_told(spec)[1]} (line {line}).")
+            told = self._told(spec)[1]
+            said.append(
+                english.capitalise(f"{believers} believed {self._named(spec.speaker)}: {told} (line {line}).")
+            )
             return
-        base, past = event_words(statement, self.target.atom, sentence)
-        who = together(self.view)
+        subject, base, past = event_words(statement, self.target.atom, sentence, self._written)
+        who = together(self.view, self.listener)
         because.append(
             Because(line, sentence, True, f"{who} saw it" if self.view else "it happened", (step,))
         )
+        if subject == "you" and self.view == (self.listener,):  # `You put …`, not `You saw you put …`
+            said.append(f"{english.capitalise(past)} (line {line}).")
+            return
         said.append(
-            f"{who} saw {base} (line {line})." if self.view else f"{english.capitalise(past)} (line {line})."
+            english.capitalise(f"{who} saw {base} (line {line}).")
+            if self.view
+            else f"{english.capitalise(past)} (line {line})."
         )
 
     def _later(self, steps: list[int], said: list[str], because: list[Because]) -> None:
@@ -162,36 +177,47 @@ class _Path:
         if isinstance(spec, Tell):
             seen, words, reason = self._telling(spec, step, line)
         else:
-            base, _past = event_words(statement, self.target.atom, sentence)
+            _subject, base, _past = event_words(statement, self.target.atom, sentence, self._written)
             j = self.path.first_to_miss(step)
             agent = self.target.believers[j - 1]
             reason = self._unseen(step, j, agent)
             believed = self._picture(j, step, agent)
-            seen, words = False, f"{believed}{agent} did not see {base} (line {line}): {reason}."
+            seen, words = (
+                False,
+                f"{believed}{self._clause(agent, f'did not see {base}')} (line {line}): {reason}.",
+            )
         because.append(Because(line, sentence, seen, reason, tuple(steps)))
         said.append(english.capitalise(words))
 
     def _telling(self, spec: Tell, step: int, line: int) -> tuple[bool, str, str]:
         """A telling after the decisive event, as the chain's worlds have it: (seen, English, reason)."""
-        base, past = _told(spec)
+        base, past = self._told(spec)
         for j in range(1, len(self.taken)):
             before, now = self.taken[j - 1].get(step), self.taken[j].get(step)
             agent = self.target.believers[j - 1]
             if isinstance(before, Said) and now is None:
                 reason = self._unseen(step, j, agent)
-                return False, f"{agent} did not see {base} (line {line}): {reason}.", reason
+                return False, f"{self._clause(agent, f'did not see {base}')} (line {line}): {reason}.", reason
             if isinstance(before, Said) and isinstance(now, Said) and now.claim != before.claim:
-                return True, f"{_something(spec, [agent], line)}.", _something(spec, [agent])
+                return True, f"{self._something(spec, [agent], line)}.", self._something(spec, [agent])
         agent = self.target.believers[-1]
         final = self.taken[-1].get(step)
         if spec.listeners is not None and agent not in spec.listeners | {spec.speaker}:
-            return True, f"{_something(spec, [agent], line)}.", _something(spec, [agent])
+            return True, f"{self._something(spec, [agent], line)}.", self._something(spec, [agent])
         if agent == spec.speaker:
             return True, f"{english.capitalise(past)} (line {line}).", f"{agent} said it"
         if isinstance(final, Said) and agent in final.accepting:
-            return True, f"{agent} believed {spec.speaker}: {past} (line {line}).", f"{agent} believed it"
+            believed = self._clause(agent, f"believed {self._named(spec.speaker)}")
+            return True, f"{believed}: {past} (line {line}).", f"{agent} believed it"
         reason = self._distrust(agent, spec.speaker, step)
-        return True, f"{agent} heard {base} (line {line}) but did not believe it: {reason}.", reason
+        if spec.listeners is not None and agent in spec.listeners:  # told to them: not `A heard B tell A`
+            return (
+                True,
+                f"{past} (line {line}), but {self._clause(agent, 'did not believe it')}: {reason}.",
+                reason,
+            )
+        heard = self._clause(agent, f"heard {base} (line {line}) but did not believe it")
+        return True, f"{heard}: {reason}.", reason
 
     def _believers(self, step: int) -> list[str]:
         """The agents of the view who believed the telling at `step`, in the chain's worlds."""
@@ -218,7 +244,45 @@ class _Path:
         """`Anne thinks `, when i_j's missing the event is only in the picture of those before it."""
         if j == 1 or not self.steps.watched(step, agent, self.steps.actor(step)):
             return ""
-        return "".join(f"{believer} thinks " for believer in self.target.believers[: j - 1])
+        return "".join(
+            "you think " if believer == self.listener else f"{believer} thinks "
+            for believer in self.target.believers[: j - 1]
+        )
+
+    # ------------------------------------------------------------------ agents as the listener hears them
+
+    def _named(self, agent: str) -> str:
+        return english.addressed(agent, self.listener)
+
+    def _listed(self, agents: Iterable[str]) -> str:
+        return english.listing(self._named(agent) for agent in agents)
+
+    def _clause(self, agent: str, predicate: str) -> str:
+        """`Sally had left the room`; to Sally, `you had left the room`."""
+        return english.clause(agent, predicate, self.listener)
+
+    def _written(self, name: ast.Name) -> str:
+        """An agent as its sentence wrote it, or `you`."""
+        return (
+            "you" if self.listener and self.story.world.agents.get(name.text) == self.listener else name.text
+        )
+
+    def _listeners(self, spec: Tell) -> str:
+        return "everyone" if spec.listeners is None else self._listed(sorted(spec.listeners))
+
+    def _something(self, spec: Tell, bystanders: Iterable[str], line: int | None = None) -> str:
+        """`Bob saw Anne tell Sally something (line 3) but did not hear what`."""
+        at = f" (line {line})" if line is not None else ""
+        who, speaker = self._listed(bystanders), self._named(spec.speaker)
+        return f"{who} saw {speaker} tell {self._listeners(spec)} something{at} but did not hear what"
+
+    def _told(self, spec: Tell) -> tuple[str, str]:
+        """A telling in words: after "saw" (`Anne tell Sally that …`) and on its own (`Anne told …`)."""
+        claim, speaker = english.describe(spec.claim), self._named(spec.speaker)
+        if spec.listeners is None:
+            return f"{speaker} announce that {claim}", f"{speaker} announced that {claim}"
+        to = self._listeners(spec)
+        return f"{speaker} tell {to} that {claim}", f"{speaker} told {to} that {claim}"
 
     # ------------------------------------------------------------------ why an event was missed
 
@@ -236,11 +300,11 @@ class _Path:
         spec = self.actions[step]
         if isinstance(spec, Witnessed):
             if isinstance(statement, (ast.Observed, ast.Noticed)):
-                return f"{agent} did not witness it (line {self._sentence(step)[1]})"
+                return f"{self._clause(agent, 'did not witness it')} (line {self._sentence(step)[1]})"
             return self._away(agent, step, 0)
         actor = self.steps.actor(step)
         if isinstance(spec, WatchAction) and spec.secret:
-            return f"nobody but {actor} noticed it"
+            return f"nobody but {self._named(actor) if actor else actor} noticed it"
         deciding = self.path.deciding(step, j)
         reason = self._sight(agent, actor, step, deciding)
         if deciding and actor is not None:
@@ -250,10 +314,10 @@ class _Path:
     def _sight(self, agent: str, actor: str | None, step: int, world: int) -> str:
         """The last event before `step` at world `world` of the path that took `agent ◁ actor` away."""
         if actor is None or actor == agent:
-            return f"{agent} was not there"
+            return self._clause(agent, "was not there")
         found = self.steps.last_sight(Sees(agent, actor), step, self.taken[world])
         if found is None or found[1]:
-            return f"{agent} was not there"
+            return self._clause(agent, "was not there")
         return self._outing(found[0], agent, actor)
 
     def _away(self, agent: str, step: int, world: int) -> str:
@@ -262,7 +326,7 @@ class _Path:
             statement = self.story.statement(self.owner[earlier])
             if earlier in self.taken[world] and self._agent_of(statement) == agent:
                 return self._outing(earlier, agent, None)
-        return f"{agent} was not there"
+        return self._clause(agent, "was not there")
 
     def _outing(self, step: int, agent: str, actor: str | None) -> str:
         """The sentence that made `step` as a reason: `Sally had left the room (line 3)`."""
@@ -272,16 +336,16 @@ class _Path:
             if who is None or who not in (agent, actor):
                 continue
             if isinstance(part, ast.Leave):
-                return (
-                    f"{who} had left {english.the(part.room.text) if part.room else 'the room'} (line {line})"
-                )
+                room = english.the(part.room.text) if part.room else "the room"
+                return f"{self._clause(who, f'had left {room}')} (line {line})"
             if isinstance(part, ast.Gaze) and part.away:
-                return f"{who} had looked away (line {line})"
+                return f"{self._clause(who, 'had looked away')} (line {line})"
             if isinstance(part, ast.Enter) and part.room is not None:
-                return f"{who} was in {english.the(part.room.text)} (line {line})"
+                return f"{self._clause(who, f'was in {english.the(part.room.text)}')} (line {line})"
             if isinstance(part, ast.StopWatching):
-                return f"{who} had stopped watching (line {line})"
-        return f'{agent} did not see {actor or "it"} after "{sentence}" (line {line})'
+                return f"{self._clause(who, 'had stopped watching')} (line {line})"
+        seen = self._named(actor) if actor else "it"
+        return f'{self._clause(agent, f"did not see {seen}")} after "{sentence}" (line {line})'
 
     def _unnoticed_watch(self, agent: str, actor: str, step: int, world: int) -> str:
         """`; Anne did not notice that Sally watches Anne through the window (line 4)`, if so."""
@@ -291,7 +355,8 @@ class _Path:
         earlier = found[0]
         missed = next(j for j in range(1, world + 1) if earlier not in self.taken[j])
         _statement, line, sentence = self._sentence(earlier)
-        return f"; {self.target.believers[missed - 1]} did not notice that {sentence} (line {line})"
+        unaware = self._clause(self.target.believers[missed - 1], "did not notice")
+        return f"; {unaware} that {sentence} (line {line})"
 
     def _distrust(self, agent: str, speaker: str, step: int) -> str:
         """Why `agent` did not believe `speaker`: the trust policy in force (its sentence, or `--trust`)."""
@@ -304,8 +369,9 @@ class _Path:
                 break
         said = {
             ast.TrustPolicy.nobody: "agents trust nobody",
-            ast.TrustPolicy.hitom: f"agents trust only those who left after them, and {speaker} did not",
-        }.get(policy, f"{agent} did not trust {speaker}")
+            ast.TrustPolicy.hitom: "agents trust only those who left after them, and "
+            + self._clause(speaker, "did not"),
+        }.get(policy, self._clause(agent, f"did not trust {self._named(speaker)}"))
         return f"{said} (line {line})" if line else said  # line 0: a sentence no file has (`tom eval`)
 
 
@@ -317,23 +383,3 @@ def _about(spec: GeneralSpec, atom: Atom[str]) -> bool:
     return isinstance(spec, Tell) and any(
         isinstance(a.atom, Atom) and a.atom.args[0] == atom.args[0] for a in spec.repair
     )
-
-
-def _listeners(spec: Tell) -> str:
-    return "everyone" if spec.listeners is None else english.listing(sorted(spec.listeners))
-
-
-def _something(spec: Tell, bystanders: Sequence[str], line: int | None = None) -> str:
-    """`Bob saw Anne tell Sally something (line 3) but did not hear what`."""
-    at = f" (line {line})" if line is not None else ""
-    who = english.listing(bystanders)
-    return f"{who} saw {spec.speaker} tell {_listeners(spec)} something{at} but did not hear what"
-
-
-def _told(spec: Tell) -> tuple[str, str]:
-    """A telling in words: after "saw" (`Anne tell Sally that …`) and on its own (`Anne told …`)."""
-    claim = english.describe(spec.claim)
-    if spec.listeners is None:
-        return f"{spec.speaker} announce that {claim}", f"{spec.speaker} announced that {claim}"
-    to = _listeners(spec)
-    return f"{spec.speaker} tell {to} that {claim}", f"{spec.speaker} told {to} that {claim}"

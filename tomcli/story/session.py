@@ -100,6 +100,7 @@ class Limits:
 
 
 NO_LIMITS = Limits()  # the defaults: the bound on worlds, and no time limit
+QUESTIONS = (ast.Asked, ast.Intent, ast.Reach)  # the items that ask (`ast.Announcing` is the last two)
 
 
 @dataclass
@@ -138,15 +139,14 @@ class Session:
         except TomError as error:
             raise error.at(self.source, line, text) from None
         replies: list[Reply] = []
-        slips: list[TomError] = []
         self.warnings = ()
-        mark = self.story.mark()
+        mark, clocks = self.story.mark(), len(self._clock)  # (`_clock` grows by each sentence told)
         try:
             if self.limits.timeout:
                 with time_limit(self.limits.timeout):
-                    self._feed_items(line, text, mark, items, replies, slips)
+                    slips = self._feed_items(line, text, mark, items, replies)
             else:  # (as `time_limit(None)` would, without its cost on every line)
-                self._feed_items(line, text, mark, items, replies, slips)
+                slips = self._feed_items(line, text, mark, items, replies)
         except TomError as error:
             self._rollback_story(mark)
             raise error.at(self.source, line, text) from None
@@ -173,31 +173,31 @@ class Session:
                 hint="the story so far is intact; "
                 + ("raise --timeout" if isinstance(error, LineTimeout) else "try --max-worlds lower"),
             ) from None
-        self.warnings = tuple(slip.at(self.source, line, text) for slip in slips) if slips else ()
-        if self.story.mark() > mark:
+        if slips:
+            self.warnings = tuple(slip.at(self.source, line, text) for slip in slips)
+        if len(self._clock) > clocks:  # the line told something
             self._numbers.append(line)
             self._texts.append(text)
             self._marks.append(mark)
         return replies
 
     def _feed_items(
-        self,
-        line: int,
-        text: str,
-        mark: int,
-        items: tuple[ast.Item, ...],
-        replies: list[Reply],
-        slips: list[TomError],
-    ) -> None:
-        """Tell or ask the line's items in order, collecting the replies and the slips of names."""
+        self, line: int, text: str, mark: int, items: tuple[ast.Item, ...], replies: list[Reply]
+    ) -> tuple[TomError, ...]:
+        """Tell or ask the line's items in order, collecting the replies; return the slips of names."""
+        slips: tuple[TomError, ...] = ()
+        story, clock = self.story, self._clock
         for item in items:
-            if isinstance(item, ast.Asked):
+            if not isinstance(item, QUESTIONS):  # a sentence of the story, as most items are
+                told = story.tell(item)
+                if told:
+                    slips += told
+                clock.append(explaining.clock(story))
+            elif isinstance(item, ast.Asked):
                 replies.append(self._ask(line, text, mark, item))
-            elif isinstance(item, ast.Announcing):
-                replies.extend(self._announce(line, _question_text(text, item.span), item))
             else:
-                slips += self.story.tell(item)
-                self._clock.append(explaining.clock(self.story))
+                replies.extend(self._announce(line, _question_text(text, item.span), item))
+        return slips
 
     @property
     def accepted(self) -> list[tuple[int, str]]:

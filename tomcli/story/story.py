@@ -23,6 +23,7 @@ from typing import TYPE_CHECKING
 
 from tomcli.errors import TomError
 from tomcli.language import ast
+from tomcli.logic.actions import Assigning
 from tomcli.logic.engines import (
     DEFAULT_ENGINES,
     MAX_WORLDS,
@@ -35,7 +36,7 @@ from tomcli.logic.engines import (
 from tomcli.logic.formulas import Formula, GroundAtom, in_atom
 from tomcli.story import sentences, telling, witnesses  # noqa: F401  (importing them registers their handlers)
 from tomcli.story.conversation import Conversation
-from tomcli.story.handlers import AFTER_ACTION, handler_for
+from tomcli.story.handlers import AFTER_ACTION, HANDLERS, handler_for
 from tomcli.story.lookalikes import slip
 from tomcli.story.world import World
 
@@ -85,23 +86,15 @@ class Story:
         self._told: list[ast.Statement] = []
         self._actions: list[GeneralSpec] = []
         self._ends = array("l")
-        self._events = 0
         self._initial_facts: tuple[GroundAtom, ...] = ()  # where things are in s0
         self._together: tuple[tuple[str, ...], ...] = ()  # who sees whom in s0, by rooms
-        self._engine_name = self.engines[0]
-        self._engine = self._created(self._engine_name)
+        # Read these freely (plain attributes: some are read after every sentence), never set them:
+        self.events = 0  # how many actions the story has applied
+        self.engine_name = self.engines[0]  # the registry name of the engine in use
+        self.engine = self._created(self.engine_name)  # the engine in use: the story's answers come from it
         self._changes += 1
 
     # ------------------------------------------------------------------ reading
-    @property
-    def engine(self) -> BeliefEngine:
-        """The engine in use (the story's answers come from it)."""
-        return self._engine
-
-    @property
-    def engine_name(self) -> str:
-        """The registry name of the engine in use."""
-        return self._engine_name
 
     @property
     def max_worlds(self) -> int:
@@ -110,15 +103,11 @@ class Story:
 
     @max_worlds.setter
     def max_worlds(self, bound: int) -> None:
-        self._max_worlds = self._engine.max_worlds = bound
+        self._max_worlds = self.engine.max_worlds = bound
 
     @property
     def started(self) -> bool:
-        return self._events > 0
-
-    @property
-    def events(self) -> int:
-        return self._events
+        return self.events > 0
 
     @property
     def initial_facts(self) -> tuple[GroundAtom, ...]:
@@ -148,23 +137,25 @@ class Story:
         return tuple(self._actions)
 
     def holds(self, formula: Formula) -> bool:
-        return self._engine.holds(formula)
+        return self.engine.holds(formula)
 
     # ------------------------------------------------------------------ telling
     def tell(self, statement: ast.Statement) -> tuple[TomError, ...]:
         """Apply one story sentence, or raise `TomError` and change nothing.  Returns its new names
         that look like slips of known ones, as warnings (mostly none)."""
         self._lookalikes = []
-        before = self._revision()
+        # `_revision()` and `handler_for`, without their calls (this runs for every sentence);
+        # `handler_for` only raises here, for a sentence type with no handler
+        before = self._changes, self.events, self.world.revision, self.conversation.revision
         try:
-            handler_for(statement)(self, statement)
+            (HANDLERS.get(type(statement)) or handler_for(statement))(self, statement)
         except Exception:
             if self._revision() != before:
                 self._retell(self.statements)
             raise
         self._told.append(statement)
         self._ends.append(len(self._actions))
-        return tuple(self._lookalikes)
+        return tuple(self._lookalikes) if self._lookalikes else ()
 
     def tell_part(self, statement: ast.Statement) -> None:
         """Handle one sentence as part of the one being told (no history entry of its own)."""
@@ -189,18 +180,21 @@ class Story:
 
     def _revision(self) -> tuple[int, int, int, int]:
         """Changes so far: equal before and after a sentence iff it changed nothing (an action
-        counts in `_events`, a new start in `_changes`)."""
-        return self._changes, self._events, self.world.revision, self.conversation.revision
+        counts in `events`, a new start in `_changes`; `tell` spells it out)."""
+        return self._changes, self.events, self.world.revision, self.conversation.revision
 
     # ------------------------------------------------------------------ for the handlers
     def act(self, action: GeneralSpec) -> None:
+        engine = self.engine
         try:
-            if not self._engine.supports(action):
+            if not engine.supports(action):
                 self._move_engine(action)
-            self._events += 1
-            self.world.happened(action)
+                engine = self.engine
+            self.events += 1
+            if isinstance(action, Assigning):  # claims, presence and sight leave reality as it is
+                self.world.happened(action)
             self._actions.append(action)
-            self._engine.apply(action)
+            engine.apply(action)
         except ModelTooLarge as error:  # raised before the engine changed (`BeliefEngine.max_worlds`)
             raise TomError(
                 f"this makes the model too large: {error}",
@@ -215,7 +209,7 @@ class Story:
             return known
         self._new_name(name, agent=True)
         agent = self.world.name_agent(name.text)
-        self._engine.add_agent(agent)
+        self.engine.add_agent(agent)
         return agent
 
     def obj(self, name: ast.Name) -> str:
@@ -260,8 +254,8 @@ class Story:
         for agent in world.initial_present:
             rooms.setdefault(world.rooms.agent_room.get(agent), []).append(agent)
         self._together = tuple(tuple(group) for group in rooms.values())
-        self._engine_name = self.engines[0]
-        self._engine = self._created(self._engine_name)
+        self.engine_name = self.engines[0]
+        self.engine = self._created(self.engine_name)
 
     def _created(self, name: str) -> BeliefEngine:
         """A new engine of that name on s0 (who sees whom given by rooms, not n² facts)."""
@@ -272,11 +266,11 @@ class Story:
     def _move_engine(self, action: GeneralSpec) -> None:
         """Move to the first engine of the list that supports every action so far and this one."""
         for name in self.engines:
-            if name == self._engine_name:
+            if name == self.engine_name:
                 continue
             engine = self._created(name)
             if _replayed(engine, self._actions) and engine.supports(action):
-                self._engine, self._engine_name = engine, name
+                self.engine, self.engine_name = engine, name
                 return
         raise TomError(
             f"no engine of this story ({', '.join(self.engines)}) can follow this: {action}",

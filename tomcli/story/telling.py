@@ -126,8 +126,8 @@ def follow_watches(story: StoryContext, action: GeneralSpec) -> None:
     the watcher resuming, as unnoticed as it began.
     """
     conversation, world = story.conversation, story.world
-    if conversation.settled(world):  # most events: then nothing below would change anything
-        return
+    if not conversation.watches and world.moves == conversation.in_step and conversation.rooms:
+        return  # most events: no watches, and nobody arrived or departed since `moved` last noted rooms
     conversation.moved(world, action, story.events)
     if not conversation.watches or not isinstance(action, (Action, PresenceChange)):
         return

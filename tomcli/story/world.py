@@ -10,18 +10,14 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from functools import lru_cache
-from typing import TYPE_CHECKING
 
 from tomcli.errors import TomError, pointing_at
 from tomcli.language import ast
-from tomcli.logic.actions import Action, Assignment, Witnessed
+from tomcli.logic.actions import Assigning, Assignment
 from tomcli.logic.formulas import Sees
 from tomcli.story.lookalikes import Lookalikes
 from tomcli.story.names import NameTable, name_key
 from tomcli.story.rooms import UNNAMED, Rooms
-
-if TYPE_CHECKING:
-    from tomcli.logic.edge_conditioned import GeneralSpec
 
 
 @dataclass
@@ -136,10 +132,9 @@ class World:
         self.first_location.setdefault(obj, container)
         self.revision += 1
 
-    def happened(self, action: GeneralSpec) -> None:
-        """Reality after an action: the `In` facts it assigns (claims and sight change none)."""
-        if not isinstance(action, (Action, Witnessed)):
-            return
+    def happened(self, action: Assigning) -> None:
+        """Reality after an action that assigns (`Story.act` calls it for no other): the `In` facts
+        it assigns (sight changes none)."""
         for obj, container, cleared in placements(action.assignments):
             if container is not None:
                 self.location[obj] = container

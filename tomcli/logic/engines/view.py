@@ -10,11 +10,11 @@ the actions the whole view observed.
 from __future__ import annotations
 
 from array import array
-from bisect import bisect_right
+from bisect import bisect_left, bisect_right
 from collections.abc import Iterable, Iterator, Sequence
 from typing import TYPE_CHECKING
 
-from tomcli.logic.actions import Action, Assignment, PresenceChange, Witnessed, obs
+from tomcli.logic.actions import Assigning, Assignment, PresenceChange, Witnessed, obs
 from tomcli.logic.engines import Together, UnsupportedAction, sight_facts
 from tomcli.logic.formulas import Atom, Formula, GroundAtom, Not, Sees, is_ground, split_beliefs
 from tomcli.logic.semantics import holds
@@ -85,7 +85,9 @@ class ViewEngine:
         self._initial_room: dict[str, int] = {}  # agent -> its group of `together`, seeing each other
         self._logs: dict[GroundAtom, tuple[array, bytearray]] = {}
         self._occurs: dict[tuple[str, int], set[str]] = {}
-        self._time = 0  # number of ontic actions so far
+        # How many actions `i:X` (or `Witnessed` X) have been applied: the next one's time (explanations
+        # read it after every sentence, so it is a plain attribute; only `apply` sets it).
+        self.time = 0
         self._watching = 0  # observers of the last ontic action
         self._phi = 0  # Φ of the last presence change with someone present
         self._phi_group: int | None = None
@@ -115,22 +117,21 @@ class ViewEngine:
             self._flips.append(array("l"))
 
     def supports(self, action: GeneralSpec) -> bool:
+        if isinstance(action, Assigning):  # an `Action` or a `Witnessed`, as most are: tested first
+            if not self._changes:
+                return True
+            plan = self._plans.get(action.assignments)
+            return not (plan[0] if plan else any(isinstance(a.atom, Sees) for a in action.assignments))
         if isinstance(action, PresenceChange):
             return not (action.present and self._local_sight)
-        if not isinstance(action, (Action, Witnessed)):
-            return False
-        if not self._changes:
-            return True
-        plan = self._plans.get(action.assignments)
-        sight = plan[0] if plan else any(isinstance(a.atom, Sees) for a in action.assignments)
-        return not sight
+        return False
 
     def apply(self, action: GeneralSpec) -> None:
-        if isinstance(action, PresenceChange):
+        if not isinstance(action, Assigning):
+            if not isinstance(action, PresenceChange):
+                raise FastPathError(f"observers differ between worlds: {action}")
             self._presence(action.actor, action.present)
             return
-        if not isinstance(action, (Action, Witnessed)):
-            raise FastPathError(f"observers differ between worlds: {action}")
         plan = self._plans.get(action.assignments) or self._plan(action.assignments)
         sight, affected, entries = plan
         if sight and not self._local_sight:
@@ -138,8 +139,12 @@ class ViewEngine:
         if isinstance(action, Witnessed):
             watching = self._mask(action.observers)
         else:
-            watching = self._observers(action.actor) | affected
-        time = self._time
+            index = self._bit.get(action.actor)
+            if index is not None and self._phi >> index & 1 and not self._local_sight:
+                watching = self._phi | affected  # as `_observers` has it, without the call: most actions
+            else:
+                watching = self._observers(action.actor) | affected
+        time = self.time
         if watching != self._watching:
             for agent in _bits(watching ^ self._watching):
                 self._flips[agent].append(time)
@@ -147,7 +152,7 @@ class ViewEngine:
         for times, values, value in entries:
             times.append(time)
             values.append(value)
-        self._time = time + 1
+        self.time = time + 1
 
     def _assigned_sight(self) -> None:
         """An action assigns `i ◁ j`: then no public presence change may have happened."""
@@ -163,7 +168,8 @@ class ViewEngine:
             raise FastPathError("a public presence change after observability assigned by actions")
         phi = self._phi
         for agent in _changed(actor, self._phi_names, present):
-            phi ^= 1 << self._index(agent)
+            index = self._bit.get(agent)
+            phi ^= 1 << (self._index(agent) if index is None else index)
         dropped = self._phi & ~phi
         if dropped:
             for index in _bits(dropped):
@@ -270,11 +276,6 @@ class ViewEngine:
             time = times[entry]
 
     # ---------------------------------------------------------------- records (for explanations)
-    @property
-    def time(self) -> int:
-        """How many actions `i:X` (or `Witnessed` X) have been applied: the next one's time."""
-        return self._time
-
     def assignments(self, atom: GroundAtom) -> Iterator[tuple[int, bool]]:
         """The atom's log, newest first: (time, value) of each action that assigned it."""
         times, values = self._logs.get(atom) or ((), b"")
@@ -285,6 +286,40 @@ class ViewEngine:
         """Did the agent observe the action of that time (an odd number of flips up to it)?"""
         index = self._bit.get(agent)
         return index is not None and bool(bisect_right(self._flips[index], time) & 1)
+
+    def unobserved(
+        self, atom: GroundAtom, agents: Sequence[str]
+    ) -> tuple[list[tuple[int, int]], tuple[int, bool] | None]:
+        """The atom's assignments that some of `agents` did not observe, newest first, down to the
+        last one they all observed: each as its time and who missed it (bit j: `agents[j]`), and
+        that last one's time and value (None if there is none: the atom is as in s0 for them).
+
+        What `assignments` and `observed` say, in one call: between two of its flips an agent
+        observes all or nothing, so the assignments since the latest flip of any of the agents
+        share who missed them and are taken together, a bisection of the log for each such stretch.
+        """
+        times, values = self._logs.get(atom) or ((), b"")
+        flips = [self._flips[self._bit[agent]] if agent in self._bit else () for agent in agents]
+        missed: list[tuple[int, int]] = []
+        entry = len(times) - 1
+        while entry >= 0:
+            time = times[entry]
+            missing = since = 0  # who missed it, and the time since which that has been so
+            for position, changes in enumerate(flips):
+                count = bisect_right(changes, time)
+                if not count & 1:
+                    missing |= 1 << position
+                if count and changes[count - 1] > since:
+                    since = changes[count - 1]
+            if not missing:
+                return missed, (time, bool(values[entry]))
+            first = bisect_left(times, since, 0, entry)
+            if first == entry:  # a stretch of one (the agents' flips are as frequent as the atom's log)
+                missed.append((time, missing))
+            else:
+                missed += [(times[stretch], missing) for stretch in range(entry, first - 1, -1)]
+            entry = first - 1
+        return missed, None
 
     # ---------------------------------------------------------------- observability
     def _sees(self, observer: str, observed: str) -> bool:
