@@ -110,13 +110,23 @@ def test_rooms_followed_only_after_someone_moved_as_after_every_action(story):
 # ---------------------------------------------------------------------- reality after an action
 
 atoms = st.builds(in_atom, st.sampled_from(["cube", "ball"]), st.sampled_from(["box", "bin", "jar"]))
+
+
+def order_free(assigned: frozenset[Assignment]) -> bool:
+    """An action as the story makes them (a put, a removal, sight): no object both put and taken out,
+    nor put in two containers — where X's order would decide, two equal sets could disagree."""
+    put = [a.atom.args[0] for a in assigned if a.positive and not isinstance(a.atom, Sees)]
+    taken = {a.atom.args[0] for a in assigned if not a.positive and not isinstance(a.atom, Sees)}
+    return len(put) == len(set(put)) and not taken & set(put)
+
+
 assignments = st.frozensets(
     st.one_of(
         st.builds(Assignment, atoms, st.booleans()),
         st.builds(Assignment, st.builds(Sees, st.just("Anne"), st.just("Bob")), st.booleans()),
     ),
     max_size=8,
-)
+).filter(order_free)
 locations = st.dictionaries(st.sampled_from(["cube", "ball"]), st.sampled_from(["box", "bin", "jar"]))
 
 
