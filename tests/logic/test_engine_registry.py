@@ -16,7 +16,15 @@ from tomcli.logic import engines
 from tomcli.logic.actions import Action, Assignment, PresenceChange, Witnessed
 from tomcli.logic.bisimulation import contract
 from tomcli.logic.edge_conditioned import Tell, WatchAction
-from tomcli.logic.engines import DEFAULT_ENGINES, BeliefEngine, UnknownEngine, create, factory, preferring
+from tomcli.logic.engines import (
+    DEFAULT_ENGINES,
+    BeliefEngine,
+    UnknownEngine,
+    UnsupportedAction,
+    create,
+    factory,
+    preferring,
+)
 from tomcli.logic.engines.explicit import ExplicitEngine
 from tomcli.logic.engines.view import FastPathError
 from tomcli.logic.formulas import Sees, believes_chain, in_atom
@@ -33,8 +41,10 @@ TELL = Tell("A", None, in_atom("cube", "box"), frozenset(), frozenset())
 class NoPresence(ExplicitEngine):
     """An engine for the test of moving: the explicit one, but it takes no presence change."""
 
-    def supports(self, action) -> bool:
-        return not isinstance(action, PresenceChange) and super().supports(action)
+    def apply(self, action) -> None:
+        if isinstance(action, PresenceChange):
+            raise UnsupportedAction("no presence changes")
+        super().apply(action)
 
 
 @pytest.mark.parametrize("name", sorted(engines.ENGINES))
@@ -61,28 +71,44 @@ def test_preferring_puts_one_engine_first_and_keeps_the_default_order():
     assert preferring("view") == DEFAULT_ENGINES
 
 
-def test_each_engine_says_which_actions_it_supports():
-    view, explicit, general = (create(name, ["A", "B"], []) for name in ("view", "explicit", "general"))
-    for engine in (view, explicit, general):
-        assert engine.supports(SIGHT) and engine.supports(PresenceChange("A", frozenset({"A", "B"})))
-        assert engine.supports(Witnessed(frozenset(), frozenset({"A"})))
-    assert general.supports(WATCH) and general.supports(TELL)
-    for engine in (view, explicit):
-        assert not engine.supports(WATCH) and not engine.supports(TELL)
+def accepts(name: str, *actions) -> bool:
+    """Does a new engine of that name (agents A, B) apply these actions in turn?  If it refuses
+    one, it must raise `UnsupportedAction` and leave its state as it was."""
+    engine = create(name, ["A", "B"], [])
+    try:
+        for action in actions:
+            engine.apply(action)
+    except UnsupportedAction:
+        return False
+    return True
 
 
-def test_the_view_engine_says_no_to_what_it_would_refuse():
+def test_each_engine_applies_the_actions_it_supports_and_refuses_the_others():
+    for name in ("view", "explicit", "general"):
+        assert accepts(name, SIGHT) and accepts(name, PresenceChange("A", frozenset({"A", "B"})))
+        assert accepts(name, Witnessed(frozenset(), frozenset({"A"})))
+    assert accepts("general", WATCH) and accepts("general", TELL)
+    for name in ("view", "explicit"):
+        assert not accepts(name, WATCH) and not accepts(name, TELL)
+
+
+def test_the_view_engine_refuses_before_any_change():
     engine = create("view", ["A", "B"], [])
     engine.apply(PresenceChange("A", frozenset({"A", "B"})))
-    assert not engine.supports(SIGHT)
     with pytest.raises(FastPathError):
         engine.apply(SIGHT)
+    assert engine.holds(Sees("A", "B")) and engine.time == 0  # as before the refused action
+    engine.apply(PresenceChange("A", frozenset({"A"})))  # and it goes on
+    assert not engine.holds(Sees("B", "A"))
     sighted = create("view", ["A", "B"], [])
     sighted.apply(SIGHT)
-    assert not sighted.supports(PresenceChange("A", frozenset({"A"})))
-    assert sighted.supports(PresenceChange("A", frozenset()))  # Φ empty: changes nothing
+    with pytest.raises(FastPathError):
+        sighted.apply(PresenceChange("A", frozenset({"A"})))
+    sighted.apply(PresenceChange("A", frozenset()))  # Φ empty: changes nothing, and is taken
     with pytest.raises(FastPathError):
         sighted.apply(TELL)
+    assert not sighted.holds(Sees("A", "B")) and sighted.time == 1
+    assert issubclass(FastPathError, UnsupportedAction)
 
 
 def test_a_story_moves_to_the_first_engine_that_supports_the_next_action(monkeypatch):

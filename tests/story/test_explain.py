@@ -23,11 +23,12 @@ from tests.support.room_stories import CHAINS, OBJECTS, PLACED, SETUP, Literal, 
 from tomcli.errors import TomError
 from tomcli.language import ast
 from tomcli.language.parser import parse_line
-from tomcli.logic.actions import Action, Witnessed
+from tomcli.logic.actions import Action, Assigning, Witnessed, obs
 from tomcli.logic.engines import create
-from tomcli.logic.formulas import in_atom
+from tomcli.logic.formulas import GroundAtom, Sees, in_atom
 from tomcli.story.explain import UNAVAILABLE, Explanation, Target, explain
 from tomcli.story.session import Session
+from tomcli.story.story import Story
 
 SALLY_ANNE = """Sally and Anne are in the room.
 Sally puts the cube in box 1.
@@ -288,10 +289,33 @@ def test_an_explanation_is_the_same_whatever_was_explained_before(draws, open_co
     assert forward == backward[::-1]
 
 
+def assignments_seen(story: Story, atom: GroundAtom) -> list[tuple[int, bool, frozenset[str]]]:
+    """Reference, from the story's actions replayed one by one: each action that assigned the atom,
+    newest first, as its time (among the actions `i:X` and `Witnessed` X), the atom's value after
+    it (`-p` wins over `+p`) and who observed it (Definition 3: those who saw its actor, the
+    actor, obs(X); a `Witnessed` X: the observers given)."""
+    agents = list(story.world.agents)
+    engine = create("view", agents, story.initial_facts)
+    log, time = [], 0
+    for action in story.actions:
+        if isinstance(action, Assigning):
+            if isinstance(action, Witnessed):
+                observers = action.observers
+            else:
+                seeing = {k for k in agents if engine.holds(Sees(k, action.actor))}
+                observers = frozenset({action.actor, *seeing, *obs(action.assignments)})
+            values = [a.positive for a in action.assignments if a.atom == atom]
+            if values:
+                log.append((time, all(values), observers))
+            time += 1
+        engine.apply(action)
+    return log[::-1]
+
+
 @settings(max_examples=60, deadline=None)
 @given(stories, st.integers(0, 6))
 def test_who_missed_each_assignment_is_what_the_engine_says_of_each_one(plan, chain_draw):
-    """`ViewEngine.unobserved` (flips leapfrogged) against `assignments` and `observed` one by one."""
+    """`ViewEngine.unobserved` (flips leapfrogged) against the actions replayed one by one."""
     session = told("\n".join(plan.lines()))
     engine = session.story.engine
     named = [*session.story.world.agents, "Nobody"]  # an agent the engine never heard of misses all
@@ -301,8 +325,8 @@ def test_who_missed_each_assignment_is_what_the_engine_says_of_each_one(plan, ch
         for container in PAPER_CONTAINERS:
             atom = in_atom(obj, container)
             expected, seen = [], None
-            for time, value in engine.assignments(atom):
-                missing = sum(1 << j for j, agent in enumerate(chain) if not engine.observed(agent, time))
+            for time, value, observers in assignments_seen(session.story, atom):
+                missing = sum(1 << j for j, agent in enumerate(chain) if agent not in observers)
                 if not missing:
                     seen = (time, value)
                     break

@@ -270,3 +270,17 @@ def test_a_refusal_after_a_long_story_replays_nothing(created):
     with pytest.raises(TomError):
         session.feed("A puts the cube in box 7.")
     assert created == []
+
+
+def test_an_engine_move_past_the_bound_on_worlds_keeps_the_engine_in_use():
+    """The view engine refuses a watch (`UnsupportedAction`); the general engine, replaying the
+    story for it, passes `--max-worlds`: the line is refused and the story stays on the view engine."""
+    session = Session(limits=Limits(max_worlds=1))
+    for line in ["A and B are in the room.", "A puts the marble in box 1.", "B leaves the room."]:
+        session.feed(line)
+    before = copied(snapshot(session.story))
+    with pytest.raises(TomError, match="too large"):
+        session.feed("B secretly watches A.")
+    assert snapshot(session.story) == before
+    assert session.story.engine_name == "view"
+    assert answer(session, "Where does B think the marble is?") == ("box 1",)

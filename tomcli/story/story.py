@@ -19,6 +19,7 @@ from __future__ import annotations
 from array import array
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
+from itertools import chain
 from typing import TYPE_CHECKING
 
 from tomcli.errors import TomError
@@ -29,6 +30,7 @@ from tomcli.logic.engines import (
     MAX_WORLDS,
     BeliefEngine,
     ModelTooLarge,
+    UnsupportedAction,
     check_names,
     create,
     sight_facts,
@@ -185,21 +187,20 @@ class Story:
 
     # ------------------------------------------------------------------ for the handlers
     def act(self, action: GeneralSpec) -> None:
-        engine = self.engine
         try:
-            if not engine.supports(action):
+            try:
+                self.engine.apply(action)
+            except UnsupportedAction:  # raised before the engine changed, as `ModelTooLarge` is
                 self._move_engine(action)
-                engine = self.engine
-            self.events += 1
-            if isinstance(action, Assigning):  # claims, presence and sight leave reality as it is
-                self.world.happened(action)
-            self._actions.append(action)
-            engine.apply(action)
-        except ModelTooLarge as error:  # raised before the engine changed (`BeliefEngine.max_worlds`)
+        except ModelTooLarge as error:  # `BeliefEngine.max_worlds`
             raise TomError(
                 f"this makes the model too large: {error}",
                 hint="raise the bound with --max-worlds, or tell the story with fewer private events",
             ) from None
+        self.events += 1
+        if isinstance(action, Assigning):  # claims, presence and sight leave reality as it is
+            self.world.happened(action)
+        self._actions.append(action)
         for hook in AFTER_ACTION:
             hook(self, action)
 
@@ -264,12 +265,13 @@ class Story:
         return engine
 
     def _move_engine(self, action: GeneralSpec) -> None:
-        """Move to the first engine of the list that supports every action so far and this one."""
+        """Move to the first engine of the list that follows every action so far and then this one
+        (which it has then applied); the engine in use stays if none does."""
         for name in self.engines:
             if name == self.engine_name:
                 continue
             engine = self._created(name)
-            if _replayed(engine, self._actions) and engine.supports(action):
+            if _replayed(engine, chain(self._actions, (action,))):
                 self.engine, self.engine_name = engine, name
                 return
         raise TomError(
@@ -279,9 +281,10 @@ class Story:
 
 
 def _replayed(engine: BeliefEngine, actions: Iterable[GeneralSpec]) -> bool:
-    """Apply the actions in order; False as soon as the engine does not support one."""
-    for action in actions:
-        if not engine.supports(action):
-            return False
-        engine.apply(action)
+    """Apply the actions in order; False as soon as the engine refuses one."""
+    try:
+        for action in actions:
+            engine.apply(action)
+    except UnsupportedAction:
+        return False
     return True

@@ -2,8 +2,8 @@
 
 Every engine implements `BeliefEngine`; this registry names them.  A story tells its
 actions to the first engine of its engine list (`DEFAULT_ENGINES` unless it asks for
-others) and, when the engine in use does not support the next action, moves on to the
-next one that supports it, replaying its history.
+others) and, when the engine in use refuses the next action (`UnsupportedAction`), moves
+on to the next one that follows its history and that action, replaying them.
 
 - `view` (`view.py`): exact and fast for the paper's actions (Definition 3) whose
   observers the actual world fixes.
@@ -46,14 +46,13 @@ MAX_WORLDS = 100_000  # the default bound on the worlds an engine may hold (`--m
 class BeliefEngine(Protocol):
     """What the story layer needs of an engine."""
 
-    def supports(self, action: GeneralSpec) -> bool:
-        """Can `apply` take this action next, given the actions applied so far?"""
-
     def add_agent(self, agent: str) -> None:
         """Add an agent as if it had been there from the start, out of sight of everyone."""
 
     def apply(self, action: GeneralSpec) -> None:
-        """`s := s ⊗ α`, for an action the engine `supports`."""
+        """`s := s ⊗ α`; or, if the engine cannot take this action next (given those applied
+        so far), raise `UnsupportedAction` before changing anything.  One call, so that the
+        story pays for no separate question on every action."""
 
     def holds(self, formula: Formula) -> bool:
         """`s ⊨ φ` at the actual world."""
@@ -86,7 +85,7 @@ class RankingEngine(Protocol):
 
 
 class UnsupportedAction(ValueError):
-    """`apply` was given an action the engine does not support (the story asks `supports` first)."""
+    """`apply` refused an action the engine cannot take next, leaving the state as it was."""
 
 
 class ModelTooLarge(ValueError):

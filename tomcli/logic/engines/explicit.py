@@ -32,11 +32,8 @@ class ExplicitEngine:
         for spec in self.history:
             self.state = self._update(self.state, self._concrete(spec))
 
-    def supports(self, action: GeneralSpec) -> bool:
-        """The paper's actions; watching and telling need the general engine."""
-        return isinstance(action, (Action, PresenceChange, Witnessed))
-
     def apply(self, action: GeneralSpec) -> None:
+        """The paper's actions; watching and telling need the general engine."""
         if not isinstance(action, (Action, PresenceChange, Witnessed)):
             raise UnsupportedAction(f"{type(self).__name__} cannot apply {action}")
         check_size(2 * len(self.state.model.worlds), self.max_worlds)  # Definition 3's two copies

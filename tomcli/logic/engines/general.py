@@ -67,9 +67,6 @@ class GeneralEngine:
         joined = PlausibilityModel([*model.labels, self.unaware], rankings)
         self.model, self.actual = joined.contracted(self.actual)
 
-    def supports(self, action: GeneralSpec) -> bool:
-        return True
-
     def apply(self, action: GeneralSpec) -> None:
         self._check_room(action)
         if isinstance(action, PresenceChange) and action.present:

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from array import array
 from bisect import bisect_left, bisect_right
-from collections.abc import Iterable, Iterator, Sequence
+from collections.abc import Iterable, Sequence
 from typing import TYPE_CHECKING
 
 from tomcli.logic.actions import Assigning, Assignment, PresenceChange, Witnessed, obs
@@ -25,7 +25,7 @@ if TYPE_CHECKING:
 
 
 class FastPathError(UnsupportedAction):
-    """An action outside the fragment `ViewEngine` is exact for (`supports` says no to it)."""
+    """An action outside the fragment `ViewEngine` is exact for, refused before any change."""
 
 
 View = int  # a set of agents, bit k standing for the k-th agent named
@@ -115,16 +115,6 @@ class ViewEngine:
             self._bit[agent] = len(self.agents)
             self.agents.append(agent)
             self._flips.append(array("l"))
-
-    def supports(self, action: GeneralSpec) -> bool:
-        if isinstance(action, Assigning):  # an `Action` or a `Witnessed`, as most are: tested first
-            if not self._changes:
-                return True
-            plan = self._plans.get(action.assignments)
-            return not (plan[0] if plan else any(isinstance(a.atom, Sees) for a in action.assignments))
-        if isinstance(action, PresenceChange):
-            return not (action.present and self._local_sight)
-        return False
 
     def apply(self, action: GeneralSpec) -> None:
         if not isinstance(action, Assigning):
@@ -276,17 +266,6 @@ class ViewEngine:
             time = times[entry]
 
     # ---------------------------------------------------------------- records (for explanations)
-    def assignments(self, atom: GroundAtom) -> Iterator[tuple[int, bool]]:
-        """The atom's log, newest first: (time, value) of each action that assigned it."""
-        times, values = self._logs.get(atom) or ((), b"")
-        for entry in range(len(times) - 1, -1, -1):
-            yield times[entry], bool(values[entry])
-
-    def observed(self, agent: str, time: int) -> bool:
-        """Did the agent observe the action of that time (an odd number of flips up to it)?"""
-        index = self._bit.get(agent)
-        return index is not None and bool(bisect_right(self._flips[index], time) & 1)
-
     def unobserved(
         self, atom: GroundAtom, agents: Sequence[str]
     ) -> tuple[list[tuple[int, int]], tuple[int, bool] | None]:
@@ -294,9 +273,9 @@ class ViewEngine:
         last one they all observed: each as its time and who missed it (bit j: `agents[j]`), and
         that last one's time and value (None if there is none: the atom is as in s0 for them).
 
-        What `assignments` and `observed` say, in one call: between two of its flips an agent
-        observes all or nothing, so the assignments since the latest flip of any of the agents
-        share who missed them and are taken together, a bisection of the log for each such stretch.
+        Between two of its flips an agent observes all or nothing, so the assignments since the
+        latest flip of any of the agents share who missed them and are taken together, a bisection
+        of the log for each such stretch.
         """
         times, values = self._logs.get(atom) or ((), b"")
         flips = [self._flips[self._bit[agent]] if agent in self._bit else () for agent in agents]
