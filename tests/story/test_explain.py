@@ -20,6 +20,7 @@ from tests.support.random_stories import CONTAINERS as PAPER_CONTAINERS
 from tests.support.random_stories import OBJECTS as PAPER_OBJECTS
 from tests.support.random_stories import stories
 from tests.support.room_stories import CHAINS, OBJECTS, PLACED, SETUP, Literal, plan
+from tests.support.storytelling import say, told
 from tomcli.errors import TomError
 from tomcli.language import ast
 from tomcli.language.parser import parse_line
@@ -41,18 +42,6 @@ TO_SALLY = (  # the same explanation, said to Sally after the robot spoke to her
     "You did not see Anne move the cube to box 2 (line 4): you had left the room (line 3)."
 )
 TO_SALLY_SHORT = "You did not see Anne move the cube to box 2: you had left the room."
-
-
-def told(text: str, open_containers: bool = False, explain: bool = False) -> Session:
-    session = Session("<test>", open_containers=open_containers, explain=explain)
-    for number, line in enumerate(text.strip().splitlines(), start=1):
-        session.feed(line.strip(), number)
-    return session
-
-
-def say(session: Session, question: str) -> str:
-    (reply,) = session.feed(question)
-    return reply.say
 
 
 # ---------------------------------------------------------------- the question forms

@@ -17,6 +17,7 @@ from hypothesis import strategies as st
 
 from tests.support import room_stories as rooms
 from tests.support.general_stories import CHAINS, CONTAINERS, OBJECTS, plans, story_lines
+from tests.support.storytelling import say, told
 from tomcli.errors import TomError
 from tomcli.logic.actions import Action, Witnessed
 from tomcli.logic.edge_conditioned import Claim, GeneralSpec, Tell
@@ -36,18 +37,6 @@ Sally puts the marble in the basket.
 Sally leaves the room.
 Anne moves the marble to the box.
 Anne tells Sally that the marble is in the crate."""
-
-
-def told(text: str) -> Session:
-    session = Session("<test>")
-    for number, line in enumerate(text.strip().splitlines(), start=1):
-        session.feed(line.strip(), number)
-    return session
-
-
-def say(session: Session, question: str) -> str:
-    (reply,) = session.feed(question)
-    return reply.say
 
 
 # ---------------------------------------------------------------- watching

@@ -24,6 +24,20 @@ def tell(text: str, engine: str | None = None) -> Session:
     return session
 
 
+def told(text: str, open_containers: bool = False, explain: bool = False) -> Session:
+    """A session told every line of `text`, each line stripped (stories indented in a test's source)."""
+    session = Session("<test>", open_containers=open_containers, explain=explain)
+    for number, line in enumerate(text.strip().splitlines(), start=1):
+        session.feed(line.strip(), number)
+    return session
+
+
+def say(session: Session, question: str) -> str:
+    """What the session says to one question (or `Why?`)."""
+    (reply,) = session.feed(question)
+    return reply.say
+
+
 def answer(session: Session, question: str):
     """The answer value of one question."""
     (reply,) = session.feed(question)
