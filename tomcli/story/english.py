@@ -170,6 +170,12 @@ def no_false_belief_in(agent: str, container: str) -> str:
     return f"{agent} holds no false belief about what is in {the(container)}."
 
 
+def believes(believers: Sequence[str], proposition: str, value: bool) -> str:
+    """`A believes that B believes p`, or (false) `A does not believe that B believes p`."""
+    first, *rest = believers
+    return f"{first} {'believes' if value else 'does not believe'} {_prefix(rest, lead='that ')}{proposition}"
+
+
 def _prefix(believers: Sequence[str], lead: str = "") -> str:
     """`A believes that B believes ` for a chain of believers."""
     if not believers:

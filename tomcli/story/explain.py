@@ -45,6 +45,10 @@ UNAVAILABLE = (
     "I cannot explain this: the engine in use keeps no records an explanation is read from "
     "(the fast and the general engine do)."
 )
+EXPLAINED = (  # the answers `tomcli.story.explain_answers` finds what they rest on
+    "where something is (or was at the beginning), what is in a container, whether or who believes "
+    "it is somewhere, whether someone knows where it is or knows that it is there, and who is where"
+)
 
 
 class Records(Protocol):
@@ -57,6 +61,15 @@ class Records(Protocol):
     def unobserved(
         self, atom: GroundAtom, agents: Sequence[str]
     ) -> tuple[list[tuple[int, int]], tuple[int, bool] | None]: ...
+
+
+class Grounds(Protocol):
+    """What an answer rests on: a `Target`, or a form of `tomcli.story.explain_answers`."""
+
+    @property
+    def formula(self) -> Formula: ...
+
+    def explained(self, story: Story, placing: Placing, times: Clock | None) -> Explanation: ...
 
 
 @dataclass(frozen=True)
@@ -75,6 +88,9 @@ class Target:
     @property
     def formula(self) -> Formula:
         return believes_chain(self.believers, Not(self.atom) if self.negated else self.atom)
+
+    def explained(self, story: Story, placing: Placing, times: Clock | None) -> Explanation:
+        return explain(story, self, placing, times)
 
 
 @dataclass(frozen=True)
@@ -100,7 +116,7 @@ class Explanation:
     every event with its lines (for text), `short` only the last one, without line numbers (for a
     voice: the event that set the atom as it is now, and why the view missed it; None: `say`)."""
 
-    target: Target
+    target: Grounds
     because: tuple[Because, ...]
     say: str
     available: bool = True
@@ -257,7 +273,7 @@ class Why:
 
 
 def why(
-    story: Story, question: ast.Why, last: Sequence[Target], placing: Placing, times: Clock | None = None
+    story: Story, question: ast.Why, last: Sequence[Grounds], placing: Placing, times: Clock | None = None
 ) -> Why:
     """`Why does A believe p?` (or, with no proposition, what the answer or announcement before it
     rests on, one target per object announced): the premise, then why."""
@@ -266,9 +282,9 @@ def why(
             raise TomError(
                 "there is no answer before this 'Why?' that I can explain",
                 column=None,
-                hint="ask where something is, or whether someone believes it is somewhere, first",
+                hint=f"'Why?' explains an answer to {EXPLAINED}; ask one of those first",
             )
-        explanations = [explain(story, target, placing, times) for target in last]
+        explanations = [grounds.explained(story, placing, times) for grounds in last]
         explanation = _joined(explanations)
         formula = explanation.target.formula
         for target in last[1:]:
@@ -293,6 +309,13 @@ def why(
         explanation = explain(story, target, placing, times)
         return Why(target.formula, True, explanation.say, explanation)
     return _false_premise(story, target, placing, times)
+
+
+def explain_all(
+    story: Story, grounds: Sequence[Grounds], placing: Placing, times: Clock | None
+) -> Explanation:
+    """What an answer rests on, explained, one after the other (`--explain`)."""
+    return _joined([each.explained(story, placing, times) for each in grounds])
 
 
 def _joined(explanations: Sequence[Explanation]) -> Explanation:

@@ -20,6 +20,7 @@ from tomcli.language.parser import parse_line
 from tomcli.logic.engines import DEFAULT_ENGINES, MAX_WORLDS
 from tomcli.story import explain as explaining
 from tomcli.story.announcements import SILENT, Silence, announce, silence
+from tomcli.story.explain_answers import rests_on
 from tomcli.story.names import name_key
 from tomcli.story.questions import Answer, ask
 from tomcli.story.render import Shown, as_json
@@ -115,9 +116,9 @@ class Session:
     log_silence: bool = False  # also reply SILENT, with the reason, to an announcement not made (for logs)
     strict: bool = False  # `--strict`: a new name one slip from a known one is an error, not a warning
     limits: Limits = NO_LIMITS  # `--max-worlds`, `--timeout`
-    explain: bool = False  # `--explain`: every answer about where things are gets its explanation
+    explain: bool = False  # `--explain`: every answer that can be explained gets its explanation
     story: Story = field(init=False)
-    last: tuple[explaining.Target, ...] = field(init=False, default=())  # what the last answer or
+    last: tuple[explaining.Grounds, ...] = field(init=False, default=())  # what the last answer or
     # announcement rests on, one target per object (`Why?`)
     warnings: tuple[TomError, ...] = field(init=False, default=())  # the last line's, placed (`as_warning`)
     _numbers: array = field(init=False, default_factory=lambda: array("l"))  # of the lines told (`accepted`)
@@ -214,11 +215,10 @@ class Session:
             answer = Answer(why.formula, why.holds, why.say)
             return Reply(self.source, line, question, answer, item.expected, because=why.explanation)
         answer = ask(self.story, item.question)
-        target = explaining.target_of(answer.formula, answer.value)
-        self.last = (target,) if target else ()
-        if not (self.explain and target):
+        self.last = rests_on(self.story, item.question, answer)
+        if not (self.explain and self.last):
             return Reply(self.source, line, question, answer, item.expected)
-        because = explaining.explain(self.story, target, placing, self._clock)
+        because = explaining.explain_all(self.story, self.last, placing, self._clock)
         return Reply(self.source, line, question, answer, item.expected, because=because, say_because=True)
 
     def _placing(self, line: int, text: str, mark: int) -> explaining.Placing:
