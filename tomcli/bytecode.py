@@ -26,6 +26,8 @@ from importlib.util import MAGIC_NUMBER, source_hash
 from pathlib import Path
 from types import CodeType, ModuleType
 
+from tomcli.cache import cache_home
+
 OPT_OUT_ENV = "TOM_NO_BYTECODE_CACHE"
 PACKAGE = __name__.partition(".")[0]
 
@@ -41,11 +43,11 @@ def install() -> None:
 def cache_folder() -> Path | None:
     """`$XDG_CACHE_HOME/tomcli/bytecode` (by default under `~/.cache`) for this Python, or None where
     no absolute user cache directory is known (the XDG spec says to ignore a relative one)."""
-    base = Path(os.environ.get("XDG_CACHE_HOME") or Path(os.path.expanduser("~"), ".cache"))
-    if not base.is_absolute():
+    home = cache_home()
+    if home is None:
         return None
     optimisation = f".opt-{sys.flags.optimize}" if sys.flags.optimize else ""
-    return base / PACKAGE / "bytecode" / f"{sys.implementation.cache_tag}{optimisation}"
+    return home / "bytecode" / f"{sys.implementation.cache_tag}{optimisation}"
 
 
 class BytecodeCacheFinder:

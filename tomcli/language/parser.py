@@ -8,7 +8,6 @@ what a rule needs of its children (a question's columns, say) travels up with th
 from __future__ import annotations
 
 import hashlib
-import os
 import re
 import sys
 from collections.abc import Callable, Iterable
@@ -21,6 +20,7 @@ import lark
 from lark import Lark, Token, Transformer
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
+from tomcli.cache import cache_home
 from tomcli.errors import TomError
 from tomcli.language import ast, vocabulary
 from tomcli.language.node import Node
@@ -436,14 +436,15 @@ def grammar_cache_path(grammar: str) -> str | bool:
     """Where Lark keeps the built parser between runs: a user cache directory that outlives `$TMPDIR`,
     one file per grammar, Lark and Python version (Lark checks the hash inside too).  Where that
     directory cannot be made, Lark's own temporary file."""
-    base = os.environ.get("XDG_CACHE_HOME") or os.path.join(os.path.expanduser("~"), ".cache")
-    folder = os.path.join(base, "tomcli")
+    folder = cache_home()
+    if folder is None:
+        return True
     try:
-        os.makedirs(folder, exist_ok=True)
+        folder.mkdir(parents=True, exist_ok=True)
     except OSError:
         return True
     key = f"{grammar}{lark.__version__}{sys.version_info[:2]}"
-    return os.path.join(folder, f"grammar-{hashlib.sha256(key.encode()).hexdigest()[:16]}.lark-cache")
+    return str(folder / f"grammar-{hashlib.sha256(key.encode()).hexdigest()[:16]}.lark-cache")
 
 
 # ---------------------------------------------------------------- lines of one shape
