@@ -3,9 +3,12 @@
 from __future__ import annotations
 
 import pytest
+from hypothesis import given, settings
 
+from tests.support.random_stories import stories
 from tests.support.storytelling import say, told
 from tomcli.errors import TomError
+from tomcli.logic.formulas import Sees
 
 SALLY_ANNE = """Sally and Anne are in the room.
 Sally puts the marble in the basket.
@@ -108,12 +111,37 @@ def test_explain_option_gives_the_because_records_of_the_new_forms():
     ]
 
 
+BACK_AND_AWAY = SALLY_ANNE + "\nSally enters the room.\nSally looks away."
+
+
+@pytest.mark.parametrize(
+    ("story", "question", "expected"),
+    [
+        (SALLY_ANNE, "Does Sally see Anne?", "Sally left the room (line 3)."),
+        (SALLY_ANNE, "Does Anne see Sally?", "Sally left the room (line 3)."),
+        (
+            "Sally and Anne are in the room.",
+            "Does Sally see Anne?",
+            "Sally was in the room from the start (line 1). Anne was in the room from the start (line 1).",
+        ),
+        (BACK_AND_AWAY, "Does Sally see Anne?", "Sally looked away (line 6)."),
+        (BACK_AND_AWAY, "Does Anne see Sally?", "Sally entered the room (line 5)."),
+    ],
+)
+def test_who_sees_whom_is_explained_by_the_last_action_that_assigned_it(story, question, expected):
+    """Definition 3's postconditions: the last action with `±A ◁ B` (a presence change of Section 5.1
+    assigns it for the agents in Φ, a look away for the one looking), or the opening sentence."""
+    session = told(story)
+    session.feed(question)
+    assert say(session, "Why?") == expected
+
+
 def test_a_form_that_cannot_be_explained_says_which_can():
     session = told(SALLY_ANNE)
-    session.feed("Does Sally see Anne?")
+    session.feed("Does Anne believe that Sally sees Anne?")
     with pytest.raises(TomError, match="no answer before this 'Why") as raised:
         session.feed("Why?")
-    assert "who is where" in (raised.value.hint or "")
+    assert "who is where" in (raised.value.hint or "") and "who sees whom" in (raised.value.hint or "")
     assert say(session, "Where is the marble?") == "The marble is in the box."
 
 
@@ -136,3 +164,24 @@ def test_the_shell_and_tom_run_explain_the_new_forms(tmp_path):
     story.write_text(SALLY_ANNE + "\nWhere was the marble at the beginning?\nWhy?\n")
     result = CliRunner().invoke(app, ["run", str(story)])
     assert result.exit_code == 0 and "  Sally put the marble in the basket (line 2)." in result.output
+
+
+@settings(max_examples=150, deadline=None)
+@given(stories)
+def test_who_sees_whom_is_explained_faithfully_on_random_stories(plan):
+    """Told only up to the line an explanation names, the story gives the same answer (no later action
+    changed `A ◁ B`); where it names none, s0 already had it."""
+    lines = plan.lines()
+    session = told("\n".join(lines))
+    named = list(session.story.world.agents)
+    for observer, observed in ((a, b) for a in named for b in named if a != b):
+        question = f"Does {observer} see {observed}?"
+        (reply,) = session.feed(question)
+        (why,) = session.feed("Why?")
+        if why.because is None or not why.because.because:
+            assert (Sees(observer, observed) in session.story.initial_facts()) == reply.answer.value
+            continue
+        last = max(cited.line for cited in why.because.because)
+        shorter = told("\n".join(lines[:last]))
+        (again,) = shorter.feed(question)
+        assert again.answer.value == reply.answer.value, why.say

@@ -47,7 +47,8 @@ UNAVAILABLE = (
 )
 EXPLAINED = (  # the answers `tomcli.story.explain_answers` finds what they rest on
     "where something is (or was at the beginning), what is in a container, whether or who believes "
-    "it is somewhere, whether someone knows where it is or knows that it is there, and who is where"
+    "it is somewhere, whether someone knows where it is or knows that it is there, who is where and "
+    "who sees whom"
 )
 
 

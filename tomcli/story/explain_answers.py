@@ -11,7 +11,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from tomcli.language import ast
-from tomcli.logic.formulas import Formula, Not, believes_chain, in_atom, split_beliefs
+from tomcli.logic.actions import Assigning, PresenceChange
+from tomcli.logic.formulas import Formula, Not, Sees, believes_chain, in_atom, split_beliefs
 from tomcli.story import english
 from tomcli.story.explain import (
     Because,
@@ -145,6 +146,52 @@ def _outing(agent: str, told: Outing) -> str:
     return f"{agent} was in {room} from the start"
 
 
+@dataclass(frozen=True)
+class Sight:
+    """`Does A see B?` (in the actual world): the last action that assigned `A ◁ B` (Definition 3's
+    postconditions; a presence change of Section 5.1 assigns it for the agents in Φ), or, where none
+    did, where the two were in s0."""
+
+    formula: Formula
+    holds: bool
+    atom: Sees
+
+    def explained(self, story: Story, placing: Placing, times: Clock | None) -> Explanation:
+        history = story.history
+        for index in reversed(range(len(history))):
+            if any(_assigns(action, self.atom) is not None for action in history[index].actions):
+                line, sentence = sentence_of(history[index].statement, placing(index))
+                event = _sight_event(self.atom.observer, history[index].statement, sentence)
+                because = Because(line, sentence, True, event)
+                said = f"{event} (line {line})."
+                return Explanation(self, (because,), said, short=f"{event}.", holds=self.holds)
+        # s0 decided it: where the two were at the start
+        both = (self.atom.observer, self.atom.observed)
+        return Presence(self.formula, self.holds, both).explained(story, placing, times)
+
+
+def _assigns(action: object, atom: Sees) -> bool | None:
+    """The value `action` gives `atom` in the actual world, or None where it leaves it as it was."""
+    if isinstance(action, PresenceChange):
+        inside = (atom.observer in action.present) + (atom.observed in action.present)
+        return None if inside == 0 else inside == 2
+    if isinstance(action, Assigning):
+        for assignment in action.assignments:
+            if assignment.atom == atom:
+                return assignment.positive
+    return None
+
+
+def _sight_event(observer: str, statement: ast.Statement, sentence: str) -> str:
+    """`Sally left the room`, `Sally looked away`, or the sentence as told."""
+    told = statement.action if isinstance(statement, ast.Observed) else statement
+    if isinstance(told, (ast.Enter, ast.Leave)):
+        return _outing(told.agent.text, told)
+    if isinstance(told, ast.Gaze):
+        return f"{told.agent.text} looked {'away' if told.away else 'back'}"
+    return english.capitalise(sentence)
+
+
 def rests_on(story: Story, question: ast.Question, answer: Answer) -> tuple[Grounds, ...]:
     """What the answer to `question` rests on (none: it cannot be explained yet)."""
     if isinstance(question, ast.WhereWas):
@@ -165,6 +212,8 @@ def rests_on(story: Story, question: ast.Question, answer: Answer) -> tuple[Grou
         return _knows(story, question, answer)
     if isinstance(question, ast.KnowsThat):
         return _knows_that(story, question, answer)
+    if isinstance(answer.formula, Sees) and isinstance(answer.value, bool):
+        return (Sight(answer.formula, answer.value, answer.formula),)
     target = target_of(answer.formula, answer.value)
     return (target,) if target else ()
 
