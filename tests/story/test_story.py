@@ -200,3 +200,14 @@ def test_formal_queries_refuse_non_agents_where_only_agents_may_stand(query):
         == query.index("ball" if "ball" in query.split("(")[0] or query.startswith("ball") else "box 1") + 1
     )
     assert list(session.story.world.agents) == ["A"]
+
+
+def test_one_sentence_told_is_the_history_at_its_index():
+    """`Story.told(i)` reads one entry without copying the history: the same as `history[i]`."""
+    session = tell(
+        "Sally and Anne are in the room.\nSally puts the marble in the basket.\nSally leaves the room.\n"
+        "Anne moves the marble to the box.\nSally enters the room."
+    )
+    story = session.story
+    assert [story.told(index) for index in range(story.mark())] == list(story.history)
+    assert any(len(told.actions) == 2 for told in story.history)  # a move: a removal and a put

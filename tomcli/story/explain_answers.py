@@ -157,11 +157,11 @@ class Sight:
     atom: Sees
 
     def explained(self, story: Story, placing: Placing, times: Clock | None) -> Explanation:
-        history = story.history
-        for index in reversed(range(len(history))):
-            if any(_assigns(action, self.atom) is not None for action in history[index].actions):
-                line, sentence = sentence_of(history[index].statement, placing(index))
-                event = _sight_event(self.atom.observer, history[index].statement, sentence)
+        for index in reversed(range(story.mark())):
+            told = story.told(index)
+            if any(_assigns(action, self.atom) is not None for action in told.actions):
+                line, sentence = sentence_of(told.statement, placing(index))
+                event = _sight_event(told.statement, sentence)
                 because = Because(line, sentence, True, event)
                 said = f"{event} (line {line})."
                 return Explanation(self, (because,), said, short=f"{event}.", holds=self.holds)
@@ -182,7 +182,7 @@ def _assigns(action: object, atom: Sees) -> bool | None:
     return None
 
 
-def _sight_event(observer: str, statement: ast.Statement, sentence: str) -> str:
+def _sight_event(statement: ast.Statement, sentence: str) -> str:
     """`Sally left the room`, `Sally looked away`, or the sentence as told."""
     told = statement.action if isinstance(statement, ast.Observed) else statement
     if isinstance(told, (ast.Enter, ast.Leave)):

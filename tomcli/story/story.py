@@ -133,6 +133,11 @@ class Story:
         """The sentence told `index`-th (from 0), without copying the history as `statements` does."""
         return self._told[index]
 
+    def told(self, index: int) -> Told:
+        """The sentence told `index`-th with its actions, without copying the history as `history` does."""
+        start = self._ends[index - 1] if index else 0
+        return Told(self._told[index], tuple(self._actions[start : self._ends[index]]))
+
     @property
     def actions(self) -> tuple[GeneralSpec, ...]:
         """Every action so far, in order: the engine in use has applied exactly these."""
