@@ -2,11 +2,15 @@
 
 from __future__ import annotations
 
+import copy
 import dataclasses
+import pickle
 
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
-from tomcli.logic.actions import Action, Assignment, PresenceChange, Witnessed, obs
+from tomcli.logic.actions import Action, Assignment, PresenceChange, Roster, Witnessed, obs
 from tomcli.logic.formulas import GroundAtom, Sees, in_atom
 
 IN_BASKET, IN_BOX = in_atom("marble", "basket"), in_atom("marble", "box")
@@ -104,3 +108,48 @@ def test_presence_change_expands_for_agents_named_later():
     change = PresenceChange("A", frozenset({"A", "B"}))
     assert Assignment(Sees("A", "E"), False) not in change.expand(AGENTS).assignments
     assert Assignment(Sees("A", "E"), False) in change.expand([*AGENTS, "E"]).assignments
+
+
+# ---------------------------------------------------------------- Φ as a bitmask over a roster (issue 14)
+
+NAMES = st.sampled_from(["A", "B", "C", "D", "E", "F"])
+PRESENCES = st.frozensets(NAMES)
+
+
+def among(actor: str, present: frozenset[str], roster: Roster) -> PresenceChange:
+    """`PresenceChange(actor, present)` as a story makes it: a bitmask over `roster`."""
+    members = 0
+    for agent in present:
+        members |= roster.bit(agent)
+    return PresenceChange.among(actor, members, roster)
+
+
+@given(NAMES, st.lists(NAMES), PRESENCES)
+def test_a_presence_change_over_a_roster_equals_the_one_given_as_a_set(actor, named_first, present):
+    roster = Roster()
+    for agent in named_first:
+        roster.bit(agent)
+    compact, plain = among(actor, present, roster), PresenceChange(actor, present)
+    assert compact.present == present
+    assert compact == plain and hash(compact) == hash(plain)
+    assert pickle.loads(pickle.dumps(compact)) == plain and copy.deepcopy(compact) == plain
+    with pytest.raises(AttributeError):
+        compact.actor = "B"  # type: ignore[misc]
+    assert compact.anyone == bool(present)
+    assert compact.expand(["A", "B", "C", "D", "E", "F"]) == plain.expand(["A", "B", "C", "D", "E", "F"])
+
+
+@given(NAMES, PRESENCES, PRESENCES, st.booleans())
+def test_who_changed_between_two_phis_is_their_symmetric_difference(actor, before, after, one_roster):
+    roster = Roster()
+    earlier = among(actor, before, roster)
+    later = among(actor, after, roster if one_roster else Roster())
+    for since in (earlier, before, PresenceChange(actor, before)):
+        assert sorted(later.changed_since(since)) == sorted(before ^ after)
+        assert sorted(PresenceChange(actor, after).changed_since(since)) == sorted(before ^ after)
+
+
+def test_a_roster_numbers_agents_once_in_the_order_they_come():
+    roster = Roster()
+    assert [roster.bit(agent) for agent in ["B", "A", "B", "C"]] == [1, 2, 1, 4]
+    assert roster.members(0b101) == ["B", "C"] and roster.members(0) == []

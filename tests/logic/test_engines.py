@@ -12,7 +12,7 @@ from tomcli.logic.actions import Action, Assignment, PresenceChange
 from tomcli.logic.engines import factory
 from tomcli.logic.engines.explicit import ExplicitEngine
 from tomcli.logic.engines.general import GeneralEngine
-from tomcli.logic.engines.view import FastPathError, ViewEngine, _bits, _changed
+from tomcli.logic.engines.view import FastPathError, ViewEngine, _bits
 from tomcli.logic.formulas import Atom, Believes, Not, Sees, Var, believes_chain, in_atom
 from tomcli.logic.queries import answer
 from tomcli.logic.semantics import OpenFormulaError, holds
@@ -182,14 +182,6 @@ def test_an_agent_named_late_on_the_general_engine_is_as_if_replayed(steps, publ
 
 
 # ---------------------------------------------------------------- the view engine's shortcuts (issue 14)
-
-presences = st.frozensets(st.sampled_from(["A", "B", "C", "D", "E"]))
-
-
-@settings(max_examples=300, deadline=None)
-@given(st.sampled_from(["A", "B", "C", "D", "E", "F"]), presences, presences)
-def test_who_entered_or_left_phi_is_the_symmetric_difference(actor, before, after):
-    assert sorted(_changed(actor, before, after)) == sorted(before ^ after)
 
 
 @given(st.integers(0, 2**70))

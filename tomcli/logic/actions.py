@@ -67,16 +67,109 @@ def obs(assignments: Iterable[Assignment]) -> frozenset[str]:
     return frozenset(a.atom.observer for a in assignments if isinstance(a.atom, Sees))
 
 
-@dataclass(frozen=True, slots=True)
+_set = object.__setattr__  # how a `PresenceChange`, a value, sets its slots
+
+
+class Roster:
+    """Agents numbered in the order they come (a number never changes), for Φs kept as bitmasks."""
+
+    __slots__ = ("_number", "names")
+
+    def __init__(self) -> None:
+        self.names: list[str] = []
+        self._number: dict[str, int] = {}
+
+    def bit(self, agent: str) -> int:
+        number = self._number.get(agent)
+        if number is None:
+            number = self._number[agent] = len(self.names)
+            self.names.append(agent)
+        return 1 << number
+
+    def members(self, mask: int) -> list[str]:
+        """The agents of a bitmask, lowest number first."""
+        names, members = self.names, []
+        while mask:
+            low = mask & -mask
+            members.append(names[low.bit_length() - 1])
+            mask ^= low
+        return members
+
+
 class PresenceChange:
     """The set Φ of present agents changed because `actor` entered or left (Section 5.1).
 
     It is kept symbolic because its assignments range over *all* agents, and a story may
     name new agents later; `expand` produces the paper's action for a given agent set.
+    Φ is given as a set, or (`among`, as a story makes them) as a bitmask over a `Roster`:
+    a long story then keeps an int per entering or leaving instead of a set of everyone
+    present, and `present` builds the set only when asked.  Equal iff actor and Φ are.
     """
 
+    __slots__ = ("_members", "_present", "_roster", "actor")
+
     actor: str
-    present: frozenset[str]
+    _present: frozenset[str] | None  # Φ, once built
+    _members: int  # Φ as a bitmask over `_roster`, if there is one
+    _roster: Roster | None
+
+    def __init__(self, actor: str, present: frozenset[str]) -> None:
+        _set(self, "actor", actor)
+        _set(self, "_present", present)
+        _set(self, "_members", 0)
+        _set(self, "_roster", None)
+
+    @classmethod
+    def among(cls, actor: str, members: int, roster: Roster) -> PresenceChange:
+        """Φ as the agents of `roster` whose bits `members` has."""
+        change = cls.__new__(cls)
+        _set(change, "actor", actor)
+        _set(change, "_present", None)
+        _set(change, "_members", members)
+        _set(change, "_roster", roster)
+        return change
+
+    def __setattr__(self, name: str, value: object) -> None:
+        raise AttributeError(f"a presence change is a value: {name} cannot change")
+
+    def __reduce__(self) -> tuple[type[PresenceChange], tuple[str, frozenset[str]]]:
+        """Pickled (and copied) with Φ as a set, the roster left behind."""
+        return PresenceChange, (self.actor, self.present)
+
+    @property
+    def present(self) -> frozenset[str]:
+        present = self._present
+        if present is None:
+            assert self._roster is not None
+            present = frozenset(self._roster.members(self._members))
+            _set(self, "_present", present)
+        return present
+
+    @property
+    def anyone(self) -> bool:
+        """Whether Φ has anyone in it (an empty Φ changes no world's labels)."""
+        return bool(self._members or self.present)
+
+    def changed_since(self, before: PresenceChange | frozenset[str]) -> list[str] | frozenset[str]:
+        """The agents in Φ or in an earlier Φ but not in both: mostly the actor alone, who
+        entered or left (for two Φs over one roster, from their bitmasks without a set)."""
+        if isinstance(before, PresenceChange):
+            roster = self._roster
+            if roster is not None and before._roster is roster:
+                return roster.members(self._members ^ before._members)
+            before = before.present
+        return self.present.symmetric_difference(before)
+
+    def __eq__(self, other: object) -> bool:
+        if not isinstance(other, PresenceChange):
+            return NotImplemented
+        return self.actor == other.actor and self.present == other.present
+
+    def __hash__(self) -> int:
+        return hash((self.actor, self.present))
+
+    def __repr__(self) -> str:
+        return f"PresenceChange(actor={self.actor!r}, present={self.present!r})"
 
     def expand(self, agents: Iterable[str]) -> Action:
         """`i: {+j◁k | j,k ∈ Φ} ∪ {-j◁k | (j,k) ∈ Φ×(A−Φ) ∪ (A−Φ)×Φ}` (reflexive atoms implicit).

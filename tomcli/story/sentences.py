@@ -23,7 +23,7 @@ from collections.abc import Sequence
 from functools import lru_cache
 
 from tomcli.language import ast
-from tomcli.logic.actions import Action, Assignment, PresenceChange
+from tomcli.logic.actions import Action, Assignment
 from tomcli.logic.formulas import Sees, in_atom
 from tomcli.story import checks
 from tomcli.story.handlers import StoryContext, handles
@@ -70,7 +70,7 @@ def enter(story: StoryContext, s: ast.Enter) -> None:
         story.act(leaving(agent, world.rooms.occupants(where)))
     world.arrive(agent, room)
     if room == UNNAMED:
-        story.act(PresenceChange(agent, frozenset(world.present)))
+        story.act(world.presence_change(agent))
     else:
         story.act(entering(agent, world.rooms.occupants(room)))
     if world.open_containers:
@@ -84,7 +84,7 @@ def leave(story: StoryContext, s: ast.Leave) -> None:
     agent = checks.leaving(world, s.agent, room)
     if room == UNNAMED:
         world.depart(agent)
-        story.act(PresenceChange(agent, frozenset(world.present)))
+        story.act(world.presence_change(agent))
     else:
         occupants = world.rooms.occupants(room)  # before i left
         world.depart(agent)

@@ -13,7 +13,7 @@ from functools import lru_cache
 
 from tomcli.errors import TomError, pointing_at
 from tomcli.language import ast
-from tomcli.logic.actions import Assigning, Assignment
+from tomcli.logic.actions import Assigning, Assignment, PresenceChange, Roster
 from tomcli.logic.formulas import Sees
 from tomcli.story.lookalikes import Lookalikes
 from tomcli.story.names import NameTable, name_key
@@ -33,6 +33,8 @@ class World:
     objects: set[str] = field(default_factory=set)
     containers: frozenset[str] = frozenset()  # one set while no container is added (removals name them all)
     present: set[str] = field(default_factory=set)
+    present_members: int = 0  # `present` as a bitmask over `roster` (`presence_change`)
+    roster: Roster = field(default_factory=Roster)
     location: dict[str, str] = field(default_factory=dict)  # reality: object -> container
     first_location: dict[str, str] = field(default_factory=dict)  # memory: where each object was first
     rooms: Rooms = field(default_factory=Rooms)
@@ -106,12 +108,14 @@ class World:
     # ------------------------------------------------------------------ changing
     def arrive(self, agent: str, room: str) -> None:
         self.present.add(agent)
+        self.present_members |= self.roster.bit(agent)
         if room != UNNAMED:
             self.rooms.enter(agent, room)
         self._moved(agent)
 
     def depart(self, agent: str) -> None:
         self.present.discard(agent)
+        self.present_members &= ~self.roster.bit(agent)
         self.rooms.leave(agent)
         self._moved(agent)
 
@@ -119,6 +123,10 @@ class World:
         self.moves += 1
         self.last_moved = agent
         self.revision += 1
+
+    def presence_change(self, agent: str) -> PresenceChange:
+        """Section 5.1's action for `agent` having just arrived or departed: Φ is everyone present."""
+        return PresenceChange.among(agent, self.present_members, self.roster)
 
     def start_in(self, agent: str, room: str) -> None:
         """The setup puts `agent` in `room` before the story begins."""

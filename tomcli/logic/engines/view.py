@@ -45,17 +45,6 @@ def _bits(mask: int) -> Sequence[int]:
     return bits
 
 
-def _changed(actor: str, before: frozenset[str], after: frozenset[str]) -> Iterable[str]:
-    """The agents in one of two Φs but not both: mostly the actor alone, who entered or left
-    (which a subset test shows without building the symmetric difference)."""
-    grew = len(after) - len(before)
-    if grew == 1 and actor in after and actor not in before and before <= after:
-        return (actor,)
-    if grew == -1 and actor in before and actor not in after and after <= before:
-        return (actor,)
-    return after.symmetric_difference(before)
-
-
 class ViewEngine:
     """Exact and fast for every action whose observers the actual world fixes (Definition 3).
 
@@ -91,7 +80,7 @@ class ViewEngine:
         self._watching = 0  # observers of the last ontic action
         self._phi = 0  # Φ of the last presence change with someone present
         self._phi_group: int | None = None
-        self._phi_names: frozenset[str] = frozenset()
+        self._phi_was: PresenceChange | frozenset[str] = frozenset()  # that Φ
         self._group: dict[int, int | None] = {}  # agent bit -> the last Φ it was in, if not the current one
         self._changes = 0
         self._local_sight = False  # some action assigned `i ◁ j` (named rooms): no public Φ then
@@ -120,7 +109,7 @@ class ViewEngine:
         if not isinstance(action, Assigning):
             if not isinstance(action, PresenceChange):
                 raise FastPathError(f"observers differ between worlds: {action}")
-            self._presence(action.actor, action.present)
+            self._presence(action)
             return
         plan = self._plans.get(action.assignments) or self._plan(action.assignments)
         sight, affected, entries = plan
@@ -150,14 +139,14 @@ class ViewEngine:
             raise FastPathError("observability assigned by an action after public presence changes")
         self._local_sight = True
 
-    def _presence(self, actor: str, present: frozenset[str]) -> None:
+    def _presence(self, change: PresenceChange) -> None:
         """Φ's agents see each other and nobody outside; pairs outside Φ are untouched."""
-        if not present:
+        if not change.anyone:
             return  # X is empty: no world's labels change
         if self._local_sight:
             raise FastPathError("a public presence change after observability assigned by actions")
         phi = self._phi
-        for agent in _changed(actor, self._phi_names, present):
+        for agent in change.changed_since(self._phi_was):
             index = self._bit.get(agent)
             phi ^= 1 << (self._index(agent) if index is None else index)
         dropped = self._phi & ~phi
@@ -165,7 +154,7 @@ class ViewEngine:
             for index in _bits(dropped):
                 self._group[index] = self._phi_group
         self._changes += 1
-        self._phi, self._phi_group, self._phi_names = phi, self._changes, present
+        self._phi, self._phi_group, self._phi_was = phi, self._changes, change
 
     def _plan(self, assignments: frozenset[Assignment]) -> Plan:
         """What X does, worked out once per distinct X (stories repeat their actions):
@@ -334,7 +323,7 @@ class ViewEngine:
         if seeing and len(seeing) == len(clique) * (len(clique) - 1):
             self._phi_group = 0
             self._phi = sum(1 << self._index(agent) for agent in clique)
-            self._phi_names = clique
+            self._phi_was = clique
 
     def _adopt_initial_groups(self, groups: list[tuple[str, ...]]) -> None:
         """Groups seeing each other in s0, without their `i ◁ j` facts: one is a Φ, as a clique
@@ -345,7 +334,7 @@ class ViewEngine:
                 self._group[self._index(agent)] = -number
         if len(groups) == 1:
             self._group.clear()
-            self._phi_group, self._phi, self._phi_names = 0, self._mask(groups[0]), frozenset(groups[0])
+            self._phi_group, self._phi, self._phi_was = 0, self._mask(groups[0]), frozenset(groups[0])
 
     def _mask(self, agents: Iterable[str]) -> int:
         return sum(1 << self._index(agent) for agent in agents)
