@@ -67,9 +67,6 @@ def obs(assignments: Iterable[Assignment]) -> frozenset[str]:
     return frozenset(a.atom.observer for a in assignments if isinstance(a.atom, Sees))
 
 
-_set = object.__setattr__  # how a `PresenceChange`, a value, sets its slots
-
-
 class Roster:
     """Agents numbered in the order they come (a number never changes), for Φs kept as bitmasks."""
 
@@ -106,43 +103,35 @@ class PresenceChange:
     present, and `present` builds the set only when asked.  Equal iff actor and Φ are.
     """
 
-    __slots__ = ("_members", "_present", "_roster", "actor")
-
-    actor: str
-    _present: frozenset[str] | None  # Φ, once built
-    _members: int  # Φ as a bitmask over `_roster`, if there is one
-    _roster: Roster | None
+    __slots__ = ("_actor", "_members", "_present", "_roster")  # read-only: a presence change is a value
 
     def __init__(self, actor: str, present: frozenset[str]) -> None:
-        _set(self, "actor", actor)
-        _set(self, "_present", present)
-        _set(self, "_members", 0)
-        _set(self, "_roster", None)
+        self._actor = actor
+        self._present: frozenset[str] | None = present  # Φ, once built
+        self._members = 0  # Φ as a bitmask over `_roster`, if there is one
+        self._roster: Roster | None = None
 
     @classmethod
     def among(cls, actor: str, members: int, roster: Roster) -> PresenceChange:
         """Φ as the agents of `roster` whose bits `members` has."""
         change = cls.__new__(cls)
-        _set(change, "actor", actor)
-        _set(change, "_present", None)
-        _set(change, "_members", members)
-        _set(change, "_roster", roster)
+        change._actor, change._present, change._members, change._roster = actor, None, members, roster
         return change
-
-    def __setattr__(self, name: str, value: object) -> None:
-        raise AttributeError(f"a presence change is a value: {name} cannot change")
 
     def __reduce__(self) -> tuple[type[PresenceChange], tuple[str, frozenset[str]]]:
         """Pickled (and copied) with Φ as a set, the roster left behind."""
-        return PresenceChange, (self.actor, self.present)
+        return PresenceChange, (self._actor, self.present)
+
+    @property
+    def actor(self) -> str:
+        return self._actor
 
     @property
     def present(self) -> frozenset[str]:
         present = self._present
         if present is None:
             assert self._roster is not None
-            present = frozenset(self._roster.members(self._members))
-            _set(self, "_present", present)
+            present = self._present = frozenset(self._roster.members(self._members))
         return present
 
     @property
