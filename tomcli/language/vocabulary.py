@@ -85,6 +85,7 @@ TERMINALS: dict[str, Terminal] = {
     "TELL": Terminal("'tells'", verb=True, suggested=("tells", "told")),
     "ANNOUNCE": Terminal("'announces'", verb=True, suggested=("announces",)),
     "CLAIM": Terminal("'claims'", verb=True, suggested=("claimed",)),
+    "EVERYONE": Terminal("'everyone'"),
     "AGENTS": Terminal("'agents'"),
     "TRUST": Terminal("'trust'"),
     "TRUST_POLICY": Terminal("'everyone', 'nobody' or 'those who left after them'"),
@@ -123,6 +124,10 @@ TERMINALS: dict[str, Terminal] = {
     "BELIEVE": Terminal("'believes'", verb=True, suggested=("believes", "thinks")),
     "REALLY": Terminal("'really'"),
     "AT_BEGINNING": Terminal("'at the beginning'"),
+    "FIRST": Terminal("'first'"),
+    "LOCATED": Terminal("'located'"),
+    "WHICH": Terminal("'which'"),
+    "CONTAINER": Terminal("'container'"),
     "EXPECT": Terminal("'=>'"),
     "SAID": Terminal("a sentence in double quotes"),
     # formal queries (Definition 4)

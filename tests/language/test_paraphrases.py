@@ -1,0 +1,140 @@
+"""Sentences as other people write them: each paraphrase reads as the plain form it means.
+
+Benchmark families are written by other generators and other hands (paraphrased ToMi, Sally–Anne
+retellings, Hi-ToM variants); the grammar takes their common wordings of the same events and
+questions, and keeps its names: a word is a keyword only where the grammar can take it.
+"""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.support.storytelling import answer, one, tell
+from tomcli.language.parser import parse_line
+
+SAME = [
+    # entering
+    ("Ella walked into the garage.", "Ella entered the garage."),
+    ("Ella went into the garage.", "Ella entered the garage."),
+    ("Ella goes into the garage.", "Ella entered the garage."),
+    ("Ella went to the garage.", "Ella entered the garage."),
+    ("Ella stepped into the garage.", "Ella entered the garage."),
+    ("Ella ran into the garage.", "Ella entered the garage."),
+    ("Ella headed to the garage.", "Ella entered the garage."),
+    ("Ella returned to the garage.", "Ella entered the garage."),
+    ("Ella came back into the garage.", "Ella entered the garage."),
+    ("Ella arrived in the garage.", "Ella entered the garage."),
+    ("Ella arrives at the garage.", "Ella entered the garage."),
+    ("Ella and Avery walked into the garage.", "Ella and Avery entered the garage."),
+    # leaving
+    ("Ella departed from the garage.", "Ella exited the garage."),
+    ("Ella departed.", "Ella exited."),
+    ("Ella walked out of the garage.", "Ella exited the garage."),
+    ("Ella stepped out of the garage.", "Ella exited the garage."),
+    ("Ella got out of the garage.", "Ella exited the garage."),
+    ("Ella went out.", "Ella exited."),
+    ("Ella went away.", "Ella exited."),
+    ("Ella walked away from the garage.", "Ella exited the garage."),
+    # objects
+    ("Avery relocated the spinach to the green_crate.", "Avery moved the spinach to the green_crate."),
+    ("Avery transferred the spinach to the green_crate.", "Avery moved the spinach to the green_crate."),
+    ("Avery carried the spinach into the green_crate.", "Avery moved the spinach to the green_crate."),
+    ("Avery took the spinach to the green_crate.", "Avery moved the spinach to the green_crate."),
+    ("Avery placed the spinach inside the green_crate.", "Avery put the spinach in the green_crate."),
+    ("Avery hid the spinach in the green_crate.", "Avery put the spinach in the green_crate."),
+    ("Avery stored the spinach in the green_crate.", "Avery put the spinach in the green_crate."),
+    ("Avery dropped the spinach into the green_crate.", "Avery put the spinach in the green_crate."),
+    ("Avery grabbed the spinach.", "Avery picked up the spinach."),
+    ("Avery took the spinach.", "Avery picked up the spinach."),
+    ("The spinach is located in the green_crate.", "The spinach is in the green_crate."),
+    ("The spinach was placed in the green_crate.", "The spinach is in the green_crate."),
+    ("The spinach is kept inside the green_crate.", "The spinach is in the green_crate."),
+    ("The spinach is now in the green_crate.", "The spinach is in the green_crate."),
+    ("Ella is now in the garage.", "Ella is in the garage."),
+    # telling
+    ("Anne informed Sally that the marble is in the box.", "Anne told Sally that the marble is in the box."),
+    (
+        "Anne whispered to Sally that the marble is in the box.",
+        "Anne told Sally that the marble is in the box.",
+    ),
+    ("Anne lied to Sally that the marble is in the box.", "Anne told Sally that the marble is in the box."),
+    ("Anne told everyone that the marble is in the box.", "Anne announced that the marble is in the box."),
+    (
+        "Anne publicly told everybody that the marble is in the box.",
+        "Anne announced that the marble is in the box.",
+    ),
+    # questions
+    ("Where was the spinach originally?", "Where was the spinach at the beginning?"),
+    ("Where was the spinach initially?", "Where was the spinach at the beginning?"),
+    ("Where was the spinach at first?", "Where was the spinach at the beginning?"),
+    ("Where was the spinach first?", "Where was the spinach at the beginning?"),
+    ("Where was the spinach in the beginning?", "Where was the spinach at the beginning?"),
+    ("Where was the spinach to begin with?", "Where was the spinach at the beginning?"),
+    ("Where is the spinach actually?", "Where is the spinach really?"),
+    ("Where is the spinach currently?", "Where is the spinach really?"),
+    ("Where is the spinach located?", "Where is the spinach really?"),
+    ("Which container is the spinach in?", "Where is the spinach really?"),
+    ("What container is the spinach inside?", "Where is the spinach really?"),
+    ("In which container is the spinach?", "Where is the spinach really?"),
+    ("Where does Ella think the spinach is located?", "Where does Ella think the spinach is?"),
+    ("Where will Ella look for the spinach first?", "Where will Ella look for the spinach?"),
+    (
+        "Where does Ella think Avery will look for the spinach first?",
+        "Where does Ella think Avery will look for the spinach?",
+    ),
+    (
+        "Does Ella actually believe that the spinach is in the crate?",
+        "Does Ella really believe that the spinach is in the crate?",
+    ),
+]
+
+
+@pytest.mark.parametrize(("paraphrase", "plain"), SAME)
+def test_a_paraphrase_reads_as_the_plain_form(paraphrase, plain):
+    assert parse_line(paraphrase) == parse_line(plain)
+
+
+@pytest.mark.parametrize(
+    ("text", "name"),
+    [
+        ("Where is the first aid kit?", "first aid kit"),  # a keyword only where the grammar takes it
+        ("Where is the container?", "container"),
+        ("Where is the kept box?", "kept box"),
+        ("Where is the which box?", "which box"),
+    ],
+)
+def test_new_keywords_still_stand_in_names(text, name):
+    assert one(text).question.obj.text == name
+
+
+def test_a_paraphrased_sally_anne_story_gets_the_plain_stories_answers():
+    paraphrased = tell(
+        """
+        Sally and Anne walked into the room.
+        The marble is located in the basket.
+        Sally stepped out of the room.
+        Anne relocated the marble to the box.
+        Sally came back into the room.
+        """
+    )
+    plain = tell(
+        """
+        Sally and Anne entered the room.
+        The marble is in the basket.
+        Sally exited the room.
+        Anne moved the marble to the box.
+        Sally entered the room.
+        """
+    )
+    for asked, plainly in [
+        ("Where will Sally look for the marble first?", "Where will Sally look for the marble?"),
+        ("Which container is the marble in?", "Where is the marble?"),
+        ("Where was the marble originally?", "Where was the marble at the beginning?"),
+        (
+            "Where does Anne think Sally thinks the marble is located?",
+            "Where does Anne think Sally thinks the marble is?",
+        ),
+    ]:
+        assert answer(paraphrased, asked) == answer(plain, plainly)
+    assert answer(paraphrased, "Where will Sally look for the marble first?") == ("basket",)
+    assert answer(paraphrased, "Which container is the marble in?") == ("box",)
