@@ -10,6 +10,7 @@ from __future__ import annotations
 import pytest
 
 from tests.support.storytelling import answer, one, tell
+from tomcli.errors import TomError
 from tomcli.language.parser import parse_line
 
 SAME = [
@@ -35,7 +36,29 @@ SAME = [
     ("Ella went out.", "Ella exited."),
     ("Ella went away.", "Ella exited."),
     ("Ella walked away from the garage.", "Ella exited the garage."),
+    ("Sally comes back.", "Sally enters."),
+    ("Sally came back.", "Sally enters."),
+    ("Sally returns.", "Sally enters."),
+    ("Sally enters the room again.", "Sally enters the room."),
+    ("Sally goes for a walk.", "Sally leaves."),
+    ("Sally goes out for a walk.", "Sally leaves."),
+    ("Sally left the room for a walk.", "Sally leaves the room."),
+    ("Then Sally leaves the room.", "Sally leaves the room."),
+    ("After that, Anne moves the marble to the box.", "Anne moves the marble to the box."),
+    ("Later, Sally comes back.", "Sally enters."),
+    ("Sally leaves. Then Anne enters.", "Sally leaves. Anne enters."),
     # objects
+    ("Sally puts her marble in her basket.", "Sally puts the marble in the basket."),
+    ("Sally has a basket.", "Anne has a box."),  # a possession changes no belief
+    (
+        "Anne takes the marble out of the basket and puts it into the box.",
+        "Anne moves the marble from the basket to the box.",
+    ),
+    (
+        "Anne took the marble from the basket and put it in the box.",
+        "Anne moves the marble from the basket to the box.",
+    ),
+    ("Anne picked up the marble and put it in the box.", "Anne moves the marble to the box."),
     ("Avery relocated the spinach to the green_crate.", "Avery moved the spinach to the green_crate."),
     ("Avery transferred the spinach to the green_crate.", "Avery moved the spinach to the green_crate."),
     ("Avery carried the spinach into the green_crate.", "Avery moved the spinach to the green_crate."),
@@ -94,6 +117,13 @@ def test_a_paraphrase_reads_as_the_plain_form(paraphrase, plain):
     assert parse_line(paraphrase) == parse_line(plain)
 
 
+def test_only_a_taking_out_may_be_followed_by_and_puts_it_in():
+    with pytest.raises(TomError) as refused:
+        parse_line("Anne moved the marble to the box and put it in the basket.")
+    assert refused.value.column == 38 and "taking something out" in refused.value.message
+    assert refused.value.hint
+
+
 @pytest.mark.parametrize(
     ("text", "name"),
     [
@@ -101,6 +131,8 @@ def test_a_paraphrase_reads_as_the_plain_form(paraphrase, plain):
         ("Where is the container?", "container"),
         ("Where is the kept box?", "kept box"),
         ("Where is the which box?", "which box"),
+        ("Where is the later box?", "later box"),
+        ("Where is the walk?", "walk"),
     ],
 )
 def test_new_keywords_still_stand_in_names(text, name):
@@ -138,3 +170,20 @@ def test_a_paraphrased_sally_anne_story_gets_the_plain_stories_answers():
         assert answer(paraphrased, asked) == answer(plain, plainly)
     assert answer(paraphrased, "Where will Sally look for the marble first?") == ("basket",)
     assert answer(paraphrased, "Which container is the marble in?") == ("box",)
+
+
+def test_the_sally_anne_test_as_baron_cohen_and_colleagues_told_it():
+    """Baron-Cohen, Leslie & Frith (1985), as the children heard it."""
+    session = tell(
+        """
+        Sally and Anne are in the room.
+        Sally has a basket. Anne has a box.
+        Sally puts her marble in her basket.
+        Sally goes out for a walk.
+        Anne takes the marble out of the basket and puts it into the box.
+        Then Sally comes back.
+        """
+    )
+    assert answer(session, "Where will Sally look for her marble?") == ("basket",)
+    assert answer(session, "Where is the marble really?") == ("box",)
+    assert answer(session, "Where was the marble in the beginning?") == ("basket",)

@@ -195,6 +195,21 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
         source = places[0] if len(places) == 2 else None
         return ast.Move(agent, obj, source, places[-1], _span(children))
 
+    def and_put_it(self, children: Children) -> ast.Move:
+        """`Anne takes the marble out of the basket and puts it in the box.`: a move."""
+        taken, *_, target = children
+        if not isinstance(taken, ast.Remove):
+            raise TomError(
+                "'and puts it in …' follows taking something out or picking it up",
+                expected="'takes the … out of …' or 'picks up the …' before 'and puts it in …'",
+                column=_columns(next(c for c in children if isinstance(c, Token) and c.type == "PUT"))[0],
+                hint="write the second action as a sentence of its own",
+            )
+        return ast.Move(taken.agent, taken.obj, taken.container, target, _span(children))
+
+    def possession(self, children: Children) -> ast.Aside:
+        return ast.Aside("possession", _span(children))
+
     def reach(self, children: Children) -> ast.Reach:
         agent, container = _names(children)
         return ast.Reach(agent, container, _span(children))
