@@ -101,6 +101,12 @@ SAME = [
     ("In which container is the spinach?", "Where is the spinach really?"),
     ("Where does Ella think the spinach is located?", "Where does Ella think the spinach is?"),
     ("Where will Ella look for the spinach first?", "Where will Ella look for the spinach?"),
+    ("Where will Ella first look for the spinach?", "Where will Ella look for the spinach?"),
+    ("Where will Ella look first for the spinach?", "Where will Ella look for the spinach?"),
+    ("Where is Ella going to look for the spinach?", "Where will Ella look for the spinach?"),
+    ("Where will Ella go to look for the spinach?", "Where will Ella look for the spinach?"),
+    ("Where would Ella think the spinach is?", "Where does Ella think the spinach is?"),
+    ("Where does Ella think the spinach is now?", "Where does Ella think the spinach is?"),
     (
         "Where does Ella think Avery will look for the spinach first?",
         "Where does Ella think Avery will look for the spinach?",
