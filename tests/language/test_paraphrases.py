@@ -74,7 +74,24 @@ SAME = [
     ("The spinach is kept inside the green_crate.", "The spinach is in the green_crate."),
     ("The spinach is now in the green_crate.", "The spinach is in the green_crate."),
     ("Ella is now in the garage.", "Ella is in the garage."),
+    (
+        "Isabella stayed in the living_room for 1 minute.",
+        "Isabella made no movements and stayed in the living_room for 1 minute.",
+    ),
+    (
+        "Isabella stayed in the living_room.",
+        "Isabella made no movements and stayed in the living_room for 1 minute.",
+    ),
+    (
+        "Isabella waited in the living_room.",
+        "Isabella made no movements and stayed in the living_room for 1 minute.",
+    ),
+    (
+        "Isabella remained in the living_room for 2 minutes.",
+        "Isabella made no movements and stayed in the living_room for 1 minute.",
+    ),
     # telling
+    ("Avery secretly told Owen that the ball is in it.", "Avery privately told Owen that the ball is in it."),
     ("Anne informed Sally that the marble is in the box.", "Anne told Sally that the marble is in the box."),
     (
         "Anne whispered to Sally that the marble is in the box.",
