@@ -101,7 +101,9 @@ class Limits:
 
 
 NO_LIMITS = Limits()  # the defaults: the bound on worlds, and no time limit
-QUESTIONS = (ast.Asked, ast.Intent, ast.Reach)  # the items that ask (`ast.Announcing` is the last two)
+# The items that ask (`ast.Announcing` is the last two), as a set of types: `isinstance` against
+# node classes, whose metaclass is `NodeType`, takes Python's slow path, and this runs every line.
+QUESTIONS = frozenset({ast.Asked, ast.Intent, ast.Reach})
 
 
 @dataclass
@@ -189,7 +191,7 @@ class Session:
         slips: tuple[TomError, ...] = ()
         story, clock = self.story, self._clock
         for item in items:
-            if not isinstance(item, QUESTIONS):  # a sentence of the story, as most items are
+            if type(item) not in QUESTIONS:  # a sentence of the story, as most items are
                 told = story.tell(item)
                 if told:
                     slips += told
