@@ -13,6 +13,7 @@ from bisect import bisect_right
 from collections.abc import Iterator
 from contextlib import AbstractContextManager, contextmanager, nullcontext
 from dataclasses import dataclass, field
+from typing import cast
 
 from tomcli.errors import TomError
 from tomcli.language import ast
@@ -192,14 +193,15 @@ class Session:
         story, clock = self.story, self._clock
         for item in items:
             if type(item) not in QUESTIONS:  # a sentence of the story, as most items are
-                told = story.tell(item)
+                told = story.tell(cast("ast.Statement", item))
                 if told:
                     slips += told
                 clock.append(explaining.clock(story))
             elif isinstance(item, ast.Asked):
                 replies.append(self._ask(line, text, mark, item))
             else:
-                replies.extend(self._announce(line, _question_text(text, item.span), item))
+                announcing = cast("ast.Announcing", item)
+                replies.extend(self._announce(line, _question_text(text, announcing.span), announcing))
         return slips
 
     @property
