@@ -121,6 +121,12 @@ SAME = [
     ("Where will Ella first look for the spinach?", "Where will Ella look for the spinach?"),
     ("Where will Ella look first for the spinach?", "Where will Ella look for the spinach?"),
     ("Where is Ella going to look for the spinach?", "Where will Ella look for the spinach?"),
+    ("Where will Ella look for the spinach when she comes back?", "Where will Ella look for the spinach?"),
+    ("Where will Ella look for the spinach first once she returns?", "Where will Ella look for the spinach?"),
+    (
+        "Where does Avery think Ella will look for the spinach when she returns?",
+        "Where does Avery think Ella will look for the spinach?",
+    ),
     ("Where will Ella go to look for the spinach?", "Where will Ella look for the spinach?"),
     ("Where would Ella think the spinach is?", "Where does Ella think the spinach is?"),
     ("Where does Ella think the spinach is now?", "Where does Ella think the spinach is?"),

@@ -131,6 +131,7 @@ TERMINALS: dict[str, Terminal] = {
     "REALLY": Terminal("'really'"),
     "AT_BEGINNING": Terminal("'at the beginning'"),
     "FIRST": Terminal("'first'"),
+    "WHEN": Terminal("'when she comes back'"),
     "LOCATED": Terminal("'located'"),
     "WHICH": Terminal("'which'"),
     "CONTAINER": Terminal("'container'"),
