@@ -59,6 +59,11 @@ AGENTS = ["Sally", "Anne"]
         ("where does zoë think the cube is", ["Zoë"], "Where does Zoë think the cube is"),
         ("anne moves the cube to box twenty-two", AGENTS, "Anne moves the cube to box 22"),
         # `no one` is nobody, not a number
+        # the paraphrases the grammar reads: their words are no agent's
+        ("where was the red cube first", AGENTS, "Where was the red cube first"),
+        ("where will sally first look for the cube", AGENTS, "Where will Sally first look for the cube"),
+        ("where is sally going to look for the cube", AGENTS, "Where is Sally going to look for the cube"),
+        ("sally comes back", [], "Sally comes back"),
         ("agents trust no one", [], "agents trust no one"),
         ("who believes the cube is in box one? no one", AGENTS, "Who believes the cube is in box 1? No one"),
     ],

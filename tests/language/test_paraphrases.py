@@ -90,6 +90,9 @@ SAME = [
         "Isabella remained in the living_room for 2 minutes.",
         "Isabella made no movements and stayed in the living_room for 1 minute.",
     ),
+    ("Aiden adores the tangerine.", "Aiden loves the tangerine."),  # a liking changes no belief
+    ("Aiden enjoys the tangerine.", "Aiden loves the tangerine."),
+    ("Aiden despised the tangerine.", "Aiden loves the tangerine."),
     # telling
     ("Avery secretly told Owen that the ball is in it.", "Avery privately told Owen that the ball is in it."),
     ("Anne informed Sally that the marble is in the box.", "Anne told Sally that the marble is in the box."),
@@ -116,6 +119,13 @@ SAME = [
     ("Which container is the spinach in?", "Where is the spinach really?"),
     ("What container is the spinach inside?", "Where is the spinach really?"),
     ("In which container is the spinach?", "Where is the spinach really?"),
+    ("Which container does Ella think the spinach is in?", "Where does Ella think the spinach is?"),
+    ("In which container does Ella think the spinach is?", "Where does Ella think the spinach is?"),
+    ("In which container will Ella look for the spinach?", "Where will Ella look for the spinach?"),
+    (
+        "In what container does Avery think Ella searches for the spinach?",
+        "Where does Avery think Ella searches for the spinach?",
+    ),
     ("Where does Ella think the spinach is located?", "Where does Ella think the spinach is?"),
     ("Where will Ella look for the spinach first?", "Where will Ella look for the spinach?"),
     ("Where will Ella first look for the spinach?", "Where will Ella look for the spinach?"),

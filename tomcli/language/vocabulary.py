@@ -131,6 +131,7 @@ TERMINALS: dict[str, Terminal] = {
     "REALLY": Terminal("'really'"),
     "AT_BEGINNING": Terminal("'at the beginning'"),
     "FIRST": Terminal("'first'"),
+    "GOING_TO": Terminal("'going to'"),
     "WHEN": Terminal("'when she comes back'"),
     "LOCATED": Terminal("'located'"),
     "WHICH": Terminal("'which'"),
