@@ -226,3 +226,29 @@ def test_the_sally_anne_test_as_baron_cohen_and_colleagues_told_it():
     assert answer(session, "Where will Sally look for her marble?") == ("basket",)
     assert answer(session, "Where is the marble really?") == ("box",)
     assert answer(session, "Where was the marble in the beginning?") == ("basket",)
+
+
+def test_an_action_and_a_going_in_one_sentence_tell_both_in_order():
+    (together,) = parse_line("Sally puts her marble in her basket and goes out for a walk.")
+    put, leave = together.statements
+    assert (put, leave) == (one("Sally puts the marble in the basket."), one("Sally leaves."))
+    assert one("Anne moved the marble to the box and left the room.").statements[1] == one(
+        "Anne left the room."
+    )
+
+
+def test_an_action_and_a_going_explain_themselves_by_their_parts():
+    session = tell(
+        """
+        Sally and Anne are in the room.
+        Sally puts her marble in her basket and goes out for a walk.
+        Anne takes the marble out of the basket and puts it into the box.
+        Sally comes back.
+        """
+    )
+    assert answer(session, "Where will Sally look for her marble?") == ("basket",)
+    (why,) = session.feed("Why?")
+    assert why.answer.say == (
+        "Sally saw Sally put the marble in the basket (line 2). Sally did not see Anne move the marble"
+        " to the box (line 3): Sally had left the room (line 2)."
+    )

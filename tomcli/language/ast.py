@@ -132,9 +132,11 @@ Conversation = Watch | StopWatching | Tell | Trust
 
 
 class Together(Node):
-    """`Liam, Jack and Hannah entered the pantry.`: the same sentence for each, in order."""
+    """Sentences said as one, told in order: the same for each of a group (`Liam, Jack and Hannah
+    entered the pantry.`), or an action and a going (`Sally puts the marble in her basket and goes
+    out for a walk.`)."""
 
-    statements: tuple[Enter, ...] | tuple[Leave, ...]
+    statements: tuple[Enter, ...] | tuple[Leave, ...] | tuple[Put | Remove | Move, Leave]
     span: Span = NOWHERE
 
 

@@ -207,6 +207,13 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
             )
         return ast.Move(taken.agent, taken.obj, taken.container, target, _span(children))
 
+    def and_leave(self, children: Children) -> ast.Together:
+        """`Sally puts the marble in the basket and leaves.`: the action, then her leaving."""
+        action, *rest = children
+        rooms = [c for c in rest if isinstance(c, ast.Name)]
+        span = _span(children)
+        return ast.Together((action, ast.Leave(action.agent, rooms[0] if rooms else None, span)), span)
+
     def possession(self, children: Children) -> ast.Aside:
         return ast.Aside("possession", _span(children))
 

@@ -584,6 +584,9 @@ def _event(
         return name(statement.agent), f"take {obj} out of {source}", f"took {obj} out of {source}"
     if isinstance(statement, ast.Look):
         return name(statement.agent), f"look in {container}", f"looked in {container}"
+    if isinstance(statement, ast.Together) and not isinstance(statement.statements[0], ast.Enter):
+        # `… puts the marble in the basket and leaves`: the action is the event (a going is none)
+        return _event(statement.statements[0], obj, container, sentence, name)
     if isinstance(statement, (ast.Enter, ast.Together)):  # open containers: entering shows them
         entering = statement.statements if isinstance(statement, ast.Together) else (statement,)
         who = english.listing(name(sentence.agent) for sentence in entering)
