@@ -252,3 +252,26 @@ def test_an_action_and_a_going_explain_themselves_by_their_parts():
         "Sally saw Sally put the marble in the basket (line 2). Sally did not see Anne move the marble"
         " to the box (line 3): Sally had left the room (line 2)."
     )
+
+
+def test_a_telling_may_have_several_listeners():
+    told = one("Bob privately told Owen, Ella and Avery that the lettuce is in the drawer.")
+    assert [name.text for name in told.listeners] == ["Owen", "Ella", "Avery"]
+    assert one("Bob announced that the lettuce is in the drawer.").listeners == ()
+    session = tell(
+        """
+        Ella, Owen, Avery and Bob are in the room.
+        Avery puts the lettuce in the drawer.
+        Avery leaves.
+        Owen moves the lettuce to the tub.
+        Owen leaves.
+        Bob told Owen and Avery that the lettuce is in the basket.
+        """
+    )
+    assert answer(session, "Where does Avery think the lettuce is?") == ("basket",)
+    assert answer(session, "Where does Owen think Avery thinks the lettuce is?") == ("basket",)
+    assert answer(session, "Where does Ella think the lettuce is?") == ("tub",)  # she saw it said, not heard
+    with pytest.raises(TomError, match="Bob cannot tell themself"):
+        session.feed("Bob told Ella and Bob that the lettuce is in the tub.")
+    with pytest.raises(TomError, match="Ella is named twice"):
+        session.feed("Bob told Ella and Ella that the lettuce is in the tub.")

@@ -103,10 +103,10 @@ class StopWatching(Node):
 
 
 class Tell(Node):
-    """`Anne [privately] tells Sally that …`; `listener` None: `Anne announces / publicly claimed that …`."""
+    """`Anne [privately] tells Sally [and Bob] that …`; no listeners: `Anne announces that …`."""
 
     speaker: Name
-    listener: Name | None
+    listeners: tuple[Name, ...]
     claim: Proposition
     span: Span = NOWHERE
 

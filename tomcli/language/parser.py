@@ -262,11 +262,11 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
         return ast.StopWatching(watcher, watched[0] if watched else None, _span(children))
 
     def tell(self, children: Children) -> ast.Tell:
-        speaker, listener = _agents(children)[:2]
-        return ast.Tell(speaker, listener, children[-1], _span(children))
+        listeners: tuple[ast.Name, ...] = next(c for c in children if isinstance(c, tuple))
+        return ast.Tell(_agents(children)[0], listeners, children[-1], _span(children))
 
     def announce(self, children: Children) -> ast.Tell:
-        return ast.Tell(_agents(children)[0], None, children[-1], _span(children))
+        return ast.Tell(_agents(children)[0], (), children[-1], _span(children))
 
     def trust(self, children: Children) -> ast.Trust:
         policy = str(children[-1]).lower()

@@ -312,8 +312,10 @@ def claim(s: ast.Tell) -> ast.InProp:
             s.claim.observer,
             hint="e.g. 'Anne tells Sally that the marble is in the box.'",
         )
-    if s.listener is not None and s.listener.text == s.speaker.text:
-        raise pointing_at(f"{s.speaker.text} cannot tell themself", s.listener)
+    for listener in s.listeners:
+        if name_key(listener.text) == name_key(s.speaker.text):
+            raise pointing_at(f"{s.speaker.text} cannot tell themself", listener)
+    different_agents(s.listeners)
     if name_key(s.claim.obj.text) == name_key(s.claim.container.text):
         raise pointing_at(f"the {s.claim.obj.text} cannot be inside itself", s.claim.container)
     return s.claim

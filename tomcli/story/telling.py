@@ -94,7 +94,7 @@ def tell(story: StoryContext, s: ast.Tell) -> None:
     told = checks.claim(s)
     world, conversation = story.world, story.conversation
     speaker = story.agent(s.speaker)
-    listener = story.agent(s.listener) if s.listener is not None else None
+    told_to = frozenset(story.agent(name) for name in s.listeners)  # none: everyone who sees the speaker
     obj, container = story.obj(told.obj), story.container(told.container)
     claim = location_claim(obj, container, told.negated, world.containers)
     room = claim_room(story, obj, speaker)
@@ -105,15 +105,15 @@ def tell(story: StoryContext, s: ast.Tell) -> None:
         for x in world.containers_in(room)
         for negated in (False, True)
     )
-    if listener is not None:
-        hearers = {speaker, listener}
+    if told_to:
+        hearers = {speaker, *told_to}
     else:
         hearers = {k for k in world.agents if k == speaker or story.holds(Sees(k, speaker))}
     accepting = frozenset(h for h in hearers - {speaker} if conversation.trusts(h, speaker, room))
     known = frozenset(
         (h, k) for h in world.agents for k in hearers if conversation.knows_trust(h, k, speaker, room)
     )
-    listeners = None if listener is None else frozenset({listener})
+    listeners = told_to or None
     story.act(Tell(speaker, listeners, claim.formula, claim.repair, accepting, known, alternatives))
 
 
