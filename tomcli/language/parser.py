@@ -14,6 +14,7 @@ from collections.abc import Callable, Iterable
 from dataclasses import dataclass, replace
 from enum import Enum
 from functools import cache, lru_cache
+from pathlib import Path
 from typing import Any, Generic, TypeVar, cast
 
 import lark
@@ -466,7 +467,28 @@ def grammar_cache_path(grammar: str) -> str | bool:
     except OSError:
         return True
     key = f"{grammar}{lark.__version__}{sys.version_info[:2]}"
-    return str(folder / f"grammar-{hashlib.sha256(key.encode()).hexdigest()[:16]}.lark-cache")
+    path = folder / f"grammar-{hashlib.sha256(key.encode()).hexdigest()[:16]}.lark-cache"
+    if not path.exists():  # about to be built: the parsers of older grammars need not pile up
+        _forget_old_parsers(folder)
+    return str(path)
+
+
+KEPT_PARSERS = 3  # built parsers of other grammars kept (other installed versions, other Pythons)
+
+
+def _forget_old_parsers(folder: Path) -> None:
+    """Remove all but the `KEPT_PARSERS` most recently written built parsers (another process may be
+    removing them too: a file already gone is fine)."""
+
+    def written(path: Path) -> float:
+        try:
+            return path.stat().st_mtime
+        except OSError:
+            return 0.0
+
+    built = sorted(folder.glob("grammar-*.lark-cache"), key=written, reverse=True)
+    for old in built[KEPT_PARSERS:]:
+        old.unlink(missing_ok=True)
 
 
 # ---------------------------------------------------------------- lines of one shape
