@@ -87,6 +87,24 @@ def test_a_believed_lie_is_explained_by_the_telling():
     )
 
 
+def test_a_telling_missed_is_explained_by_the_exit_that_took_the_speaker_out_of_sight():
+    """Every presence change sets who sees whom again; the reason is the one that changed it."""
+    session = told(
+        """
+        Sally, Anne and Bob are in the room.
+        Sally puts the marble in the basket.
+        Sally leaves.
+        Anne moves the marble to the box.
+        Anne leaves the room.
+        Bob privately told Anne that the marble is in the basket.
+        """
+    )
+    assert say(session, "Why does Sally believe the marble is in the basket?").endswith(
+        "Sally did not see Bob tell Anne that the marble is in the basket (line 6): Sally had left the "
+        "room (line 3)."
+    )
+
+
 def test_a_telling_not_trusted_says_the_policy():
     session = told("Agents trust nobody.\n" + LIE.replace("crate", "box") + "\nSally enters the room.")
     answer = say(session, "Why does Sally believe the marble is in the basket?")

@@ -79,15 +79,34 @@ class Steps:
 
     def last_sight(self, atom: Sees[str], before: int, taken: Taken) -> tuple[int, bool] | None:
         """The last step before `before` that a world (its events `taken`) took and that set `atom`."""
-        log = self._logs.get(atom)
-        if log is None:
-            log = self._logs[atom] = [s for s in range(len(self.actions)) if self.sight(s, atom) is not None]
+        log = self._sight_log(atom)
         for step in reversed(log[: bisect_left(log, before)]):
             if step in taken:
                 value = self.sight(step, atom)
                 assert value is not None
                 return step, value
         return None
+
+    def sight_since(self, atom: Sees[str], before: int, taken: Taken) -> tuple[int, bool] | None:
+        """As `last_sight`, but the first of the last run of steps that set `atom` to that value: the one
+        that changed it (a presence change sets every pair again, so the last is seldom the one)."""
+        found: tuple[int, bool] | None = None
+        log = self._sight_log(atom)
+        for step in reversed(log[: bisect_left(log, before)]):
+            if step in taken:
+                value = self.sight(step, atom)
+                assert value is not None
+                if found is not None and value != found[1]:
+                    break
+                found = step, value
+        return found
+
+    def _sight_log(self, atom: Sees[str]) -> list[int]:
+        """The steps that set `atom`, in order (worked out once per atom)."""
+        log = self._logs.get(atom)
+        if log is None:
+            log = self._logs[atom] = [s for s in range(len(self.actions)) if self.sight(s, atom) is not None]
+        return log
 
     def watched(self, step: int, agent: str, actor: str | None) -> bool:
         """Whether `agent ◁ actor` was edge-conditioned (set by a watch) when `step` was made."""

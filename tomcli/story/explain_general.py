@@ -312,10 +312,10 @@ class _Path:
         return reason
 
     def _sight(self, agent: str, actor: str | None, step: int, world: int) -> str:
-        """The last event before `step` at world `world` of the path that took `agent ◁ actor` away."""
+        """The event before `step` at world `world` of the path that took `agent ◁ actor` away."""
         if actor is None or actor == agent:
             return self._clause(agent, "was not there")
-        found = self.steps.last_sight(Sees(agent, actor), step, self.taken[world])
+        found = self.steps.sight_since(Sees(agent, actor), step, self.taken[world])
         if found is None or found[1]:
             return self._clause(agent, "was not there")
         return self._outing(found[0], agent, actor)
