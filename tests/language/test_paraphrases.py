@@ -275,3 +275,26 @@ def test_a_telling_may_have_several_listeners():
         session.feed("Bob told Ella and Bob that the lettuce is in the tub.")
     with pytest.raises(TomError, match="Ella is named twice"):
         session.feed("Bob told Ella and Ella that the lettuce is in the tub.")
+
+
+def test_while_someone_is_away_is_checked_after_the_sentence_it_opens():
+    (together,) = parse_line("While Sally is away, Anne moves the marble to the box.")
+    move, away = together.statements
+    assert move == one("Anne moves the marble to the box.")
+    assert (away.agent.text, away.actor.text) == ("Sally", "Anne")
+    session = tell(
+        """
+        Sally and Anne are in the room.
+        Sally puts the marble in the basket.
+        Sally goes out for a walk.
+        While Sally is out, Anne takes the marble out of the basket and puts it into the box.
+        """
+    )
+    assert answer(session, "Where does Sally think the marble is?") == ("basket",)
+    session.feed("Sally comes back.")
+    with pytest.raises(TomError) as refused:
+        session.feed("While Sally is away, Anne moves the marble to the basket.")
+    assert (
+        refused.value.column == 7 and "Sally is in the room with Anne, so not away" in refused.value.message
+    )
+    assert answer(session, "Where is the marble?") == ("box",)  # the refused line changed nothing

@@ -133,10 +133,10 @@ Conversation = Watch | StopWatching | Tell | Trust
 
 class Together(Node):
     """Sentences said as one, told in order: the same for each of a group (`Liam, Jack and Hannah
-    entered the pantry.`), or an action and a going (`Sally puts the marble in her basket and goes
-    out for a walk.`)."""
+    entered the pantry.`), an action and a going (`Sally puts the marble in her basket and goes
+    out for a walk.`), or a sentence and its check (`While Sally is away, …`: the parts, then `Away`)."""
 
-    statements: tuple[Enter, ...] | tuple[Leave, ...] | tuple[Put | Remove | Move, Leave]
+    statements: tuple[Statement, ...]
     span: Span = NOWHERE
 
 
@@ -171,6 +171,15 @@ class Aside(Node):
     span: Span = NOWHERE
 
 
+class Away(Node):
+    """`While Sally is away, Anne …`: Sally does not see Anne (or, with no one acting, is in no room),
+    checked after the sentence it opens."""
+
+    agent: Name
+    actor: Name | None
+    span: Span = NOWHERE
+
+
 class Stay(Node):
     """`Jack made no movements and stayed in the porch for 1 minute.`: nothing happens."""
 
@@ -202,7 +211,7 @@ class Noticed(Node):
     span: Span = NOWHERE
 
 
-Benchmark = Together | Look | Setting | Aside | Stay | Observed | Noticed
+Benchmark = Together | Look | Setting | Aside | Away | Stay | Observed | Noticed
 
 Statement = Enter | Leave | Put | Remove | Move | Fact | Presence | Gaze | Conversation | Benchmark
 

@@ -215,6 +215,14 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
         span = _span(children)
         return ast.Together((action, ast.Leave(action.agent, rooms[0] if rooms else None, span)), span)
 
+    def while_away(self, children: Children) -> ast.Together:
+        """`While Sally is away, Anne moves the marble.`: the sentence, then the check that Sally was away."""
+        statement = children[-1]
+        actor = statement.agent if isinstance(statement, (ast.Put, ast.Remove, ast.Move, ast.Look)) else None
+        absent = ast.Away(_agents(children)[0], actor, _span(children[:3]))
+        parts = statement.statements if isinstance(statement, ast.Together) else (statement,)
+        return ast.Together((*parts, absent), _span(children))
+
     def possession(self, children: Children) -> ast.Aside:
         return ast.Aside("possession", _span(children))
 

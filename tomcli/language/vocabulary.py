@@ -61,6 +61,8 @@ TERMINALS: dict[str, Terminal] = {
     "IT": Terminal("'it'"),
     "HAS": Terminal("'has'", verb=True),
     "AGAIN": Terminal("'again'"),
+    "WHILE": Terminal("'while'"),
+    "AWAY": Terminal("'away'"),
     "GO": Terminal("'goes'", verb=True),
     "FOR_A_WALK": Terminal("'for a walk'"),
     "_THEN": Terminal("'then'"),

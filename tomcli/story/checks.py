@@ -9,7 +9,7 @@ same questions of the events it turns into sentences.
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 
 from tomcli.errors import pointing_at
 from tomcli.language import ast
@@ -69,6 +69,20 @@ def leaving(world: World, name: ast.Name, room: str) -> str:
         name,
         expected=f"{who} in the {room}",
         hint=f"write '{who} enters the {room}.' first",
+    )
+
+
+def away(world: World, name: ast.Name, actor: str | None, sees_actor: Callable[[str], bool]) -> None:
+    """Refuse `While Sally is away, …` where Sally is in a room and sees the actor (if any)."""
+    agent = world.agents.get(name.text)
+    if agent is None or agent not in world.present or not sees_actor(agent):
+        return
+    where = f"in the room with {actor}" if actor is not None else "in the room"
+    raise pointing_at(
+        f"{agent} is {where}, so not away",
+        name,
+        expected=f"{agent} out of {actor}'s sight" if actor is not None else f"{agent} in no room",
+        hint=f"write '{agent} leaves.' before this sentence",
     )
 
 

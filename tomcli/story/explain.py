@@ -585,11 +585,11 @@ def _event(
     if isinstance(statement, ast.Look):
         return name(statement.agent), f"look in {container}", f"looked in {container}"
     if isinstance(statement, ast.Together) and not isinstance(statement.statements[0], ast.Enter):
-        # `… puts the marble in the basket and leaves`: the action is the event (a going is none)
+        # `… puts the marble in the basket and leaves`, `While Sally is away, …`: the action is the event
         return _event(statement.statements[0], obj, container, sentence, name)
     if isinstance(statement, (ast.Enter, ast.Together)):  # open containers: entering shows them
-        entering = statement.statements if isinstance(statement, ast.Together) else (statement,)
-        who = english.listing(name(sentence.agent) for sentence in entering)
+        parts = statement.statements if isinstance(statement, ast.Together) else (statement,)
+        who = english.listing(name(part.agent) for part in parts if isinstance(part, ast.Enter))
         return who, f"come in and see inside {container}", f"came in and saw inside {container}"
     if isinstance(statement, (ast.Fact, ast.Noticed)):
         return None, f"that {obj} was in {container}", f"{obj} was in {container}"

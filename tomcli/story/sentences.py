@@ -98,6 +98,13 @@ def together(story: StoryContext, s: ast.Together) -> None:
         story.tell_part(statement)
 
 
+@handles(ast.Away)
+def away(story: StoryContext, s: ast.Away) -> None:
+    """`While Sally is away, Anne …`: refused if Sally saw Anne do it."""
+    actor = story.world.agents.get(s.actor.text) if s.actor is not None else None
+    checks.away(story.world, s.agent, actor, lambda agent: actor is None or story.holds(Sees(agent, actor)))
+
+
 @handles(ast.Stay)
 def stay(story: StoryContext, s: ast.Stay) -> None:
     checks.staying(story.world, s.agent, checks.room(story.world, s.room))
