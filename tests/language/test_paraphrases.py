@@ -298,3 +298,19 @@ def test_while_someone_is_away_is_checked_after_the_sentence_it_opens():
         refused.value.column == 7 and "Sally is in the room with Anne, so not away" in refused.value.message
     )
     assert answer(session, "Where is the marble?") == ("box",)  # the refused line changed nothing
+
+
+@pytest.mark.parametrize(
+    ("text", "column"),
+    [
+        ("She leaves the room.", 1),
+        ("It is in the box.", 1),
+        ("Where does She think the marble is?", 12),
+        ("Anne told Sally and Her that the marble is in the box.", 21),
+    ],
+)
+def test_a_pronoun_is_no_new_agent(text, column):
+    with pytest.raises(TomError) as refused:
+        parse_line(text)
+    assert refused.value.column == column
+    assert "is a pronoun" in refused.value.message and "agent's name" in refused.value.hint

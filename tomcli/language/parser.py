@@ -22,7 +22,7 @@ from lark import Lark, Token, Transformer
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
 from tomcli.cache import cache_home
-from tomcli.errors import TomError
+from tomcli.errors import TomError, pointing_at
 from tomcli.language import ast, vocabulary
 from tomcli.language.node import Node
 from tomcli.logic import formulas as f
@@ -59,8 +59,25 @@ def _of(children: Children, kind: type[T]) -> list[T]:
     return [c for c in children if isinstance(c, kind)]
 
 
+# Capitalised words the grammar would read as agents' names, but that name no one the story can know.
+PRONOUNS = frozenset({"he", "she", "they", "him", "her", "them", "it", "we", "you"})
+
+
+def _agent(token: Token) -> ast.Name:
+    """An agent's name as written; a pronoun (`She leaves.`) is refused, not taken for a new agent."""
+    name = ast.Name(str(token), _columns(token))
+    if name.text.lower() in PRONOUNS:
+        raise pointing_at(
+            f"'{name.text}' is a pronoun, and the story does not say whom it means",
+            name,
+            expected="an agent's name",
+            hint="write the agent's name: 'Sally leaves.'",
+        )
+    return name
+
+
 def _agents(children: Children) -> list[ast.Name]:
-    return [ast.Name(str(t), _columns(t)) for t in children if isinstance(t, Token) and t.type == "AGENT"]
+    return [_agent(t) for t in children if isinstance(t, Token) and t.type == "AGENT"]
 
 
 def _names(children: Children) -> list[ast.Name]:
@@ -70,7 +87,7 @@ def _names(children: Children) -> list[ast.Name]:
         if isinstance(c, ast.Name):
             out.append(c)
         elif isinstance(c, Token) and c.type == "AGENT":
-            out.append(ast.Name(str(c), _columns(c)))
+            out.append(_agent(c))
     return out
 
 
@@ -137,8 +154,8 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
     room = thing
 
     def believer(self, children: Children) -> _Believer:
-        agent = children[0]
-        return _Believer(str(agent), _columns(agent))
+        agent = _agent(children[0])
+        return _Believer(agent.text, agent.span)
 
     def agents(self, children: Children) -> tuple[ast.Name, ...]:
         return tuple(_agents(children))
