@@ -303,9 +303,8 @@ def test_while_someone_is_away_is_checked_after_the_sentence_it_opens():
 @pytest.mark.parametrize(
     ("text", "column"),
     [
-        ("She leaves the room.", 1),
         ("It is in the box.", 1),
-        ("Where does She think the marble is?", 12),
+        ("Where does She think the marble is?", 12),  # in a question, no sentence before says whom
         ("Anne told Sally and Her that the marble is in the box.", 21),
     ],
 )

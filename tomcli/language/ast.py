@@ -6,6 +6,7 @@ story layer can point at the exact word of a line when it refuses a sentence.
 
 from __future__ import annotations
 
+from collections.abc import Iterator
 from enum import StrEnum
 
 from tomcli.language.node import Node
@@ -191,6 +192,26 @@ class Stay(Node):
 # ---------------------------------------------------------------- witnesses named by the sentence (issue 13)
 
 
+class Referring(Node):
+    """A sentence whose agent is `He`, `She` or `They` (`She goes out for a walk.`): the session reads
+    it with the one agent the sentence before names (`tomcli.story.pronouns`)."""
+
+    statement: Statement
+    span: Span = NOWHERE
+
+
+def names_in(value: object) -> Iterator[Name]:
+    """Every name a node holds, in order, however deep."""
+    if isinstance(value, Name):
+        yield value
+    elif isinstance(value, Node):
+        for field in value.fields:
+            yield from names_in(getattr(value, field))
+    elif isinstance(value, tuple):
+        for part in value:
+            yield from names_in(part)
+
+
 class Observed(Node):
     """`Diego moved the scarf to the bin and Amir witnessed it` / `… but Amir did not notice`.
 
@@ -348,4 +369,4 @@ class Reach(Node):
 
 Announcing = Intent | Reach
 
-Item = Statement | Asked | Announcing
+Item = Statement | Asked | Announcing | Referring

@@ -60,20 +60,43 @@ def _of(children: Children, kind: type[T]) -> list[T]:
 
 
 # Capitalised words the grammar would read as agents' names, but that name no one the story can know.
+# `He`, `She`, `They` open a story sentence about the agent the sentence before names (`Referring`);
+# the others, and these in a question, are refused rather than taken for new agents.
+PERSONAL = frozenset({"He", "She", "They"})
 PRONOUNS = frozenset({"he", "she", "they", "him", "her", "them", "it", "we", "you"})
+_PERSONAL_WORD = re.compile(r"\b(He|She|They)\b")
 
 
 def _agent(token: Token) -> ast.Name:
-    """An agent's name as written; a pronoun (`She leaves.`) is refused, not taken for a new agent."""
+    """An agent's name as written; a pronoun other than `PERSONAL` is refused, not taken for a new agent."""
     name = ast.Name(str(token), _columns(token))
-    if name.text.lower() in PRONOUNS:
-        raise pointing_at(
-            f"'{name.text}' is a pronoun, and the story does not say whom it means",
-            name,
-            expected="an agent's name",
-            hint="write the agent's name: 'Sally leaves.'",
-        )
+    if name.text.lower() in PRONOUNS and name.text not in PERSONAL:
+        raise unknown_pronoun(name)
     return name
+
+
+def unknown_pronoun(name: ast.Name, named: str = "") -> TomError:
+    """`She` where no agent can be meant: `named`, what the sentence before names, if it names several."""
+    return pointing_at(
+        f"'{name.text}' is a pronoun, and the story does not say whom it means{named}",
+        name,
+        expected="an agent's name",
+        hint="write the agent's name: 'Sally leaves.'",
+    )
+
+
+def _referring(items: tuple[ast.Item, ...]) -> tuple[ast.Item, ...]:
+    """Story sentences with `He`, `She` or `They` for an agent marked `Referring`; such a question refused."""
+    marked: list[ast.Item] = []
+    for item in items:
+        pronoun = next((n for n in ast.names_in(item) if n.text in PERSONAL), None)
+        if pronoun is None:
+            marked.append(item)
+        elif isinstance(item, ast.Asked | ast.Intent | ast.Reach):
+            raise unknown_pronoun(pronoun)
+        else:
+            marked.append(ast.Referring(cast("ast.Statement", item), item.span))
+    return tuple(marked)
 
 
 def _agents(children: Children) -> list[ast.Name]:
@@ -471,13 +494,14 @@ class StoryParser:
         """The items of one line; raises `TomError` with the column, what was expected and a hint."""
         try:
             # The transformer runs inside the parser, so this is what `start` built (Lark types it a tree).
-            return cast("tuple[ast.Item, ...]", self._lark.parse(text))
+            items = cast("tuple[ast.Item, ...]", self._lark.parse(text))
         except UnexpectedInput as error:
             raise syntax_error(text, error) from None
         except RecursionError:
             raise TomError(
                 "this line nests too deeply to read", column=1, hint="split the question into smaller ones"
             ) from None
+        return _referring(items) if _PERSONAL_WORD.search(text) else items
 
 
 def grammar_cache_path(grammar: str) -> str | bool:

@@ -20,6 +20,7 @@ from tomcli.language import ast
 from tomcli.language.parser import parse_line
 from tomcli.logic.engines import DEFAULT_ENGINES, MAX_WORLDS
 from tomcli.story import explain as explaining
+from tomcli.story import pronouns
 from tomcli.story.announcements import SILENT, Silence, announce, silence
 from tomcli.story.explain_answers import rests_on
 from tomcli.story.names import name_key
@@ -192,6 +193,8 @@ class Session:
         slips: tuple[TomError, ...] = ()
         story, clock = self.story, self._clock
         for item in items:
+            if type(item) is ast.Referring:  # `She leaves.`: read with the agent the sentence before names
+                item = pronouns.resolved(item, story)
             if type(item) not in QUESTIONS:  # a sentence of the story, as most items are
                 told = story.tell(cast("ast.Statement", item))
                 if told:
