@@ -64,6 +64,12 @@ AGENTS = ["Sally", "Anne"]
         ("where will sally first look for the cube", AGENTS, "Where will Sally first look for the cube"),
         ("where is sally going to look for the cube", AGENTS, "Where is Sally going to look for the cube"),
         ("sally comes back", [], "Sally comes back"),
+        (
+            "where is the red cube placed",
+            AGENTS,
+            "Where is the red cube placed",
+        ),  # a thing's name, not an agent's
+        ("sally puts her marble in her basket", [], "Sally puts her marble in her basket"),
         ("agents trust no one", [], "agents trust no one"),
         ("who believes the cube is in box one? no one", AGENTS, "Who believes the cube is in box 1? No one"),
     ],

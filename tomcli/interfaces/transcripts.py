@@ -52,6 +52,7 @@ JOINED = {
 # Applied last: a lowercase `a` is an article, not an agent called A; `i` is the speaker.
 LAST_WORDS = {"a": "the", "an": "the", "i": "I", "i'm": "I'm", "i've": "I've", "i'd": "I'd"}
 
+DETERMINERS = frozenset({"the", "a", "an", "her", "his", "their"})  # a thing's name follows, not an agent's
 SAYS = frozenset({"says", "said"})  # `sally says i have come …`: the speaker, before a colon
 
 
@@ -160,12 +161,17 @@ def _capitalise(words: list[str], known: dict[str, str]) -> list[str]:
     """Give agent names their capital, joining a list of them with commas."""
     out = list(words)
     verbs = agent_verbs()
+    in_a_thing = False  # after `the`, `a`, `her`, … until a keyword: the words of an object's name
     for i, word in enumerate(words):
+        before = words[i - 1] if i else ""
+        if before in DETERMINERS:
+            in_a_thing = True
+        elif before in keywords() or before in verbs:
+            in_a_thing = False
         if not _NAME_WORD.fullmatch(word):
             continue
-        before = words[i - 1] if i else ""
         after = words[i + 1] if i + 1 < len(words) else ""
-        positioned = after in verbs or before in vocabulary.BEFORE_AGENT or after == ":"
+        positioned = not in_a_thing and (after in verbs or before in vocabulary.BEFORE_AGENT or after == ":")
         one_letter_agent = len(word) == 1 and word != "i" and after in verbs  # `a enters`
         if (word in known and len(word) > 1) or (positioned and word not in keywords()) or one_letter_agent:
             out[i] = known.get(word, _capitalised(word))
