@@ -240,10 +240,11 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
         """`Anne takes the marble out of the basket and puts it in the box.`: a move."""
         taken, *_, target = children
         if not isinstance(taken, ast.Remove):
-            raise TomError(
+            put = next(c for c in children if isinstance(c, Token) and c.type == "PUT")
+            raise pointing_at(
                 "'and puts it in …' follows taking something out or picking it up",
+                ast.Name(str(put), _columns(put)),
                 expected="'takes the … out of …' or 'picks up the …' before 'and puts it in …'",
-                column=_columns(next(c for c in children if isinstance(c, Token) and c.type == "PUT"))[0],
                 hint="write the second action as a sentence of its own",
             )
         return ast.Move(taken.agent, taken.obj, taken.container, target, _span(children))

@@ -172,20 +172,6 @@ def setup(started: bool, name: ast.Name, what: str) -> None:
         )
 
 
-PRONOUNS = frozenset({"he", "she", "they", "him", "her", "them", "it", "we", "you"})
-
-
-def not_a_pronoun(name: ast.Name) -> None:
-    """Refuse `She leaves.` as the arrival of an agent called She: a pronoun names no one here."""
-    if name.text.lower() in PRONOUNS:
-        raise pointing_at(
-            f"'{name.text}' is a pronoun, and the story does not say whom it means",
-            name,
-            expected="an agent's name",
-            hint="write the agent's name: 'Sally leaves.'",
-        )
-
-
 def different_agents(names: Sequence[ast.Name]) -> None:
     """Refuse a list that names one agent twice (`A, A and B are in the room.`)."""
     seen: set[str] = set()
