@@ -6,9 +6,9 @@ import json
 import xml.etree.ElementTree as ET
 
 import pytest
-from rich.console import Console
 
 from tests.support.programs import requires
+from tests.support.shell import told_shell
 from tomcli.interfaces.shell.commands import COMMANDS, load_command_modules, run_command
 from tomcli.interfaces.shell.state import ShellState
 
@@ -22,11 +22,7 @@ SALLY_ANNE = [
 
 @pytest.fixture
 def shell() -> ShellState:
-    load_command_modules()
-    state = ShellState(console=Console(record=True, width=400, color_system=None))
-    for line in SALLY_ANNE:
-        assert state.tell(line)
-    return state
+    return told_shell(SALLY_ANNE)
 
 
 def output(shell: ShellState) -> str:

@@ -30,11 +30,12 @@ from tests.support.room_stories import SETUP as ROOM_SETUP
 from tests.support.room_stories import Literal
 from tests.support.room_stories import events as room_events
 from tests.support.room_stories import plan as plan_rooms
+from tests.support.shell import told_shell
 from tests.support.storytelling import SCENARIOS, tell
 from tomcli.interfaces.draw import Replay, Snapshot, state_graph, state_table, world_name
 from tomcli.interfaces.draw_json import models_json
 from tomcli.interfaces.draw_why import highlight
-from tomcli.interfaces.shell.commands import load_command_modules, run_command
+from tomcli.interfaces.shell.commands import run_command
 from tomcli.interfaces.shell.state import ShellState
 from tomcli.logic.engines import DEFAULT_ENGINES
 from tomcli.logic.formulas import Believes, Formula
@@ -320,11 +321,7 @@ def test_why_with_steps_is_refused(draw, tmp_path):
 
 @pytest.fixture
 def shell() -> ShellState:
-    load_command_modules()
-    state = ShellState(console=Console(record=True, width=400, color_system=None))
-    for line in SALLY_ANNE:
-        assert state.tell(line)
-    return state
+    return told_shell(SALLY_ANNE)
 
 
 def test_the_shell_draws_and_shows_a_questions_path(shell, tmp_path):

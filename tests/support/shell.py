@@ -10,6 +10,7 @@ from prompt_toolkit.output import DummyOutput
 from rich.console import Console
 
 from tomcli.interfaces.shell.app import interactive
+from tomcli.interfaces.shell.commands import load_command_modules
 from tomcli.interfaces.shell.state import ScreenSink, ShellState
 from tomcli.interfaces.sinks import Voice
 
@@ -25,6 +26,15 @@ def new_shell() -> ShellState:
     shell = ShellState(console=Console(file=io.StringIO(), record=True, width=300, color_system=None))
     shell.voice = Voice([ScreenSink(shell)], shell.warn)
     return shell
+
+
+def told_shell(story: list[str]) -> ShellState:
+    """A shell with its `:` commands registered, told every line of `story` (each must be taken)."""
+    load_command_modules()
+    state = ShellState(console=Console(record=True, width=400, color_system=None))
+    for line in story:
+        assert state.tell(line)
+    return state
 
 
 def typed(*keys: str) -> tuple[ShellState, str]:
