@@ -249,10 +249,13 @@ def test_explanations_are_faithful_on_random_stories_with_watching_and_telling(p
     trust, steps = plan
     session = Session("<test>", engines=("general",))  # also the stories the fast engine could tell
     for number, line in enumerate(story_lines(trust, steps), start=1):
+        mark = session.mark()
         try:
             session.feed(line, number)
         except TomError:
             continue  # refused, and nothing changed: the story goes on without it
+        if session.story.engine.past_bound is not None:  # no more worlds, so nothing to explain from
+            session.rollback(mark)
     named = set(session.story.world.agents)
     for container in CONTAINERS:
         if set(CHAINS[chain]) <= named:

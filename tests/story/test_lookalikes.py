@@ -62,7 +62,7 @@ def test_a_typo_of_a_known_name_is_warned_of_and_accepted():
     (slip,) = session.warnings
     assert slip.message == "'teh ball' is a new name, one typo away from 'the ball'"
     assert (slip.source, slip.line, slip.column, slip.width) == ("<test>", 3, 13, 8)
-    assert slip.hint == "did you mean 'the ball'?"
+    assert slip.hint == "did you mean 'the ball'? (--strict refuses such a name)"
     assert as_warning(slip).startswith("<test>:3:13: warning: 'teh ball' is a new name")
     assert "--strict" in as_warning(slip)
     assert "teh ball" in session.story.world.things

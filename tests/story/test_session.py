@@ -205,23 +205,15 @@ def test_the_trust_policy_survives_a_rereading(created):
 
 
 def test_a_sentence_past_the_bound_on_worlds_is_refused_and_the_story_kept():
-    """`--max-worlds` (issue 16): the telling that would pass it is an error for its line only,
-    refused before the model is built."""
-    session = Session(limits=Limits(max_worlds=40))
-    lines = [
-        "A, B, C and D are in the room.",
-        "A puts the marble in box 1.",
-        *(
-            f"{'ABCD'[k % 4]} tells {'ABCD'[(k + 1) % 4]} that the marble is in box {k % 3}."
-            for k in range(8)
-        ),
-    ]
-    with pytest.raises(
-        TomError, match=r"too large: [\d,]+ (worlds|entries in the agents' rankings), more than"
-    ):
-        for line in lines:
-            before = copied(snapshot(session.story))
-            session.feed(line)
+    """`--max-worlds` (issue 16) on an engine that must build its model (the explicit one): the
+    event that would pass it is an error for its line only, refused before the model is built.
+    (The general engine goes on by regression instead: tests/logic/test_regression.py.)"""
+    session = Session(engines=("explicit",), limits=Limits(max_worlds=3))
+    for line in ["A and B are in the room.", "A puts the marble in box 1.", "B leaves the room."]:
+        session.feed(line)
+    before = copied(snapshot(session.story))
+    with pytest.raises(TomError, match=r"too large: 4 worlds, more than the 3 allowed"):
+        session.feed("A moves the marble to box 2.")
     assert snapshot(session.story) == before
     assert answer(session, "Where is the marble?") == ("box 1",)
 
@@ -272,15 +264,16 @@ def test_a_refusal_after_a_long_story_replays_nothing(created):
     assert created == []
 
 
-def test_an_engine_move_past_the_bound_on_worlds_keeps_the_engine_in_use():
+def test_an_engine_move_past_the_bound_on_worlds_goes_on_by_regression():
     """The view engine refuses a watch (`UnsupportedAction`); the general engine, replaying the
-    story for it, passes `--max-worlds`: the line is refused and the story stays on the view engine."""
+    story for it, passes `--max-worlds` at once: it takes the watch and answers by regression."""
     session = Session(limits=Limits(max_worlds=1))
     for line in ["A and B are in the room.", "A puts the marble in box 1.", "B leaves the room."]:
         session.feed(line)
-    before = copied(snapshot(session.story))
-    with pytest.raises(TomError, match="too large"):
-        session.feed("B secretly watches A.")
-    assert snapshot(session.story) == before
-    assert session.story.engine_name == "view"
-    assert answer(session, "Where does B think the marble is?") == ("box 1",)
+    session.feed("B secretly watches A.")
+    (warning,) = session.warnings
+    assert "by regression" in warning.message
+    assert session.story.engine_name == "general" and session.story.engine.past_bound is not None
+    session.feed("A moves the marble to box 2.")
+    assert answer(session, "Where does B think the marble is?") == ("box 2",)
+    assert answer(session, "Where does A think that B thinks the marble is?") == ("box 1",)

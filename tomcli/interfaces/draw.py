@@ -18,6 +18,7 @@ import graphviz
 from rich.table import Table
 from rich.text import Text
 
+from tomcli.errors import TomError
 from tomcli.interfaces.draw_why import Highlight
 from tomcli.logic.actions import Action, ActionSpec, PresenceChange
 from tomcli.logic.bisimulation import Contraction, contract
@@ -70,6 +71,11 @@ def snapshot(
     cause: str | None = None,
 ) -> Snapshot:
     """The engine's state now, minimised; with the ranks below belief if it ranks worlds."""
+    if engine.past_bound is not None:
+        raise TomError(
+            f"the model is too large to draw: {engine.past_bound} (--max-worlds)",
+            hint="draw the story up to an earlier line with --at, or raise --max-worlds",
+        )
     contraction = contract(engine.explicit_state())
     ranks = {}
     if isinstance(engine, RankingEngine):
@@ -134,6 +140,7 @@ class Replay:
         story = self.session.story
         agents = list(story.world.agents)
         stepper = create(story.engine_name, agents, story.initial_facts)
+        stepper.max_worlds = story.max_worlds
         snapshots = [snapshot(0, stepper, agents)]
         for index, (spec, cause) in enumerate(zip(story.actions, self.causes, strict=True), start=1):
             stepper.apply(spec)

@@ -48,6 +48,10 @@ from tomcli.story.explain import (
 from tomcli.story.story import Story
 
 LINES = re.compile(r" \(line \d+\)")
+REGRESSING = (
+    "I cannot explain this: the story passed --max-worlds, and past it the general engine answers "
+    "by regression from the last model it built, with no worlds whose records an explanation is read from."
+)
 
 
 class Recording(Protocol):
@@ -55,6 +59,7 @@ class Recording(Protocol):
     `RankingEngine` says), whose labels keep their records, and how many actions it applied."""
 
     steps: int
+    past_bound: object  # set once the engine answers by regression: it then builds no more worlds
 
     def plausibility_model(self) -> PlausibilityModel: ...
 
@@ -63,6 +68,8 @@ def explain_general(story: Story, target: Target, placing: Placing) -> Explanati
     """The decisive events of `target`, read from the records of the general engine's worlds."""
     engine = cast(Recording, story.engine)
     actions = story.actions
+    if engine.past_bound is not None:
+        return Explanation(target, (), REGRESSING, available=False)
     if engine.steps != len(actions):
         return Explanation(target, (), UNAVAILABLE, available=False)
     literal = Not(target.atom) if target.negated else target.atom

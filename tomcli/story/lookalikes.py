@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import re
 from collections.abc import Iterator
-from dataclasses import replace
 
 from tomcli.errors import TomError, pointing_at
 from tomcli.language import ast
@@ -76,16 +75,15 @@ class Lookalikes:
         return None
 
 
-def slip(name: ast.Name, known: str) -> TomError:
-    """The warning (or, with `--strict`, the error) for a new name one slip from a known one."""
+def slip(name: ast.Name, known: str, warning: bool = False) -> TomError:
+    """The error (with `--strict`) or, if `warning`, the warning for a new name one slip from a known one."""
     return pointing_at(
         f"'{name.text}' is a new name, one typo away from '{known}'",
         name,
-        hint=f"did you mean '{known}'?",
+        hint=f"did you mean '{known}'?" + (" (--strict refuses such a name)" if warning else ""),
     )
 
 
-def as_warning(slipped: TomError) -> str:
-    """A slip rendered as the error it is with `--strict`, but labelled a warning."""
-    noted = replace(slipped, hint=f"{slipped.hint} (--strict refuses such a name)")
-    return noted.render().replace(": error: ", ": warning: ", 1)
+def as_warning(warning: TomError) -> str:
+    """A warning (a name's slip, a model past its bound) rendered as an error is, but labelled a warning."""
+    return warning.render().replace(": error: ", ": warning: ", 1)

@@ -18,7 +18,7 @@ from typing import cast
 from tomcli.errors import TomError
 from tomcli.language import ast
 from tomcli.language.parser import parse_line
-from tomcli.logic.engines import DEFAULT_ENGINES, MAX_WORLDS
+from tomcli.logic.engines import DEFAULT_ENGINES, MAX_WORLDS, ModelTooLarge
 from tomcli.story import explain as explaining
 from tomcli.story import pronouns
 from tomcli.story.announcements import SILENT, Silence, announce, silence
@@ -165,6 +165,16 @@ class Session:
                 text=text,
                 hint="ask it in smaller steps",
             ) from None
+        except ModelTooLarge as error:  # a question past the regression's bound (`GeneralEngine`)
+            self._rollback_story(mark)
+            raise TomError(
+                f"this question is too large to answer: {error}",
+                column=1,
+                source=self.source,
+                line=line,
+                text=text,
+                hint="the story so far is intact; raise --max-worlds, so that the model is built further",
+            ) from None
         except (LineTimeout, MemoryError) as error:
             self._rollback_story(mark)
             raise TomError(
@@ -179,7 +189,7 @@ class Session:
                 + ("raise --timeout" if isinstance(error, LineTimeout) else "try --max-worlds lower"),
             ) from None
         if slips:
-            self.warnings = tuple(slip.at(self.source, line, text) for slip in slips)
+            self.warnings = tuple(warning.at(self.source, line, text) for warning in slips)
         if len(self._clock) > clocks:  # the line told something
             self._numbers.append(line)
             self._texts.append(text)

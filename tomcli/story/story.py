@@ -69,7 +69,7 @@ class Story:
     ) -> None:
         self.engines = check_names(engines)
         self.strict = strict  # refuse a new name one slip from a known one, rather than warn of it
-        self._lookalikes: list[TomError] = []  # the slips of the sentence told last (`lookalikes`)
+        self._warnings: list[TomError] = []  # of the sentence told last: its names' slips, a bound passed
         self.open_containers = open_containers  # the setting a story starts with (its sentence wins)
         self.trust = trust  # the trust policy a story starts with (its sentence wins)
         self._changes = 0
@@ -94,6 +94,7 @@ class Story:
         self.events = 0  # how many actions the story has applied
         self.engine_name = self.engines[0]  # the registry name of the engine in use
         self.engine = self._created(self.engine_name)  # the engine in use: the story's answers come from it
+        self._regressing = False  # whether the story has warned that its engine answers by regression
         self._changes += 1
 
     # ------------------------------------------------------------------ reading
@@ -150,7 +151,7 @@ class Story:
     def tell(self, statement: ast.Statement) -> tuple[TomError, ...]:
         """Apply one story sentence, or raise `TomError` and change nothing.  Returns its new names
         that look like slips of known ones, as warnings (mostly none)."""
-        self._lookalikes = []
+        self._warnings = []
         # `_revision()` and `handler_for`, without their calls (this runs for every sentence);
         # `handler_for` only raises here, for a sentence type with no handler
         before = self._changes, self.events, self.world.revision, self.conversation.revision
@@ -162,7 +163,7 @@ class Story:
             raise
         self._told.append(statement)
         self._ends.append(len(self._actions))
-        return tuple(self._lookalikes) if self._lookalikes else ()
+        return tuple(self._warnings) if self._warnings else ()
 
     def tell_part(self, statement: ast.Statement) -> None:
         """Handle one sentence as part of the one being told (no history entry of its own)."""
@@ -179,11 +180,11 @@ class Story:
 
     def _retell(self, statements: Sequence[ast.Statement], placed: Mapping[str, str] | None = None) -> None:
         """Tell these sentences again from the start: the one way the story is rebuilt."""
-        slips = self._lookalikes  # of the sentence being told, not of those told again
+        warned = self._warnings  # of the sentence being told, not of those told again
         self._begin(dict(placed or {}))
         for statement in statements:
             self.tell(statement)
-        self._lookalikes = slips
+        self._warnings = warned
 
     def _revision(self) -> tuple[int, int, int, int]:
         """Changes so far: equal before and after a sentence iff it changed nothing (an action
@@ -202,6 +203,9 @@ class Story:
                 f"this makes the model too large: {error}",
                 hint="raise the bound with --max-worlds, or tell the story with fewer private events",
             ) from None
+        if self.engine.past_bound is not None and not self._regressing:
+            self._regressing = True
+            self._warnings.append(regressing(self.engine.past_bound))
         self.events += 1
         if isinstance(action, Assigning):  # claims, presence and sight leave reality as it is
             self.world.happened(action)
@@ -239,7 +243,7 @@ class Story:
             return
         if self.strict:
             raise slip(name, known)
-        self._lookalikes.append(slip(name, known))
+        self._warnings.append(slip(name, known, warning=True))
 
     def place(self, container: str, room: str) -> None:
         """Fix a container's room, re-reading the story if a narrated fact guessed another.
@@ -262,6 +266,7 @@ class Story:
         self._together = tuple(tuple(group) for group in rooms.values())
         self.engine_name = self.engines[0]
         self.engine = self._created(self.engine_name)
+        self._regressing = False
 
     def _created(self, name: str) -> BeliefEngine:
         """A new engine of that name on s0 (who sees whom given by rooms, not n² facts)."""
@@ -283,6 +288,17 @@ class Story:
             f"no engine of this story ({', '.join(self.engines)}) can follow this: {action}",
             hint=f"the default engine list ({', '.join(DEFAULT_ENGINES)}) follows every action",
         )
+
+
+def regressing(passed: ModelTooLarge) -> TomError:
+    """The warning that the engine no longer builds its model past `--max-worlds`, and what that costs."""
+    return TomError(
+        f"the belief model would grow past --max-worlds here ({passed}): from this line on, "
+        "questions are answered by regression from the last model built",
+        column=1,
+        hint="the answers are the same; 'Why?' and drawings of the model are not available from here "
+        "on, and a question may take longer; raise --max-worlds to keep building the model",
+    )
 
 
 def _replayed(engine: BeliefEngine, actions: Iterable[GeneralSpec]) -> bool:

@@ -69,7 +69,12 @@ class BeliefEngine(Protocol):
 
     max_worlds: int | None
     """The most worlds an update may build (`--max-worlds`); past it, `apply` raises
-    `ModelTooLarge` before building any and leaves the state as it was.  None: no bound."""
+    `ModelTooLarge` before building any and leaves the state as it was (or, if `past_bound` is
+    set, goes on without building them).  None: no bound."""
+
+    past_bound: ModelTooLarge | None
+    """Set (to what the update would have built) once the engine answers without building its
+    model, by regression from the last one it built (the general engine, past `max_worlds`)."""
 
 
 Together = Iterable[tuple[str, ...]]  # groups of agents who see each other in s0 (`i ◁ j` for i ≠ j)

@@ -6,7 +6,7 @@ from collections.abc import Iterable
 from typing import TYPE_CHECKING
 
 from tomcli.logic.actions import Action, ActionSpec, PresenceChange, Witnessed
-from tomcli.logic.engines import Together, UnsupportedAction, check_size, sight_facts
+from tomcli.logic.engines import ModelTooLarge, Together, UnsupportedAction, check_size, sight_facts
 from tomcli.logic.formulas import Atom, Formula, GroundAtom
 from tomcli.logic.models import EpistemicState, product_update
 
@@ -23,6 +23,7 @@ class ExplicitEngine:
         self.history: list[ActionSpec] = []
         self.state = EpistemicState.single_world(self.agents, self.facts)
         self.max_worlds: int | None = None
+        self.past_bound: ModelTooLarge | None = None  # it refuses instead
 
     def add_agent(self, agent: str) -> None:
         if agent in self.agents:

@@ -8,6 +8,7 @@ the paper's (tests/story/test_secret_watching.py).
 from __future__ import annotations
 
 from collections.abc import Iterable
+from itertools import chain
 
 from tomcli.logic.actions import Action, PresenceChange, Witnessed
 from tomcli.logic.edge_conditioned import (
@@ -19,16 +20,19 @@ from tomcli.logic.edge_conditioned import (
     tell_update,
     witnessed_update,
 )
-from tomcli.logic.engines import Together, check_size, sight_facts
+from tomcli.logic.engines import ModelTooLarge, Together, check_size, sight_facts
 from tomcli.logic.formulas import Atom, Formula, GroundAtom, Sees
 from tomcli.logic.histories import DONE, copies
 from tomcli.logic.models import EpistemicModel, EpistemicState
 from tomcli.logic.plausibility import PlausibilityModel, World
+from tomcli.logic.regression import Joined, Regression, update_of
 from tomcli.logic.semantics import holds
 
 # Memory goes to the rankings (each agent's, at each world, over the worlds it considers), which
 # can grow with the square of the worlds: they get a bound of their own, this many per world.
 RANKED_PER_WORLD = 100
+# Past the bound on worlds, the regression's formula nodes get this many per world, and at least MIN_NODES.
+NODES_PER_WORLD, MIN_NODES = 10, 1_000_000
 
 
 class GeneralEngine:
@@ -41,8 +45,12 @@ class GeneralEngine:
     believes to be the only one: s0 changed by the presence changes so far.  That world is
     kept up to date (its label) and joined to the model when an agent is named, with no replay.
 
-    `steps` counts the actions applied: the worlds each one makes record it by that number
-    (`tomcli.logic.histories`), which is its index among the story's actions.
+    `steps` counts the actions applied to the model: the worlds each one makes record it by
+    that number (`tomcli.logic.histories`), which is its index among the story's actions.
+
+    An update that would pass `max_worlds` is not built: from then on the engine keeps the
+    model it has and the updates since, and answers by regression (`tomcli.logic.regression`);
+    `past_bound` says so.  Its model, `steps` and records then stop at the last one built.
     """
 
     def __init__(self, agents: Iterable[str], facts: Iterable[GroundAtom], together: Together = ()) -> None:
@@ -54,11 +62,16 @@ class GeneralEngine:
         self.watched: Watched = frozenset()
         self.max_worlds: int | None = None
         self.steps = 0
+        self.regression: Regression | None = None
+        self.past_bound: ModelTooLarge | None = None
 
     def add_agent(self, agent: str) -> None:
         if agent in self.agents:
             return
         self.agents.append(agent)
+        if self.regression is not None:
+            self.regression.add(Joined(agent, self.unaware))
+            return
         model = self.model
         unaware = len(model)
         only = {unaware: 0}
@@ -68,23 +81,41 @@ class GeneralEngine:
         self.model, self.actual = joined.contracted(self.actual)
 
     def apply(self, action: GeneralSpec) -> None:
-        self._check_room(action)
+        if self.regression is None:
+            try:
+                self._check_room(action)
+            except ModelTooLarge as passed:
+                self.past_bound = passed
+                bound = max(NODES_PER_WORLD * (self.max_worlds or 0), MIN_NODES)
+                self.regression = Regression(self.model, self.actual, bound)
         if isinstance(action, PresenceChange) and action.present:
             (self.unaware,) = copies([self.unaware], self.steps, DONE, action.expand(self.agents).assignments)
+        if self.regression is not None:
+            self._regress(action, self.regression)
+            return
         self._update(action)
         self.steps += 1
 
     def holds(self, formula: Formula) -> bool:
+        if self.regression is not None:
+            return self.regression.holds(formula)
         return holds(self.model, self.actual, formula)
 
     def believes_given(self, agent: str, condition: Formula, formula: Formula) -> bool:
         """`B_a^ψ φ` at the actual world."""
+        if self.regression is not None:
+            nodes = self.regression.nodes
+            return self.regression.holds_node(nodes.belief(agent, nodes.of(condition), nodes.of(formula)))
         return self.model.believes_given(self.actual, agent, condition, formula)
 
     def constants_at(self, predicate: str, position: int) -> frozenset[str]:
+        """(Regressing: also those of every atom an update since may make true.)"""
+        labels: Iterable[Iterable[GroundAtom]] = self.model.labels
+        if self.regression is not None:
+            labels = chain(labels, [self.regression.made_true()])
         return frozenset(
             atom.args[position]
-            for label in self.model.labels
+            for label in labels
             for atom in label
             if isinstance(atom, Atom) and atom.predicate == predicate and position < len(atom.args)
         )
@@ -118,18 +149,19 @@ class GeneralEngine:
         check_size(copies * len(self.model), self.max_worlds)
         check_size(2 * copies * ranked, RANKED_PER_WORLD * self.max_worlds, "entries in the agents' rankings")
 
+    def _regress(self, spec: GeneralSpec, regression: Regression) -> None:
+        """Keep the update as reduction axioms (the watched pairs as `_update` would have them)."""
+        if isinstance(spec, WatchAction):
+            self.watched |= _watched_by(spec)
+        regression.add(update_of(regression.nodes, spec, self.agents, self.watched, self.holds))
+
     def _update(self, spec: GeneralSpec) -> None:
         if isinstance(spec, Tell):
             self.model, self.actual = tell_update(
                 self.model, self.actual, spec, self.watched, step=self.steps
             )
         elif isinstance(spec, WatchAction):
-            pairs = {
-                (a.atom.observer, a.atom.observed)
-                for a in spec.action.assignments
-                if isinstance(a.atom, Sees)
-            }
-            self.watched |= pairs
+            self.watched |= _watched_by(spec)
             self.model, self.actual = ontic_update(
                 self.model, self.actual, spec.action, self.watched, secret=spec.secret, step=self.steps
             )
@@ -140,3 +172,10 @@ class GeneralEngine:
             self.model, self.actual = ontic_update(
                 self.model, self.actual, action, self.watched, step=self.steps
             )
+
+
+def _watched_by(watch: WatchAction) -> Watched:
+    """The pairs whose sight a watch sets: from then on edge conditions."""
+    return frozenset(
+        (a.atom.observer, a.atom.observed) for a in watch.action.assignments if isinstance(a.atom, Sees)
+    )

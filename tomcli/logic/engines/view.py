@@ -15,7 +15,7 @@ from collections.abc import Iterable, Sequence
 from typing import TYPE_CHECKING
 
 from tomcli.logic.actions import Assigning, Assignment, PresenceChange, Witnessed, obs
-from tomcli.logic.engines import Together, UnsupportedAction, sight_facts
+from tomcli.logic.engines import ModelTooLarge, Together, UnsupportedAction, sight_facts
 from tomcli.logic.formulas import Atom, Formula, GroundAtom, Not, Sees, is_ground, split_beliefs
 from tomcli.logic.semantics import holds
 
@@ -86,6 +86,7 @@ class ViewEngine:
         self._local_sight = False  # some action assigned `i ◁ j` (named rooms): no public Φ then
         self._plans: dict[frozenset[Assignment], Plan] = {}
         self.max_worlds: int | None = None  # never reached: views are worked out, not built
+        self.past_bound: ModelTooLarge | None = None
         for agent in agents:
             self.add_agent(agent)
         groups = [group for group in together if len(group) > 1]

@@ -1,0 +1,527 @@
+"""Answering on a model too large to build: regression through the updates since the last one built.
+
+Some stories make the general engine's minimal model grow exponentially (each private telling
+a bystander sees but does not hear multiplies it: README, "Where it is still exponential").
+Past `--max-worlds` the engine keeps the last model it built, M, and the updates since,
+u_1 … u_n, and asks a formula φ of M ⊗ u_1 ⊗ … ⊗ u_n at its actual world by rewriting it,
+update by update from the last, into a formula of M — the reduction axioms of each update
+(van Benthem, van Eijck and Kooi 2006; for the plausibility orders, Baltag and Smets 2008):
+
+- a world of M ⊗ u is a pair (w, e) of a world of M and an event of u; an atom at (w, e) is
+  its value at w changed by e's assignments;
+- `B_a^χ ψ` at (w, e) — ψ in a's most plausible χ-worlds — is a formula at w, read off the
+  ranking `edge_conditioned.py` gives agent a at (w, e): which copies of its worlds it
+  considers, and in what order (for a trusting hearer, by whether the speaker was sincere).
+
+Each rule below mirrors one branch of those updates, and nothing else: the answers are
+the explicit engine's (tests/logic/test_regression.py asks both on generated stories).
+Formulas are kept as a shared graph of numbered nodes (`Nodes`) so that the subformulas many
+rewritings share are rewritten, and evaluated on M, once.  The work can still grow
+exponentially with the updates; `Nodes` counts it against a bound (`ModelTooLarge`).
+"""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Callable, Iterable, Sequence
+from dataclasses import dataclass
+from typing import NamedTuple
+
+from tomcli.logic.actions import Assignment, PresenceChange, Witnessed, obs
+from tomcli.logic.edge_conditioned import Claim, GeneralSpec, Tell, WatchAction, Watched
+from tomcli.logic.engines import ModelTooLarge
+from tomcli.logic.formulas import And, Atom, Believes, Formula, GroundAtom, Iff, Implies, Not, Or, Sees
+from tomcli.logic.plausibility import PlausibilityModel, World
+
+Node = int  # a formula, by its number in `Nodes`
+FALSE, TRUE = 0, 1
+ATOM, NOT, AND, CHOICE, BELIEF = range(5)
+Copy = object  # which copy of a world an update made: each update names its own (SKIP: None)
+SKIP = None  # the copy where nothing happened: every formula there is as it was before
+
+
+class Nodes:
+    """Formulas as a graph of numbered nodes, each built once: atoms, ¬, ∧, if-then-else and
+    `B_a^χ ψ`.
+
+    ⊤ and ⊥ are folded away as nodes are built, so a rewriting that makes a condition
+    constant drops the branch it decides; so are beliefs that hold in every plausibility model
+    (a ranking is never empty, so `B_a ⊥` is false).  `bound` caps the nodes (None: no cap).
+    """
+
+    def __init__(self, bound: int | None = None) -> None:
+        self.shapes: list[tuple] = [(ATOM, "⊥"), (ATOM, "⊤")]
+        self.numbers: dict[tuple, Node] = {}
+        self.bound = bound
+
+    def __len__(self) -> int:
+        return len(self.shapes)
+
+    def forget_from(self, count: int) -> None:
+        """Drop every node numbered `count` or more (made since there were `count`)."""
+        for shape in self.shapes[count:]:
+            del self.numbers[shape]
+        del self.shapes[count:]
+
+    def _node(self, shape: tuple) -> Node:
+        number = self.numbers.get(shape)
+        if number is None:
+            if self.bound is not None and len(self.shapes) >= self.bound:
+                raise ModelTooLarge(len(self.shapes) + 1, self.bound, "formula nodes in the regression")
+            number = self.numbers[shape] = len(self.shapes)
+            self.shapes.append(shape)
+        return number
+
+    def atom(self, atom: GroundAtom) -> Node:
+        if isinstance(atom, Sees) and atom.observer == atom.observed:
+            return TRUE  # i ◁ i holds everywhere
+        return self._node((ATOM, atom))
+
+    def constant(self, value: bool) -> Node:
+        return TRUE if value else FALSE
+
+    def neg(self, node: Node) -> Node:
+        if node <= TRUE:
+            return TRUE - node
+        shape = self.shapes[node]
+        return shape[1] if shape[0] == NOT else self._node((NOT, node))
+
+    def conj(self, nodes: Iterable[Node]) -> Node:
+        parts: set[Node] = set()
+        for node in nodes:
+            if node == FALSE:
+                return FALSE
+            if node == TRUE:
+                continue
+            shape = self.shapes[node]
+            parts.update(shape[1] if shape[0] == AND else (node,))
+        if not parts:
+            return TRUE
+        if len(parts) == 1:
+            return next(iter(parts))
+        if any(self.neg(node) in parts for node in parts if self.shapes[node][0] == NOT):
+            return FALSE
+        return self._node((AND, frozenset(parts)))
+
+    def disj(self, nodes: Iterable[Node]) -> Node:
+        return self.neg(self.conj(self.neg(node) for node in nodes))
+
+    def implies(self, condition: Node, consequence: Node) -> Node:
+        return self.disj((self.neg(condition), consequence))
+
+    def choice(self, condition: Node, then: Node, otherwise: Node) -> Node:
+        """If `condition` then `then`, else `otherwise`."""
+        if condition <= TRUE:
+            return then if condition == TRUE else otherwise
+        if then == otherwise:
+            return then
+        if then <= TRUE:  # c ? ⊤ : b is c ∨ b; c ? ⊥ : b is ¬c ∧ b
+            return (
+                self.disj((condition, otherwise))
+                if then == TRUE
+                else self.conj((self.neg(condition), otherwise))
+            )
+        if otherwise <= TRUE:
+            return self.implies(condition, then) if otherwise == TRUE else self.conj((condition, then))
+        return self._node((CHOICE, condition, then, otherwise))
+
+    def belief(self, agent: str, condition: Node, body: Node) -> Node:
+        """`B_a^condition body`: body in a's most plausible condition-worlds (true if there are none)."""
+        if condition == FALSE or body in (TRUE, condition):
+            return TRUE
+        if condition == TRUE and body == FALSE:
+            return FALSE
+        shape = self.shapes[condition]
+        if shape[0] == AND and body in shape[1]:
+            return TRUE
+        if body != FALSE and (
+            self.neg(body) == condition or (shape[0] == AND and self.neg(body) in shape[1])
+        ):
+            return self.belief(agent, condition, FALSE)  # no condition-world satisfies the body
+        return self._node((BELIEF, agent, condition, body))
+
+    def possible(self, agent: str, condition: Node) -> Node:
+        """Some world a cannot rule out satisfies `condition`: ¬B_a^condition ⊥."""
+        return self.neg(self.belief(agent, condition, FALSE))
+
+    def of(self, formula: Formula) -> Node:
+        """The node of a ground formula of Definition 1 (`B_a φ` is `B_a^⊤ φ`)."""
+        if isinstance(formula, Believes):
+            return self.belief(str(formula.agent), TRUE, self.of(formula.operand))
+        if isinstance(formula, Atom | Sees):
+            return self.atom(formula)  # type: ignore[arg-type]  # ground: queries substitute first
+        if isinstance(formula, Not):
+            return self.neg(self.of(formula.operand))
+        left, right = self.of(formula.left), self.of(formula.right)
+        if isinstance(formula, And):
+            return self.conj((left, right))
+        if isinstance(formula, Or):
+            return self.disj((left, right))
+        if isinstance(formula, Implies):
+            return self.implies(left, right)
+        if isinstance(formula, Iff):
+            return self.conj((self.implies(left, right), self.implies(right, left)))
+        raise TypeError(f"not a formula: {formula!r}")
+
+
+Rewrite = Callable[[Node, Copy], Node]  # a formula at a copy of the new model, as one at the old
+
+
+class Update:
+    """One update as reduction axioms: a formula at a copy `(w, copy)` as a formula at w."""
+
+    actual: Copy  # the copy the actual world is
+
+    def atom(self, nodes: Nodes, atom: GroundAtom, copy: Copy) -> Node:
+        return nodes.atom(atom)
+
+    def belief(self, nodes: Nodes, agent: str, condition: Node, body: Node, copy: Copy, at: Rewrite) -> Node:
+        raise NotImplementedError
+
+
+def changed(nodes: Nodes, atom: GroundAtom, assignments: Iterable[Assignment]) -> Node:
+    """The atom after the assignments (`histories.copies`: a removal wins over an addition)."""
+    values = {a.positive for a in assignments if a.atom == atom}
+    if not values:
+        return nodes.atom(atom)
+    return TRUE if values == {True} else FALSE
+
+
+@dataclass(frozen=True)
+class Ontic(Update):
+    """Definition 3's two copies (`edge_conditioned._product`): SKIP, and DONE where the
+    assignments happened; an agent at DONE observes it where `observes[agent]` holds (a
+    formula of the old world: a constant, or `a ◁ actor` for a watched pair)."""
+
+    assignments: frozenset[Assignment]
+    observes: dict[str, Node]
+    actual: Copy = "done"
+
+    def atom(self, nodes: Nodes, atom: GroundAtom, copy: Copy) -> Node:
+        return nodes.atom(atom) if copy is SKIP else changed(nodes, atom, self.assignments)
+
+    def belief(self, nodes: Nodes, agent: str, condition: Node, body: Node, copy: Copy, at: Rewrite) -> Node:
+        observes = self.observes[agent]
+        if copy is SKIP or observes == FALSE:
+            return nodes.belief(agent, condition, body)
+        seen = nodes.belief(agent, at(condition, copy), at(body, copy))
+        return (
+            seen if observes == TRUE else nodes.choice(observes, seen, nodes.belief(agent, condition, body))
+        )
+
+
+class SaidCopy(NamedTuple):
+    """A copy a telling made: claim `said` (an index) said, `accepting` believed it, made true
+    by a missed change if `hidden` (`edge_conditioned.tell_update`'s DONE and HIDDEN copies).
+    (A tuple: it is half of the key of every rewriting, and tuples hash fast.)"""
+
+    said: int
+    accepting: frozenset[str]
+    hidden: bool
+
+
+@dataclass(frozen=True)
+class Telling(Update):
+    """`edge_conditioned.tell_update` as reduction axioms.
+
+    Per agent, formulas of the old world: `hears` (a hearer or the speaker) and `sees_only`
+    (a bystander: sees the speaker, does not hear).  `claims` are the claim and its
+    alternatives (formula, repair); `sincere[c]` is "c holds and the speaker believes it".
+    """
+
+    speaker: str
+    claims: tuple[tuple[Node, frozenset[Assignment]], ...]
+    sincere: tuple[Node, ...]
+    hears: dict[str, Node]
+    sees_only: dict[str, Node]
+    presumed: Callable[[str, frozenset[str]], frozenset[str]]
+    actual: Copy = None
+
+    def atom(self, nodes: Nodes, atom: GroundAtom, copy: Copy) -> Node:
+        if isinstance(copy, SaidCopy) and copy.hidden:
+            return changed(nodes, atom, self.claims[copy.said][1])
+        return nodes.atom(atom)
+
+    def belief(self, nodes: Nodes, agent: str, condition: Node, body: Node, copy: Copy, at: Rewrite) -> Node:
+        hears, sees_only = self.hears[agent], self.sees_only[agent]
+        if not isinstance(copy, SaidCopy) or hears == sees_only == FALSE:
+            return nodes.belief(agent, condition, body)
+        presumed = self.presumed(agent, copy.accepting)
+        kept = hearer = bystander = FALSE  # (what the agent cannot be is never built)
+        if TRUE not in (hears, sees_only):
+            kept = nodes.belief(agent, condition, body)
+        if hears != FALSE:
+            if agent == self.speaker or agent not in presumed:  # tells the claims apart, keeps its mind
+                seen = SaidCopy(copy.said, presumed, copy.hidden and agent == self.speaker)
+                hearer = nodes.belief(agent, at(condition, seen), at(body, seen))
+            else:
+                hearer = self._accepting(
+                    nodes, agent, condition, body, SaidCopy(copy.said, presumed, False), at
+                )
+        if sees_only != FALSE:
+            bystander = self._bystander(nodes, agent, condition, body, presumed, at)
+        return nodes.choice(sees_only, bystander, nodes.choice(hears, hearer, kept))
+
+    def _bystander(
+        self, nodes: Nodes, agent: str, condition: Node, body: Node, presumed: frozenset[str], at: Rewrite
+    ) -> Node:
+        """Each world's "said" copy for every claim, as plausible as the world was."""
+        said = [SaidCopy(c, presumed, False) for c in range(len(self.claims))]
+        pairs = {(at(condition, copy), at(body, copy)) for copy in said}  # most claims rewrite alike
+        either = nodes.disj(condition for condition, _ in pairs)
+        each = nodes.conj(nodes.implies(condition, body) for condition, body in pairs)
+        return nodes.belief(agent, either, each)
+
+    def _accepting(
+        self, nodes: Nodes, agent: str, condition: Node, body: Node, done: SaidCopy, at: Rewrite
+    ) -> Node:
+        """Sincere "said" copies first, then "missed change" copies, then the rest: the first
+        of these three kinds that has a condition-world decides."""
+        hidden = SaidCopy(done.said, done.accepting, True)
+        sincere = self.sincere[done.said]
+        kinds = [
+            (nodes.conj((sincere, at(condition, done))), at(body, done)),
+            (at(condition, hidden), at(body, hidden)),
+            (nodes.conj((nodes.neg(sincere), at(condition, done))), at(body, done)),
+        ]
+        answer = TRUE  # no condition-world at all
+        for kind, kind_body in reversed(kinds):
+            answer = nodes.choice(nodes.possible(agent, kind), nodes.belief(agent, kind, kind_body), answer)
+        return answer
+
+
+@dataclass(frozen=True)
+class Joined(Update):
+    """An agent named late (`GeneralEngine.add_agent`): at every world it considers only a new
+    world `unaware`, labelled `label`, that every agent takes to be the only one."""
+
+    agent: str
+    label: frozenset[GroundAtom]
+    actual: Copy = "joined"
+
+    def belief(self, nodes: Nodes, agent: str, condition: Node, body: Node, copy: Copy, at: Rewrite) -> Node:
+        if agent == self.agent:
+            return nodes.constant(at_only_world(nodes, self.label, nodes.implies(condition, body)))
+        return nodes.belief(agent, at(condition, copy), at(body, copy))  # the old worlds, but its beliefs
+
+
+def at_only_world(nodes: Nodes, label: frozenset[GroundAtom], node: Node) -> bool:
+    """A formula at a world that every agent takes to be the only one: `B_a^χ ψ` is χ → ψ."""
+    shape = nodes.shapes[node]
+    if node <= TRUE:
+        return node == TRUE
+    if shape[0] == ATOM:
+        return shape[1] in label
+    if shape[0] == NOT:
+        return not at_only_world(nodes, label, shape[1])
+    if shape[0] == AND:
+        return all(at_only_world(nodes, label, part) for part in shape[1])
+    if shape[0] == CHOICE:
+        return at_only_world(nodes, label, shape[2] if at_only_world(nodes, label, shape[1]) else shape[3])
+    return not at_only_world(nodes, label, shape[2]) or at_only_world(nodes, label, shape[3])
+
+
+class Regression:
+    """A built model M with the updates since: formulas are asked of M ⊗ u_1 ⊗ … ⊗ u_n."""
+
+    def __init__(self, model: PlausibilityModel, actual: World, bound: int | None = None) -> None:
+        self.model, self.actual = model, actual
+        self.nodes = Nodes(bound)
+        self.updates: list[Update] = []
+        self._kept = len(self.nodes)  # the nodes the updates hold: a question past the bound drops the rest
+        self._rewritten: dict[tuple[Node, int, Copy], Node] = {}
+        self._worlds = WorldSets(model)
+
+    def add(self, update: Update) -> None:
+        self.updates.append(update)
+        self._kept = len(self.nodes)
+
+    def holds(self, formula: Formula) -> bool:
+        """φ at the actual world of M ⊗ u_1 ⊗ … ⊗ u_n."""
+        return self.holds_node(self.nodes.of(formula))
+
+    def made_true(self) -> set[GroundAtom]:
+        """Every atom an update since may make true (a late agent's world's too)."""
+        atoms: set[GroundAtom] = set()
+        for update in self.updates:
+            if isinstance(update, Ontic):
+                atoms |= {a.atom for a in update.assignments if a.positive}
+            elif isinstance(update, Telling):
+                atoms |= {a.atom for _, repair in update.claims for a in repair if a.positive}
+            elif isinstance(update, Joined):
+                atoms |= update.label
+        return atoms
+
+    def holds_node(self, node: Node) -> bool:
+        limit = sys.getrecursionlimit()
+        sys.setrecursionlimit(max(limit, 20_000))  # rewritten formulas nest as deep as the updates
+        try:
+            for step in reversed(range(len(self.updates))):
+                node = self._at(node, step, self.updates[step].actual)
+            return self._worlds.holds(self.nodes, node, self.actual)
+        except ModelTooLarge:  # what this question built goes, so that the next one has the room
+            self.nodes.forget_from(self._kept)
+            self._rewritten.clear()
+            self._worlds = WorldSets(self.model)
+            raise
+        finally:
+            sys.setrecursionlimit(limit)
+
+    def _at(self, node: Node, step: int, copy: Copy) -> Node:
+        """`node` at copy `copy` of update `step`'s worlds, as a formula of the worlds before it."""
+        if node <= TRUE or copy is SKIP:
+            return node
+        key = (node, step, copy)
+        done = self._rewritten.get(key)
+        if done is not None:
+            return done
+        nodes, update, shape = self.nodes, self.updates[step], self.nodes.shapes[node]
+        if shape[0] == ATOM:
+            result = update.atom(nodes, shape[1], copy)
+        elif shape[0] == NOT:
+            result = nodes.neg(self._at(shape[1], step, copy))
+        elif shape[0] == AND:
+            result = nodes.conj(self._at(part, step, copy) for part in shape[1])
+        elif shape[0] == CHOICE:
+            condition, then, otherwise = (self._at(part, step, copy) for part in shape[1:])
+            result = nodes.choice(condition, then, otherwise)
+        else:
+            result = update.belief(
+                nodes, shape[1], shape[2], shape[3], copy, lambda n, c: self._at(n, step, c)
+            )
+        self._rewritten[key] = result
+        return result
+
+
+class WorldSets:
+    """Formulas of M evaluated at all of its worlds at once, as bitsets (bit w: world w).
+
+    Updates share ranking objects between worlds, so a model of thousands of worlds has a few
+    dozen distinct rankings per agent: a belief is decided once per distinct ranking, by its
+    levels (the worlds of each rank, most plausible first), not once per world.
+    """
+
+    def __init__(self, model: PlausibilityModel) -> None:
+        self.model = model
+        self.every = (1 << len(model)) - 1
+        self._sets: dict[Node, int] = {FALSE: 0, TRUE: self.every}
+        self._rows: dict[str, list[tuple[tuple[int, ...], int]]] = {}
+
+    def holds(self, nodes: Nodes, node: Node, world: World) -> bool:
+        return bool(self.of(nodes, node) >> world & 1)
+
+    def of(self, nodes: Nodes, node: Node) -> int:
+        """The worlds where the node holds."""
+        known = self._sets.get(node)
+        if known is not None:
+            return known
+        shape = nodes.shapes[node]
+        if shape[0] == ATOM:
+            found = sum(1 << w for w, label in enumerate(self.model.labels) if shape[1] in label)
+        elif shape[0] == NOT:
+            found = self.every ^ self.of(nodes, shape[1])
+        elif shape[0] == AND:
+            found = self.every
+            for part in shape[1]:
+                found &= self.of(nodes, part)
+        elif shape[0] == CHOICE:
+            condition = self.of(nodes, shape[1])
+            found = condition & self.of(nodes, shape[2]) | (self.every ^ condition) & self.of(nodes, shape[3])
+        else:
+            found = self._believing(shape[1], self.of(nodes, shape[2]), self.of(nodes, shape[3]))
+        self._sets[node] = found
+        return found
+
+    def _believing(self, agent: str, condition: int, body: int) -> int:
+        """Where the agent's most plausible condition-worlds are body-worlds (or there are none)."""
+        found = 0
+        failing = self.every ^ body
+        for levels, worlds in self._rankings(agent):
+            for level in levels:
+                chosen = level & condition
+                if chosen:
+                    if not chosen & failing:
+                        found |= worlds
+                    break
+            else:
+                found |= worlds
+        return found
+
+    def _rankings(self, agent: str) -> list[tuple[tuple[int, ...], int]]:
+        """Each distinct ranking of the agent as its levels, with the worlds that have it."""
+        rows = self._rows.get(agent)
+        if rows is None:
+            by_object: dict[int, tuple[dict[World, int], int]] = {}
+            for world, ranking in enumerate(self.model.rankings[agent]):
+                row, worlds = by_object.get(id(ranking), (ranking, 0))
+                by_object[id(ranking)] = row, worlds | 1 << world
+            rows = self._rows[agent] = [(_levels(row), worlds) for row, worlds in by_object.values()]
+        return rows
+
+
+def _levels(ranking: dict[World, int]) -> tuple[int, ...]:
+    ranks: dict[int, int] = {}
+    for world, rank in ranking.items():
+        ranks[rank] = ranks.get(rank, 0) | 1 << world
+    return tuple(ranks[rank] for rank in sorted(ranks))
+
+
+# ---------------------------------------------------------------------- the updates of the general engine
+
+
+def update_of(
+    nodes: Nodes,
+    spec: GeneralSpec,
+    agents: Sequence[str],
+    watched: Watched,
+    now: Callable[[GroundAtom], bool],
+) -> Update:
+    """The reduction axioms of one of `GeneralEngine`'s updates, made with `watched` the watched
+    pairs and `now` an atom's value at the actual world, both as they are when it is applied."""
+    if isinstance(spec, Tell):
+        return _telling(nodes, spec, agents, watched, now)
+    if isinstance(spec, Witnessed):
+        return Ontic(spec.assignments, {a: nodes.constant(a in spec.observers) for a in agents})
+    secret = isinstance(spec, WatchAction) and spec.secret
+    action = spec.action if isinstance(spec, WatchAction) else spec
+    if isinstance(action, PresenceChange):
+        action = action.expand(list(agents))
+    extra = obs(action.assignments) | {action.actor}
+    if secret:
+        observes = {a: nodes.constant(a == action.actor) for a in agents}
+    else:
+        observes = {a: TRUE if a in extra else _sight(nodes, a, action.actor, watched, now) for a in agents}
+    return Ontic(action.assignments, observes)
+
+
+def _sight(nodes: Nodes, agent: str, actor: str, watched: Watched, now: Callable[[GroundAtom], bool]) -> Node:
+    """`edge_conditioned.sees`: `agent ◁ actor` in each world for a watched pair, else at the actual one."""
+    if agent == actor:
+        return TRUE
+    if (agent, actor) in watched:
+        return nodes.atom(Sees(agent, actor))
+    return nodes.constant(now(Sees(agent, actor)))
+
+
+def _telling(
+    nodes: Nodes, tell: Tell, agents: Sequence[str], watched: Watched, now: Callable[[GroundAtom], bool]
+) -> Telling:
+    claims = [Claim(tell.claim, tell.repair)]
+    claims += [c for c in tell.alternatives if c != claims[0]]  # unreachable where no one is a bystander
+    sees = {a: _sight(nodes, a, tell.speaker, watched, now) for a in agents}
+    if tell.listeners is None:  # an announcement: whoever sees the speaker hears it
+        hears, sees_only = sees, dict.fromkeys(agents, FALSE)
+    else:
+        hearing = tell.listeners | {tell.speaker}
+        hears = {a: nodes.constant(a in hearing) for a in agents}
+        sees_only = {a: FALSE if a in hearing else sees[a] for a in agents}
+    formulas = [nodes.of(c.formula) for c in claims]
+    return Telling(
+        speaker=tell.speaker,
+        claims=tuple((f, c.repair) for f, c in zip(formulas, claims, strict=True)),
+        sincere=tuple(nodes.conj((f, nodes.belief(tell.speaker, TRUE, f))) for f in formulas),
+        hears=hears,
+        sees_only=sees_only,
+        presumed=tell.presumed,
+        actual=SaidCopy(0, tell.accepting, False),
+    )
