@@ -17,9 +17,12 @@ extracted with `git archive` into a temporary directory; nothing in git changes)
   split (wall time of the whole command, best of three runs, with its default `--jobs`: one
   process per core).
 
-Prints, per story and tree, the worlds of the final plausibility model, CPU seconds and peak
-MB, and where an update would pass `--max-worlds` (the default bound) the line refused (the
-model then is the one before it), or "> T s".
+Each story, once told, is asked where every agent thinks the marble is (and, for the bystander
+stories, where each thinks its hearer thinks it is).  Prints, per story and tree, the worlds of
+the last plausibility model built, CPU seconds and peak MB of the telling and the questions, and
+where an update would pass `--max-worlds` (the default bound) the line from which the engine
+answers by regression (before this session's engine: the line refused, the story then kept
+without it and the rest), or "> T s".
 """
 
 from __future__ import annotations
@@ -105,8 +108,26 @@ STORIES: dict[str, Callable[[], list[str]]] = {
 }
 
 
+def questions(name: str) -> list[str]:
+    """What each story is asked once told: where every agent thinks the marble is, and for the
+    bystander stories also where each thinks the agent three places on (its hearer) thinks it is."""
+    agents = int(name.split()[1].split("×")[0])
+    names = (
+        [f"A{i}" for i in range(agents)]
+        if not name.startswith("marble")
+        else ["Ann", "Bob", "Cat", "Dan", "Eve"]
+    )
+    asked = [f"Where does {agent} think the marble is?" for agent in names[:agents]]
+    if name.startswith("bystanders"):
+        asked += [
+            f"Where does {agent} think that {names[(i + 3) % agents]} thinks the marble is?"
+            for i, agent in enumerate(names)
+        ]
+    return asked
+
+
 def tell_story(name: str) -> dict[str, object]:
-    """In the child process: tell the story on the tree first on sys.path."""
+    """In the child process: tell the story on the tree first on sys.path, then ask its questions."""
     from tomcli.errors import TomError
     from tomcli.story.session import Session
 
@@ -119,14 +140,19 @@ def tell_story(name: str) -> dict[str, object]:
         for line in lines:
             session.feed(line)
             told += 1
+            if not outcome and getattr(session.story.engine, "past_bound", None) is not None:
+                outcome = f"regression from line {told}/{len(lines)}"
     except TomError as error:
         outcome = f"refused: line {told + 1}/{len(lines)}" if "too large" in str(error) else str(error)
+    asked = questions(name)
+    for question in asked:
+        session.feed(question)
     model = getattr(session.story.engine, "model", None)
     return {
         "worlds": len(model) if model is not None else 1,
         "seconds": time.process_time() - start,
         "mb": resource.getrusage(resource.RUSAGE_SELF).ru_maxrss // 1024,
-        "outcome": outcome,
+        "outcome": f"{len(asked)} questions; {outcome}" if outcome else f"{len(asked)} questions",
     }
 
 
@@ -170,13 +196,13 @@ def main() -> None:
         return
     with tempfile.TemporaryDirectory() as temporary:
         old = extracted(arguments.against, Path(temporary))
-        print(f"{'':<18} {'this tree: worlds, CPU, peak':<52} {arguments.against}: worlds, CPU, peak")
+        print(f"{'':<18} {'this tree: worlds, CPU, peak':<66} {arguments.against}: worlds, CPU, peak")
         for name in STORIES:
-            print(f"{name:<18} {run_story(ROOT, name):<52} {run_story(old, name)}", flush=True)
+            print(f"{name:<18} {run_story(ROOT, name):<66} {run_story(old, name)}", flush=True)
         for format_name, path in (("hitom", HITOM), ("tomi", TOMI)):
             if path.exists():
                 here, before = (run_eval(tree, format_name, path) for tree in (ROOT, old))
-                print(f"{f'tom eval {format_name}':<18} {here:<52} {before}")
+                print(f"{f'tom eval {format_name}':<18} {here:<66} {before}")
 
 
 if __name__ == "__main__":

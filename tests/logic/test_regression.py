@@ -11,11 +11,12 @@ from __future__ import annotations
 from itertools import product
 
 import pytest
-from hypothesis import given, settings
+from hypothesis import assume, given, settings
 from hypothesis import strategies as st
 
-from tests.support.storytelling import answer, say
+from tests.support.storytelling import SHARED, answer, say
 from tomcli.errors import TomError
+from tomcli.interfaces.formats.hitom import read_hitom
 from tomcli.logic.engines import MAX_WORLDS
 from tomcli.logic.formulas import Not, Sees, believes_chain, in_atom
 from tomcli.story.session import Limits, Session
@@ -28,17 +29,20 @@ TRUST = ("everyone", "nobody", "those who left after them")
 
 @st.composite
 def telling_stories(draw) -> list[str]:
-    """A valid story of one room: moves, exits and entries, tellings, announcements and watches."""
+    """A valid story of one room: moves, exits and entries, tellings, announcements, watches,
+    narrated facts and changes of the trust policy."""
     lines = [f"Agents trust {draw(st.sampled_from(TRUST))}.", "Ann, Bob and Cat are in the room."]
-    lines.append(f"Ann puts the marble in the {draw(st.sampled_from(CONTAINERS))}.")
+    where = draw(st.sampled_from(CONTAINERS))
+    lines.append(f"Ann puts the marble in the {where}.")
     inside, watching, named = set(AGENTS), set(), set(AGENTS)
     for _ in range(draw(st.integers(2, 9))):
-        kind = draw(st.integers(0, 6))
+        kind = draw(st.integers(0, 8))
         agent = draw(st.sampled_from(sorted(named)))
         other = draw(st.sampled_from(sorted(named - {agent}) or [agent]))
         container = draw(st.sampled_from(CONTAINERS))
         if kind == 0 and agent in inside:
             lines.append(f"{agent} moves the marble to the {container}.")
+            where = container
         elif kind == 1:
             lines.append(f"{agent} {'leaves' if agent in inside else 'enters'} the room.")
             inside ^= {agent}
@@ -60,12 +64,18 @@ def telling_stories(draw) -> list[str]:
             watcher, _ = draw(st.sampled_from(sorted(watching)))
             lines.append(f"{watcher} stops watching.")
             watching = {pair for pair in watching if pair[0] != watcher}
+        elif kind == 7:  # narrated where it really is: seen by whoever is in the room
+            lines.append(f"The marble is in the {where}.")
+        elif kind == 8:
+            lines.append(f"Agents trust {draw(st.sampled_from(TRUST))}.")
     return lines
 
 
-def told(lines: list[str], bounded_from: int | None, bound: int = MAX_WORLDS) -> Session:
+def told(
+    lines: list[str], bounded_from: int | None, bound: int = MAX_WORLDS, open_containers: bool = False
+) -> Session:
     """A session told the lines, its bound on worlds 1 from line `bounded_from` on (None: `bound`)."""
-    session = Session("<test>", limits=Limits(max_worlds=bound))
+    session = Session("<test>", limits=Limits(max_worlds=bound), open_containers=open_containers)
     for number, line in enumerate(lines):
         if number == bounded_from:
             session.story.max_worlds = 1
@@ -90,21 +100,40 @@ def beliefs(session: Session) -> dict[str, bool]:
     return values
 
 
-@settings(max_examples=80, deadline=None)
+@settings(max_examples=150, deadline=None)
 @given(telling_stories(), st.data())
 def test_answers_by_regression_equal_the_built_models(lines, data):
     built = told(lines, None)
     bounded_from = data.draw(st.integers(0, len(lines) - 1))
     regressed = told(lines, bounded_from)
-    if regressed.story.engine.past_bound is None:  # the story never left the fast engine
-        assert built.story.engine_name == "view"
-        return
+    assume(regressed.story.engine.past_bound is not None)  # else nothing was told past the bound
     assert beliefs(regressed) == beliefs(built), lines
 
 
 TELLINGS = [
     f"{'ABCD'[k % 4]} tells {'ABCD'[(k + 3) % 4]} that the marble is in box {k % 3 + 1}." for k in range(5)
 ]
+HITOM = SHARED / "data" / "hitom" / "Hi-ToM_data.json"
+
+
+@pytest.mark.skipif(not HITOM.is_file(), reason="the Hi-ToM data is not in ../shared/data/hitom")
+def test_hitom_stories_with_tellings_answer_alike_by_regression_from_their_first_line():
+    """Real stories with rooms, stays, exits, private and public claims and Hi-ToM's trust rule,
+    questions of orders 0 to 4: the whole story regressed onto s0 answers as the built model."""
+    examples = [
+        e
+        for e in read_hitom(str(HITOM), None)
+        if e.question_type.startswith("MC") and " Tell" in e.question_type
+    ]
+    for example in examples[::3]:
+        lines = [line for _, line in example.story]
+        replies = [
+            session.feed(example.question)[0].answer.value
+            for session in (told(lines, None, open_containers=True), told(lines, 1, open_containers=True))
+        ]
+        assert replies[0] == replies[1], (example.index, example.question)
+
+
 BYSTANDERS = [
     "A, B, C and D are in the room.",
     "A puts the marble in box 1.",

@@ -15,9 +15,9 @@ update by update from the last, into a formula of M — the reduction axioms of 
 
 Each rule below mirrors one branch of those updates, and nothing else: the answers are
 the explicit engine's (tests/logic/test_regression.py asks both on generated stories).
-Formulas are kept as a shared graph of numbered nodes (`Nodes`) so that the subformulas many
-rewritings share are rewritten, and evaluated on M, once.  The work can still grow
-exponentially with the updates; `Nodes` counts it against a bound (`ModelTooLarge`).
+Formulas are nodes of a shared graph (`tomcli.logic.formula_graph`), so that the subformulas
+many rewritings share are rewritten, and evaluated on M, once.  The work can still grow
+exponentially with the updates; the graph counts it against a bound (`ModelTooLarge`).
 """
 
 from __future__ import annotations
@@ -30,138 +30,23 @@ from typing import NamedTuple
 from tomcli.logic.actions import Assignment, PresenceChange, Witnessed, obs
 from tomcli.logic.edge_conditioned import Claim, GeneralSpec, Tell, WatchAction, Watched
 from tomcli.logic.engines import ModelTooLarge
-from tomcli.logic.formulas import And, Atom, Believes, Formula, GroundAtom, Iff, Implies, Not, Or, Sees
+from tomcli.logic.formula_graph import (
+    AND,
+    ATOM,
+    CHOICE,
+    FALSE,
+    NOT,
+    TRUE,
+    Node,
+    Nodes,
+    WorldSets,
+    at_only_world,
+)
+from tomcli.logic.formulas import Formula, GroundAtom, Sees
 from tomcli.logic.plausibility import PlausibilityModel, World
 
-Node = int  # a formula, by its number in `Nodes`
-FALSE, TRUE = 0, 1
-ATOM, NOT, AND, CHOICE, BELIEF = range(5)
 Copy = object  # which copy of a world an update made: each update names its own (SKIP: None)
 SKIP = None  # the copy where nothing happened: every formula there is as it was before
-
-
-class Nodes:
-    """Formulas as a graph of numbered nodes, each built once: atoms, ¬, ∧, if-then-else and
-    `B_a^χ ψ`.
-
-    ⊤ and ⊥ are folded away as nodes are built, so a rewriting that makes a condition
-    constant drops the branch it decides; so are beliefs that hold in every plausibility model
-    (a ranking is never empty, so `B_a ⊥` is false).  `bound` caps the nodes (None: no cap).
-    """
-
-    def __init__(self, bound: int | None = None) -> None:
-        self.shapes: list[tuple] = [(ATOM, "⊥"), (ATOM, "⊤")]
-        self.numbers: dict[tuple, Node] = {}
-        self.bound = bound
-
-    def __len__(self) -> int:
-        return len(self.shapes)
-
-    def forget_from(self, count: int) -> None:
-        """Drop every node numbered `count` or more (made since there were `count`)."""
-        for shape in self.shapes[count:]:
-            del self.numbers[shape]
-        del self.shapes[count:]
-
-    def _node(self, shape: tuple) -> Node:
-        number = self.numbers.get(shape)
-        if number is None:
-            if self.bound is not None and len(self.shapes) >= self.bound:
-                raise ModelTooLarge(len(self.shapes) + 1, self.bound, "formula nodes in the regression")
-            number = self.numbers[shape] = len(self.shapes)
-            self.shapes.append(shape)
-        return number
-
-    def atom(self, atom: GroundAtom) -> Node:
-        if isinstance(atom, Sees) and atom.observer == atom.observed:
-            return TRUE  # i ◁ i holds everywhere
-        return self._node((ATOM, atom))
-
-    def constant(self, value: bool) -> Node:
-        return TRUE if value else FALSE
-
-    def neg(self, node: Node) -> Node:
-        if node <= TRUE:
-            return TRUE - node
-        shape = self.shapes[node]
-        return shape[1] if shape[0] == NOT else self._node((NOT, node))
-
-    def conj(self, nodes: Iterable[Node]) -> Node:
-        parts: set[Node] = set()
-        for node in nodes:
-            if node == FALSE:
-                return FALSE
-            if node == TRUE:
-                continue
-            shape = self.shapes[node]
-            parts.update(shape[1] if shape[0] == AND else (node,))
-        if not parts:
-            return TRUE
-        if len(parts) == 1:
-            return next(iter(parts))
-        if any(self.neg(node) in parts for node in parts if self.shapes[node][0] == NOT):
-            return FALSE
-        return self._node((AND, frozenset(parts)))
-
-    def disj(self, nodes: Iterable[Node]) -> Node:
-        return self.neg(self.conj(self.neg(node) for node in nodes))
-
-    def implies(self, condition: Node, consequence: Node) -> Node:
-        return self.disj((self.neg(condition), consequence))
-
-    def choice(self, condition: Node, then: Node, otherwise: Node) -> Node:
-        """If `condition` then `then`, else `otherwise`."""
-        if condition <= TRUE:
-            return then if condition == TRUE else otherwise
-        if then == otherwise:
-            return then
-        if then <= TRUE:  # c ? ⊤ : b is c ∨ b; c ? ⊥ : b is ¬c ∧ b
-            return (
-                self.disj((condition, otherwise))
-                if then == TRUE
-                else self.conj((self.neg(condition), otherwise))
-            )
-        if otherwise <= TRUE:
-            return self.implies(condition, then) if otherwise == TRUE else self.conj((condition, then))
-        return self._node((CHOICE, condition, then, otherwise))
-
-    def belief(self, agent: str, condition: Node, body: Node) -> Node:
-        """`B_a^condition body`: body in a's most plausible condition-worlds (true if there are none)."""
-        if condition == FALSE or body in (TRUE, condition):
-            return TRUE
-        if condition == TRUE and body == FALSE:
-            return FALSE
-        shape = self.shapes[condition]
-        if shape[0] == AND and body in shape[1]:
-            return TRUE
-        if body != FALSE and (
-            self.neg(body) == condition or (shape[0] == AND and self.neg(body) in shape[1])
-        ):
-            return self.belief(agent, condition, FALSE)  # no condition-world satisfies the body
-        return self._node((BELIEF, agent, condition, body))
-
-    def possible(self, agent: str, condition: Node) -> Node:
-        """Some world a cannot rule out satisfies `condition`: ¬B_a^condition ⊥."""
-        return self.neg(self.belief(agent, condition, FALSE))
-
-    def of(self, formula: Formula) -> Node:
-        """The node of a ground formula of Definition 1 (`B_a φ` is `B_a^⊤ φ`)."""
-        if isinstance(formula, Believes):
-            return self.belief(str(formula.agent), TRUE, self.of(formula.operand))
-        if isinstance(formula, Atom | Sees):
-            return self.atom(formula)  # type: ignore[arg-type]  # ground: queries substitute first
-        if isinstance(formula, Not):
-            return self.neg(self.of(formula.operand))
-        left, right = self.of(formula.left), self.of(formula.right)
-        if isinstance(formula, And):
-            return self.conj((left, right))
-        if isinstance(formula, Or):
-            return self.disj((left, right))
-        if isinstance(formula, Implies):
-            return self.implies(left, right)
-        if isinstance(formula, Iff):
-            return self.conj((self.implies(left, right), self.implies(right, left)))
-        raise TypeError(f"not a formula: {formula!r}")
 
 
 Rewrite = Callable[[Node, Copy], Node]  # a formula at a copy of the new model, as one at the old
@@ -171,6 +56,10 @@ class Update:
     """One update as reduction axioms: a formula at a copy `(w, copy)` as a formula at w."""
 
     actual: Copy  # the copy the actual world is
+
+    def alike(self, copy: Copy, believers: frozenset[str]) -> Copy:
+        """A copy where a formula about these agents' beliefs rewrites as it does at `copy`."""
+        return copy
 
     def atom(self, nodes: Nodes, atom: GroundAtom, copy: Copy) -> Node:
         return nodes.atom(atom)
@@ -235,7 +124,14 @@ class Telling(Update):
     hears: dict[str, Node]
     sees_only: dict[str, Node]
     presumed: Callable[[str, frozenset[str]], frozenset[str]]
+    hearing: frozenset[str]  # who hears it in some world: the agents `hears` is not ⊥ for
     actual: Copy = None
+
+    def alike(self, copy: Copy, believers: frozenset[str]) -> Copy:
+        """Which claim was said matters only to those who heard it (and the atoms, if made true)."""
+        if type(copy) is SaidCopy and copy.said and not copy.hidden and self.hearing.isdisjoint(believers):
+            return SaidCopy(0, copy.accepting, False)
+        return copy
 
     def atom(self, nodes: Nodes, atom: GroundAtom, copy: Copy) -> Node:
         if isinstance(copy, SaidCopy) and copy.hidden:
@@ -305,22 +201,6 @@ class Joined(Update):
         return nodes.belief(agent, at(condition, copy), at(body, copy))  # the old worlds, but its beliefs
 
 
-def at_only_world(nodes: Nodes, label: frozenset[GroundAtom], node: Node) -> bool:
-    """A formula at a world that every agent takes to be the only one: `B_a^χ ψ` is χ → ψ."""
-    shape = nodes.shapes[node]
-    if node <= TRUE:
-        return node == TRUE
-    if shape[0] == ATOM:
-        return shape[1] in label
-    if shape[0] == NOT:
-        return not at_only_world(nodes, label, shape[1])
-    if shape[0] == AND:
-        return all(at_only_world(nodes, label, part) for part in shape[1])
-    if shape[0] == CHOICE:
-        return at_only_world(nodes, label, shape[2] if at_only_world(nodes, label, shape[1]) else shape[3])
-    return not at_only_world(nodes, label, shape[2]) or at_only_world(nodes, label, shape[3])
-
-
 class Regression:
     """A built model M with the updates since: formulas are asked of M ⊗ u_1 ⊗ … ⊗ u_n."""
 
@@ -371,11 +251,13 @@ class Regression:
         """`node` at copy `copy` of update `step`'s worlds, as a formula of the worlds before it."""
         if node <= TRUE or copy is SKIP:
             return node
+        nodes, update = self.nodes, self.updates[step]
+        copy = update.alike(copy, nodes.believers(node))
         key = (node, step, copy)
         done = self._rewritten.get(key)
         if done is not None:
             return done
-        nodes, update, shape = self.nodes, self.updates[step], self.nodes.shapes[node]
+        shape = nodes.shapes[node]
         if shape[0] == ATOM:
             result = update.atom(nodes, shape[1], copy)
         elif shape[0] == NOT:
@@ -391,79 +273,6 @@ class Regression:
             )
         self._rewritten[key] = result
         return result
-
-
-class WorldSets:
-    """Formulas of M evaluated at all of its worlds at once, as bitsets (bit w: world w).
-
-    Updates share ranking objects between worlds, so a model of thousands of worlds has a few
-    dozen distinct rankings per agent: a belief is decided once per distinct ranking, by its
-    levels (the worlds of each rank, most plausible first), not once per world.
-    """
-
-    def __init__(self, model: PlausibilityModel) -> None:
-        self.model = model
-        self.every = (1 << len(model)) - 1
-        self._sets: dict[Node, int] = {FALSE: 0, TRUE: self.every}
-        self._rows: dict[str, list[tuple[tuple[int, ...], int]]] = {}
-
-    def holds(self, nodes: Nodes, node: Node, world: World) -> bool:
-        return bool(self.of(nodes, node) >> world & 1)
-
-    def of(self, nodes: Nodes, node: Node) -> int:
-        """The worlds where the node holds."""
-        known = self._sets.get(node)
-        if known is not None:
-            return known
-        shape = nodes.shapes[node]
-        if shape[0] == ATOM:
-            found = sum(1 << w for w, label in enumerate(self.model.labels) if shape[1] in label)
-        elif shape[0] == NOT:
-            found = self.every ^ self.of(nodes, shape[1])
-        elif shape[0] == AND:
-            found = self.every
-            for part in shape[1]:
-                found &= self.of(nodes, part)
-        elif shape[0] == CHOICE:
-            condition = self.of(nodes, shape[1])
-            found = condition & self.of(nodes, shape[2]) | (self.every ^ condition) & self.of(nodes, shape[3])
-        else:
-            found = self._believing(shape[1], self.of(nodes, shape[2]), self.of(nodes, shape[3]))
-        self._sets[node] = found
-        return found
-
-    def _believing(self, agent: str, condition: int, body: int) -> int:
-        """Where the agent's most plausible condition-worlds are body-worlds (or there are none)."""
-        found = 0
-        failing = self.every ^ body
-        for levels, worlds in self._rankings(agent):
-            for level in levels:
-                chosen = level & condition
-                if chosen:
-                    if not chosen & failing:
-                        found |= worlds
-                    break
-            else:
-                found |= worlds
-        return found
-
-    def _rankings(self, agent: str) -> list[tuple[tuple[int, ...], int]]:
-        """Each distinct ranking of the agent as its levels, with the worlds that have it."""
-        rows = self._rows.get(agent)
-        if rows is None:
-            by_object: dict[int, tuple[dict[World, int], int]] = {}
-            for world, ranking in enumerate(self.model.rankings[agent]):
-                row, worlds = by_object.get(id(ranking), (ranking, 0))
-                by_object[id(ranking)] = row, worlds | 1 << world
-            rows = self._rows[agent] = [(_levels(row), worlds) for row, worlds in by_object.values()]
-        return rows
-
-
-def _levels(ranking: dict[World, int]) -> tuple[int, ...]:
-    ranks: dict[int, int] = {}
-    for world, rank in ranking.items():
-        ranks[rank] = ranks.get(rank, 0) | 1 << world
-    return tuple(ranks[rank] for rank in sorted(ranks))
 
 
 # ---------------------------------------------------------------------- the updates of the general engine
@@ -523,5 +332,6 @@ def _telling(
         hears=hears,
         sees_only=sees_only,
         presumed=tell.presumed,
+        hearing=frozenset(a for a in agents if hears[a] != FALSE),
         actual=SaidCopy(0, tell.accepting, False),
     )

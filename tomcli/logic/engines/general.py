@@ -64,11 +64,13 @@ class GeneralEngine:
         self.steps = 0
         self.regression: Regression | None = None
         self.past_bound: ModelTooLarge | None = None
+        self._constants: dict[tuple[str, int], frozenset[str]] = {}  # `constants_at`, until the state changes
 
     def add_agent(self, agent: str) -> None:
         if agent in self.agents:
             return
         self.agents.append(agent)
+        self._constants.clear()
         if self.regression is not None:
             self.regression.add(Joined(agent, self.unaware))
             return
@@ -81,6 +83,7 @@ class GeneralEngine:
         self.model, self.actual = joined.contracted(self.actual)
 
     def apply(self, action: GeneralSpec) -> None:
+        self._constants.clear()
         if self.regression is None:
             try:
                 self._check_room(action)
@@ -109,16 +112,22 @@ class GeneralEngine:
         return self.model.believes_given(self.actual, agent, condition, formula)
 
     def constants_at(self, predicate: str, position: int) -> frozenset[str]:
-        """(Regressing: also those of every atom an update since may make true.)"""
+        """(Regressing: also those of every atom an update since may make true.)  Kept until the
+        state changes: a question asks it once per formula it tries."""
+        key = (predicate, position)
+        known = self._constants.get(key)
+        if known is not None:
+            return known
         labels: Iterable[Iterable[GroundAtom]] = self.model.labels
         if self.regression is not None:
             labels = chain(labels, [self.regression.made_true()])
-        return frozenset(
+        known = self._constants[key] = frozenset(
             atom.args[position]
             for label in labels
             for atom in label
             if isinstance(atom, Atom) and atom.predicate == predicate and position < len(atom.args)
         )
+        return known
 
     def plausibility_model(self) -> PlausibilityModel:
         return self.model
