@@ -148,6 +148,22 @@ SAME = [
         "Does Ella actually believe that the spinach is in the crate?",
         "Does Ella really believe that the spinach is in the crate?",
     ),
+    ("Where does Ella assume the spinach is?", "Where does Ella think the spinach is?"),
+    ("Where does Ella suppose the spinach is?", "Where does Ella think the spinach is?"),
+    ("Where does Ella reckon the spinach is?", "Where does Ella think the spinach is?"),
+    (
+        "Where does Ella imagine that Avery thinks the spinach is?",
+        "Where does Ella think Avery thinks the spinach is?",
+    ),
+    (
+        "Does Ella assume that the spinach is in the crate?",
+        "Does Ella believe that the spinach is in the crate?",
+    ),
+    ("Where might Ella look for the spinach?", "Where will Ella look for the spinach?"),
+    ("Where may Ella look for the spinach?", "Where will Ella look for the spinach?"),
+    ("Where will Ella try to find the spinach?", "Where will Ella look for the spinach?"),
+    ("Where will Ella go to find the spinach?", "Where will Ella look for the spinach?"),
+    ("Where would Ella try to look for the spinach?", "Where will Ella look for the spinach?"),
 ]
 
 
@@ -172,6 +188,9 @@ def test_only_a_taking_out_may_be_followed_by_and_puts_it_in():
         ("Where is the which box?", "which box"),
         ("Where is the later box?", "later box"),
         ("Where is the walk?", "walk"),
+        ("Where is the assumed box?", "assumed box"),
+        ("Where is the may pole?", "may pole"),
+        ("Where is the find?", "find"),
     ],
 )
 def test_new_keywords_still_stand_in_names(text, name):

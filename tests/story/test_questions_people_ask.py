@@ -8,6 +8,7 @@ import pytest
 from tests.support.storytelling import SCENARIOS, question, tell
 from tomcli.errors import TomError
 from tomcli.language import ast
+from tomcli.story import english
 from tomcli.story.questions import Answer, ask
 
 FALSE_BELIEF = """
@@ -160,3 +161,47 @@ def test_the_scenarios_of_these_questions_hold_on_both_engines(name):
         assert replies and all(r.passed for r in replies if r.expected is not None)
         values[engine] = [r.answer.value for r in replies]
     assert values["view"] == values["general"]
+
+
+@pytest.mark.parametrize(
+    ("story_text", "found", "say"),
+    [
+        (FALSE_BELIEF, ("Anne",), "Anne knows where the cube is."),
+        (
+            FALSE_BELIEF + "Sally enters.\nAnne tells Sally that the cube is in box 2.",
+            ("Anne", "Sally"),
+            "Anne and Sally know where the cube is.",
+        ),
+        (
+            FALSE_BELIEF + "Anne leaves.\nSally enters.\nSally moves the cube to box 1.",
+            ("Sally",),
+            "Sally knows where the cube is.",
+        ),
+        (
+            FALSE_BELIEF + "Anne leaves.\nBob enters.\nBob moves the cube to box 3.",
+            ("Bob",),
+            "Bob knows where the cube is.",
+        ),
+    ],
+)
+def test_who_knows_where_is_each_agent_asked_whether_it_knows(engine, story_text, found, say):
+    answer = asked(story_text, engine, "Who knows where the cube is?")
+    assert answer.value == found and answer.say == say
+    session = tell(story_text, engine)
+    for agent in session.story.world.agents:
+        (reply,) = session.feed(f"Does {agent} know where the cube is?")
+        assert reply.answer.value is (agent in found)
+
+
+def test_who_knows_counts_a_true_belief_however_it_came_and_why_says_each_in_turn():
+    story_text = FALSE_BELIEF + "Anne leaves.\nBob enters.\nBob moves the cube to box 3.\nBob leaves."
+    session = tell(story_text + "\nCat enters.\nCat moves the cube to box 1.\nCat leaves.")
+    (reply,) = session.feed("Who knows where the cube is?")
+    assert reply.answer.value == ("Cat", "Sally")  # Sally never saw it leave box 1: she is right by luck
+    (reply,) = session.feed("Why?")
+    assert (
+        reply.say.startswith("Sally knows: ")
+        and "Anne does not: " in reply.say
+        and "Cat knows: " in reply.say
+    )
+    assert english.who_knows("cube", ()) == "Nobody knows where the cube is."

@@ -285,6 +285,12 @@ class Who(Node):
     proposition: Proposition
 
 
+class WhoKnows(Node):
+    """`Who knows where c is?`: the agents whose belief about c is true and certain (`Knows`)."""
+
+    obj: Name
+
+
 class Formal(Node):
     """A formula of Definition 1 with variables, asked directly (Definition 4)."""
 
@@ -328,7 +334,7 @@ class Why(Node):
     proposition: Proposition | None
 
 
-Question = Where | Whether | WhatIn | Who | Formal | Knows | KnowsThat | InRoom | WhereWas | Why
+Question = Where | Whether | WhatIn | Who | WhoKnows | Formal | Knows | KnowsThat | InRoom | WhereWas | Why
 
 
 class Said(Node):

@@ -358,6 +358,9 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
         knows = ast.Knows(_believers(children), agent, _things(children)[-1])
         return _Spanned(knows, _span(children))
 
+    def who_knows(self, children: Children) -> _Spanned[ast.Question]:
+        return _Spanned(ast.WhoKnows(_things(children)[-1]), _span(children))
+
     def whether_knows_that(self, children: Children) -> _Spanned[ast.Question]:
         agent = _agents(children)[0]
         knows = ast.KnowsThat(_believers(children), agent, children[-1])

@@ -132,6 +132,13 @@ def who(believers: Sequence[str], proposition: Formula, agents: Sequence[str]) -
     return f"{listing(agents)} {'believes' if len(agents) == 1 else 'believe'} {content}."
 
 
+def who_knows(obj: str, agents: Sequence[str]) -> str:
+    """`Who knows where c is?`: `Anne knows where the marble is.`, or `Nobody knows …`."""
+    if not agents:
+        return f"Nobody knows where {the(obj)} is."
+    return f"{listing(agents)} {'knows' if len(agents) == 1 else 'know'} where {the(obj)} is."
+
+
 def names(found: Sequence[str]) -> str:
     """A formal query with one variable: `box 1 and box 2.`, or `Nothing.`"""
     return (listing(found) or "Nothing") + "."

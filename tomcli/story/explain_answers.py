@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 from tomcli.language import ast
 from tomcli.logic.actions import Assigning, PresenceChange
-from tomcli.logic.formulas import Formula, Not, Sees, believes_chain, in_atom, split_beliefs
+from tomcli.logic.formulas import Formula, Not, Sees, believes_chain, in_atom, split_beliefs, substitute
 from tomcli.story import english
 from tomcli.story.explain import (
     Because,
@@ -35,7 +35,7 @@ class Headed:
 
     formula: Formula
     holds: bool
-    parts: tuple[tuple[str, Target], ...]
+    parts: tuple[tuple[str, Target | KnowsWhere], ...]
 
     def explained(self, story: Story, placing: Placing, times: Clock | None) -> Explanation:
         explanations = [(heading, target.explained(story, placing, times)) for heading, target in self.parts]
@@ -212,6 +212,8 @@ def rests_on(story: Story, question: ast.Question, answer: Answer) -> tuple[Grou
         return _knows(story, question, answer)
     if isinstance(question, ast.KnowsThat):
         return _knows_that(story, question, answer)
+    if isinstance(question, ast.WhoKnows) and isinstance(answer.value, tuple):
+        return (_who_knows(story, question, answer.formula, answer.value),)
     if isinstance(answer.formula, Sees) and isinstance(answer.value, bool):
         return (Sight(answer.formula, answer.value, answer.formula),)
     target = target_of(answer.formula, answer.value)
@@ -285,6 +287,19 @@ class KnowsThat:
             )
         parts = ((english.believes(belief.believers, said, believes), belief), (real, fact))
         return Headed(self.formula, self.holds, parts).explained(story, placing, times)
+
+
+def _who_knows(story: Story, question: ast.WhoKnows, formula: Formula, found: tuple) -> Headed:
+    """`Who knows where c is?`: `Does A know where c is?` for each agent, said in turn."""
+    obj = story.world.resolve_thing(question.obj)
+    parts = tuple(
+        (
+            f"{agent} knows" if agent in found else f"{agent} does not",
+            KnowsWhere(substitute(formula, {X: agent}), agent in found, (), agent, obj),
+        )
+        for agent in story.world.agents
+    )
+    return Headed(formula, True, parts)
 
 
 def _knows(story: Story, question: ast.Knows, answer: Answer) -> tuple[Grounds, ...]:

@@ -67,6 +67,8 @@ def ask(story: Story, question: ast.Question) -> Answer:
         return _knows(story, question)
     if isinstance(question, ast.KnowsThat):
         return _knows_that(story, question)
+    if isinstance(question, ast.WhoKnows):
+        return _who_knows(story, question)
     if isinstance(question, ast.InRoom):
         return _in_room(story, question)
     if isinstance(question, ast.WhereWas):
@@ -128,6 +130,13 @@ def _knows(story: Story, q: ast.Knows) -> Answer:
     """`Does A know where c is?`: for every container, A believes truly whether c is in it."""
     believers = _believers(story, q.believers)
     agent, obj = story.world.resolve_agent(q.agent), story.world.resolve_thing(q.obj)
+    formula = believes_chain(believers, knows_where(story, agent, obj))
+    value = story.engine.holds(formula)
+    return Answer(formula, value, english.yes_no(value))
+
+
+def knows_where(story: Story, agent: Term, obj: str) -> Formula:
+    """A knows where c is: for every container, A believes truly whether c is in it."""
     if not story.world.containers:
         raise TomError(
             "there is no container in the story yet",
@@ -138,9 +147,15 @@ def _knows(story: Story, q: ast.Knows) -> Answer:
     for container in sorted(story.world.containers):
         atom = in_atom(obj, container)
         parts.append(Or(And(atom, Believes(agent, atom)), And(Not(atom), Believes(agent, Not(atom)))))
-    formula = believes_chain(believers, reduce(And, parts))
-    value = story.engine.holds(formula)
-    return Answer(formula, value, english.yes_no(value))
+    return reduce(And, parts)
+
+
+def _who_knows(story: Story, q: ast.WhoKnows) -> Answer:
+    """`Who knows where c is?`: `Does A know where c is?` with the unknown A ranging over agents."""
+    obj = story.world.resolve_thing(q.obj)
+    formula = knows_where(story, X, obj)
+    agents = tuple(sorted(a for (a,) in _query(story, formula, ())))
+    return Answer(formula, agents, english.who_knows(obj, agents))
 
 
 def _knows_that(story: Story, q: ast.KnowsThat) -> Answer:
