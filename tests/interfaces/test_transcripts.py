@@ -46,6 +46,19 @@ AGENTS = ["Sally", "Anne"]
             "Sally: I have come to pick up the red cube",
         ),
         ("i'm looking for the red cube", AGENTS, "I'm looking for the red cube"),
+        # saying is telling unless an intent follows; the listener after `said to` is an agent
+        ("sally says that the cube is in box one", [], "Sally says that the cube is in box 1"),
+        (
+            "sally said to anne that the cube is in box one",
+            [],
+            "Sally said to Anne that the cube is in box 1",
+        ),
+        (
+            "anne moves the cube to box two while sally is away",
+            [],
+            "Anne moves the cube to box 2 while Sally is away",
+        ),
+        ("where might sally look for the cube", [], "Where might Sally look for the cube"),
         ("uh um", AGENTS, ""),
         # several sentences on one line: each is repaired by itself
         ("Sally is in the room. Anne enters.", [], "Sally is in the room. Anne enters."),

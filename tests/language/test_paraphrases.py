@@ -27,6 +27,11 @@ SAME = [
     ("Ella arrived in the garage.", "Ella entered the garage."),
     ("Ella arrives at the garage.", "Ella entered the garage."),
     ("Ella and Avery walked into the garage.", "Ella and Avery entered the garage."),
+    ("Ella walked in.", "Ella entered."),
+    ("Ella came in.", "Ella entered."),
+    ("Ella comes back in.", "Ella entered."),
+    ("Ella re-entered the garage.", "Ella entered the garage."),
+    ("Ella reenters the garage.", "Ella entered the garage."),
     # leaving
     ("Ella departed from the garage.", "Ella exited the garage."),
     ("Ella departed.", "Ella exited."),
@@ -105,6 +110,22 @@ SAME = [
     (
         "Anne publicly told everybody that the marble is in the box.",
         "Anne announced that the marble is in the box.",
+    ),
+    ("Anne said to Sally that the marble is in the box.", "Anne told Sally that the marble is in the box."),
+    ("Anne said that the marble is in the box.", "Anne announced that the marble is in the box."),
+    # facts
+    ("There is a marble in the box.", "The marble is in the box."),
+    ("There is an apple inside the box.", "The apple is in the box."),
+    ("The box contains the marble.", "The marble is in the box."),
+    ("The red box holds the blue ball.", "The blue ball is in the red box."),
+    # while someone is away, at the end
+    (
+        "Anne moves the marble to the box while Sally is away.",
+        "While Sally is away, Anne moves the marble to the box.",
+    ),
+    (
+        "Then Anne moved the marble to the box while Sally was out.",
+        "While Sally was out, Anne moved the marble to the box.",
     ),
     # questions
     ("Where was the spinach originally?", "Where was the spinach at the beginning?"),
@@ -191,6 +212,8 @@ def test_only_a_taking_out_may_be_followed_by_and_puts_it_in():
         ("Where is the assumed box?", "assumed box"),
         ("Where is the may pole?", "may pole"),
         ("Where is the find?", "find"),
+        ("Where is the contains box?", "contains box"),
+        ("Where is the said box?", "said box"),
     ],
 )
 def test_new_keywords_still_stand_in_names(text, name):

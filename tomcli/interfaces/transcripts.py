@@ -54,6 +54,7 @@ LAST_WORDS = {"a": "the", "an": "the", "i": "I", "i'm": "I'm", "i've": "I've", "
 
 DETERMINERS = frozenset({"the", "a", "an", "her", "his", "their"})  # a thing's name follows, not an agent's
 SAYS = frozenset({"says", "said"})  # `sally says i have come …`: the speaker, before a colon
+FIRST_PERSON = frozenset({"i", "i'm", "i've", "im", "ive"})  # how an intent (Section 6.3) begins
 
 
 @cache
@@ -171,7 +172,10 @@ def _capitalise(words: list[str], known: dict[str, str]) -> list[str]:
         if not _NAME_WORD.fullmatch(word):
             continue
         after = words[i + 1] if i + 1 < len(words) else ""
-        positioned = not in_a_thing and (after in verbs or before in vocabulary.BEFORE_AGENT or after == ":")
+        listener = before == "to" and i > 1 and words[i - 2] in vocabulary.SPEAKING_TO
+        positioned = not in_a_thing and (
+            after in verbs or before in vocabulary.BEFORE_AGENT or after == ":" or listener
+        )
         one_letter_agent = len(word) == 1 and word != "i" and after in verbs  # `a enters`
         if (word in known and len(word) > 1) or (positioned and word not in keywords()) or one_letter_agent:
             out[i] = known.get(word, _capitalised(word))
@@ -216,8 +220,8 @@ def _room_list(words: list[str], known: dict[str, str]) -> list[str]:
 
 
 def _speaker_prefix(words: list[str]) -> list[str]:
-    """`sally says i have come to …` is `Sally: I have come to …`."""
-    if len(words) > 2 and words[0][:1].isupper() and words[1] in SAYS:
+    """`sally says i have come to …` is `Sally: I have come to …` (but `sally says that …` a claim)."""
+    if len(words) > 2 and words[0][:1].isupper() and words[1] in SAYS and words[2] in FIRST_PERSON:
         return [words[0], ":", *words[2:]]
     return words
 

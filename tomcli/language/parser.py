@@ -264,6 +264,15 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
         parts = statement.statements if isinstance(statement, ast.Together) else (statement,)
         return ast.Together((*parts, absent), _span(children))
 
+    def away_after(self, children: Children) -> ast.Together:
+        """`Anne moves the marble while Sally is away.`: read as `While Sally is away, Anne moves …`."""
+        statement, rest = children[0], children[1:]
+        return self.while_away([*rest, statement])
+
+    def contains(self, children: Children) -> ast.Fact:
+        container, obj = _of(children, ast.Name)
+        return ast.Fact(obj, container, _span(children))
+
     def possession(self, children: Children) -> ast.Aside:
         return ast.Aside("possession", _span(children))
 

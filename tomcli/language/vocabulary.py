@@ -62,6 +62,8 @@ TERMINALS: dict[str, Terminal] = {
     "HAS": Terminal("'has'", verb=True),
     "AGAIN": Terminal("'again'"),
     "WHILE": Terminal("'while'"),
+    "THERE_IS": Terminal("'there is'"),
+    "CONTAIN": Terminal("'contains'", suggested=("contains",)),
     "AWAY": Terminal("'away'"),
     "GO": Terminal("'goes'", verb=True),
     "FOR_A_WALK": Terminal("'for a walk'"),
@@ -335,8 +337,11 @@ JOINERS = (
 
 # Words after which an agent's name stands (`does sally …`, `anne tells sally …`).
 BEFORE_AGENT = frozenset(
-    {"does", "do", "did", "will", "would", "see", "sees", "saw", "watches", "watched", "tells", "told"}
+    {"does", "do", "did", "will", "would", "might", "may", "see", "sees", "saw", "watches", "watched"}
+    | {"tells", "told", "informs", "informed", "while"}
 )
+# `… said to sally that …`: after these and "to" stands the listener, an agent
+SPEAKING_TO = frozenset({"says", "said", "whispers", "whispered", "lies", "lied"})
 
 # Words that are never an agent's name, besides the verbs (recognisers hear some that no sentence uses).
 KEYWORDS = frozenset(
