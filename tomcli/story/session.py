@@ -155,39 +155,10 @@ class Session:
         except TomError as error:
             self._rollback_story(mark)
             raise error.at(self.source, line, text) from None
-        except RecursionError:
+        except (RecursionError, ModelTooLarge, LineTimeout, MemoryError) as error:
             self._rollback_story(mark)
-            raise TomError(
-                "this question nests too deeply to answer",
-                column=1,
-                source=self.source,
-                line=line,
-                text=text,
-                hint="ask it in smaller steps",
-            ) from None
-        except ModelTooLarge as error:  # a question past the regression's bound (`GeneralEngine`)
-            self._rollback_story(mark)
-            raise TomError(
-                f"this question is too large to answer: {error}",
-                column=1,
-                source=self.source,
-                line=line,
-                text=text,
-                hint="the story so far is intact; raise --max-worlds, so that the model is built further",
-            ) from None
-        except (LineTimeout, MemoryError) as error:
-            self._rollback_story(mark)
-            raise TomError(
-                f"this line took longer than {self.limits.timeout:g} s: it was not taken"
-                if isinstance(error, LineTimeout)
-                else "this line needs more memory than there is: it was not taken",
-                column=1,
-                source=self.source,
-                line=line,
-                text=text,
-                hint="the story so far is intact; "
-                + ("raise --timeout" if isinstance(error, LineTimeout) else "try --max-worlds lower"),
-            ) from None
+            message, hint = _refusal(error, self.limits.timeout)
+            raise TomError(message, column=1, source=self.source, line=line, text=text, hint=hint) from None
         if slips:
             self.warnings = tuple(warning.at(self.source, line, text) for warning in slips)
         if len(self._clock) > clocks:  # the line told something
@@ -276,6 +247,26 @@ class Session:
 
 class LineTimeout(Exception):
     """A line ran past the session's `timeout` (raised by the alarm, caught by `feed`)."""
+
+
+def _refusal(error: Exception, timeout: float | None) -> tuple[str, str]:
+    """What a line that ran out of room (stack, the regression bound, time, memory) is told, and a hint."""
+    if isinstance(error, RecursionError):
+        return "this question nests too deeply to answer", "ask it in smaller steps"
+    if isinstance(error, ModelTooLarge):  # a question past the regression's bound (`GeneralEngine`)
+        return (
+            f"this question is too large to answer: {error}",
+            "the story so far is intact; raise --max-worlds, so that the model is built further",
+        )
+    if isinstance(error, LineTimeout):
+        return (
+            f"this line took longer than {timeout:g} s: it was not taken",
+            "the story so far is intact; raise --timeout",
+        )
+    return (
+        "this line needs more memory than there is: it was not taken",
+        "the story so far is intact; try --max-worlds lower",
+    )
 
 
 def time_limit(seconds: float | None) -> AbstractContextManager[None]:

@@ -149,8 +149,8 @@ class Story:
 
     # ------------------------------------------------------------------ telling
     def tell(self, statement: ast.Statement) -> tuple[TomError, ...]:
-        """Apply one story sentence, or raise `TomError` and change nothing.  Returns its new names
-        that look like slips of known ones, as warnings (mostly none)."""
+        """Apply one story sentence, or raise `TomError` and change nothing.  Returns its warnings
+        (mostly none): new names one slip from known ones, the belief model passing its bound."""
         self._warnings = []
         # `_revision()` and `handler_for`, without their calls (this runs for every sentence);
         # `handler_for` only raises here, for a sentence type with no handler
