@@ -47,6 +47,12 @@ TEMPLATES = [
     "Does {a} see {b}?",
     "B_x In({o}, y) & ~In(z, {c})?",
     "{a} enters the room. Where is the {o}?",
+    "Who knows where the {o} is?",
+    "{a} said to {b} that the {o} is in the {c}.",
+    "There is a {o} in the {c}.",
+    "The {c} contains the {o}.",
+    "{a} moves the {o} to the {c} while {b} is away.",
+    "{a} walked in.",
 ]
 BATTERY = [
     "Where is the ball?",
