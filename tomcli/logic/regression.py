@@ -125,7 +125,7 @@ class Telling(Update):
     sees_only: dict[str, Node]
     presumed: Callable[[str, frozenset[str]], frozenset[str]]
     hearing: frozenset[str]  # who hears it in some world: the agents `hears` is not ⊥ for
-    actual: Copy = None
+    actual: SaidCopy  # the claim said, believed by those who did
 
     def alike(self, copy: Copy, believers: frozenset[str]) -> Copy:
         """Which claim was said matters only to those who heard it (and the atoms, if made true)."""
