@@ -34,6 +34,7 @@ class Nodes:
         self.numbers: dict[tuple, Node] = {}
         self.bound = bound
         self._believers: dict[Node, frozenset[str]] = {}
+        self._agent_sets: dict[frozenset[str], frozenset[str]] = {}
 
     def __len__(self) -> int:
         return len(self.shapes)
@@ -83,7 +84,7 @@ class Nodes:
             return next(iter(parts))
         if any(self.neg(node) in parts for node in parts if self.shapes[node][0] == NOT):
             return FALSE
-        return self._node((AND, frozenset(parts)))
+        return self._node((AND, tuple(sorted(parts))))  # sorted: one node however written; a tuple: small
 
     def disj(self, nodes: Iterable[Node]) -> Node:
         return self.neg(self.conj(self.neg(node) for node in nodes))
@@ -140,7 +141,7 @@ class Nodes:
             else:
                 parts = (shape[1],) if shape[0] == NOT else shape[1] if shape[0] == AND else shape[1:]
                 known = frozenset().union(*map(self.believers, parts))
-            self._believers[node] = known
+            known = self._believers[node] = self._agent_sets.setdefault(known, known)  # a few sets, shared
         return known
 
     def possible(self, agent: str, condition: Node) -> Node:

@@ -209,7 +209,8 @@ class Regression:
         self.nodes = Nodes(bound)
         self.updates: list[Update] = []
         self._kept = len(self.nodes)  # the nodes the updates hold: a question past the bound drops the rest
-        self._rewritten: dict[tuple[Node, int, Copy], Node] = {}
+        self._rewritten: dict[int, Node] = {}  # (node, update, copy) as one int: what `_at` made of it
+        self._copies: dict[Copy, int] = {}  # each copy an update has named, numbered
         self._worlds = WorldSets(model)
 
     def add(self, update: Update) -> None:
@@ -253,7 +254,8 @@ class Regression:
             return node
         nodes, update = self.nodes, self.updates[step]
         copy = update.alike(copy, nodes.believers(node))
-        key = (node, step, copy)
+        number = self._copies.setdefault(copy, len(self._copies))
+        key = node | step << 32 | number << 64  # one int: a memo of millions of entries stays small
         done = self._rewritten.get(key)
         if done is not None:
             return done
