@@ -252,13 +252,18 @@ class Regression:
         """`node` at copy `copy` of update `step`'s worlds, as a formula of the worlds before it."""
         if node <= TRUE or copy is SKIP:
             return node
-        nodes, update = self.nodes, self.updates[step]
-        copy = update.alike(copy, nodes.believers(node))
-        number = self._copies.setdefault(copy, len(self._copies))
+        number = self._copies.get(copy)
+        if number is None:
+            number = self._copies[copy] = len(self._copies)
         key = node | step << 32 | number << 64  # one int: a memo of millions of entries stays small
         done = self._rewritten.get(key)
         if done is not None:
             return done
+        nodes, update = self.nodes, self.updates[step]
+        alike = update.alike(copy, nodes.believers(node))
+        if alike != copy:
+            result = self._rewritten[key] = self._at(node, step, alike)
+            return result
         shape = nodes.shapes[node]
         if shape[0] == ATOM:
             result = update.atom(nodes, shape[1], copy)
