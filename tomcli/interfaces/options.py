@@ -87,7 +87,10 @@ MaxWorldsOption = Annotated[
         "--max-worlds",
         min=1,
         metavar="N",
-        help="Refuse a sentence that would make the belief model hold more than N worlds.",
+        help=(
+            "Build at most N worlds of the belief model: past them the general engine answers by "
+            "regression (with a warning), the explicit engines refuse the sentence."
+        ),
     ),
 ]
 TimeoutOption = Annotated[
