@@ -157,3 +157,15 @@ def test_an_output_that_is_the_input_is_refused(draw, tmp_path, monkeypatch, out
     assert result.exit_code == 2
     assert "is also an input" in result.output
     assert (tmp_path / "story.svg").read_text() == "A enters.\n"
+
+
+def test_a_story_past_the_bound_on_worlds_is_refused_at_its_file_with_a_hint(draw, tmp_path):
+    """Past `--max-worlds` the general engine answers by regression and builds no model to draw."""
+    from benchmarks.telling import bystanders
+
+    story = tmp_path / "bystanders.tom"
+    story.write_text("\n".join(bystanders(10, 20)) + "\n")
+    result = draw(str(story), "-o", str(tmp_path / "b.dot"))
+    assert result.exit_code == 1 and "Traceback" not in result.output
+    assert f"{story}: error: the model is too large to draw" in result.output
+    assert "--at" in result.output

@@ -73,8 +73,8 @@ def snapshot(
     """The engine's state now, minimised; with the ranks below belief if it ranks worlds."""
     if engine.past_bound is not None:
         raise TomError(
-            f"the model is too large to draw: {engine.past_bound} (--max-worlds)",
-            hint="draw the story up to an earlier line with --at, or raise --max-worlds",
+            f"the model is too large to draw: {engine.past_bound} (past --max-worlds it is not built)",
+            hint="draw the story up to an earlier line with --at",
         )
     contraction = contract(engine.explicit_state())
     ranks = {}

@@ -68,7 +68,7 @@ def draw(
             snapshots, target, steps=steps, hide_observability=no_observability, dpi=dpi
         )
     except TomError as error:
-        report(error)
+        report(error if error.source else error.at(source_name(file)))  # (the picture's own refusals)
         raise typer.Exit(1) from None
     except draw_files.DotMissing as missing:
         typer.echo(f"error: {missing}\nwrote the DOT text to {missing.written} instead", err=True)

@@ -108,7 +108,7 @@ def listen(
 
     from tomcli.errors import TomError
     from tomcli.interfaces.sinks import open_voice
-    from tomcli.interfaces.stories import report, tell_lines, warn_of_slips
+    from tomcli.interfaces.stories import print_warnings, report, tell_lines
     from tomcli.interfaces.transcripts import normalise, utterances
     from tomcli.sources import STDIN_NAME, read_lines
     from tomcli.story.session import Limits, Session
@@ -129,7 +129,7 @@ def listen(
                 continue
             try:
                 replies = session.feed(text, number)
-                warn_of_slips(session)
+                print_warnings(session)
                 voice.speak(replies)
             except TomError as error:
                 report(error)

@@ -45,7 +45,7 @@ def tell_lines(session: Session, source: str, lines: Iterable[str]) -> Iterator[
             replies = session.feed(text, number)
         except TomError as error:
             raise error.at(source, number, text) from None
-        warn_of_slips(session, source)
+        print_warnings(session, source)
         yield from replies
 
 
@@ -87,7 +87,7 @@ def _replies_of(session: Session, lines: Sequence[str], start: int, end: int) ->
         try:
             replies = session.feed(lines[number], number + 1)
             if session.warnings:
-                warn_of_slips(session)
+                print_warnings(session)
             if replies:
                 yield from replies
         except TomError as error:
@@ -144,7 +144,8 @@ def report(error: TomError | Refusal) -> None:
     print(error.render(), file=sys.stderr)
 
 
-def warn_of_slips(session: Session, source: str | None = None) -> None:
-    """The new names of the line told last that look like typos of known ones, on stderr."""
+def print_warnings(session: Session, source: str | None = None) -> None:
+    """The warnings of the line told last, on stderr: new names that look like typos of known ones,
+    the belief model passing `--max-worlds`."""
     for slip in session.warnings:
         print(as_warning(slip.at(source) if source else slip), file=sys.stderr)
