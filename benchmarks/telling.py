@@ -11,6 +11,8 @@ extracted with `git archive` into a temporary directory; nothing in git changes)
   followed by someone stepping out and back (the issue's worst case);
 - `watching 30×100`: 30 agents move the marble and leave one by one, every third watching
   the next through the window, then 100 private tellings among them out of sight;
+- `after 30×3000`: 30 agents, six private tellings with bystanders (past the default bound),
+  then 3,000 moves, exits and entries;
 - `marble 5×k`: five agents leave one by one, then tell each other where the marble is
   (every tenth telling an announcement), under Hi-ToM's trust rule;
 - `tom eval hitom` on the shared Hi-ToM file and `tom eval tomi` on the shared ToMi validation
@@ -79,6 +81,23 @@ def watching(agents: int, tellings: int) -> list[str]:
     return lines
 
 
+def long_after(agents: int, events: int) -> list[str]:
+    """Six private tellings with bystanders (past the default bound), then `events` moves, exits
+    and entries: what a story costs once the engine answers by regression."""
+    names = [f"A{i}" for i in range(agents)]
+    lines = [", ".join(names[:-1]) + f" and {names[-1]} are in the room.", "A0 puts the marble in box 1."]
+    lines += [f"A{t} tells A{t + 3} that the marble is in box {t % 3 + 1}." for t in range(6)]
+    for k in range(events):
+        if k % 10 == 0:
+            lines.append(f"{names[k % agents]} leaves the room.")
+        elif k % 10 == 5:
+            lines.append(f"{names[(k - 5) % agents]} enters the room.")
+        else:
+            mover = names[(k * 7) % agents] if (k * 7) % agents % 10 else names[1]  # one who is in
+            lines.append(f"{mover} moves the marble to box {k % 3 + 1}.")
+    return lines
+
+
 def marble(agents: int, tellings: int) -> list[str]:
     names = ("Ann", "Bob", "Cat", "Dan", "Eve")[:agents]
     lines = [
@@ -102,6 +121,7 @@ STORIES: dict[str, Callable[[], list[str]]] = {
     "bystanders 9×4": lambda: bystanders(9, 4),
     "bystanders 10×20": lambda: bystanders(10, 20),
     "watching 30×100": lambda: watching(30, 100),
+    "after 30×3000": lambda: long_after(30, 3000),
     "marble 5×10": lambda: marble(5, 10),
     "marble 5×50": lambda: marble(5, 50),
     "marble 5×200": lambda: marble(5, 200),

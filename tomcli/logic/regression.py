@@ -209,6 +209,8 @@ class Regression:
         self.nodes = Nodes(bound)
         self.updates: list[Update] = []
         self._kept = len(self.nodes)  # the nodes the updates hold: a question past the bound drops the rest
+        self._now = set(model.labels[actual])  # the actual world's atoms, kept as the updates come
+        self.made_true: set[GroundAtom] = set()  # every atom an update since may make true somewhere
         self._rewritten: dict[int, Node] = {}  # (node, update, copy) as one int: what `_at` made of it
         self._copies: dict[Copy, int] = {}  # each copy an update has named, numbered
         self._worlds = WorldSets(model)
@@ -216,22 +218,24 @@ class Regression:
     def add(self, update: Update) -> None:
         self.updates.append(update)
         self._kept = len(self.nodes)
+        made_true: Iterable[GroundAtom] = ()
+        if isinstance(update, Ontic):  # its actual copy is where it happened; a telling's changes nothing
+            made_true = {a.atom for a in update.assignments if a.positive}
+            self._now |= made_true
+            self._now -= {a.atom for a in update.assignments if not a.positive}
+        elif isinstance(update, Telling):
+            made_true = {a.atom for _, repair in update.claims for a in repair if a.positive}
+        elif isinstance(update, Joined):
+            made_true = update.label
+        self.made_true.update(made_true)
+
+    def now(self, atom: GroundAtom) -> bool:
+        """An atom at the actual world, without rewriting (it is where every update's actual copy leads)."""
+        return (isinstance(atom, Sees) and atom.observer == atom.observed) or atom in self._now
 
     def holds(self, formula: Formula) -> bool:
         """φ at the actual world of M ⊗ u_1 ⊗ … ⊗ u_n."""
         return self.holds_node(self.nodes.of(formula))
-
-    def made_true(self) -> set[GroundAtom]:
-        """Every atom an update since may make true (a late agent's world's too)."""
-        atoms: set[GroundAtom] = set()
-        for update in self.updates:
-            if isinstance(update, Ontic):
-                atoms |= {a.atom for a in update.assignments if a.positive}
-            elif isinstance(update, Telling):
-                atoms |= {a.atom for _, repair in update.claims for a in repair if a.positive}
-            elif isinstance(update, Joined):
-                atoms |= update.label
-        return atoms
 
     def holds_node(self, node: Node) -> bool:
         limit = sys.getrecursionlimit()

@@ -21,7 +21,7 @@ from tomcli.logic.edge_conditioned import (
     witnessed_update,
 )
 from tomcli.logic.engines import ModelTooLarge, Together, check_size, sight_facts
-from tomcli.logic.formulas import Atom, Formula, GroundAtom, Sees
+from tomcli.logic.formulas import Atom, Formula, GroundAtom, Sees, is_ground
 from tomcli.logic.histories import DONE, copies
 from tomcli.logic.models import EpistemicModel, EpistemicState
 from tomcli.logic.plausibility import PlausibilityModel, World
@@ -33,6 +33,7 @@ from tomcli.logic.semantics import holds
 RANKED_PER_WORLD = 100
 # Past the bound on worlds, the regression's formula nodes get this many per world, and at least MIN_NODES.
 NODES_PER_WORLD, MIN_NODES = 10, 1_000_000
+Concrete = Action | Witnessed | WatchAction | Tell  # an update, presence changes spelt out (`expand`)
 
 
 class GeneralEngine:
@@ -91,16 +92,23 @@ class GeneralEngine:
                 self.past_bound = passed
                 bound = max(NODES_PER_WORLD * (self.max_worlds or 0), MIN_NODES)
                 self.regression = Regression(self.model, self.actual, bound)
-        if isinstance(action, PresenceChange) and action.present:
-            (self.unaware,) = copies([self.unaware], self.steps, DONE, action.expand(self.agents).assignments)
+        concrete: Concrete
+        if isinstance(action, PresenceChange):  # spelt out once, for the update and `unaware`
+            expanded = concrete = action.expand(self.agents)
+            if action.present:
+                (self.unaware,) = copies([self.unaware], self.steps, DONE, expanded.assignments)
+        else:
+            concrete = action
         if self.regression is not None:
-            self._regress(action, self.regression)
+            self._regress(concrete, self.regression)
             return
-        self._update(action)
+        self._update(concrete)
         self.steps += 1
 
     def holds(self, formula: Formula) -> bool:
         if self.regression is not None:
+            if isinstance(formula, Atom | Sees) and is_ground(formula):  # reality: no rewriting
+                return self.regression.now(formula)
             return self.regression.holds(formula)
         return holds(self.model, self.actual, formula)
 
@@ -120,7 +128,7 @@ class GeneralEngine:
             return known
         labels: Iterable[Iterable[GroundAtom]] = self.model.labels
         if self.regression is not None:
-            labels = chain(labels, [self.regression.made_true()])
+            labels = chain(labels, [self.regression.made_true])
         known = self._constants[key] = frozenset(
             atom.args[position]
             for label in labels
@@ -158,13 +166,13 @@ class GeneralEngine:
         check_size(copies * len(self.model), self.max_worlds)
         check_size(2 * copies * ranked, RANKED_PER_WORLD * self.max_worlds, "entries in the agents' rankings")
 
-    def _regress(self, spec: GeneralSpec, regression: Regression) -> None:
+    def _regress(self, spec: Concrete, regression: Regression) -> None:
         """Keep the update as reduction axioms (the watched pairs as `_update` would have them)."""
         if isinstance(spec, WatchAction):
             self.watched |= _watched_by(spec)
-        regression.add(update_of(regression.nodes, spec, self.agents, self.watched, self.holds))
+        regression.add(update_of(regression.nodes, spec, self.agents, self.watched, regression.now))
 
-    def _update(self, spec: GeneralSpec) -> None:
+    def _update(self, spec: Concrete) -> None:
         if isinstance(spec, Tell):
             self.model, self.actual = tell_update(
                 self.model, self.actual, spec, self.watched, step=self.steps
@@ -177,9 +185,8 @@ class GeneralEngine:
         elif isinstance(spec, Witnessed):
             self.model, self.actual = witnessed_update(self.model, self.actual, spec, step=self.steps)
         else:
-            action = spec if isinstance(spec, Action) else spec.expand(self.agents)
             self.model, self.actual = ontic_update(
-                self.model, self.actual, action, self.watched, step=self.steps
+                self.model, self.actual, spec, self.watched, step=self.steps
             )
 
 
