@@ -46,6 +46,8 @@ SAME = [
     ("Sally returns.", "Sally enters."),
     ("Sally enters the room again.", "Sally enters the room."),
     ("Sally goes for a walk.", "Sally leaves."),
+    ("Sally goes outside.", "Sally leaves."),
+    ("Sally went outside for a walk.", "Sally leaves."),
     ("Sally goes out for a walk.", "Sally leaves."),
     ("Sally left the room for a walk.", "Sally leaves the room."),
     ("Then Sally leaves the room.", "Sally leaves the room."),
@@ -55,6 +57,19 @@ SAME = [
     # objects
     ("Sally puts her marble in her basket.", "Sally puts the marble in the basket."),
     ("Sally has a basket.", "Anne has a box."),  # a possession changes no belief
+    ("Sally has a basket and Anne has a box.", "Anne has a box."),
+    (
+        "Sally puts her marble in her basket and then leaves the room.",
+        "Sally puts the marble in the basket and leaves the room.",
+    ),
+    (
+        "Sally puts her marble in her basket, then goes for a walk.",
+        "Sally puts the marble in the basket and leaves.",
+    ),
+    (
+        "Anne took the marble out of the basket and then put it in the box.",
+        "Anne moves the marble from the basket to the box.",
+    ),
     (
         "Anne takes the marble out of the basket and puts it into the box.",
         "Anne moves the marble from the basket to the box.",
