@@ -239,3 +239,23 @@ def test_run_starts_without_what_only_check_needs():
     loaded = modules_loaded_by("run")
     check_only = ["tomcli.interfaces.check_command", "tomcli.interfaces.junit", "tomcli.interfaces.outputs"]
     assert "tomcli.interfaces.story_commands" in loaded and loaded.isdisjoint(check_only)
+
+
+def test_a_story_past_the_bound_on_worlds_is_warned_of_at_its_line_and_answered(tmp_path):
+    story = tmp_path / "tellings.tom"
+    story.write_text(
+        "A, B, C and D are in the room.\nA puts the marble in box 1.\n"
+        + "".join(
+            f"{'ABCD'[k % 4]} tells {'ABCD'[(k + 3) % 4]} that the marble is in box {k % 3 + 1}.\n"
+            for k in range(5)
+        )
+        + "Where does D think the marble is? => box 2\n"
+    )
+    result = tom("run", str(story), "--max-worlds", "40")
+    assert result.returncode == 0, result.stderr
+    warning = result.stderr.decode()
+    assert (
+        f"{story}:" in warning and ": warning: the belief model would grow past --max-worlds here" in warning
+    )
+    assert "Traceback" not in warning and warning.count("warning:") == 1
+    assert "D believes the marble is in box 2." in result.stdout.decode()
