@@ -289,7 +289,7 @@ class KnowsThat:
         return Headed(self.formula, self.holds, parts).explained(story, placing, times)
 
 
-def _who_knows(story: Story, question: ast.WhoKnows, formula: Formula, found: tuple) -> Headed:
+def _who_knows(story: Story, question: ast.WhoKnows, formula: Formula, found: tuple[object, ...]) -> Headed:
     """`Who knows where c is?`: `Does A know where c is?` for each agent, said in turn."""
     obj = story.world.resolve_thing(question.obj)
     parts = tuple(

@@ -127,7 +127,7 @@ def _whether(story: Story, q: ast.Whether) -> Answer:
 
 
 def _knows(story: Story, q: ast.Knows) -> Answer:
-    """`Does A know where c is?`: for every container, A believes truly whether c is in it."""
+    """`Does [B believe that] A know where c is?`: `knows_where` under the chain of believers."""
     believers = _believers(story, q.believers)
     agent, obj = story.world.resolve_agent(q.agent), story.world.resolve_thing(q.obj)
     formula = believes_chain(believers, knows_where(story, agent, obj))
