@@ -205,3 +205,38 @@ def test_who_knows_counts_a_true_belief_however_it_came_and_why_says_each_in_tur
         and "Cat knows: " in reply.say
     )
     assert english.who_knows("cube", ()) == "Nobody knows where the cube is."
+
+
+@pytest.mark.parametrize(
+    ("text", "rows", "say"),
+    [
+        (
+            "Where do Sally and Anne think the cube is?",
+            (("Sally", "box 1"), ("Anne", "box 2")),
+            "Sally believes the cube is in box 1. Anne believes the cube is in box 2.",
+        ),
+        (
+            "Where will Anne and Sally look for the cube?",
+            (("Anne", "box 2"), ("Sally", "box 1")),
+            "Anne will look for the cube in box 2. Sally will look for the cube in box 1.",
+        ),
+        (
+            "Where do Anne, Sally and Anne believe that Sally thinks the cube is?",
+            (("Anne", "box 1"), ("Sally", "box 1"), ("Anne", "box 1")),
+            "Anne believes that Sally believes the cube is in box 1. Sally believes that Sally believes "
+            "the cube is in box 1. Anne believes that Sally believes the cube is in box 1.",
+        ),
+    ],
+)
+def test_a_group_is_asked_where_each_of_them_thinks_in_turn(engine, text, rows, say):
+    answer = asked(FALSE_BELIEF, engine, text)
+    assert answer.value == rows and answer.say == say
+    assert str(answer.formula).startswith("B_x")
+
+
+def test_a_groups_answers_are_expected_as_rows_and_explained_each_in_turn():
+    session = tell(FALSE_BELIEF)
+    (reply,) = session.feed("Where do Sally and Anne think the cube is? => (Sally, box 1), (Anne, box 2)")
+    assert reply.passed
+    (reply,) = session.feed("Why?")
+    assert reply.say.startswith("Sally saw Sally put the cube in box 1") and "Anne saw Anne move" in reply.say

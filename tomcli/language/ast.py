@@ -264,6 +264,14 @@ class Where(Node):
     looks: bool = False
 
 
+class WhereEach(Node):
+    """`Where do A and B think c is?` / `Where will A and B look for c?`: `question` asked of each
+    agent of the group in turn, as its first believer."""
+
+    group: tuple[Name, ...]
+    question: Where
+
+
 class Whether(Node):
     """A yes/no question: `Does A believe … c is in b?`, `Is c in b?`, `Does A see B?`."""
 
@@ -334,7 +342,20 @@ class Why(Node):
     proposition: Proposition | None
 
 
-Question = Where | Whether | WhatIn | Who | WhoKnows | Formal | Knows | KnowsThat | InRoom | WhereWas | Why
+Question = (
+    Where
+    | WhereEach
+    | Whether
+    | WhatIn
+    | Who
+    | WhoKnows
+    | Formal
+    | Knows
+    | KnowsThat
+    | InRoom
+    | WhereWas
+    | Why
+)
 
 
 class Said(Node):

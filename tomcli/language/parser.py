@@ -355,6 +355,14 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
         believers = _believers(children) + tuple(_agents(children))
         return _Spanned(ast.Where(believers, _things(children)[-1], looks=True), _span(children))
 
+    def where_each(self, children: Children) -> _Spanned[ast.Question]:
+        each = ast.Where(_believers(children), _things(children)[-1])
+        return _Spanned(ast.WhereEach(tuple(_agents(children)), each), _span(children))
+
+    def where_each_looks(self, children: Children) -> _Spanned[ast.Question]:
+        each = ast.Where((), _things(children)[-1], looks=True)
+        return _Spanned(ast.WhereEach(tuple(_agents(children)), each), _span(children))
+
     def whether(self, children: Children) -> _Spanned[ast.Question]:
         return _Spanned(ast.Whether(_believers(children), children[-1]), _span(children))
 

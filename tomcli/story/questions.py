@@ -10,6 +10,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 from dataclasses import dataclass
 from functools import reduce
+from typing import cast
 
 from tomcli.errors import TomError
 from tomcli.language import ast
@@ -33,7 +34,7 @@ from tomcli.logic.formulas import (
 from tomcli.story import checks, english
 from tomcli.story.story import Story
 
-X = Var("x")
+X, Y = Var("x"), Var("y")
 PRESENT = "Present"
 Value = bool | tuple[str, ...] | tuple[tuple[str, ...], ...]
 
@@ -57,6 +58,8 @@ def ask(story: Story, question: ast.Question) -> Answer:
     """Answer a question about the story as it stands; an unknown name raises `TomError`."""
     if isinstance(question, ast.Where):
         return _where(story, question)
+    if isinstance(question, ast.WhereEach):
+        return _where_each(story, question)
     if isinstance(question, ast.Whether):
         return _whether(story, question)
     if isinstance(question, ast.WhatIn):
@@ -112,6 +115,25 @@ def _where(story: Story, q: ast.Where) -> Answer:
     sure = looks or bool(places) or not believers or _believes_in_none(story, believers, obj)
     say = english.where(believers, obj, places, story.world.containers, looks=looks, sure=sure)
     return Answer(formula, places, say)
+
+
+def each_asked(q: ast.WhereEach) -> list[ast.Where]:
+    """The question of `WhereEach` as each agent of its group is asked it (as its first believer)."""
+    return [ast.Where((agent, *q.question.believers), q.question.obj, q.question.looks) for agent in q.group]
+
+
+def _where_each(story: Story, q: ast.WhereEach) -> Answer:
+    """`B_x B_… In(c, y)` for x among the group: each agent's answer, said in turn."""
+    answers = [_where(story, each) for each in each_asked(q)]
+    group = [story.world.resolve_agent(agent) for agent in q.group]
+    rows = tuple(
+        (agent, place)
+        for agent, answer in zip(group, answers, strict=True)
+        for place in cast(tuple[str, ...], answer.value)  # a `Where`'s answer: containers
+    )
+    believers = _believers(story, q.question.believers)
+    formula = believes_chain((X, *believers), in_atom(story.world.resolve_thing(q.question.obj), Y))
+    return Answer(formula, rows, " ".join(answer.say for answer in answers))
 
 
 def _believes_in_none(story: Story, believers: tuple[str, ...], obj: str) -> bool:
