@@ -25,7 +25,7 @@ from tomcli.story.explain import (
     sentence_of,
     target_of,
 )
-from tomcli.story.questions import Answer, X, ask, each_asked, solutions
+from tomcli.story.questions import Answer, X, each_asked, solutions
 from tomcli.story.story import Story
 
 
@@ -214,7 +214,9 @@ def rests_on(story: Story, question: ast.Question, answer: Answer) -> tuple[Grou
         return _knows_that(story, question, answer)
     if isinstance(question, ast.WhereEach):  # each agent's answer, explained in turn
         return tuple(
-            ground for each in each_asked(question) for ground in rests_on(story, each, ask(story, each))
+            ground
+            for each, part in zip(each_asked(question), answer.parts, strict=True)
+            for ground in rests_on(story, each, part)
         )
     if isinstance(question, ast.WhoKnows) and isinstance(answer.value, tuple):
         return (_who_knows(story, question, answer.formula, answer.value),)

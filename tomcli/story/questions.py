@@ -45,13 +45,16 @@ class Answer:
 
     `formula` is the model query (Definition 4) with names as the story spells them.
     `value` is its answer `formula^s`: yes or no for a formula with no variable, the sorted
-    names found for one variable, or sorted tuples of names for several.  `say` is the
-    English sentence the robot says.  `tomcli.story.render` shows a value as words or JSON.
+    names found for one variable, or sorted tuples of names for several (a group's question: its
+    agents' rows in the group's order).  `say` is the English sentence the robot says.
+    `tomcli.story.render` shows a value as words or JSON.  `parts`: a group's question, each
+    agent's own answer (what `Why?` explains).
     """
 
     formula: Formula
     value: Value
     say: str
+    parts: tuple[Answer, ...] = ()
 
 
 def ask(story: Story, question: ast.Question) -> Answer:
@@ -133,7 +136,7 @@ def _where_each(story: Story, q: ast.WhereEach) -> Answer:
     )
     believers = _believers(story, q.question.believers)
     formula = believes_chain((X, *believers), in_atom(story.world.resolve_thing(q.question.obj), Y))
-    return Answer(formula, rows, " ".join(answer.say for answer in answers))
+    return Answer(formula, rows, " ".join(answer.say for answer in answers), tuple(answers))
 
 
 def _believes_in_none(story: Story, believers: tuple[str, ...], obj: str) -> bool:
