@@ -259,3 +259,22 @@ def test_a_story_past_the_bound_on_worlds_is_warned_of_at_its_line_and_answered(
     )
     assert "Traceback" not in warning and warning.count("warning:") == 1
     assert "D believes the marble is in box 2." in result.stdout.decode()
+
+
+@pytest.mark.parametrize("command", ["run", "check", "draw", "eval", "listen", "shell", "track"])
+def test_help_shows_the_help_of_every_argument(command):
+    """click 8.5 with typer 0.24 drops arguments' help texts: the bounds on click keep them."""
+    import click
+    import typer.main
+
+    from tomcli.interfaces import cli
+
+    cli.attach_other_commands()
+    group = typer.main.get_command(cli.app)
+    assert isinstance(group, click.Group)
+    arguments = [p for p in group.commands[command].params if isinstance(p, click.Argument)]
+    shown = " ".join(tom(command, "--help").stdout.decode().split())
+    for argument in arguments:
+        text = getattr(argument, "help", None)
+        assert text, f"{command} {argument.name} has no help"
+        assert " ".join(text.split())[:30] in shown.replace("│ ", ""), (command, argument.name)

@@ -168,14 +168,14 @@ class ViewEngine:
         sight = any(isinstance(atom, Sees) for atom in net)
         if sight:
             self._assigned_sight()  # refuse before any log is made
-        entries = []
+        entries: list[tuple[array[int], bytearray, bool]] = []
         for atom, value in net.items():
             log = self._logs.get(atom)
             if log is None:
                 log = self._logs[atom] = (array("l"), bytearray())
                 if isinstance(atom, Atom):
                     self._note(atom)
-            entries.append((*log, value))
+            entries.append((log[0], log[1], value))
         plan = (sight, self._mask(obs(assignments)), entries)
         if len(self._plans) > PLAN_CACHE:
             self._plans.clear()
