@@ -10,7 +10,7 @@ of depth 1-5 (`Does i1 think that … ik believes the c is in b?`), each followe
 Each timing is the best of three (benchmarks/scale.py's `timed`), but `first answer` and `first
 Why?`, the first time each question is answered and explained, timed once (with what it reads
 not yet in the processor's caches; the first `Why?` also reads the sentences back to the agents'
-outings that no explanation before it reached: `tomcli.story.explain` keeps what it has read).
+outings that no explanation before it reached: `tomcli.story.explain.view` keeps what it has read).
 Each question's first and later explanations are compared: they must be the same.
 """
 

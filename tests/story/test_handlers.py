@@ -79,5 +79,5 @@ def test_no_module_of_the_story_layer_touches_a_private_name_of_another(name):
 
 def test_telling_does_not_import_the_story():
     assert "tomcli.story.story" not in {
-        base for base, _, _ in imported_names(MODULES["tomcli.story.telling"])
+        base for base, _, _ in imported_names(MODULES["tomcli.story.sentences.telling"])
     }

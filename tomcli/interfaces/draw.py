@@ -102,7 +102,7 @@ class Replay:
     """A story told to the explicit engine, remembering which line caused each action.
 
     Stories that watch secretly or tell each other things move on to the general engine
-    (plausibility models, `tomcli.story.telling`); those are drawn by their belief relation.
+    (plausibility models, `tomcli.story.sentences.telling`); those are drawn by their belief relation.
     """
 
     session: Session

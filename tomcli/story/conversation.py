@@ -1,4 +1,4 @@
-"""What a story remembers for watching, telling and trust (`tomcli.story.telling`).
+"""What a story remembers for watching, telling and trust (`tomcli.story.sentences.telling`).
 
 Who watches whom, the trust policy, and when each agent entered and left each room (as
 event numbers): Hi-ToM's trust rule believes a speaker who left a room after the listener.

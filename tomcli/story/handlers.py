@@ -40,7 +40,7 @@ class StoryContext(Protocol):
 
     @property
     def conversation(self) -> Conversation:
-        """Watches, the trust policy, and who stayed where when (`tomcli.story.telling`)."""
+        """Watches, the trust policy, and who stayed where when (`tomcli.story.sentences.telling`)."""
 
     @property
     def started(self) -> bool:

@@ -19,12 +19,12 @@ from tomcli.errors import TomError
 from tomcli.language import ast
 from tomcli.language.parser import parse_line
 from tomcli.logic.engines import DEFAULT_ENGINES, MAX_WORLDS, ModelTooLarge
-from tomcli.story import explain as explaining
 from tomcli.story import pronouns
 from tomcli.story.announcements import SILENT, Silence, announce, silence
-from tomcli.story.explain_answers import rests_on
+from tomcli.story.explain import view as explaining
+from tomcli.story.explain.grounds import rests_on
 from tomcli.story.names import name_key
-from tomcli.story.questions import Answer, ask
+from tomcli.story.questions.forms import Answer, ask
 from tomcli.story.render import Shown, as_json
 from tomcli.story.story import Story
 

@@ -36,10 +36,10 @@ from tomcli.logic.engines import (
     sight_facts,
 )
 from tomcli.logic.formulas import Formula, GroundAtom, in_atom
-from tomcli.story import sentences, telling, witnesses  # noqa: F401  (importing them registers their handlers)
 from tomcli.story.conversation import Conversation
 from tomcli.story.handlers import AFTER_ACTION, HANDLERS, handler_for
 from tomcli.story.lookalikes import slip
+from tomcli.story.sentences import events, telling, witnesses  # noqa: F401  (importing them registers their handlers)
 from tomcli.story.world import World
 
 if TYPE_CHECKING:

@@ -9,7 +9,7 @@ from tests.support.storytelling import SCENARIOS, question, tell
 from tomcli.errors import TomError
 from tomcli.language import ast
 from tomcli.story import english
-from tomcli.story.questions import Answer, ask
+from tomcli.story.questions.forms import Answer, ask
 
 FALSE_BELIEF = """
 Sally and Anne are in the room.

@@ -33,7 +33,7 @@ from tomcli.logic.formulas import Atom, Not, Sees
 from tomcli.logic.histories import Done, Event, Said
 from tomcli.logic.plausibility import PlausibilityModel
 from tomcli.story import english
-from tomcli.story.explain import (
+from tomcli.story.explain.view import (
     UNAVAILABLE,
     Because,
     Explanation,

@@ -1,6 +1,6 @@
 """What each form of question rests on, for `Why?` after it and `--explain` (issue 15).
 
-A belief `B_… [¬]In(o, c)` rests on a `Target` (`tomcli.story.explain`).  The other forms rest on
+A belief `B_… [¬]In(o, c)` rests on a `Target` (`tomcli.story.explain.view`).  The other forms rest on
 several targets said one after the other (`Who believes p?`: each agent's belief; `Does A know …?`:
 A's belief against where the object is), or on the story's own records: the sentence that first
 placed an object (`Where was c at the beginning?`) and each agent's last coming or going (presence).
@@ -14,7 +14,7 @@ from tomcli.language import ast
 from tomcli.logic.actions import Assigning, PresenceChange
 from tomcli.logic.formulas import Formula, Not, Sees, believes_chain, in_atom, split_beliefs, substitute
 from tomcli.story import english
-from tomcli.story.explain import (
+from tomcli.story.explain.view import (
     Because,
     Clock,
     Explanation,
@@ -25,7 +25,7 @@ from tomcli.story.explain import (
     sentence_of,
     target_of,
 )
-from tomcli.story.questions import Answer, X, each_asked, solutions
+from tomcli.story.questions.forms import Answer, X, each_asked, solutions
 from tomcli.story.story import Story
 
 

@@ -1,4 +1,4 @@
-"""`Why …?` on the general engine (tomcli/story/explain_general.py): watching and telling.
+"""`Why …?` on the general engine (tomcli/story/explain/general.py): watching and telling.
 
 The faithfulness property: on random stories with watching and telling (and, told on the
 general engine, with named rooms and open containers), replaying the story's actions on the
@@ -24,7 +24,7 @@ from tomcli.logic.edge_conditioned import Claim, GeneralSpec, Tell
 from tomcli.logic.engines import create
 from tomcli.logic.formulas import Atom, GroundAtom, in_atom
 from tomcli.logic.histories import Said, events
-from tomcli.story.explain import Explanation, Target, explain
+from tomcli.story.explain.view import Explanation, Target, explain
 from tomcli.story.session import Session
 
 WINDOW = """Sally and Anne are in the room.

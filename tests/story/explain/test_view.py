@@ -1,4 +1,4 @@
-"""`Why …?` explanations (tomcli/story/explain.py): the events a view saw and missed, and why.
+"""`Why …?` explanations (tomcli/story/explain/view.py): the events a view saw and missed, and why.
 
 The faithfulness property: on random stories (the paper's language, named rooms, open
 containers), replaying the story's actions on the explicit engine with every assignment to
@@ -27,7 +27,7 @@ from tomcli.language.parser import parse_line
 from tomcli.logic.actions import Action, Assigning, Witnessed, obs
 from tomcli.logic.engines import create
 from tomcli.logic.formulas import GroundAtom, Sees, in_atom
-from tomcli.story.explain import UNAVAILABLE, Explanation, Target, explain
+from tomcli.story.explain.view import UNAVAILABLE, Explanation, Target, explain
 from tomcli.story.session import Session
 from tomcli.story.story import Story
 
@@ -123,7 +123,7 @@ def test_a_line_of_several_sentences_names_its_own_line():
 
 
 def test_stories_on_the_general_engine_are_explained_from_its_records():
-    """(tests/story/test_explain_general.py has the general engine's explanations.)"""
+    """(tests/story/explain/test_general.py has the general engine's explanations.)"""
     session = told(f"{SALLY_ANNE}\nSally enters the room.\nAnne tells Sally that the cube is in box 2.")
     assert say(session, "Why does Sally believe the cube is in box 2?") == (
         "Sally believed Anne: Anne told Sally that the cube is in box 2 (line 6)."

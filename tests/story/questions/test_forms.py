@@ -6,7 +6,7 @@ import pytest
 
 from tests.support.storytelling import question, tell
 from tomcli.errors import TomError
-from tomcli.story.questions import Answer, ask, pick_up_query, reach_query, solutions, whereabouts
+from tomcli.story.questions.forms import Answer, ask, pick_up_query, reach_query, solutions, whereabouts
 
 FALSE_BELIEF = """
 Sally and Anne are in the room.

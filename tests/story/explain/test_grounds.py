@@ -1,4 +1,4 @@
-"""`Why?` after each form of question the README lists (tomcli/story/explain_answers.py)."""
+"""`Why?` after each form of question the README lists (tomcli/story/explain/grounds.py)."""
 
 from __future__ import annotations
 

@@ -31,7 +31,7 @@ from tomcli.logic.actions import Action, Assignment, PresenceChange
 from tomcli.logic.formulas import Not, Sees, in_atom
 from tomcli.story import checks
 from tomcli.story.handlers import StoryContext, after_action, handles
-from tomcli.story.rooms import UNNAMED
+from tomcli.story.sentences.rooms import UNNAMED
 
 if TYPE_CHECKING:
     from tomcli.logic.edge_conditioned import Claim, GeneralSpec, WatchAction

@@ -45,7 +45,7 @@ UNAVAILABLE = (
     "I cannot explain this: the engine in use keeps no records an explanation is read from "
     "(the fast and the general engine do)."
 )
-EXPLAINED = (  # the answers `tomcli.story.explain_answers` finds what they rest on
+EXPLAINED = (  # the answers `tomcli.story.explain.grounds` finds what they rest on
     "where something is (or was at the beginning), what is in a container, whether or who believes "
     "it is somewhere, whether someone knows where it is or knows that it is there, who is where and "
     "who sees whom"
@@ -65,7 +65,7 @@ class Records(Protocol):
 
 
 class Grounds(Protocol):
-    """What an answer rests on: a `Target`, or a form of `tomcli.story.explain_answers`."""
+    """What an answer rests on: a `Target`, or a form of `tomcli.story.explain.grounds`."""
 
     @property
     def formula(self) -> Formula: ...
@@ -205,7 +205,7 @@ def _members(agents: Sequence[str], chosen: int) -> tuple[list[str], str]:
 
 
 # Explanations read from other engines' records, by engine name; imported when first used, as engines are.
-EXPLAINERS = {"general": "tomcli.story.explain_general:explain_general"}
+EXPLAINERS = {"general": "tomcli.story.explain.general:explain_general"}
 
 
 def _elsewhere(story: Story, target: Target, placing: Placing) -> Explanation:
@@ -254,7 +254,7 @@ def _announced(story: Story, formula: Formula, value: object) -> Target | None:
     wrong = formula.right.operand if isinstance(formula.right, Not) else None
     if not (isinstance(wrong, Believes) and isinstance(wrong.agent, str) and isinstance(formula.left, Atom)):
         return None
-    from tomcli.story.questions import X, solutions  # questions imports nothing of this module
+    from tomcli.story.questions.forms import X, solutions  # questions imports nothing of this module
 
     obj = formula.left.args[0]
     places = solutions(story, Believes(wrong.agent, in_atom(str(obj), X)))
@@ -335,7 +335,7 @@ def _joined(explanations: Sequence[Explanation]) -> Explanation:
 
 def _false_premise(story: Story, target: Target, placing: Placing, times: Clock | None) -> Why:
     """Say the premise is false, what the view does believe, and why."""
-    from tomcli.story.questions import X, solutions  # questions imports nothing of this module
+    from tomcli.story.questions.forms import X, solutions  # questions imports nothing of this module
 
     obj = str(target.atom.args[0])
     places = solutions(story, believes_chain(target.believers, in_atom(obj, X)))

@@ -20,8 +20,9 @@ from tomcli.errors import pointing_at
 from tomcli.language import ast
 from tomcli.logic.actions import Action, Witnessed
 from tomcli.logic.formulas import Formula, Sees
-from tomcli.story import checks, sentences
+from tomcli.story import checks
 from tomcli.story.handlers import StoryContext, handler_for, handles
+from tomcli.story.sentences import events
 
 if TYPE_CHECKING:
     from tomcli.logic.edge_conditioned import GeneralSpec
@@ -106,4 +107,4 @@ def noticed(story: StoryContext, s: ast.Noticed) -> None:
             hint=f"e.g. 'Both {s.witnesses[0].text} and … noticed that the {s.fact.obj.text} is in the box.'",
         )
     named = _named(story, s.witnesses)
-    sentences.narrate(story, ast.Fact(s.fact.obj, s.fact.container, s.span), named)
+    events.narrate(story, ast.Fact(s.fact.obj, s.fact.container, s.span), named)

@@ -1,0 +1,1 @@
+"""The sentence kinds: each module registers its sentences' handlers (`tomcli.story.handlers`)."""
