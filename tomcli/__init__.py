@@ -17,13 +17,13 @@ _HOMES = {
     "Tom": "tomcli.api",
     "load": "tomcli.api",
     "TomError": "tomcli.errors",
-    "Answer": "tomcli.story.questions.forms",
+    "Answer": "tomcli.story.questions.answer",
 }
 
 if TYPE_CHECKING:
     from tomcli.api import Tom, load
     from tomcli.errors import TomError
-    from tomcli.story.questions.forms import Answer
+    from tomcli.story.questions.answer import Answer
 
 
 def __getattr__(name: str) -> object:

@@ -27,7 +27,7 @@ from tomcli.logic.engines import DEFAULT_ENGINES, preferring
 from tomcli.logic.formulas import Formula
 from tomcli.logic.models import EpistemicState
 from tomcli.story.announcements import SILENT
-from tomcli.story.questions.forms import Answer
+from tomcli.story.questions.answer import Answer
 from tomcli.story.session import Session
 
 

@@ -1,4 +1,4 @@
-"""Stories as other generators and hands write them (issue 13): witnesses named by the sentence,
+"""Stories as other generators and hands write them (benchmarks' phrasings): witnesses named by the sentence,
 narrated presence, one word as a room and a container, names as written, trailing `now`."""
 
 from __future__ import annotations
@@ -170,7 +170,9 @@ def test_a_fact_about_an_object_takes_the_container_sense_of_a_room_s_name():
 
 
 def test_entering_a_container_s_name_is_entering_a_room_of_that_name():
-    session = tell(ROOMS + "Lily exited the pantry.\nLily entered the bin.")  # issue 13: the sentence decides
+    session = tell(
+        ROOMS + "Lily exited the pantry.\nLily entered the bin."
+    )  # the sentence decides: a room or a container
     assert session.story.world.room_of("Lily") == "bin" and "bin" in session.story.world.containers
 
 

@@ -96,7 +96,7 @@ def test_the_bridge_asks_the_same_checks(monkeypatch):
     assert warnings == ["pickup(anne, cube) at t=2.00 skipped: Anne picks up but is not tracked"]
 
 
-# ------------------------------------------------ nothing inside itself, no room in a box (issue 12)
+# ------------------------------------------------ nothing inside itself, no room in a box
 
 
 @pytest.mark.parametrize(

@@ -1,5 +1,5 @@
-"""The handler table: every sentence type has one handler, hooks run after actions, and the
-story layer's modules reach into no other module's private names."""
+"""The handler table: every sentence type has one handler and the words its explanations use, hooks
+run after actions, and the story layer's modules reach into no other module's private names."""
 
 from __future__ import annotations
 
@@ -12,7 +12,23 @@ from tests.support.storytelling import answer, tell
 from tests.test_architecture import MODULES, imported_names, private_uses
 from tomcli.language import ast
 from tomcli.story import handlers
-from tomcli.story.handlers import AFTER_ACTION, HANDLERS, StoryContext, handler_for, handles
+from tomcli.story.handlers import (
+    AFTER_ACTION,
+    EXPLAINED,
+    HANDLERS,
+    SAYS_NOTHING,
+    StoryContext,
+    actor_of,
+    event_of,
+    handler_for,
+    handles,
+    outing_kinds,
+    outing_of,
+    placed_by,
+    presence_of,
+    sight_of,
+    witnessed_of,
+)
 
 
 def test_every_sentence_type_has_a_handler():
@@ -81,3 +97,60 @@ def test_telling_does_not_import_the_story():
     assert "tomcli.story.story" not in {
         base for base, _, _ in imported_names(MODULES["tomcli.story.sentences.telling"])
     }
+
+
+# ---------------------------------------------------------------------- the words explanations use
+
+SAYS_NOTHING_OF = {  # sentence kinds whose actions no explanation names (no event, no outing, …)
+    ast.Away,
+    ast.Stay,
+    ast.Setting,
+    ast.Aside,
+    ast.Trust,
+    ast.Watch,
+    ast.Tell,
+}
+
+
+def _registering(field: str) -> set[type]:
+    return {kind for kind, explained in EXPLAINED.items() if getattr(explained, field) is not None}
+
+
+def test_every_sentence_type_registers_what_explanations_say_of_it():
+    """A new sentence kind registers its words with its handler, or is listed here as saying none."""
+    assert set(EXPLAINED) == set(HANDLERS)
+    says = {kind for kind, explained in EXPLAINED.items() if explained != SAYS_NOTHING}
+    assert says == set(HANDLERS) - SAYS_NOTHING_OF
+    assert _registering("event") == {
+        *(ast.Put, ast.Move, ast.Remove, ast.Look, ast.Fact, ast.Enter, ast.Together),
+        *(ast.Observed, ast.Noticed),
+    }
+    assert outing_kinds() == {ast.Leave, ast.Gaze, ast.Enter, ast.StopWatching}
+    assert _registering("witnessed") == {ast.Observed, ast.Noticed}
+    assert _registering("placed") == {ast.Put, ast.Move, ast.Fact}
+    assert _registering("presence") == {ast.Enter, ast.Leave, ast.Presence}
+    assert _registering("sight") == {ast.Enter, ast.Leave, ast.Gaze}
+
+
+def test_a_sentence_s_words_are_looked_up_by_its_kind():
+    sally, marble, box = ast.Name("Sally"), ast.Name("marble"), ast.Name("box")
+    put = ast.Put(sally, marble, box)
+    said = event_of(put, "the marble", "the box", "Sally put it there", str)
+    assert said == ("Sally", "put the marble in the box", "put the marble in the box")
+    seen = ast.Observed(put, (ast.Name("Anne"),), True)
+    assert event_of(seen, "the marble", "the box", "…", str) == said  # a witness sentence: its action's
+    assert actor_of(seen) == "Sally" and witnessed_of(seen) == ((ast.Name("Anne"),), True)
+    assert event_of(ast.Aside("sigh"), "the marble", "the box", "Sally sighs", str) == (
+        None,
+        '"Sally sighs"',
+        '"Sally sighs"',
+    )  # a kind with no event words is quoted
+    assert outing_of(ast.Leave(sally, ast.Name("kitchen"))) == (sally, "had left the kitchen")
+    assert outing_of(ast.Gaze(sally, False)) == (sally, None)  # looking back takes no one away
+    assert placed_by(ast.Move(sally, marble, None, box)) == (marble, box)
+    assert presence_of(ast.Presence((sally,), ast.Name("hall"))) == (
+        (sally,),
+        "was in the hall from the start",
+    )
+    assert sight_of(ast.Gaze(sally, True)) == (sally, "looked away")
+    assert actor_of(ast.Fact(marble, box)) is None and placed_by(ast.Leave(sally, None)) is None

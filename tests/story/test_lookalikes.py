@@ -1,4 +1,4 @@
-"""New names that look like typos of known ones (issue 12): warned of, or refused with `strict`."""
+"""New names that look like typos of known ones (slips): warned of, or refused with `strict`."""
 
 from __future__ import annotations
 

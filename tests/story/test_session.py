@@ -205,7 +205,7 @@ def test_the_trust_policy_survives_a_rereading(created):
 
 
 def test_a_sentence_past_the_bound_on_worlds_is_refused_and_the_story_kept():
-    """`--max-worlds` (issue 16) on an engine that must build its model (the explicit one): the
+    """`--max-worlds` (a line's cost bound) on an engine that must build its model (the explicit one): the
     event that would pass it is an error for its line only, refused before the model is built.
     (The general engine goes on by regression instead: tests/logic/test_regression.py.)"""
     session = Session(engines=("explicit",), limits=Limits(max_worlds=3))
@@ -232,7 +232,7 @@ def test_running_out_of_memory_is_an_error_for_that_line(monkeypatch):
 
 
 def test_a_line_past_the_timeout_is_refused_and_rolled_back(monkeypatch):
-    """`--timeout` (issue 16): the alarm interrupts the line; what it told is taken back."""
+    """`--timeout` (a line's time bound): the alarm interrupts the line; what it told is taken back."""
     import time
 
     session = Session(limits=Limits(timeout=0.05))

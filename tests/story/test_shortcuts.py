@@ -1,4 +1,4 @@
-"""The story layer's shortcuts (issue 14, the front door): each gives exactly what the plain way gives.
+"""The story layer's shortcuts (the front door to it): each gives exactly what the plain way gives.
 
 - the `World.moves` gate of `follow_watches` and `Conversation.moved`: rooms are followed only
   after someone arrived or departed, compared with following them after every action;

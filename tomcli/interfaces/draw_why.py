@@ -16,16 +16,12 @@ from tomcli.language.parser import parse_line
 from tomcli.logic.formulas import variables
 from tomcli.logic.models import EpistemicState, World
 from tomcli.logic.paths import Edge, Followed, follow
+from tomcli.story.questions.registry import off_the_model
 from tomcli.story.render import show
 from tomcli.story.session import Reply, Session
 
 MOST_RUNS = 3  # step labels list this many runs of steps, then "…"
 LONGEST = 300  # characters of the question and answer in a caption
-NOT_ON_THE_MODEL = {
-    ast.InRoom: "who is where is read from the story's record of who entered and left (Section 5.1), "
-    "not from the worlds of the model",
-    ast.WhereWas: "'Where was …' is answered from the first state that placed the object, not from this one",
-}
 
 
 @dataclass(frozen=True)
@@ -155,7 +151,7 @@ def _check_question(text: str) -> None:
             hint="'tom check' checks expectations",
         )
     question = asked.question
-    reason = NOT_ON_THE_MODEL.get(type(question))
+    reason = off_the_model(question)
     if isinstance(question, ast.Why) and question.proposition is None:
         reason = "'Why?' alone explains the answer before it, and here there is none"
     if reason is not None:

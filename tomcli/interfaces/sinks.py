@@ -22,7 +22,7 @@ from typing import TYPE_CHECKING, Any, Protocol
 from tomcli.story.announcements import SILENT
 
 if TYPE_CHECKING:
-    from tomcli.story.explain.view import Explanation
+    from tomcli.story.explain.explanation import Explanation
 
 SINK_NAMES = ("console", "jsonl", "espeak", "pepper")
 NAOQI_PORT = 9559

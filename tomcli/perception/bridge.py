@@ -28,7 +28,8 @@ from tomcli.story import checks
 from tomcli.story.announcements import Silence, announce, announce_reach, reach_silence, silence
 from tomcli.story.english import the
 from tomcli.story.names import name_key
-from tomcli.story.questions.forms import Answer, ask
+from tomcli.story.questions.answer import Answer
+from tomcli.story.questions.registry import ask
 from tomcli.story.render import show
 from tomcli.story.session import NO_LIMITS, Limits, LineTimeout, Reply, time_limit
 from tomcli.story.story import Story

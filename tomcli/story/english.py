@@ -1,6 +1,6 @@
 """English for what the robot says: articles, lists, and one sentence per kind of answer.
 
-Nothing here asks the engine anything: `tomcli.story.questions.forms` runs the queries and hands
+Nothing here asks the engine anything: `tomcli.story.questions` runs the queries and hands
 over what they found (places, names, whether a belief is definite), and these functions
 only choose the words.  Error messages use `the` too.
 """

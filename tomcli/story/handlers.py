@@ -8,6 +8,10 @@ type up here and calls the handler with the story, seen through `StoryContext`:
         checks.present(story.world, s.agent, "look into anything")   # refuse first …
         story.act(...)                                                # … then change
 
+A sentence kind registers, with its handler, what explanations say of it (`Explained`: the
+event in words, who acts, what an outing says of an absence, who a witness sentence names), so
+`tomcli.story.explain` looks a sentence's words up here instead of switching on its kind.
+
 A handler runs its checks (`tomcli.story.checks`) before it changes anything; should it
 still raise `TomError` after a change, the story re-tells itself from its history, so a
 refused sentence never leaves a trace.  A hook registered with `@after_action` runs after
@@ -20,6 +24,7 @@ handlers import it (`Story` imports those modules, so that their handlers are re
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Protocol, TypeVar
 
 from tomcli.language import ast
@@ -80,18 +85,48 @@ Handler = Callable[[StoryContext, Any], None]
 Handling = Callable[[StoryContext, S], None]  # a handler of sentences of type S
 AfterAction = Callable[[StoryContext, "GeneralSpec"], None]
 
+Naming = Callable[[ast.Name], str]  # an agent as an explanation says it: as written, or `you`
+Event = tuple[str | None, str, str]  # who did it (None: a fact), after "saw" (`move …`), done (`moved …`)
+EventWords = Callable[[Any, str, str, str, Naming], Event]  # (sentence, object, container, text, naming)
+
+
+@dataclass(frozen=True)
+class Explained:
+    """What explanations say of a sentence kind; None where the kind has nothing to say of it.
+
+    `event`: the sentence as an event about `In(obj, container)`, its agents said by the naming
+    (with none, the sentence is quoted); `actor`: who acts in it, as written; `outing`: the agent
+    it may take out of sight, and what it then says of them (`had left the room`, or None where
+    it did not take them away); `witnessed`: the agents a witness sentence names, and whether
+    those named saw it (rather than the others); `placed`: the object and the container it puts
+    the object in; `presence`: the agents whose coming or going it tells, and what it says of them
+    (`entered the kitchen`); `sight`: the agent whose sight it changes, and how (`looked away`).
+    """
+
+    event: EventWords | None = None
+    actor: Callable[[Any], str | None] | None = None
+    outing: Callable[[Any], tuple[ast.Name, str | None]] | None = None
+    witnessed: Callable[[Any], tuple[tuple[ast.Name, ...], bool]] | None = None
+    placed: Callable[[Any], tuple[ast.Name, ast.Name]] | None = None
+    presence: Callable[[Any], tuple[tuple[ast.Name, ...], str]] | None = None
+    sight: Callable[[Any], tuple[ast.Name, str]] | None = None
+
+
 HANDLERS: dict[type, Handler] = {}
+EXPLAINED: dict[type, Explained] = {}
 AFTER_ACTION: list[AfterAction] = []
+SAYS_NOTHING = Explained()
 
 
-def handles(*kinds: type[S]) -> Callable[[Handling[S]], Handling[S]]:
-    """Register the decorated function as the handler of these sentence types."""
+def handles(*kinds: type[S], explained: Explained = SAYS_NOTHING) -> Callable[[Handling[S]], Handling[S]]:
+    """Register the decorated function as the handler of these sentence types, with their words."""
 
     def register(handler: Handling[S]) -> Handling[S]:
         for kind in kinds:
             if kind in HANDLERS:
                 raise ValueError(f"two handlers for {kind.__name__}")
             HANDLERS[kind] = handler
+            EXPLAINED[kind] = explained
         return handler
 
     return register
@@ -109,3 +144,52 @@ def handler_for(statement: ast.Statement) -> Handler:
         return HANDLERS[type(statement)]
     except KeyError:
         raise LookupError(f"no handler for {type(statement).__name__} sentences") from None
+
+
+def event_of(statement: ast.Statement, obj: str, container: str, sentence: str, name: Naming) -> Event:
+    """The sentence as an event about `In(obj, container)` (the sentence quoted, if its kind says none)."""
+    words = EXPLAINED.get(type(statement), SAYS_NOTHING).event
+    if words is None:
+        return None, f'"{sentence}"', f'"{sentence}"'
+    return words(statement, obj, container, sentence, name)
+
+
+def actor_of(statement: ast.Statement) -> str | None:
+    """Who acts in a sentence, as written (None for a narrated fact, or several agents)."""
+    actor = EXPLAINED.get(type(statement), SAYS_NOTHING).actor
+    return None if actor is None else actor(statement)
+
+
+def outing_of(statement: ast.Statement) -> tuple[ast.Name, str | None] | None:
+    """The agent a sentence may take out of sight and what it says of their absence, if it is an outing."""
+    outing = EXPLAINED.get(type(statement), SAYS_NOTHING).outing
+    return None if outing is None else outing(statement)
+
+
+def witnessed_of(statement: ast.Statement) -> tuple[tuple[ast.Name, ...], bool] | None:
+    """The witnesses a witness sentence names and whether they saw it; None for other sentences."""
+    witnessed = EXPLAINED.get(type(statement), SAYS_NOTHING).witnessed
+    return None if witnessed is None else witnessed(statement)
+
+
+def placed_by(statement: ast.Statement) -> tuple[ast.Name, ast.Name] | None:
+    """The object a sentence places and the container it places it in, if it places one."""
+    placed = EXPLAINED.get(type(statement), SAYS_NOTHING).placed
+    return None if placed is None else placed(statement)
+
+
+def presence_of(statement: ast.Statement) -> tuple[tuple[ast.Name, ...], str] | None:
+    """The agents whose coming or going a sentence tells, and what it says of them, if it tells one."""
+    presence = EXPLAINED.get(type(statement), SAYS_NOTHING).presence
+    return None if presence is None else presence(statement)
+
+
+def sight_of(statement: ast.Statement) -> tuple[ast.Name, str] | None:
+    """The agent whose sight a sentence changes and how (`looked away`), if it changes one's."""
+    sight = EXPLAINED.get(type(statement), SAYS_NOTHING).sight
+    return None if sight is None else sight(statement)
+
+
+def outing_kinds() -> frozenset[type]:
+    """The sentence types that may take an agent out of sight."""
+    return frozenset(kind for kind, explained in EXPLAINED.items() if explained.outing is not None)

@@ -21,10 +21,12 @@ from tomcli.language.parser import parse_line
 from tomcli.logic.engines import DEFAULT_ENGINES, MAX_WORLDS, ModelTooLarge
 from tomcli.story import pronouns
 from tomcli.story.announcements import SILENT, Silence, announce, silence
-from tomcli.story.explain import view as explaining
-from tomcli.story.explain.grounds import rests_on
+from tomcli.story.explain.explanation import Explanation, Grounds, Placing
+from tomcli.story.explain.view import clock
+from tomcli.story.explain.why import announced, explain_all, why
 from tomcli.story.names import name_key
-from tomcli.story.questions.forms import Answer, ask
+from tomcli.story.questions.answer import Answer
+from tomcli.story.questions.registry import ask, rests_on
 from tomcli.story.render import Shown, as_json
 from tomcli.story.story import Story
 
@@ -40,7 +42,7 @@ class Reply:
     expected: ast.Expected | None = None
     kind: str = "answer"  # or "announcement" (Section 6.3), which the robot says unasked, or SILENT
     reason: str | None = None  # why a SILENT announcement was not made
-    because: explaining.Explanation | None = None  # the events that decided it (`Why?`, `--explain`)
+    because: Explanation | None = None  # the events that decided it (`Why?`, `--explain`)
     say_because: bool = False  # `--explain`: the answer is said with its explanation after it
 
     @classmethod
@@ -122,15 +124,13 @@ class Session:
     limits: Limits = NO_LIMITS  # `--max-worlds`, `--timeout`
     explain: bool = False  # `--explain`: every answer that can be explained gets its explanation
     story: Story = field(init=False)
-    last: tuple[explaining.Grounds, ...] = field(init=False, default=())  # what the last answer or
+    last: tuple[Grounds, ...] = field(init=False, default=())  # what the last answer or
     # announcement rests on, one target per object (`Why?`)
     warnings: tuple[TomError, ...] = field(init=False, default=())  # the last line's, placed (`as_warning`)
     _numbers: array = field(init=False, default_factory=lambda: array("l"))  # of the lines told (`accepted`)
     _texts: list[str] = field(init=False, default_factory=list)
     _marks: list[int] = field(init=False, default_factory=list)  # the story's mark before each
-    _clock: list[int] = field(
-        init=False, default_factory=list
-    )  # per sentence told, `explaining.clock` after it
+    _clock: list[int] = field(init=False, default_factory=list)  # per sentence told, `clock` after it
 
     def __post_init__(self) -> None:
         self.story = Story(self.engines, self.open_containers, self.trust, strict=self.strict)
@@ -172,7 +172,7 @@ class Session:
     ) -> tuple[TomError, ...]:
         """Tell or ask the line's items in order, collecting the replies; return the slips of names."""
         slips: tuple[TomError, ...] = ()
-        story, clock = self.story, self._clock
+        story, times = self.story, self._clock
         for item in items:
             if type(item) is ast.Referring:  # `She leaves.`: read with the agent the sentence before names
                 item = pronouns.resolved(item, story)
@@ -180,7 +180,7 @@ class Session:
                 told = story.tell(cast("ast.Statement", item))
                 if told:
                     slips += told
-                clock.append(explaining.clock(story))
+                times.append(clock(story))
             elif isinstance(item, ast.Asked):
                 replies.append(self._ask(line, text, mark, item))
             else:
@@ -199,17 +199,17 @@ class Session:
         question = _question_text(text, item.span)
         placing = self._placing(line, text, mark)
         if isinstance(item.question, ast.Why):
-            why = explaining.why(self.story, item.question, self.last, placing, self._clock)
-            answer = Answer(why.formula, why.holds, why.say)
-            return Reply(self.source, line, question, answer, item.expected, because=why.explanation)
+            explained = why(self.story, item.question, self.last, placing, self._clock)
+            answer = Answer(explained.formula, explained.holds, explained.say)
+            return Reply(self.source, line, question, answer, item.expected, because=explained.explanation)
         answer = ask(self.story, item.question)
         self.last = rests_on(self.story, item.question, answer)
         if not (self.explain and self.last):
             return Reply(self.source, line, question, answer, item.expected)
-        because = explaining.explain_all(self.story, self.last, placing, self._clock)
+        because = explain_all(self.story, self.last, placing, self._clock)
         return Reply(self.source, line, question, answer, item.expected, because=because, say_because=True)
 
-    def _placing(self, line: int, text: str, mark: int) -> explaining.Placing:
+    def _placing(self, line: int, text: str, mark: int) -> Placing:
         """Each sentence's line number and line text (those from `mark` on are on the line being fed)."""
 
         def place(statement: int) -> tuple[int, str]:
@@ -224,7 +224,7 @@ class Session:
         """What the robot announces to an intent or a reach, or a SILENT reply saying why not."""
         said = announce(self.story, item, self.speaker)
         if said:
-            targets = (explaining.announced(self.story, answer.formula, answer.value) for answer in said)
+            targets = (announced(self.story, answer.formula, answer.value) for answer in said)
             self.last = tuple(target for target in targets if target)
         if said or not self.log_silence:
             return [Reply(self.source, line, trigger, answer, kind="announcement") for answer in said]

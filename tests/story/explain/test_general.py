@@ -24,7 +24,7 @@ from tomcli.logic.edge_conditioned import Claim, GeneralSpec, Tell
 from tomcli.logic.engines import create
 from tomcli.logic.formulas import Atom, GroundAtom, in_atom
 from tomcli.logic.histories import Said, events
-from tomcli.story.explain.view import Explanation, Target, explain
+from tomcli.story.explain.explanation import Explanation, Target, explain
 from tomcli.story.session import Session
 
 WINDOW = """Sally and Anne are in the room.

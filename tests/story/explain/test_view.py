@@ -21,13 +21,12 @@ from tests.support.random_stories import OBJECTS as PAPER_OBJECTS
 from tests.support.random_stories import stories
 from tests.support.room_stories import CHAINS, OBJECTS, PLACED, SETUP, Literal, plan
 from tests.support.storytelling import say, told
-from tomcli.errors import TomError
 from tomcli.language import ast
 from tomcli.language.parser import parse_line
 from tomcli.logic.actions import Action, Assigning, Witnessed, obs
 from tomcli.logic.engines import create
 from tomcli.logic.formulas import GroundAtom, Sees, in_atom
-from tomcli.story.explain.view import UNAVAILABLE, Explanation, Target, explain
+from tomcli.story.explain.explanation import Explanation, Target, explain
 from tomcli.story.session import Session
 from tomcli.story.story import Story
 
@@ -65,38 +64,6 @@ def test_why_questions_name_the_events_seen_and_missed(question, expected):
     assert say(told(SALLY_ANNE), question) == expected
 
 
-def test_a_false_premise_is_said_with_what_the_view_does_believe():
-    session = told(SALLY_ANNE)
-    answer = say(session, "Why does Sally believe the cube is in box 2?")
-    assert answer == f"No. Sally believes the cube is in box 1. {SALLY_SAW} {SALLY_MISSED}"
-    assert (
-        say(session, "Why is the cube in box 1?")
-        == "No. The cube is in box 2. Anne moved the cube to box 2 (line 4)."
-    )
-
-
-def test_why_alone_explains_the_answer_before_it():
-    session = told(SALLY_ANNE)
-    session.feed("Where does Sally believe the cube is?")
-    assert say(session, "Why?") == f"{SALLY_SAW} {SALLY_MISSED}"
-    session.feed("What does Anne believe is in box 2?")
-    assert say(session, "Why?") == "Anne saw Anne move the cube to box 2 (line 4)."
-
-
-def test_why_with_no_answer_before_it_is_refused_and_keeps_the_story():
-    session = told(SALLY_ANNE)
-    with pytest.raises(TomError, match="no answer before this 'Why"):
-        session.feed("Why?")
-    assert say(session, "Where is the cube?") == "The cube is in box 2."
-
-
-def test_an_unchanged_fact_is_explained_by_the_start():
-    session = told("The cube is in box 1.\nSally is in the room.\nAnne enters the room.")
-    assert say(session, "Why does Sally believe the cube is in box 1?") == (
-        "At the start, the cube was in box 1 (line 1), and nothing has changed that."
-    )
-
-
 def test_looking_away_witnesses_and_other_rooms_are_reasons():
     session = told(
         """Sally and Anne are in the kitchen.
@@ -120,21 +87,6 @@ def test_a_line_of_several_sentences_names_its_own_line():
     assert say(session, "Anne moves the cube to box 2. Why is the cube in box 2?") == (
         "Anne moved the cube to box 2 (line 3)."
     )
-
-
-def test_stories_on_the_general_engine_are_explained_from_its_records():
-    """(tests/story/explain/test_general.py has the general engine's explanations.)"""
-    session = told(f"{SALLY_ANNE}\nSally enters the room.\nAnne tells Sally that the cube is in box 2.")
-    assert say(session, "Why does Sally believe the cube is in box 2?") == (
-        "Sally believed Anne: Anne told Sally that the cube is in box 2 (line 6)."
-    )
-
-
-def test_an_engine_without_records_says_the_explanation_is_not_available():
-    session = Session("<test>", engines=("explicit",))
-    for number, line in enumerate(SALLY_ANNE.splitlines(), start=1):
-        session.feed(line, number)
-    assert say(session, "Why does Sally believe the cube is in box 1?") == UNAVAILABLE
 
 
 def test_the_english_expectation_of_a_story_file():
@@ -352,61 +304,6 @@ def test_explaining_reads_single_sentences_and_never_copies_the_history(monkeypa
     assert say(session, "Why does Sally believe the cube is in box 1?") == f"{SALLY_SAW} {SALLY_MISSED}"
 
 
-def test_why_after_a_reach_explains_the_false_belief_the_robot_spoke_to():
-    session = told(SALLY_ANNE + "\nSally enters the room.")
-    (announcement,) = session.feed("Sally reaches for box 1")
-    assert announcement.kind == "announcement"
-    (reply,) = session.feed("Why?")
-    assert reply.say == TO_SALLY
-    assert reply.because.spoken == TO_SALLY_SHORT
-    assert str(reply.answer.formula) == str(Target(("Sally",), in_atom("cube", "box 1")).formula)
-
-
-def test_an_announcement_is_explained_to_its_listener_from_the_same_records():
-    """Second person for the one the robot spoke to; the records, and ordinary questions, unchanged."""
-    session = told(SALLY_ANNE + "\nSally enters the room.")
-    asked = say(session, "Why does Sally believe the cube is in box 1?")
-    session.feed("Does Sally believe the cube is in box 1?")
-    (question,) = session.feed("Why?")
-    session.feed("Sally reaches for box 1")
-    (announced,) = session.feed("Why?")
-    assert asked == question.say == f"{SALLY_SAW} {SALLY_MISSED}"
-    assert announced.say == TO_SALLY
-    assert announced.to_json()["because"] == question.to_json()["because"]
-    assert announced.because.because == question.because.because
-    assert say(session, "Why does Sally believe the cube is in box 1?") == f"{SALLY_SAW} {SALLY_MISSED}"
-
-
-def test_why_after_a_pick_up_explains_where_the_speaker_believes_it_is():
-    session = told(SALLY_ANNE + "\nSally enters the room.")
-    session.feed("Sally: I have come to pick up the cube")
-    assert say(session, "Why?") == TO_SALLY
-
-
-def test_why_after_a_reach_for_two_objects_explains_each():
-    session = told(
-        """Sally and Anne are in the room.
-        Sally puts the cube in box 1.
-        Sally puts the ball in box 1.
-        Sally leaves the room.
-        Anne moves the cube to box 2.
-        Anne moves the ball to box 2.
-        Sally enters the room."""
-    )
-    assert len(session.feed("Sally reaches for box 1")) == 2
-    (reply,) = session.feed("Why?")
-    assert reply.say == (
-        "You put the ball in box 1 (line 3). You did not see Anne move the ball to box 2 "
-        "(line 6): you had left the room (line 4). You put the cube in box 1 (line 2). "
-        "You did not see Anne move the cube to box 2 (line 5): you had left the room (line 4)."
-    )
-    assert reply.because.spoken == (
-        "You did not see Anne move the ball to box 2: you had left the room. "
-        "You did not see Anne move the cube to box 2: you had left the room."
-    )
-    assert reply.answer.value is True and len(reply.because.because) == 4
-
-
 def test_the_explain_benchmark_tells_its_office_and_explains_every_question():
     from benchmarks.explain import office_session, question
     from benchmarks.scale import office_questions
@@ -416,32 +313,3 @@ def test_the_explain_benchmark_tells_its_office_and_explains_every_question():
         session.feed(question(believers, obj, box or "box 1"))
         (why,) = session.feed("Why?")
         assert why.because is not None and why.because.available and why.say.endswith(".")
-
-
-def test_why_after_a_pick_up_the_speaker_believes_nowhere_explains_what_she_missed():
-    session = told(
-        "Sally and Anne are in the room.\nSally leaves the room.\n"
-        "Anne puts the cube in box 1.\nSally enters the room."
-    )
-    session.feed("Sally: I have come to pick up the cube")
-    (reply,) = session.feed("Why?")
-    assert str(reply.answer.formula) == "B_Sally ¬In(cube, box 1)"
-    assert reply.say == (
-        "At the start, the cube was not in box 1. You did not see Anne put the cube in box 1 (line 3): "
-        "you had left the room (line 2)."
-    )
-
-
-def test_a_removal_is_told_as_its_sentence_said_it():
-    """`-In(cube, x)` for every container: the explanation names the container the sentence named."""
-    session = Session("<why>")
-    lines = ["A and B are in the room.", "A puts the cube in box 1.", "A leaves."]
-    for line in [*lines, "B moves the cube to box 2.", "B takes the cube out of box 2."]:
-        session.feed(line)
-    session.feed("Where does A believe the cube is?")
-    (why,) = session.feed("Why?")
-    assert "A did not see B take the cube out of box 2 (line 5)" in why.say, why.say
-    for line in ["A enters.", "B puts the cube in box 3.", "B picks up the cube."]:
-        session.feed(line)
-    (reply,) = session.feed("Why is the cube not in box 3?")
-    assert reply.say.endswith("B picked up the cube (line 8)."), reply.say

@@ -6,7 +6,8 @@ import pytest
 
 from tests.support.storytelling import question, tell
 from tomcli.errors import TomError
-from tomcli.story.questions.forms import Answer, ask, pick_up_query, reach_query, solutions, whereabouts
+from tomcli.story.questions.answer import Answer
+from tomcli.story.questions.registry import ask
 
 FALSE_BELIEF = """
 Sally and Anne are in the room.
@@ -131,12 +132,6 @@ def test_names_a_question_uses_must_have_been_told(session, text, message):
         asked(session, text)
 
 
-def test_knowing_where_needs_a_container():
-    session = tell("Sally entered the kitchen.")  # a room is a thing, but no container
-    with pytest.raises(TomError, match="there is no container in the story yet"):
-        asked(session, "Does Sally know where the kitchen is?")
-
-
 def test_where_was_is_memory_not_the_present(session):
     session.feed("Anne picks up the marble.")
     assert asked(session, "Where is the marble?").value == ()
@@ -155,20 +150,3 @@ def test_no_definite_belief_is_told_apart_from_a_belief_in_no_container():
     taken = tell("A is in the room.\nA puts the red cube in box 1.\nA picks up the red cube.")
     nowhere = asked(taken, "Where does A believe the red cube is?")
     assert (nowhere.value, nowhere.say) == ((), "A believes the red cube is not in any box.")
-
-
-def test_the_announcement_queries_are_the_papers(session):
-    pick_up = pick_up_query("Sally", "marble")
-    assert str(pick_up) == "In(marble, x) ∧ ¬B_Sally In(marble, x)"
-    assert solutions(session.story, pick_up) == ("box",)
-    assert solutions(session.story, pick_up_query("Anne", "marble")) == ()
-    reach = reach_query("Sally", "basket")
-    assert str(reach) == "¬In(x, basket) ∧ B_Sally In(x, basket)"
-    assert solutions(session.story, reach) == ("marble",)
-    assert solutions(session.story, reach_query("Sally", "box")) == ()
-
-
-def test_whereabouts_is_reality(session):
-    assert whereabouts(session.story, "marble") == ("box",)
-    session.feed("Anne takes the marble out of the box.")
-    assert whereabouts(session.story, "marble") == ()

@@ -1,4 +1,4 @@
-"""The question forms people ask (issue 12): who is where, knowing that, and where one thinks another
+"""The question forms people ask beyond the paper's: who is where, knowing that, and where one thinks another
 will look; each on the fast view engine and on the general one, and the scenario that uses them all."""
 
 from __future__ import annotations
@@ -9,7 +9,8 @@ from tests.support.storytelling import SCENARIOS, question, tell
 from tomcli.errors import TomError
 from tomcli.language import ast
 from tomcli.story import english
-from tomcli.story.questions.forms import Answer, ask
+from tomcli.story.questions.answer import Answer
+from tomcli.story.questions.registry import ask
 
 FALSE_BELIEF = """
 Sally and Anne are in the room.

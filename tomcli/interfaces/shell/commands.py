@@ -35,7 +35,7 @@ from tomcli.interfaces.stories import tell_lines
 from tomcli.language import ast
 from tomcli.language.parser import parse_line
 from tomcli.sources import read_lines
-from tomcli.story.questions.forms import ask
+from tomcli.story.questions.registry import ask
 from tomcli.story.render import show
 
 Handler = Callable[[ShellState, str], None]

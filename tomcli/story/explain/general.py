@@ -33,18 +33,18 @@ from tomcli.logic.formulas import Atom, Not, Sees
 from tomcli.logic.histories import Done, Event, Said
 from tomcli.logic.plausibility import PlausibilityModel
 from tomcli.story import english
-from tomcli.story.explain.view import (
+from tomcli.story.explain.explanation import (
     UNAVAILABLE,
     Because,
+    Clock,
     Explanation,
     Placing,
     Target,
     clock_from_history,
-    event_words,
-    from_the_start,
     sentence_of,
-    together,
 )
+from tomcli.story.explain.words import event_words, from_the_start, together
+from tomcli.story.handlers import outing_of, witnessed_of
 from tomcli.story.story import Story
 
 LINES = re.compile(r" \(line \d+\)")
@@ -64,8 +64,11 @@ class Recording(Protocol):
     def plausibility_model(self) -> PlausibilityModel: ...
 
 
-def explain_general(story: Story, target: Target, placing: Placing) -> Explanation:
-    """The decisive events of `target`, read from the records of the general engine's worlds."""
+def explain_general(
+    story: Story, target: Target, placing: Placing, times: Clock | None = None
+) -> Explanation:
+    """The decisive events of `target`, read from the records of the general engine's worlds
+    (which say each event's action: the fast engine's clock, `times`, is not needed)."""
     engine = cast(Recording, story.engine)
     actions = story.actions
     if engine.past_bound is not None:
@@ -295,18 +298,15 @@ class _Path:
 
     def _agent_of(self, statement: ast.Statement) -> str | None:
         """The agent a sentence that can take someone out of sight is about."""
-        if isinstance(statement, (ast.Leave, ast.Gaze, ast.Enter)):
-            return self.story.world.agents.get(statement.agent.text)
-        if isinstance(statement, ast.StopWatching):
-            return self.story.world.agents.get(statement.watcher.text)
-        return None
+        outing = outing_of(statement)
+        return None if outing is None else self.story.world.agents.get(outing[0].text)
 
     def _unseen(self, step: int, j: int, agent: str) -> str:
         """Why `agent` did not observe the action at `step` in world w_{j-1}, from the worlds' records."""
         statement = self.story.statement(self.owner[step])
         spec = self.actions[step]
         if isinstance(spec, Witnessed):
-            if isinstance(statement, (ast.Observed, ast.Noticed)):
+            if witnessed_of(statement) is not None:
                 return f"{self._clause(agent, 'did not witness it')} (line {self._sentence(step)[1]})"
             return self._away(agent, step, 0)
         actor = self.steps.actor(step)
@@ -339,18 +339,11 @@ class _Path:
         """The sentence that made `step` as a reason: `Sally had left the room (line 3)`."""
         statement, line, sentence = self._sentence(step)
         for part in statement.statements if isinstance(statement, ast.Together) else (statement,):
-            who = self._agent_of(part)
-            if who is None or who not in (agent, actor):
+            outing = outing_of(part)
+            who = None if outing is None else self.story.world.agents.get(outing[0].text)
+            if who is None or who not in (agent, actor) or outing is None or outing[1] is None:
                 continue
-            if isinstance(part, ast.Leave):
-                room = english.the(part.room.text) if part.room else "the room"
-                return f"{self._clause(who, f'had left {room}')} (line {line})"
-            if isinstance(part, ast.Gaze) and part.away:
-                return f"{self._clause(who, 'had looked away')} (line {line})"
-            if isinstance(part, ast.Enter) and part.room is not None:
-                return f"{self._clause(who, f'was in {english.the(part.room.text)}')} (line {line})"
-            if isinstance(part, ast.StopWatching):
-                return f"{self._clause(who, 'had stopped watching')} (line {line})"
+            return f"{self._clause(who, outing[1])} (line {line})"
         seen = self._named(actor) if actor else "it"
         return f'{self._clause(agent, f"did not see {seen}")} after "{sentence}" (line {line})'
 

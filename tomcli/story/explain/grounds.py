@@ -1,9 +1,11 @@
-"""What each form of question rests on, for `Why?` after it and `--explain` (issue 15).
+"""What answers other than a belief rest on, for `Why?` after them and `--explain`.
 
-A belief `B_… [¬]In(o, c)` rests on a `Target` (`tomcli.story.explain.view`).  The other forms rest on
-several targets said one after the other (`Who believes p?`: each agent's belief; `Does A know …?`:
-A's belief against where the object is), or on the story's own records: the sentence that first
-placed an object (`Where was c at the beginning?`) and each agent's last coming or going (presence).
+A belief `B_… [¬]In(o, c)` rests on a `Target` (`tomcli.story.explain.explanation`).  The other
+answers rest on several targets said one after the other (`Who believes p?`: each agent's belief;
+`Does A know …?`: A's belief against where the object is), or on the story's own records: the
+sentence that first placed an object (`Where was c at the beginning?`), each agent's last coming
+or going (presence), and the last sentence that changed who sees whom.  Each question form says
+which of these its answer rests on (`tomcli.story.questions.forms`).
 """
 
 from __future__ import annotations
@@ -12,20 +14,12 @@ from dataclasses import dataclass
 
 from tomcli.language import ast
 from tomcli.logic.actions import Assigning, PresenceChange
-from tomcli.logic.formulas import Formula, Not, Sees, believes_chain, in_atom, split_beliefs, substitute
+from tomcli.logic.formulas import Formula, Not, Sees, believes_chain, in_atom
 from tomcli.story import english
-from tomcli.story.explain.view import (
-    Because,
-    Clock,
-    Explanation,
-    Grounds,
-    Placing,
-    Target,
-    event_words,
-    sentence_of,
-    target_of,
-)
-from tomcli.story.questions.forms import Answer, X, each_asked, solutions
+from tomcli.story.explain.explanation import Because, Clock, Explanation, Placing, Target, sentence_of
+from tomcli.story.explain.words import event_words
+from tomcli.story.handlers import placed_by, presence_of, sight_of
+from tomcli.story.questions.queries import X, solutions
 from tomcli.story.story import Story
 
 
@@ -69,12 +63,8 @@ class FirstPlace:
         things = story.world.things
         for index in range(story.mark()):
             statement = story.statement(index)
-            action = statement.action if isinstance(statement, ast.Observed) else statement
-            if isinstance(action, (ast.Fact, ast.Put)):
-                placed = (action.obj, action.container)
-            elif isinstance(action, ast.Move):
-                placed = (action.obj, action.target)
-            else:
+            placed = placed_by(statement.action if isinstance(statement, ast.Observed) else statement)
+            if placed is None:
                 continue
             if (things.get(placed[0].text), things.get(placed[1].text)) != (self.obj, self.container):
                 continue
@@ -86,9 +76,6 @@ class FirstPlace:
         return Explanation(self, (), "Nothing in the story placed it.", holds=True)
 
 
-Outing = ast.Enter | ast.Leave | ast.Presence
-
-
 @dataclass(frozen=True)
 class Presence:
     """Where agents are: each one's last coming or going, or the opening sentence that put it there."""
@@ -98,7 +85,8 @@ class Presence:
     agents: tuple[str, ...]
 
     def explained(self, story: Story, placing: Placing, times: Clock | None) -> Explanation:
-        last: dict[str, tuple[int, Outing]] = {}  # read from the newest sentence back, until all are found
+        # each agent's last coming or going, in words: read from the newest sentence back, until all are found
+        last: dict[str, tuple[int, str]] = {}
         agents, wanted = story.world.agents, set(self.agents)
         for index in reversed(range(story.mark())):
             statement = story.statement(index)
@@ -106,16 +94,14 @@ class Presence:
                 statement = statement.action
             each = statement.statements if isinstance(statement, ast.Together) else (statement,)
             for told in reversed(each):
-                if isinstance(told, ast.Presence):
-                    names = told.agents
-                elif isinstance(told, (ast.Enter, ast.Leave)):
-                    names = (told.agent,)
-                else:
+                presence = presence_of(told)
+                if presence is None:
                     continue
+                names, did = presence
                 for name in names:
                     agent = agents.get(name.text)
                     if agent is not None and agent in wanted and agent not in last:
-                        last[agent] = index, told
+                        last[agent] = index, did
             if len(last) == len(wanted):
                 break
         because: list[Because] = []
@@ -127,23 +113,13 @@ class Presence:
                 said.append(f"{agent} has not been in a room.")
                 short.append(said[-1])
                 continue
-            index, told = found
+            index, did = found
             line, sentence = sentence_of(story.statement(index), placing(index))
-            event = _outing(agent, told)
+            event = f"{agent} {did}"
             because.append(Because(line, sentence, True, event))
             said.append(f"{event} (line {line}).")
             short.append(f"{event}.")
         return Explanation(self, tuple(because), " ".join(said), short=" ".join(short), holds=self.holds)
-
-
-def _outing(agent: str, told: Outing) -> str:
-    """`Sally left the room`, `Sally entered the kitchen`, `Sally was in the room from the start`."""
-    room = "the room" if told.room is None else english.the(told.room.text)
-    if isinstance(told, ast.Enter):
-        return f"{agent} entered {room}"
-    if isinstance(told, ast.Leave):
-        return f"{agent} left {room}"
-    return f"{agent} was in {room} from the start"
 
 
 @dataclass(frozen=True)
@@ -184,63 +160,11 @@ def _assigns(action: object, atom: Sees) -> bool | None:
 
 def _sight_event(statement: ast.Statement, sentence: str) -> str:
     """`Sally left the room`, `Sally looked away`, or the sentence as told."""
-    told = statement.action if isinstance(statement, ast.Observed) else statement
-    if isinstance(told, (ast.Enter, ast.Leave)):
-        return _outing(told.agent.text, told)
-    if isinstance(told, ast.Gaze):
-        return f"{told.agent.text} looked {'away' if told.away else 'back'}"
-    return english.capitalise(sentence)
-
-
-def rests_on(story: Story, question: ast.Question, answer: Answer) -> tuple[Grounds, ...]:
-    """What the answer to `question` rests on (none: it cannot be explained yet)."""
-    if isinstance(question, ast.WhereWas):
-        first = answer.value[0] if isinstance(answer.value, tuple) and answer.value else None
-        if not isinstance(first, str):
-            return ()
-        return (FirstPlace(answer.formula, story.world.resolve_thing(question.obj), first),)
-    if isinstance(question, ast.InRoom):
-        agents = (
-            tuple(story.world.agents)
-            if question.agent is None
-            else (story.world.resolve_agent(question.agent),)
-        )
-        return (Presence(answer.formula, answer.value is not False, agents),)
-    if isinstance(question, ast.Who):
-        return _who(story, answer)
-    if isinstance(question, ast.Knows):
-        return _knows(story, question, answer)
-    if isinstance(question, ast.KnowsThat):
-        return _knows_that(story, question, answer)
-    if isinstance(question, ast.WhereEach):  # each agent's answer, explained in turn
-        return tuple(
-            ground
-            for each, part in zip(each_asked(question), answer.parts, strict=True)
-            for ground in rests_on(story, each, part)
-        )
-    if isinstance(question, ast.WhoKnows) and isinstance(answer.value, tuple):
-        return (_who_knows(story, question, answer.formula, answer.value),)
-    if isinstance(answer.formula, Sees) and isinstance(answer.value, bool):
-        return (Sight(answer.formula, answer.value, answer.formula),)
-    target = target_of(answer.formula, answer.value)
-    return (target,) if target else ()
-
-
-def _who(story: Story, answer: Answer) -> tuple[Grounds, ...]:
-    """`Who believes p?`: B_i p for each agent i, said in turn (Definition 4 asks each)."""
-    agents, inner = split_beliefs(answer.formula)
-    found = target_of(inner, None)
-    if found is None or not isinstance(answer.value, tuple):
-        return ()
-    chain = tuple(str(agent) for agent in agents[1:])
-    parts = tuple(
-        (
-            f"{agent} believes it" if agent in answer.value else f"{agent} does not",
-            Target((agent, *chain), found.atom, found.negated),
-        )
-        for agent in story.world.agents
-    )
-    return (Headed(answer.formula, True, parts),)
+    sight = sight_of(statement.action if isinstance(statement, ast.Observed) else statement)
+    if sight is None:
+        return english.capitalise(sentence)
+    agent, did = sight
+    return f"{agent.text} {did}"
 
 
 @dataclass(frozen=True)
@@ -293,38 +217,3 @@ class KnowsThat:
             )
         parts = ((english.believes(belief.believers, said, believes), belief), (real, fact))
         return Headed(self.formula, self.holds, parts).explained(story, placing, times)
-
-
-def _who_knows(story: Story, question: ast.WhoKnows, formula: Formula, found: tuple[object, ...]) -> Headed:
-    """`Who knows where c is?`: `Does A know where c is?` for each agent, said in turn."""
-    obj = story.world.resolve_thing(question.obj)
-    parts = tuple(
-        (
-            f"{agent} knows" if agent in found else f"{agent} does not",
-            KnowsWhere(substitute(formula, {X: agent}), agent in found, (), agent, obj),
-        )
-        for agent in story.world.agents
-    )
-    return Headed(formula, True, parts)
-
-
-def _knows(story: Story, question: ast.Knows, answer: Answer) -> tuple[Grounds, ...]:
-    """`Does A know where c is?`, its names resolved (the queries wait for a `Why?`)."""
-    world = story.world
-    chain = tuple(world.resolve_agent(name) for name in question.believers)
-    agent, obj = world.resolve_agent(question.agent), world.resolve_thing(question.obj)
-    return (KnowsWhere(answer.formula, answer.value is True, chain, agent, obj),)
-
-
-def _knows_that(story: Story, question: ast.KnowsThat, answer: Answer) -> tuple[Grounds, ...]:
-    """`Does A know that p?` for p about where something is (not who sees whom)."""
-    proposition = question.proposition
-    if not isinstance(proposition, ast.InProp):
-        return ()
-    world = story.world
-    chain = tuple(world.resolve_agent(name) for name in question.believers)
-    atom = in_atom(world.resolve_thing(proposition.obj), world.resolve_thing(proposition.container))
-    fact = Target(chain, atom, proposition.negated)
-    return (
-        KnowsThat(answer.formula, answer.value is True, chain, world.resolve_agent(question.agent), fact),
-    )

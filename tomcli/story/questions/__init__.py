@@ -1,1 +1,6 @@
-"""Questions answered on the story: the model queries, the answer of each form, the forms' table."""
+"""Questions answered on the story: the model queries, each form's answer, the table of forms.
+
+Importing the package registers the forms (`tomcli.story.questions.forms`), so `ask` finds them.
+"""
+
+from tomcli.story.questions import forms  # noqa: F401  (importing it registers the question forms)

@@ -1,114 +1,56 @@
-"""Questions become model queries (Definition 4), run on the story's engine.
+"""The question forms: each one's model query (Definition 4), its answer and what the answer rests on.
 
 Example 4 of the paper: "Where is c?" is `In(c, x)`, "Where does i believe c is?" is
-`B_i In(c, x)`, and belief iterates to any depth.  This module resolves the names a
-question uses, builds its formula and runs it; `tomcli.story.english` says the result.
+`B_i In(c, x)`, and belief iterates to any depth.  Each form resolves the names its question
+uses, builds its formula and runs it on the story's engine (`tomcli.story.questions.queries`);
+`tomcli.story.english` says the result, and `tomcli.story.explain` what it rests on.  Each form
+registers in `tomcli.story.questions.registry`, in the order the hint of a `Why?` lists them.
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterable
-from dataclasses import dataclass
 from functools import reduce
 from typing import cast
 
 from tomcli.errors import TomError
 from tomcli.language import ast
-from tomcli.logic import queries
 from tomcli.logic.formulas import (
     And,
-    Atom,
     Believes,
     Formula,
     Not,
-    Or,
     Sees,
-    Term,
-    Var,
     believes_chain,
     in_atom,
     map_terms,
+    split_beliefs,
+    substitute,
     terms,
     variables,
 )
 from tomcli.story import checks, english
+from tomcli.story.explain.explanation import Grounds, Target, target_of
+from tomcli.story.explain.grounds import FirstPlace, Headed, KnowsThat, KnowsWhere, Presence, Sight
+from tomcli.story.questions.answer import Answer
+from tomcli.story.questions.queries import X, Y, knows_where, present_query, query, solutions
+from tomcli.story.questions.registry import answers, explains, rests_on
 from tomcli.story.story import Story
 
-X, Y = Var("x"), Var("y")
-PRESENT = "Present"
-Value = bool | tuple[str, ...] | tuple[tuple[str, ...], ...]
+
+def _believed(story: Story, _question: ast.Question, answer: Answer) -> tuple[Grounds, ...]:
+    """An answer of one formula: who sees whom, or the belief `B_… [¬]In(o, c)` it asks (a found
+    place filled in); nothing for other formulas."""
+    if isinstance(answer.formula, Sees) and isinstance(answer.value, bool):
+        return (Sight(answer.formula, answer.value, answer.formula),)
+    target = target_of(answer.formula, answer.value)
+    return (target,) if target else ()
 
 
-@dataclass(frozen=True)
-class Answer:
-    """A question answered: the query asked, what it found, and the sentence to say.
-
-    `formula` is the model query (Definition 4) with names as the story spells them.
-    `value` is its answer `formula^s`: yes or no for a formula with no variable, the sorted
-    names found for one variable, or sorted tuples of names for several (a group's question: its
-    agents' rows in the group's order).  `say` is the English sentence the robot says.
-    `tomcli.story.render` shows a value as words or JSON.  `parts`: a group's question, each
-    agent's own answer (what `Why?` explains).
-    """
-
-    formula: Formula
-    value: Value
-    say: str
-    parts: tuple[Answer, ...] = ()
+# ---------------------------------------------------------------------- where things are
 
 
-def ask(story: Story, question: ast.Question) -> Answer:
-    """Answer a question about the story as it stands; an unknown name raises `TomError`."""
-    if isinstance(question, ast.Where):
-        return _where(story, question)
-    if isinstance(question, ast.WhereEach):
-        return _where_each(story, question)
-    if isinstance(question, ast.Whether):
-        return _whether(story, question)
-    if isinstance(question, ast.WhatIn):
-        return _what_in(story, question)
-    if isinstance(question, ast.Who):
-        return _who(story, question)
-    if isinstance(question, ast.Knows):
-        return _knows(story, question)
-    if isinstance(question, ast.KnowsThat):
-        return _knows_that(story, question)
-    if isinstance(question, ast.WhoKnows):
-        return _who_knows(story, question)
-    if isinstance(question, ast.InRoom):
-        return _in_room(story, question)
-    if isinstance(question, ast.WhereWas):
-        return _where_was(story, question)
-    if isinstance(question, ast.Why):
-        raise TomError(
-            "a 'Why' question is answered from the story's lines, which only a session keeps",
-            column=None,
-            hint="ask it in a story file, the shell or `tom listen`",
-        )
-    return _formal(story, question.formula)
-
-
-def solutions(story: Story, formula: Formula) -> tuple[str, ...]:
-    """`φ(x)^s` for a formula of one variable: the names that make it true, sorted."""
-    return tuple(sorted(values[0] for values in _query(story, formula, story.world.things)))
-
-
-def whereabouts(story: Story, obj: str) -> tuple[str, ...]:
-    """`In(c, x)^s`: where the object really is (no container, or one)."""
-    return solutions(story, in_atom(obj, X))
-
-
-def pick_up_query(agent: str, obj: str) -> Formula:
-    """`In(c, x) ∧ ¬B_i In(c, x)` (Section 6.3): where c is, and i does not believe it is."""
-    return And(in_atom(obj, X), Not(Believes(agent, in_atom(obj, X))))
-
-
-def reach_query(agent: str, container: str) -> Formula:
-    """`¬In(x, b) ∧ B_i In(x, b)` (Section 6.3): what i wrongly believes to be in b."""
-    return And(Not(in_atom(X, container)), Believes(agent, in_atom(X, container)))
-
-
-def _where(story: Story, q: ast.Where) -> Answer:
+@answers(ast.Where)
+def where(story: Story, q: ast.Where) -> Answer:
     """`B_… In(c, x)`; with no place found, whether the chain believes c is in no container."""
     believers = _believers(story, q.believers)
     obj = story.world.resolve_thing(q.obj)
@@ -120,23 +62,37 @@ def _where(story: Story, q: ast.Where) -> Answer:
     return Answer(formula, places, say)
 
 
+explains(ast.Where, "where something is or where someone thinks it is")(_believed)
+
+
 def each_asked(q: ast.WhereEach) -> list[ast.Where]:
     """The question of `WhereEach` as each agent of its group is asked it (as its first believer)."""
     return [ast.Where((agent, *q.question.believers), q.question.obj, q.question.looks) for agent in q.group]
 
 
-def _where_each(story: Story, q: ast.WhereEach) -> Answer:
+@answers(ast.WhereEach)
+def where_each(story: Story, q: ast.WhereEach) -> Answer:
     """`B_x B_… In(c, y)` for x among the group: each agent's answer, said in turn."""
-    answers = [_where(story, each) for each in each_asked(q)]
+    answered = [where(story, each) for each in each_asked(q)]
     group = [story.world.resolve_agent(agent) for agent in q.group]
     rows = tuple(
         (agent, place)
-        for agent, answer in zip(group, answers, strict=True)
+        for agent, answer in zip(group, answered, strict=True)
         for place in cast(tuple[str, ...], answer.value)  # a `Where`'s answer: containers
     )
     believers = _believers(story, q.question.believers)
     formula = believes_chain((X, *believers), in_atom(story.world.resolve_thing(q.question.obj), Y))
-    return Answer(formula, rows, " ".join(answer.say for answer in answers), tuple(answers))
+    return Answer(formula, rows, " ".join(answer.say for answer in answered), tuple(answered))
+
+
+@explains(ast.WhereEach, "where each of several thinks it is")
+def _where_each_rests_on(story: Story, q: ast.WhereEach, answer: Answer) -> tuple[Grounds, ...]:
+    """Each agent's answer, explained in turn."""
+    return tuple(
+        ground
+        for each, part in zip(each_asked(q), answer.parts, strict=True)
+        for ground in rests_on(story, each, part)
+    )
 
 
 def _believes_in_none(story: Story, believers: tuple[str, ...], obj: str) -> bool:
@@ -145,12 +101,83 @@ def _believes_in_none(story: Story, believers: tuple[str, ...], obj: str) -> boo
     return not nowhere or story.engine.holds(believes_chain(believers, reduce(And, nowhere)))
 
 
+@answers(
+    ast.WhereWas,
+    off_the_model="'Where was …' is answered from the first state that placed the object, not from this one",
+)
+def _where_was(story: Story, q: ast.WhereWas) -> Answer:
+    """Memory: `In(c, x)` in the first state of the story's history that placed c."""
+    obj = story.world.resolve_thing(q.obj)
+    first = story.world.first_location.get(obj)
+    return Answer(in_atom(obj, X), (first,) if first else (), english.where_was(obj, first))
+
+
+@explains(ast.WhereWas, "where it was at the beginning")
+def _where_was_rests_on(story: Story, q: ast.WhereWas, answer: Answer) -> tuple[Grounds, ...]:
+    """The first sentence of the history that placed it there."""
+    first = answer.value[0] if isinstance(answer.value, tuple) and answer.value else None
+    if not isinstance(first, str):
+        return ()
+    return (FirstPlace(answer.formula, story.world.resolve_thing(q.obj), first),)
+
+
+@answers(ast.WhatIn)
+def _what_in(story: Story, q: ast.WhatIn) -> Answer:
+    believers = _believers(story, q.believers)
+    container = story.world.resolve_thing(q.container)
+    formula = believes_chain(believers, in_atom(X, container))
+    objects = solutions(story, formula)
+    return Answer(formula, objects, english.what_in(believers, container, objects))
+
+
+explains(ast.WhatIn, "what is in a container")(_believed)
+
+
+# ---------------------------------------------------------------------- beliefs
+
+
+@answers(ast.Whether)
 def _whether(story: Story, q: ast.Whether) -> Answer:
     formula = believes_chain(_believers(story, q.believers), _proposition(story, q.proposition))
     value = story.engine.holds(formula)
     return Answer(formula, value, english.yes_no(value))
 
 
+explains(ast.Whether, "whether someone believes it is somewhere, or sees someone")(_believed)
+
+
+@answers(ast.Who)
+def _who(story: Story, q: ast.Who) -> Answer:
+    """`B_x B_… p`: the unknown is the first believer, so it ranges over agents only."""
+    believers = _believers(story, q.believers)
+    proposition = _proposition(story, q.proposition)
+    formula = believes_chain((X, *believers), proposition)
+    agents = tuple(sorted(a for (a,) in query(story, formula, ())))
+    return Answer(formula, agents, english.who(believers, proposition, agents))
+
+
+@explains(ast.Who, "who believes it is somewhere")
+def _who_rests_on(story: Story, _q: ast.Who, answer: Answer) -> tuple[Grounds, ...]:
+    """`Who believes p?`: B_i p for each agent i, said in turn (Definition 4 asks each)."""
+    agents, inner = split_beliefs(answer.formula)
+    found = target_of(inner, None)
+    if found is None or not isinstance(answer.value, tuple):
+        return ()
+    chain = tuple(str(agent) for agent in agents[1:])
+    parts = tuple(
+        (
+            f"{agent} believes it" if agent in answer.value else f"{agent} does not",
+            Target((agent, *chain), found.atom, found.negated),
+        )
+        for agent in story.world.agents
+    )
+    return (Headed(answer.formula, True, parts),)
+
+
+# ---------------------------------------------------------------------- knowledge
+
+
+@answers(ast.Knows)
 def _knows(story: Story, q: ast.Knows) -> Answer:
     """`Does [B believe that] A know where c is?`: `knows_where` under the chain of believers."""
     believers = _believers(story, q.believers)
@@ -160,29 +187,16 @@ def _knows(story: Story, q: ast.Knows) -> Answer:
     return Answer(formula, value, english.yes_no(value))
 
 
-def knows_where(story: Story, agent: Term, obj: str) -> Formula:
-    """A knows where c is: for every container, A believes truly whether c is in it."""
-    if not story.world.containers:
-        raise TomError(
-            "there is no container in the story yet",
-            column=None,
-            hint="put something somewhere first, e.g. 'Sally puts the marble in the basket.'",
-        )
-    parts: list[Formula] = []
-    for container in sorted(story.world.containers):
-        atom = in_atom(obj, container)
-        parts.append(Or(And(atom, Believes(agent, atom)), And(Not(atom), Believes(agent, Not(atom)))))
-    return reduce(And, parts)
+@explains(ast.Knows, "whether someone knows where it is")
+def _knows_rests_on(story: Story, q: ast.Knows, answer: Answer) -> tuple[Grounds, ...]:
+    """`Does A know where c is?`, its names resolved (the queries wait for a `Why?`)."""
+    world = story.world
+    chain = tuple(world.resolve_agent(name) for name in q.believers)
+    agent, obj = world.resolve_agent(q.agent), world.resolve_thing(q.obj)
+    return (KnowsWhere(answer.formula, answer.value is True, chain, agent, obj),)
 
 
-def _who_knows(story: Story, q: ast.WhoKnows) -> Answer:
-    """`Who knows where c is?`: `Does A know where c is?` with the unknown A ranging over agents."""
-    obj = story.world.resolve_thing(q.obj)
-    formula = knows_where(story, X, obj)
-    agents = tuple(sorted(a for (a,) in _query(story, formula, ())))
-    return Answer(formula, agents, english.who_knows(obj, agents))
-
-
+@answers(ast.KnowsThat)
 def _knows_that(story: Story, q: ast.KnowsThat) -> Answer:
     """`Does A know that p?`: knowledge is true belief, `p ∧ B_A p` (under the chain of believers)."""
     believers = _believers(story, q.believers)
@@ -192,11 +206,52 @@ def _knows_that(story: Story, q: ast.KnowsThat) -> Answer:
     return Answer(formula, value, english.yes_no(value))
 
 
-def present_query(agent: Term, room: Term) -> Formula:
-    """`Present(i, r)`: i ∈ Φ_r.  Presence is public (Section 5.1), so it is read from reality."""
-    return Atom(PRESENT, (agent, room))
+@explains(ast.KnowsThat, "whether someone knows that it is there")
+def _knows_that_rests_on(story: Story, q: ast.KnowsThat, answer: Answer) -> tuple[Grounds, ...]:
+    """`Does A know that p?` for p about where something is (not who sees whom)."""
+    proposition = q.proposition
+    if not isinstance(proposition, ast.InProp):
+        return ()
+    world = story.world
+    chain = tuple(world.resolve_agent(name) for name in q.believers)
+    atom = in_atom(world.resolve_thing(proposition.obj), world.resolve_thing(proposition.container))
+    fact = Target(chain, atom, proposition.negated)
+    return (KnowsThat(answer.formula, answer.value is True, chain, world.resolve_agent(q.agent), fact),)
 
 
+@answers(ast.WhoKnows)
+def _who_knows(story: Story, q: ast.WhoKnows) -> Answer:
+    """`Who knows where c is?`: `Does A know where c is?` with the unknown A ranging over agents."""
+    obj = story.world.resolve_thing(q.obj)
+    formula = knows_where(story, X, obj)
+    agents = tuple(sorted(a for (a,) in query(story, formula, ())))
+    return Answer(formula, agents, english.who_knows(obj, agents))
+
+
+@explains(ast.WhoKnows, "who knows where it is")
+def _who_knows_rests_on(story: Story, q: ast.WhoKnows, answer: Answer) -> tuple[Grounds, ...]:
+    """`Does A know where c is?` for each agent, said in turn."""
+    if not isinstance(answer.value, tuple):
+        return _believed(story, q, answer)
+    obj = story.world.resolve_thing(q.obj)
+    parts = tuple(
+        (
+            f"{agent} knows" if agent in answer.value else f"{agent} does not",
+            KnowsWhere(substitute(answer.formula, {X: agent}), agent in answer.value, (), agent, obj),
+        )
+        for agent in story.world.agents
+    )
+    return (Headed(answer.formula, True, parts),)
+
+
+# ---------------------------------------------------------------------- who is where
+
+
+@answers(
+    ast.InRoom,
+    off_the_model="who is where is read from the story's record of who entered and left (Section 5.1), "
+    "not from the worlds of the model",
+)
 def _in_room(story: Story, q: ast.InRoom) -> Answer:
     """`Who is in r?`, `Where is i?`, `Is i in r?`: `Present(x, r)`, `Present(i, x)`, `Present(i, r)`."""
     world = story.world
@@ -215,34 +270,21 @@ def _in_room(story: Story, q: ast.InRoom) -> Answer:
     return Answer(present_query(agent, room), here == room, english.yes_no(here == room))
 
 
-def _where_was(story: Story, q: ast.WhereWas) -> Answer:
-    """Memory: `In(c, x)` in the first state of the story's history that placed c."""
-    obj = story.world.resolve_thing(q.obj)
-    first = story.world.first_location.get(obj)
-    return Answer(in_atom(obj, X), (first,) if first else (), english.where_was(obj, first))
+@explains(ast.InRoom, "who is where")
+def _in_room_rests_on(story: Story, q: ast.InRoom, answer: Answer) -> tuple[Grounds, ...]:
+    """Each agent's last coming or going."""
+    agents = tuple(story.world.agents) if q.agent is None else (story.world.resolve_agent(q.agent),)
+    return (Presence(answer.formula, answer.value is not False, agents),)
 
 
-def _what_in(story: Story, q: ast.WhatIn) -> Answer:
-    believers = _believers(story, q.believers)
-    container = story.world.resolve_thing(q.container)
-    formula = believes_chain(believers, in_atom(X, container))
-    objects = solutions(story, formula)
-    return Answer(formula, objects, english.what_in(believers, container, objects))
+# ---------------------------------------------------------------------- formal queries and `Why`
 
 
-def _who(story: Story, q: ast.Who) -> Answer:
-    """`B_x B_… p`: the unknown is the first believer, so it ranges over agents only."""
-    believers = _believers(story, q.believers)
-    proposition = _proposition(story, q.proposition)
-    formula = believes_chain((X, *believers), proposition)
-    agents = tuple(sorted(a for (a,) in _query(story, formula, ())))
-    return Answer(formula, agents, english.who(believers, proposition, agents))
-
-
-def _formal(story: Story, formula: Formula) -> Answer:
-    resolved = _spell_names(story, formula)
+@answers(ast.Formal)
+def _formal(story: Story, q: ast.Formal) -> Answer:
+    resolved = _spell_names(story, q.formula)
     open_vars = variables(resolved)
-    found = _query(story, resolved, story.world.things)
+    found = query(story, resolved, story.world.things)
     if not open_vars:
         value = bool(found)
         return Answer(resolved, value, english.yes_no(value))
@@ -253,10 +295,17 @@ def _formal(story: Story, formula: Formula) -> Answer:
     return Answer(resolved, rows, english.rows(rows))
 
 
-def _query(story: Story, formula: Formula, constants: Iterable[str]) -> set[tuple[str, ...]]:
-    """Definition 4 on the story's engine (the engine's `constants_at` narrows the search)."""
-    engine = story.engine
-    return queries.answer(engine.holds, formula, constants, story.world.agents, engine.constants_at)
+explains(ast.Formal, "a formula of where things are believed to be, or of who sees whom")(_believed)
+
+
+@answers(ast.Why)
+def _why(_story: Story, _q: ast.Why) -> Answer:
+    """A `Why` is answered by a session (`tomcli.story.explain.why`), which keeps the story's lines."""
+    raise TomError(
+        "a 'Why' question is answered from the story's lines, which only a session keeps",
+        column=None,
+        hint="ask it in a story file, the shell or `tom listen`",
+    )
 
 
 def _spell_names(story: Story, formula: Formula) -> Formula:

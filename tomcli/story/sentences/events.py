@@ -25,32 +25,33 @@ from functools import lru_cache
 from tomcli.language import ast
 from tomcli.logic.actions import Action, Assignment
 from tomcli.logic.formulas import Sees, in_atom
-from tomcli.story import checks
-from tomcli.story.handlers import StoryContext, handles
+from tomcli.story import checks, english
+from tomcli.story.handlers import Event, Explained, Naming, StoryContext, event_of, handles
+from tomcli.story.names import STORY_CACHE_SIZE
 from tomcli.story.sentences.rooms import UNNAMED, entering, leaving, narrated, seeing
 from tomcli.story.world import World
 
 
 # Put and removal actions, made once: stories repeat them (no new object per event), and an
 # engine recognises the very same X again (its hash is kept) without comparing assignments.
-@lru_cache(maxsize=65536)
+@lru_cache(maxsize=STORY_CACHE_SIZE)
 def put_assignments(obj: str, container: str) -> frozenset[Assignment]:
     """`put(i, c, b)` is `i: +In(c, b)` (Section 5.1)."""
     return frozenset({Assignment(in_atom(obj, container), True)})
 
 
-@lru_cache(maxsize=65536)
+@lru_cache(maxsize=STORY_CACHE_SIZE)
 def removal_assignments(obj: str, containers: frozenset[str]) -> frozenset[Assignment]:
     """`pickup(i, c)` names no container: `i: {-In(c, x) | every container x}`."""
     return frozenset(Assignment(in_atom(obj, x), False) for x in containers)
 
 
-@lru_cache(maxsize=65536)
+@lru_cache(maxsize=STORY_CACHE_SIZE)
 def put_action(agent: str, obj: str, container: str) -> Action:
     return Action(agent, put_assignments(obj, container))
 
 
-@lru_cache(maxsize=65536)
+@lru_cache(maxsize=STORY_CACHE_SIZE)
 def removal_action(agent: str, obj: str, containers: frozenset[str]) -> Action:
     return Action(agent, removal_assignments(obj, containers))
 
@@ -58,7 +59,40 @@ def removal_action(agent: str, obj: str, containers: frozenset[str]) -> Action:
 # ---------------------------------------------------------------------- comings and goings
 
 
-@handles(ast.Enter)
+def _entering(agents: Sequence[ast.Name], container: str, name: Naming) -> Event:
+    """Open containers: entering shows what is inside them."""
+    who = english.listing(name(agent) for agent in agents)
+    return who, f"come in and see inside {container}", f"came in and saw inside {container}"
+
+
+def _the_room(room: ast.Name | None) -> str:
+    """A sentence's room in words: `the kitchen`, or `the room` where it names none."""
+    return english.the(room.text) if room else "the room"
+
+
+def _entered(s: ast.Enter) -> tuple[ast.Name, str]:
+    return s.agent, f"entered {_the_room(s.room)}"
+
+
+def _left(s: ast.Leave) -> tuple[ast.Name, str]:
+    return s.agent, f"left {_the_room(s.room)}"
+
+
+ENTERING = Explained(
+    event=lambda s, _obj, container, _text, name: _entering((s.agent,), container, name),
+    actor=lambda s: s.agent.text,
+    outing=lambda s: (s.agent, None if s.room is None else f"was in {english.the(s.room.text)}"),
+    presence=lambda s: ((s.agent,), _entered(s)[1]),
+    sight=_entered,
+)
+LEAVING = Explained(
+    outing=lambda s: (s.agent, f"had left {_the_room(s.room)}"),
+    presence=lambda s: ((s.agent,), _left(s)[1]),
+    sight=_left,
+)
+
+
+@handles(ast.Enter, explained=ENTERING)
 def enter(story: StoryContext, s: ast.Enter) -> None:
     world = story.world
     room = checks.room(world, s.room)
@@ -77,7 +111,7 @@ def enter(story: StoryContext, s: ast.Enter) -> None:
         look(story, agent, world.containers_in(room))
 
 
-@handles(ast.Leave)
+@handles(ast.Leave, explained=LEAVING)
 def leave(story: StoryContext, s: ast.Leave) -> None:
     world = story.world
     room = checks.room(world, s.room)
@@ -91,7 +125,16 @@ def leave(story: StoryContext, s: ast.Leave) -> None:
         story.act(leaving(agent, occupants))
 
 
-@handles(ast.Together)
+def _together_event(s: ast.Together, obj: str, container: str, text: str, name: Naming) -> Event:
+    """`… puts the marble in the basket and leaves`, `While Sally is away, …`: the action is the
+    event; several coming in together see inside open containers."""
+    first = s.statements[0]
+    if not isinstance(first, ast.Enter):
+        return event_of(first, obj, container, text, name)
+    return _entering([part.agent for part in s.statements if isinstance(part, ast.Enter)], container, name)
+
+
+@handles(ast.Together, explained=Explained(event=_together_event))
 def together(story: StoryContext, s: ast.Together) -> None:
     """`Liam, Jack and Hannah entered the pantry.`: one after another, as written."""
     for statement in s.statements:
@@ -110,7 +153,10 @@ def stay(story: StoryContext, s: ast.Stay) -> None:
     checks.staying(story.world, s.agent, checks.room(story.world, s.room))
 
 
-@handles(ast.Presence)
+@handles(
+    ast.Presence,
+    explained=Explained(presence=lambda s: (s.agents, f"was in {_the_room(s.room)} from the start")),
+)
 def presence(story: StoryContext, s: ast.Presence) -> None:
     """Who is where before the first event; after it, with named rooms, narrated presence."""
     if story.started and story.world.rooms.named:
@@ -137,7 +183,17 @@ def _narrated_presence(story: StoryContext, s: ast.Presence) -> None:
 # ---------------------------------------------------------------------- objects
 
 
-@handles(ast.Put)
+def _put_event(s: ast.Put, obj: str, _container: str, _text: str, name: Naming) -> Event:
+    done = f"put {obj} in {english.the(s.container.text)}"
+    return name(s.agent), done, done
+
+
+@handles(
+    ast.Put,
+    explained=Explained(
+        event=_put_event, actor=lambda s: s.agent.text, placed=lambda s: (s.obj, s.container)
+    ),
+)
 def put(story: StoryContext, s: ast.Put) -> None:
     world = story.world
     checks.present(world, s.agent, "put anything anywhere")
@@ -151,7 +207,15 @@ def put(story: StoryContext, s: ast.Put) -> None:
     story.act(put_action(agent, obj, container))
 
 
-@handles(ast.Remove)
+def _remove_event(s: ast.Remove, obj: str, _container: str, _text: str, name: Naming) -> Event:
+    """As the sentence said it: the atom's container may be another."""
+    if s.container is None:
+        return name(s.agent), f"pick up {obj}", f"picked up {obj}"
+    source = english.the(s.container.text)
+    return name(s.agent), f"take {obj} out of {source}", f"took {obj} out of {source}"
+
+
+@handles(ast.Remove, explained=Explained(event=_remove_event, actor=lambda s: s.agent.text))
 def remove(story: StoryContext, s: ast.Remove) -> None:
     world = story.world
     checks.present(world, s.agent, "take anything")
@@ -165,7 +229,15 @@ def remove(story: StoryContext, s: ast.Remove) -> None:
     story.act(removal_action(agent, obj, story.world.containers))
 
 
-@handles(ast.Move)
+def _move_event(s: ast.Move, obj: str, _container: str, _text: str, name: Naming) -> Event:
+    target = english.the(s.target.text)
+    return name(s.agent), f"move {obj} to {target}", f"moved {obj} to {target}"
+
+
+@handles(
+    ast.Move,
+    explained=Explained(event=_move_event, actor=lambda s: s.agent.text, placed=lambda s: (s.obj, s.target)),
+)
 def move(story: StoryContext, s: ast.Move) -> None:
     world = story.world
     checks.present(world, s.agent, "move anything")
@@ -184,7 +256,12 @@ def move(story: StoryContext, s: ast.Move) -> None:
     story.act(put_action(agent, obj, container))
 
 
-@handles(ast.Fact)
+def fact_event(_s: ast.Statement, obj: str, container: str, _text: str, _name: Naming) -> Event:
+    """A fact narrated or noticed: no one did it."""
+    return None, f"that {obj} was in {container}", f"{obj} was in {container}"
+
+
+@handles(ast.Fact, explained=Explained(event=fact_event, placed=lambda s: (s.obj, s.container)))
 def fact(story: StoryContext, s: ast.Fact) -> None:
     """Where a container is, where an object is at the start, or a fact narrated mid-story."""
     world = story.world
@@ -249,7 +326,11 @@ def _witnesses(story: StoryContext, container: str) -> frozenset[str]:
 # ---------------------------------------------------------------------- seeing
 
 
-@handles(ast.Look)
+def _look_event(s: ast.Look, _obj: str, container: str, _text: str, name: Naming) -> Event:
+    return name(s.agent), f"look in {container}", f"looked in {container}"
+
+
+@handles(ast.Look, explained=Explained(event=_look_event, actor=lambda s: s.agent.text))
 def looked(story: StoryContext, s: ast.Look) -> None:
     checks.present(story.world, s.agent, "look into anything")
     checks.reachable(story.world, s.agent, [s.container])
@@ -266,7 +347,13 @@ def look(story: StoryContext, agent: str, containers: list[str]) -> None:
         story.act(Action(agent, assignments))
 
 
-@handles(ast.Gaze)
+@handles(
+    ast.Gaze,
+    explained=Explained(
+        outing=lambda s: (s.agent, "had looked away" if s.away else None),
+        sight=lambda s: (s.agent, f"looked {'away' if s.away else 'back'}"),
+    ),
+)
 def gaze(story: StoryContext, s: ast.Gaze) -> None:
     """`i looks away` is `i: {−i◁k | k ∈ Φ_r − {i}}`, `i looks back` the same with `+`.
 

@@ -30,7 +30,7 @@ from tomcli.language import ast
 from tomcli.logic.actions import Action, Assignment, PresenceChange
 from tomcli.logic.formulas import Not, Sees, in_atom
 from tomcli.story import checks
-from tomcli.story.handlers import StoryContext, after_action, handles
+from tomcli.story.handlers import Explained, StoryContext, after_action, handles
 from tomcli.story.sentences.rooms import UNNAMED
 
 if TYPE_CHECKING:
@@ -79,7 +79,7 @@ def watch(story: StoryContext, s: ast.Watch) -> None:
     story.act(watch_action(watcher, watched, s.secret))
 
 
-@handles(ast.StopWatching)
+@handles(ast.StopWatching, explained=Explained(outing=lambda s: (s.watcher, "had stopped watching")))
 def stop_watching(story: StoryContext, s: ast.StopWatching) -> None:
     watcher, chosen = checks.watched(story.world, story.conversation.watches, s)
     for watched in chosen:

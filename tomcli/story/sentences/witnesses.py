@@ -1,4 +1,4 @@
-"""Witnesses named by the sentence (issue 13): an action or a fact seen by exactly those named.
+"""Witnesses named by the sentence, as benchmarks write them: an action or a fact seen by exactly those named.
 
 In the paper's notation, with W the agents the sentence names and i the actor:
 
@@ -21,7 +21,7 @@ from tomcli.language import ast
 from tomcli.logic.actions import Action, Witnessed
 from tomcli.logic.formulas import Formula, Sees
 from tomcli.story import checks
-from tomcli.story.handlers import StoryContext, handler_for, handles
+from tomcli.story.handlers import Explained, StoryContext, actor_of, event_of, handler_for, handles
 from tomcli.story.sentences import events
 
 if TYPE_CHECKING:
@@ -85,7 +85,14 @@ def _named(story: StoryContext, witnesses: tuple[ast.Name, ...]) -> frozenset[st
     return frozenset(story.world.resolve_agent(name) for name in witnesses)
 
 
-@handles(ast.Observed)
+@handles(
+    ast.Observed,
+    explained=Explained(
+        event=lambda s, *about: event_of(s.action, *about),
+        actor=lambda s: actor_of(s.action),
+        witnessed=lambda s: (s.witnesses, s.seen),
+    ),
+)
 def observed(story: StoryContext, s: ast.Observed) -> None:
     checks.present(story.world, s.action.agent, "do anything")
     actor = story.world.resolve_agent(s.action.agent)
@@ -98,7 +105,7 @@ def observed(story: StoryContext, s: ast.Observed) -> None:
     handler_for(s.action)(_SeenBy(story, observers), s.action)
 
 
-@handles(ast.Noticed)
+@handles(ast.Noticed, explained=Explained(event=events.fact_event, witnessed=lambda s: (s.witnesses, True)))
 def noticed(story: StoryContext, s: ast.Noticed) -> None:
     if s.fact.negated:
         raise pointing_at(
