@@ -14,7 +14,8 @@
   facts of those containers.
 
 Every handler checks reality first (`tomcli.story.checks`) and only then changes the
-world and acts.
+world and acts.  Each registers, with it, what explanations say of its sentences
+(`tomcli.story.handlers.Explained`).
 """
 
 from __future__ import annotations
@@ -65,22 +66,29 @@ def _entering(agents: Sequence[ast.Name], container: str, name: Naming) -> Event
     return who, f"come in and see inside {container}", f"came in and saw inside {container}"
 
 
+def _acting_agent(s: ast.Enter | ast.Put | ast.Remove | ast.Move | ast.Look) -> str:
+    """Who acts in a sentence of one agent, as written."""
+    return s.agent.text
+
+
 def _the_room(room: ast.Name | None) -> str:
     """A sentence's room in words: `the kitchen`, or `the room` where it names none."""
     return english.the(room.text) if room else "the room"
 
 
 def _entered(s: ast.Enter) -> tuple[ast.Name, str]:
+    """`Sally entered the kitchen`, as a coming or a change of sight."""
     return s.agent, f"entered {_the_room(s.room)}"
 
 
 def _left(s: ast.Leave) -> tuple[ast.Name, str]:
+    """`Sally left the room`, as a going or a change of sight."""
     return s.agent, f"left {_the_room(s.room)}"
 
 
 ENTERING = Explained(
     event=lambda s, _obj, container, _text, name: _entering((s.agent,), container, name),
-    actor=lambda s: s.agent.text,
+    actor=_acting_agent,
     outing=lambda s: (s.agent, None if s.room is None else f"was in {english.the(s.room.text)}"),
     presence=lambda s: ((s.agent,), _entered(s)[1]),
     sight=_entered,
@@ -190,9 +198,7 @@ def _put_event(s: ast.Put, obj: str, _container: str, _text: str, name: Naming) 
 
 @handles(
     ast.Put,
-    explained=Explained(
-        event=_put_event, actor=lambda s: s.agent.text, placed=lambda s: (s.obj, s.container)
-    ),
+    explained=Explained(event=_put_event, actor=_acting_agent, placed=lambda s: (s.obj, s.container)),
 )
 def put(story: StoryContext, s: ast.Put) -> None:
     world = story.world
@@ -215,7 +221,7 @@ def _remove_event(s: ast.Remove, obj: str, _container: str, _text: str, name: Na
     return name(s.agent), f"take {obj} out of {source}", f"took {obj} out of {source}"
 
 
-@handles(ast.Remove, explained=Explained(event=_remove_event, actor=lambda s: s.agent.text))
+@handles(ast.Remove, explained=Explained(event=_remove_event, actor=_acting_agent))
 def remove(story: StoryContext, s: ast.Remove) -> None:
     world = story.world
     checks.present(world, s.agent, "take anything")
@@ -236,7 +242,7 @@ def _move_event(s: ast.Move, obj: str, _container: str, _text: str, name: Naming
 
 @handles(
     ast.Move,
-    explained=Explained(event=_move_event, actor=lambda s: s.agent.text, placed=lambda s: (s.obj, s.target)),
+    explained=Explained(event=_move_event, actor=_acting_agent, placed=lambda s: (s.obj, s.target)),
 )
 def move(story: StoryContext, s: ast.Move) -> None:
     world = story.world
@@ -330,7 +336,7 @@ def _look_event(s: ast.Look, _obj: str, container: str, _text: str, name: Naming
     return name(s.agent), f"look in {container}", f"looked in {container}"
 
 
-@handles(ast.Look, explained=Explained(event=_look_event, actor=lambda s: s.agent.text))
+@handles(ast.Look, explained=Explained(event=_look_event, actor=_acting_agent))
 def looked(story: StoryContext, s: ast.Look) -> None:
     checks.present(story.world, s.agent, "look into anything")
     checks.reachable(story.world, s.agent, [s.container])
