@@ -1,5 +1,5 @@
-"""How fast the general engine (tomcli/logic/edge_conditioned.py) follows watching and telling,
-against the code of an earlier commit in the same run.
+"""How fast the general engine (tomcli/logic/engines/general/edge_conditioned.py) follows watching
+and telling, against the code of an earlier commit in the same run.
 
     .venv/bin/python benchmarks/telling.py [--against COMMIT]
 

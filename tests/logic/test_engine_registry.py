@@ -13,9 +13,8 @@ import pytest
 from tests.support.storytelling import SCENARIOS, tell
 from tomcli.errors import TomError
 from tomcli.logic import engines
-from tomcli.logic.actions import Action, Assignment, PresenceChange, Witnessed
+from tomcli.logic.actions import Action, Assignment, PresenceChange, Tell, WatchAction, Witnessed
 from tomcli.logic.bisimulation import contract
-from tomcli.logic.edge_conditioned import Tell, WatchAction
 from tomcli.logic.engines import (
     DEFAULT_ENGINES,
     BeliefEngine,
@@ -173,7 +172,13 @@ def test_the_explicit_state_answers_as_the_engine_does(name):
                 assert state.holds(formula) == engine.holds(formula), formula
 
 
-HEAVY = ["edge_conditioned", "plausibility", "bisimulation", "engines.general"]
+HEAVY = [
+    "engines.general",
+    "engines.general.engine",
+    "engines.general.edge_conditioned",
+    "plausibility",
+    "bisimulation",
+]
 START_UP = f"""
 import sys
 from tomcli.story.session import Session

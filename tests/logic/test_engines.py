@@ -11,7 +11,7 @@ from tests.support.storytelling import tell
 from tomcli.logic.actions import Action, Assignment, PresenceChange
 from tomcli.logic.engines import factory
 from tomcli.logic.engines.explicit import ExplicitEngine
-from tomcli.logic.engines.general import GeneralEngine
+from tomcli.logic.engines.general.engine import GeneralEngine
 from tomcli.logic.engines.view import FastPathError, ViewEngine, _bits
 from tomcli.logic.formulas import Atom, Believes, Not, Sees, Var, believes_chain, in_atom
 from tomcli.logic.queries import answer

@@ -9,9 +9,9 @@ from hypothesis import strategies as st
 
 from tests.support.paper_stories import AGENTS, CONTAINERS, OBJECTS, paper_stories
 from tomcli.logic.actions import Action, Assignment, Witnessed
-from tomcli.logic.edge_conditioned import ontic_update, witnessed_update
 from tomcli.logic.engines import preferring
-from tomcli.logic.engines.general import GeneralEngine
+from tomcli.logic.engines.general.edge_conditioned import ontic_update, witnessed_update
+from tomcli.logic.engines.general.engine import GeneralEngine
 from tomcli.logic.formulas import And, Believes, Formula, Implies, Not, Sees, believes_chain, in_atom
 from tomcli.logic.plausibility import PlausibilityModel, conservative_upgrade, normalised, radical_upgrade
 from tomcli.logic.semantics import holds

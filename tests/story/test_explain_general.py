@@ -19,11 +19,10 @@ from tests.support import room_stories as rooms
 from tests.support.general_stories import CHAINS, CONTAINERS, OBJECTS, plans, story_lines
 from tests.support.storytelling import say, told
 from tomcli.errors import TomError
-from tomcli.logic.actions import Action, Witnessed
-from tomcli.logic.edge_conditioned import Claim, GeneralSpec, Tell
+from tomcli.logic.actions import Action, Claim, GeneralSpec, Tell, Witnessed
 from tomcli.logic.engines import create
+from tomcli.logic.engines.general.histories import Said, events
 from tomcli.logic.formulas import Atom, GroundAtom, in_atom
-from tomcli.logic.histories import Said, events
 from tomcli.story.explain import Explanation, Target, explain
 from tomcli.story.session import Session
 

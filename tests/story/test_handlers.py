@@ -68,7 +68,7 @@ STORY_LAYER_MODULES = [name for name in MODULES if name.startswith("tomcli.story
     "tomcli.logic.engines",
     "tomcli.logic.engines.view",
     "tomcli.logic.engines.explicit",
-    "tomcli.logic.engines.general",
+    "tomcli.logic.engines.general.engine",
 ]
 
 

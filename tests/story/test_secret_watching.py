@@ -15,10 +15,9 @@ from hypothesis import strategies as st
 from tests.support.paper_stories import AGENTS, CONTAINERS, OBJECTS, paper_stories
 from tests.support.storytelling import SCENARIOS, answer, tell
 from tomcli.errors import TomError
-from tomcli.logic.actions import Action, Assignment, PresenceChange
-from tomcli.logic.edge_conditioned import WatchAction
+from tomcli.logic.actions import Action, Assignment, PresenceChange, WatchAction
 from tomcli.logic.engines import preferring
-from tomcli.logic.engines.general import GeneralEngine
+from tomcli.logic.engines.general.engine import GeneralEngine
 from tomcli.logic.formulas import Sees, believes_chain, in_atom
 from tomcli.story.session import Session
 

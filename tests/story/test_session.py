@@ -207,7 +207,7 @@ def test_the_trust_policy_survives_a_rereading(created):
 def test_a_sentence_past_the_bound_on_worlds_is_refused_and_the_story_kept():
     """`--max-worlds` (issue 16) on an engine that must build its model (the explicit one): the
     event that would pass it is an error for its line only, refused before the model is built.
-    (The general engine goes on by regression instead: tests/logic/test_regression.py.)"""
+    (The general engine goes on by regression instead: tests/logic/engines/general/test_regression.py.)"""
     session = Session(engines=("explicit",), limits=Limits(max_worlds=3))
     for line in ["A and B are in the room.", "A puts the marble in box 1.", "B leaves the room."]:
         session.feed(line)

@@ -20,9 +20,8 @@ from rich.text import Text
 
 from tomcli.errors import TomError
 from tomcli.interfaces.draw_why import Highlight
-from tomcli.logic.actions import Action, ActionSpec, PresenceChange
+from tomcli.logic.actions import Action, ActionSpec, GeneralSpec, PresenceChange
 from tomcli.logic.bisimulation import Contraction, contract
-from tomcli.logic.edge_conditioned import GeneralSpec
 from tomcli.logic.engines import BeliefEngine, RankingEngine, create, preferring
 from tomcli.logic.formulas import Atom, Sees
 from tomcli.logic.models import EpistemicState, Label, World

@@ -9,15 +9,10 @@ from __future__ import annotations
 import math
 from array import array
 from dataclasses import dataclass, field
-from typing import TYPE_CHECKING
 
 from tomcli.language import ast
-from tomcli.logic.actions import Action, PresenceChange
+from tomcli.logic.actions import Action, GeneralSpec, PresenceChange
 from tomcli.story.world import World
-
-if TYPE_CHECKING:
-    from tomcli.logic.edge_conditioned import GeneralSpec
-
 
 _STILL_THERE = math.inf  # when an agent that is in a room left it
 

@@ -3,8 +3,9 @@
 For `B_i1 … B_ik φ` with φ a literal `[¬]In(o, c)`, the chain goes from the actual world to
 each `B_i`'s most plausible worlds, and φ is asked where it ends; `histories.deciding_path`
 picks one world w_0 … w_k through it (w_k one where φ fails, if the answer is no).  Each
-world records the event of each action model that made it (`tomcli.logic.histories`; as
-Definition 3 gives them along the path, `tomcli.logic.event_paths`), so φ at w_k is decided by
+world records the event of each action model that made it (`tomcli.logic.engines.general.histories`;
+as Definition 3 gives them along the path, `tomcli.logic.engines.general.event_paths`), so φ at w_k
+is decided by
 
 - the last event on w_k's path that assigned `In(o, c)` — an action that happened there, or a
   telling made true there by a change the hearer missed (s0, if none did) — and
@@ -26,11 +27,10 @@ from dataclasses import dataclass, replace
 from typing import Protocol, cast
 
 from tomcli.language import ast
-from tomcli.logic.actions import Witnessed
-from tomcli.logic.edge_conditioned import GeneralSpec, Tell, WatchAction
-from tomcli.logic.event_paths import EventPath, Steps, event_path
+from tomcli.logic.actions import GeneralSpec, Tell, WatchAction, Witnessed
+from tomcli.logic.engines.general.event_paths import EventPath, Steps, event_path
+from tomcli.logic.engines.general.histories import Done, Event, Said
 from tomcli.logic.formulas import Atom, Not, Sees
-from tomcli.logic.histories import Done, Event, Said
 from tomcli.logic.plausibility import PlausibilityModel
 from tomcli.story import english
 from tomcli.story.explain import (

@@ -23,10 +23,10 @@ from collections.abc import Callable
 from typing import TYPE_CHECKING, Any, Protocol, TypeVar
 
 from tomcli.language import ast
+from tomcli.logic.actions import GeneralSpec
 from tomcli.logic.formulas import Formula
 
 if TYPE_CHECKING:
-    from tomcli.logic.edge_conditioned import GeneralSpec
     from tomcli.story.conversation import Conversation
     from tomcli.story.world import World
 

@@ -39,7 +39,8 @@ def entering(agent: str, occupants: Iterable[str]) -> Action:
 
     The pairs without i change nothing in the actual world, but i now sees that the
     others see each other: without them, where observers are decided world by world
-    (`tomcli.logic.edge_conditioned`), i would doubt that earlier arrivals see each other.
+    (`tomcli.logic.engines.general.edge_conditioned`), i would doubt that earlier arrivals see
+    each other.
     """
     present = set(occupants) | {agent}
     return Action(agent, frozenset(Assignment(Sees(j, k), True) for j in present for k in present if j != k))

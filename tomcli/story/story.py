@@ -20,11 +20,10 @@ from array import array
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from itertools import chain
-from typing import TYPE_CHECKING
 
 from tomcli.errors import TomError
 from tomcli.language import ast
-from tomcli.logic.actions import Assigning
+from tomcli.logic.actions import Assigning, GeneralSpec
 from tomcli.logic.engines import (
     DEFAULT_ENGINES,
     MAX_WORLDS,
@@ -41,9 +40,6 @@ from tomcli.story.conversation import Conversation
 from tomcli.story.handlers import AFTER_ACTION, HANDLERS, handler_for
 from tomcli.story.lookalikes import slip
 from tomcli.story.world import World
-
-if TYPE_CHECKING:
-    from tomcli.logic.edge_conditioned import GeneralSpec
 
 
 @dataclass(frozen=True, slots=True)

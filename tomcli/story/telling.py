@@ -17,24 +17,20 @@
   tellings that follow (the CLI's `--trust` sets it for a whole story).
 
 A story that uses none of these keeps the fast `ViewEngine` and the paper's semantics.
-The action types come from `tomcli.logic.edge_conditioned`, imported only when a story
-watches or tells, so that start-up does not pay for plausibility models.
+The action types come from `tomcli.logic.actions`; the general engine that applies them is
+imported only when a story watches or tells, so that start-up does not pay for plausibility models.
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterable
-from typing import TYPE_CHECKING
 
 from tomcli.language import ast
-from tomcli.logic.actions import Action, Assignment, PresenceChange
+from tomcli.logic.actions import Action, Assignment, Claim, GeneralSpec, PresenceChange, Tell, WatchAction
 from tomcli.logic.formulas import Not, Sees, in_atom
 from tomcli.story import checks
 from tomcli.story.handlers import StoryContext, after_action, handles
 from tomcli.story.rooms import UNNAMED
-
-if TYPE_CHECKING:
-    from tomcli.logic.edge_conditioned import Claim, GeneralSpec, WatchAction
 
 
 def claim_room(story: StoryContext, obj: str, speaker: str) -> str:
@@ -48,15 +44,11 @@ def claim_room(story: StoryContext, obj: str, speaker: str) -> str:
 
 def watch_action(watcher: str, watched: str, secret: bool, starts: bool = True) -> WatchAction:
     """`watcher: ±watcher◁watched`, noticed by nobody else if secret."""
-    from tomcli.logic.edge_conditioned import WatchAction
-
     return WatchAction(Action(watcher, frozenset({Assignment(Sees(watcher, watched), starts)})), secret)
 
 
 def location_claim(obj: str, container: str, negated: bool, containers: Iterable[str]) -> Claim:
     """`obj` is (not) in `container`, and the change that makes it so (a move there, or out)."""
-    from tomcli.logic.edge_conditioned import Claim
-
     atom = in_atom(obj, container)
     if negated:
         return Claim(Not(atom), frozenset({Assignment(atom, False)}))
@@ -89,7 +81,6 @@ def stop_watching(story: StoryContext, s: ast.StopWatching) -> None:
 
 @handles(ast.Tell)
 def tell(story: StoryContext, s: ast.Tell) -> None:
-    from tomcli.logic.edge_conditioned import Tell
 
     told = checks.claim(s)
     world, conversation = story.world, story.conversation

@@ -18,13 +18,12 @@ from typing import TYPE_CHECKING
 
 from tomcli.errors import pointing_at
 from tomcli.language import ast
-from tomcli.logic.actions import Action, Witnessed
+from tomcli.logic.actions import Action, GeneralSpec, Witnessed
 from tomcli.logic.formulas import Formula, Sees
 from tomcli.story import checks, sentences
 from tomcli.story.handlers import StoryContext, handler_for, handles
 
 if TYPE_CHECKING:
-    from tomcli.logic.edge_conditioned import GeneralSpec
     from tomcli.story.conversation import Conversation
     from tomcli.story.world import World
 

@@ -10,7 +10,7 @@ on to the next one that follows its history and that action, replaying them.
 - `explicit` and `contracting` (`explicit.py`): Definition 3 literally on explicit
   models; `contracting` also merges bisimilar worlds after each update.
 - `general` (`general.py`): edge-conditioned observability on plausibility models, for
-  watching and telling (`tomcli.logic.edge_conditioned`); it takes every action.
+  watching and telling (`tomcli.logic.engines.general.edge_conditioned`); it takes every action.
 
 tests/logic/test_differential.py checks them against a literal implementation.  A new
 engine is a module with a class that implements `BeliefEngine`, and a line in `ENGINES`.
@@ -24,10 +24,10 @@ from collections.abc import Callable, Iterable, Iterator
 from functools import cache
 from typing import TYPE_CHECKING, Protocol, cast, runtime_checkable
 
+from tomcli.logic.actions import GeneralSpec
 from tomcli.logic.formulas import Formula, GroundAtom, Sees
 
 if TYPE_CHECKING:
-    from tomcli.logic.edge_conditioned import GeneralSpec
     from tomcli.logic.models import EpistemicState
     from tomcli.logic.plausibility import PlausibilityModel
 
@@ -36,7 +36,7 @@ ENGINES: dict[str, str] = {
     "view": "tomcli.logic.engines.view:ViewEngine",
     "explicit": "tomcli.logic.engines.explicit:ExplicitEngine",
     "contracting": "tomcli.logic.engines.explicit:ContractingEngine",
-    "general": "tomcli.logic.engines.general:GeneralEngine",
+    "general": "tomcli.logic.engines.general.engine:GeneralEngine",
 }
 DEFAULT_ENGINES = ("view", "general")  # the fast engine, then the one that takes every action
 MAX_WORLDS = 100_000  # the default bound on the worlds an engine may hold (`--max-worlds`)

@@ -3,15 +3,11 @@
 from __future__ import annotations
 
 from collections.abc import Iterable
-from typing import TYPE_CHECKING
 
-from tomcli.logic.actions import Action, ActionSpec, PresenceChange, Witnessed
+from tomcli.logic.actions import Action, ActionSpec, GeneralSpec, PresenceChange, Witnessed
 from tomcli.logic.engines import ModelTooLarge, Together, UnsupportedAction, check_size, sight_facts
 from tomcli.logic.formulas import Atom, Formula, GroundAtom
 from tomcli.logic.models import EpistemicState, product_update
-
-if TYPE_CHECKING:
-    from tomcli.logic.edge_conditioned import GeneralSpec
 
 
 class ExplicitEngine:

@@ -14,13 +14,12 @@ from bisect import bisect_left, bisect_right
 from collections.abc import Iterable, Sequence
 from typing import TYPE_CHECKING
 
-from tomcli.logic.actions import Assigning, Assignment, PresenceChange, Witnessed, obs
+from tomcli.logic.actions import Assigning, Assignment, GeneralSpec, PresenceChange, Witnessed, obs
 from tomcli.logic.engines import ModelTooLarge, Together, UnsupportedAction, sight_facts
 from tomcli.logic.formulas import Atom, Formula, GroundAtom, Not, Sees, is_ground, split_beliefs
 from tomcli.logic.semantics import holds
 
 if TYPE_CHECKING:
-    from tomcli.logic.edge_conditioned import GeneralSpec
     from tomcli.logic.models import EpistemicState
 
 

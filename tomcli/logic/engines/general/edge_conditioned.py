@@ -15,43 +15,29 @@ rankings (`plausibility.py`), so that being told something can change an agent's
 - `Action` / `PresenceChange`: Definition 3, edge-conditioned on watched pairs; ranks are
   copied.  (`Witnessed`, a narrated fact, has its observers given.)
 - `WatchAction`: a change of what its actor sees; if secret only the actor observes it.
-- `Tell`: a speaker tells hearers a factual claim, seen but not heard by bystanders (see `Tell`).
+- `Tell`: a speaker tells hearers a factual claim, seen but not heard by bystanders.
+
+(The action types themselves, `WatchAction`, `Tell` and `Claim`, are in `tomcli.logic.actions`.)
 
 With no watching and no telling, the rankings never leave rank 0 and every observer is
 Definition 3's: answers equal the core engines' (tests/story/test_secret_watching.py).
-The engine that applies these updates is `tomcli.logic.engines.general.GeneralEngine`.
+The engine that applies these updates is `tomcli.logic.engines.general.engine.GeneralEngine`.
 Each update is the engine's `step`-th action: every world it makes records its event
-(`tomcli.logic.histories`), so an explanation reads off the events on a world's path.
+(`tomcli.logic.engines.general.histories`), so an explanation reads off the events on a world's path.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable
-from dataclasses import dataclass
+from collections.abc import Callable
 
-from tomcli.logic.actions import Action, ActionSpec, Assignment, Witnessed, obs
-from tomcli.logic.formulas import Believes, Formula, Sees
-from tomcli.logic.histories import DONE as HAPPENED
-from tomcli.logic.histories import Said, copies
+from tomcli.logic.actions import Action, Claim, Tell, Witnessed, obs
+from tomcli.logic.engines.general.histories import DONE as HAPPENED
+from tomcli.logic.engines.general.histories import Said, copies
+from tomcli.logic.formulas import Believes, Sees
 from tomcli.logic.plausibility import PerRanking, PlausibilityModel, World, normalised
 from tomcli.logic.semantics import holds
 
 DONE, HIDDEN = 2, 3  # copies of a telling: it happened / it happened and a missed change made it true
-
-
-@dataclass(frozen=True, slots=True)
-class WatchAction:
-    """`i: ±i◁j` that starts or stops a watch; if `secret`, observed by i alone, whoever sees i.
-
-    Its pairs (i, j) become edge conditions: from then on, whether i observes j's actions
-    is decided in each world.
-    """
-
-    action: Action
-    secret: bool
-
-    def __str__(self) -> str:
-        return f"{'secretly ' if self.secret else ''}{self.action}"
 
 
 Watched = frozenset[tuple[str, str]]  # (watcher, watched) pairs: the edge-conditioned ones
@@ -71,87 +57,6 @@ def seeing(model: PlausibilityModel, actual: World, watched: Watched, i: str) ->
     if not varying:
         return [fixed] * len(model)
     return [fixed | {k for k in varying if sees(model, actual, w, watched, k, i)} for w in range(len(model))]
-
-
-@dataclass(frozen=True, slots=True)
-class Claim:
-    """A factual claim (about where things are) and `repair`, the change that would make it true."""
-
-    formula: Formula
-    repair: frozenset[Assignment]
-
-
-@dataclass(frozen=True, slots=True)
-class Tell:
-    """`speaker` tells `listeners` (or, if None, everyone who sees the speaker) that `claim`.
-
-    `claim` is factual (about where things are); `repair` is the change that would make
-    it true (the object moved there).  `accepting` are the hearers who trust the speaker,
-    by the story's trust policy; `known` the pairs (h, l) such that hearer h can tell
-    whether l trusts the speaker (the speaker and l itself always can).  A hearer who
-    cannot tell presumes that l kept its mind.  `alternatives` are the other claims a
-    *bystander* of a private telling (an agent who sees the speaker but does not hear)
-    cannot tell from this one: it knows that something was said, not what.
-
-    Update (an action plausibility model with action-priority update, Baltag & Smets):
-    copies of the state — the telling did not happen (for agents who did not see it);
-    for each claim c a bystander cannot rule out (the real one, and if someone is a
-    bystander the alternatives) and each set X of accepting hearers someone may presume,
-    c was said and X accepted; and c was said, X accepted, and c was made true by a
-    change the hearer missed (labels changed by c's repair, the speaker having seen that
-    change: a trusting hearer takes the speaker to be sincere).  A hearer who trusts the
-    speaker ranks the "said" copies of its worlds, then the "missed change" copies (an
-    explanation already entertained beats a new one), and radically upgrades by "c holds
-    and the speaker believes it".  Its belief therefore never becomes inconsistent: if all
-    its worlds contradict c, it comes to believe a change it missed.  The speaker keeps
-    its own beliefs (it may lie) and knows who believed it.  Speaker and hearers tell the
-    claims apart; a bystander considers the "said" copies of its worlds for every claim,
-    equally plausible, so its own beliefs about the world do not change while its beliefs
-    about what the hearers now believe become uncertain where the claims disagree.
-    """
-
-    speaker: str
-    listeners: frozenset[str] | None
-    claim: Formula
-    repair: frozenset[Assignment]
-    accepting: frozenset[str]
-    known: frozenset[tuple[str, str]] | None = None  # None: every hearer knows who accepts
-    alternatives: tuple[Claim, ...] = ()
-
-    def hearers(self, seeing: frozenset[str]) -> frozenset[str]:
-        """Who hears it, at a world where `seeing` see the speaker."""
-        if self.listeners is not None:
-            return self.listeners | {self.speaker}
-        return seeing
-
-    def bystanders(self, seeing: frozenset[str], hearers: frozenset[str]) -> frozenset[str]:
-        """Who sees the speaker tell but does not hear it (no one, for an announcement)."""
-        if self.listeners is None:
-            return frozenset()
-        return seeing - hearers
-
-    def presumed(self, hearer: str, accepting: frozenset[str]) -> frozenset[str]:
-        """Who `hearer` takes to accept the claim, when in fact `accepting` do."""
-        if self.known is None or hearer == self.speaker:
-            return accepting
-        return frozenset(k for k in accepting if k == hearer or (hearer, k) in self.known)
-
-    def acceptance_sets(self, agents: Iterable[str]) -> list[frozenset[str]]:
-        """The actual set of accepting hearers first, then every set some chain of presumptions reaches."""
-        sets = [self.accepting]
-        for current in sets:
-            for agent in agents:
-                presumed = self.presumed(agent, current)
-                if presumed not in sets:
-                    sets.append(presumed)
-        return sets
-
-    def __str__(self) -> str:
-        to = "everyone who sees them" if self.listeners is None else ", ".join(sorted(self.listeners))
-        return f"{self.speaker} tells {to}: {self.claim}"
-
-
-GeneralSpec = ActionSpec | WatchAction | Tell
 
 
 def ontic_update(

@@ -18,10 +18,18 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, replace
 from itertools import product
 
-from tomcli.logic.actions import Action, Assignment, PresenceChange, Witnessed, obs
-from tomcli.logic.edge_conditioned import GeneralSpec, Tell, WatchAction
+from tomcli.logic.actions import (
+    Action,
+    Assignment,
+    GeneralSpec,
+    PresenceChange,
+    Tell,
+    WatchAction,
+    Witnessed,
+    obs,
+)
+from tomcli.logic.engines.general.histories import Done, Event, Said, deciding_path, events
 from tomcli.logic.formulas import Atom, Formula, GroundAtom, Sees
-from tomcli.logic.histories import Done, Event, Said, deciding_path, events
 from tomcli.logic.plausibility import PlausibilityModel
 
 MAX_FLIPS = 8  # tellings on a path whose "made true" may be re-decided (2**8 tries at most)

@@ -1,7 +1,7 @@
 """`GeneralEngine`: every action kind, on plausibility models with edge-conditioned observability.
 
 The updates themselves, and why observers are decided world by world for watched pairs,
-are in `tomcli.logic.edge_conditioned`.  Without watching and telling its answers equal
+are in `tomcli.logic.engines.general.edge_conditioned`.  Without watching and telling its answers equal
 the paper's (tests/story/test_secret_watching.py).
 """
 
@@ -10,22 +10,19 @@ from __future__ import annotations
 from collections.abc import Iterable
 from itertools import chain
 
-from tomcli.logic.actions import Action, PresenceChange, Witnessed
-from tomcli.logic.edge_conditioned import (
-    GeneralSpec,
-    Tell,
-    WatchAction,
+from tomcli.logic.actions import Action, GeneralSpec, PresenceChange, Tell, WatchAction, Witnessed
+from tomcli.logic.engines import ModelTooLarge, Together, check_size, sight_facts
+from tomcli.logic.engines.general.edge_conditioned import (
     Watched,
     ontic_update,
     tell_update,
     witnessed_update,
 )
-from tomcli.logic.engines import ModelTooLarge, Together, check_size, sight_facts
+from tomcli.logic.engines.general.histories import DONE, copies
+from tomcli.logic.engines.general.regression import Joined, Regression, update_of
 from tomcli.logic.formulas import Atom, Formula, GroundAtom, Sees, is_ground
-from tomcli.logic.histories import DONE, copies
 from tomcli.logic.models import EpistemicModel, EpistemicState
 from tomcli.logic.plausibility import PlausibilityModel, World
-from tomcli.logic.regression import Joined, Regression, update_of
 from tomcli.logic.semantics import holds
 
 # Memory goes to the rankings (each agent's, at each world, over the worlds it considers), which
@@ -47,10 +44,10 @@ class GeneralEngine:
     kept up to date (its label) and joined to the model when an agent is named, with no replay.
 
     `steps` counts the actions applied to the model: the worlds each one makes record it by
-    that number (`tomcli.logic.histories`), which is its index among the story's actions.
+    that number (`tomcli.logic.engines.general.histories`), which is its index among the story's actions.
 
     An update that would pass `max_worlds` is not built: from then on the engine keeps the
-    model it has and the updates since, and answers by regression (`tomcli.logic.regression`);
+    model it has and the updates since, and answers by regression (`tomcli.logic.engines.general.regression`);
     `past_bound` says so.  Its model, `steps` and records then stop at the last one built.
     """
 

@@ -1,6 +1,6 @@
 """Formulas as a shared graph of numbered nodes, and their truth on a plausibility model.
 
-Regression (`tomcli.logic.regression`) rewrites a question into many formulas that share most
+Regression (`tomcli.logic.engines.general.regression`) rewrites a question into many formulas that share most
 of their parts; as nodes of one graph, each part is built, rewritten and evaluated once.  The
 graph knows atoms, ¬, ∧, if-then-else and conditional belief `B_a^χ ψ` (ψ in a's most plausible
 χ-worlds), and folds away what is constant as it is built.  `WorldSets` evaluates a node at

@@ -1,10 +1,11 @@
-"""The records the general engine's worlds keep of the events that made them (tomcli/logic/histories.py)."""
+"""The records the general engine's worlds keep of the events that made them
+(tomcli/logic/engines/general/histories.py)."""
 
 from __future__ import annotations
 
 from tomcli.logic.actions import Assignment
+from tomcli.logic.engines.general.histories import DONE, Said, Traced, copies, deciding_path, events
 from tomcli.logic.formulas import in_atom
-from tomcli.logic.histories import DONE, Said, Traced, copies, deciding_path, events
 from tomcli.logic.plausibility import PlausibilityModel
 
 CUBE_1, CUBE_2 = in_atom("cube", "box 1"), in_atom("cube", "box 2")

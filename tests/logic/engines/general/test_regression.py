@@ -1,4 +1,5 @@
-"""Regression past `--max-worlds` (tomcli/logic/regression.py) answers as the built model does.
+"""Regression past `--max-worlds` (tomcli/logic/engines/general/regression.py) answers as the built
+model does.
 
 Each generated story is told twice: once with the model built to the end, once with the bound
 on worlds dropped to 1 from a chosen line on, so that the general engine keeps the model it has

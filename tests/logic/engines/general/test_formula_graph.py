@@ -5,7 +5,7 @@ from __future__ import annotations
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from tomcli.logic.formula_graph import FALSE, TRUE, Nodes, WorldSets, at_only_world
+from tomcli.logic.engines.general.formula_graph import FALSE, TRUE, Nodes, WorldSets, at_only_world
 from tomcli.logic.formulas import And, Atom, Believes, Iff, Implies, Not, Or, Sees
 from tomcli.logic.plausibility import PlausibilityModel
 from tomcli.logic.semantics import holds

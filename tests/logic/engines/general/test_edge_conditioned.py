@@ -12,8 +12,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from tests.logic.test_plausibility import literal_contracted, same_model
-from tomcli.logic.actions import Action, Assignment
-from tomcli.logic.edge_conditioned import Claim, Tell, sees, tell_update
+from tomcli.logic.actions import Action, Assignment, Claim, Tell
+from tomcli.logic.engines.general.edge_conditioned import sees, tell_update
 from tomcli.logic.formulas import Believes, Not, Sees, in_atom
 from tomcli.logic.plausibility import PlausibilityModel, normalised
 from tomcli.logic.semantics import holds

@@ -14,8 +14,8 @@ update by update from the last, into a formula of M — the reduction axioms of 
   considers, and in what order (for a trusting hearer, by whether the speaker was sincere).
 
 Each rule below mirrors one branch of those updates, and nothing else: the answers are
-the explicit engine's (tests/logic/test_regression.py asks both on generated stories).
-Formulas are nodes of a shared graph (`tomcli.logic.formula_graph`), so that the subformulas
+the explicit engine's (tests/logic/engines/general/test_regression.py asks both on generated stories).
+Formulas are nodes of a shared graph (`tomcli.logic.engines.general.formula_graph`), so that the subformulas
 many rewritings share are rewritten, and evaluated on M, once.  The work can still grow
 exponentially with the updates; the graph counts it against a bound (`ModelTooLarge`).
 """
@@ -27,10 +27,19 @@ from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass
 from typing import NamedTuple
 
-from tomcli.logic.actions import Assignment, PresenceChange, Witnessed, obs
-from tomcli.logic.edge_conditioned import Claim, GeneralSpec, Tell, WatchAction, Watched
+from tomcli.logic.actions import (
+    Assignment,
+    Claim,
+    GeneralSpec,
+    PresenceChange,
+    Tell,
+    WatchAction,
+    Witnessed,
+    obs,
+)
 from tomcli.logic.engines import ModelTooLarge
-from tomcli.logic.formula_graph import (
+from tomcli.logic.engines.general.edge_conditioned import Watched
+from tomcli.logic.engines.general.formula_graph import (
     AND,
     ATOM,
     CHOICE,
