@@ -21,7 +21,7 @@ import lark
 from lark import Lark, Token, Transformer
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
-from tomcli.cache import cache_home
+from tomcli.cache import private_cache_home, safe_to_load
 from tomcli.errors import TomError, pointing_at
 from tomcli.language import ast, vocabulary
 from tomcli.language.node import Node
@@ -508,7 +508,7 @@ class StoryParser:
             lexer="contextual",
             transformer=StoryTransformer(),
             maybe_placeholders=False,
-            cache=grammar_cache_path(grammar),
+            cache=grammar_cache_path(grammar) or False,
         )
 
     def parse(self, text: str) -> tuple[ast.Item, ...]:
@@ -525,19 +525,19 @@ class StoryParser:
         return _referring(items) if _PERSONAL_WORD.search(text) else items
 
 
-def grammar_cache_path(grammar: str) -> str | bool:
-    """Where Lark keeps the built parser between runs: a user cache directory that outlives `$TMPDIR`,
-    one file per grammar, Lark and Python version (Lark checks the hash inside too).  Where that
-    directory cannot be made, Lark's own temporary file."""
-    folder = cache_home()
+def grammar_cache_path(grammar: str) -> str | None:
+    """Where Lark keeps the built parser between runs: the private user cache directory, one file
+    per grammar, Lark and Python version (Lark checks the hash inside too).  None (build without a
+    cache: slower, never unsafe) where there is no such directory or the file there may have been
+    written by someone else, since loading it unpickles it; never Lark's own file in `$TMPDIR`,
+    whose predictable name anyone could plant first."""
+    folder = private_cache_home()
     if folder is None:
-        return True
-    try:
-        folder.mkdir(parents=True, exist_ok=True)
-    except OSError:
-        return True
+        return None
     key = f"{grammar}{lark.__version__}{sys.version_info[:2]}"
     path = folder / f"grammar-{hashlib.sha256(key.encode()).hexdigest()[:16]}.lark-cache"
+    if not safe_to_load(path):
+        return None
     if not path.exists():  # about to be built: the parsers of older grammars need not pile up
         _forget_old_parsers(folder)
     return str(path)
