@@ -13,6 +13,8 @@ PACKAGE = Path(__file__).resolve().parent.parent / "tomcli"
 BELOW_THE_COMMANDS = (
     "tomcli.errors",
     "tomcli.sources",
+    "tomcli.cache",
+    "tomcli.memo",
     "tomcli.logic",
     "tomcli.language",
     "tomcli.story",

@@ -1,5 +1,5 @@
 """The user's cache directory for tomcli, where what is built once is kept between runs (the built
-parser, compiled bytecode), and the one bound on tomcli's in-memory caches.
+parser, compiled bytecode).
 
 A cached parser is a pickle, and unpickling runs code: so a file is loaded only from a folder that
 no one but the current user can write to (`private_cache_home`), and only if no one else can have
@@ -13,8 +13,6 @@ import stat
 from pathlib import Path
 
 import platformdirs
-
-CACHE_SIZE = 65536  # entries kept by each in-memory cache (lines read, plans, rewritten formulas)
 
 _OTHERS_WRITE = stat.S_IWGRP | stat.S_IWOTH
 

@@ -16,7 +16,8 @@ import lark
 import pytest
 
 from tomcli.language import vocabulary
-from tomcli.language.parser import KEPT_PARSERS, StoryParser, grammar_cache_path
+from tomcli.language.grammar_cache import KEPT_PARSERS, grammar_cache_path
+from tomcli.language.parser import StoryParser
 
 OTHER_USER = 4242  # a uid that is not ours, for files someone else planted
 

@@ -9,7 +9,8 @@ from hypothesis import strategies as st
 
 from tomcli.errors import TomError
 from tomcli.language import ast
-from tomcli.language.parser import ShapeCache, _story_parser, shape_of
+from tomcli.language.parser import _story_parser
+from tomcli.language.shapes import ShapeCache, shape_of
 
 AGENTS = ["P3", "P35", "Sally", "A1", "X9y", "The3", "And2", "Agents4", "B_3", "O'5", "Mary-4", "Zoë7", "In1"]
 THINGS = [

@@ -10,7 +10,7 @@ from typing import Any
 
 from tomcli.language import ast
 from tomcli.language.node import Node
-from tomcli.language.parser import PERSONAL, unknown_pronoun
+from tomcli.language.transformer import PERSONAL, unknown_pronoun
 from tomcli.story.story import Story
 
 

@@ -18,6 +18,7 @@ from tomcli.logic.actions import Assigning, Assignment, GeneralSpec, PresenceCha
 from tomcli.logic.engines import ModelTooLarge, Together, UnsupportedAction, sight_facts
 from tomcli.logic.formulas import Atom, Formula, GroundAtom, Not, Sees, is_ground, split_beliefs
 from tomcli.logic.semantics import holds
+from tomcli.memo import BoundedDict
 
 if TYPE_CHECKING:
     from tomcli.logic.models import EpistemicState
@@ -28,7 +29,6 @@ class FastPathError(UnsupportedAction):
 
 
 View = int  # a set of agents, bit k standing for the k-th agent named
-PLAN_CACHE = 65536  # distinct assignment sets remembered
 Plan = tuple[bool, int, list[tuple[array, bytearray, bool]]]  # assigns i ◁ j?, obs(X), (log, value)s
 
 
@@ -83,7 +83,7 @@ class ViewEngine:
         self._group: dict[int, int | None] = {}  # agent bit -> the last Φ it was in, if not the current one
         self._changes = 0
         self._local_sight = False  # some action assigned `i ◁ j` (named rooms): no public Φ then
-        self._plans: dict[frozenset[Assignment], Plan] = {}
+        self._plans: BoundedDict[frozenset[Assignment], Plan] = BoundedDict()
         self.max_worlds: int | None = None  # never reached: views are worked out, not built
         self.past_bound: ModelTooLarge | None = None
         for agent in agents:
@@ -176,8 +176,6 @@ class ViewEngine:
                     self._note(atom)
             entries.append((log[0], log[1], value))
         plan = (sight, self._mask(obs(assignments)), entries)
-        if len(self._plans) > PLAN_CACHE:
-            self._plans.clear()
         self._plans[assignments] = plan
         return plan
 

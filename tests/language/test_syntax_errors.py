@@ -1,0 +1,84 @@
+"""Syntax errors: the column, what was expected there, and a hint for the likely slip."""
+
+from __future__ import annotations
+
+import pytest
+
+from tomcli.errors import TomError
+from tomcli.language.parser import parse_line
+
+
+def error_of(text: str) -> TomError:
+    with pytest.raises(TomError) as caught:
+        parse_line(text)
+    return caught.value
+
+
+def test_unknown_word_points_at_it_and_suggests():
+    error = error_of("Sally jumpz into the box.")
+    assert error.column == 7 and "jumpz" in error.message
+    assert "enters" in error.expected
+
+
+def test_misspelt_verb_gets_did_you_mean():
+    error = error_of("Sally entrs the room.")
+    assert error.hint == "did you mean 'enters'?"
+
+
+def test_truncated_sentence():
+    error = error_of("Sally puts the marble in")
+    assert "stops too early" in error.message and error.column == len("Sally puts the marble in") + 1
+    assert "name" in error.expected
+
+
+def test_capitalised_object_gets_lowercase_hint():
+    error = error_of("Sally puts the marble in Box.")
+    assert "lowercase" in error.hint
+
+
+def test_lowercase_agent_gets_capital_hint():
+    error = error_of("where does sally believe the marble is")
+    assert "Sally" in error.hint
+
+
+def test_strange_character():
+    error = error_of("Sally puts the marble in the basket @ once")
+    assert error.column == len("Sally puts the marble in the basket ") + 1
+
+
+def test_rendered_error_has_caret_under_column():
+    rendered = error_of("Sally jumpz into the box.").at("story.tom", 3, "Sally jumpz into the box.").render()
+    lines = rendered.splitlines()
+    assert lines[0].startswith("story.tom:3:7: error:")
+    assert lines[2].index("^") == lines[1].index("jumpz")
+
+
+@pytest.mark.parametrize(
+    ("text", "suggested"),
+    [
+        ("Where does A beleive the cube is?", "believe"),
+        ("Where does A beleives the cube is?", "believes"),
+        ("Where does A thnk the cube is?", "think"),
+        ("Sally entrs the room.", "enters"),
+    ],
+)
+def test_did_you_mean_offers_the_form_that_fits_the_position(text, suggested):
+    assert error_of(text).hint == f"did you mean '{suggested}'?"
+
+
+@pytest.mark.parametrize(
+    ("text", "agent"),
+    [
+        ("sally enters.", "Sally"),
+        ("sally puts the ball in the box.", "Sally"),
+        ("anne secretly watches Sally.", "Anne"),
+        ("bob came into the room.", "Bob"),
+    ],
+)
+def test_a_lowercase_agent_opening_a_line_gets_the_capital_hint(text, agent):
+    assert error_of(text).hint == f"agent names are capitalised: write '{agent}'"
+
+
+@pytest.mark.parametrize("text", ["the ball jumps.", "box jumps.", "where sally."])
+def test_no_capital_hint_without_a_verb_or_for_a_keyword(text):
+    assert "capitalised" not in (error_of(text).hint or "")

@@ -1,0 +1,492 @@
+"""The one Transformer that turns `grammar/tom.lark`'s rules into AST, and the pronouns it refuses.
+
+The transformer runs inside the LALR parser (no parse tree is built), so a question
+nested thousands of beliefs deep costs no recursion.  It keeps no state between rules:
+what a rule needs of its children (a question's columns, say) travels up with them.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+from typing import Any, Generic, TypeVar, cast
+
+from lark import Token, Transformer
+
+from tomcli.errors import TomError, pointing_at
+from tomcli.language import ast, vocabulary
+from tomcli.logic import formulas as f
+
+Children = list[Any]  # what a rule's callback receives: tokens, and what the rules below it built
+T = TypeVar("T")
+
+
+@dataclass(frozen=True, slots=True)
+class _Spanned(Generic[T]):
+    """A question or a piece of a formula on its way up, with the columns it covers (its node has none)."""
+
+    value: T
+    span: ast.Span
+
+
+def _columns(token: Token) -> ast.Span:
+    return (token.column or 0, token.end_column or 0)
+
+
+def _span(children: Children) -> ast.Span:
+    starts, ends = [], []
+    for child in children:
+        if isinstance(child, Token):
+            starts.append(child.column or 0)
+            ends.append(child.end_column or 0)
+        elif isinstance(span := getattr(child, "span", None), tuple) and span[0]:
+            starts.append(span[0])
+            ends.append(span[1])
+    return (min(starts), max(ends)) if starts else (0, 0)
+
+
+def _of(children: Children, kind: type[T]) -> list[T]:
+    return [c for c in children if isinstance(c, kind)]
+
+
+# Capitalised words the grammar would read as agents' names, but that name no one the story can know.
+# `He`, `She`, `They` open a story sentence about the agent the sentence before names (`Referring`);
+# the others, and these in a question, are refused rather than taken for new agents.
+PERSONAL = frozenset({"He", "She", "They"})
+PRONOUNS = frozenset({"he", "she", "they", "him", "her", "them", "it", "we", "you"})
+_PERSONAL_WORD = re.compile(r"\b(He|She|They)\b")
+
+
+def _agent(token: Token) -> ast.Name:
+    """An agent's name as written; a pronoun other than `PERSONAL` is refused, not taken for a new agent."""
+    name = ast.Name(str(token), _columns(token))
+    if name.text.lower() in PRONOUNS and name.text not in PERSONAL:
+        raise unknown_pronoun(name)
+    return name
+
+
+def unknown_pronoun(name: ast.Name, named: str = "") -> TomError:
+    """`She` where no agent can be meant: `named`, what the sentence before names, if it names several."""
+    return pointing_at(
+        f"'{name.text}' is a pronoun, and the story does not say whom it means{named}",
+        name,
+        expected="an agent's name",
+        hint="write the agent's name: 'Sally leaves.'",
+    )
+
+
+def referring(text: str, items: tuple[ast.Item, ...]) -> tuple[ast.Item, ...]:
+    """The items of line `text`, its story sentences with `He`, `She` or `They` for an agent marked
+    `Referring`; such a question refused (only a line that spells one of them is looked through)."""
+    return _marked(items) if _PERSONAL_WORD.search(text) else items
+
+
+def _marked(items: tuple[ast.Item, ...]) -> tuple[ast.Item, ...]:
+    marked: list[ast.Item] = []
+    for item in items:
+        pronoun = next((n for n in ast.names_in(item) if n.text in PERSONAL), None)
+        if pronoun is None:
+            marked.append(item)
+        elif isinstance(item, ast.Asked | ast.Intent | ast.Reach):
+            raise unknown_pronoun(pronoun)
+        else:
+            marked.append(ast.Referring(cast("ast.Statement", item), item.span))
+    return tuple(marked)
+
+
+def _agents(children: Children) -> list[ast.Name]:
+    return [_agent(t) for t in children if isinstance(t, Token) and t.type == "AGENT"]
+
+
+def _names(children: Children) -> list[ast.Name]:
+    """Every name in order, agents included."""
+    out: list[ast.Name] = []
+    for c in children:
+        if isinstance(c, ast.Name):
+            out.append(c)
+        elif isinstance(c, Token) and c.type == "AGENT":
+            out.append(_agent(c))
+    return out
+
+
+Moving = TypeVar("Moving", ast.Enter, ast.Leave)
+
+
+def _each(kind: type[Moving], children: Children) -> Moving | ast.Together:
+    """`Sally enters.`, or `Liam, Jack and Hannah entered the pantry.`: the sentence for each."""
+    group: tuple[ast.Name, ...] = next(c for c in children if isinstance(c, tuple))
+    rooms = _of(children, ast.Name)
+    span = _span([*group, *children])
+    each: tuple[Moving, ...] = tuple(kind(agent, rooms[0] if rooms else None, span) for agent in group)
+    return each[0] if len(each) == 1 else ast.Together(each, span)
+
+
+@dataclass(frozen=True, slots=True)
+class _Witnesses:
+    """A witness clause on its way up to its action: `and Amir witnessed it` (seen) or `did not`."""
+
+    witnesses: tuple[ast.Name, ...]
+    seen: bool
+
+
+class _Believer(ast.Name):
+    """Marks an agent that heads a `believes [that]` clause."""
+
+    __slots__ = ()
+
+
+def _believers(children: Children) -> tuple[ast.Name, ...]:
+    return tuple(ast.Name(b.text, b.span) for b in children if isinstance(b, _Believer))
+
+
+def _things(children: Children) -> list[ast.Name]:
+    """The names of objects and containers, believers left out."""
+    return [c for c in _of(children, ast.Name) if not isinstance(c, _Believer)]
+
+
+def _term(value: ast.Name | Token) -> f.Term:
+    text = str(value)
+    if isinstance(value, ast.Name) and f.VARIABLE_NAME.match(text):
+        return f.Var(text)
+    return text
+
+
+def _values(children: Children) -> list[Any]:
+    """The formulas (or terms) among a formal rule's children, unwrapped."""
+    return [c.value for c in children if isinstance(c, _Spanned)]
+
+
+class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
+    """Builds `tomcli.language.ast` nodes, and formulas for formal queries."""
+
+    # ------------------------------------------------------------ shared pieces
+    def start(self, children: Children) -> tuple[ast.Item, ...]:
+        return tuple(c for c in children if c is not None)
+
+    def name(self, children: Children) -> ast.Name:
+        return ast.Name(" ".join(map(str, children)), _span(children))
+
+    def thing(self, children: Children) -> ast.Name:
+        return _of(children, ast.Name)[0]
+
+    room = thing
+
+    def believer(self, children: Children) -> _Believer:
+        agent = _agent(children[0])
+        return _Believer(agent.text, agent.span)
+
+    def agents(self, children: Children) -> tuple[ast.Name, ...]:
+        return tuple(_agents(children))
+
+    # ------------------------------------------------------------ statements
+    def enter(self, children: Children) -> ast.Enter | ast.Together:
+        return _each(ast.Enter, children)
+
+    def leave(self, children: Children) -> ast.Leave | ast.Together:
+        return _each(ast.Leave, children)
+
+    def look(self, children: Children) -> ast.Look:
+        agent, container = _names(children)
+        return ast.Look(agent, container, _span(children))
+
+    def gaze(self, children: Children) -> ast.Gaze:
+        (agent,) = _names(children)
+        return ast.Gaze(agent, any(t.type == "LOOK_AWAY" for t in children), _span(children))
+
+    def setting(self, children: Children) -> ast.Setting:
+        word = next(t for t in children if t.type == "CONTAINERS")
+        name = ast.Name(str(word), _columns(word))
+        return ast.Setting(name, any(t.type == "OPEN" for t in children), _span(children))
+
+    def stay(self, children: Children) -> ast.Stay:
+        agent, room = _names(children)
+        return ast.Stay(agent, room, _span(children))
+
+    def liking(self, children: Children) -> ast.Aside:
+        return ast.Aside("liking", _span(children))
+
+    def sighting(self, children: Children) -> ast.Aside:
+        return ast.Aside("sighting", _span(children))
+
+    def loss(self, children: Children) -> ast.Aside:
+        return ast.Aside("loss", _span(children))
+
+    def ring(self, children: Children) -> ast.Aside:
+        return ast.Aside("ring", _span(children))
+
+    def put(self, children: Children) -> ast.Put:
+        agent, obj, container = _names(children)
+        return ast.Put(agent, obj, container, _span(children))
+
+    def remove(self, children: Children) -> ast.Remove:
+        agent, obj, container = _names(children)
+        return ast.Remove(agent, obj, container, _span(children))
+
+    def pick_up(self, children: Children) -> ast.Remove:
+        agent, obj = _names(children)
+        return ast.Remove(agent, obj, None, _span(children))
+
+    def move(self, children: Children) -> ast.Move:
+        agent, obj, *places = _names(children)
+        source = places[0] if len(places) == 2 else None
+        return ast.Move(agent, obj, source, places[-1], _span(children))
+
+    def and_put_it(self, children: Children) -> ast.Move:
+        """`Anne takes the marble out of the basket and puts it in the box.`: a move."""
+        taken, *_, target = children
+        if not isinstance(taken, ast.Remove):
+            put = next(c for c in children if isinstance(c, Token) and c.type == "PUT")
+            raise pointing_at(
+                "'and puts it in …' follows taking something out or picking it up",
+                ast.Name(str(put), _columns(put)),
+                expected="'takes the … out of …' or 'picks up the …' before 'and puts it in …'",
+                hint="write the second action as a sentence of its own",
+            )
+        return ast.Move(taken.agent, taken.obj, taken.container, target, _span(children))
+
+    def and_leave(self, children: Children) -> ast.Together:
+        """`Sally puts the marble in the basket and leaves.`: the action, then her leaving."""
+        action, *rest = children
+        rooms = [c for c in rest if isinstance(c, ast.Name)]
+        span = _span(children)
+        return ast.Together((action, ast.Leave(action.agent, rooms[0] if rooms else None, span)), span)
+
+    def while_away(self, children: Children) -> ast.Together:
+        """`While Sally is away, Anne moves the marble.`: the sentence, then the check that Sally was away."""
+        statement = children[-1]
+        actor = statement.agent if isinstance(statement, (ast.Put, ast.Remove, ast.Move, ast.Look)) else None
+        absent = ast.Away(_agents(children)[0], actor, _span(children[:3]))
+        parts = statement.statements if isinstance(statement, ast.Together) else (statement,)
+        return ast.Together((*parts, absent), _span(children))
+
+    def away_after(self, children: Children) -> ast.Together:
+        """`Anne moves the marble while Sally is away.`: read as `While Sally is away, Anne moves …`."""
+        statement, rest = children[0], children[1:]
+        return self.while_away([*rest, statement])
+
+    def contains(self, children: Children) -> ast.Fact:
+        container, obj = _of(children, ast.Name)
+        return ast.Fact(obj, container, _span(children))
+
+    def possession(self, children: Children) -> ast.Aside:
+        return ast.Aside("possession", _span(children))
+
+    def reach(self, children: Children) -> ast.Reach:
+        agent, container = _names(children)
+        return ast.Reach(agent, container, _span(children))
+
+    def intent(self, children: Children) -> ast.Intent:
+        speaker = _agents(children)
+        obj = _of(children, ast.Name)[-1]
+        return ast.Intent(speaker[0] if speaker else None, obj, _span(children))
+
+    def fact(self, children: Children) -> ast.Fact:
+        obj, container = _of(children, ast.Name)
+        return ast.Fact(obj, container, _span(children))
+
+    def presence(self, children: Children) -> ast.Presence:
+        group: tuple[ast.Name, ...] = next(c for c in children if isinstance(c, tuple))
+        room = _of(children, ast.Name)[-1]
+        return ast.Presence(group, room, (group[0].span[0], room.span[1]))
+
+    def witnessed(self, children: Children) -> ast.Observed:
+        action, clause = children
+        return ast.Observed(action, clause.value.witnesses, clause.value.seen, _span([action, clause]))
+
+    def witnesses(self, children: Children) -> _Spanned[_Witnesses]:
+        group: tuple[ast.Name, ...] = next(c for c in children if isinstance(c, tuple))
+        seen = not any(isinstance(t, Token) and t.type == "NOT" for t in children)
+        return _Spanned(_Witnesses(group, seen), _span([*group, *children]))
+
+    def noticed(self, children: Children) -> ast.Noticed:
+        group: tuple[ast.Name, ...] = next(c for c in children if isinstance(c, tuple))
+        return ast.Noticed(group, children[-1], _span([*group, *children]))
+
+    # ------------------------------------------------------------ watching, telling, trust
+    def secret_watch(self, children: Children) -> ast.Watch:
+        watcher, watched = _agents(children)
+        return ast.Watch(watcher, watched, secret=True, span=_span(children))
+
+    def watch(self, children: Children) -> ast.Watch:
+        watcher, watched = _agents(children)
+        return ast.Watch(watcher, watched, secret=False, span=_span(children))
+
+    def stop_watching(self, children: Children) -> ast.StopWatching:
+        watcher, *watched = _agents(children)
+        return ast.StopWatching(watcher, watched[0] if watched else None, _span(children))
+
+    def tell(self, children: Children) -> ast.Tell:
+        listeners: tuple[ast.Name, ...] = next(c for c in children if isinstance(c, tuple))
+        return ast.Tell(_agents(children)[0], listeners, children[-1], _span(children))
+
+    def announce(self, children: Children) -> ast.Tell:
+        return ast.Tell(_agents(children)[0], (), children[-1], _span(children))
+
+    def trust(self, children: Children) -> ast.Trust:
+        policy = str(children[-1]).lower()
+        if policy.startswith("every"):
+            return ast.Trust(ast.TrustPolicy.everyone, _span(children))
+        if policy.startswith("no"):
+            return ast.Trust(ast.TrustPolicy.nobody, _span(children))
+        return ast.Trust(ast.TrustPolicy.hitom, _span(children))
+
+    # ------------------------------------------------------------ questions
+    # Question nodes keep no columns; each rule hands `asked` its node with the columns it covers.
+    def asked(self, children: Children) -> ast.Asked:
+        question: _Spanned[ast.Question] = children[0]
+        expected = children[1] if len(children) > 1 else None
+        return ast.Asked(question.value, expected, question.span)
+
+    def where_is(self, children: Children) -> _Spanned[ast.Question]:
+        return _Spanned(ast.Where((), _of(children, ast.Name)[-1]), _span(children))
+
+    def where_was(self, children: Children) -> _Spanned[ast.Question]:
+        return _Spanned(ast.WhereWas(_of(children, ast.Name)[-1]), _span(children))
+
+    def where_believes(self, children: Children) -> _Spanned[ast.Question]:
+        return _Spanned(ast.Where(_believers(children), _things(children)[-1]), _span(children))
+
+    def where_looks(self, children: Children) -> _Spanned[ast.Question]:
+        believers = _believers(children) + tuple(_agents(children))
+        return _Spanned(ast.Where(believers, _things(children)[-1], looks=True), _span(children))
+
+    def where_each(self, children: Children) -> _Spanned[ast.Question]:
+        each = ast.Where(_believers(children), _things(children)[-1])
+        return _Spanned(ast.WhereEach(tuple(_agents(children)), each), _span(children))
+
+    def where_each_looks(self, children: Children) -> _Spanned[ast.Question]:
+        each = ast.Where((), _things(children)[-1], looks=True)
+        return _Spanned(ast.WhereEach(tuple(_agents(children)), each), _span(children))
+
+    def whether(self, children: Children) -> _Spanned[ast.Question]:
+        return _Spanned(ast.Whether(_believers(children), children[-1]), _span(children))
+
+    def whether_sees(self, children: Children) -> _Spanned[ast.Question]:
+        observer, observed = _agents(children)
+        return _Spanned(ast.Whether((), ast.SeesProp(observer, observed)), _span(children))
+
+    def whether_knows(self, children: Children) -> _Spanned[ast.Question]:
+        agent = _agents(children)[-1]
+        knows = ast.Knows(_believers(children), agent, _things(children)[-1])
+        return _Spanned(knows, _span(children))
+
+    def who_knows(self, children: Children) -> _Spanned[ast.Question]:
+        return _Spanned(ast.WhoKnows(_things(children)[-1]), _span(children))
+
+    def whether_knows_that(self, children: Children) -> _Spanned[ast.Question]:
+        agent = _agents(children)[0]
+        knows = ast.KnowsThat(_believers(children), agent, children[-1])
+        return _Spanned(knows, _span(children))
+
+    def where_agent(self, children: Children) -> _Spanned[ast.Question]:
+        return _Spanned(ast.InRoom(_agents(children)[0], None), _span(children))
+
+    def who_in(self, children: Children) -> _Spanned[ast.Question]:
+        return _Spanned(ast.InRoom(None, _of(children, ast.Name)[-1]), _span(children))
+
+    def whether_present(self, children: Children) -> _Spanned[ast.Question]:
+        return _Spanned(ast.InRoom(_agents(children)[0], _of(children, ast.Name)[-1]), _span(children))
+
+    def whether_in(self, children: Children) -> _Spanned[ast.Question]:
+        obj, container = _of(children, ast.Name)
+        return _Spanned(ast.Whether((), ast.InProp(obj, container)), _span(children))
+
+    def what_in(self, children: Children) -> _Spanned[ast.Question]:
+        return _Spanned(ast.WhatIn(_believers(children), _things(children)[-1]), _span(children))
+
+    def who(self, children: Children) -> _Spanned[ast.Question]:
+        return _Spanned(ast.Who(_believers(children), children[-1]), _span(children))
+
+    def why_believes(self, children: Children) -> _Spanned[ast.Question]:
+        return _Spanned(ast.Why(_believers(children), children[-1]), _span(children))
+
+    def why_is(self, children: Children) -> _Spanned[ast.Question]:
+        obj, container = _of(children, ast.Name)
+        return _Spanned(ast.Why((), ast.InProp(obj, container, span=_span(children))), _span(children))
+
+    def why_is_not(self, children: Children) -> _Spanned[ast.Question]:
+        obj, container = _of(children, ast.Name)
+        return _Spanned(ast.Why((), ast.InProp(obj, container, True, _span(children))), _span(children))
+
+    def why_looks(self, children: Children) -> _Spanned[ast.Question]:
+        """`Why will A look for c in b?`: A believes c is in b."""
+        believers = _believers(children) + tuple(_agents(children))
+        obj, container = _things(children)[-2:]
+        return _Spanned(ast.Why(believers, ast.InProp(obj, container)), _span(children))
+
+    def why_last(self, children: Children) -> _Spanned[ast.Question]:
+        return _Spanned(ast.Why((), None), _span(children))
+
+    def formal(self, children: Children) -> _Spanned[ast.Question]:
+        formula: _Spanned[f.Formula] = children[0]
+        return _Spanned(ast.Formal(formula.value), formula.span)
+
+    def in_prop(self, children: Children) -> ast.InProp:
+        obj, container = _of(children, ast.Name)
+        return ast.InProp(obj, container, span=_span(children))
+
+    def not_in_prop(self, children: Children) -> ast.InProp:
+        obj, container = _of(children, ast.Name)
+        return ast.InProp(obj, container, negated=True, span=_span(children))
+
+    def sees_prop(self, children: Children) -> ast.SeesProp:
+        observer, observed = _agents(children)
+        return ast.SeesProp(observer, observed, span=_span(children))
+
+    # ------------------------------------------------------------ expectations
+    def expectation(self, children: Children) -> ast.Expected:
+        values = [c for c in children if not (isinstance(c, Token) and c.type in ("EXPECT", "AND"))]
+        said = [str(v)[1:-1] for v in values if isinstance(v, Token) and v.type == "SAID"]
+        if said:
+            return ast.Said(" ".join(said))
+        flat = [v if isinstance(v, tuple) else (str(v),) for v in values]
+        if len(flat) == 1 and len(flat[0]) == 1:
+            meaning = vocabulary.answer(flat[0][0])
+            if meaning is not None:
+                return meaning
+        return tuple(flat)
+
+    def expected_tuple(self, children: Children) -> tuple[str, ...]:
+        return tuple(str(c) for c in children)
+
+    # ------------------------------------------------------------ formal queries
+    # Formulas keep no columns either: each piece travels up `_Spanned`, covering its tokens and names.
+    def term(self, children: Children) -> _Spanned[f.Term]:
+        return _Spanned(_term(children[0]), _span(children))
+
+    def predicate_atom(self, children: Children) -> _Spanned[f.Formula]:
+        return _Spanned(f.Atom(str(children[0]), tuple(_values(children))), _span(children))
+
+    def sees_atom(self, children: Children) -> _Spanned[f.Formula]:
+        observer, observed = _values(children)
+        return _Spanned(f.Sees(observer, observed), _span(children))
+
+    def negation(self, children: Children) -> _Spanned[f.Formula]:
+        (operand,) = _values(children)
+        return _Spanned(f.Not(operand), _span(children))
+
+    def belief(self, children: Children) -> _Spanned[f.Formula]:
+        agent = str(children[0])[2:]
+        (operand,) = _values(children)
+        believer = f.Var(agent) if f.VARIABLE_NAME.match(agent) else agent
+        return _Spanned(f.Believes(believer, operand), _span(children))
+
+    def and_chain(self, children: Children) -> _Spanned[f.Formula]:
+        return _fold(children, f.And)
+
+    def or_chain(self, children: Children) -> _Spanned[f.Formula]:
+        return _fold(children, f.Or)
+
+    def iff_chain(self, children: Children) -> _Spanned[f.Formula]:
+        return _fold(children, f.Iff)
+
+    def implies(self, children: Children) -> _Spanned[f.Formula]:
+        return _fold(children, f.Implies)
+
+
+def _fold(children: Children, kind: type[f.And | f.Or | f.Iff | f.Implies]) -> _Spanned[f.Formula]:
+    """`a & b & c` as `(a & b) & c`; a chain of one is that one."""
+    result, *rest = _values(children)
+    for operand in rest:
+        result = kind(result, operand)
+    return _Spanned(result, _span(children))
