@@ -12,12 +12,16 @@ from __future__ import annotations
 import json
 import random
 import statistics
+import sys
 import time
 from pathlib import Path
 
-from tomcli.language.parser import parse_line
-from tomcli.perception import recording
-from tomcli.perception.pipeline import Tracker
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT))
+
+from benchmarks import recording  # noqa: E402  (the recording generator lives beside this benchmark)
+from tomcli.language.parser import parse_line  # noqa: E402
+from tomcli.perception.pipeline import Tracker  # noqa: E402
 
 SCENARIOS = Path(__file__).resolve().parent.parent / "scenarios"
 BUDGET_MS = 1000 / 50
@@ -55,7 +59,7 @@ def busy_session(minutes: float, seed: int = 11) -> recording.Scene:
 
 
 def kind_corrections(things: int = 1000) -> list[str]:
-    """Issue 16: undeclared entities appear (taken for persons), then each is put into a box."""
+    """Hostile input: undeclared entities appear (taken for persons), then each is put into a box."""
     events = [{"event": "appear", "entity": "sally"}]
     events += [{"event": "appear", "entity": f"thing {k}"} for k in range(things)]
     events += [

@@ -3,13 +3,12 @@ the warnings their noise calls for; bad lines never stop a stream."""
 
 from __future__ import annotations
 
-import time
-
 from tests.support.storytelling import SCENARIOS
 from tomcli.errors import TomError
 from tomcli.language import ast
-from tomcli.perception.events import Event, stream_lines
+from tomcli.perception.events import Event
 from tomcli.perception.pipeline import Tracker
+from tomcli.perception.reading import stream_lines
 from tomcli.story.session import Reply
 
 Replayed = tuple[Tracker, list[Reply], list[str]]
@@ -110,16 +109,41 @@ def test_a_frame_is_not_an_event():
     assert warnings == ["the line names no event"]
 
 
+class FakeClock:
+    """A wall clock that moves only when the test says so."""
+
+    def __init__(self) -> None:
+        self.now = 1000.0
+
+    def __call__(self) -> float:
+        return self.now
+
+
 def test_a_quiet_live_stream_still_answers():
     replies: list[Reply] = []
-    tracker = Tracker("live", replies.append, lambda n: None)
+    clock = FakeClock()
+    tracker = Tracker("live", replies.append, lambda n: None, clock=clock)
     tracker.feed(1, '{"t": 100.0, "event": "appear", "entity": "sally"}')
     tracker.feed(2, '{"t": 100.1, "event": "ask", "text": "Does Sally see Sally?"}')
     tracker.idle()
     assert replies == []  # held back for the reordering window
-    time.sleep(0.35)
+    clock.now += 0.1
+    tracker.idle()
+    assert replies == []  # still within it
+    clock.now += 0.25
     tracker.idle()
     assert [r.answer.value for r in replies] == [True]
+
+
+def test_the_quiet_time_counts_from_the_last_line():
+    replies: list[Reply] = []
+    clock = FakeClock()
+    tracker = Tracker("live", replies.append, lambda n: None, clock=clock)
+    tracker.feed(1, '{"t": 100.0, "event": "appear", "entity": "sally"}')
+    clock.now += 10.0
+    tracker.feed(2, '{"t": 100.1, "event": "ask", "text": "Does Sally see Sally?"}')
+    tracker.idle()
+    assert replies == []  # ten quiet seconds before this line do not release it
 
 
 def test_a_frame_in_an_event_stream_says_to_read_frames():

@@ -103,8 +103,9 @@ def track(
 ) -> None:
     """Follow a perception stream: events (Section 5.1) or 3-D frames through triggers (Section 4)."""
     from tomcli.interfaces.stories import report
-    from tomcli.perception.events import Notice, stream_lines
+    from tomcli.perception.events import Notice
     from tomcli.perception.pipeline import Tracker, frames_hint
+    from tomcli.perception.reading import stream_lines
     from tomcli.perception.triggers import Geometry
     from tomcli.sources import STDIN, source_name
     from tomcli.story.session import Limits

@@ -13,7 +13,9 @@ from dataclasses import dataclass, field
 
 from tomcli.errors import TomError
 from tomcli.perception.bridge import Bridge, Respond
-from tomcli.perception.events import Event, EventCleaner, Notice, event_from, json_record
+from tomcli.perception.cleaning import EventCleaner
+from tomcli.perception.events import Event, Notice, event_from
+from tomcli.perception.reading import json_record
 from tomcli.perception.triggers import Geometry, Triggers, frame_from
 from tomcli.sources import STDIN_NAME
 from tomcli.story.session import NO_LIMITS, Limits
@@ -41,9 +43,10 @@ class Tracker:
     first_frame: int | None = None  # the line of the first frame in a stream read as events
     limits: Limits = NO_LIMITS  # `--max-worlds` and `--timeout`, for each event
     log_silence: bool = False  # announcements not made come as SILENT replies too (see `Bridge`)
+    clock: Callable[[], float] = time.monotonic  # the wall clock a quiet live stream runs on (`idle`)
 
     def __post_init__(self) -> None:
-        self._heard = time.monotonic()  # when the last line came
+        self._heard = self.clock()  # when the last line came
         self.bridge = Bridge(self._warn, self.respond, self.limits, self.log_silence)
         self.cleaner = EventCleaner(self._warn, self.window, self.debounce)
         self.triggers = Triggers(self._warn, self.geometry, self.source)
@@ -51,7 +54,7 @@ class Tracker:
     def feed(self, line: int, text: str | TomError) -> None:
         """One line of the stream; a bad line is a warning and changes nothing.  A frame in a
         stream read as events is one too, and `first_frame` says where it was."""
-        self._heard = time.monotonic()
+        self._heard = self.clock()
         try:
             if isinstance(text, TomError):
                 raise text
@@ -87,7 +90,7 @@ class Tracker:
     def idle(self) -> None:
         """A live stream has been quiet: its clock has run on since the last line, by the wall
         clock, so what was held back for reordering is due by now and comes out."""
-        self._apply(self.cleaner.release(self.cleaner.now + time.monotonic() - self._heard))
+        self._apply(self.cleaner.release(self.cleaner.now + self.clock() - self._heard))
 
     def finish(self) -> None:
         """The stream has ended: apply what the cleaner still holds."""

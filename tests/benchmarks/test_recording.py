@@ -7,8 +7,8 @@ import json
 
 import pytest
 
+from benchmarks import recording
 from tests.support.storytelling import SCENARIOS
-from tomcli.perception import recording
 from tomcli.perception.pipeline import Tracker
 
 

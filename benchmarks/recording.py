@@ -8,7 +8,7 @@ detections drop out for a few frames (shorter than the triggers' `lost_after`); 
 person is lost for longer (a flicker the event layer must absorb) and one frame arrives
 out of order.  Seeded, so a recording is the same every time it is made:
 
-    python -m tomcli.perception.recording scenarios/
+    python benchmarks/recording.py scenarios/
 """
 
 from __future__ import annotations

@@ -1,0 +1,87 @@
+"""Reading an event stream: lines as they arrive, a bad line an error for that line only."""
+
+from __future__ import annotations
+
+import os
+import sys
+import types
+
+import pytest
+
+from tests.perception.test_events import parse, refusal
+from tomcli.errors import TomError
+from tomcli.perception.reading import json_record, stream_lines
+
+
+def test_lines_arrive_one_by_one_and_a_bad_byte_spoils_only_its_line(tmp_path):
+    path = tmp_path / "s.jsonl"
+    path.write_bytes(b'{"a": 1}\n\xff\xfe\n{"b": \x00}\n\n{"c": 3}\r\n')
+    lines = list(stream_lines(str(path)))
+    assert [n for n, _ in lines] == [1, 2, 3, 4, 5]
+    assert lines[0][1] == '{"a": 1}' and lines[4][1] == '{"c": 3}' and lines[3][1] == ""
+    assert isinstance(lines[1][1], TomError) and "UTF-8" in lines[1][1].message
+    assert isinstance(lines[2][1], TomError) and lines[2][1].column == 7
+    assert json_record("   ", "s", 1) is None
+
+
+def test_a_missing_file_is_an_error():
+    with pytest.raises(TomError, match="no such file"):
+        list(stream_lines("/nonexistent/stream.jsonl"))
+
+
+def test_a_quiet_live_stream_says_so_and_goes_on(monkeypatch):
+    read, write = os.pipe()
+    pipe = types.SimpleNamespace(fileno=lambda: read)
+    monkeypatch.setattr(sys, "stdin", types.SimpleNamespace(buffer=pipe))
+    lines = stream_lines("-", idle=0.05)
+    os.write(write, b'{"a": 1}\n{"b"')
+    assert next(lines) == (1, '{"a": 1}')
+    assert next(lines) == (1, None)  # half a line, then silence
+    os.write(write, b": 2}\n")
+    assert next(lines) == (2, '{"b": 2}')
+    os.close(write)
+    assert list(lines) == []
+    os.close(read)
+
+
+def test_json_nested_too_deeply_is_one_bad_line():
+    error = refusal("[" * 100_000 + "]" * 100_000)
+    assert error.message == "not JSON: nested too deeply" and error.line == 3
+
+
+def test_a_raw_line_separator_inside_a_json_string_is_part_of_the_line(tmp_path):
+    path = tmp_path / "s.jsonl"
+    line = '{"t": 1, "event": "ask", "text": "Where\u2028is\u0085it?"}'
+    path.write_text(line + '\n{"t": 2}\n', encoding="utf-8")
+    lines = list(stream_lines(str(path)))
+    assert [n for n, _ in lines] == [1, 2]
+    assert parse(str(lines[0][1])).data["text"] == "Where\u2028is\u0085it?"
+
+
+def test_a_line_past_the_limit_is_an_error_for_that_line_only(tmp_path, monkeypatch):
+    monkeypatch.setenv("TOM_MAX_LINE_BYTES", "64")
+    path = tmp_path / "s.jsonl"
+    path.write_bytes(b'{"a": 1}\n' + b"x" * 100_000 + b'\n{"b": 2}\n')
+    lines = list(stream_lines(str(path)))
+    assert [n for n, _ in lines] == [1, 2, 3] and lines[2][1] == '{"b": 2}'
+    assert isinstance(lines[1][1], TomError) and lines[1][1].message == "the line is longer than 64 bytes"
+    assert "TOM_MAX_LINE_BYTES" in (lines[1][1].hint or "")
+
+
+def test_a_live_line_past_the_limit_is_dropped_as_it_comes(monkeypatch):
+    monkeypatch.setenv("TOM_MAX_LINE_BYTES", "64")
+    read, write = os.pipe()
+    monkeypatch.setattr(
+        sys, "stdin", types.SimpleNamespace(buffer=types.SimpleNamespace(fileno=lambda: read))
+    )
+    lines = stream_lines("-", idle=0.05)
+    os.write(write, b"y" * 50)
+    assert next(lines) == (0, None)
+    os.write(write, b"y" * 50)  # past the limit, and still no line break: not held
+    overlong = next(lines)
+    assert overlong[0] == 1 and isinstance(overlong[1], TomError)
+    os.write(write, b"y" * 1000 + b'\n{"a": 1}\n')
+    assert next(lines) == (2, '{"a": 1}')
+    os.close(write)
+    assert list(lines) == []
+    os.close(read)
