@@ -1,4 +1,4 @@
-"""What `Why?` costs against the answer it explains (issue 15), on the scale benchmark's office.
+"""What `Why?` costs against the answer it explains, on the scale benchmark's office.
 
     .venv/bin/python benchmarks/explain.py                      # 100 agents × 10^6 events
     .venv/bin/python benchmarks/explain.py --events 100000      # a smaller story

@@ -1,4 +1,4 @@
-"""Cost under load and hostile input (issue 16): each case of the issue, timed, in its own process
+"""Cost under load and hostile input: each case, timed, in its own process
 so that its peak memory (ru_maxrss) is its own.
 
     .venv/bin/python benchmarks/limits.py
@@ -20,7 +20,7 @@ sys.path.insert(0, str(ROOT))
 
 
 def late_agents() -> list[str]:
-    """#2: one telling and a watch (the general engine takes over), then 40 agents come and go."""
+    """one telling and a watch (the general engine takes over), then 40 agents come and go."""
     lines = [
         "Sally, Anne and Bob are in the room.",
         "Sally puts the marble in the basket.",
@@ -35,7 +35,7 @@ def late_agents() -> list[str]:
 
 
 def private_tellings() -> list[str]:
-    """#3: ten agents, and private tellings until the model passes the bound (refused there)."""
+    """ten agents, and private tellings until the model passes the bound (refused there)."""
     names = [f"A{k}" for k in range(10)]
     lines = [", ".join(names[:-1]) + f" and {names[-1]} are in the room.", "A0 puts the marble in box 0."]
     for k in range(20):
@@ -44,13 +44,13 @@ def private_tellings() -> list[str]:
 
 
 def crowd(people: int) -> list[str]:
-    """#7: one presence sentence naming `people` agents."""
+    """one presence sentence naming `people` agents."""
     names = [f"P{k}" for k in range(people)]
     return [", ".join(names[:-1]) + f" and {names[-1]} are in the room.", "P1 puts the cube in box 1."]
 
 
 def boxes_query() -> list[str]:
-    """#8: ten objects each in its own box, and a six-variable conjunction with one answer."""
+    """ten objects each in its own box, and a six-variable conjunction with one answer."""
     lines = ["A is in the room.", *(f"A puts obj {k} in box {k}." for k in range(10))]
     return [
         *lines,
@@ -59,7 +59,7 @@ def boxes_query() -> list[str]:
 
 
 def complement_query() -> list[str]:
-    """#8: 30 agents and 35 objects, and a conjunction of two complements (refused with its size)."""
+    """30 agents and 35 objects, and a conjunction of two complements (refused with its size)."""
     names = [f"A{k}" for k in range(30)]
     lines = [", ".join(names[:-1]) + f" and {names[-1]} are in the room."]
     lines += [f"A{k % 30} puts obj {k} in box {k}." for k in range(35)]
@@ -67,19 +67,19 @@ def complement_query() -> list[str]:
 
 
 def long_story_then_typo() -> list[str]:
-    """#11: 10^5 lines, then a refused sentence."""
+    """10^5 lines, then a refused sentence."""
     moves = [f"A moves the cube to box {(k + 1) % 3}." for k in range(10**5)]
     return ["A and B are in the room.", "A puts the cube in box 0.", *moves, "A puts the cube in box 7."]
 
 
 CASES = {
-    "#2 a telling, then 40 agents named": late_agents,
-    "#3 10 agents, 20 private tellings": private_tellings,
-    "#7 1,000 names in one sentence": lambda: crowd(1000),
-    "#7 5,000 names in one sentence": lambda: crowd(5000),
-    "#8 six-atom conjunction, 10 boxes": boxes_query,
-    "#8 two complements, 30 agents x 35 objects": complement_query,
-    "#11 10^5 lines, then a refused one": long_story_then_typo,
+    "a telling, then 40 agents named": late_agents,
+    "10 agents, 20 private tellings": private_tellings,
+    "1,000 names in one sentence": lambda: crowd(1000),
+    "5,000 names in one sentence": lambda: crowd(5000),
+    "six-atom conjunction, 10 boxes": boxes_query,
+    "two complements, 30 agents x 35 objects": complement_query,
+    "10^5 lines, then a refused one": long_story_then_typo,
 }
 
 

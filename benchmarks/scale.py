@@ -1,4 +1,4 @@
-"""Scale benchmark (issue 6): ViewEngine against the literal Definition 3, offices not tabletops.
+"""Scale benchmark: ViewEngine against the literal Definition 3, offices not tabletops.
 
     .venv/bin/python benchmarks/scale.py            # the full table (about 25 minutes)
     .venv/bin/python benchmarks/scale.py --quick    # small sizes only

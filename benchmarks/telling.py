@@ -4,7 +4,7 @@ and telling, against the code of an earlier commit in the same run.
     .venv/bin/python benchmarks/telling.py [--against COMMIT]
 
 Each story runs in a process of its own (so its peak memory, ru_maxrss, is its own), once
-on this tree and once on COMMIT's (default: the last commit before the issue-14 engine work,
+on this tree and once on COMMIT's (default: the last commit before the engines' speed work,
 extracted with `git archive` into a temporary directory; nothing in git changes).  Stories:
 
 - `bystanders N×k`: N agents in one room, one false belief, then k private tellings, each
@@ -40,7 +40,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-AGAINST = "c4ee9d0"  # the engine before issue 14
+AGAINST = "c4ee9d0"  # the engine before that speed work
 HITOM = ROOT.parent / "shared" / "data" / "hitom" / "Hi-ToM_data.json"
 TOMI = ROOT.parent / "shared" / "data" / "tomi" / "fb_all_val.txt"
 TIMEOUT = 120  # seconds per story and tree

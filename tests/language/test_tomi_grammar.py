@@ -1,4 +1,4 @@
-"""The benchmark stories' sentences and questions in grammar/tom.lark (issue 7).
+"""The benchmark stories' sentences and questions in grammar/tom.lark (ToMi, ToM-bAbI, Hi-ToM).
 
 Each form is its own grammar rule: a near miss is a syntax error with what was expected,
 never swallowed as a sentence that changes nothing.

@@ -110,7 +110,7 @@ def test_presence_change_expands_for_agents_named_later():
     assert Assignment(Sees("A", "E"), False) in change.expand([*AGENTS, "E"]).assignments
 
 
-# ---------------------------------------------------------------- Φ as a bitmask over a roster (issue 14)
+# ---------------------------------------------------------------- Φ as a bitmask over a roster
 
 NAMES = st.sampled_from(["A", "B", "C", "D", "E", "F"])
 PRESENCES = st.frozensets(NAMES)

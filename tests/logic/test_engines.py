@@ -161,7 +161,7 @@ STEPS = st.lists(st.tuples(*(st.integers(0, 9) for _ in range(4))), max_size=12)
 @settings(max_examples=40, deadline=None)
 @given(STEPS, st.booleans())
 def test_an_agent_named_late_on_the_general_engine_is_as_if_replayed(steps, publicly):
-    """Issue 16 #2: `GeneralEngine.add_agent` joins an "unaware" world instead of replaying the
+    """Naming an agent late stays cheap: `add_agent` joins an "unaware" world instead of replaying the
     history; every belief, to depth 2, is the one a replay with every agent from the start gives."""
     plan = plan_story({"A", "B"}, {"red cube": "box 1"}, steps)
     telling = f"A {'announces' if publicly else 'tells B'} that the red cube is in the basket."
@@ -181,7 +181,7 @@ def test_an_agent_named_late_on_the_general_engine_is_as_if_replayed(steps, publ
             assert story.engine.holds(formula) == replayed.holds(formula), formula
 
 
-# ---------------------------------------------------------------- the view engine's shortcuts (issue 14)
+# ---------------------------------------------------------------- the view engine's shortcuts
 
 
 @given(st.integers(0, 2**70))

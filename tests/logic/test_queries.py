@@ -185,7 +185,8 @@ def test_an_answer_too_long_to_list_is_refused_with_its_size(monkeypatch):
 
 
 def test_conjuncts_without_shared_variables_are_solved_apart():
-    """Six one-variable conjuncts cost six small searches, not |O ∪ A|^6 evaluations (issue 16)."""
+    """Six one-variable conjuncts cost six small searches, not |O ∪ A|^6 evaluations: a query must not
+    cost the product of its variables' ranges."""
     state, calls = s4(), []
 
     def counted(formula: Formula) -> bool:

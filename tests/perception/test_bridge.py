@@ -319,7 +319,8 @@ def test_expect_fields_read_as_the_story_languages_expectations(expect, text):
 
 
 def test_things_taken_for_persons_cost_no_retelling(monkeypatch):
-    """Issue 16 #1: sightings of an entity of unknown kind wait; a thing's are forgotten, untold."""
+    """Unknown things stay cheap: sightings of an entity of unknown kind wait; a thing's are
+    forgotten, untold."""
     made: list[object] = []
     real = bridge_module.Story
     monkeypatch.setattr(bridge_module, "Story", lambda *args: made.append(args) or real(*args))
@@ -365,7 +366,8 @@ def test_a_held_entity_is_tracked_like_a_person():
 
 
 def test_a_question_past_the_timeout_is_a_warning_and_the_stream_goes_on(monkeypatch):
-    """`tom track --timeout` (issue 16): the event's question is not answered; the story is kept."""
+    """`tom track --timeout`, so a hard question cannot stall a live stream: the event's question is
+    not answered; the story is kept."""
     import time
 
     warnings: list[str] = []

@@ -83,7 +83,7 @@ class Presence(Node):
     span: Span = NOWHERE
 
 
-# ---------------------------------------------------------------- watching, telling, trust (issue 8)
+# ---------------------------------------------------------------- watching, telling, trust (beyond the paper)
 
 
 class Watch(Node):
@@ -129,7 +129,7 @@ class Trust(Node):
 
 Conversation = Watch | StopWatching | Tell | Trust
 
-# ---------------------------------------------------------------- rooms, looking, asides (issue 7)
+# ---------------------------------------------------------------- rooms, looking, asides (benchmark stories)
 
 
 class Together(Node):
@@ -189,7 +189,7 @@ class Stay(Node):
     span: Span = NOWHERE
 
 
-# ---------------------------------------------------------------- witnesses named by the sentence (issue 13)
+# ---------------------------------------------------------------- witnesses named by the sentence
 
 
 class Referring(Node):

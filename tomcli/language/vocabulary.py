@@ -85,7 +85,7 @@ TERMINALS: dict[str, Terminal] = {
     "THE": Terminal("'the'"),
     "INDEFINITE": Terminal("'a'"),
     "THAT": Terminal("'that'"),
-    # watching, telling, trust (issue 8)
+    # watching, telling, trust (beyond the paper)
     "SECRETLY": Terminal("'secretly'", verb=True),
     "WATCH": Terminal("'watches'", verb=True, suggested=("watches",)),
     "THROUGH": Terminal("'through'"),
@@ -99,7 +99,7 @@ TERMINALS: dict[str, Terminal] = {
     "AGENTS": Terminal("'agents'"),
     "TRUST": Terminal("'trust'"),
     "TRUST_POLICY": Terminal("'everyone', 'nobody' or 'those who left after them'"),
-    # benchmark stories (issue 7)
+    # benchmark stories (ToMi, ToM-bAbI, Hi-ToM)
     "LOOK_IN": Terminal("'looked in'", verb=True, suggested=("looked in",)),
     "LOOK_AWAY": Terminal("'looks away'", verb=True),
     "LOOK_BACK": Terminal("'looks back'", verb=True),
@@ -115,7 +115,7 @@ TERMINALS: dict[str, Terminal] = {
     "STAYED": Terminal("'made no movements and stayed in'", verb=True),
     "FOR": Terminal("'for'"),
     "MINUTES": Terminal("'minutes'"),
-    # witnesses named by the sentence, names as written (issue 13)
+    # witnesses named by the sentence, names as written
     "WITNESS": Terminal("'witnessed' or 'noticed'", verb=True, suggested=("witnessed", "noticed")),
     "ACTION": Terminal("'the action' or 'it'"),
     "BOTH": Terminal("'both'"),
