@@ -18,14 +18,13 @@ from typing import TYPE_CHECKING
 
 from tomcli.errors import pointing_at
 from tomcli.language import ast
-from tomcli.logic.actions import Action, Witnessed
+from tomcli.logic.actions import Action, GeneralSpec, Witnessed
 from tomcli.logic.formulas import Formula, Sees
 from tomcli.story import checks
 from tomcli.story.handlers import Explained, StoryContext, actor_of, event_of, handler_for, handles
 from tomcli.story.sentences import events
 
 if TYPE_CHECKING:
-    from tomcli.logic.edge_conditioned import GeneralSpec
     from tomcli.story.conversation import Conversation
     from tomcli.story.world import World
 
