@@ -10,6 +10,7 @@ and after, and the time contraction took.
 
 from __future__ import annotations
 
+import argparse
 import time
 
 from tomcli.logic.bisimulation import contract
@@ -43,6 +44,15 @@ def state_of(size: int, a: set, b: set, labels: dict) -> EpistemicState:
 
 
 def main() -> None:
+    from snippet import add_markdown_option, markdown_output  # beside this script
+
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    add_markdown_option(parser)
+    with markdown_output(parser.parse_args().markdown):
+        print_table()
+
+
+def print_table() -> None:
     print(f"{'model':<16} {'worlds':>8} {'after':>6} {'seconds':>8}")
     for family in (belief_tree, repeated_copies):
         for size in (1_000, 10_000, 100_000):

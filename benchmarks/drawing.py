@@ -11,6 +11,7 @@ in one room took 74 s to draw.
 
 from __future__ import annotations
 
+import argparse
 import io
 import shutil
 import time
@@ -42,6 +43,15 @@ def seconds(work: Callable[[], object]) -> tuple[float, object]:
 
 
 def main() -> None:
+    from snippet import add_markdown_option, markdown_output  # beside this script
+
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    add_markdown_option(parser)
+    with markdown_output(parser.parse_args().markdown):
+        print_table()
+
+
+def print_table() -> None:
     layout = shutil.which("dot") is not None
     print(f"{'story':<10} {'agents':>6} {'replay':>8} {'dot text':>8} {':show':>8} {'layout':>8}")
     for family in (one_room, two_rooms):

@@ -70,12 +70,19 @@ def office_session(agents: int, events: int) -> Session:
 
 
 def main() -> None:
+    from snippet import add_markdown_option, markdown_output  # beside this script
+
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--agents", type=int, default=100)
     parser.add_argument("--events", type=int, default=10**6)
     parser.add_argument("--questions", type=int, default=QUESTIONS)
+    add_markdown_option(parser)
     arguments = parser.parse_args()
+    with markdown_output(arguments.markdown):
+        report(arguments)
 
+
+def report(arguments: argparse.Namespace) -> None:
     from tomcli.language.parser import parse_line
 
     started = time.perf_counter()

@@ -8,6 +8,7 @@ so that its peak memory (ru_maxrss) is its own.
 
 from __future__ import annotations
 
+import argparse
 import json
 import resource
 import subprocess
@@ -73,13 +74,13 @@ def long_story_then_typo() -> list[str]:
 
 
 CASES = {
-    "#2 a telling, then 40 agents named": late_agents,
-    "#3 10 agents, 20 private tellings": private_tellings,
-    "#7 1,000 names in one sentence": lambda: crowd(1000),
-    "#7 5,000 names in one sentence": lambda: crowd(5000),
-    "#8 six-atom conjunction, 10 boxes": boxes_query,
-    "#8 two complements, 30 agents x 35 objects": complement_query,
-    "#11 10^5 lines, then a refused one": long_story_then_typo,
+    "a telling, then 40 agents named": late_agents,
+    "10 agents, 20 private tellings": private_tellings,
+    "1,000 names in one sentence": lambda: crowd(1000),
+    "5,000 names in one sentence": lambda: crowd(5000),
+    "six-atom conjunction, 10 boxes": boxes_query,
+    "two complements, 30 agents x 35 objects": complement_query,
+    "10^5 lines, then a refused one": long_story_then_typo,
 }
 
 
@@ -109,9 +110,20 @@ def run_case(name: str) -> dict:
 
 
 def main() -> None:
-    if len(sys.argv) == 3 and sys.argv[1] == "--case":
-        print(json.dumps(run_case(sys.argv[2])))
+    from snippet import add_markdown_option, markdown_output  # beside this script
+
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--case", help=argparse.SUPPRESS)  # the child process: one case
+    add_markdown_option(parser)
+    arguments = parser.parse_args()
+    if arguments.case:
+        print(json.dumps(run_case(arguments.case)))
         return
+    with markdown_output(arguments.markdown):
+        print_table()
+
+
+def print_table() -> None:
     print(f"{'case':<44} {'total':>9} {'last line':>11} {'peak':>8}  refusal")
     for name in CASES:
         done = subprocess.run(

@@ -9,6 +9,7 @@ they come.  The paper's robot did all of this "in real-time (50 Hz)": one frame 
 
 from __future__ import annotations
 
+import argparse
 import json
 import random
 import statistics
@@ -129,6 +130,15 @@ def measure(name: str, lines: list[str]) -> None:
 
 
 def main() -> None:
+    from snippet import add_markdown_option, markdown_output  # beside this script
+
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    add_markdown_option(parser)
+    with markdown_output(parser.parse_args().markdown):
+        print_table()
+
+
+def print_table() -> None:
     parse_line("Where is the red cube?")  # the grammar loads once, when the robot starts
     print("frames through triggers + cleaner + story + belief engine (JSON parsing included)")
     for path in sorted(SCENARIOS.glob("*.frames.jsonl")):
@@ -137,7 +147,7 @@ def main() -> None:
         measure(f"{path.name} x10", lines + [_shifted(line, k) for k in range(1, 10) for line in lines])
     for minutes in (2, 10):
         measure(f"busy session, {minutes} min", busy_session(minutes).lines)
-    print("event streams (issue 16): the cost per event stays bounded")
+    print("event streams: the cost per event stays bounded")
     measure("1,000 kinds corrected", kind_corrections())
     measure("an hour of 100 people", hour_of_people())
 

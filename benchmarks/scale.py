@@ -20,7 +20,6 @@ import argparse
 import gc
 import json
 import os
-import platform
 import random
 import resource
 import statistics
@@ -259,34 +258,32 @@ def time_command(command: list[str], runs: int) -> list[float]:
 # ---------------------------------------------------------------- the table
 
 
-def machine() -> str:
-    cpu = platform.processor() or platform.machine()
-    try:
-        for line in Path("/proc/cpuinfo").read_text().splitlines():
-            if line.startswith("model name"):
-                cpu = line.split(":", 1)[1].strip()
-                break
-    except OSError:
-        pass
-    return f"{cpu}, {os.cpu_count()} cores, Python {platform.python_version()}, {platform.system()}"
-
-
 def figure(value: float) -> str:
     return f"{value:,.0f}" if value >= 100 else f"{value:.3g}"
 
 
 def main() -> None:
+    from snippet import add_markdown_option, markdown_output  # beside this script
+
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="sizes up to 10^4 events and 100 agents")
     parser.add_argument("--budget", type=float, default=60.0, help="seconds the literal one may take")
     parser.add_argument("--runs", type=int, default=3, help="runs of fast rows and `tom run` (medians)")
     parser.add_argument("--tom-run", action="store_true", help="only the `tom run` figures (a minute)")
     parser.add_argument("--row", nargs=3, metavar=("KIND", "AGENTS", "EVENTS"), help=argparse.SUPPRESS)
+    add_markdown_option(parser)
     args = parser.parse_args()
     if args.row:
         kind, agents, events = args.row[0], int(args.row[1]), int(args.row[2])
         print(json.dumps((run_fast if kind == "fast" else run_literal)(agents, events, args.budget)))
         return
+    with markdown_output(args.markdown):
+        report(args)
+
+
+def report(args: argparse.Namespace) -> None:
+    from snippet import machine  # beside this script
+
     if args.tom_run:
         print(f"machine: {machine()}")
         _tom_run_rows(args.runs)

@@ -44,10 +44,18 @@ def cpu_seconds(argv: list[str], env: dict[str, str], folder: str) -> float:
 
 
 def main() -> None:
+    from snippet import add_markdown_option, markdown_output  # beside this script
+
     arguments = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     arguments.add_argument("--runs", type=int, default=21)
     arguments.add_argument("--against", type=Path, help="a directory holding another tomcli package")
+    add_markdown_option(arguments)
     options = arguments.parse_args()
+    with markdown_output(options.markdown):
+        report(options)
+
+
+def report(options: argparse.Namespace) -> None:
     with tempfile.TemporaryDirectory() as folder:
         env = {**os.environ, "PYTHONDONTWRITEBYTECODE": "1", "XDG_CACHE_HOME": str(Path(folder, "cache"))}
         env.pop("TOM_NO_BYTECODE_CACHE", None)

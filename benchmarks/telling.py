@@ -205,15 +205,23 @@ def extracted(commit: str, into: Path) -> Path:
 
 
 def main() -> None:
+    from snippet import add_markdown_option, markdown_output  # beside this script
+
     parser = argparse.ArgumentParser()
     parser.add_argument("--against", default=AGAINST)
     parser.add_argument("--tree", type=Path)
     parser.add_argument("--story")
+    add_markdown_option(parser)
     arguments = parser.parse_args()
     if arguments.story:  # the child process
         sys.path.insert(0, str(arguments.tree))
         print(json.dumps(tell_story(arguments.story)))
         return
+    with markdown_output(arguments.markdown):
+        report(arguments)
+
+
+def report(arguments: argparse.Namespace) -> None:
     with tempfile.TemporaryDirectory() as temporary:
         old = extracted(arguments.against, Path(temporary))
         print(f"{'':<18} {'this tree: worlds, CPU, peak':<66} {arguments.against}: worlds, CPU, peak")

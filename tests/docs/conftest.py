@@ -6,4 +6,6 @@ import pytest
 
 
 def pytest_configure(config: pytest.Config) -> None:
-    config.addinivalue_line("markers", "slow: a README example that takes seconds (a whole benchmark file)")
+    config.addinivalue_line(
+        "markers", "slow: a documentation example that takes seconds (a whole benchmark file)"
+    )

@@ -1,10 +1,12 @@
-"""Every `$ …` transcript of the README, run as written and compared with the output it shows.
+"""Every `$ …` transcript of the README and of the docs site, run as written and compared with the
+output it shows, so that a page that lies fails.
 
-Each example runs in bash, in one scratch copy of the project with this venv's `tom` first on
-PATH, so the files an example writes (`docs/*.svg`, `val.txt`) land there, and a file the README
-shows with `$ cat FILE` is made from what it shows.  The shown output is the terminal's: standard
-output and standard error together.  In it, a line `...` (or `…`) stands for any lines, a `…`
-within a line for any text, and in a benchmark's output a timing for any number.
+Each example runs in bash, from the root of one scratch copy of the project that every page
+shares, with this venv's `tom` first on PATH, so the files an example writes (`docs/*.svg`,
+`val.txt`) land there, and a file a page shows with `$ cat FILE` is made from what it shows.
+The shown output is the terminal's: standard output and standard error together.  In it, a line
+`...` (or `…`) stands for any lines, a `…` within a line for any text, and in a benchmark's
+output a timing for any number.
 """
 
 from __future__ import annotations
@@ -25,7 +27,8 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[2]
 README = ROOT / "README.md"
-SHARED = ROOT.parent / "shared"  # the benchmark data the README reads as ../shared/data/…
+PAGES = (README, *sorted((ROOT / "docs").rglob("*.md")))  # the README and every page of the site
+SHARED = ROOT.parent / "shared"  # the benchmark data the pages read as ../shared/data/…
 ELISION = ("...", "…")
 TIMING = re.compile(r"\s*\d[\d,.]*(?=\s*(?:ms\b|s\b|frames/s|x real time))")  # `51.4 ms`, `150x real time`
 SLOW = ("tom eval ", "benchmarks/perception.py")  # seconds each: whole benchmark files
@@ -36,6 +39,7 @@ UNSET = ("COLUMNS", "LINES", "FORCE_COLOR", "NO_COLOR", "TOM_ROBOT_URL", "TOM_ES
 class Example:
     """A `$ command` line of a fenced block, and the lines up to the next command or the fence."""
 
+    page: Path
     line: int
     command: str
     shown: tuple[str, ...]
@@ -55,12 +59,17 @@ class Example:
         match = re.fullmatch(r"cat (\S+)", self.command)
         return match[1] if match else None
 
+    @property
+    def where(self) -> str:
+        """`docs/guide/why.md:12`: the page and line, as an editor opens them."""
+        return f"{self.page.relative_to(ROOT)}:{self.line}"
 
-def transcripts(text: str) -> list[Example]:
+
+def transcripts(page: Path) -> list[Example]:
     """The `$ ` lines of fenced blocks, each with the lines it shows."""
     found: list[tuple[int, str, list[str]]] = []
     fenced = showing = False
-    for number, line in enumerate(text.splitlines(), start=1):
+    for number, line in enumerate(page.read_text(encoding="utf-8").splitlines(), start=1):
         if line.startswith("```"):
             fenced, showing = not fenced, False
         elif fenced and line.startswith("$ "):
@@ -68,17 +77,17 @@ def transcripts(text: str) -> list[Example]:
             showing = True
         elif showing:
             found[-1][2].append(line.rstrip())
-    return [Example(number, command, tuple(shown)) for number, command, shown in found]
+    return [Example(page, number, command, tuple(shown)) for number, command, shown in found]
 
 
-EXAMPLES = transcripts(README.read_text(encoding="utf-8"))
+EXAMPLES = [example for page in PAGES for example in transcripts(page)]
 
 
 def missing(example: Example) -> str | None:
     """What this machine lacks to run the example, if anything."""
     for path in re.findall(r"\.\./shared/\S+", example.command):
         if not (SHARED / path.removeprefix("../shared/")).exists():
-            return f"needs {path}: benchmark data, not part of this repository (see 'License and data')"
+            return f"needs {path}: benchmark data, not part of this repository (see its licence notes)"
     if re.search(r"-o \S+\.(svg|png)\b", example.command) and shutil.which("dot") is None:
         return "needs Graphviz's dot: apt-get install graphviz"
     sinks = re.search(r"--say (\S+)", example.command)
@@ -128,7 +137,7 @@ def matches(shown: Sequence[str], got: Sequence[str], timed: bool) -> bool:
 @pytest.fixture(scope="module")
 def project(tmp_path_factory: pytest.TempPathFactory) -> Path:
     """A scratch project: inputs linked from the real one, `docs/` empty, `../shared` beside it."""
-    top = tmp_path_factory.mktemp("readme")
+    top = tmp_path_factory.mktemp("transcripts")
     project = top / "project"
     project.mkdir()
     for name in ("scenarios", "benchmarks"):
@@ -143,7 +152,7 @@ def project(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 
 @pytest.fixture(scope="module")
-def outputs(request: pytest.FixtureRequest, project: Path) -> Iterator[dict[int, Future[list[str]]]]:
+def outputs(request: pytest.FixtureRequest, project: Path) -> Iterator[dict[Example, Future[list[str]]]]:
     """Every example this session selects, started at once (slow ones first) and run side by side."""
     calls = [getattr(item, "callspec", None) for item in request.session.items]
     selected = [
@@ -151,7 +160,7 @@ def outputs(request: pytest.FixtureRequest, project: Path) -> Iterator[dict[int,
     ]
     runnable = sorted((e for e in selected if missing(e) is None), key=lambda e: not e.slow)
     with ThreadPoolExecutor(max_workers=os.cpu_count() or 2) as pool:
-        yield {example.line: pool.submit(run, example, project) for example in runnable}
+        yield {example: pool.submit(run, example, project) for example in runnable}
 
 
 def run(example: Example, cwd: Path) -> list[str]:
@@ -175,11 +184,18 @@ def run(example: Example, cwd: Path) -> list[str]:
     return [line.rstrip() for line in done.stdout.splitlines()]
 
 
-def test_every_dollar_line_of_the_readme_is_an_example():
-    lines = README.read_text(encoding="utf-8").splitlines()
+@pytest.mark.parametrize("page", PAGES, ids=[str(page.relative_to(ROOT)) for page in PAGES])
+def test_every_dollar_line_of_a_page_is_an_example(page: Path):
+    lines = page.read_text(encoding="utf-8").splitlines()
     dollar_lines = [number for number, line in enumerate(lines, start=1) if line.startswith("$ ")]
-    assert [example.line for example in EXAMPLES] == dollar_lines
+    assert [example.line for example in EXAMPLES if example.page == page] == dollar_lines
+
+
+def test_the_pages_hold_the_examples():
     assert len(EXAMPLES) >= 20
+    assert len({example.shown_file for example in EXAMPLES if example.shown_file}) == sum(
+        1 for example in EXAMPLES if example.shown_file
+    ), "two pages `cat` the same file: in the one scratch project, the later would overwrite the earlier"
 
 
 @pytest.mark.parametrize(
@@ -212,18 +228,18 @@ def test_timings_are_any_number_only_in_benchmarks():
 
 @pytest.mark.parametrize(
     "example",
-    [pytest.param(e, marks=[pytest.mark.slow] if e.slow else [], id=f"line{e.line}") for e in EXAMPLES],
+    [pytest.param(e, marks=[pytest.mark.slow] if e.slow else [], id=e.where) for e in EXAMPLES],
 )
-def test_readme_example(example: Example, outputs: dict[int, Future[list[str]]]):
+def test_transcript(example: Example, outputs: dict[Example, Future[list[str]]]):
     reason = missing(example)
     if reason:
         pytest.skip(reason)
-    got = outputs[example.line].result()
+    got = outputs[example].result()
     if not matches(example.shown, got, example.timed):
         pytest.fail(
-            f"README.md:{example.line}: `$ {example.command}` printed\n"
+            f"{example.where}: `$ {example.command}` printed\n"
             + "\n".join(got)
-            + "\n---- but the README shows ----\n"
+            + "\n---- but the page shows ----\n"
             + "\n".join(example.shown),
             pytrace=False,
         )
