@@ -3,7 +3,9 @@
 The page `reference/cli.md` holds the marker `<!-- tom commands -->`; this hook replaces it with
 every command's help, usage, arguments and options, read from the click group that typer builds,
 so the reference cannot drift from `tom --help`.  The typer app is found through the `tom` entry
-point (`tomcli.__main__.main` imports the module that holds it), wherever that module lives.
+point (`tomcli.__main__.main` imports the module that holds it), wherever that module lives.  That
+module attaches most commands only when one of them is run (so that `tom run` starts fast): its
+`attach…` functions are called first, so that every command is there.
 """
 
 from __future__ import annotations
@@ -11,6 +13,7 @@ from __future__ import annotations
 import ast
 import importlib
 import inspect
+from types import ModuleType
 from typing import Any
 
 import click
@@ -21,14 +24,23 @@ PAGE = "reference/cli.md"
 
 
 def tom_app() -> typer.Typer:
-    """The typer app behind `tom`: the module `tomcli.__main__.main` imports its `main` from."""
+    """The typer app behind `tom`: the one in the module `tomcli.__main__.main` imports its `main` from."""
     entry = importlib.import_module("tomcli.__main__")
     for node in ast.walk(ast.parse(inspect.getsource(entry))):
         if isinstance(node, ast.ImportFrom) and node.module and any(a.name == "main" for a in node.names):
             module = importlib.import_module(node.module)
-            if isinstance(getattr(module, "app", None), typer.Typer):
-                return module.app
-    raise LookupError("tomcli.__main__ imports no module with a typer app called `app`")
+            apps = [value for value in vars(module).values() if isinstance(value, typer.Typer)]
+            if len(apps) == 1:
+                attach_every_command(module)
+                return apps[0]
+    raise LookupError("tomcli.__main__ imports its `main` from no module holding one typer app")
+
+
+def attach_every_command(module: ModuleType) -> None:
+    """Call the module's `attach…` functions: those that attach commands on demand."""
+    for name, value in vars(module).items():
+        if name.startswith("attach") and callable(value) and not inspect.signature(value).parameters:
+            value()
 
 
 def cell(text: str | None) -> str:
