@@ -8,6 +8,7 @@ so that its peak memory (ru_maxrss) is its own.
 
 from __future__ import annotations
 
+import argparse
 import json
 import resource
 import subprocess
@@ -109,9 +110,20 @@ def run_case(name: str) -> dict:
 
 
 def main() -> None:
-    if len(sys.argv) == 3 and sys.argv[1] == "--case":
-        print(json.dumps(run_case(sys.argv[2])))
+    from snippet import add_markdown_option, markdown_output  # beside this script
+
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--case", help=argparse.SUPPRESS)  # the child process: one case
+    add_markdown_option(parser)
+    arguments = parser.parse_args()
+    if arguments.case:
+        print(json.dumps(run_case(arguments.case)))
         return
+    with markdown_output(arguments.markdown):
+        print_table()
+
+
+def print_table() -> None:
     print(f"{'case':<44} {'total':>9} {'last line':>11} {'peak':>8}  refusal")
     for name in CASES:
         done = subprocess.run(
