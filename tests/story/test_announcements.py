@@ -13,7 +13,7 @@ from tomcli.errors import TomError
 from tomcli.language import ast
 from tomcli.language.parser import parse_line
 from tomcli.story.announcements import announce_pick_up, announce_reach
-from tomcli.story.questions.queries import pick_up_query, reach_query
+from tomcli.story.queries import pick_up_query, reach_query
 
 FALSE_BELIEF = """
 Sally and Anne are in the room.

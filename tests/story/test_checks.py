@@ -12,7 +12,7 @@ from tomcli.language import ast
 from tomcli.perception.bridge import Bridge
 from tomcli.perception.events import Event
 from tomcli.story import checks
-from tomcli.story.sentences.rooms import UNNAMED
+from tomcli.story.rooms import UNNAMED
 
 STORY = """Sally and Anne are in the room.
 Sally puts the marble in the basket.

@@ -9,7 +9,7 @@ from tomcli.errors import TomError
 from tomcli.language import ast
 from tomcli.logic.actions import Action, Assignment, Witnessed
 from tomcli.logic.formulas import Sees, in_atom
-from tomcli.story.sentences.rooms import UNNAMED
+from tomcli.story.rooms import UNNAMED
 from tomcli.story.world import World
 
 

@@ -4,7 +4,7 @@
 i knows where c is and the robot stays quiet, otherwise it says "c is in In(c, x)^s".
 Agent i reaching for box b runs `ψ(x) := ¬In(x, b) ∧ B_i In(x, b)` and, for each c in
 `ψ(x)^s`, says "If you are looking for c, it is now in In(c, x)^s".  Both are ordinary
-model queries (Definition 4), built and run by `tomcli.story.questions.queries`.  When the robot
+model queries (Definition 4), built and run by `tomcli.story.queries`.  When the robot
 stays quiet, `silence` says why, so that a log can show the decision.
 """
 
@@ -17,8 +17,8 @@ from tomcli.language import ast
 from tomcli.logic.formulas import Formula
 from tomcli.story import checks, english
 from tomcli.story.english import the
+from tomcli.story.queries import pick_up_query, reach_query, solutions, whereabouts
 from tomcli.story.questions.answer import Answer
-from tomcli.story.questions.queries import pick_up_query, reach_query, solutions, whereabouts
 from tomcli.story.story import Story
 
 SILENT = "silent"  # the kind of a reply for an announcement not made: only a log records it

@@ -15,7 +15,7 @@ from tomcli.errors import pointing_at
 from tomcli.language import ast
 from tomcli.story.english import the
 from tomcli.story.names import name_key
-from tomcli.story.sentences.rooms import UNNAMED
+from tomcli.story.rooms import UNNAMED
 from tomcli.story.world import World
 
 # ---------------------------------------------------------------------- who is where

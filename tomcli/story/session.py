@@ -23,10 +23,10 @@ from tomcli.story import pronouns
 from tomcli.story.announcements import SILENT, Silence, announce, silence
 from tomcli.story.explain.explanation import Explanation, Grounds, Placing
 from tomcli.story.explain.view import clock
-from tomcli.story.explain.why import announced, explain_all, why
 from tomcli.story.names import name_key
 from tomcli.story.questions.answer import Answer
 from tomcli.story.questions.registry import ask, rests_on
+from tomcli.story.questions.why import announced, explain_all, why
 from tomcli.story.render import Shown, as_json
 from tomcli.story.story import Story
 

@@ -17,7 +17,7 @@ from tomcli.logic.actions import Assigning, Assignment, PresenceChange, Roster
 from tomcli.logic.formulas import Sees
 from tomcli.story.lookalikes import Lookalikes
 from tomcli.story.names import STORY_CACHE_SIZE, NameTable, name_key
-from tomcli.story.sentences.rooms import UNNAMED, Rooms
+from tomcli.story.rooms import UNNAMED, Rooms
 
 
 @dataclass

@@ -158,7 +158,7 @@ class ViewEngine:
 
     def _plan(self, assignments: frozenset[Assignment]) -> Plan:
         """What X does, worked out once per distinct X (stories repeat their actions):
-        whether it assigns `i ◁ j` atoms (named rooms, `tomcli.story.sentences.rooms`), obs(X) as a
+        whether it assigns `i ◁ j` atoms (named rooms, `tomcli.story.rooms`), obs(X) as a
         bitmask, and its net assignments as the logs to append to."""
         net: dict[GroundAtom, bool] = {}
         for assignment in assignments:

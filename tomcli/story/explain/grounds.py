@@ -19,7 +19,7 @@ from tomcli.story import english
 from tomcli.story.explain.explanation import Because, Clock, Explanation, Placing, Target, sentence_of
 from tomcli.story.explain.words import event_words
 from tomcli.story.handlers import placed_by, presence_of, sight_of
-from tomcli.story.questions.queries import X, solutions
+from tomcli.story.queries import X, solutions
 from tomcli.story.story import Story
 
 

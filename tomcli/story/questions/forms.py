@@ -2,7 +2,7 @@
 
 Example 4 of the paper: "Where is c?" is `In(c, x)`, "Where does i believe c is?" is
 `B_i In(c, x)`, and belief iterates to any depth.  Each form resolves the names its question
-uses, builds its formula and runs it on the story's engine (`tomcli.story.questions.queries`);
+uses, builds its formula and runs it on the story's engine (`tomcli.story.queries`);
 `tomcli.story.english` says the result, and `tomcli.story.explain` what it rests on.  Each form
 registers in `tomcli.story.questions.registry`, in the order the hint of a `Why?` lists them.
 """
@@ -31,8 +31,8 @@ from tomcli.logic.formulas import (
 from tomcli.story import checks, english
 from tomcli.story.explain.explanation import Grounds, Target, target_of
 from tomcli.story.explain.grounds import FirstPlace, Headed, KnowsThat, KnowsWhere, Presence, Sight
+from tomcli.story.queries import X, Y, knows_where, present_query, query, solutions
 from tomcli.story.questions.answer import Answer
-from tomcli.story.questions.queries import X, Y, knows_where, present_query, query, solutions
 from tomcli.story.questions.registry import answers, explains, rests_on
 from tomcli.story.story import Story
 
@@ -300,7 +300,7 @@ explains(ast.Formal, "a formula of where things are believed to be, or of who se
 
 @answers(ast.Why)
 def _why(_story: Story, _q: ast.Why) -> Answer:
-    """A `Why` is answered by a session (`tomcli.story.explain.why`), which keeps the story's lines."""
+    """A `Why` is answered by a session (`tomcli.story.questions.why`), which keeps the story's lines."""
     raise TomError(
         "a 'Why' question is answered from the story's lines, which only a session keeps",
         column=None,

@@ -2,13 +2,13 @@
 
 - `i enters` / `i leaves` (the one room) change the set Φ of present agents: a public
   `PresenceChange`.  With named rooms they are i's own actions on who sees whom in that
-  room (`tomcli.story.sentences.rooms`); entering a room while in another is leaving it first.
+  room (`tomcli.story.rooms`); entering a room while in another is leaving it first.
 - `i puts c in b` is `put(i, c, b)` = `i: +In(c, b)`; `i takes c (out of b)` is
   `pickup(i, c)` = `i: {-In(c, x) | every container x}`, which names no container;
   `i moves c to b` is the pickup followed by the put.
 - Before the first event, `A and B are in the room.` and `The c is in the b.` describe
   the initial state s0 (the agents present see each other); after it, a fact is narrated
-  (`tomcli.story.sentences.rooms.narrated`) and, with named rooms, `A is in the r.` is exactly
+  (`tomcli.story.rooms.narrated`) and, with named rooms, `A is in the r.` is exactly
   `A enters the r.` unless A is there.  `The b is in the r.` places a container in a room.
 - `X looked in the C.` and, with open containers, entering a room show the true `In`
   facts of those containers.
@@ -29,7 +29,7 @@ from tomcli.logic.formulas import Sees, in_atom
 from tomcli.story import checks, english
 from tomcli.story.handlers import Event, Explained, Naming, StoryContext, event_of, handles
 from tomcli.story.names import STORY_CACHE_SIZE
-from tomcli.story.sentences.rooms import UNNAMED, entering, leaving, narrated, seeing
+from tomcli.story.rooms import UNNAMED, entering, leaving, narrated, seeing
 from tomcli.story.world import World
 
 
@@ -346,7 +346,7 @@ def looked(story: StoryContext, s: ast.Look) -> None:
 
 
 def look(story: StoryContext, agent: str, containers: list[str]) -> None:
-    """The look action of `tomcli.story.sentences.rooms`: the true `In` facts of these containers."""
+    """The look action of `tomcli.story.rooms`: the true `In` facts of these containers."""
     world = story.world
     assignments = seeing(containers, world.location, sorted(world.objects), sorted(world.containers))
     if assignments:

@@ -30,7 +30,7 @@ from tomcli.logic.actions import Action, Assignment, Claim, GeneralSpec, Presenc
 from tomcli.logic.formulas import Not, Sees, in_atom
 from tomcli.story import checks
 from tomcli.story.handlers import Explained, StoryContext, after_action, handles
-from tomcli.story.sentences.rooms import UNNAMED
+from tomcli.story.rooms import UNNAMED
 
 
 def claim_room(story: StoryContext, obj: str, speaker: str) -> str:

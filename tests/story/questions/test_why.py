@@ -1,4 +1,4 @@
-"""`Why …?` answered (tomcli/story/explain/why.py): a premise explained or said to be false, `Why?`
+"""`Why …?` answered (tomcli/story/questions/why.py): a premise explained or said to be false, `Why?`
 alone after an answer, and after an announcement (Section 6.3), said to the one it was said to."""
 
 from __future__ import annotations

@@ -14,7 +14,7 @@ from tomcli.language import ast
 from tomcli.logic.formulas import And, Atom, Believes, Formula, Not, believes_chain, in_atom
 from tomcli.story import english
 from tomcli.story.explain.explanation import Clock, Explanation, Grounds, Placing, Target, target_of
-from tomcli.story.questions.queries import X, solutions
+from tomcli.story.queries import X, solutions
 from tomcli.story.questions.registry import explained_forms
 from tomcli.story.story import Story
 

@@ -1,8 +1,8 @@
-"""Named rooms, open containers, looking and narrated facts (tomcli/story/sentences/rooms.py).
+"""Named rooms, open containers, looking and narrated facts (tomcli/story/rooms.py).
 
 Besides the behaviour of stories, random multi-room stories are told to ViewEngine and
 ExplicitEngine and, independently, to the literal Definition 3 of tests/literal_del.py
-(its actions computed here from the story's events, not by tomcli.story.sentences.rooms).
+(its actions computed here from the story's events, not by tomcli.story.rooms).
 """
 
 from __future__ import annotations
@@ -18,7 +18,7 @@ from tomcli.language.parser import parse_line
 from tomcli.logic.actions import Witnessed
 from tomcli.logic.engines import preferring
 from tomcli.logic.formulas import Sees, believes_chain, in_atom
-from tomcli.story.sentences.rooms import Rooms, entering, leaving, narrated, seeing
+from tomcli.story.rooms import Rooms, entering, leaving, narrated, seeing
 from tomcli.story.session import Session
 
 DEPARTURE = """

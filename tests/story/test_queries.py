@@ -1,4 +1,4 @@
-"""The model queries (tomcli/story/questions/queries.py): the announcements' (Section 6.3), where
+"""The model queries (tomcli/story/queries.py): the announcements' (Section 6.3), where
 something really is, and knowing where, which needs a container."""
 
 from __future__ import annotations
@@ -8,7 +8,7 @@ import pytest
 from tests.story.questions.test_forms import FALSE_BELIEF, asked
 from tests.support.storytelling import tell
 from tomcli.errors import TomError
-from tomcli.story.questions.queries import pick_up_query, reach_query, solutions, whereabouts
+from tomcli.story.queries import pick_up_query, reach_query, solutions, whereabouts
 
 
 @pytest.fixture(params=["view", "explicit"])
