@@ -1,4 +1,4 @@
-"""How fast `tom draw` and the shell's `:show` are as a room fills up (tomcli/interfaces/draw.py).
+"""How fast `tom draw` and the shell's `:show` are as a room fills up (tomcli/interfaces/draw/graphs.py).
 
     .venv/bin/python benchmarks/drawing.py
 
@@ -18,7 +18,7 @@ from collections.abc import Callable
 
 from rich.console import Console
 
-from tomcli.interfaces.draw import Replay, state_graph, state_table
+from tomcli.interfaces.draw.graphs import Replay, state_graph, state_table
 
 
 def one_room(size: int) -> list[str]:

@@ -17,7 +17,9 @@ BELOW_THE_COMMANDS = (
     "tomcli.language",
     "tomcli.story",
     "tomcli.perception",
-    "tomcli.interfaces.sinks",
+    "tomcli.interfaces.speech",
+    "tomcli.interfaces.draw",
+    "tomcli.interfaces.evaluate",
     "tomcli.interfaces.formats",
     "tomcli.interfaces.shell",
 )

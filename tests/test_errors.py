@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import pickle
+
 from tomcli.errors import TomError
 
 
@@ -31,3 +33,13 @@ def test_long_lines_are_cut_to_a_window_around_the_column():
 
 def test_an_error_without_a_line_names_only_the_source():
     assert TomError("cannot open 'x'", source="x").render() == "x: error: cannot open 'x'"
+
+
+def test_an_error_round_trips_through_pickle_with_every_field():
+    """`tom eval --jobs` sends refusals back from worker processes, placed errors among them."""
+    error = TomError("unexpected word 'x'", column=5, width=2, expected="'in'", hint="try again").at(
+        "s.tom", 7, "abc xy z"
+    )
+    copy = pickle.loads(pickle.dumps(error))
+    assert copy == error and copy.render() == error.render()
+    assert (copy.line, copy.column, copy.hint, copy.source) == (7, 5, "try again", "s.tom")

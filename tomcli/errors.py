@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, fields, replace
 
 
 @dataclass
@@ -21,6 +21,11 @@ class TomError(Exception):
 
     def __str__(self) -> str:
         return self.render()
+
+    def __reduce__(self) -> tuple[type[TomError], tuple]:
+        """Pickled as its fields, so that it crosses to and from worker processes whole (an
+        exception pickles its constructor's positional arguments only, which may be none)."""
+        return type(self), tuple(getattr(self, f.name) for f in fields(self))
 
     def at(self, source: str, line: int | None = None, text: str | None = None) -> TomError:
         """The same error, placed in a file (and line) once the caller knows them."""

@@ -205,11 +205,11 @@ def test_help_lists_every_command():
 
 
 OTHER_COMMAND_MODULES = (
-    "tomcli.interfaces.draw_command",
-    "tomcli.interfaces.evaluate",
-    "tomcli.interfaces.listen",
-    "tomcli.interfaces.shell_command",
-    "tomcli.interfaces.track",
+    "tomcli.interfaces.commands.draw",
+    "tomcli.interfaces.evaluate.evaluator",
+    "tomcli.interfaces.commands.listen",
+    "tomcli.interfaces.commands.shell",
+    "tomcli.interfaces.commands.track",
 )
 
 
@@ -231,14 +231,14 @@ def modules_loaded_by(command: str) -> set[str]:
 def test_run_and_check_start_without_the_other_commands(command):
     """`tom run` and `tom check` are what scripts call: they must not pay for the other commands."""
     loaded = modules_loaded_by(command)
-    assert "tomcli.interfaces.story_commands" in loaded
+    assert "tomcli.interfaces.commands.run" in loaded
     assert loaded.isdisjoint([*OTHER_COMMAND_MODULES, "prompt_toolkit", "graphviz", "rich"])
 
 
 def test_run_starts_without_what_only_check_needs():
     loaded = modules_loaded_by("run")
-    check_only = ["tomcli.interfaces.check_command", "tomcli.interfaces.junit", "tomcli.interfaces.outputs"]
-    assert "tomcli.interfaces.story_commands" in loaded and loaded.isdisjoint(check_only)
+    check_only = ["tomcli.interfaces.commands.check", "tomcli.interfaces.junit", "tomcli.interfaces.outputs"]
+    assert "tomcli.interfaces.commands.run" in loaded and loaded.isdisjoint(check_only)
 
 
 def test_a_story_past_the_bound_on_worlds_is_warned_of_at_its_line_and_answered(tmp_path):

@@ -12,7 +12,7 @@ from prompt_toolkit.completion import CompleteEvent
 from prompt_toolkit.document import Document
 
 from tests.support.storytelling import one, tell
-from tomcli.interfaces.evaluate import gold_expected
+from tomcli.interfaces.evaluate.evaluator import gold_expected
 from tomcli.interfaces.shell.completer import StoryCompleter
 from tomcli.interfaces.transcripts import normalise
 from tomcli.language import ast, vocabulary

@@ -64,7 +64,7 @@ def test_the_handler_table_imports_nothing_of_the_story_when_it_runs():
 STORY_LAYER_MODULES = [name for name in MODULES if name.startswith("tomcli.story")] + [
     "tomcli.perception.bridge",
     "tomcli.perception.pipeline",
-    "tomcli.interfaces.draw",
+    "tomcli.interfaces.draw.graphs",
     "tomcli.logic.engines",
     "tomcli.logic.engines.view",
     "tomcli.logic.engines.explicit",

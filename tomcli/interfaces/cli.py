@@ -17,7 +17,7 @@ from typing import Annotated, NoReturn
 import typer
 
 from tomcli import __version__
-from tomcli.interfaces.story_commands import run
+from tomcli.interfaces.commands.run import run
 
 app = typer.Typer(
     pretty_exceptions_enable=False,
@@ -46,7 +46,7 @@ def _no_command(
 ) -> None:
     """With no command, `tom` starts the interactive shell."""
     if context.invoked_subcommand is None:
-        from tomcli.interfaces.shell_command import shell
+        from tomcli.interfaces.commands.shell import shell
 
         context.invoke(shell)
 
@@ -54,7 +54,7 @@ def _no_command(
 @cache
 def attach_check() -> None:
     """Attach `tom check` (it imports the JUnit writer and the output files, which `tom run` never needs)."""
-    from tomcli.interfaces.check_command import check
+    from tomcli.interfaces.commands.check import check
 
     app.command()(check)
 
@@ -63,11 +63,11 @@ def attach_check() -> None:
 def attach_other_commands() -> None:
     """Attach every command besides `run` (each module keeps its heavy imports lazy)."""
     attach_check()
-    from tomcli.interfaces.draw_command import draw
-    from tomcli.interfaces.evaluate import evaluate
-    from tomcli.interfaces.listen import listen
-    from tomcli.interfaces.shell_command import shell
-    from tomcli.interfaces.track import track
+    from tomcli.interfaces.commands.draw import draw
+    from tomcli.interfaces.commands.eval import evaluate
+    from tomcli.interfaces.commands.listen import listen
+    from tomcli.interfaces.commands.shell import shell
+    from tomcli.interfaces.commands.track import track
 
     app.command()(draw)
     app.command("eval")(evaluate)

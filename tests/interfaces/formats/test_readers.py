@@ -12,7 +12,7 @@ from typer.testing import CliRunner
 
 from tests.support.storytelling import SHARED
 from tomcli.errors import TomError
-from tomcli.interfaces.evaluate import Evaluator
+from tomcli.interfaces.evaluate.evaluator import Evaluator
 from tomcli.interfaces.formats import Fields, formats, story_sentences
 
 runner = CliRunner()

@@ -41,7 +41,7 @@ from tomcli.story.render import show
 Handler = Callable[[ShellState, str], None]
 
 # Modules that register more commands (imported by `load_command_modules`).
-COMMAND_MODULES: tuple[str, ...] = ("tomcli.interfaces.draw_shell",)
+COMMAND_MODULES: tuple[str, ...] = ("tomcli.interfaces.draw.shell",)
 
 
 @dataclass(frozen=True)

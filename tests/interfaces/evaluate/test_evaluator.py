@@ -16,7 +16,8 @@ from typer.testing import CliRunner
 
 from tests.support.storytelling import SHARED
 from tomcli.errors import TomError
-from tomcli.interfaces.evaluate import Evaluator, gold_expected, summary
+from tomcli.interfaces.evaluate.evaluator import Evaluator, gold_expected
+from tomcli.interfaces.evaluate.scoring import summary
 from tomcli.interfaces.formats import formats
 from tomcli.interfaces.formats.tomi import question_form
 
@@ -455,10 +456,10 @@ def test_every_number_of_jobs_gives_what_one_job_gives(tomi_file, refused_file, 
 
 
 def test_examples_are_answered_story_by_story_wherever_a_story_is_told(tomi_file):
-    from tomcli.interfaces.evaluate import _stories
+    from tomcli.interfaces.evaluate.parallel import story_groups
 
     examples = list(TOMI.read(str(tomi_file))) * 3
-    stories = _stories(examples)
+    stories = story_groups(examples)
     assert sorted(i for story in stories for i in story) == list(range(len(examples)))
     assert [story[0] for story in stories] == sorted(story[0] for story in stories)
     for story in stories:

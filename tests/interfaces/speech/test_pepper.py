@@ -16,7 +16,7 @@ import threading
 import pytest
 
 from tests.support.storytelling import SCENARIOS
-from tomcli.interfaces.sinks import UNHEARD_EXIT, PepperSink, Voice, spoken
+from tomcli.interfaces.speech.sinks import UNHEARD_EXIT, PepperSink, Voice, spoken
 from tomcli.story.session import Session
 
 qi = pytest.importorskip("qi", reason="the NAOqi library: pip install 'tomcli[pepper]'")

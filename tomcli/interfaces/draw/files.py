@@ -12,8 +12,8 @@ from pathlib import Path
 import graphviz
 
 from tomcli.errors import TomError
-from tomcli.interfaces.draw import Snapshot, evolution_graph, state_graph
-from tomcli.interfaces.draw_json import models_json
+from tomcli.interfaces.draw.graphs import Snapshot, evolution_graph, state_graph
+from tomcli.interfaces.draw.models_json import models_json
 from tomcli.interfaces.replace_file import replace_file
 
 FORMATS = {".svg": "svg", ".png": "png", ".pdf": "pdf", ".dot": "dot", ".gv": "dot", ".json": "json"}

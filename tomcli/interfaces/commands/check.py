@@ -10,8 +10,8 @@ from typing import Annotated
 import typer
 
 from tomcli.errors import TomError
+from tomcli.interfaces.commands.options import Containers, ContainersOption, StrictOption, TrustOption
 from tomcli.interfaces.junit import Case, junit_xml
-from tomcli.interfaces.options import Containers, ContainersOption, StrictOption, TrustOption
 from tomcli.interfaces.outputs import atomic_output, refuse_inputs_as_outputs, usage_error
 from tomcli.interfaces.stories import Refusal, replay, report, story_files
 from tomcli.interfaces.terminal import progress, red

@@ -11,7 +11,7 @@ import pytest
 
 from tests.support.storytelling import SHARED
 from tomcli.errors import TomError
-from tomcli.interfaces.evaluate import Evaluator
+from tomcli.interfaces.evaluate.evaluator import Evaluator
 from tomcli.interfaces.formats import formats
 from tomcli.interfaces.formats.hitom import question_type, story_lines
 

@@ -9,8 +9,8 @@ from __future__ import annotations
 
 from typing import Any
 
-from tomcli.interfaces.draw import Snapshot, world_name
-from tomcli.interfaces.draw_why import Highlight
+from tomcli.interfaces.draw.graphs import Snapshot, world_name
+from tomcli.interfaces.draw.why import Highlight
 from tomcli.logic.formulas import Atom, GroundAtom, variables
 from tomcli.story.render import as_json
 

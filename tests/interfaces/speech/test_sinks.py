@@ -8,7 +8,7 @@ import pytest
 
 from tests.support.programs import requires
 from tests.support.speech import recording_espeak, said_lines
-from tomcli.interfaces.sinks import (
+from tomcli.interfaces.speech.sinks import (
     UNHEARD_EXIT,
     ConsoleSink,
     EspeakSink,

@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING, Annotated, Any
 import typer
 
 from tomcli.errors import TomError
-from tomcli.interfaces.options import (
+from tomcli.interfaces.commands.options import (
     AnimatedOption,
     MaxWorldsOption,
     RobotOption,
@@ -25,7 +25,7 @@ from tomcli.interfaces.options import (
     checked_voice,
 )
 from tomcli.interfaces.outputs import refuse_inputs_as_outputs, usage_error
-from tomcli.interfaces.sinks import open_voice
+from tomcli.interfaces.speech.sinks import open_voice
 from tomcli.logic.engines import MAX_WORLDS
 
 if TYPE_CHECKING:

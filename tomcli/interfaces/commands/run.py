@@ -10,7 +10,7 @@ import typer
 from click.core import ParameterSource
 
 from tomcli.errors import TomError
-from tomcli.interfaces.options import (
+from tomcli.interfaces.commands.options import (
     AnimatedOption,
     Containers,
     ContainersOption,
@@ -22,7 +22,7 @@ from tomcli.interfaces.options import (
     TrustOption,
     checked_voice,
 )
-from tomcli.interfaces.sinks import json_instead_of_console, open_voice, sink_names
+from tomcli.interfaces.speech.sinks import json_instead_of_console, open_voice, sink_names
 from tomcli.interfaces.stories import Refusal, replay, report
 from tomcli.language.ast import TrustPolicy
 from tomcli.logic.engines import MAX_WORLDS

@@ -10,9 +10,9 @@ from dataclasses import replace
 from pathlib import Path
 
 from tomcli.errors import TomError
-from tomcli.interfaces.draw import Replay, Snapshot, state_table
-from tomcli.interfaces.draw_files import INSTALL_DOT, DotMissing, write_drawing
-from tomcli.interfaces.draw_why import highlight
+from tomcli.interfaces.draw.files import INSTALL_DOT, DotMissing, write_drawing
+from tomcli.interfaces.draw.graphs import Replay, Snapshot, state_table
+from tomcli.interfaces.draw.why import highlight
 from tomcli.interfaces.shell.commands import command
 from tomcli.interfaces.shell.state import ShellState
 

@@ -39,9 +39,9 @@ def draw(
 ) -> None:
     """Draw the epistemic state as the paper's figures do, bisimilar worlds merged."""
     from tomcli.errors import TomError
-    from tomcli.interfaces import draw as pictures
-    from tomcli.interfaces import draw_files
-    from tomcli.interfaces.draw_why import highlight
+    from tomcli.interfaces.draw import files as draw_files
+    from tomcli.interfaces.draw.graphs import Replay
+    from tomcli.interfaces.draw.why import highlight
     from tomcli.interfaces.outputs import refuse_inputs_as_outputs
     from tomcli.interfaces.stories import report
     from tomcli.logic.engines import DEFAULT_ENGINES
@@ -59,7 +59,7 @@ def draw(
         lines = story_lines(file)
         if at is not None and at > len(lines):
             raise typer.BadParameter(f"the story has {len(lines)} lines", param_hint="'--at'")
-        replay = pictures.Replay.of_lines(source_name(file), enumerate(lines[:at], start=1))
+        replay = Replay.of_lines(source_name(file), enumerate(lines[:at], start=1))
         snapshots = replay.steps() if steps else [replay.final()]
         if why is not None:
             path = highlight(snapshots[-1].state, replay.session, why, engines=DEFAULT_ENGINES)

@@ -32,9 +32,9 @@ from tests.support.room_stories import events as room_events
 from tests.support.room_stories import plan as plan_rooms
 from tests.support.shell import told_shell
 from tests.support.storytelling import SCENARIOS, tell
-from tomcli.interfaces.draw import Replay, Snapshot, state_graph, state_table, world_name
-from tomcli.interfaces.draw_json import models_json
-from tomcli.interfaces.draw_why import highlight
+from tomcli.interfaces.draw.graphs import Replay, Snapshot, state_graph, state_table, world_name
+from tomcli.interfaces.draw.models_json import models_json
+from tomcli.interfaces.draw.why import highlight
 from tomcli.interfaces.shell.commands import run_command
 from tomcli.interfaces.shell.state import ShellState
 from tomcli.logic.engines import DEFAULT_ENGINES

@@ -19,7 +19,7 @@ from rich.table import Table
 from rich.text import Text
 
 from tomcli.errors import TomError
-from tomcli.interfaces.draw_why import Highlight
+from tomcli.interfaces.draw.why import Highlight
 from tomcli.logic.actions import Action, ActionSpec, PresenceChange
 from tomcli.logic.bisimulation import Contraction, contract
 from tomcli.logic.edge_conditioned import GeneralSpec

@@ -8,7 +8,7 @@ from typing import Annotated
 
 import typer
 
-from tomcli.interfaces.sinks import SinkSettingError, VoiceSettings, sink_names, voice_settings
+from tomcli.interfaces.speech.sinks import SinkSettingError, VoiceSettings, sink_names, voice_settings
 from tomcli.language.ast import TrustPolicy
 
 

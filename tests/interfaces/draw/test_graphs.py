@@ -15,7 +15,8 @@ from rich.console import Console
 
 from tests.support.programs import requires
 from tests.support.storytelling import SCENARIOS
-from tomcli.interfaces.draw import (
+from tomcli.interfaces.draw.files import write_picture
+from tomcli.interfaces.draw.graphs import (
     Replay,
     Snapshot,
     evolution_graph,
@@ -25,7 +26,6 @@ from tomcli.interfaces.draw import (
     state_graph,
     state_table,
 )
-from tomcli.interfaces.draw_files import write_picture
 from tomcli.logic.formulas import Sees, believes_chain, in_atom
 from tomcli.sources import read_lines
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import typer
 
-from tomcli.interfaces.options import (
+from tomcli.interfaces.commands.options import (
     AnimatedOption,
     RobotOption,
     SayOption,

@@ -17,7 +17,7 @@ from typing import Annotated, BinaryIO
 
 import typer
 
-from tomcli.interfaces.options import (
+from tomcli.interfaces.commands.options import (
     AnimatedOption,
     MaxWorldsOption,
     RobotOption,
@@ -107,7 +107,7 @@ def listen(
     import sys
 
     from tomcli.errors import TomError
-    from tomcli.interfaces.sinks import open_voice
+    from tomcli.interfaces.speech.sinks import open_voice
     from tomcli.interfaces.stories import print_warnings, report, tell_lines
     from tomcli.interfaces.transcripts import normalise, utterances
     from tomcli.sources import STDIN_NAME, read_lines

@@ -6,7 +6,7 @@ import pytest
 import typer
 from typer.testing import CliRunner
 
-from tomcli.interfaces.options import (
+from tomcli.interfaces.commands.options import (
     AnimatedOption,
     Containers,
     ContainersOption,
@@ -17,7 +17,7 @@ from tomcli.interfaces.options import (
     checked_voice,
     usage_error,
 )
-from tomcli.interfaces.sinks import SinkSettingError, VoiceSettings
+from tomcli.interfaces.speech.sinks import SinkSettingError, VoiceSettings
 from tomcli.language.ast import TrustPolicy
 
 
