@@ -1,11 +1,10 @@
-"""Start-up of `tom run` on a ten-line story, above a bare `python -c pass` (issue 14: at most 0.15 s).
+"""Start-up of `tom run` on a ten-line story, above a bare `python -c pass` (the aim: at most 0.15 s).
 
-All run with `PYTHONDONTWRITEBYTECODE=1`, where Python keeps no bytecode of tomcli's own modules and
-`tom` keeps it in its cache directory instead (`tomcli/bytecode.py`): `tom run` is timed with that
-cache warm, cold (emptied before each run, as at the first run after a change) and turned off.  They
-run alternately in the same run, with a cache directory of their own, and each is timed by the CPU
-time of the child process: the machine is shared, so wall time says more about the neighbours than
-about `tom`.  `--against DIR` also runs the `tomcli` package found in DIR (a copy of an older tree).
+The tree is installed as users get it, `pip install .` (not editable) into a virtual environment of
+its own, where Python is free to write bytecode; `--against DIR` also installs the tree in DIR (an
+older or altered copy) into another.  The commands run alternately, each timed by the CPU time of
+the child process: the machine is shared, so wall time says more about the neighbours than about
+`tom`.
 
     .venv/bin/python benchmarks/startup.py [--runs 21] [--against /tmp/before]
 """
@@ -13,15 +12,14 @@ about `tom`.  `--against DIR` also runs the `tomcli` package found in DIR (a cop
 from __future__ import annotations
 
 import argparse
-import os
 import resource
-import shutil
 import statistics
 import subprocess
 import sys
 import tempfile
 from pathlib import Path
 
+TREE = Path(__file__).resolve().parent.parent
 STORY = """Sally and Anne are in the room.
 The marble is in the basket.
 Sally leaves.
@@ -35,49 +33,52 @@ Where does Sally believe the marble is? => basket
 """
 
 
-def cpu_seconds(argv: list[str], env: dict[str, str], folder: str) -> float:
-    """The user and system time the command took, run in `folder` (so that `PYTHONPATH` decides)."""
+def cpu_seconds(argv: list[str], folder: Path) -> float:
+    """The user and system time the command took, run in `folder`."""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
-    subprocess.run(argv, env=env, cwd=folder, check=True, stdout=subprocess.DEVNULL)
+    subprocess.run(argv, cwd=folder, check=True, stdout=subprocess.DEVNULL)
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     return after.ru_utime - before.ru_utime + after.ru_stime - before.ru_stime
+
+
+def installed(tree: Path, venv: Path) -> Path:
+    """The `python` of a new virtual environment with `tree` installed in it, as `pip install .` does."""
+    subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True)
+    python = venv / "bin" / "python"
+    constraints = ["-c", str(tree / ".ci" / "constraints.txt")] if (tree / ".ci").is_dir() else []
+    subprocess.run([str(python), "-m", "pip", "install", "-q", *constraints, str(tree)], check=True)
+    return python
 
 
 def main() -> None:
     arguments = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     arguments.add_argument("--runs", type=int, default=21)
-    arguments.add_argument("--against", type=Path, help="a directory holding another tomcli package")
+    arguments.add_argument("--against", type=Path, help="a directory holding another tomcli tree")
     options = arguments.parse_args()
-    with tempfile.TemporaryDirectory() as folder:
-        env = {**os.environ, "PYTHONDONTWRITEBYTECODE": "1", "XDG_CACHE_HOME": str(Path(folder, "cache"))}
-        env.pop("TOM_NO_BYTECODE_CACHE", None)
-        bytecode = Path(folder, "cache", "tomcli", "bytecode")
-        story = Path(folder, "story.tom")
+    with tempfile.TemporaryDirectory() as name:
+        folder = Path(name)
+        story = folder / "story.tom"
         story.write_text(STORY, encoding="utf-8")
-        tom = [sys.executable, "-m", "tomcli", "run", str(story)]
-        commands = {  # label: (command, environment, whether the bytecode cache is emptied first)
-            "python -c pass": ([sys.executable, "-c", "pass"], env, False),
-            "tom run, bytecode cache warm": (tom, env, False),
-            "tom run, bytecode cache cold": (tom, env, True),
-            "tom run, bytecode cache off": (tom, {**env, "TOM_NO_BYTECODE_CACHE": "1"}, False),
+        python = installed(TREE, folder / "venv")
+        commands = {
+            "python -c pass": [str(python), "-c", "pass"],
+            "tom run": [str(python.parent / "tom"), "run", str(story)],
         }
         if options.against:
-            older = {**env, "PYTHONPATH": str(options.against.resolve())}
-            commands[f"tom run ({options.against})"] = (tom, older, False)
-        for argv, environment, _ in commands.values():  # warm the file cache and Lark's grammar cache
-            cpu_seconds(argv, environment, folder)
+            older = installed(options.against.resolve(), folder / "against")
+            commands[f"tom run ({options.against})"] = [str(older.parent / "tom"), "run", str(story)]
+        for argv in commands.values():  # write the bytecode, warm the file cache and Lark's grammar cache
+            cpu_seconds(argv, folder)
         times: dict[str, list[float]] = {label: [] for label in commands}
         for _ in range(options.runs):
-            for label, (argv, environment, cold) in commands.items():
-                if cold:
-                    shutil.rmtree(bytecode, ignore_errors=True)
-                times[label].append(cpu_seconds(argv, environment, folder))
+            for label, argv in commands.items():
+                times[label].append(cpu_seconds(argv, folder))
     bare = statistics.median(times["python -c pass"])
     for label, taken in times.items():
         median = statistics.median(taken)
         above = median - bare
         print(f"{label:<36} median CPU {median:.3f} s, best {min(taken):.3f} s, above bare {above:+.3f} s")
-    print(f"({options.runs} runs each, alternately, PYTHONDONTWRITEBYTECODE=1)")
+    print(f"({options.runs} runs each, alternately, from a regular install)")
 
 
 if __name__ == "__main__":

@@ -206,7 +206,7 @@ def test_help_lists_every_command():
 
 OTHER_COMMAND_MODULES = (
     "tomcli.interfaces.commands.draw",
-    "tomcli.interfaces.evaluate.evaluator",
+    "tomcli.interfaces.commands.eval",
     "tomcli.interfaces.commands.listen",
     "tomcli.interfaces.commands.shell",
     "tomcli.interfaces.commands.track",
@@ -231,7 +231,7 @@ def modules_loaded_by(command: str) -> set[str]:
 def test_run_and_check_start_without_the_other_commands(command):
     """`tom run` and `tom check` are what scripts call: they must not pay for the other commands."""
     loaded = modules_loaded_by(command)
-    assert "tomcli.interfaces.commands.run" in loaded
+    assert f"tomcli.interfaces.commands.{command}" in loaded
     assert loaded.isdisjoint([*OTHER_COMMAND_MODULES, "prompt_toolkit", "graphviz", "rich"])
 
 
@@ -269,10 +269,11 @@ def test_help_shows_the_help_of_every_argument(command):
 
     from tomcli.interfaces import cli
 
-    cli.attach_other_commands()
     group = typer.main.get_command(cli.app)
     assert isinstance(group, click.Group)
-    arguments = [p for p in group.commands[command].params if isinstance(p, click.Argument)]
+    loaded = group.get_command(click.Context(group), command)
+    assert loaded is not None
+    arguments = [p for p in loaded.params if isinstance(p, click.Argument)]
     shown = " ".join(tom(command, "--help").stdout.decode().split())
     for argument in arguments:
         text = getattr(argument, "help", None)

@@ -2,12 +2,10 @@
 
 from __future__ import annotations
 
-import gc
-
 import pytest
 
 from tomcli.errors import TomError
-from tomcli.interfaces.stories import SELDOM, Refusal, collecting_seldom, replay, story_files, tell_lines
+from tomcli.interfaces.stories import Refusal, replay, story_files, tell_lines
 from tomcli.story.session import Session
 
 
@@ -54,18 +52,3 @@ def test_a_story_refused_at_its_last_line_has_nothing_unread(tmp_path):
     story.write_text("A enters.\nB leaves.\n")
     (refusal,) = replay(str(story))
     assert refusal.unread == 0 and refusal.render() == refusal.error.render()
-
-
-def test_the_collector_runs_seldom_while_files_are_told_and_as_before_after(tmp_path):
-    story = tmp_path / "story.tom"
-    story.write_text("Anne enters the room.\nWhere is Anne?\n", encoding="utf-8")
-    before = gc.get_threshold()
-    first, second = replay(str(story)), replay(str(story))
-    next(first)
-    next(second)  # two files told at once, finished in either order
-    assert gc.get_threshold()[0] == max(SELDOM, before[0])
-    assert list(first) == [] and gc.get_threshold()[0] == max(SELDOM, before[0])
-    assert list(second) == [] and gc.get_threshold() == before
-    with pytest.raises(ValueError), collecting_seldom():
-        raise ValueError
-    assert gc.get_threshold() == before

@@ -1,4 +1,4 @@
-"""A new name one typo away from a known one (issue 12): `run`, `check`, `listen` and `shell` warn
+"""A new name one typo away from a known one: `run`, `check`, `listen` and `shell` warn
 on stderr and go on; with `--strict` each refuses the line."""
 
 from __future__ import annotations

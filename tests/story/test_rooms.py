@@ -314,9 +314,8 @@ def test_narrated_facts_agree_across_engines(draws, open_containers, when):
 def test_the_containers_option_of_tom_check(tmp_path):
     from typer.testing import CliRunner
 
-    from tomcli.interfaces.cli import app, attach_check
+    from tomcli.interfaces.cli import app
 
-    attach_check()
     story = tmp_path / "reentry.tom"
     story.write_text(REENTRY + "Where will Ben look for the lime? => green_bin\n")
     assert CliRunner().invoke(app, ["check", str(story)]).output.endswith("0 passed, 1 failed\n")

@@ -12,7 +12,7 @@ from rich.console import Console
 from tomcli.interfaces.shell.app import interactive
 from tomcli.interfaces.shell.commands import load_command_modules
 from tomcli.interfaces.shell.state import ScreenSink, ShellState
-from tomcli.interfaces.speech.sinks import Voice
+from tomcli.interfaces.speech.voice import Voice
 
 SALLY_ANNE = [
     "Sally and Anne are in the room.",

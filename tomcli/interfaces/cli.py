@@ -1,33 +1,77 @@
-"""The `tom` command: the one module that attaches the commands to the app; nothing imports it
-but the entry point.
+"""The `tom` command: the one module that knows every command; nothing imports it but the entry point.
 
-Each command is a function defined in its own module and knows nothing of the app.  `tom run` is
-always attached; `tom check` alone when it is the command, and the others only when one of them
-may be the command, so that `tom run` and `tom check` start without importing the rest.
+Each command is a function defined in its own module of `tomcli.interfaces.commands` and knows
+nothing of the app.  The app's click group imports a command's module only when that command is
+asked for (`LazyCommands`), so that `tom run` starts without importing the others.  Other code gets
+the whole group as `typer.main.get_command(app)`, and each command from its `get_command`.
 """
 
 from __future__ import annotations
 
 import errno
+import importlib
 import os
 import sys
-from functools import cache
 from typing import Annotated, NoReturn
 
+import click
 import typer
+from typer.core import TyperGroup
+from typer.main import get_command_from_info
+from typer.models import CommandInfo
 
 from tomcli import __version__
-from tomcli.interfaces.commands.run import run
+
+# Each command's name: its module and function, in the order `tom --help` lists them.
+COMMANDS = {
+    "run": ("tomcli.interfaces.commands.run", "run"),
+    "check": ("tomcli.interfaces.commands.check", "check"),
+    "draw": ("tomcli.interfaces.commands.draw", "draw"),
+    "eval": ("tomcli.interfaces.commands.eval", "evaluate"),
+    "listen": ("tomcli.interfaces.commands.listen", "listen"),
+    "shell": ("tomcli.interfaces.commands.shell", "shell"),
+    "track": ("tomcli.interfaces.commands.track", "track"),
+}
+
+# How a broken standard output fails a write: a closed pipe, a full disk, a gone terminal.
+STDOUT_FAILURES = {errno.EPIPE, errno.ENOSPC, errno.EDQUOT, errno.EFBIG, errno.EIO, errno.EBADF}
+
+
+class LazyCommands(TyperGroup):
+    """The commands of `COMMANDS`, each module imported when its command is first asked for."""
+
+    def list_commands(self, ctx: click.Context) -> list[str]:
+        return list(COMMANDS)
+
+    def get_command(self, ctx: click.Context, cmd_name: str) -> click.Command | None:
+        if cmd_name not in COMMANDS:
+            return None
+        if cmd_name not in self.commands:
+            module, function = COMMANDS[cmd_name]
+            callback = getattr(importlib.import_module(module), function)
+            self.commands[cmd_name] = get_command_from_info(
+                CommandInfo(name=cmd_name, callback=callback),
+                pretty_exceptions_short=app.pretty_exceptions_short,
+                rich_markup_mode=self.rich_markup_mode,
+            )
+        return self.commands[cmd_name]
+
+    def resolve_command(
+        self, ctx: click.Context, args: list[str]
+    ) -> tuple[str | None, click.Command | None, list[str]]:
+        """An unknown command is told the closest known ones, so all of them are loaded to compare."""
+        if args and args[0] not in COMMANDS:
+            for name in COMMANDS:
+                self.get_command(ctx, name)
+        return super().resolve_command(ctx, args)
+
 
 app = typer.Typer(
+    cls=LazyCommands,
     pretty_exceptions_enable=False,
     help="Track what every agent in a story believes, to any depth, with Dynamic Epistemic Logic.",
     context_settings={"help_option_names": ["-h", "--help"]},
 )
-app.command()(run)
-
-# How a broken standard output fails a write: a closed pipe, a full disk, a gone terminal.
-STDOUT_FAILURES = {errno.EPIPE, errno.ENOSPC, errno.EDQUOT, errno.EFBIG, errno.EIO, errno.EBADF}
 
 
 def _print_version(wanted: bool) -> None:
@@ -46,34 +90,11 @@ def _no_command(
 ) -> None:
     """With no command, `tom` starts the interactive shell."""
     if context.invoked_subcommand is None:
-        from tomcli.interfaces.commands.shell import shell
-
+        group = context.command
+        assert isinstance(group, click.Group)
+        shell = group.get_command(context, "shell")
+        assert shell is not None
         context.invoke(shell)
-
-
-@cache
-def attach_check() -> None:
-    """Attach `tom check` (it imports the JUnit writer and the output files, which `tom run` never needs)."""
-    from tomcli.interfaces.commands.check import check
-
-    app.command()(check)
-
-
-@cache
-def attach_other_commands() -> None:
-    """Attach every command besides `run` (each module keeps its heavy imports lazy)."""
-    attach_check()
-    from tomcli.interfaces.commands.draw import draw
-    from tomcli.interfaces.commands.eval import evaluate
-    from tomcli.interfaces.commands.listen import listen
-    from tomcli.interfaces.commands.shell import shell
-    from tomcli.interfaces.commands.track import track
-
-    app.command()(draw)
-    app.command("eval")(evaluate)
-    app.command()(listen)
-    app.command()(shell)
-    app.command()(track)
 
 
 def main() -> None:
@@ -81,11 +102,6 @@ def main() -> None:
     on stderr and exit 1; a reader that stopped reading (`tom run … | head`) ends it quietly, exit 1."""
     if sys.stdout is None:  # started with `>&-`
         _stop("standard output is closed")
-    command = sys.argv[1:2]
-    if command == ["check"]:
-        attach_check()
-    elif command != ["run"]:
-        attach_other_commands()
     try:
         try:
             app(prog_name="tom")  # also as `python -m tomcli`, so completion scripts name `tom`

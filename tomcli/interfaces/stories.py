@@ -7,10 +7,8 @@ refused line ends only its own story.
 
 from __future__ import annotations
 
-import gc
 import sys
 from collections.abc import Iterable, Iterator, Sequence
-from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -66,19 +64,17 @@ def replay(
     with its explanation (`--explain`)."""
     source = source_name(path)
     lines = story_lines(path)
-    with collecting_seldom():
-        for start, end in _stories(lines):
-            session = Session(
-                source,
-                open_containers=open_containers,
-                trust=trust,
-                log_silence=log_silence,
-                strict=strict,
-                limits=limits,
-                explain=explain,
-            )
-            yield from _replies_of(session, lines, start, end)
-            del session  # freed now, not scanned by the first collection after `collecting_seldom`
+    for start, end in _stories(lines):
+        session = Session(
+            source,
+            open_containers=open_containers,
+            trust=trust,
+            log_silence=log_silence,
+            strict=strict,
+            limits=limits,
+            explain=explain,
+        )
+        yield from _replies_of(session, lines, start, end)
 
 
 def _replies_of(session: Session, lines: Sequence[str], start: int, end: int) -> Iterator[Reply | Refusal]:
@@ -94,29 +90,6 @@ def _replies_of(session: Session, lines: Sequence[str], start: int, end: int) ->
             unread = sum(1 for text in lines[number + 1 : end] if text.strip())
             yield Refusal(error.at(session.source, number + 1, lines[number]), unread)
             return
-
-
-SELDOM = 1_000_000  # new objects between two runs of the garbage collector while a file is told
-_telling: list[tuple[int, int, int]] = []  # the collector's thresholds before, once per file being told
-
-
-@contextmanager
-def collecting_seldom() -> Iterator[None]:
-    """Let the cyclic garbage collector run seldom while a file is told, and as before after it.
-
-    A story only adds objects (its history keeps every sentence and action) and makes next to no
-    cycles, yet by default the collector runs every 700 new objects and re-scans the growing
-    history: a tenth of `tom run`'s time on a long story, for nothing to collect.
-    """
-    before = _telling[0] if _telling else gc.get_threshold()
-    _telling.append(before)
-    gc.set_threshold(max(SELDOM, before[0]), *before[1:])
-    try:
-        yield
-    finally:
-        _telling.pop()
-        if not _telling:
-            gc.set_threshold(*before)
 
 
 def _stories(lines: Sequence[str]) -> Iterator[tuple[int, int]]:

@@ -1,4 +1,4 @@
-"""The shared options: parsed the same by every command, and a sink's refusal as a usage error."""
+"""The shared options, the voice's among them: parsed the same by every command."""
 
 from __future__ import annotations
 
@@ -6,18 +6,8 @@ import pytest
 import typer
 from typer.testing import CliRunner
 
-from tomcli.interfaces.commands.options import (
-    AnimatedOption,
-    Containers,
-    ContainersOption,
-    RobotOption,
-    SayOption,
-    StoryOption,
-    TrustOption,
-    checked_voice,
-    usage_error,
-)
-from tomcli.interfaces.speech.sinks import SinkSettingError, VoiceSettings
+from tomcli.interfaces.commands.options import Containers, ContainersOption, StoryOption, TrustOption
+from tomcli.interfaces.commands.voice import VoiceOptions, speaks
 from tomcli.language.ast import TrustPolicy
 
 
@@ -26,15 +16,15 @@ def echo_app() -> typer.Typer:
     app = typer.Typer()
 
     @app.command()
+    @speaks
     def echo(
-        say: SayOption = "console",
-        robot: RobotOption = None,
-        animated: AnimatedOption = False,
+        voice: VoiceOptions,
         containers: ContainersOption = Containers.closed,
         trust: TrustOption = TrustPolicy.everyone,
         story: StoryOption = None,
     ) -> None:
-        print(repr((say, robot, animated, containers, trust, story)))
+        robot, animated = voice.options["robot"], voice.options["animated"]
+        print(repr((voice.say, robot, animated, containers, trust, story)))
 
     return app
 
@@ -79,18 +69,3 @@ def test_a_bad_value_is_a_usage_error(args, says):
     result = invoke(*args)
     assert result.exit_code == 2
     assert says in " ".join(result.output.replace("│", " ").split())
-
-
-def test_a_sink_refusal_becomes_a_bad_parameter_of_its_option():
-    error = usage_error(SinkSettingError("no address", "--robot"))
-    assert isinstance(error, typer.BadParameter)
-    assert error.format_message() == "Invalid value for '--robot': no address"
-
-
-def test_voice_settings_are_checked_together():
-    assert checked_voice("console,pepper", "pepper.local", True) == VoiceSettings(
-        ("console", "pepper"), "pepper.local", True
-    )
-    with pytest.raises(typer.BadParameter, match="--say pepper needs the robot's address") as refused:
-        checked_voice("pepper", None, False)
-    assert refused.value.param_hint == "'--robot'"

@@ -1,4 +1,4 @@
-"""The readers of issue 13: numbered story lines in every reader, field and column names of one's
+"""The benchmark readers: numbered story lines in every reader, field and column names of one's
 own, CSV, and Hi-ToM's folder layout; and the shared benchmark files still score as before."""
 
 from __future__ import annotations
@@ -149,12 +149,12 @@ HITOM = SHARED / "data" / "hitom" / "Hi-ToM_data.json"
 
 @pytest.mark.skipif(not TOMI.is_file(), reason="the ToMi splits are not in ../shared/data/tomi")
 def test_the_shared_tomi_split_scores_at_least_as_before():
-    assert sum(passed("tomi", TOMI)) >= 5512  # of 5,994, before issue 13
+    assert sum(passed("tomi", TOMI)) >= 5512  # of 5,994, before the readers took fields and CSV
 
 
 @pytest.mark.skipif(not HITOM.is_file(), reason="Hi-ToM is not in ../shared/data/hitom")
 def test_the_shared_hitom_file_scores_at_least_as_before():
-    assert sum(passed("hitom", HITOM)) >= 997  # of 1,200, before issue 13
+    assert sum(passed("hitom", HITOM)) >= 997  # of 1,200, before the readers took fields and CSV
 
 
 def test_a_bad_csv_row_is_refused_and_the_rows_after_it_are_read(tmp_path):

@@ -16,7 +16,9 @@ import threading
 import pytest
 
 from tests.support.storytelling import SCENARIOS
-from tomcli.interfaces.speech.sinks import UNHEARD_EXIT, PepperSink, Voice, spoken
+from tomcli.interfaces.speech.protocol import SinkFailure, spoken
+from tomcli.interfaces.speech.sinks.pepper import PepperSink
+from tomcli.interfaces.speech.voice import UNHEARD_EXIT, Voice
 from tomcli.story.session import Session
 
 qi = pytest.importorskip("qi", reason="the NAOqi library: pip install 'tomcli[pepper]'")
@@ -144,7 +146,7 @@ def test_when_the_only_sink_fails_the_answers_go_to_the_console_and_the_exit_cod
 
 def test_the_sink_reconnects_when_the_robot_comes_back(robot):
     warnings: list[str] = []
-    sink = PepperSink(robot.url, retry_interval=0.0)
+    sink = PepperSink(robot.url, retry_interval=0.0, clock=lambda: 0.0)
     voice = Voice([sink], warnings.append)
     session = Session("<test>")
     session.feed("A enters. A puts the cube in box 1.")
@@ -163,4 +165,24 @@ def test_the_sink_reconnects_when_the_robot_comes_back(robot):
     finally:
         voice.close()
         back.close()
+    assert robot.speech.said == ["The cube is in box 1."]
+
+
+def test_after_a_failure_the_sink_waits_its_retry_interval_before_trying_again(robot):
+    """The clock is the test's: no waiting, and no reading of the real time."""
+    now = [100.0]
+    sink = PepperSink(
+        f"tcp://127.0.0.1:{_free_port()}", retry_interval=5.0, timeout=1.0, clock=lambda: now[0]
+    )
+    session = Session("<test>")
+    (where,) = session.feed("A enters. A puts the cube in box 1. Where is the cube?")
+    with pytest.raises(SinkFailure, match="cannot reach the robot"):
+        sink.speak(where)
+    now[0] = 104.9
+    with pytest.raises(SinkFailure, match="still no robot"):
+        sink.speak(where)
+    sink.url = robot.url  # the robot is there at last
+    now[0] = 105.0
+    sink.speak(where)
+    sink.close()
     assert robot.speech.said == ["The cube is in box 1."]

@@ -8,21 +8,18 @@ import pytest
 
 from tests.support.programs import requires
 from tests.support.speech import recording_espeak, said_lines
-from tomcli.interfaces.speech.sinks import (
-    UNHEARD_EXIT,
-    ConsoleSink,
-    EspeakSink,
-    JsonlSink,
-    SinkFailure,
+from tomcli.interfaces.speech.protocol import SinkFailure, spoken
+from tomcli.interfaces.speech.registry import (
     SinkSettingError,
-    Voice,
     json_instead_of_console,
-    open_voice,
-    robot_url,
     sink_names,
-    spoken,
     voice_settings,
 )
+from tomcli.interfaces.speech.sinks.console import ConsoleSink
+from tomcli.interfaces.speech.sinks.espeak import EspeakSink
+from tomcli.interfaces.speech.sinks.jsonl import JsonlSink
+from tomcli.interfaces.speech.sinks.pepper import robot_url
+from tomcli.interfaces.speech.voice import UNHEARD_EXIT, Voice, open_voice
 from tomcli.story.session import Session
 
 SALLY_ANNE = [

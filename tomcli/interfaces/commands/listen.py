@@ -11,64 +11,14 @@ stderr, and changes nothing: the stream goes on.
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-from dataclasses import dataclass
-from typing import Annotated, BinaryIO
+import sys
+from typing import Annotated
 
 import typer
 
-from tomcli.interfaces.commands.options import (
-    AnimatedOption,
-    MaxWorldsOption,
-    RobotOption,
-    SayOption,
-    StoryOption,
-    StrictOption,
-    TimeoutOption,
-    checked_voice,
-)
+from tomcli.interfaces.commands.options import MaxWorldsOption, StoryOption, StrictOption, TimeoutOption
+from tomcli.interfaces.commands.voice import VoiceOptions, speaks
 from tomcli.logic.engines import MAX_WORLDS
-
-SORRY = "Sorry, I did not understand that."
-
-
-@dataclass(frozen=True)
-class Apology:
-    """What the robot says to an utterance it could not understand (a `Spoken` for the sinks)."""
-
-    source: str
-    line: int
-    question: str
-    reason: str
-    kind: str = "not understood"
-    say: str = SORRY
-    because: None = None  # an apology explains nothing
-
-    @classmethod
-    def to(cls, text: str, source: str, line: int, heard: str, reason: str) -> Apology:
-        """The apology for `text` (what was `heard`, normalised): a line of story sentences that
-        parses was understood, and refused as impossible, so the robot says why."""
-        from tomcli.errors import TomError
-        from tomcli.language import ast
-        from tomcli.language.parser import parse_line
-
-        try:
-            items = parse_line(text)
-        except TomError:
-            return cls(source, line, heard, reason)
-        if any(isinstance(item, ast.Asked | ast.Announcing) for item in items):
-            return cls(source, line, heard, reason)  # a name misheard in a question, most likely
-        return cls(source, line, heard, reason, "refused", f"Sorry, {reason}.")
-
-    def to_json(self) -> dict:
-        return {
-            "file": self.source,
-            "line": self.line,
-            "question": self.question,
-            "say": self.say,
-            "kind": self.kind,
-            "error": self.reason,
-        }
 
 
 def _check_input(value: str) -> str:
@@ -79,7 +29,9 @@ def _check_input(value: str) -> str:
     return value
 
 
+@speaks
 def listen(
+    *,
     input_format: Annotated[
         str,
         typer.Option(
@@ -96,18 +48,15 @@ def listen(
             "--speaker", metavar="NAME", help="Who says 'I have come to pick up …' when no name is given."
         ),
     ] = None,
-    say: SayOption = "console",
-    robot: RobotOption = None,
-    animated: AnimatedOption = False,
+    voice: VoiceOptions,
     strict: StrictOption = False,
     max_worlds: MaxWorldsOption = MAX_WORLDS,
     timeout: TimeoutOption = None,
 ) -> None:
     """Answer questions from a speech recogniser's transcript on standard input."""
-    import sys
-
     from tomcli.errors import TomError
-    from tomcli.interfaces.speech.sinks import open_voice
+    from tomcli.interfaces.listening import Apology, heard_lines, warn_on_stderr
+    from tomcli.interfaces.speech.voice import open_voice
     from tomcli.interfaces.stories import print_warnings, report, tell_lines
     from tomcli.interfaces.transcripts import normalise, utterances
     from tomcli.sources import STDIN_NAME, read_lines
@@ -122,37 +71,18 @@ def listen(
     except TomError as error:
         report(error)
         raise typer.Exit(1) from None
-    with open_voice(checked_voice(say, robot, animated)) as voice:
-        for number, heard in utterances(heard_lines(sys.stdin.buffer), input_format, _warn):
+    with open_voice(voice.settings()) as speaking:
+        for number, heard in utterances(
+            heard_lines(sys.stdin.buffer, warn_on_stderr), input_format, warn_on_stderr
+        ):
             text = normalise(heard, session.story.world.agents)
             if not text:
                 continue
             try:
                 replies = session.feed(text, number)
                 print_warnings(session)
-                voice.speak(replies)
+                speaking.speak(replies)
             except TomError as error:
                 report(error)
-                voice.speak([Apology.to(text, "<stdin>", number, heard, error.message)])
-    raise typer.Exit(voice.exit_code())
-
-
-def heard_lines(stream: BinaryIO) -> Iterator[str]:
-    """The recogniser's lines as text, each with its line break; bytes that are not UTF-8 become
-    U+FFFD (the utterance is then not understood), and a line past the limit is a warning and an
-    empty line, so that the lines after it keep their numbers."""
-    from tomcli.sources import LINE_ENV, InputLimits, Overlong, bounded_lines
-
-    for number, raw in enumerate(bounded_lines(stream), start=1):
-        if isinstance(raw, Overlong):
-            limit = InputLimits.from_environment().line_bytes
-            _warn(f"line {number}: longer than {limit} bytes; skipped (set {LINE_ENV} to read longer lines)")
-            yield "\n"
-        else:
-            yield raw.decode("utf-8", errors="replace")
-
-
-def _warn(message: str) -> None:
-    import sys
-
-    print(f"warning: {message}", file=sys.stderr, flush=True)
+                speaking.speak([Apology.to(text, "<stdin>", number, heard, error.message)])
+    raise typer.Exit(speaking.exit_code())

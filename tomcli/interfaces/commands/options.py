@@ -1,5 +1,4 @@
-"""The options several `tom` commands share, defined once, and the one place where a refused
-setting below the CLI (a sink's) becomes a typer usage error (exit status 2)."""
+"""The options several `tom` commands share, defined once (the voice options are `voice`'s)."""
 
 from __future__ import annotations
 
@@ -8,7 +7,6 @@ from typing import Annotated
 
 import typer
 
-from tomcli.interfaces.speech.sinks import SinkSettingError, VoiceSettings, sink_names, voice_settings
 from tomcli.language.ast import TrustPolicy
 
 
@@ -19,51 +17,6 @@ class Containers(StrEnum):
     closed = "closed"
 
 
-def usage_error(error: SinkSettingError) -> typer.BadParameter:
-    """A sink's refusal, reported as typer reports a bad value of the option it names."""
-    return typer.BadParameter(str(error), param_hint=f"'{error.option}'")
-
-
-def checked_voice(say: str, robot: str | None, animated: bool) -> VoiceSettings:
-    """`--say`, `--robot` and `--animated` checked together, for `sinks.open_voice`."""
-    try:
-        return voice_settings(say, robot, animated)
-    except SinkSettingError as error:
-        raise usage_error(error) from None
-
-
-def _check_say(value: str) -> str:
-    try:
-        sink_names(value)
-    except SinkSettingError as error:
-        raise usage_error(error) from None
-    return value
-
-
-SayOption = Annotated[
-    str,
-    typer.Option(
-        "--say",
-        callback=_check_say,
-        metavar="SINKS",
-        help="Where answers go, comma-separated: console, jsonl, espeak, pepper.",
-    ),
-]
-RobotOption = Annotated[
-    str | None,
-    typer.Option(
-        "--robot",
-        envvar="TOM_ROBOT_URL",
-        metavar="URL",
-        help="Pepper's NAOqi address for --say pepper, e.g. tcp://pepper.local:9559.",
-    ),
-]
-AnimatedOption = Annotated[
-    bool,
-    typer.Option(
-        "--animated", help="Pepper speaks with gestures (ALAnimatedSpeech) instead of ALTextToSpeech."
-    ),
-]
 ContainersOption = Annotated[
     Containers,
     typer.Option(

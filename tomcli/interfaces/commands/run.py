@@ -11,31 +11,29 @@ from click.core import ParameterSource
 
 from tomcli.errors import TomError
 from tomcli.interfaces.commands.options import (
-    AnimatedOption,
     Containers,
     ContainersOption,
     MaxWorldsOption,
-    RobotOption,
-    SayOption,
     StrictOption,
     TimeoutOption,
     TrustOption,
-    checked_voice,
 )
-from tomcli.interfaces.speech.sinks import json_instead_of_console, open_voice, sink_names
+from tomcli.interfaces.commands.voice import VoiceOptions, speaks
+from tomcli.interfaces.speech.registry import json_instead_of_console, sink_names
+from tomcli.interfaces.speech.voice import open_voice
 from tomcli.interfaces.stories import Refusal, replay, report
 from tomcli.language.ast import TrustPolicy
 from tomcli.logic.engines import MAX_WORLDS
 from tomcli.story.session import Limits
 
 
+@speaks
 def run(
     context: typer.Context,
     files: Annotated[list[str], typer.Argument(help="Story files (.tom); '-' reads standard input.")],
+    *,
     json_out: Annotated[bool, typer.Option("--json", help="One JSON object per question, per line.")] = False,
-    say: SayOption = "console",
-    robot: RobotOption = None,
-    animated: AnimatedOption = False,
+    voice: VoiceOptions,
     containers: ContainersOption = Containers.closed,
     trust: TrustOption = TrustPolicy.everyone,
     strict: StrictOption = False,
@@ -51,12 +49,11 @@ def run(
 ) -> None:
     """Tell each story and answer its questions."""
     given = context.get_parameter_source("say") is not ParameterSource.DEFAULT
-    if json_out and given and "console" in sink_names(say):
+    if json_out and given and "console" in sink_names(voice.say):
         print("warning: --json prints JSON records in place of the console's answers", file=sys.stderr)
     failed = False
-    with open_voice(
-        checked_voice(json_instead_of_console(say) if json_out else say, robot, animated)
-    ) as voice:
+    settings = voice.settings(json_instead_of_console(voice.say) if json_out else None)
+    with open_voice(settings) as speaking:
         for path in files:
             try:
                 told_lines = replay(
@@ -73,8 +70,8 @@ def run(
                         report(told)
                         failed = True
                     else:
-                        voice.speak([told])
+                        speaking.speak([told])
             except TomError as error:
                 report(error)
                 failed = True
-    raise typer.Exit(voice.exit_code(failed))
+    raise typer.Exit(speaking.exit_code(failed))

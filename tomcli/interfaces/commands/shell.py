@@ -4,24 +4,17 @@ from __future__ import annotations
 
 import typer
 
-from tomcli.interfaces.commands.options import (
-    AnimatedOption,
-    RobotOption,
-    SayOption,
-    StoryOption,
-    StrictOption,
-    checked_voice,
-)
+from tomcli.interfaces.commands.options import StoryOption, StrictOption
+from tomcli.interfaces.commands.voice import VoiceOptions, speaks
 
 
+@speaks
 def shell(
-    say: SayOption = "console",
-    robot: RobotOption = None,
-    animated: AnimatedOption = False,
+    voice: VoiceOptions,
     story: StoryOption = None,
     strict: StrictOption = False,
 ) -> None:
     """Tell a story line by line and ask about it (what `tom` with no command does)."""
     from tomcli.interfaces.shell.app import start
 
-    raise typer.Exit(start(checked_voice(say, robot, animated), story, strict))
+    raise typer.Exit(start(voice.settings(), story, strict))

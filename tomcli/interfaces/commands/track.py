@@ -16,16 +16,10 @@ from typing import TYPE_CHECKING, Annotated, Any
 import typer
 
 from tomcli.errors import TomError
-from tomcli.interfaces.commands.options import (
-    AnimatedOption,
-    MaxWorldsOption,
-    RobotOption,
-    SayOption,
-    TimeoutOption,
-    checked_voice,
-)
+from tomcli.interfaces.commands.options import MaxWorldsOption, TimeoutOption
+from tomcli.interfaces.commands.voice import VoiceOptions, speaks
 from tomcli.interfaces.outputs import refuse_inputs_as_outputs, usage_error
-from tomcli.interfaces.speech.sinks import open_voice
+from tomcli.interfaces.speech.voice import open_voice
 from tomcli.logic.engines import MAX_WORLDS
 
 if TYPE_CHECKING:
@@ -83,8 +77,10 @@ Check = Annotated[
 Quiet = Annotated[bool, typer.Option("--quiet", "-q", help="Count the warnings without printing each.")]
 
 
+@speaks
 def track(
     stream: Stream = None,
+    *,
     frames: Frames = False,
     events_out: EventsOut = None,
     debounce: Debounce = 0.5,
@@ -95,9 +91,7 @@ def track(
     lost_after: LostAfter = 0.2,
     check: Check = False,
     quiet: Quiet = False,
-    say: SayOption = "console",
-    robot: RobotOption = None,
-    animated: AnimatedOption = False,
+    voice: VoiceOptions,
     max_worlds: MaxWorldsOption = MAX_WORLDS,
     timeout: TimeoutOption = None,
 ) -> None:
@@ -122,10 +116,10 @@ def track(
 
     if events_out is not None:
         refuse_inputs_as_outputs({"--events-out": Path(events_out)}, [path])
-    with open_voice(checked_voice(say, robot, animated)) as voice, _events_file(events_out) as record:
+    with open_voice(voice.settings()) as speaking, _events_file(events_out) as record:
         tracker = Tracker(
             source,
-            lambda reply: voice.speak([reply]),
+            lambda reply: speaking.speak([reply]),
             warn,
             frames,
             geometry,
@@ -168,8 +162,8 @@ def track(
             print(f"  expected: {failed.expected}\n  got:      {failed.got}")
         failures = sum(not c.passed for c in checks)
         print(f"{len(checks) - failures} passed, {failures} failed")
-        raise typer.Exit(voice.exit_code(failures > 0))
-    raise typer.Exit(voice.exit_code())
+        raise typer.Exit(speaking.exit_code(failures > 0))
+    raise typer.Exit(speaking.exit_code())
 
 
 @contextmanager

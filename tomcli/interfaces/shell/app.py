@@ -25,7 +25,8 @@ from tomcli.interfaces.shell.commands import changes_story, load_command_modules
 from tomcli.interfaces.shell.completer import StoryCompleter
 from tomcli.interfaces.shell.history import autosave_path, open_history
 from tomcli.interfaces.shell.state import SHELL_SOURCE, ScreenSink, ShellState, screen
-from tomcli.interfaces.speech.sinks import VoiceSettings, open_voice
+from tomcli.interfaces.speech.registry import VoiceSettings
+from tomcli.interfaces.speech.voice import open_voice
 from tomcli.sources import (
     SHELL_INPUT,
     STDIN_NAME,

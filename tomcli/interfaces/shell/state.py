@@ -11,7 +11,8 @@ from rich.text import Text
 
 from tomcli.errors import TomError
 from tomcli.interfaces.replace_file import replace_file
-from tomcli.interfaces.speech.sinks import Spoken, Voice
+from tomcli.interfaces.speech.protocol import Spoken
+from tomcli.interfaces.speech.voice import Voice
 from tomcli.story.lookalikes import as_warning
 from tomcli.story.session import Reply, Session
 
