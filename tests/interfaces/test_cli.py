@@ -10,15 +10,14 @@ import sys
 import pytest
 
 import tomcli
+from tests.support.cli import tom
 from tests.support.storytelling import SCENARIOS
 
 
-def tom(
-    *args: str, stdin: bytes | None = None, env: dict[str, str] | None = None
-) -> subprocess.CompletedProcess:
+def tom_process(*args: str, env: dict[str, str] | None = None) -> subprocess.CompletedProcess:
+    """`python -m tomcli ARGS`, for what only the real process shows (completion scripts)."""
     return subprocess.run(
         [sys.executable, "-m", "tomcli", *args],
-        input=stdin,
         capture_output=True,
         timeout=60,
         env={**os.environ, **(env or {})},
@@ -183,7 +182,7 @@ def test_shell_completion_is_offered_for_bash_zsh_and_fish():
         ("zsh", "#compdef tom"),
         ("fish", "complete --command tom"),
     ):
-        result = tom("--show-completion", shell, env=named)
+        result = tom_process("--show-completion", shell, env=named)
         assert result.returncode == 0 and marker in result.stdout.decode(), shell
 
 

@@ -3,21 +3,13 @@ on stderr and go on; with `--strict` each refuses the line."""
 
 from __future__ import annotations
 
-import os
-import subprocess
-import sys
-
 import pytest
+
+from tests.support.cli import tom
 
 TYPO = b"Sally enters.\nSally puts the ball in box 1.\nSally moves teh ball to box 2.\nWhere is the ball?\n"
 WARNING = "3:13: warning: 'teh ball' is a new name, one typo away from 'the ball'"
 ERROR = "3:13: error: 'teh ball' is a new name, one typo away from 'the ball'"
-
-
-def tom(*args: str, stdin: bytes) -> subprocess.CompletedProcess:
-    return subprocess.run(
-        [sys.executable, "-m", "tomcli", *args], input=stdin, capture_output=True, timeout=60, env=os.environ
-    )
 
 
 @pytest.mark.parametrize("command", [["run", "-"], ["listen"], ["shell"]])

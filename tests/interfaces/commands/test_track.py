@@ -8,10 +8,16 @@ import subprocess
 import sys
 import time
 
+from tests.support.cli import Ran
+from tests.support.cli import tom as run_tom
 from tests.support.storytelling import SCENARIOS
 
 
-def tom(*args: str, stdin: bytes | None = None) -> subprocess.CompletedProcess:
+def tom(*args: str, stdin: bytes | None = None) -> Ran | subprocess.CompletedProcess:
+    """`tom track ARGS`, in this process; with `stdin`, as a process of its own, since the tracker
+    polls its standard input's file descriptor for a live stream."""
+    if stdin is None:
+        return run_tom("track", *args)
     return subprocess.run(
         [sys.executable, "-m", "tomcli", "track", *args], input=stdin, capture_output=True, timeout=120
     )
@@ -157,7 +163,7 @@ def test_frames_is_a_flag_before_or_after_the_file():
     assert tom("a.jsonl", "b.jsonl").stderr.count(b"give one stream") == 1
 
 
-def answers(result: subprocess.CompletedProcess) -> list[dict]:
+def answers(result: Ran | subprocess.CompletedProcess) -> list[dict]:
     """The JSON records without where they came from (a file and line of each stream)."""
     records = [json.loads(line) for line in result.stdout.decode().splitlines()]
     return [{k: v for k, v in record.items() if k not in ("file", "line")} for record in records]

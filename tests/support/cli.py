@@ -1,0 +1,28 @@
+"""`tom ARGS` run inside the test process by click's runner: what a command prints and its exit
+status, without the start-up of a new interpreter (the entry point's own process is tested apart)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from typer.testing import CliRunner
+
+from tomcli.interfaces.cli import app
+
+
+@dataclass(frozen=True)
+class Ran:
+    """What a command did, as `subprocess.run` reports it."""
+
+    returncode: int
+    stdout: bytes
+    stderr: bytes
+
+
+def tom(*args: str, stdin: bytes | None = None, env: dict[str, str] | None = None) -> Ran:
+    """Run `tom ARGS`; an exception the command did not turn into an exit status is raised here,
+    as a traceback would end the real command."""
+    result = CliRunner().invoke(app, list(args), input=stdin, env=env, prog_name="tom")
+    if result.exception is not None and not isinstance(result.exception, SystemExit):
+        raise result.exception
+    return Ran(result.exit_code, result.stdout_bytes, result.stderr_bytes)
