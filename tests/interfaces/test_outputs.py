@@ -12,6 +12,7 @@ from xml.etree import ElementTree
 
 import pytest
 
+from tests.support.cli import tom
 from tests.support.storytelling import SCENARIOS
 from tomcli.interfaces.outputs import atomic_output
 
@@ -25,7 +26,7 @@ def test_junit_has_one_testcase_per_expectation_and_an_error_per_refusal(tmp_pat
         "A enters.\nDoes A see A? => yes\nDoes A see A? => no\n---\nB leaves.\nDoes B see B? => yes\n"
     )
     report = tmp_path / "report.xml"
-    result = subprocess.run([*TOM, "check", str(story), SALLY, "--junit", str(report)], capture_output=True)
+    result = tom("check", str(story), SALLY, "--junit", str(report))
     assert result.returncode == 1
     suites = ElementTree.parse(report).getroot()
     (suite,) = suites
@@ -54,7 +55,7 @@ def test_junit_has_one_testcase_per_expectation_and_an_error_per_refusal(tmp_pat
 def test_an_output_that_is_an_input_is_refused(tmp_path):
     story = tmp_path / "story.tom"
     story.write_text("A enters.\nDoes A see A? => yes\n")
-    result = subprocess.run([*TOM, "check", str(story), "--junit", str(story)], capture_output=True)
+    result = tom("check", str(story), "--junit", str(story))
     assert result.returncode == 2 and b"is also an input" in result.stderr
     assert story.read_text() == "A enters.\nDoes A see A? => yes\n"
 

@@ -4,8 +4,8 @@ A story is replayed on the explicit engine (Definition 3), each state is minimis
 bisimulation contraction, and worlds become nodes labelled with their true atoms (the
 actual world a double circle) with one edge per pair of worlds carrying every agent
 whose accessibility goes that way.  The same states can be shown as a rich table;
-`draw_files.py` writes them as pictures or (`draw_json.py`) as data, and `draw_why.py`
-gives the path of worlds a question follows, which pictures, tables and data all show.
+`files` writes them as pictures or (`models_json`) as data, and `why` gives the path of
+worlds a question follows, which pictures, tables and data all show.
 """
 
 from __future__ import annotations
