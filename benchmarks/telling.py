@@ -40,7 +40,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
-AGAINST = "c4ee9d0"  # the engine before that speed work
+AGAINST = "main"  # the commit to compare with; any revision git knows
 HITOM = ROOT.parent / "shared" / "data" / "hitom" / "Hi-ToM_data.json"
 TOMI = ROOT.parent / "shared" / "data" / "tomi" / "fb_all_val.txt"
 TIMEOUT = 120  # seconds per story and tree

@@ -1,5 +1,5 @@
-"""The package's shape, read from its source: no import cycles, no reaching into another
-module's private names from outside the story layer, and no typer below the commands."""
+"""The package's shape: the import contracts of pyproject.toml (layers, no cycles, typer only in the
+commands), the one importer of the command line, and no reaching into another module's private names."""
 
 from __future__ import annotations
 
@@ -7,23 +7,7 @@ import ast
 from dataclasses import dataclass
 from pathlib import Path
 
-import pytest
-
 PACKAGE = Path(__file__).resolve().parent.parent / "tomcli"
-BELOW_THE_COMMANDS = (
-    "tomcli.errors",
-    "tomcli.sources",
-    "tomcli.cache",
-    "tomcli.memo",
-    "tomcli.logic",
-    "tomcli.language",
-    "tomcli.story",
-    "tomcli.perception",
-    "tomcli.interfaces.sinks",
-    "tomcli.interfaces.formats",
-    "tomcli.interfaces.shell",
-)
-CLI_LIBRARIES = ("typer", "click")
 
 
 @dataclass(frozen=True)
@@ -81,45 +65,13 @@ def import_graph() -> dict[str, set[str]]:
     return graph
 
 
-def cycles(graph: dict[str, set[str]]) -> list[list[str]]:
-    """The strongly connected components with more than one module (Tarjan's algorithm)."""
-    index: dict[str, int] = {}
-    low: dict[str, int] = {}
-    stack: list[str] = []
-    found: list[list[str]] = []
+def test_the_import_contracts_hold(monkeypatch):
+    """pyproject's `[tool.importlinter]`: the layers, no cycles among siblings, typer only in the commands."""
+    from importlinter.cli import EXIT_STATUS_SUCCESS, lint_imports
 
-    def visit(node: str) -> None:
-        index[node] = low[node] = len(index)
-        stack.append(node)
-        for other in sorted(graph[node]):
-            if other not in index:
-                visit(other)
-                low[node] = min(low[node], low[other])
-            elif other in stack:
-                low[node] = min(low[node], index[other])
-        if low[node] == index[node]:
-            component = []
-            while True:
-                member = stack.pop()
-                component.append(member)
-                if member == node:
-                    break
-            if len(component) > 1:
-                found.append(sorted(component))
-
-    for node in sorted(graph):
-        if node not in index:
-            visit(node)
-    return found
-
-
-def test_the_cycle_finder_finds_a_cycle():
-    graph = {"a": {"b"}, "b": {"c"}, "c": {"a"}, "d": {"a"}}
-    assert cycles(graph) == [["a", "b", "c"]]
-
-
-def test_no_import_cycles():
-    assert cycles(import_graph()) == []
+    monkeypatch.chdir(PACKAGE.parent)
+    status = lint_imports(config_filename=str(PACKAGE.parent / "pyproject.toml"), no_cache=True, no_logo=True)
+    assert status == EXIT_STATUS_SUCCESS
 
 
 def test_nothing_imports_the_module_that_attaches_the_commands():
@@ -185,15 +137,3 @@ class Mine:
 def test_no_module_touches_a_private_name_of_another():
     uses = [use for m in MODULES.values() for use in private_uses(m)]
     assert uses == []
-
-
-@pytest.mark.parametrize("layer", BELOW_THE_COMMANDS)
-def test_the_layers_below_the_commands_know_nothing_of_typer(layer):
-    users = [
-        f"{module.name}:{line}: {base}"
-        for module in MODULES.values()
-        if module.within(layer)
-        for base, _, line in imported_names(module)
-        if base.split(".")[0] in CLI_LIBRARIES
-    ]
-    assert users == []

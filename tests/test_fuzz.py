@@ -1,4 +1,4 @@
-"""Hostile input (issue 16): story lines built from the grammar's own words, then mutated, and
+"""Hostile input: story lines built from the grammar's own words, then mutated, and
 random bytes, through a `Session` and through `tom run`.
 
 Exactly these properties: nothing but `TomError` is ever raised; a refused line changes

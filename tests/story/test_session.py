@@ -254,7 +254,7 @@ def test_a_name_repeated_in_a_presence_list_is_refused_pointing_at_it():
 
 
 def test_a_refusal_after_a_long_story_replays_nothing(created):
-    """Issue 16 #11: a refused line costs its checks, however long the story (benchmarks/limits.py)."""
+    """A refused line costs its checks, however long the story (benchmarks/limits.py)."""
     session = tell("A and B are in the room.\nA puts the cube in box 0.")
     for k in range(200):
         session.feed(f"A moves the cube to box {(k + 1) % 3}.")

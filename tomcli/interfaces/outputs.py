@@ -9,8 +9,6 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import NoReturn, TextIO
 
-import typer
-
 from tomcli.interfaces.replace_file import replacing
 
 
@@ -42,5 +40,6 @@ def atomic_output(path: Path, option: str) -> Iterator[TextIO]:
 
 
 def usage_error(message: str) -> NoReturn:
+    """Say what is wrong with the command line and stop with the usage exit code, 2."""
     print(f"error: {message}", file=sys.stderr)
-    raise typer.Exit(2)
+    raise SystemExit(2)

@@ -60,7 +60,7 @@ ROOMS_STORY = (
 
 
 def test_after_the_only_names_that_fit_complete_never_the_room():
-    """Issue 12: `Where is the ` + Tab completed to "the room."."""
+    """`Where is the ` + Tab completed to "the room."."""
     assert {text for text, _ in completions("Where is the ")} == {"red cube", "box 1"}
     assert {text for text, _ in completions("Anne moves the ")} == {"red cube", "box 1"}
     assert completions("Anne moves the r") == {("red cube", -1)}

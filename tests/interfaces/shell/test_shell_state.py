@@ -20,7 +20,7 @@ def told(shell) -> list[str]:
 
 
 def test_ctrl_c_in_a_sentence_puts_back_the_half_changed_story(monkeypatch):
-    """Issue 12: Ctrl-C during a long line closed the shell (exit 130) and lost the story."""
+    """Ctrl-C during a long line closed the shell (exit 130) and lost the story."""
     shell = new_shell()
     for line in SALLY_ANNE:
         interruptible(shell, line)
@@ -93,7 +93,7 @@ def test_a_saved_or_empty_story_leaves_quietly(tmp_path):
 
 
 def test_save_over_an_existing_file_on_a_full_disk_keeps_the_old_file(tmp_path, monkeypatch):
-    """Issue 16: the old file was replaced by a 4 KB fragment."""
+    """The old file was replaced by a 4 KB fragment."""
     saved = tmp_path / "story.tom"
     saved.write_text("# the old story\nSally enters.\n")
     shell = new_shell()
@@ -133,7 +133,7 @@ def test_save_over_an_existing_file_on_a_full_disk_keeps_the_old_file(tmp_path, 
 
 
 def test_undo_takes_back_one_sentence_of_a_line_of_two():
-    """Issue 12: `:undo` took back a whole line; the README says the last sentence."""
+    """`:undo` took back a whole line; the README says the last sentence."""
     shell, out = typed(
         lines(
             *SALLY_ANNE[:2],
@@ -153,7 +153,7 @@ def test_undo_takes_back_one_sentence_of_a_line_of_two():
 
 
 def test_error_positions_and_history_count_the_same_lines():
-    """Issue 12: a typo after `:history` was line 4 while `:history` showed it as line 3."""
+    """A typo after `:history` was line 4 while `:history` showed it as line 3."""
     _, out = typed(lines(*SALLY_ANNE[:2], ":history", ":formula on", "Sally mvoes the marble.", ":history"))
     assert "<shell>:3:7: error: unexpected word 'mvoes'" in out
     assert "   2  Sally puts the marble in the basket." in out
@@ -176,7 +176,7 @@ def test_load_of_a_missing_file_hints_about_load_not_standard_input(tmp_path):
 
 
 def test_a_history_file_that_is_a_directory_warns_once_and_the_shell_goes_on():
-    """Issue 16: "Unhandled exception in event loop" at every prompt."""
+    """"Unhandled exception in event loop" at every prompt."""
     history_path().mkdir(parents=True)
     shell = new_shell()
     from prompt_toolkit.input import create_pipe_input

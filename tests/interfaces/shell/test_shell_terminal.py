@@ -78,7 +78,7 @@ SLEEPY_SHELL = (
 
 @requires("tmux", "tmux")
 def test_ctrl_c_stops_a_long_command_and_keeps_the_story(tmp_path):
-    """Issue 12: Ctrl-C during a long `:show` closed the shell (exit 130) and lost the story."""
+    """Ctrl-C during a long `:show` closed the shell (exit 130) and lost the story."""
     tmux, screen_shows, name, env = terminal(tmp_path, f'{sys.executable} -c "{SLEEPY_SHELL}"')
     try:
         screen_shows("tom>")

@@ -1,0 +1,77 @@
+"""`tom run`: tell story files and answer their questions.  The command scripts call most, so this
+module imports no other command, and nothing that only `tom check` or another command needs."""
+
+from __future__ import annotations
+
+import sys
+from typing import Annotated
+
+import typer
+from click.core import ParameterSource
+
+from tomcli.errors import TomError
+from tomcli.interfaces.commands.options import (
+    Containers,
+    ContainersOption,
+    MaxWorldsOption,
+    StrictOption,
+    TimeoutOption,
+    TrustOption,
+)
+from tomcli.interfaces.commands.voice import VoiceOptions, speaks
+from tomcli.interfaces.speech.registry import json_instead_of_console, sink_names
+from tomcli.interfaces.speech.voice import open_voice
+from tomcli.interfaces.stories import Refusal, replay, report
+from tomcli.language.ast import TrustPolicy
+from tomcli.logic.engines import MAX_WORLDS
+from tomcli.story.session import Limits
+
+
+@speaks
+def run(
+    context: typer.Context,
+    files: Annotated[list[str], typer.Argument(help="Story files (.tom); '-' reads standard input.")],
+    *,
+    json_out: Annotated[bool, typer.Option("--json", help="One JSON object per question, per line.")] = False,
+    voice: VoiceOptions,
+    containers: ContainersOption = Containers.closed,
+    trust: TrustOption = TrustPolicy.everyone,
+    strict: StrictOption = False,
+    max_worlds: MaxWorldsOption = MAX_WORLDS,
+    timeout: TimeoutOption = None,
+    explain: Annotated[
+        bool,
+        typer.Option(
+            "--explain",
+            help="Follow each answer with why: the events each agent saw and missed (JSON: 'because').",
+        ),
+    ] = False,
+) -> None:
+    """Tell each story and answer its questions."""
+    given = context.get_parameter_source("say") is not ParameterSource.DEFAULT
+    if json_out and given and "console" in sink_names(voice.say):
+        print("warning: --json prints JSON records in place of the console's answers", file=sys.stderr)
+    failed = False
+    settings = voice.settings(json_instead_of_console(voice.say) if json_out else None)
+    with open_voice(settings) as speaking:
+        for path in files:
+            try:
+                told_lines = replay(
+                    path,
+                    containers is Containers.open,
+                    trust,
+                    log_silence=True,
+                    strict=strict,
+                    limits=Limits(max_worlds, timeout),
+                    explain=explain,
+                )
+                for told in told_lines:
+                    if isinstance(told, Refusal):
+                        report(told)
+                        failed = True
+                    else:
+                        speaking.speak([told])
+            except TomError as error:
+                report(error)
+                failed = True
+    raise typer.Exit(speaking.exit_code(failed))

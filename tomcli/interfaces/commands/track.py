@@ -1,0 +1,208 @@
+"""`tom track`: a robot's perception stream (events, or frames of 3-D positions) in, answers
+and announcements out.  A noisy stream never stops it: each problem is one warning line
+on standard error, and the count comes at the end.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import sys
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager, suppress
+from pathlib import Path
+from typing import TYPE_CHECKING, Annotated, Any
+
+import typer
+
+from tomcli.errors import TomError
+from tomcli.interfaces.commands.options import MaxWorldsOption, TimeoutOption
+from tomcli.interfaces.commands.voice import VoiceOptions, speaks
+from tomcli.interfaces.outputs import refuse_inputs_as_outputs, usage_error
+from tomcli.interfaces.speech.voice import open_voice
+from tomcli.logic.engines import MAX_WORLDS
+
+if TYPE_CHECKING:
+    from tomcli.perception.events import Event
+
+
+def _finite(value: float) -> float:
+    """Seconds and metres are numbers: `nan` and `inf` would make every comparison with them false."""
+    if not math.isfinite(value):
+        raise typer.BadParameter(f"{value} is not a number of seconds or metres; give a finite number")
+    return value
+
+
+def _measure(help_text: str) -> Any:
+    """A `tom track` option of seconds or metres: a finite number, not negative."""
+    return typer.Option(min=0, callback=_finite, help=help_text)
+
+
+Stream = Annotated[
+    list[str] | None,
+    typer.Argument(
+        metavar="[FILE|-]",
+        help="The stream (default '-': standard input): JSON Lines events, or frames with --frames.",
+    ),
+]
+Frames = Annotated[
+    bool,
+    typer.Option("--frames", help="The stream holds frames of 3-D positions, for the triggers."),
+]
+EventsOut = Annotated[
+    str | None,
+    typer.Option(
+        "--events-out",
+        metavar="FILE",
+        help="Write the events told to the story (the triggers' events, cleaned) as JSON Lines, to replay.",
+    ),
+]
+Debounce = Annotated[float, _measure("Seconds an entity may be lost yet not have left.")]
+Window = Annotated[float, _measure("Seconds of stream time within which late events are put back in order.")]
+Radius = Annotated[float, _measure("Metres: a cube's bounding sphere (a hand in it takes it).")]
+Opening = Annotated[
+    str,
+    typer.Option(
+        metavar="X,Y,Z", help="Metres: the bounding box at a box's opening (one number for a cube)."
+    ),
+]
+Reach = Annotated[float, _measure("Metres: an empty hand this near a box reaches for it.")]
+LostAfter = Annotated[float, _measure("Seconds unseen before tracking is lost (--frames).")]
+Check = Annotated[
+    bool,
+    typer.Option(
+        "--check", help="Verify the stream's `expect` fields: 'N passed, N failed', exit 1 on a failure."
+    ),
+]
+Quiet = Annotated[bool, typer.Option("--quiet", "-q", help="Count the warnings without printing each.")]
+
+
+@speaks
+def track(
+    stream: Stream = None,
+    *,
+    frames: Frames = False,
+    events_out: EventsOut = None,
+    debounce: Debounce = 0.5,
+    window: Window = 0.3,
+    radius: Radius = 0.06,
+    opening: Opening = "0.2,0.2,0.2",
+    reach: Reach = 0.15,
+    lost_after: LostAfter = 0.2,
+    check: Check = False,
+    quiet: Quiet = False,
+    voice: VoiceOptions,
+    max_worlds: MaxWorldsOption = MAX_WORLDS,
+    timeout: TimeoutOption = None,
+) -> None:
+    """Follow a perception stream: events (Section 5.1) or 3-D frames through triggers (Section 4)."""
+    from tomcli.interfaces.stories import report
+    from tomcli.perception.events import Notice
+    from tomcli.perception.pipeline import Tracker, frames_hint
+    from tomcli.perception.reading import stream_lines
+    from tomcli.perception.triggers import Geometry
+    from tomcli.sources import STDIN, source_name
+    from tomcli.story.session import Limits
+
+    if len(stream or []) > 1:
+        what = "either an event stream or --frames FILE, not both" if frames else "one stream"
+        raise typer.BadParameter(f"give {what}", param_hint="'[FILE|-]'")
+    path = (stream or [STDIN])[0]
+    source = source_name(path)
+    geometry = Geometry(radius, _box_size(opening), reach, lost_after)
+
+    def warn(notice: Notice) -> None:
+        if not quiet:
+            print(notice.render(), file=sys.stderr, flush=True)
+
+    if events_out is not None:
+        refuse_inputs_as_outputs({"--events-out": Path(events_out)}, [path])
+    with open_voice(voice.settings()) as speaking, _events_file(events_out) as record:
+        tracker = Tracker(
+            source,
+            lambda reply: speaking.speak([reply]),
+            warn,
+            frames,
+            geometry,
+            window,
+            debounce,
+            on_event=record,
+            limits=Limits(max_worlds, timeout),
+            log_silence=True,
+        )
+        try:
+            for number, text in stream_lines(path, idle=min(window, debounce) / 2 or 0.05):
+                if text is None:
+                    tracker.idle()
+                else:
+                    tracker.feed(number, text)
+                if tracker.first_frame is not None:
+                    raise TomError(
+                        "the stream holds frames of 3-D positions, not events",
+                        source=source,
+                        line=tracker.first_frame,
+                        hint=frames_hint(source),
+                    )
+        except TomError as error:
+            report(error)
+            raise typer.Exit(1) from None
+        except KeyboardInterrupt:
+            print("interrupted: applying what was held back", file=sys.stderr)
+        tracker.finish()
+    checks = tracker.bridge.checks
+    seen = f"{tracker.triggers.frames} frames, " if frames else ""
+    events = tracker.bridge.events
+    print(
+        f"{source}: {seen}{events} event{'' if events == 1 else 's'}, {tracker.warnings} "
+        f"warning{'' if tracker.warnings == 1 else 's'}",
+        file=sys.stderr,
+    )
+    if check:
+        for failed in (c for c in checks if not c.passed):
+            print(f"FAIL {failed.event.source}:{failed.event.line}: {failed.event.describe()}")
+            print(f"  expected: {failed.expected}\n  got:      {failed.got}")
+        failures = sum(not c.passed for c in checks)
+        print(f"{len(checks) - failures} passed, {failures} failed")
+        raise typer.Exit(speaking.exit_code(failures > 0))
+    raise typer.Exit(speaking.exit_code())
+
+
+@contextmanager
+def _events_file(path: str | None) -> Iterator[Callable[[Event], None] | None]:
+    """`--events-out`: each event told to the story, written as one JSON line as it happens (so a
+    live recording that is cut off still has everything up to then)."""
+    if path is None:
+        yield None
+        return
+    try:
+        handle = Path(path).open("w", encoding="utf-8")  # noqa: SIM115 (closed below)
+    except OSError as error:
+        usage_error(f"cannot write --events-out '{path}': {error.strerror}")
+
+    def write(event: Event) -> None:
+        try:
+            handle.write(json.dumps(event.to_json(), ensure_ascii=False) + "\n")
+            handle.flush()
+        except OSError as error:  # a full disk: the stream stops, saying why
+            raise TomError(f"cannot write --events-out '{path}': {error.strerror}", source=path) from None
+
+    try:
+        yield write
+    finally:
+        with suppress(OSError):  # each line was flushed, or `write` has said why not
+            handle.close()
+
+
+def _box_size(text: str) -> tuple[float, float, float]:
+    """`0.2,0.2,0.12` (or `0.2` for a cube) as metres."""
+    try:
+        sizes = [float(part) for part in text.split(",")]
+    except ValueError:
+        sizes = []
+    if len(sizes) == 1:
+        sizes *= 3
+    if len(sizes) != 3 or not all(math.isfinite(size) and size > 0 for size in sizes):
+        raise typer.BadParameter(
+            f"'{text}': give three sizes in metres, like 0.2,0.2,0.12", param_hint="'--opening'"
+        )
+    return (sizes[0], sizes[1], sizes[2])
