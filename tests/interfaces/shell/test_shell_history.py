@@ -46,7 +46,7 @@ def test_a_history_file_that_is_a_directory_is_one_warning(monkeypatch, tmp_path
 
 
 def test_a_full_disk_warns_once_and_the_shell_goes_on(monkeypatch, tmp_path):
-    """"Unhandled exception in event loop" at every prompt when the disk was full."""
+    """ "Unhandled exception in event loop" at every prompt when the disk was full."""
     monkeypatch.setenv("XDG_STATE_HOME", str(tmp_path))
     warnings: list[str] = []
     history = open_history(warnings.append)

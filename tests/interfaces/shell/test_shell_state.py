@@ -176,7 +176,7 @@ def test_load_of_a_missing_file_hints_about_load_not_standard_input(tmp_path):
 
 
 def test_a_history_file_that_is_a_directory_warns_once_and_the_shell_goes_on():
-    """"Unhandled exception in event loop" at every prompt."""
+    """ "Unhandled exception in event loop" at every prompt."""
     history_path().mkdir(parents=True)
     shell = new_shell()
     from prompt_toolkit.input import create_pipe_input
