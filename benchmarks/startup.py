@@ -45,7 +45,7 @@ def installed(tree: Path, venv: Path) -> Path:
     """The `python` of a new virtual environment with `tree` installed in it, as `pip install .` does."""
     subprocess.run([sys.executable, "-m", "venv", str(venv)], check=True)
     python = venv / "bin" / "python"
-    constraints = ["-c", str(tree / ".ci" / "constraints.txt")] if (tree / ".ci").is_dir() else []
+    constraints = ["-c", str(TREE / ".ci" / "constraints.txt")]  # the same versions for every tree compared
     subprocess.run([str(python), "-m", "pip", "install", "-q", *constraints, str(tree)], check=True)
     return python
 
