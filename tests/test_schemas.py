@@ -115,8 +115,24 @@ def test_the_run_schema_is_closed_and_exact():
         {**good, "expected": ["box 1"]},  # an expectation comes with whether it passed
         {**good, "kind": "silent"},  # a silent announcement says why
         {**good, "answer": "box 1"},
+        {**good, "kind": "unanswered", "error": "refused"},  # an unanswered question has no answer
+        {**good, "error": "refused"},  # an error comes only with an unanswered question
     ):
         assert not validator("run-record.schema.json").is_valid(bad), bad
+
+
+def test_every_question_line_gets_a_record_that_follows_the_schema(tmp_path: Path):
+    """A refused question, and the questions not read after a refused sentence, are records too."""
+    story = tmp_path / "refused.tom"
+    story.write_text(
+        "Sally and Anne are in the room.\nWhere is the zorb?\nThe marble is in the basket.\n"
+        "Where is the marble?\nSally flies away.\nWhere is the marble? => basket\n",
+        encoding="utf-8",
+    )
+    records = json_lines(tom("run", "--json", story).stdout)
+    assert [(r["line"], r.get("kind")) for r in records] == [(2, "unanswered"), (4, None), (6, "unanswered")]  # type: ignore[index]
+    for record in records:
+        assert_valid("run-record.schema.json", record, f"refused.tom:{record['line']}")  # type: ignore[index]
 
 
 @pytest.mark.parametrize("scenario", SCENARIOS, ids=[path.stem for path in SCENARIOS])

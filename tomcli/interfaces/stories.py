@@ -2,37 +2,85 @@
 
 A file `tom run` and `tom check` read may hold several stories, each ended by a line `---`
 (as `tom eval --disagreements` writes them): each is told from the start, on its own, and a
-refused line ends only its own story.
+refused sentence ends only its own story.  A refused question ends nothing: asking changes no
+belief, so the lines after it are told as if it had been answered.
 """
 
 from __future__ import annotations
 
+import re
 import sys
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
 from tomcli.errors import TomError
+from tomcli.interfaces.speech.protocol import UNANSWERED
 from tomcli.language import ast
+from tomcli.language.parser import parse_line
 from tomcli.sources import STDIN, source_name, story_lines
 from tomcli.story.lookalikes import as_warning
 from tomcli.story.session import NO_LIMITS, Limits, Reply, Session
 
 STORY_BREAK = "---"  # a line of its own between two stories of one file
+# A line that reads as one question even where it does not parse: a question's first word, no
+# sentence break, a question mark at the end (an expectation or a comment may follow).
+QUESTION_LINE = re.compile(
+    r"\s*(where|who|whom|whose|what|which|in which|is|are|does|do|did|will|would|why|has|have|can|how)"
+    r"\b[^.?!#]*\?\s*(=>.*|#.*)?",
+    re.IGNORECASE,
+)
+
+
+@dataclass(frozen=True)
+class Unanswered:
+    """A question line that got no answer, refused or not read after a refused sentence: a record
+    for the sinks that keep records (`tom run --json`), never spoken; the error goes to stderr."""
+
+    source: str
+    line: int
+    question: str
+    error: str
+    kind: str = UNANSWERED
+    say: str = ""
+    because: None = None
+
+    def to_json(self) -> dict:
+        return {
+            "file": self.source,
+            "line": self.line,
+            "question": self.question,
+            "say": self.say,
+            "kind": self.kind,
+            "error": self.error,
+        }
 
 
 @dataclass(frozen=True)
 class Refusal:
-    """A story stopped at a refused line, and how many lines of it (blank ones aside) were not read."""
+    """A refused line: a sentence, which stops its story (`unread` lines of it, blank ones aside, not
+    read), or a question, after which the story goes on; `unanswered`, the question lines it leaves
+    without an answer."""
 
     error: TomError
     unread: int
+    unanswered: tuple[Unanswered, ...] = ()
 
     def render(self) -> str:
         if not self.unread:
             return self.error.render()
         lines = "line" if self.unread == 1 else "lines"
         return f"{self.error.render()}\n  {self.unread} more {lines} of this story not read"
+
+
+def only_asks(text: str) -> bool:
+    """Does the line only ask (so that refusing it leaves nothing for the lines after it to miss)?
+    Its items are all questions, or, where it does not parse, it reads as one question."""
+    try:
+        items = parse_line(text)
+    except TomError:
+        return QUESTION_LINE.fullmatch(text) is not None
+    return bool(items) and all(type(item) is ast.Asked for item in items)
 
 
 def tell_lines(session: Session, source: str, lines: Iterable[str]) -> Iterator[Reply]:
@@ -78,7 +126,8 @@ def replay(
 
 
 def _replies_of(session: Session, lines: Sequence[str], start: int, end: int) -> Iterator[Reply | Refusal]:
-    """The replies to the lines `start`…`end-1` of a file, told to `session`; a refused line ends them."""
+    """The replies to the lines `start`…`end-1` of a file, told to `session`; a refused sentence
+    ends them, a refused question does not."""
     for number in range(start, end):
         try:
             replies = session.feed(lines[number], number + 1)
@@ -87,9 +136,26 @@ def _replies_of(session: Session, lines: Sequence[str], start: int, end: int) ->
             if replies:
                 yield from replies
         except TomError as error:
-            unread = sum(1 for text in lines[number + 1 : end] if text.strip())
-            yield Refusal(error.at(session.source, number + 1, lines[number]), unread)
+            placed = error.at(session.source, number + 1, lines[number])
+            if only_asks(lines[number]):
+                yield Refusal(placed, 0, (_unanswered(session.source, number, lines[number], placed),))
+                continue
+            rest = [
+                (n, text) for n, text in enumerate(lines[number + 1 : end], start=number + 1) if text.strip()
+            ]
+            stopped = f"not read: the story stopped at its line {number + 1}, which was refused"
+            unanswered = tuple(
+                Unanswered(session.source, n + 1, text.strip(), stopped)
+                for n, text in rest
+                if only_asks(text)
+            )
+            yield Refusal(placed, len(rest), unanswered)
             return
+
+
+def _unanswered(source: str, index: int, text: str, error: TomError) -> Unanswered:
+    column = f", column {error.column}" if error.column else ""
+    return Unanswered(source, index + 1, text.strip(), f"line {index + 1}{column}: {error.message}")
 
 
 def _stories(lines: Sequence[str]) -> Iterator[tuple[int, int]]:

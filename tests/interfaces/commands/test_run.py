@@ -112,3 +112,30 @@ def test_a_story_past_the_bound_on_worlds_is_warned_of_at_its_line_and_answered(
     )
     assert "Traceback" not in warning and warning.count("warning:") == 1
     assert "D believes the marble is in box 2." in result.stdout.decode()
+
+
+def test_a_refused_question_is_an_error_for_its_line_and_the_story_goes_on(tmp_path):
+    """Asking changes no belief: the lines after a refused question are told as if it was answered."""
+    story = tmp_path / "asked.tom"
+    story.write_text(
+        "Sally and Anne are in the room.\nWhere is the zorb?\nThe marble is in the basket.\n"
+        "Where does Sally thinks the marble is?\nWho is the zorb in?\nSally leaves.\nWhere is the marble?\n"
+    )
+    result = tom("run", str(story))
+    assert result.returncode == 1
+    assert result.stdout.decode().count("The marble is in the basket.") == 1
+    errors = result.stderr.decode()
+    assert f"{story}:2:14: error: no object or container called 'zorb'" in errors
+    assert f"{story}:5:" in errors and "not read" not in errors
+
+
+def test_a_line_that_does_not_parse_goes_on_only_if_it_reads_as_a_question(tmp_path):
+    story = tmp_path / "typo.tom"
+    story.write_text(
+        "A is in the room.\nWhere iz the cube now?\nA puts the cube in box 1.\nWhere is the cube?\n"
+    )
+    goes_on = tom("run", str(story))
+    assert "The cube is in box 1." in goes_on.stdout.decode() and "not read" not in goes_on.stderr.decode()
+    story.write_text("A is in the room.\nA putz the cube in box 1.\nWhere is the cube?\n")
+    stops = tom("run", str(story))
+    assert "1 more line of this story not read" in stops.stderr.decode()

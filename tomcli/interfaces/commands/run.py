@@ -68,6 +68,7 @@ def run(
                 for told in told_lines:
                     if isinstance(told, Refusal):
                         report(told)
+                        speaking.speak(told.unanswered)
                         failed = True
                     else:
                         speaking.speak([told])

@@ -8,6 +8,9 @@ if TYPE_CHECKING:
     from tomcli.story.explain.explanation import Explanation
 
 
+UNANSWERED = "unanswered"  # the kind of a record for a question refused or not read: never spoken
+
+
 class SinkFailure(Exception):
     """A sink could not say something: the message says why and what to do about it."""
 

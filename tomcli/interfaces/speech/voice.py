@@ -14,7 +14,7 @@ from __future__ import annotations
 import sys
 from collections.abc import Callable, Iterable
 
-from tomcli.interfaces.speech.protocol import Sink, SinkFailure, Spoken
+from tomcli.interfaces.speech.protocol import UNANSWERED, Sink, SinkFailure, Spoken
 from tomcli.interfaces.speech.registry import VoiceSettings, sink_kinds
 from tomcli.interfaces.speech.sinks.console import ConsoleSink
 from tomcli.story.announcements import SILENT
@@ -37,7 +37,7 @@ class Voice:
 
     def speak(self, replies: Iterable[Spoken]) -> None:
         for reply in replies:
-            if reply.kind == SILENT:
+            if reply.kind in (SILENT, UNANSWERED):  # for the records alone
                 kinds = sink_kinds()
                 for sink in (s for s in self.sinks if s.name in kinds and kinds[s.name].records_silence):
                     self._speak_one(sink, reply)
