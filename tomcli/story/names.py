@@ -7,12 +7,12 @@ import re
 from collections.abc import Callable, Iterator
 from functools import lru_cache
 
+from tomcli.memo import CACHE_SIZE
+
 _HYPHEN = re.compile(r"\s*-\s*")
 
-STORY_CACHE_SIZE = 65536  # results a cache keeps of what stories repeat: names, actions
 
-
-@lru_cache(maxsize=STORY_CACHE_SIZE)  # a story says the same names again and again
+@lru_cache(maxsize=CACHE_SIZE)  # a story says the same names again and again
 def name_key(text: str) -> str:
     """`green_bucket`, `green bucket`, `the Green Bucket` are one name; so are `t-shirt` and `t - shirt`."""
     words = _HYPHEN.sub("-", text).replace("_", " ").split()

@@ -15,8 +15,9 @@ from tomcli.errors import TomError, pointing_at
 from tomcli.language import ast
 from tomcli.logic.actions import Assigning, Assignment, PresenceChange, Roster
 from tomcli.logic.formulas import Sees
+from tomcli.memo import CACHE_SIZE
 from tomcli.story.lookalikes import Lookalikes
-from tomcli.story.names import STORY_CACHE_SIZE, NameTable, name_key
+from tomcli.story.names import NameTable, name_key
 from tomcli.story.sentences.rooms import UNNAMED, Rooms
 
 
@@ -186,7 +187,7 @@ class World:
 Placement = tuple[str, str | None, frozenset[str]]  # object, container it is put in | containers it leaves
 
 
-@lru_cache(maxsize=STORY_CACHE_SIZE)  # stories repeat their actions
+@lru_cache(maxsize=CACHE_SIZE)  # stories repeat their actions
 def placements(assignments: frozenset[Assignment]) -> tuple[Placement, ...]:
     """X's `In` assignments, in X's order, as they change reality (sight places nothing): each
     `+In(o, c)` puts o in c; each run of `-In(o, x)` in a row takes o out of whichever x it is in

@@ -26,33 +26,33 @@ from functools import lru_cache
 from tomcli.language import ast
 from tomcli.logic.actions import Action, Assignment
 from tomcli.logic.formulas import Sees, in_atom
+from tomcli.memo import CACHE_SIZE
 from tomcli.story import checks, english
 from tomcli.story.handlers import Event, Explained, Naming, StoryContext, event_of, handles
-from tomcli.story.names import STORY_CACHE_SIZE
 from tomcli.story.sentences.rooms import UNNAMED, entering, leaving, narrated, seeing
 from tomcli.story.world import World
 
 
 # Put and removal actions, made once: stories repeat them (no new object per event), and an
 # engine recognises the very same X again (its hash is kept) without comparing assignments.
-@lru_cache(maxsize=STORY_CACHE_SIZE)
+@lru_cache(maxsize=CACHE_SIZE)
 def put_assignments(obj: str, container: str) -> frozenset[Assignment]:
     """`put(i, c, b)` is `i: +In(c, b)` (Section 5.1)."""
     return frozenset({Assignment(in_atom(obj, container), True)})
 
 
-@lru_cache(maxsize=STORY_CACHE_SIZE)
+@lru_cache(maxsize=CACHE_SIZE)
 def removal_assignments(obj: str, containers: frozenset[str]) -> frozenset[Assignment]:
     """`pickup(i, c)` names no container: `i: {-In(c, x) | every container x}`."""
     return frozenset(Assignment(in_atom(obj, x), False) for x in containers)
 
 
-@lru_cache(maxsize=STORY_CACHE_SIZE)
+@lru_cache(maxsize=CACHE_SIZE)
 def put_action(agent: str, obj: str, container: str) -> Action:
     return Action(agent, put_assignments(obj, container))
 
 
-@lru_cache(maxsize=STORY_CACHE_SIZE)
+@lru_cache(maxsize=CACHE_SIZE)
 def removal_action(agent: str, obj: str, containers: frozenset[str]) -> Action:
     return Action(agent, removal_assignments(obj, containers))
 
