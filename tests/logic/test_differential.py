@@ -13,6 +13,7 @@ from tests.support.random_stories import (
     Plan,
     as_set,
     asked,
+    hiding_stories,
     literal_value,
     make_question,
     stories,
@@ -40,6 +41,18 @@ def _schedule(plan: Plan, questions) -> dict[int, list]:
 @settings(max_examples=150, deadline=None)
 @given(stories, asked)
 def test_every_answer_agrees_with_the_literal_implementation(plan, questions):
+    _agree_with_the_literal_implementation(plan, questions)
+
+
+@settings(max_examples=100, deadline=None)
+@given(hiding_stories, asked)
+def test_a_hiding_is_the_literal_private_action(plan, questions):
+    """`i hides c in b`: the move there, observed by i alone (Definition 3 with the observers {i})."""
+    _agree_with_the_literal_implementation(plan, questions)
+
+
+def _agree_with_the_literal_implementation(plan: Plan, questions) -> None:
+    """Every engine answers each question as the literal implementation does, at its moment."""
     sessions = [Session("<random>", preferring(engine)) for engine in ENGINES]
     for line in plan.setup_lines():
         for session in sessions:

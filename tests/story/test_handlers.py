@@ -122,12 +122,12 @@ def test_every_sentence_type_registers_what_explanations_say_of_it():
     says = {kind for kind, explained in EXPLAINED.items() if explained != SAYS_NOTHING}
     assert says == set(HANDLERS) - SAYS_NOTHING_OF
     assert _registering("event") == {
-        *(ast.Put, ast.Move, ast.Remove, ast.Look, ast.Fact, ast.Enter, ast.Together),
+        *(ast.Put, ast.Hide, ast.Move, ast.Remove, ast.Look, ast.Fact, ast.Enter, ast.Together),
         *(ast.Observed, ast.Noticed),
     }
     assert outing_kinds() == {ast.Leave, ast.Gaze, ast.Enter, ast.StopWatching}
-    assert _registering("witnessed") == {ast.Observed, ast.Noticed}
-    assert _registering("placed") == {ast.Put, ast.Move, ast.Fact}
+    assert _registering("witnessed") == {ast.Observed, ast.Noticed, ast.Hide}  # a hiding: by its agent alone
+    assert _registering("placed") == {ast.Put, ast.Hide, ast.Move, ast.Fact}
     assert _registering("presence") == {ast.Enter, ast.Leave, ast.Presence}
     assert _registering("sight") == {ast.Enter, ast.Leave, ast.Gaze}
 

@@ -230,6 +230,11 @@ class LiteralStory:
         self.remove(agent, obj)
         self.put(agent, obj, container)
 
+    def hide(self, agent: str, obj: str, container: str) -> None:
+        """A private action: the object taken from wherever it was and put there, seen by `agent` alone."""
+        changes = {(False, ("In", obj, x)) for x in self.containers if x != container}
+        self.act(agent, changes | {(True, ("In", obj, container))}, frozenset({agent}))
+
     def current(self) -> State:
         if self.state is None:
             self.begin()

@@ -23,7 +23,7 @@ X, Y = Var("x"), Var("y")
 
 @dataclass(frozen=True)
 class Event:
-    kind: str  # enter, leave, put, remove, move
+    kind: str  # enter, leave, put, remove, move, hide
     agent: str
     obj: str = ""
     container: str = ""
@@ -36,6 +36,8 @@ class Event:
             return f"{self.agent} leaves the room."
         if self.kind == "put":
             return f"{self.agent} puts the {self.obj} in the {self.container}."
+        if self.kind == "hide":
+            return f"{self.agent} hides the {self.obj} in the {self.container}."
         if self.kind == "remove":
             if self.source:
                 return f"{self.agent} takes the {self.obj} out of the {self.source}."
@@ -47,8 +49,8 @@ class Event:
     def tell(self, literal: LiteralStory) -> None:
         if self.kind in ("enter", "leave"):
             getattr(literal, self.kind)(self.agent)
-        elif self.kind == "put":
-            literal.put(self.agent, self.obj, self.container)
+        elif self.kind in ("put", "hide"):
+            getattr(literal, self.kind)(self.agent, self.obj, self.container)
         elif self.kind == "remove":
             literal.remove(self.agent, self.obj)
         else:
@@ -104,7 +106,7 @@ def plan_story(
             inside.add(event.agent)
         elif event.kind == "leave":
             inside.discard(event.agent)
-        elif event.kind == "put" or event.kind == "move":
+        elif event.kind in ("put", "move", "hide"):
             where[event.obj] = event.container
         else:
             where.pop(event.obj, None)
@@ -135,6 +137,8 @@ def _event(kind: int, first: int, second: int, third: int, inside: set[str], whe
     source = where.get(obj, "") if third % 2 else ""
     if kind == 3:
         return Event("remove", actor, obj, source=source)
+    if kind == 5:
+        return Event("hide", actor, obj, CONTAINERS[third % len(CONTAINERS)])
     return Event("move", actor, obj, CONTAINERS[third % len(CONTAINERS)], source)
 
 
@@ -145,6 +149,13 @@ stories = st.builds(
     st.sets(st.sampled_from(AGENTS[:3])),
     st.dictionaries(st.sampled_from(OBJECTS), st.sampled_from(CONTAINERS), max_size=2),
     steps,
+)
+hiding_step = st.tuples(st.integers(0, 5), st.integers(0, 9), st.integers(0, 9), st.integers(0, 9))
+hiding_stories = st.builds(  # the story language's events and hidings (kind 5) among them
+    plan_story,
+    st.sets(st.sampled_from(AGENTS[:3])),
+    st.dictionaries(st.sampled_from(OBJECTS), st.sampled_from(CONTAINERS), max_size=2),
+    st.integers(2, 16).flatmap(lambda length: st.lists(hiding_step, min_size=length, max_size=length)),
 )
 
 

@@ -48,6 +48,15 @@ class Put(Node):
     span: Span = NOWHERE
 
 
+class Hide(Node):
+    """`Sally hides the marble in the box.`: a put that no one but Sally observes."""
+
+    agent: Name
+    obj: Name
+    container: Name
+    span: Span = NOWHERE
+
+
 class Remove(Node):
     """`removes … from …`, `takes … out of …`, or `picks up …` (no container named)."""
 
@@ -234,7 +243,7 @@ class Noticed(Node):
 
 Benchmark = Together | Look | Setting | Aside | Away | Stay | Observed | Noticed
 
-Statement = Enter | Leave | Put | Remove | Move | Fact | Presence | Gaze | Conversation | Benchmark
+Statement = Enter | Leave | Put | Hide | Remove | Move | Fact | Presence | Gaze | Conversation | Benchmark
 
 
 # ---------------------------------------------------------------- questions

@@ -109,6 +109,16 @@ def _names(children: Children) -> list[ast.Name]:
     return out
 
 
+def _verb(children: Children) -> Token:
+    """The `PUT` word of a sentence (`puts`, `hid`, …)."""
+    return next(c for c in children if isinstance(c, Token) and c.type == "PUT")
+
+
+def _hiding(verb: Token) -> bool:
+    """`hides`, `hid`, `hide`: the one `PUT` word that makes the put a hiding."""
+    return verb.lower().startswith("hid")
+
+
 Moving = TypeVar("Moving", ast.Enter, ast.Leave)
 
 
@@ -214,9 +224,11 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
     def ring(self, children: Children) -> ast.Aside:
         return ast.Aside("ring", _span(children))
 
-    def put(self, children: Children) -> ast.Put:
+    def put(self, children: Children) -> ast.Put | ast.Hide:
+        """`puts`, `places`, `drops`, …; `hides` is a put that only the one who hides it sees."""
         agent, obj, container = _names(children)
-        return ast.Put(agent, obj, container, _span(children))
+        kind = ast.Hide if _hiding(_verb(children)) else ast.Put
+        return kind(agent, obj, container, _span(children))
 
     def remove(self, children: Children) -> ast.Remove:
         agent, obj, container = _names(children)
@@ -234,8 +246,15 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
     def and_put_it(self, children: Children) -> ast.Move:
         """`Anne takes the marble out of the basket and puts it in the box.`: a move."""
         taken, *_, target = children
+        put = _verb(children)
+        if _hiding(put):
+            raise pointing_at(
+                "a hiding is a sentence of its own, not an 'and …' after taking something",
+                ast.Name(str(put), _columns(put)),
+                expected="'and puts it in …'",
+                hint="write the hiding as a sentence of its own: 'Anne hides the marble in the box.'",
+            )
         if not isinstance(taken, ast.Remove):
-            put = next(c for c in children if isinstance(c, Token) and c.type == "PUT")
             raise pointing_at(
                 "'and puts it in …' follows taking something out or picking it up",
                 ast.Name(str(put), _columns(put)),
@@ -254,7 +273,8 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
     def while_away(self, children: Children) -> ast.Together:
         """`While Sally is away, Anne moves the marble.`: the sentence, then the check that Sally was away."""
         statement = children[-1]
-        actor = statement.agent if isinstance(statement, (ast.Put, ast.Remove, ast.Move, ast.Look)) else None
+        acting = (ast.Put, ast.Hide, ast.Remove, ast.Move, ast.Look)
+        actor = statement.agent if isinstance(statement, acting) else None
         absent = ast.Away(_agents(children)[0], actor, _span(children[:3]))
         parts = statement.statements if isinstance(statement, ast.Together) else (statement,)
         return ast.Together((*parts, absent), _span(children))
@@ -291,6 +311,14 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
 
     def witnessed(self, children: Children) -> ast.Observed:
         action, clause = children
+        if isinstance(action, ast.Hide):
+            raise pointing_at(
+                "a hiding is seen by no one but the one who hides it, so no one else witnesses it",
+                action.agent,
+                expected="'puts' for an action that witnesses see",
+                hint=f"'{action.agent.text} puts the {action.obj.text} in the {action.container.text}, "
+                "and … witnessed it.'",
+            )
         return ast.Observed(action, clause.value.witnesses, clause.value.seen, _span([action, clause]))
 
     def witnesses(self, children: Children) -> _Spanned[_Witnesses]:

@@ -3,7 +3,8 @@
 - `i enters` / `i leaves` (the one room) change the set Φ of present agents: a public
   `PresenceChange`.  With named rooms they are i's own actions on who sees whom in that
   room (`tomcli.story.sentences.rooms`); entering a room while in another is leaving it first.
-- `i puts c in b` is `put(i, c, b)` = `i: +In(c, b)`; `i takes c (out of b)` is
+- `i puts c in b` is `put(i, c, b)` = `i: +In(c, b)`; `i hides c in b` moves c to b, observed
+  by i alone; `i takes c (out of b)` is
   `pickup(i, c)` = `i: {-In(c, x) | every container x}`, which names no container;
   `i moves c to b` is the pickup followed by the put.
 - Before the first event, `A and B are in the room.` and `The c is in the b.` describe
@@ -204,13 +205,47 @@ def put(story: StoryContext, s: ast.Put) -> None:
     world = story.world
     checks.present(world, s.agent, "put anything anywhere")
     checks.unplaced(world, s)
-    checks.distinct(s.obj, s.container)
-    checks.not_a_room(world, s.obj)
-    checks.acyclic(world, s.obj, s.container)
+    _placeable(world, s.obj, s.container)
     checks.reachable(world, s.agent, [s.container])
     use(story, s.agent, [s.container])
     agent, obj, container = story.agent(s.agent), story.obj(s.obj), story.container(s.container)
     story.act(put_action(agent, obj, container))
+
+
+def _hide_event(s: ast.Hide, obj: str, _container: str, _text: str, name: Naming) -> Event:
+    where = english.the(s.container.text)
+    return name(s.agent), f"hide {obj} in {where}", f"hid {obj} in {where}"
+
+
+@handles(
+    ast.Hide,
+    explained=Explained(
+        event=_hide_event,
+        actor=_acting_agent,
+        placed=lambda s: (s.obj, s.container),
+        witnessed=lambda s: ((s.agent,), True),  # as if it said `… and no one else saw it`
+    ),
+)
+def hide(story: StoryContext, s: ast.Hide) -> None:
+    """`i hides c in b`: `{+In(c, b)} ∪ {−In(c, x) | x ≠ b}` (taken from wherever it was, then
+    put in b), observed by i alone: Definition 3 with the observers {i}.  Everyone else, present
+    or not, moves to the copy where nothing happened, and i believes they all still believe
+    what they did."""
+    world = story.world
+    checks.present(world, s.agent, "hide anything anywhere")
+    _placeable(world, s.obj, s.container)
+    used = [_source(story, s.obj), s.container] if world.rooms.named else [s.container]
+    checks.reachable(world, s.agent, used)
+    use(story, s.agent, used)
+    agent, obj, container = story.agent(s.agent), story.obj(s.obj), story.container(s.container)
+    story.act(narrated(obj, container, sorted(world.containers), frozenset({agent})))
+
+
+def _placeable(world: World, obj: ast.Name, container: ast.Name) -> None:
+    """Refuse putting an object in itself, in something inside it, or putting a room anywhere."""
+    checks.distinct(obj, container)
+    checks.not_a_room(world, obj)
+    checks.acyclic(world, obj, container)
 
 
 def _remove_event(s: ast.Remove, obj: str, _container: str, _text: str, name: Naming) -> Event:
@@ -249,9 +284,7 @@ def move(story: StoryContext, s: ast.Move) -> None:
     checks.present(world, s.agent, "move anything")
     if s.source is not None:
         checks.located(world, world.resolve_thing(s.obj), s.source)
-    checks.distinct(s.obj, s.target)
-    checks.not_a_room(world, s.obj)
-    checks.acyclic(world, s.obj, s.target)
+    _placeable(world, s.obj, s.target)
     if world.rooms.named:  # as in `remove`
         used = [_source(story, s.obj), s.target]
         checks.reachable(world, s.agent, used)
@@ -278,9 +311,7 @@ def fact(story: StoryContext, s: ast.Fact) -> None:
         narrate(story, s)
     else:
         checks.initially(world, s)
-        checks.distinct(s.obj, s.container)
-        checks.not_a_room(world, s.obj)
-        checks.acyclic(world, s.obj, s.container)
+        _placeable(world, s.obj, s.container)
         obj, container = story.obj(s.obj), story.container(s.container)
         world.locate(obj, container)
         story.restart()
