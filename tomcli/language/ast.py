@@ -343,6 +343,13 @@ class WhereWas(Node):
     obj: Name
 
 
+class WherePut(Node):
+    """`Where did Sally put the marble?` (or hide, place, drop): memory, the place of her last put of it."""
+
+    agent: Name
+    obj: Name
+
+
 class Why(Node):
     """`Why does A believe [B thinks] p?`, `Why will A look for c in b?`, `Why is c in b?` (no believers);
     with no proposition, `Why?`: the answer before it."""
@@ -363,6 +370,7 @@ Question = (
     | KnowsThat
     | InRoom
     | WhereWas
+    | WherePut
     | Why
 )
 

@@ -371,6 +371,10 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
     def where_was(self, children: Children) -> _Spanned[ast.Question]:
         return _Spanned(ast.WhereWas(_of(children, ast.Name)[-1]), _span(children))
 
+    def where_put(self, children: Children) -> _Spanned[ast.Question]:
+        (agent,) = _agents(children)
+        return _Spanned(ast.WherePut(agent, _of(children, ast.Name)[-1]), _span(children))
+
     def where_believes(self, children: Children) -> _Spanned[ast.Question]:
         return _Spanned(ast.Where(_believers(children), _things(children)[-1]), _span(children))
 

@@ -9,6 +9,7 @@ registers in `tomcli.story.questions.registry`, in the order the hint of a `Why?
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from functools import reduce
 from typing import cast
 
@@ -29,8 +30,19 @@ from tomcli.logic.formulas import (
     variables,
 )
 from tomcli.story import checks, english
-from tomcli.story.explain.explanation import Grounds, Target, target_of
+from tomcli.story.explain.explanation import (
+    Because,
+    Clock,
+    Explanation,
+    Grounds,
+    Placing,
+    Target,
+    sentence_of,
+    target_of,
+)
 from tomcli.story.explain.grounds import FirstPlace, Headed, KnowsThat, KnowsWhere, Presence, Sight
+from tomcli.story.explain.words import event_words
+from tomcli.story.handlers import actor_of, placed_by
 from tomcli.story.questions.answer import Answer
 from tomcli.story.questions.queries import X, Y, knows_where, present_query, query, solutions
 from tomcli.story.questions.registry import answers, explains, rests_on
@@ -119,6 +131,71 @@ def _where_was_rests_on(story: Story, q: ast.WhereWas, answer: Answer) -> tuple[
     if not isinstance(first, str):
         return ()
     return (FirstPlace(answer.formula, story.world.resolve_thing(q.obj), first),)
+
+
+def last_put(story: Story, agent: str, obj: str) -> tuple[int, ast.Statement, str] | None:
+    """The agent's last put of the object (a put, hiding or move, as a sentence kind registers what
+    it places and who acts): the index of its sentence, the sentence or its part, and the container."""
+    world = story.world
+    for index in reversed(range(story.mark())):
+        statement = story.statement(index)
+        if isinstance(statement, ast.Observed):
+            statement = statement.action
+        for told in reversed(statement.statements if isinstance(statement, ast.Together) else (statement,)):
+            placed, actor = placed_by(told), actor_of(told)
+            if placed is None or actor is None or world.agents.get(actor) != agent:
+                continue
+            container = world.things.get(placed[1].text)
+            if world.things.get(placed[0].text) == obj and container is not None:
+                return index, told, container
+    return None
+
+
+@answers(
+    ast.WherePut,
+    off_the_model="'Where did … put …' is answered from the story's sentences, "
+    "not from the worlds of the model",
+)
+def _where_put(story: Story, q: ast.WherePut) -> Answer:
+    """Memory: `In(c, x)` for the container of the agent's last put of c, as its sentence said it."""
+    agent, obj = story.world.resolve_agent(q.agent), story.world.resolve_thing(q.obj)
+    found = last_put(story, agent, obj)
+    if found is None:
+        return Answer(in_atom(obj, X), (), _put_nowhere(agent, obj))
+    _index, told, container = found
+    _subject, _base, done = event_words(told, in_atom(obj, container), "")
+    return Answer(in_atom(obj, X), (container,), f"{english.capitalise(done)}.")
+
+
+def _put_nowhere(agent: str, obj: str) -> str:
+    return f"{agent} did not put {english.the(obj)} anywhere."
+
+
+@explains(ast.WherePut, "where someone put it")
+def _where_put_rests_on(story: Story, q: ast.WherePut, answer: Answer) -> tuple[Grounds, ...]:
+    """The sentence of that put."""
+    world = story.world
+    return (LastPut(answer.formula, world.resolve_agent(q.agent), world.resolve_thing(q.obj)),)
+
+
+@dataclass(frozen=True)
+class LastPut:
+    """`Where did Sally put the marble?`: the sentence of her last put of it, if she put it anywhere."""
+
+    formula: Formula
+    agent: str
+    obj: str
+
+    def explained(self, story: Story, placing: Placing, times: Clock | None) -> Explanation:
+        found = last_put(story, self.agent, self.obj)
+        if found is None:
+            return Explanation(self, (), _put_nowhere(self.agent, self.obj), holds=True)
+        index, told, container = found
+        line, sentence = sentence_of(told, placing(index))
+        _subject, _base, done = event_words(told, in_atom(self.obj, container), sentence)
+        said = english.capitalise(done)
+        because = Because(line, sentence, True, "it was the last put")
+        return Explanation(self, (because,), f"{said} (line {line}).", short=f"{said}.", holds=True)
 
 
 @answers(ast.WhatIn)
