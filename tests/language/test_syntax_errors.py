@@ -82,3 +82,31 @@ def test_a_lowercase_agent_opening_a_line_gets_the_capital_hint(text, agent):
 @pytest.mark.parametrize("text", ["the ball jumps.", "box jumps.", "where sally."])
 def test_no_capital_hint_without_a_verb_or_for_a_keyword(text):
     assert "capitalised" not in (error_of(text).hint or "")
+
+
+def test_a_hint_never_suggests_the_word_refused():
+    error = error_of("Maxi thinks the smarties are in the tube.")
+    assert "'thinks'?" not in error.hint
+    asked = "Does Maxi think that the smarties are in the tube?"
+    assert error.hint == f"the nearest sentence this reads: '{asked}'"
+    error = error_of("Why not?")
+    assert "noticed" not in error.hint and error.hint == "the nearest sentence this reads: 'Why?'"
+
+
+def test_a_story_sentence_is_offered_no_formal_query_signs():
+    error = error_of("Sally puts the marble in the basket!")
+    assert not {"'&'", "')'", "'->'", "'<->'", "'=>'"} & set(error.expected.split(", "))
+    assert error.hint == "the nearest sentence this reads: 'Sally puts the marble in the basket.'"
+    assert "')'" in error_of("In(a, b) & In(c").expected  # a formal query is offered its signs
+    assert error_of("Where is the marble !").hint == "the nearest sentence this reads: 'Where is the marble?'"
+
+
+@pytest.mark.parametrize("text", ["it leaves.", "them enters the room.", "him leaves."])
+def test_a_lowercase_pronoun_gets_no_capitalisation_hint(text):
+    error = error_of(text)
+    assert "capitalised" not in (error.hint or "")
+
+
+@pytest.mark.parametrize("text", ["\r<", "\r:", " ,;!"])
+def test_a_line_of_no_words_is_refused_without_a_rewritten_line(text):
+    assert "nearest sentence" not in (error_of(text).hint or "")

@@ -85,7 +85,7 @@ def test_the_verbs_are_the_words_that_follow_an_agent():
     names_and_joiners = {"AGENT", "WORD", "THE", "THAT", "IS", "ARE", "AND", "REALLY", "THROUGH", "TRIANGLE"}
     names_and_joiners |= {"HYPHEN", "DOES"}  # `the TV - room`; `… but Amir did not notice`
     names_and_joiners |= {"INDEFINITE", "IN", "WILL"}  # `tells Sally a …`; `Is Sally in …`; `Anne will look`
-    names_and_joiners |= {"POSSESSIVE"}  # `tells Sally her marble is …`
+    names_and_joiners |= {"POSSESSIVE", "IT"}  # `tells Sally her marble is …`, `… it is in …`
     names_and_joiners |= {"FIRST", "GOING_TO"}  # `Where will Sally first look …`, `… going to look …`
     punctuation = {"_COMMA", "_COLON", "_RPAR"}
     assert followers_of_an_agent() - names_and_joiners - punctuation == set(verbs())

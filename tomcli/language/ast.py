@@ -166,10 +166,13 @@ class Setting(Node):
 
 
 class Aside(Node):
-    """A sentence that changes no belief: `Ella loves the asparagus`, `Phone rang.`"""
+    """A sentence that changes no belief: `Ella loves the asparagus`, `Phone rang.`; the agents and
+    things it names are what `She`, `it` in the next sentence may mean."""
 
     kind: str
     span: Span = NOWHERE
+    mentioned_agents: tuple[Name, ...] = ()
+    mentioned_things: tuple[Name, ...] = ()
 
 
 class Away(Node):
@@ -193,8 +196,8 @@ class Stay(Node):
 
 
 class Referring(Node):
-    """A sentence whose agent is `He`, `She` or `They` (`She goes out for a walk.`): the session reads
-    it with the one agent the sentence before names (`tomcli.story.pronouns`)."""
+    """A sentence with a pronoun (`She goes out for a walk.`, `Anne puts it in the box.`): the session
+    reads it with the one agent or object the sentence before names (`tomcli.story.pronouns`)."""
 
     statement: Statement
     span: Span = NOWHERE

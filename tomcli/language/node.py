@@ -3,7 +3,7 @@
 It does what `@dataclass(frozen=True, slots=True)` did for each node, once for all of them: the
 dataclass machinery re-created every class and compiled several methods per class, the largest
 single cost of starting `tom run`.  A field named `span` (where on the line the node was written)
-is left out of equality and hashing.
+is left out of equality and hashing, and so are an aside's mentions (`NOT_COMPARED`).
 """
 
 from __future__ import annotations
@@ -11,7 +11,9 @@ from __future__ import annotations
 from dataclasses import FrozenInstanceError
 from typing import Any, ClassVar, dataclass_transform
 
-NOT_COMPARED = frozenset({"span"})
+# Where a node was written, and what an aside names only for the next sentence's pronouns
+# (`Sally has a marble. She …`): no part of what the node means.
+NOT_COMPARED = frozenset({"span", "mentioned_agents", "mentioned_things"})
 
 
 @dataclass_transform(eq_default=True, frozen_default=True)

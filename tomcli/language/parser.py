@@ -38,12 +38,20 @@ class StoryParser:
             # The transformer runs inside the parser, so this is what `start` built (Lark types it a tree).
             items = cast("tuple[ast.Item, ...]", self._lark.parse(text))
         except UnexpectedInput as error:
-            raise syntax_error(text, error) from None
+            raise syntax_error(text, error, self.reads) from None
         except RecursionError:
             raise TomError(
                 "this line nests too deeply to read", column=1, hint="split the question into smaller ones"
             ) from None
         return referring(text, items)
+
+    def reads(self, text: str) -> bool:
+        """Whether the grammar reads the line (a rewritten line a syntax error's hint may show)."""
+        try:
+            self._lark.parse(text)
+        except (UnexpectedInput, TomError):
+            return False
+        return True
 
 
 @cache

@@ -52,21 +52,40 @@ def _of(children: Children, kind: type[T]) -> list[T]:
 # Capitalised words the grammar would read as agents' names, but that name no one the story can know.
 # `He`, `She`, `They` open a story sentence about the agent the sentence before names (`Referring`);
 # the others, and these in a question, are refused rather than taken for new agents.
+# `she` mid-sentence (`Then she leaves.`) is `She`; `it`, `them` stand for an object (`puts it in the box`).
 PERSONAL = frozenset({"He", "She", "They"})
 PRONOUNS = frozenset({"he", "she", "they", "him", "her", "them", "it", "we", "you"})
-_PERSONAL_WORD = re.compile(r"\b(He|She|They)\b")
+OBJECT_PRONOUNS = frozenset({"it", "them"})
+_PRONOUN_WORD = re.compile(r"\b(he|she|they|it|them)\b", re.IGNORECASE)
+
+
+def is_personal(name: ast.Name) -> bool:
+    """Whether the name is `He`, `She` or `They`, however capitalised: an agent the story must say."""
+    return name.text.capitalize() in PERSONAL
+
+
+def is_pronoun(name: ast.Name) -> bool:
+    """Whether the name stands for an agent or an object the sentence before offers."""
+    return is_personal(name) or name.text in OBJECT_PRONOUNS
 
 
 def _agent(token: Token) -> ast.Name:
     """An agent's name as written; a pronoun other than `PERSONAL` is refused, not taken for a new agent."""
     name = ast.Name(str(token), _columns(token))
-    if name.text.lower() in PRONOUNS and name.text not in PERSONAL:
+    if name.text.lower() in PRONOUNS and not is_personal(name):
         raise unknown_pronoun(name)
     return name
 
 
 def unknown_pronoun(name: ast.Name, named: str = "") -> TomError:
-    """`She` where no agent can be meant: `named`, what the sentence before names, if it names several."""
+    """A pronoun where no one thing can be meant: `named`, what the sentence before offers, if several."""
+    if name.text in OBJECT_PRONOUNS:
+        return pointing_at(
+            f"'{name.text}' is a pronoun, and the story does not say what it means{named}",
+            name,
+            expected="an object's name",
+            hint="write the object's name: 'Anne puts the marble in the box.'",
+        )
     return pointing_at(
         f"'{name.text}' is a pronoun, and the story does not say whom it means{named}",
         name,
@@ -76,15 +95,15 @@ def unknown_pronoun(name: ast.Name, named: str = "") -> TomError:
 
 
 def referring(text: str, items: tuple[ast.Item, ...]) -> tuple[ast.Item, ...]:
-    """The items of line `text`, its story sentences with `He`, `She` or `They` for an agent marked
-    `Referring`; such a question refused (only a line that spells one of them is looked through)."""
-    return _marked(items) if _PERSONAL_WORD.search(text) else items
+    """The items of line `text`, its story sentences with a pronoun (`She`, `it`) marked `Referring`;
+    such a question refused (only a line that spells a pronoun is looked through)."""
+    return _marked(items) if _PRONOUN_WORD.search(text) else items
 
 
 def _marked(items: tuple[ast.Item, ...]) -> tuple[ast.Item, ...]:
     marked: list[ast.Item] = []
     for item in items:
-        pronoun = next((n for n in ast.names_in(item) if n.text in PERSONAL), None)
+        pronoun = next((n for n in ast.names_in(item) if is_pronoun(n)), None)
         if pronoun is None:
             marked.append(item)
         elif isinstance(item, ast.Asked | ast.Intent | ast.Reach):
@@ -164,10 +183,22 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
         return tuple(c for c in children if c is not None)
 
     def name(self, children: Children) -> ast.Name:
+        pronoun = next((t for t in children if t.type == "AGENT" and str(t).islower()), None)
+        if pronoun is not None:  # `the he marble`: `he` is read as an agent only where one stands
+            raise pointing_at(
+                f"'{pronoun}' is a pronoun, and no part of a name",
+                ast.Name(str(pronoun), _columns(pronoun)),
+                expected="a name (lowercase words or numbers)",
+                hint="write the name alone: 'the marble'",
+            )
         return ast.Name(" ".join(map(str, children)), _span(children))
 
     def thing(self, children: Children) -> ast.Name:
         return _of(children, ast.Name)[0]
+
+    def pronoun_thing(self, children: Children) -> ast.Name:
+        """`it`, `them`: the object the sentence before offers (`tomcli.story.pronouns`)."""
+        return ast.Name(str(children[0]).lower(), _columns(children[0]))
 
     room = thing
 
@@ -203,13 +234,13 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
         return ast.Stay(agent, room, _span(children))
 
     def liking(self, children: Children) -> ast.Aside:
-        return ast.Aside("liking", _span(children))
+        return _aside("liking", children)
 
     def sighting(self, children: Children) -> ast.Aside:
-        return ast.Aside("sighting", _span(children))
+        return _aside("sighting", children)
 
     def loss(self, children: Children) -> ast.Aside:
-        return ast.Aside("loss", _span(children))
+        return _aside("loss", children)
 
     def ring(self, children: Children) -> ast.Aside:
         return ast.Aside("ring", _span(children))
@@ -245,11 +276,15 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
         return ast.Move(taken.agent, taken.obj, taken.container, target, _span(children))
 
     def and_leave(self, children: Children) -> ast.Together:
-        """`Sally puts the marble in the basket and leaves.`: the action, then her leaving."""
+        """`Sally puts the marble in the basket and [then she] leaves.`: the action, then the leaving
+        (of those named, a pronoun being the one who acted)."""
         action, *rest = children
+        named = next((c for c in rest if isinstance(c, tuple)), ())
+        leavers = tuple(action.agent if is_personal(agent) else agent for agent in named) or (action.agent,)
         rooms = [c for c in rest if isinstance(c, ast.Name)]
-        span = _span(children)
-        return ast.Together((action, ast.Leave(action.agent, rooms[0] if rooms else None, span)), span)
+        span = _span([*named, *children])
+        leaving = tuple(ast.Leave(agent, rooms[0] if rooms else None, span) for agent in leavers)
+        return ast.Together((action, *leaving), span)
 
     def while_away(self, children: Children) -> ast.Together:
         """`While Sally is away, Anne moves the marble.`: the sentence, then the check that Sally was away."""
@@ -269,7 +304,7 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
         return ast.Fact(obj, container, _span(children))
 
     def possession(self, children: Children) -> ast.Aside:
-        return ast.Aside("possession", _span(children))
+        return _aside("possession", children)
 
     def reach(self, children: Children) -> ast.Reach:
         agent, container = _names(children)
@@ -482,6 +517,11 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
 
     def implies(self, children: Children) -> _Spanned[f.Formula]:
         return _fold(children, f.Implies)
+
+
+def _aside(kind: str, children: Children) -> ast.Aside:
+    """A sentence that changes no belief, with the agents and things it names (a pronoun's candidates)."""
+    return ast.Aside(kind, _span(children), tuple(_agents(children)), tuple(_of(children, ast.Name)))
 
 
 def _fold(children: Children, kind: type[f.And | f.Or | f.Iff | f.Implies]) -> _Spanned[f.Formula]:

@@ -13,6 +13,7 @@ checks that every terminal has one and that every verb reaches completion and re
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass
 from functools import cache
 from pathlib import Path
@@ -67,7 +68,7 @@ TERMINALS: dict[str, Terminal] = {
     "AWAY": Terminal("'away'"),
     "GO": Terminal("'goes'", verb=True),
     "FOR_A_WALK": Terminal("'for a walk'"),
-    "_THEN": Terminal("'then'"),
+    "_THEN": Terminal("'after that'"),
     "PICK_UP": Terminal("'picks up'", verb=True, suggested=("picks up",)),
     "REACH_FOR": Terminal("'reaches for'", verb=True, suggested=("reaches",)),
     "INTENT": Terminal("'I have come to pick up'"),
@@ -203,6 +204,17 @@ def _terminal_patterns() -> dict[str, str]:
     """
     grammar = Lark(grammar_path().read_text(encoding="utf-8"), parser="lalr", cache=True)
     return {t.name: t.pattern.value for t in grammar.terminals}
+
+
+@cache
+def function_words() -> frozenset[str]:
+    """The pronouns, adverbs and function words no name may hold (`it`, `back`, `with`): read from the
+    negative lookahead that opens the grammar's `WORD`."""
+    pattern = _terminal_patterns()["WORD"]
+    listed = re.match(r"\(\?!\(\?:([a-z|]+)\)", pattern)
+    if listed is None:
+        raise ValueError(f"WORD does not open with the words it refuses: {pattern!r}")
+    return frozenset(listed[1].split("|"))
 
 
 def spellings(pattern: str) -> tuple[str, ...]:

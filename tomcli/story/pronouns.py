@@ -1,5 +1,6 @@
-"""`She goes out for a walk.`: a sentence whose agent is `He`, `She` or `They` is about the one agent
-the sentence before it names (`Sally puts her marble in her basket.`), or it is refused.
+"""`She goes out for a walk.`, `Anne puts it in the box.`: a sentence with a pronoun is about the one
+agent (`He`, `She`, `They`, however capitalised) or the one object (`it`, `them`) the sentence before
+it names (`Sally takes the marble.`), or it is refused at the pronoun, with the candidates.
 
 Names only: genders are not known, so `He` after a sentence about Sally is Sally too.
 """
@@ -10,37 +11,64 @@ from typing import Any
 
 from tomcli.language import ast
 from tomcli.language.node import Node
-from tomcli.language.transformer import PERSONAL, unknown_pronoun
+from tomcli.language.transformer import is_personal, is_pronoun, unknown_pronoun
 from tomcli.story.story import Story
 
 
 def resolved(referring: ast.Referring, story: Story) -> ast.Statement:
-    """The sentence with its pronouns respelled as the agent the last sentence told names."""
-    pronoun = next(n for n in ast.names_in(referring.statement) if n.text in PERSONAL)
-    named = _agents_named(story)
-    if len(named) != 1:
-        listed = f" (the sentence before names {', '.join(sorted(named))})" if named else ""
-        raise unknown_pronoun(pronoun, listed)
-    (agent,) = named
-    statement: ast.Statement = _respelled(referring.statement, agent)
+    """The sentence with its pronouns respelled as the agent or object the last sentence told names."""
+    meant: dict[bool, str] = {}
+    for pronoun in ast.names_in(referring.statement):
+        if not is_pronoun(pronoun) or is_personal(pronoun) in meant:
+            continue
+        personal = is_personal(pronoun)
+        named = _agents_named(story) if personal else _objects_named(story)
+        if len(named) != 1:
+            listed = f" (the sentence before names {', '.join(sorted(named))})" if named else ""
+            raise unknown_pronoun(pronoun, listed)
+        meant[personal] = next(iter(named))
+    statement: ast.Statement = _respelled(referring.statement, meant)
     return statement
+
+
+def _last_told(story: Story) -> ast.Statement | None:
+    told = story.mark()
+    return story.statement(told - 1) if told else None
 
 
 def _agents_named(story: Story) -> set[str]:
     """The agents the sentence told last names (none before the first)."""
-    told = story.mark()
-    if not told:
+    last = _last_told(story)
+    if last is None:
         return set()
+    if isinstance(last, ast.Aside):  # `Sally has a marble.`: not told to the world, but named
+        return {agent.text for agent in last.mentioned_agents}
     agents = story.world.agents
-    return {found for name in ast.names_in(story.statement(told - 1)) if (found := agents.get(name.text))}
+    return {found for name in ast.names_in(last) if (found := agents.get(name.text))}
 
 
-def _respelled(value: Any, agent: str) -> Any:
-    """`value` with every `He`, `She`, `They` name written as `agent`, at the pronoun's columns."""
+def _objects_named(story: Story) -> set[str]:
+    """The objects (not containers, rooms or agents) the sentence told last names."""
+    last = _last_told(story)
+    if last is None:
+        return set()
+    if isinstance(last, ast.Aside):
+        return {thing.text for thing in last.mentioned_things}
+    world = story.world
+    return {
+        found
+        for name in ast.names_in(last)
+        if (found := world.things.get(name.text)) in world.objects and found not in world.containers
+    }
+
+
+def _respelled(value: Any, meant: dict[bool, str]) -> Any:
+    """`value` with every pronoun written as what it means (`meant`: by whether it is personal),
+    at the pronoun's columns."""
     if isinstance(value, ast.Name):
-        return ast.Name(agent, value.span) if value.text in PERSONAL else value
+        return ast.Name(meant[is_personal(value)], value.span) if is_pronoun(value) else value
     if isinstance(value, Node):
-        return type(value)(*[_respelled(getattr(value, field), agent) for field in value.fields])
+        return type(value)(*[_respelled(getattr(value, field), meant) for field in value.fields])
     if isinstance(value, tuple):
-        return tuple(_respelled(part, agent) for part in value)
+        return tuple(_respelled(part, meant) for part in value)
     return value

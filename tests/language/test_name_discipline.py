@@ -1,0 +1,126 @@
+"""A name never holds a pronoun, an adverb or a function word: a sentence with one is read as its
+writer meant (`puts the marble back in the basket`) or refused there, never read with a new name
+like "marble back" or "park with his van"."""
+
+from __future__ import annotations
+
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from tests.support.storytelling import one, tell
+from tomcli.errors import TomError
+from tomcli.language import vocabulary
+from tomcli.language.parser import parse_line
+from tomcli.story.names import name_key
+from tomcli.story.session import Session
+
+
+def error_of(text: str) -> TomError:
+    with pytest.raises(TomError) as caught:
+        parse_line(text)
+    return caught.value
+
+
+def test_the_words_no_name_holds_are_read_from_the_grammar():
+    briefed = {"back", "still", "again", "away", "then", "now", "too", "there", "already", "also", "just"}
+    briefed |= {"yet", "here", "later", "first", "it", "them", "her", "his", "their", "with", "to"}
+    assert briefed <= vocabulary.function_words()
+
+
+@pytest.mark.parametrize(
+    ("written", "meant"),
+    [
+        ("Anne moved the marble back to the basket.", "Anne moved the marble to the basket."),
+        ("Mother puts the cake back in the blue cupboard.", "Mother puts the cake in the blue cupboard."),
+        ("Sally puts the marble back in her basket.", "Sally puts the marble in her basket."),
+        ("Is the marble still in the basket?", "Is the marble in the basket?"),
+        ("Sally then leaves.", "Sally leaves."),
+        ("Anne also takes the ball.", "Anne takes the ball."),
+        ("Sally comes back.", "Sally enters."),
+        ("Sally enters the room again.", "Sally enters the room again."),
+    ],
+)
+def test_an_adverb_is_read_not_named(written, meant):
+    assert parse_line(written) == parse_line(meant)
+
+
+@pytest.mark.parametrize(
+    ("text", "column", "rewritten"),
+    [
+        ("The ice-cream man is in the park with his van.", 34, "The ice-cream man is in the park."),
+        ("Sally leaves the room to play.", 23, "Sally leaves the room."),
+        ("Sally is in the room with Anne.", 22, "Sally is in the room."),
+        ("Where is the first aid kit?", 14, "Where is the first_aid_kit?"),
+    ],
+)
+def test_a_trailing_phrase_is_refused_at_its_column_with_the_line_it_may_mean(text, column, rewritten):
+    error = error_of(text)
+    assert error.column == column
+    assert error.hint == f"the nearest sentence this reads: '{rewritten}'"
+    parse_line(rewritten)  # the hint's line reads
+
+
+def test_it_and_them_are_pronouns_not_names():
+    assert one("Anne puts it in the box.").statement.obj.text == "it"  # (`Referring`: to the sentence before)
+    assert one("Anne puts them in the box.").statement.obj.text == "them"
+    with pytest.raises(TomError, match="what it means"):
+        parse_line("Where is it?")
+
+
+def test_a_room_is_no_container_with_his_van():
+    with pytest.raises(TomError) as refused:
+        tell("John, Mary and Ivan are in the park.\nThe ice-cream man is in the park with his van.")
+    assert refused.value.line == 2 and refused.value.column == 34
+
+
+# ---------------------------------------------------------------- every slot, every word
+
+FUNCTION_WORDS = sorted(vocabulary.function_words())
+MODIFIERS = ["with his van", "to play", "to the playground", "back", "still", "again", "then", "it", "her"]
+SENTENCES = [
+    "Sally puts the marble in the basket.",
+    "Anne moves the marble to the box.",
+    "Anne takes the marble out of the box.",
+    "Sally takes the ball.",
+    "Sally leaves the room.",
+    "Sally enters the room.",
+    "The ball is in the box.",
+    "Where is the marble?",
+    "Is the marble in the basket?",
+    "Where does Sally think the marble is?",
+]
+SETUP = "Sally enters the room.\nAnne enters the room.\nSally puts the marble in the basket."
+
+
+@st.composite
+def line_with_insertions(draw: st.DrawFn) -> str:
+    """A plain line with function words, adverbs, pronouns and modifiers put in any of its slots."""
+    words = draw(st.sampled_from(SENTENCES)).rstrip(".?").split()
+    end = "?" if words[0] in ("Where", "Is") else "."
+    for _ in range(draw(st.integers(1, 3))):
+        slot = draw(st.integers(1, len(words)))
+        inserted = draw(st.sampled_from(FUNCTION_WORDS) | st.sampled_from(MODIFIERS))
+        words[slot:slot] = inserted.split()
+    if draw(st.booleans()):  # a pronoun for the agent who opens the line, or an opener before it
+        opener = draw(st.sampled_from(["She", "she", "It", "Then she", "Later,"]))
+        words[:1] = [opener] if words[0] in ("Sally", "Anne") else [opener, words[0]]
+    return " ".join(words) + end
+
+
+def names_of(session: Session) -> list[str]:
+    world = session.story.world
+    return [*world.agents, *world.things, *world.room_names]
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(line_with_insertions())
+def test_no_name_ever_holds_a_function_word(line):
+    session = tell(SETUP)
+    try:
+        session.feed(line)
+    except TomError:
+        return  # refused, with its message: never misread
+    for name in names_of(session):
+        held = set(name_key(name).split()) & vocabulary.function_words()
+        assert not held, (line, name)
