@@ -89,6 +89,7 @@ def test_a_hint_never_suggests_the_word_refused():
     assert "'thinks'?" not in error.hint
     asked = "Does Maxi think that the smarties are in the tube?"
     assert error.hint == f"the nearest sentence this reads: '{asked}'"
+    assert "ran away" not in (error_of("Sally puts the marble away.").hint or "")  # nor a phrase around it
     error = error_of("Why not?")
     assert "noticed" not in error.hint and error.hint == "the nearest sentence this reads: 'Why?'"
 

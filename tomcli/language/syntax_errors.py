@@ -150,8 +150,12 @@ def _word_hint(word: str, expected: set[str]) -> str | None:
     import difflib  # only a line with a slip needs it
 
     word = word.lower()
-    fitting = [form for terminal in sorted(expected) for form in vocabulary.forms(terminal) if form != word]
-    suggested = [form for form in vocabulary.SUGGESTED if form != word]  # never the word refused
+
+    def other(form: str) -> bool:  # never the word refused, nor a phrase around it (`ran away`)
+        return word not in form.split()
+
+    fitting = [form for terminal in sorted(expected) for form in vocabulary.forms(terminal) if other(form)]
+    suggested = [form for form in vocabulary.SUGGESTED if other(form)]
     close = difflib.get_close_matches(word, fitting, n=1, cutoff=0.6) or difflib.get_close_matches(
         word, suggested, n=1, cutoff=0.7
     )
