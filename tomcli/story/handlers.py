@@ -100,7 +100,9 @@ class Explained:
     it did not take them away); `witnessed`: the agents a witness sentence names, and whether
     those named saw it (rather than the others); `placed`: the object and the container it puts
     the object in; `presence`: the agents whose coming or going it tells, and what it says of them
-    (`entered the kitchen`); `sight`: the agent whose sight it changes, and how (`looked away`).
+    (`entered the kitchen`); `sight`: the agent whose sight it changes, and how (`looked away`);
+    `shows`: the containers it shows the inside of, in the world as told (coming in with open
+    containers, looking).
     """
 
     event: EventWords | None = None
@@ -110,6 +112,7 @@ class Explained:
     placed: Callable[[Any], tuple[ast.Name, ast.Name]] | None = None
     presence: Callable[[Any], tuple[tuple[ast.Name, ...], str]] | None = None
     sight: Callable[[Any], tuple[ast.Name, str]] | None = None
+    shows: Callable[[Any, World], frozenset[str]] | None = None
 
 
 HANDLERS: dict[type, Handler] = {}
@@ -188,6 +191,13 @@ def sight_of(statement: ast.Statement) -> tuple[ast.Name, str] | None:
     """The agent whose sight a sentence changes and how (`looked away`), if it changes one's."""
     sight = EXPLAINED.get(type(statement), SAYS_NOTHING).sight
     return None if sight is None else sight(statement)
+
+
+def shown_by(statement: ast.Statement, world: World) -> frozenset[str] | None:
+    """The containers a sentence shows the inside of, if it shows any (of its parts, if several)."""
+    parts = statement.statements if isinstance(statement, ast.Together) else (statement,)
+    found = [shows(part, world) for part in parts if (shows := EXPLAINED.get(type(part), SAYS_NOTHING).shows)]
+    return frozenset().union(*found) if found else None
 
 
 def outing_kinds() -> frozenset[type]:

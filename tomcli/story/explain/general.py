@@ -139,6 +139,20 @@ class _Path:
             isinstance(event, Said) and event.hidden and any(a.atom == self.target.atom for a in event.repair)
         )
 
+    def _event(
+        self, statement: ast.Statement, sentence: str, steps: list[int]
+    ) -> tuple[str | None, str, str]:
+        """The sentence as an event about the atom, said of the actions at these steps."""
+        made = [self.actions[step] for step in steps]
+        return event_words(statement, self.target.atom, sentence, self._written, made, self.story.world)
+
+    def _missed(self, step: int) -> int | None:
+        """The first j of the chain that missed the action at `step`, if one did."""
+        try:
+            return self.path.first_to_miss(step)
+        except StopIteration:
+            return None
+
     def _sentence(self, step: int) -> tuple[ast.Statement, int, str]:
         index = self.owner[step]
         statement = self.story.statement(index)
@@ -165,7 +179,7 @@ class _Path:
                 english.capitalise(f"{believers} believed {self._named(spec.speaker)}: {told} (line {line}).")
             )
             return
-        subject, base, past = event_words(statement, self.target.atom, sentence, self._written)
+        subject, base, past = self._event(statement, sentence, [step])
         who = together(self.view, self.listener)
         because.append(
             Because(line, sentence, True, f"{who} saw it" if self.view else "it happened", (step,))
@@ -187,8 +201,10 @@ class _Path:
         if isinstance(spec, Tell):
             seen, words, reason = self._telling(spec, step, line)
         else:
-            _subject, base, _past = event_words(statement, self.target.atom, sentence, self._written)
             j = self.path.first_to_miss(step)
+            _subject, base, _past = self._event(
+                statement, sentence, [t for t in steps if self._missed(t) == j]
+            )
             agent = self.target.believers[j - 1]
             reason = self._unseen(step, j, agent)
             believed = self._picture(j, step, agent)

@@ -16,10 +16,11 @@ from __future__ import annotations
 
 from bisect import bisect_left, bisect_right
 from collections.abc import Sequence
-from typing import Protocol, cast
+from typing import TYPE_CHECKING, Protocol, cast
 from weakref import WeakKeyDictionary
 
 from tomcli.language import ast
+from tomcli.logic.actions import Assigning
 from tomcli.logic.formulas import GroundAtom
 from tomcli.story import english
 from tomcli.story.explain.explanation import (
@@ -32,9 +33,12 @@ from tomcli.story.explain.explanation import (
     clock_from_history,
     sentence_of,
 )
-from tomcli.story.explain.words import from_the_start, together, whole
-from tomcli.story.handlers import Event, actor_of, event_of, outing_kinds, outing_of, witnessed_of
+from tomcli.story.explain.words import decisive_event, from_the_start, together, whole
+from tomcli.story.handlers import Event, actor_of, outing_kinds, outing_of, witnessed_of
 from tomcli.story.story import Story
+
+if TYPE_CHECKING:
+    from tomcli.logic.edge_conditioned import GeneralSpec
 
 
 class Records(Protocol):
@@ -71,13 +75,12 @@ def explain_view(story: Story, target: Target, placing: Placing, times: Clock | 
     view = tuple(dict.fromkeys(target.believers))
     unobserved, all_saw = engine.unobserved(target.atom, view)
     # The sentences of the assignments some agent of the view did not observe, newest first: one
-    # sentence may make several actions (taken out, put in), and tells who missed the first.
-    by_sentence: dict[int, tuple[int, list[int]]] = {}
+    # sentence may make several actions (taken out, put in), each with who missed it, oldest first.
+    by_sentence: dict[int, list[tuple[int, int]]] = {}
     index = len(times)  # an older assignment's sentence is no later than a newer one's
     for time, who in unobserved:
         index = bisect_right(times, time, 0, index)
-        later = by_sentence.get(index)
-        by_sentence[index] = (who, [time] if later is None else [time, *later[1]])
+        by_sentence.setdefault(index, []).insert(0, (time, who))
     words = _Words(story, target)
     because: list[Because] = []
     said: list[str] = []
@@ -90,7 +93,7 @@ def explain_view(story: Story, target: Target, placing: Placing, times: Clock | 
         index = bisect_right(times, seen_time, 0, index)  # the sentence that made it
         statement = story.statement(index)
         line, sentence = sentence_of(statement, placing(index))
-        seen = words.seen(view, words.event(statement, sentence))
+        seen = words.seen(view, words.event(statement, sentence, _made(story, times, index, [seen_time])))
         reason = f"{together(view)} saw it" if view else "it happened"
         because.append(Because(line, sentence, True, reason, (seen_time,)))
         said.append(f"{seen} (line {line}).")
@@ -98,16 +101,25 @@ def explain_view(story: Story, target: Target, placing: Placing, times: Clock | 
     if by_sentence:
         why_missed = _Reasons(story, placing, engine)
         agents: dict[int, tuple[list[str], str]] = {}  # each set of agents of the view, named and listed
-        for index, (who, made) in reversed(by_sentence.items()):
+        for index, missed in reversed(by_sentence.items()):
+            who = missed[0][1]  # the first action's: those who missed all the actions named
             missing, listed = agents.get(who) or agents.setdefault(who, _members(view, who))
             statement = story.statement(index)
             line, sentence = sentence_of(statement, placing(index))
-            event = words.event(statement, sentence)
+            named = [time for time, others in missed if others & who == who]
+            event = words.event(statement, sentence, _made(story, times, index, named))
             reasons, recorded = why_missed.all(missing, index, statement)
-            because.append(Because(line, sentence, False, recorded, tuple(made)))
+            because.append(Because(line, sentence, False, recorded, tuple(time for time, _ in missed)))
             said.append(words.missed(missing, event, reasons, line, recorded, listed))
         short = words.missed(missing, event, reasons, listed=listed)  # the newest missed sentence's, short
     return Explanation(target, tuple(because), " ".join(said), short=short, holds=value != target.negated)
+
+
+def _made(story: Story, times: Clock, index: int, made: Sequence[int]) -> list[GeneralSpec]:
+    """The actions of sentence `index` made at these times of the fast engine's clock."""
+    counted = [action for action in story.told(index).actions if isinstance(action, Assigning)]
+    start = times[index - 1] if index else 0
+    return [counted[time - start] for time in made]
 
 
 def _members(agents: Sequence[str], chosen: int) -> tuple[list[str], str]:
@@ -298,13 +310,13 @@ class _Words:
     the listener hears it (`you` for the one an announcement was said to, if any)."""
 
     def __init__(self, story: Story, target: Target) -> None:
+        self._world = story.world
         self._agents = story.world.agents
         self._listener = target.listener
-        obj, container = target.atom.args
-        self._obj, self._container = english.the(str(obj)), english.the(str(container))
+        self._atom = target.atom
 
-    def event(self, statement: ast.Statement, sentence: str) -> Event:
-        return event_of(statement, self._obj, self._container, sentence, self._name)
+    def event(self, statement: ast.Statement, sentence: str, made: Sequence[GeneralSpec]) -> Event:
+        return decisive_event(statement, self._atom, sentence, self._name, made, self._world)
 
     def seen(self, view: tuple[str, ...], event: Event) -> str:
         """`Sally saw Sally put the cube in box 1` (to Sally: `You put …`), or `Anne moved …` for no view."""

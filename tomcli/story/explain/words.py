@@ -7,23 +7,83 @@ these functions say them for the atom an explanation is about.
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import TYPE_CHECKING
 
 from tomcli.language import ast
+from tomcli.logic.actions import Action, Assigning
 from tomcli.logic.formulas import Atom
 from tomcli.story import english
 from tomcli.story.explain.explanation import Clock, Placing
-from tomcli.story.handlers import Naming, event_of
+from tomcli.story.handlers import Event, Naming, actor_of, event_of, shown_by
 from tomcli.story.story import Story
+
+if TYPE_CHECKING:
+    from tomcli.logic.edge_conditioned import GeneralSpec
+    from tomcli.story.world import World
 
 
 def event_words(
-    statement: ast.Statement, atom: Atom[str], sentence: str, name: Naming = str
+    statement: ast.Statement,
+    atom: Atom[str],
+    sentence: str,
+    name: Naming = str,
+    made: Sequence[GeneralSpec] = (),
+    world: World | None = None,
 ) -> tuple[str | None, str, str]:
     """The event in words: who did it (None: a fact), after "saw" (`Sally put the cube in box 1`)
-    and on its own (`… put …`), its agents said by `name` (as written, by default)."""
-    obj, container = (english.the(str(arg)) for arg in atom.args)
-    subject, base, past = event_of(statement, obj, container, sentence, name)
+    and on its own (`… put …`), its agents said by `name` (as written, by default); `made`: the
+    actions of the sentence the explanation names (`decisive_event`)."""
+    subject, base, past = decisive_event(statement, atom, sentence, name, made, world)
     return subject, whole(subject, base), whole(subject, past)
+
+
+def decisive_event(
+    statement: ast.Statement,
+    atom: Atom[str],
+    sentence: str,
+    name: Naming,
+    made: Sequence[GeneralSpec],
+    world: World | None,
+) -> Event:
+    """What a sentence did to the atom, said of the actions `made` that the explanation names.
+
+    A sentence of several comings (`Owen and Nathan entered …`) is said of those whose actions
+    they are, so nobody misses their own; and a sentence that shows the inside of containers
+    (coming in with open containers, looking) but not of the atom's is said of the container it
+    showed the object in (which rules the atom's out).  Without the world, as the sentence says.
+    """
+    obj, container = (str(arg) for arg in atom.args)
+    part = statement if world is None else _acting_part(statement, made, world)
+    inside = None if world is None else shown_by(part, world)
+    if inside is not None and container not in inside:
+        container = next(
+            (
+                str(assignment.atom.args[1])
+                for action in made
+                if isinstance(action, Assigning)
+                for assignment in action.assignments
+                if assignment.positive
+                and isinstance(assignment.atom, Atom)
+                and assignment.atom.args[0] == obj
+            ),
+            container,
+        )
+    return event_of(part, english.the(obj), english.the(container), sentence, name)
+
+
+def _acting_part(statement: ast.Statement, made: Sequence[GeneralSpec], world: World) -> ast.Statement:
+    """The parts of sentences told as one whose agents made these actions (all, if none say so)."""
+    if not isinstance(statement, ast.Together):
+        return statement
+    actors = {action.actor for action in made if isinstance(action, Action)}
+    parts = tuple(
+        part
+        for part in statement.statements
+        if (actor := actor_of(part)) is not None and world.agents.get(actor) in actors
+    )
+    if not parts:
+        return statement
+    return parts[0] if len(parts) == 1 else ast.Together(parts, statement.span)
 
 
 def whole(subject: str | None, predicate: str) -> str:

@@ -92,6 +92,9 @@ ENTERING = Explained(
     outing=lambda s: (s.agent, None if s.room is None else f"was in {english.the(s.room.text)}"),
     presence=lambda s: ((s.agent,), _entered(s)[1]),
     sight=_entered,
+    shows=lambda s, world: (
+        frozenset(world.containers_in(checks.room(world, s.room))) if world.open_containers else frozenset()
+    ),
 )
 LEAVING = Explained(
     outing=lambda s: (s.agent, f"had left {_the_room(s.room)}"),
@@ -262,12 +265,19 @@ def move(story: StoryContext, s: ast.Move) -> None:
     story.act(put_action(agent, obj, container))
 
 
-def fact_event(_s: ast.Statement, obj: str, container: str, _text: str, _name: Naming) -> Event:
-    """A fact narrated or noticed: no one did it."""
-    return None, f"that {obj} was in {container}", f"{obj} was in {container}"
+def fact_event(obj: ast.Name, container: ast.Name) -> Event:
+    """A fact narrated or noticed, as its sentence told it (the atom may be another container's,
+    which the fact takes the object out of): no one did it."""
+    where = f"{english.the(obj.text)} was in {english.the(container.text)}"
+    return None, f"that {where}", where
 
 
-@handles(ast.Fact, explained=Explained(event=fact_event, placed=lambda s: (s.obj, s.container)))
+@handles(
+    ast.Fact,
+    explained=Explained(
+        event=lambda s, *_: fact_event(s.obj, s.container), placed=lambda s: (s.obj, s.container)
+    ),
+)
 def fact(story: StoryContext, s: ast.Fact) -> None:
     """Where a container is, where an object is at the start, or a fact narrated mid-story."""
     world = story.world
@@ -336,7 +346,14 @@ def _look_event(s: ast.Look, _obj: str, container: str, _text: str, name: Naming
     return name(s.agent), f"look in {container}", f"looked in {container}"
 
 
-@handles(ast.Look, explained=Explained(event=_look_event, actor=_acting_agent))
+@handles(
+    ast.Look,
+    explained=Explained(
+        event=_look_event,
+        actor=_acting_agent,
+        shows=lambda s, world: frozenset({world.things.get(s.container.text) or s.container.text}),
+    ),
+)
 def looked(story: StoryContext, s: ast.Look) -> None:
     checks.present(story.world, s.agent, "look into anything")
     checks.reachable(story.world, s.agent, [s.container])

@@ -105,7 +105,13 @@ def observed(story: StoryContext, s: ast.Observed) -> None:
     handler_for(s.action)(_SeenBy(story, observers), s.action)
 
 
-@handles(ast.Noticed, explained=Explained(event=events.fact_event, witnessed=lambda s: (s.witnesses, True)))
+@handles(
+    ast.Noticed,
+    explained=Explained(
+        event=lambda s, *_: events.fact_event(s.fact.obj, s.fact.container),
+        witnessed=lambda s: (s.witnesses, True),
+    ),
+)
 def noticed(story: StoryContext, s: ast.Noticed) -> None:
     if s.fact.negated:
         raise pointing_at(
