@@ -84,16 +84,20 @@ def where(
     """`Where [does A believe …] c is?` and `Where will A look for c?`.
 
     `looks` says it as the last believer's search; `sure` is false when the chain has no
-    definite belief (neither some places nor none), as a bystander of a private telling.
+    definite belief (neither some places nor none), as a bystander of a private telling: the
+    same query, so the same uncertainty, whichever way it is asked.
     """
+    if believers and not sure:
+        first, *rest = believers
+        if looks:
+            searched = f"{_prefix(rest[:-1])}{rest[-1]} will look" if rest else "to look"
+            return capitalise(f"{first} is not sure where {searched} for {the(obj)}.")
+        return capitalise(f"{first} is not sure where {_prefix(rest)}{the(obj)} is.")
     if looks and believers:
         *outer, searcher = believers
         inside = f"in {_listing_the(places)}" if places else f"in no {container_noun(containers)}"
         return capitalise(_prefix(outer) + f"{searcher} will look for {the(obj)} {inside}.")
-    if sure or not believers:
-        return capitalise(_prefix(believers) + f"{the(obj)} is {_whereabouts(places, containers)}.")
-    first, *rest = believers
-    return capitalise(f"{first} is not sure where " + _prefix(rest) + f"{the(obj)} is.")
+    return capitalise(_prefix(believers) + f"{the(obj)} is {_whereabouts(places, containers)}.")
 
 
 def where_was(obj: str, first: str | None) -> str:

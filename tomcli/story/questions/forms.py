@@ -57,7 +57,7 @@ def where(story: Story, q: ast.Where) -> Answer:
     formula = believes_chain(believers, in_atom(obj, X))
     places = solutions(story, formula)
     looks = q.looks and bool(believers)
-    sure = looks or bool(places) or not believers or _believes_in_none(story, believers, obj)
+    sure = bool(places) or not believers or _believes_in_none(story, believers, obj)
     say = english.where(believers, obj, places, story.world.containers, looks=looks, sure=sure)
     return Answer(formula, places, say)
 
