@@ -4,12 +4,15 @@ alone after an answer, and after an announcement (Section 6.3), said to the one 
 from __future__ import annotations
 
 import pytest
+from hypothesis import given, settings
 
 from tests.story.explain.test_view import SALLY_ANNE, SALLY_MISSED, SALLY_SAW, TO_SALLY, TO_SALLY_SHORT
-from tests.support.storytelling import say, told
+from tests.support import general_stories
+from tests.support.storytelling import question, say, told
 from tomcli.errors import TomError
 from tomcli.logic.formulas import in_atom
 from tomcli.story.explain.explanation import Target
+from tomcli.story.questions.registry import ask, rests_on
 
 
 def test_a_false_premise_is_said_with_what_the_view_does_believe():
@@ -104,3 +107,71 @@ def test_why_after_a_pick_up_the_speaker_believes_nowhere_explains_what_she_miss
         "At the start, the cube was not in box 1. You did not see Anne put the cube in box 1 (line 3): "
         "you had left the room (line 2)."
     )
+
+
+# ---------------------------------------------------------------- after a "not sure" answer
+
+BYSTANDER = """John, Mary and Ivan are in the room.
+The van is in the box.
+Ivan moves the van to the church.
+Ivan tells Mary that the van is in the school."""
+
+
+def test_why_after_not_sure_names_each_place_thought_possible_and_why():
+    session = told(BYSTANDER)
+    assert say(session, "Where does John think Mary thinks the van is?").startswith("John is not sure")
+    said = say(session, "Why?")
+    for place in ("box", "church", "school"):
+        assert (
+            f"John thinks it possible that Mary thinks it possible that the van is in the {place}: " in said
+        )
+    assert "John saw Ivan tell Mary something (line 4) but did not hear what" in said
+    assert "John and Mary both saw Ivan move the van to the church (line 3)" in said
+
+
+def test_why_after_not_sure_does_not_end_the_story():
+    session = told(BYSTANDER)
+    session.feed("Where does John think that Mary will look for the van?")
+    session.feed("Why?")
+    assert say(session, "Where is the van?") == "The van is in the church."
+
+
+def test_why_after_no_container_names_each_place_ruled_out():
+    session = told(f"{BYSTANDER}\nIvan picks up the van.")
+    assert (
+        say(session, "Where does Ivan think the van is?") == "Ivan believes the van is not in any container."
+    )
+    assert say(session, "Why?") == (
+        "Ivan believes the van is not in the box: Ivan saw Ivan pick up the van (line 5). "
+        "Ivan believes the van is not in the church: Ivan saw Ivan pick up the van (line 5)."
+    )
+
+
+@settings(max_examples=40, deadline=None)
+@given(general_stories.plans)
+def test_why_after_no_place_found_rests_on_the_places_not_ruled_out(drawn):
+    """Faithful: the places said possible are exactly those the chain does not rule out (B ¬In fails
+    there), each explained from the engine's records as not ruled out."""
+    trust, steps = drawn
+    session = told("\n".join(general_stories.story_lines(trust, steps)))
+    story = session.story
+    for chain in (c for c in general_stories.CHAINS if c and set(c) <= set(story.world.agents)):
+        for obj in general_stories.OBJECTS:
+            asked = question(f"Where does {' think '.join(chain)} think the {obj} is?")
+            answer = ask(story, asked)
+            if answer.value:
+                continue
+            (grounds,) = rests_on(story, asked, answer)
+            explanation = grounds.explained(story, lambda index: (index + 1, ""), None)
+            possible = {
+                c
+                for c in story.world.containers
+                if not story.holds(Target(chain, in_atom(obj, c), True).formula)
+            }
+            said = {
+                c
+                for c in story.world.containers
+                if f"it possible that the {obj} is in the {c}:" in explanation.say
+            }
+            assert said == possible, explanation.say
+            assert explanation.available and explanation.holds is True

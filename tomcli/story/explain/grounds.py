@@ -52,6 +52,62 @@ def _after_colon(said: str) -> str:
 
 
 @dataclass(frozen=True)
+class Unplaced:
+    """`Where does A think c is?` with no place found.  A is not sure: each place A does not rule
+    out, and why not (`B_A ¬In(c, b)` fails).  Or A believes c is in no container: each place c
+    has been in, and why A believes it is not there.  The queries run only when it is explained."""
+
+    formula: Formula
+    believers: tuple[str, ...]
+    obj: str
+
+    def explained(self, story: Story, placing: Placing, times: Clock | None) -> Explanation:
+        ruled_out = {
+            c: Target(self.believers, in_atom(self.obj, c), negated=True)
+            for c in sorted(story.world.containers)
+        }
+        possible = [c for c, target in ruled_out.items() if not story.holds(target.formula)]
+        if possible:
+            parts = tuple(
+                (_possibly(self.believers, english.describe(in_atom(self.obj, c))), ruled_out[c])
+                for c in possible
+            )
+        else:
+            been = _places_of(story, self.obj)
+            parts = tuple(
+                (_believed(self.believers, english.describe(Not(target.atom))), target)
+                for c, target in ruled_out.items()
+                if c in been
+            )
+        if not parts:
+            return Explanation(self, (), "Nothing in the story placed it.", holds=True)
+        return Headed(self.formula, True, parts).explained(story, placing, times)
+
+
+def _believed(believers: tuple[str, ...], proposition: str) -> str:
+    """`A believes that p`, or p itself for no believer."""
+    return english.believes(believers, proposition, True) if believers else english.capitalise(proposition)
+
+
+def _possibly(believers: tuple[str, ...], proposition: str) -> str:
+    """`A thinks it possible that B thinks it possible that p`: `¬B_A ¬… ¬p`, as a chain of doubts."""
+    return "".join(f"{agent} thinks it possible that " for agent in believers) + proposition
+
+
+def _places_of(story: Story, obj: str) -> set[str]:
+    """Every container the story has put the object in (at the start or by an action)."""
+    atoms = [*story.initial_facts]
+    atoms += [
+        assignment.atom
+        for action in story.actions
+        if isinstance(action, Assigning)
+        for assignment in action.assignments
+        if assignment.positive
+    ]
+    return {str(atom.args[1]) for atom in atoms if not isinstance(atom, Sees) and atom.args[0] == obj}
+
+
+@dataclass(frozen=True)
 class FirstPlace:
     """`Where was c at the beginning?`: the first sentence of the history that placed c there."""
 

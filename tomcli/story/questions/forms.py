@@ -30,7 +30,7 @@ from tomcli.logic.formulas import (
 )
 from tomcli.story import checks, english
 from tomcli.story.explain.explanation import Grounds, Target, target_of
-from tomcli.story.explain.grounds import FirstPlace, Headed, KnowsThat, KnowsWhere, Presence, Sight
+from tomcli.story.explain.grounds import FirstPlace, Headed, KnowsThat, KnowsWhere, Presence, Sight, Unplaced
 from tomcli.story.questions.answer import Answer
 from tomcli.story.questions.queries import X, Y, knows_where, present_query, query, solutions
 from tomcli.story.questions.registry import answers, explains, rests_on
@@ -62,7 +62,14 @@ def where(story: Story, q: ast.Where) -> Answer:
     return Answer(formula, places, say)
 
 
-explains(ast.Where, "where something is or where someone thinks it is")(_believed)
+@explains(ast.Where, "where something is or where someone thinks it is")
+def _where_rests_on(story: Story, q: ast.Where, answer: Answer) -> tuple[Grounds, ...]:
+    """The belief in the place found; with none, the places the chain does not rule out, or those
+    it does."""
+    if answer.value:
+        return _believed(story, q, answer)
+    believers = _believers(story, q.believers)
+    return (Unplaced(answer.formula, believers, story.world.resolve_thing(q.obj)),)
 
 
 def each_asked(q: ast.WhereEach) -> list[ast.Where]:
