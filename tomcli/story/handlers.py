@@ -70,6 +70,9 @@ class StoryContext(Protocol):
     def container(self, name: ast.Name) -> str:
         """The container of that name, named now if it is new."""
 
+    def placed_container(self, name: ast.Name) -> str:
+        """The container `The c is in the r.` names, named now if it is new (it may yet be an object)."""
+
     def place(self, container: str, room: str) -> None:
         """Fix a container's room; re-reads the story if a narrated fact had guessed another."""
 

@@ -21,7 +21,7 @@ from tomcli.language.parser import parse_line
 from tomcli.logic.engines import DEFAULT_ENGINES, MAX_WORLDS, ModelTooLarge
 from tomcli.story import pronouns
 from tomcli.story.announcements import SILENT, Silence, announce, silence
-from tomcli.story.explain.explanation import Explanation, Grounds, Placing
+from tomcli.story.explain.explanation import Explanation, Grounds, Placing, clock_from_history
 from tomcli.story.explain.view import clock
 from tomcli.story.explain.why import announced, explain_all, why
 from tomcli.story.names import name_key
@@ -177,10 +177,14 @@ class Session:
             if type(item) is ast.Referring:  # `She leaves.`: read with the agent the sentence before names
                 item = pronouns.resolved(item, story)
             if type(item) not in QUESTIONS:  # a sentence of the story, as most items are
+                retold = story.retold
                 told = story.tell(cast("ast.Statement", item))
                 if told:
                     slips += told
-                times.append(clock(story))
+                if story.retold == retold:
+                    times.append(clock(story))
+                else:  # read again (a container's room, a room's name read as a container): anew
+                    times[:] = clock_from_history(story)
             elif isinstance(item, ast.Asked):
                 replies.append(self._ask(line, text, mark, item))
             else:

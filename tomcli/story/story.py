@@ -39,6 +39,7 @@ from tomcli.logic.formulas import Formula, GroundAtom, in_atom
 from tomcli.story.conversation import Conversation
 from tomcli.story.handlers import AFTER_ACTION, HANDLERS, handler_for
 from tomcli.story.lookalikes import slip
+from tomcli.story.names import name_key
 from tomcli.story.sentences import events, telling, witnesses  # noqa: F401  (importing them registers their handlers)
 from tomcli.story.world import World
 
@@ -73,14 +74,18 @@ class Story:
         self.open_containers = open_containers  # the setting a story starts with (its sentence wins)
         self.trust = trust  # the trust policy a story starts with (its sentence wins)
         self._changes = 0
+        self.retold = (
+            -1
+        )  # how many times the story has been told again from the start (read it, never set it)
         self._max_worlds = MAX_WORLDS
         self._begin({})
 
-    def _begin(self, placed: Mapping[str, str]) -> None:
-        """Start from nothing (but the rooms of containers in `placed`)."""
+    def _begin(self, placed: Mapping[str, str], read_as_objects: frozenset[str] = frozenset()) -> None:
+        """Start from nothing (but the rooms of containers in `placed`, and the names placed in
+        rooms that later sentences showed are objects)."""
         # Reality as told, and what watching and telling remember: plain attributes (the handlers
         # read them on every sentence), replaced only here.
-        self.world = World(self.open_containers)
+        self.world = World(self.open_containers, read_as_objects=read_as_objects)
         self.world.rooms.container_room.update(placed)
         self.conversation = Conversation(self.trust)
         # The history, kept flat (millions of small objects would keep the garbage collector
@@ -96,6 +101,7 @@ class Story:
         self.engine = self._created(self.engine_name)  # the engine in use: the story's answers come from it
         self._regressing = False  # whether the story has warned that its engine answers by regression
         self._changes += 1
+        self.retold += 1
 
     # ------------------------------------------------------------------ reading
 
@@ -154,13 +160,20 @@ class Story:
         self._warnings = []
         # `_revision()` and `handler_for`, without their calls (this runs for every sentence);
         # `handler_for` only raises here, for a sentence type with no handler
-        before = self._changes, self.events, self.world.revision, self.conversation.revision
-        try:
-            (HANDLERS.get(type(statement)) or handler_for(statement))(self, statement)
-        except Exception:
-            if self._revision() != before:
-                self._retell(self.statements)
-            raise
+        while True:
+            before = self._changes, self.events, self.world.revision, self.conversation.revision
+            try:
+                (HANDLERS.get(type(statement)) or handler_for(statement))(self, statement)
+            except _Reread as reread:  # the story so far read again, then this sentence
+                world = self.world
+                placed = {c: r for c, r in world.rooms.container_room.items() if c not in reread.objects}
+                self._retell(self.statements, placed, world.read_as_objects | reread.objects)
+                continue
+            except Exception:
+                if self._revision() != before:
+                    self._retell(self.statements)
+                raise
+            break
         self._told.append(statement)
         self._ends.append(len(self._actions))
         return tuple(self._warnings) if self._warnings else ()
@@ -178,10 +191,15 @@ class Story:
         if mark < len(self._told):
             self._retell(self._told[:mark])
 
-    def _retell(self, statements: Sequence[ast.Statement], placed: Mapping[str, str] | None = None) -> None:
+    def _retell(
+        self,
+        statements: Sequence[ast.Statement],
+        placed: Mapping[str, str] | None = None,
+        read_as_objects: frozenset[str] = frozenset(),
+    ) -> None:
         """Tell these sentences again from the start: the one way the story is rebuilt."""
         warned = self._warnings  # of the sentence being told, not of those told again
-        self._begin(dict(placed or {}))
+        self._begin(dict(placed or {}), read_as_objects)
         for statement in statements:
             self.tell(statement)
         self._warnings = warned
@@ -226,15 +244,38 @@ class Story:
         known = self.world.things.get(name.text)
         if known is not None and known in self.world.objects:
             return known
+        if known in self.world.placed_only:  # `The pear is in the pantry.` meant an object
+            raise _Reread(frozenset({name_key(known)}))
         self._new_name(name, agent=False)
         return self.world.name_object(name.text)
 
     def container(self, name: ast.Name) -> str:
+        world = self.world
+        known = world.things.get(name.text)
+        if known is not None and known in world.containers:
+            if world.placed_only:
+                world.used_as_container(known)
+            return known
+        self._new_container(name)
+        return world.name_container(name.text)
+
+    def placed_container(self, name: ast.Name) -> str:
+        """The container `The c is in the r.` names: a new one may yet turn out to be an object."""
         known = self.world.things.get(name.text)
         if known is not None and known in self.world.containers:
             return known
+        self._new_container(name)
+        return self.world.name_placed_container(name.text)
+
+    def _new_container(self, name: ast.Name) -> None:
+        """A container about to be named.  A room's name (`The cellar is in the hall.`) means that
+        what `The c is in the cellar.` placed in the room is in this container: read it again so."""
+        world = self.world
+        room = world.room_names.get(name.text) if world.placed_only else None
+        placed = world.placed_in_room_only(room) if room is not None else ()
+        if placed:
+            raise _Reread(frozenset(map(name_key, placed)))
         self._new_name(name, agent=False)
-        return self.world.name_container(name.text)
 
     def _new_name(self, name: ast.Name, agent: bool) -> None:
         """A name about to be used: if it is new and one slip from a known one, warn (strict: refuse)."""
@@ -288,6 +329,15 @@ class Story:
             f"no engine of this story ({', '.join(self.engines)}) can follow this: {action}",
             hint=f"the default engine list ({', '.join(DEFAULT_ENGINES)}) follows every action",
         )
+
+
+class _Reread(Exception):
+    """A sentence showed that names a room placement read as containers are objects: the story so
+    far is read again knowing it (`Story.tell`), then the sentence is told."""
+
+    def __init__(self, objects: frozenset[str]) -> None:
+        super().__init__(", ".join(sorted(objects)))
+        self.objects = objects  # name keys
 
 
 def regressing(passed: ModelTooLarge) -> TomError:

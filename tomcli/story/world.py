@@ -39,6 +39,10 @@ class World:
     first_location: dict[str, str] = field(default_factory=dict)  # memory: where each object was first
     rooms: Rooms = field(default_factory=Rooms)
     initial_present: list[str] = field(default_factory=list)  # who the setup puts in the room(s), in order
+    # `The pear is in the pantry.` with a room `pantry` places a container pear there, until a later
+    # sentence says otherwise (`Story` re-reads): these containers, and the names read as objects.
+    placed_only: set[str] = field(default_factory=set)
+    read_as_objects: frozenset[str] = frozenset()  # name keys
     revision: int = 0  # how many changes the world has seen
     moves: int = 0  # how many times an agent arrived or departed (`Conversation.moved` follows them)
     last_moved: str | None = None  # who did, the last time
@@ -69,6 +73,14 @@ class World:
         table, index = (self.agents, self.agent_lookalikes) if agent else (self.things, self.thing_lookalikes)
         return None if text in table else index.near(name_key(text))
 
+    def read_as_object(self, name: ast.Name) -> bool:
+        """Has a later sentence shown that this name, placed in a room, is an object?"""
+        return bool(self.read_as_objects) and name_key(name.text) in self.read_as_objects
+
+    def placed_in_room_only(self, room: str) -> list[str]:
+        """The containers only a `The c is in the r.` has named, that it placed in this room."""
+        return [c for c in self.placed_only if self.rooms.container_room.get(c) == room]
+
     def room_of(self, agent: str) -> str | None:
         """The agent's room: a named one, the paper's single room, or None (outside)."""
         return self.rooms.agent_room.get(agent) or (UNNAMED if agent in self.present else None)
@@ -94,6 +106,18 @@ class World:
             self.containers |= {container}
             self.revision += 1
         return container
+
+    def name_placed_container(self, text: str) -> str:
+        """A container that `The c is in the r.` names, new to the story: it may yet be an object."""
+        container = self.name_container(text)
+        self.placed_only.add(container)
+        return container
+
+    def used_as_container(self, container: str) -> None:
+        """A sentence other than its placement used it as a container: it is one."""
+        if container in self.placed_only:
+            self.placed_only.discard(container)
+            self.revision += 1
 
     def add_room(self, room: str) -> None:
         """A room a sentence named (or `UNNAMED`): from the first, the story names its rooms or not."""

@@ -346,3 +346,71 @@ def test_rooms_named_at_the_start_agree_across_engines():
     assert answer(sessions[0], "Does A see D?") is False
     assert answer(sessions[0], "Does A believe that B sees C?") is False
     assert answer(sessions[0], "Where does C think that A searches for the cube?") == ("box",)
+
+
+# ---------------------------------------------------------------------- a room's name read as a container
+
+
+PEAR_IN_THE_PANTRY = """
+Ann entered the pantry.
+Bo entered the pantry.
+The pear is in the pantry.
+Bo exited the pantry.
+Ann moved the pear to the suitcase.
+"""
+
+
+def test_an_object_first_placed_in_a_room_was_in_the_container_of_that_name():
+    session = told(PEAR_IN_THE_PANTRY)
+    (reply,) = session.feed("Where was the pear at the beginning?")
+    assert reply.answer.value == ("pantry",) and reply.say == "At the beginning, the pear was in the pantry."
+    assert answer(session, "Where does Bo think the pear is?") == ("pantry",)
+    assert answer(session, "Where does Ann think the pear is?") == ("suitcase",)
+    assert answer(session, "Where does Ann think Bo thinks the pear is?") == ("pantry",)
+    world = session.story.world
+    assert "pear" in world.objects and "pear" not in world.containers and "pantry" in world.containers
+
+
+@pytest.mark.parametrize(
+    ("story", "where"),
+    [
+        ("Cy entered the cellar.\nThe plum is in the cellar.\nThe cellar is in the cellar.", "cellar"),
+        ("The plum is in the cellar.\nThe cellar is in the cellar.\nCy entered the cellar.", "cellar"),
+        (
+            "Cy entered the cellar.\nCy exited the cellar.\nCy entered the hall.\n"
+            "The plum is in the cellar.\nThe cellar is in the hall.",
+            "hall",
+        ),
+    ],
+)
+def test_a_later_sentence_that_makes_a_room_s_name_a_container_settles_what_is_in_it(story, where):
+    session = told(story)
+    assert answer(session, "Where is the plum?") == ("cellar",)
+    assert answer(session, "Where does Cy think the plum is?") == ("cellar",)
+    world = session.story.world
+    assert "plum" in world.objects and "plum" not in world.containers
+    assert world.rooms.container_room["cellar"] == where
+
+
+@pytest.mark.parametrize(
+    "lines",
+    [
+        ["The apple is in the box.", "The box is in the pantry."],
+        ["The box is in the pantry.", "The apple is in the box."],
+    ],
+)
+def test_a_container_placed_in_a_room_stays_a_container_when_the_room_s_name_is_one_too(lines):
+    session = told("\n".join(["Sal entered the pantry.", *lines, "The pantry is in the pantry."]))
+    world = session.story.world
+    assert answer(session, "Where is the apple?") == ("box",)
+    assert {"box", "pantry"} <= world.containers and world.rooms.container_room["box"] == "pantry"
+
+
+def test_why_after_the_story_was_read_again_names_the_sentences_as_read_now():
+    session = told(PEAR_IN_THE_PANTRY)
+    session.feed("Where does Bo think the pear is?")
+    (reply,) = session.feed("Why?")
+    assert reply.say == (
+        "Bo saw that the pear was in the pantry (line 3). "
+        "Bo did not see Ann move the pear to the suitcase (line 5): Bo had left the pantry (line 4)."
+    )

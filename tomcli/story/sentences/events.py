@@ -298,7 +298,11 @@ def fact(story: StoryContext, s: ast.Fact) -> None:
 
 def _object_in_container(world: World, s: ast.Fact) -> bool:
     """`The apple is in the pantry.` with a pantry that is a room and a container: the container
-    (but `The pantry is in the pantry.` places the container pantry in the room)."""
+    (but `The pantry is in the pantry.` places the container pantry in the room); and so with a
+    pantry that is only a room, once a later sentence showed the apple is an object (`Story` reads
+    the story again then)."""
+    if world.read_as_object(s.obj):
+        return True
     obj, container = world.things.get(s.obj.text), world.things.get(s.container.text)
     return container in world.containers and obj not in world.containers
 
@@ -308,7 +312,7 @@ def _placement(story: StoryContext, s: ast.Fact) -> None:
     room = checks.room(story.world, s.container)
     checks.placement(story.world, s, room)
     story.world.add_room(room)
-    container = story.container(s.obj)
+    container = story.placed_container(s.obj)
     if room != UNNAMED:
         story.place(container, room)
 

@@ -70,6 +70,9 @@ class _SeenBy:
     def container(self, name: ast.Name) -> str:
         return self._story.container(name)
 
+    def placed_container(self, name: ast.Name) -> str:
+        return self._story.placed_container(name)
+
     def place(self, container: str, room: str) -> None:
         self._story.place(container, room)
 
