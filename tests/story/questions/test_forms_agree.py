@@ -70,6 +70,20 @@ def test_forms_of_one_query_answer_alike_in_named_rooms(draws, open_containers):
     assert_forms_agree(session, agents, room_stories.OBJECTS)
 
 
+PLUM_IN_THE_HALL = ["Zed entered the hall.", "The plum is in the hall."]  # the container `hall`, once …
+
+
+@settings(max_examples=40, deadline=None)
+@given(room_stories.events, st.booleans(), st.booleans())
+def test_forms_of_one_query_answer_alike_about_an_object_placed_in_a_room(draws, open_containers, moved):
+    """… the plum is moved (an object), or stays where it is (then a container placed in the room)."""
+    opening = [*PLUM_IN_THE_HALL, *(["Zed moved the plum to the bin."] if moved else [])]
+    lines = room_stories.SETUP + opening + room_stories.plan(draws, room_stories.Literal(open_containers))
+    session = told("\n".join(lines), open_containers=open_containers)
+    agents = [agent for agent in session.story.world.agents]
+    assert_forms_agree(session, agents, (*room_stories.OBJECTS, "plum"))
+
+
 def test_a_bystander_of_a_private_telling_is_not_sure_in_every_form():
     session = told(
         "John, Mary and Ivan are in the park. The van is in the box. Ivan moves the van to the church. "
