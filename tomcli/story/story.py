@@ -74,9 +74,8 @@ class Story:
         self.open_containers = open_containers  # the setting a story starts with (its sentence wins)
         self.trust = trust  # the trust policy a story starts with (its sentence wins)
         self._changes = 0
-        self.retold = (
-            -1
-        )  # how many times the story has been told again from the start (read it, never set it)
+        # How many times the story has been told again from the start (read it, never set it).
+        self.retold = -1
         self._max_worlds = MAX_WORLDS
         self._begin({})
 

@@ -14,10 +14,10 @@ from dataclasses import dataclass
 
 from tomcli.language import ast
 from tomcli.logic.actions import Assigning, PresenceChange
-from tomcli.logic.formulas import Formula, Not, Sees, believes_chain, in_atom
+from tomcli.logic.formulas import Atom, Formula, Not, Sees, believes_chain, in_atom
 from tomcli.story import english
 from tomcli.story.explain.explanation import Because, Clock, Explanation, Placing, Target, sentence_of
-from tomcli.story.explain.words import event_words
+from tomcli.story.explain.words import event_words, placings
 from tomcli.story.handlers import placed_by, presence_of, sight_of
 from tomcli.story.questions.queries import X, solutions
 from tomcli.story.story import Story
@@ -96,15 +96,10 @@ def _possibly(believers: tuple[str, ...], proposition: str) -> str:
 
 def _places_of(story: Story, obj: str) -> set[str]:
     """Every container the story has put the object in (at the start or by an action)."""
-    atoms = [*story.initial_facts]
-    atoms += [
-        assignment.atom
-        for action in story.actions
-        if isinstance(action, Assigning)
-        for assignment in action.assignments
-        if assignment.positive
-    ]
-    return {str(atom.args[1]) for atom in atoms if not isinstance(atom, Sees) and atom.args[0] == obj}
+    at_start = {
+        str(atom.args[1]) for atom in story.initial_facts if isinstance(atom, Atom) and atom.args[0] == obj
+    }
+    return at_start | set(placings(story.actions, obj))
 
 
 @dataclass(frozen=True)

@@ -6,7 +6,7 @@ these functions say them for the atom an explanation is about.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Iterable, Iterator, Sequence
 from typing import TYPE_CHECKING
 
 from tomcli.language import ast
@@ -56,19 +56,18 @@ def decisive_event(
     part = statement if world is None else _acting_part(statement, made, world)
     inside = None if world is None else shown_by(part, world)
     if inside is not None and container not in inside:
-        container = next(
-            (
-                str(assignment.atom.args[1])
-                for action in made
-                if isinstance(action, Assigning)
-                for assignment in action.assignments
-                if assignment.positive
-                and isinstance(assignment.atom, Atom)
-                and assignment.atom.args[0] == obj
-            ),
-            container,
-        )
+        container = next(placings(made, obj), container)
     return event_of(part, english.the(obj), english.the(container), sentence, name)
+
+
+def placings(actions: Iterable[GeneralSpec], obj: str) -> Iterator[str]:
+    """The containers these actions put the object in (or show it in), in order."""
+    for action in actions:
+        if isinstance(action, Assigning):
+            for assignment in action.assignments:
+                atom = assignment.atom
+                if assignment.positive and isinstance(atom, Atom) and atom.args[0] == obj:
+                    yield str(atom.args[1])
 
 
 def _acting_part(statement: ast.Statement, made: Sequence[GeneralSpec], world: World) -> ast.Statement:
