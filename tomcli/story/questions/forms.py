@@ -40,7 +40,7 @@ from tomcli.story.explain.explanation import (
     sentence_of,
     target_of,
 )
-from tomcli.story.explain.grounds import FirstPlace, Headed, KnowsThat, KnowsWhere, Presence, Sight
+from tomcli.story.explain.grounds import FirstPlace, Headed, KnowsThat, KnowsWhere, Presence, Sight, Unplaced
 from tomcli.story.explain.words import event_words
 from tomcli.story.handlers import actor_of, placed_by
 from tomcli.story.queries import X, Y, knows_where, present_query, query, solutions
@@ -69,12 +69,19 @@ def where(story: Story, q: ast.Where) -> Answer:
     formula = believes_chain(believers, in_atom(obj, X))
     places = solutions(story, formula)
     looks = q.looks and bool(believers)
-    sure = looks or bool(places) or not believers or _believes_in_none(story, believers, obj)
+    sure = bool(places) or not believers or _believes_in_none(story, believers, obj)
     say = english.where(believers, obj, places, story.world.containers, looks=looks, sure=sure)
     return Answer(formula, places, say)
 
 
-explains(ast.Where, "where something is or where someone thinks it is")(_believed)
+@explains(ast.Where, "where something is or where someone thinks it is")
+def _where_rests_on(story: Story, q: ast.Where, answer: Answer) -> tuple[Grounds, ...]:
+    """The belief in the place found; with none, the places the chain does not rule out, or those
+    it does."""
+    if answer.value:
+        return _believed(story, q, answer)
+    believers = _believers(story, q.believers)
+    return (Unplaced(answer.formula, believers, story.world.resolve_thing(q.obj)),)
 
 
 def each_asked(q: ast.WhereEach) -> list[ast.Where]:
