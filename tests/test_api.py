@@ -93,3 +93,170 @@ def test_importing_tomcli_costs_nothing_until_used():
     code = "import sys, tomcli; print('tomcli.api' in sys.modules, 'lark' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.split() == ["False", "False"]
+
+
+# ---------------------------------------------------------------------- warnings and strictness
+
+
+def test_a_story_warning_is_a_python_warning_with_its_place():
+    tom = tomcli.Tom()
+    tom.tell(SALLY_ANNE.rsplit("\n", 1)[0])
+    with pytest.warns(tomcli.TomWarning) as caught:
+        tom.tell("Anne moves the marbel to the basket.")
+    assert len(caught) == 1
+    message = str(caught[0].message)
+    assert message.startswith("<tell>:4:16: warning: 'marbel' is a new name, one typo away from 'marble'")
+    assert tom.objects == ("marbel", "marble")
+
+
+def test_strict_refuses_what_strict_refuses_on_the_command_line():
+    tom = tomcli.Tom(strict=True)
+    tom.tell(SALLY_ANNE.rsplit("\n", 1)[0])
+    with pytest.raises(tomcli.TomError, match="'marbel' is a new name"):
+        tom.tell("Anne moves the marbel to the basket.")
+    assert tom.objects == ("marble",)
+
+
+# ---------------------------------------------------------------------- explanations
+
+
+def test_why_is_answered_by_an_explanation_of_the_answer_before():
+    tom = tomcli.Tom()
+    tom.tell(SALLY_ANNE)
+    where = tom.ask("Where does Sally think the marble is?")
+    why = tom.ask("Why?")
+    assert isinstance(why, tomcli.WhyAnswer) and not isinstance(why, tomcli.Answer)
+    assert why.about == where
+    assert why.text.startswith("Sally saw Sally put the marble in the basket (line 2).")
+    assert why.say == why.text
+    assert [(event.line, event.seen) for event in why.because] == [(2, True), (4, False)]
+    assert why.because[1].reason == "Sally had left the room (line 3)"
+
+
+def test_why_method_explains_a_premise_or_the_last_answer():
+    tom = tomcli.Tom()
+    tom.tell(SALLY_ANNE)
+    premise = tom.why("Why does Sally believe the marble is in the box?")
+    assert premise.about is None and premise.holds is False
+    assert premise.text.startswith("No. Sally believes the marble is in the basket.")
+    asked = tom.ask("Where is the marble?")
+    assert tom.why().about == asked
+    explained = tom.why("Where does Anne think the marble is?")
+    assert str(explained.about.formula) == "B_Anne In(marble, x)"
+    with pytest.raises(tomcli.TomError, match="no answer before this 'Why\\?'"):
+        tomcli.Tom().why()
+
+
+def test_explain_gives_every_answer_its_because():
+    tom = tomcli.Tom(explain=True)
+    tom.tell(SALLY_ANNE)
+    answer = tom.ask("Where does Sally think the marble is?")
+    assert [event.line for event in answer.because] == [2, 4]
+    assert tomcli.Tom().tell(SALLY_ANNE + "\nWhere does Sally think the marble is?")[0].because is None
+
+
+# ---------------------------------------------------------------------- bad input
+
+
+def test_telling_what_is_not_text_is_a_type_error():
+    with pytest.raises(TypeError, match="tell takes story text, a str, not int"):
+        tomcli.Tom().tell(42)  # type: ignore[arg-type]
+    with pytest.raises(TypeError, match="ask takes a question, a str, not NoneType"):
+        tomcli.Tom().ask(None)  # type: ignore[arg-type]
+
+
+def test_an_unknown_setting_names_the_choices():
+    with pytest.raises(ValueError, match=r"trust='somebody'.*'everyone', 'nobody', 'hitom'"):
+        tomcli.Tom(trust="somebody")
+    with pytest.raises(ValueError, match="max_worlds"):
+        tomcli.Tom(max_worlds=0)
+
+
+def test_loading_a_missing_file_names_it_without_a_hint_about_standard_input(tmp_path):
+    missing = tmp_path / "missing.tom"
+    with pytest.raises(tomcli.TomError) as refused:
+        tomcli.load(str(missing))
+    assert isinstance(refused.value, FileNotFoundError)
+    assert str(missing) in str(refused.value) and "standard input" not in str(refused.value)
+
+
+def test_lines_told_after_a_file_are_the_callers_own():
+    tom = tomcli.load(str(SCENARIOS / "sally_anne.tom"))
+    tom.tell("Where is the red cube?")
+    with pytest.raises(tomcli.TomError) as refused:
+        tom.tell("Bob leaves.")
+    assert (refused.value.source, refused.value.line) == ("<tell>", 2)
+    with pytest.raises(tomcli.TomError) as asked:
+        tom.ask("Where is Bob?")
+    assert (asked.value.source, asked.value.line) == ("<ask>", 1)
+
+
+def test_tab_completion_shows_the_api_and_not_the_imports():
+    names = dir(tomcli)
+    assert {"Tom", "load", "Answer", "WhyAnswer", "TomError", "TomWarning", "Belief"} <= set(names)
+    assert not {"TYPE_CHECKING", "annotations", "import_module"} & set(names)
+    assert set(tomcli.__all__) <= set(names)
+
+
+def test_a_tom_shows_what_it_holds():
+    tom = tomcli.Tom()
+    assert repr(tom) == "Tom(agents=(), objects=(), lines=0, engine='view')"
+    tom.tell(SALLY_ANNE)
+    assert repr(tom) == "Tom(agents=('Sally', 'Anne'), objects=('marble',), lines=4, engine='view')"
+
+
+# ---------------------------------------------------------------------- beliefs, drawing, checks
+
+
+def test_beliefs_are_a_table_of_where_each_agent_thinks_each_object_is():
+    tom = tomcli.Tom()
+    tom.tell(SALLY_ANNE)
+    assert tom.beliefs() == [
+        tomcli.Belief("Sally", "marble", believed=("basket",), actual=("box",)),
+        tomcli.Belief("Anne", "marble", believed=("box",), actual=("box",)),
+    ]
+    assert [belief.true for belief in tom.beliefs()] == [False, True]
+
+
+def test_draw_is_an_svg_a_notebook_shows():
+    tom = tomcli.Tom()
+    tom.tell(SALLY_ANNE)
+    drawing = tom.draw()
+    assert drawing._repr_svg_() == drawing.svg
+    assert drawing.svg.lstrip().startswith("<?xml") and "</svg>" in drawing.svg
+    assert "digraph" in drawing.dot
+
+
+def test_reset_starts_the_story_again_with_the_same_settings():
+    tom = tomcli.Tom(open_containers=True, strict=True)
+    tom.tell(SALLY_ANNE + "\nWhere is the marble? => box")
+    tom.reset()
+    assert (tom.lines, tom.agents, tom.check().passed) == ((), (), 0)
+    assert repr(tom) == "Tom(agents=(), objects=(), lines=0, engine='view')"
+    tom.tell(SALLY_ANNE.rsplit("\n", 1)[0])
+    with pytest.raises(tomcli.TomError):
+        tom.tell("Anne moves the marbel to the basket.")
+
+
+def test_expectations_are_checked_as_tom_check_counts_them():
+    tom = tomcli.Tom()
+    told = tom.tell(
+        SALLY_ANNE + "\nWhere is the marble? => box\nWhere does Sally think the marble is? => box"
+    )
+    assert [(answer.expected, answer.passed) for answer in told] == [(("box",), True), (("box",), False)]
+    assert tom.ask("Is the marble in the box?").expected is None
+    said = tom.ask('Where is the marble? => "The marble is in the box."')
+    assert (said.expected, said.passed) == ("The marble is in the box.", True)
+    checked = tom.check()
+    assert (checked.passed, len(checked.failed)) == (2, 1)
+    assert checked.failed[0].value == ("basket",)
+    assert not checked
+
+
+def test_limits_bound_the_work_as_on_the_command_line():
+    tom = tomcli.Tom(max_worlds=1, engines=("explicit",))
+    tom.tell("Sally and Anne are in the room.")
+    with pytest.raises(tomcli.TomError, match="more than the 1 allowed") as refused:
+        tom.tell("Sally puts the marble in the basket.")
+    assert (refused.value.line, tom.lines) == (2, ("Sally and Anne are in the room.",))
+    assert tomcli.Tom(timeout=5.0).tell(SALLY_ANNE) == []

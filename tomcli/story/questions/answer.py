@@ -5,8 +5,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from tomcli.logic.formulas import Formula
+from tomcli.story.explain.explanation import Because
 
 Value = bool | tuple[str, ...] | tuple[tuple[str, ...], ...]
+Expectation = bool | tuple[str, ...] | tuple[tuple[str, ...], ...] | str  # (a str: the English expected)
 
 
 @dataclass(frozen=True)
@@ -19,9 +21,16 @@ class Answer:
     agents' rows in the group's order).  `say` is the English sentence the robot says.
     `tomcli.story.render` shows a value as words or JSON.  `parts`: a group's question, each
     agent's own answer (what `Why?` explains).
+
+    `expected` and `passed`: a question told with an expectation (`=> box`, `=> "The …"`), what it
+    expected (as `value` is written, or the English) and whether the answer met it; None without one.
+    `because`: an answer explained (`--explain`), its decisive events, oldest first; None if not.
     """
 
     formula: Formula
     value: Value
     say: str
     parts: tuple[Answer, ...] = ()
+    expected: Expectation | None = None
+    passed: bool | None = None
+    because: tuple[Because, ...] | None = None
