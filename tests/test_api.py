@@ -103,7 +103,7 @@ def test_a_story_warning_is_a_python_warning_with_its_place():
     tom.tell(SALLY_ANNE.rsplit("\n", 1)[0])
     with pytest.warns(tomcli.TomWarning) as caught:
         tom.tell("Anne moves the marbel to the basket.")
-    assert len(caught) == 1
+    assert len(caught) == 1 and caught[0].filename == __file__  # (at the line that told it)
     message = str(caught[0].message)
     assert message.startswith("<tell>:4:16: warning: 'marbel' is a new name, one typo away from 'marble'")
     assert tom.objects == ("marbel", "marble")
@@ -163,11 +163,14 @@ def test_telling_what_is_not_text_is_a_type_error():
         tomcli.Tom().tell(42)  # type: ignore[arg-type]
     with pytest.raises(TypeError, match="ask takes a question, a str, not NoneType"):
         tomcli.Tom().ask(None)  # type: ignore[arg-type]
+    with pytest.raises(TypeError, match="why takes a question, a str, not bytes"):
+        tomcli.Tom().why(b"Why?")  # type: ignore[arg-type]
 
 
 def test_an_unknown_setting_names_the_choices():
     with pytest.raises(ValueError, match=r"trust='somebody'.*'everyone', 'nobody', 'hitom'"):
         tomcli.Tom(trust="somebody")
+    assert tomcli.Tom(trust="hitom").tell("Agents trust everyone.") == []
     with pytest.raises(ValueError, match="max_worlds"):
         tomcli.Tom(max_worlds=0)
 

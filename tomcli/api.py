@@ -118,7 +118,7 @@ class Tom:
         timeout: float | None = None,
         source: str = TELL_SOURCE,
     ) -> None:
-        if trust not in ast.TrustPolicy.__members__:
+        if trust not in set(ast.TrustPolicy):  # (a StrEnum: its members are the strings themselves)
             raise ValueError(f"trust={trust!r}: choose one of {TRUST_CHOICES}")
         if max_worlds < 1:
             raise ValueError(f"max_worlds={max_worlds!r}: give a number of worlds, 1 or more")
@@ -189,6 +189,8 @@ class Tom:
     def why(self, question: str | None = None) -> WhyAnswer:
         """Explain the last answer (`Why?`); or a question's answer, asking it first; or answer a
         `Why does Sally believe …?`."""
+        if question is not None:
+            _require_text(question, "why takes a question")
         if question is not None and not question.lstrip().lower().startswith("why"):
             self.ask(question)
             question = None
@@ -214,7 +216,7 @@ class Tom:
             del self._expecting[expecting:]
             raise
         for slip in slips:
-            warnings.warn(as_warning(slip), TomWarning, stacklevel=4)
+            warnings.warn(as_warning(slip), TomWarning, stacklevel=3)  # (at the caller of `tell`, `load`)
         return answers
 
     def _answers(self, replies: list[Reply]) -> Iterator[Answer | WhyAnswer]:
