@@ -1,4 +1,5 @@
-"""The Python API: `import tomcli`, tell, ask, query, undo, the state, errors."""
+"""The Python API: `import tomcli`, tell, ask, why, query, undo, reset, checks, beliefs, drawing,
+the state, warnings and errors."""
 
 from __future__ import annotations
 
