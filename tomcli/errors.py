@@ -2,7 +2,23 @@
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, fields, replace
+
+# C0 controls but tab, DEL, C1 controls, and the bidirectional embeddings, overrides and isolates
+_UNPRINTABLE = re.compile("[\x00-\x08\x0a-\x1f\x7f-\x9f\u202a-\u202e\u2066-\u2069]")
+
+
+def printable(text: str) -> str:
+    """`text` with its control characters and bidi overrides shown as escapes (`\\x1b`, `\\u202e`):
+    input echoed to a terminal can then neither move the cursor, retitle the window, clear the
+    screen, start a fake line nor reorder what is shown.  Every echo of input goes through it."""
+    return _UNPRINTABLE.sub(_escape, text)
+
+
+def _escape(match: re.Match[str]) -> str:
+    code = ord(match.group())
+    return f"\\x{code:02x}" if code < 0x100 else f"\\u{code:04x}"
 
 
 @dataclass
@@ -43,20 +59,28 @@ class TomError(Exception):
         )
 
     def render(self) -> str:
+        """The error as the terminal shows it: every part that may echo input made `printable`,
+        the caret under the same characters in the escaped line as in the line read."""
         place = ":".join(
-            str(part) for part in (self.source or "<input>", self.line, self.column) if part is not None
+            str(part)
+            for part in (printable(self.source or "<input>"), self.line, self.column)
+            if part is not None
         )
-        out = [f"{place}: error: {self.message}"]
+        out = [f"{place}: error: {_lines_printable(self.message)}"]
         if self.text is not None and self.line is not None:
-            shown, column = _window(self.text.rstrip("\n"), self.column or 1)
+            text = self.text.rstrip("\n")
+            start = (self.column or 1) - 1
+            escaped_column = len(printable(text[:start])) + 1
+            escaped_width = len(printable(text[start : start + max(1, self.width)]))
+            shown, column = _window(printable(text), escaped_column)
             gutter = f"{self.line:>5} | "
             out.append(gutter + shown)
             if self.column is not None:
-                out.append(" " * (len(gutter) - 2) + "| " + " " * (column - 1) + "^" * max(1, self.width))
+                out.append(" " * (len(gutter) - 2) + "| " + " " * (column - 1) + "^" * max(1, escaped_width))
         if self.expected:
-            out.append(f"  expected: {self.expected}")
+            out.append(f"  expected: {_lines_printable(self.expected)}")
         if self.hint:
-            out.append(f"  hint: {self.hint}")
+            out.append(f"  hint: {_lines_printable(self.hint)}")
         return "\n".join(out)
 
 
@@ -68,6 +92,11 @@ def pointing_at(message: str, name: object = None, hint: str | None = None, **ex
     start, end = getattr(name, "span", (0, 0))
     column, width = (start, end - start) if start else (None, 1)
     return TomError(message, column=column, width=max(1, width), hint=hint, **extra)
+
+
+def _lines_printable(text: str) -> str:
+    """A message's own line breaks kept (a hint may list several lines), each line `printable`."""
+    return "\n".join(printable(line) for line in text.split("\n"))
 
 
 def _window(text: str, column: int) -> tuple[str, int]:

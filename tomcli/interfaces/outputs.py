@@ -9,6 +9,7 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import NoReturn, TextIO
 
+from tomcli.errors import printable
 from tomcli.interfaces.replace_file import replacing
 
 
@@ -41,5 +42,5 @@ def atomic_output(path: Path, option: str) -> Iterator[TextIO]:
 
 def usage_error(message: str) -> NoReturn:
     """Say what is wrong with the command line and stop with the usage exit code, 2."""
-    print(f"error: {message}", file=sys.stderr)
+    print(f"error: {printable(message)}", file=sys.stderr)
     raise SystemExit(2)

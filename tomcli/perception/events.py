@@ -12,7 +12,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import TypeGuard
 
-from tomcli.errors import TomError
+from tomcli.errors import TomError, printable
 from tomcli.story.names import NameTable
 
 FIELDS: dict[str, tuple[str, ...]] = {
@@ -83,7 +83,9 @@ class Notice:
         if self.error is not None:
             return self.error.render().replace(": error: ", ": warning: ", 1)
         place = ":".join(str(p) for p in (self.source, self.line) if p is not None)
-        return f"{place}: warning: {self.message}" + (f"\n  hint: {self.hint}" if self.hint else "")
+        return printable(f"{place}: warning: {self.message}") + (
+            f"\n  hint: {printable(self.hint)}" if self.hint else ""
+        )
 
     @classmethod
     def about(cls, event: Event, message: str, hint: str | None = None) -> Notice:

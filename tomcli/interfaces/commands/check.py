@@ -9,7 +9,7 @@ from typing import Annotated
 
 import typer
 
-from tomcli.errors import TomError
+from tomcli.errors import TomError, printable
 from tomcli.interfaces.commands.options import Containers, ContainersOption, StrictOption, TrustOption
 from tomcli.interfaces.junit import Case, junit_xml
 from tomcli.interfaces.outputs import atomic_output, refuse_inputs_as_outputs, usage_error
@@ -71,22 +71,22 @@ def _check_file(
         report(error)
         return [Case(source, error.line, "read", error=error.render())]
     if not cases:
-        print(f"warning: {source} has no expectations ('Question? => answer')", file=sys.stderr)
+        print(f"warning: {printable(source)} has no expectations ('Question? => answer')", file=sys.stderr)
     return cases
 
 
 def _checked(reply: Reply, verbose: bool) -> Case:
-    where = f"{reply.source}:{reply.line}"
+    where = printable(f"{reply.source}:{reply.line}")
     case = Case(reply.source, reply.line, f"line {reply.line}: {reply.question}")
     if reply.passed:
         if verbose:
-            print(f"ok   {where}: {reply.question}")
+            print(f"ok   {where}: {printable(reply.question)}")
         return case
     if isinstance(reply.expected, Said):
         expected, got = f'"{reply.expected.text}"', f'"{reply.answer.say}"'
     else:
         expected, got = show(reply.expected), f"{show(reply.answer.value)} ({reply.answer.say})"  # type: ignore[arg-type]
-    print(f"{red('FAIL')} {where}: {reply.question}")
-    print(f"  expected: {expected}")
-    print(f"  got:      {got}")
+    print(f"{red('FAIL')} {where}: {printable(reply.question)}")
+    print(f"  expected: {printable(expected)}")
+    print(f"  got:      {printable(got)}")
     return Case(case.file, case.line, case.name, failure=f"expected: {expected}\ngot:      {got}")

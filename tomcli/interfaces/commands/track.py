@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 
-from tomcli.errors import TomError
+from tomcli.errors import TomError, printable
 from tomcli.interfaces.commands.options import MaxWorldsOption, TimeoutOption
 from tomcli.interfaces.commands.voice import VoiceOptions, speaks
 from tomcli.interfaces.outputs import refuse_inputs_as_outputs, usage_error
@@ -153,14 +153,14 @@ def track(
     seen = f"{tracker.triggers.frames} frames, " if frames else ""
     events = tracker.bridge.events
     print(
-        f"{source}: {seen}{events} event{'' if events == 1 else 's'}, {tracker.warnings} "
+        f"{printable(source)}: {seen}{events} event{'' if events == 1 else 's'}, {tracker.warnings} "
         f"warning{'' if tracker.warnings == 1 else 's'}",
         file=sys.stderr,
     )
     if check:
         for failed in (c for c in checks if not c.passed):
-            print(f"FAIL {failed.event.source}:{failed.event.line}: {failed.event.describe()}")
-            print(f"  expected: {failed.expected}\n  got:      {failed.got}")
+            print(printable(f"FAIL {failed.event.source}:{failed.event.line}: {failed.event.describe()}"))
+            print(f"  expected: {printable(str(failed.expected))}\n  got:      {printable(str(failed.got))}")
         failures = sum(not c.passed for c in checks)
         print(f"{len(checks) - failures} passed, {failures} failed")
         raise typer.Exit(speaking.exit_code(failures > 0))

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from tomcli.errors import printable
 from tomcli.interfaces.speech.protocol import Spoken
 from tomcli.interfaces.speech.registry import VoiceSettings, sink
 
@@ -12,7 +13,7 @@ class ConsoleSink:
     name = "console"
 
     def speak(self, reply: Spoken) -> None:
-        print(f"{reply.question}\n  {reply.say}", flush=True)
+        print(f"{printable(reply.question)}\n  {printable(reply.say)}", flush=True)
 
     def close(self) -> None:
         """Nothing to release."""
