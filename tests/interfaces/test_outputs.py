@@ -153,3 +153,18 @@ def test_a_reader_that_stops_reading_ends_the_command_quietly(tmp_path):
     process.stdout.read(10)
     process.stdout.close()
     assert process.wait(timeout=60) == 1 and process.stderr.read() == b""
+
+
+@pytest.mark.parametrize(
+    ("command", "first_words"), [(["run", "--json"], b'{"file"'), (["check"], b"0 passed, 1 failed")]
+)
+def test_a_closed_standard_error_drops_diagnostics_instead_of_mixing_them_into_stdout(
+    command, first_words, tmp_path
+):
+    story = tmp_path / "s.tom"
+    story.write_text("Sally is in the room.\nWhere is Sally?\nA puts the ball.\n")
+    closing = ["sh", "-c", 'exec "$@" 2>&-', "sh"]
+    result = subprocess.run([*closing, *TOM, *command, str(story)], stdout=subprocess.PIPE)
+    assert result.returncode == 1  # the exit code still says it
+    (line,) = result.stdout.splitlines()  # the answer, or the count, and nothing else
+    assert line.startswith(first_words)

@@ -21,6 +21,7 @@ from typer.main import get_command_from_info
 from typer.models import CommandInfo
 
 from tomcli import __version__
+from tomcli.interfaces.terminal import drop_diagnostics_if_stderr_is_closed
 
 # Each command's name: its module and function, in the order `tom --help` lists them.
 COMMANDS = {
@@ -100,6 +101,7 @@ def _no_command(
 def main() -> None:
     """Run the command.  A standard output that cannot be written (closed, a full disk) is one line
     on stderr and exit 1; a reader that stopped reading (`tom run … | head`) ends it quietly, exit 1."""
+    drop_diagnostics_if_stderr_is_closed()
     if sys.stdout is None:  # started with `>&-`
         _stop("standard output is closed")
     try:

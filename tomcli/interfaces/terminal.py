@@ -15,6 +15,20 @@ RESET = "\x1b[0m"
 Advance = Callable[[], None]
 
 
+def drop_diagnostics_if_stderr_is_closed() -> None:
+    """Started with `2>&-`, Python has no `sys.stderr`, and `print(..., file=sys.stderr)` writes to
+    stdout, between the answers or `--json` records.  Diagnostics then go to /dev/null instead (the
+    exit code still says what went wrong), on descriptor 2 itself, so that no file opened later takes
+    that descriptor and receives what a library or a child process writes to it."""
+    if sys.stderr is not None:
+        return
+    descriptor = os.open(os.devnull, os.O_WRONLY)
+    if descriptor != 2:
+        os.dup2(descriptor, 2)
+        os.close(descriptor)
+    sys.stderr = open(2, "w", encoding="utf-8", errors="backslashreplace", closefd=False)  # noqa: SIM115
+
+
 def on_terminal() -> bool:
     """Both outputs are a terminal: what stdout prints goes above a bar drawn on stderr."""
     return sys.stdout.isatty() and sys.stderr.isatty() and os.environ.get("TERM") != "dumb"
