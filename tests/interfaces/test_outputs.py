@@ -168,3 +168,25 @@ def test_a_closed_standard_error_drops_diagnostics_instead_of_mixing_them_into_s
     assert result.returncode == 1  # the exit code still says it
     (line,) = result.stdout.splitlines()  # the answer, or the count, and nothing else
     assert line.startswith(first_words)
+
+
+def test_a_read_only_output_is_refused_before_any_work(tmp_path):
+    report = tmp_path / "report.xml"
+    report.write_text("precious\n")
+    report.chmod(0o444)
+    result = tom("check", SALLY, "--junit", str(report))
+    assert result.returncode == 2 and report.read_text() == "precious\n"
+    assert result.stderr.decode() == (
+        f"error: cannot write --junit '{report}': the file is read-only "
+        "(make it writable, or choose another name)\n"
+    )
+
+
+def test_a_fifo_output_receives_the_report_and_stays_a_fifo(tmp_path):
+    fifo = tmp_path / "report.fifo"
+    os.mkfifo(fifo)
+    reader = subprocess.Popen(["cat", str(fifo)], stdout=subprocess.PIPE)
+    result = tom("check", SALLY, "--junit", str(fifo))
+    written, _ = reader.communicate(timeout=30)
+    assert result.returncode == 0 and written.startswith(b"<?xml")
+    assert fifo.is_fifo() and os.listdir(tmp_path) == ["report.fifo"]
