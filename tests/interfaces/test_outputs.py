@@ -190,3 +190,66 @@ def test_a_fifo_output_receives_the_report_and_stays_a_fifo(tmp_path):
     written, _ = reader.communicate(timeout=30)
     assert result.returncode == 0 and written.startswith(b"<?xml")
     assert fifo.is_fifo() and os.listdir(tmp_path) == ["report.fifo"]
+
+
+# ---------------------------------------------------------------- outputs that would destroy inputs
+
+STORY = "A enters.\nDoes A see A? => yes\n"
+
+
+@pytest.mark.parametrize(
+    "command",
+    [
+        ["check", "-", "--junit", "{input}"],
+        ["draw", "-", "-o", "{input}"],
+        ["track", "--events-out", "{input}"],
+    ],
+    ids=lambda c: c[0],
+)
+def test_an_output_that_is_the_standard_input_is_refused(command, tmp_path):
+    given = tmp_path / ("events.jsonl" if command[0] == "track" else "story.dot")
+    given.write_text(STORY)
+    with given.open("rb") as stdin:
+        result = subprocess.run(
+            [*TOM, *(str(given) if word == "{input}" else word for word in command)],
+            stdin=stdin,
+            capture_output=True,
+            timeout=120,
+        )
+    assert result.returncode == 2 and b"is also an input" in result.stderr, result.stderr
+    assert given.read_text() == STORY
+
+
+def hitom_folder(root: Path) -> Path:
+    sample = root / "Tell" / "MC" / "length_1" / "sample_1"
+    sample.mkdir(parents=True)
+    for order in (0, 1):
+        (sample / f"order_{order}.txt").write_text(
+            "Story:\n1 Ava entered the garage.\nQuestion: Where is Ava?\nAnswer: garage\n"
+        )
+    return sample
+
+
+@pytest.mark.parametrize("option", ["--disagreements", "--summary-json"])
+def test_an_output_inside_an_input_folder_is_refused(option, tmp_path):
+    sample = hitom_folder(tmp_path)
+    before = (sample / "order_0.txt").read_text()
+    result = tom("eval", "hitom", str(tmp_path), option, str(sample / "order_0.txt"))
+    assert result.returncode == 2 and b"is also an input" in result.stderr
+    assert (sample / "order_0.txt").read_text() == before
+
+
+def test_two_outputs_naming_the_same_file_are_refused(tmp_path):
+    data = tmp_path / "s.txt"
+    data.write_text("1 Ava entered the garage.\n2 Is Ava in the garage?\tno\t1\n")
+    out = tmp_path / "out.txt"
+    result = tom("eval", "tomi", str(data), "--disagreements", str(out), "--summary-json", str(out))
+    assert result.returncode == 2 and not out.exists()
+    assert result.stderr.decode() == f"error: --disagreements and --summary-json both name '{out}'\n"
+
+
+def test_an_output_that_is_the_trace_beside_a_tomi_file_is_refused(tomi_file):
+    trace = tomi_file.with_suffix(".trace")
+    before = trace.read_text()
+    result = tom("eval", "tomi", str(tomi_file), "--summary-json", str(trace))
+    assert result.returncode == 2 and trace.read_text() == before

@@ -3,6 +3,8 @@
 
 from __future__ import annotations
 
+import os
+import stat
 import sys
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -11,17 +13,52 @@ from typing import NoReturn, TextIO
 
 from tomcli.errors import printable
 from tomcli.interfaces.replace_file import replacing
+from tomcli.sources import STDIN
 
 
 def refuse_inputs_as_outputs(outputs: dict[str, Path | None], inputs: list[str]) -> None:
-    """A usage error (exit 2) if an output option names a file that is also read, before either is opened."""
-    read = {_identity(Path(path)) for path in inputs if path != "-"}
+    """A usage error (exit 2) if an output option names a file that is also read (a file given,
+    one inside a folder given, or what standard input is), or one another output names too;
+    checked before any of them is opened."""
+    read = {identity for path in inputs for identity in _identities_read(path)}
+    named: dict[FileIdentity, str] = {}
     for option, output in outputs.items():
-        if output is not None and _identity(output) in read:
+        if output is None:
+            continue
+        identity = _identity(output)
+        if identity in read:
             usage_error(f"{option} '{output}' is also an input; writing it would destroy it")
+        if identity in named:
+            usage_error(f"{named[identity]} and {option} both name '{output}'")
+        named[identity] = option
 
 
-def _identity(path: Path) -> tuple[int, int] | Path:
+FileIdentity = tuple[int, int] | Path
+
+
+def _identities_read(path: str) -> Iterator[FileIdentity]:
+    """The files reading `path` reads: standard input's file (if it is one), or the file, or
+    every file under the folder."""
+    if path == STDIN:
+        yield from _standard_input()
+        return
+    given = Path(path)
+    yield _identity(given)
+    if given.is_dir():
+        yield from (_identity(inner) for inner in given.rglob("*") if inner.is_file())
+
+
+def _standard_input() -> Iterator[FileIdentity]:
+    """What `< FILE` gave as standard input, by device and inode; a pipe or terminal is no file."""
+    try:
+        status = os.fstat(sys.stdin.fileno())
+    except (AttributeError, ValueError, OSError):  # closed, or not backed by a descriptor
+        return
+    if stat.S_ISREG(status.st_mode):
+        yield (status.st_dev, status.st_ino)
+
+
+def _identity(path: Path) -> FileIdentity:
     """One file however it is named: by device and inode if it exists, else by its absolute path."""
     try:
         status = path.stat()

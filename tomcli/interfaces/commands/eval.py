@@ -27,6 +27,7 @@ from tomcli.interfaces.evaluate.files import score_files
 from tomcli.interfaces.evaluate.scoring import summary, summary_json
 from tomcli.interfaces.formats import Fields
 from tomcli.interfaces.outputs import atomic_output, refuse_inputs_as_outputs, usage_error
+from tomcli.sources import STDIN
 
 
 def evaluate(
@@ -74,7 +75,10 @@ def evaluate(
     known = formats()
     if format_name not in known:
         usage_error(f"unknown format '{format_name}'; known: {', '.join(sorted(known))}")
-    refuse_inputs_as_outputs({"--disagreements": disagreements, "--summary-json": summary_file}, files)
+    traces = [str(Path(path).with_suffix(".trace")) for path in files if path != STDIN]  # ToMi reads them
+    refuse_inputs_as_outputs(
+        {"--disagreements": disagreements, "--summary-json": summary_file}, [*files, *traces]
+    )
     chosen = replace(known[format_name], fields=Fields(story_field, question_field, answer_field, type_field))
     open_containers = chosen.open_containers if containers is None else containers is Containers.open
     evaluator = Evaluator(open_containers)
