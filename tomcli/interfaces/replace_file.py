@@ -12,7 +12,7 @@ import os
 import stat
 import tempfile
 from collections.abc import Iterator
-from contextlib import contextmanager
+from contextlib import contextmanager, suppress
 from pathlib import Path
 from typing import TextIO
 
@@ -29,12 +29,12 @@ def replacing(path: Path) -> Iterator[TextIO]:
     if status is not None and _read_only(target, status):
         raise PermissionError(errno.EACCES, READ_ONLY, str(path))
     if status is not None and not stat.S_ISREG(status.st_mode):
-        with target.open("w", encoding="utf-8") as special:  # renamed over, it would be a plain file
+        with _closed_after(target.open("w", encoding="utf-8")) as special:  # never renamed over
             yield special
         return
     descriptor, temporary = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
     try:
-        with os.fdopen(descriptor, "w", encoding="utf-8") as handle:
+        with _closed_after(os.fdopen(descriptor, "w", encoding="utf-8")) as handle:
             yield handle
             handle.flush()
             os.fsync(handle.fileno())
@@ -43,6 +43,19 @@ def replacing(path: Path) -> Iterator[TextIO]:
     except BaseException:
         Path(temporary).unlink(missing_ok=True)
         raise
+
+
+@contextmanager
+def _closed_after(handle: TextIO) -> Iterator[TextIO]:
+    """`handle`, closed at the end; after a failure, closed without a second error from flushing
+    what could not be written (a full disk), so that the first error is the one reported."""
+    try:
+        yield handle
+    except BaseException:
+        with suppress(OSError):
+            handle.close()
+        raise
+    handle.close()
 
 
 def replace_file(path: Path, data: bytes) -> None:

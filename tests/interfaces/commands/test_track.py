@@ -3,7 +3,9 @@
 from __future__ import annotations
 
 import json
+import os
 import random
+import resource
 import subprocess
 import sys
 import time
@@ -11,6 +13,8 @@ import time
 from tests.support.cli import Ran
 from tests.support.cli import tom as run_tom
 from tests.support.storytelling import SCENARIOS
+
+TRACK = [sys.executable, "-m", "tomcli", "track"]
 
 
 def tom(*args: str, stdin: bytes | None = None) -> Ran | subprocess.CompletedProcess:
@@ -225,3 +229,42 @@ def test_events_out_that_cannot_be_written_is_a_clear_error(tmp_path):
     full = tom(stream, "--events-out", "/dev/full", "--quiet")
     assert full.returncode == 1 and full.stderr.count(b"No space left on device") == 1
     assert b"Traceback" not in nowhere.stderr + full.stderr
+
+
+def test_events_out_is_untouched_when_the_stream_cannot_be_read(tmp_path):
+    recording = tmp_path / "rec.jsonl"
+    recording.write_text('{"t": 0, "event": "appear", "entity": "sally"}\n')
+    result = tom(str(tmp_path / "missing.jsonl"), "--events-out", str(recording))
+    assert result.returncode == 1
+    assert recording.read_text() == '{"t": 0, "event": "appear", "entity": "sally"}\n'
+    assert os.listdir(tmp_path) == ["rec.jsonl"]  # no temporary file left behind
+
+
+def test_events_out_is_replaced_whole_once_the_stream_ends(tmp_path):
+    recording = tmp_path / "rec.jsonl"
+    recording.write_text("old\n")
+    result = tom(str(SCENARIOS / "sally_anne.events.jsonl"), "--events-out", str(recording), "--quiet")
+    assert result.returncode == 0
+    lines = recording.read_text().splitlines()
+    assert lines and all(json.loads(line)["event"] for line in lines)
+    assert os.listdir(tmp_path) == ["rec.jsonl"]
+
+
+def test_a_full_disk_keeps_the_old_recording_whole(tmp_path):
+    """A file size limit (as a nearly full disk would) stops the recording part-way: the old
+    file is kept as it was, never a fragment ending in half a line."""
+    recording = tmp_path / "rec.jsonl"
+    recording.write_text("old\n")
+
+    def small_files() -> None:
+        resource.setrlimit(resource.RLIMIT_FSIZE, (200, 200))
+
+    result = subprocess.run(
+        [*TRACK, str(SCENARIOS / "sally_anne.events.jsonl"), "--events-out", str(recording), "--quiet"],
+        capture_output=True,
+        timeout=120,
+        preexec_fn=small_files,
+    )
+    assert result.returncode == 1 and b"cannot write --events-out" in result.stderr
+    assert b"Traceback" not in result.stderr
+    assert recording.read_text() == "old\n" and os.listdir(tmp_path) == ["rec.jsonl"]

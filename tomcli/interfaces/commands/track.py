@@ -9,7 +9,7 @@ import json
 import math
 import sys
 from collections.abc import Callable, Iterator
-from contextlib import contextmanager, suppress
+from contextlib import contextmanager
 from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any
 
@@ -18,7 +18,7 @@ import typer
 from tomcli.errors import TomError, printable
 from tomcli.interfaces.commands.options import MaxWorldsOption, TimeoutOption
 from tomcli.interfaces.commands.voice import VoiceOptions, speaks
-from tomcli.interfaces.outputs import refuse_inputs_as_outputs, usage_error
+from tomcli.interfaces.outputs import atomic_output, refuse_inputs_as_outputs
 from tomcli.interfaces.speech.voice import open_voice
 from tomcli.logic.engines import MAX_WORLDS
 
@@ -169,28 +169,36 @@ def track(
 
 @contextmanager
 def _events_file(path: str | None) -> Iterator[Callable[[Event], None] | None]:
-    """`--events-out`: each event told to the story, written as one JSON line as it happens (so a
-    live recording that is cut off still has everything up to then)."""
+    """`--events-out`: each event told to the story, one whole JSON line as it happens, into a
+    temporary file that replaces FILE at the end (`atomic_output`).  A stream cut off by an error
+    keeps what was recorded; one that recorded nothing, or a write that failed (a full disk),
+    leaves the old FILE as it was."""
     if path is None:
         yield None
         return
-    try:
-        handle = Path(path).open("w", encoding="utf-8")  # noqa: SIM115 (closed below)
-    except OSError as error:
-        usage_error(f"cannot write --events-out '{path}': {error.strerror}")
+    recorded: list[Event] = []
+    write_failed = False
+    stopped: BaseException | None = None
+    with atomic_output(Path(path), "--events-out") as handle:
 
-    def write(event: Event) -> None:
+        def write(event: Event) -> None:
+            nonlocal write_failed
+            try:
+                handle.write(json.dumps(event.to_json(), ensure_ascii=False) + "\n")
+                handle.flush()
+            except OSError as error:  # a full disk: the stream stops, saying why
+                write_failed = True
+                raise TomError(f"cannot write --events-out '{path}': {error.strerror}", source=path) from None
+            recorded.append(event)
+
         try:
-            handle.write(json.dumps(event.to_json(), ensure_ascii=False) + "\n")
-            handle.flush()
-        except OSError as error:  # a full disk: the stream stops, saying why
-            raise TomError(f"cannot write --events-out '{path}': {error.strerror}", source=path) from None
-
-    try:
-        yield write
-    finally:
-        with suppress(OSError):  # each line was flushed, or `write` has said why not
-            handle.close()
+            yield write
+        except BaseException as error:
+            if write_failed or not recorded:
+                raise  # the temporary file is removed, the old FILE kept
+            stopped = error  # leave the `with`, so that what was recorded replaces FILE
+    if stopped is not None:
+        raise stopped
 
 
 def _box_size(text: str) -> tuple[float, float, float]:
