@@ -20,7 +20,7 @@ def refuse_inputs_as_outputs(outputs: dict[str, Path | None], inputs: list[str])
     """A usage error (exit 2) if an output option names a file that is also read (a file given,
     one inside a folder given, or what standard input is), or one another output names too;
     checked before any of them is opened."""
-    read = {identity for path in inputs for identity in _identities_read(path)}
+    read = _files_read(inputs)
     named: dict[FileIdentity, str] = {}
     for option, output in outputs.items():
         if output is None:
@@ -34,6 +34,15 @@ def refuse_inputs_as_outputs(outputs: dict[str, Path | None], inputs: list[str])
 
 
 FileIdentity = tuple[int, int] | Path
+
+
+def names_an_input(output: Path, inputs: list[str]) -> bool:
+    """Whether writing `output` would write over one of the files `inputs` reads."""
+    return _identity(output) in _files_read(inputs)
+
+
+def _files_read(inputs: list[str]) -> set[FileIdentity]:
+    return {identity for path in inputs for identity in _identities_read(path)}
 
 
 def _identities_read(path: str) -> Iterator[FileIdentity]:

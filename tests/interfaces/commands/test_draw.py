@@ -169,3 +169,14 @@ def test_a_story_past_the_bound_on_worlds_is_refused_at_its_file_with_a_hint(dra
     assert result.exit_code == 1 and "Traceback" not in result.output
     assert f"{story}: error: the model is too large to draw" in result.output
     assert "--at" in result.output
+
+
+def test_without_dot_the_fallback_never_overwrites_the_input(draw, tmp_path, monkeypatch):
+    story = tmp_path / "story.dot"  # a story file named .dot, drawn to story.svg
+    story.write_text((SCENARIOS / "sally_anne.tom").read_text())
+    monkeypatch.setenv("PATH", str(tmp_path / "nowhere"))
+    result = draw(str(story), "-o", str(tmp_path / "story.svg"))
+    assert result.exit_code == 1
+    assert story.read_text() == (SCENARIOS / "sally_anne.tom").read_text()
+    fallback = tmp_path / "story.fallback.dot"
+    assert "doublecircle" in fallback.read_text() and f"wrote the DOT text to {fallback}" in result.output

@@ -42,7 +42,7 @@ def draw(
     from tomcli.interfaces.draw import files as draw_files
     from tomcli.interfaces.draw.graphs import Replay
     from tomcli.interfaces.draw.why import highlight
-    from tomcli.interfaces.outputs import refuse_inputs_as_outputs
+    from tomcli.interfaces.outputs import names_an_input, refuse_inputs_as_outputs
     from tomcli.interfaces.stories import report
     from tomcli.logic.engines import DEFAULT_ENGINES
     from tomcli.sources import STDIN, source_name, story_lines
@@ -55,6 +55,9 @@ def draw(
             "--why highlights one state: leave out --steps (--at LINE picks the state)", param_hint="'--why'"
         )
     refuse_inputs_as_outputs({"--output" if output else "the picture (name it with -o)": target}, [file])
+    fallback = target.with_suffix(".dot")  # the DOT text, written there without Graphviz, unless it is read
+    if names_an_input(fallback, [file]):
+        fallback = target.with_suffix(".fallback.dot")
     try:
         lines = story_lines(file)
         if at is not None and at > len(lines):
@@ -65,7 +68,7 @@ def draw(
             path = highlight(snapshots[-1].state, replay.session, why, engines=DEFAULT_ENGINES)
             snapshots[-1] = replace(snapshots[-1], why=path)
         written = draw_files.write_drawing(
-            snapshots, target, steps=steps, hide_observability=no_observability, dpi=dpi
+            snapshots, target, steps=steps, hide_observability=no_observability, dpi=dpi, fallback=fallback
         )
     except TomError as error:
         report(error if error.source else error.at(source_name(file)))  # (the picture's own refusals)

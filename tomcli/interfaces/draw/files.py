@@ -52,8 +52,10 @@ def write_drawing(
     steps: bool = False,
     hide_observability: bool = False,
     dpi: float | None = None,
+    fallback: Path | None = None,
 ) -> Path:
-    """The last state (or with `steps` the whole evolution) in the format `path` names."""
+    """The last state (or with `steps` the whole evolution) in the format `path` names (without
+    `dot`, the DOT text goes to `fallback`, by default `path` as .dot)."""
     if output_format(path) == "json":
         chosen = snapshots if steps else snapshots[-1:]
         return _write(path, (json.dumps(models_json(chosen), ensure_ascii=False, indent=2) + "\n").encode())
@@ -61,10 +63,12 @@ def write_drawing(
         graph = evolution_graph(snapshots, hide_observability)
     else:
         graph = state_graph(snapshots[-1], hide_observability)
-    return write_picture(graph, path, dpi)
+    return write_picture(graph, path, dpi, fallback)
 
 
-def write_picture(graph: graphviz.Digraph, path: Path, dpi: float | None = None) -> Path:
+def write_picture(
+    graph: graphviz.Digraph, path: Path, dpi: float | None = None, fallback: Path | None = None
+) -> Path:
     """Write SVG/PNG/PDF with `dot`, or the DOT text; without `dot`, write DOT and raise `DotMissing`."""
     kind = output_format(path)
     if dpi is not None:
@@ -75,7 +79,8 @@ def write_picture(graph: graphviz.Digraph, path: Path, dpi: float | None = None)
     try:
         data = graph.pipe(format=kind)
     except graphviz.ExecutableNotFound:
-        raise DotMissing(_write(path.with_suffix(".dot"), graph.source.encode("utf-8"))) from None
+        dot_text = graph.source.encode("utf-8")
+        raise DotMissing(_write(fallback or path.with_suffix(".dot"), dot_text)) from None
     return _write(path, data)
 
 
