@@ -11,7 +11,7 @@ import pytest
 from tests.support.shell import SALLY_ANNE, lines, new_shell, typed
 from tomcli.interfaces.shell.app import interactive, interruptible
 from tomcli.interfaces.shell.commands import COMMANDS, command, run_command
-from tomcli.interfaces.shell.history import autosave_path, history_path, open_history
+from tomcli.interfaces.shell.history import autosave_path, history_path, newest_unsaved, open_history
 from tomcli.story.story import Story
 
 
@@ -75,19 +75,32 @@ def test_ctrl_c_while_loading_loads_nothing(monkeypatch, tmp_path):
 
 def test_leaving_an_unsaved_story_keeps_it_and_says_where(private_state_directory):
     _, out = typed(lines(*SALLY_ANNE))
-    kept = autosave_path()
-    assert kept == private_state_directory / "unsaved.tom"
+    kept = newest_unsaved()
+    assert kept is not None and kept.parent == private_state_directory
+    assert kept.name.startswith("unsaved-") and kept.suffix == ".tom"
     assert f"it is kept in {kept}" in out and f":load {kept}" in out
     assert kept.read_text().splitlines()[1:] == SALLY_ANNE
     again, _ = typed(lines(f":load {kept}", "Where is the marble?"))
     assert told(again) == SALLY_ANNE
 
 
+def test_each_session_keeps_its_own_unsaved_story_and_the_next_names_the_newest(private_state_directory):
+    typed(lines("Sally enters."))
+    first = newest_unsaved()
+    _, out = typed(lines("Anne enters."))
+    second = newest_unsaved()
+    assert first is not None and second is not None and first != second
+    assert first.read_text().splitlines()[1:] == ["Sally enters."]  # not overwritten
+    assert second.read_text().splitlines()[1:] == ["Anne enters."]
+    assert f"a story left unsaved is kept in {first}" in " ".join(out.split())
+    assert autosave_path() not in (first, second)  # a third session would keep a third file
+
+
 def test_a_saved_or_empty_story_leaves_quietly(tmp_path):
     _, out = typed(lines(*SALLY_ANNE, f":save {tmp_path / 'story.tom'}"))
-    assert "kept in" not in out and not autosave_path().exists()
+    assert "kept in" not in out and newest_unsaved() is None
     _, out = typed(lines(":help"))
-    assert "kept in" not in out and not autosave_path().exists()
+    assert "kept in" not in out and newest_unsaved() is None
     _, out = typed(lines(f":load {tmp_path / 'story.tom'}"))
     assert "kept in" not in out
 
@@ -112,6 +125,9 @@ def test_save_over_an_existing_file_on_a_full_disk_keeps_the_old_file(tmp_path, 
             return self
 
         def __exit__(self, *exc) -> None:
+            self.close()
+
+        def close(self) -> None:
             self.file.close()
 
         @property

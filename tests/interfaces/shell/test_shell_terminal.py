@@ -135,7 +135,8 @@ def test_a_real_terminal(tmp_path):
             ["tmux", "-L", name, "kill-server"], capture_output=True, env=env
         )  # our own server only
     assert "Where does Sally believe the marble is?" in (tmp_path / "tomcli" / "history").read_text()
-    kept = (tmp_path / "tomcli" / "unsaved.tom").read_text().splitlines()  # left unsaved: kept
+    (unsaved,) = (tmp_path / "tomcli").glob("unsaved-*.tom")  # left unsaved: kept
+    kept = unsaved.read_text().splitlines()
     assert kept[1:] == [
         "Sally and Anne are in the room.",
         "Sally puts the marble in the basket.",

@@ -23,7 +23,7 @@ from prompt_toolkit.output import Output
 from tomcli.errors import TomError
 from tomcli.interfaces.shell.commands import changes_story, load_command_modules, run_command
 from tomcli.interfaces.shell.completer import StoryCompleter
-from tomcli.interfaces.shell.history import autosave_path, open_history
+from tomcli.interfaces.shell.history import autosave_path, newest_unsaved, open_history
 from tomcli.interfaces.shell.state import SHELL_SOURCE, ScreenSink, ShellState, screen
 from tomcli.interfaces.speech.registry import VoiceSettings
 from tomcli.interfaces.speech.voice import open_voice
@@ -103,6 +103,9 @@ def interactive(
         output=output,
     )
     shell.note(WELCOME)
+    kept = newest_unsaved()
+    if kept is not None:
+        shell.note(f"a story left unsaved is kept in {kept} (':load {kept}' brings it back)", style="yellow")
     while shell.running:
         try:
             line = prompt.prompt(PROMPT)

@@ -8,13 +8,16 @@ on with the history of this session only.
 
 from __future__ import annotations
 
+import itertools
 import os
 from collections.abc import Callable, Iterable
+from datetime import datetime
 from pathlib import Path
 
 from prompt_toolkit.history import FileHistory, History, InMemoryHistory
 
 APP_NAME = "tomcli"
+UNSAVED = "unsaved-*.tom"
 
 
 def state_directory() -> Path:
@@ -32,8 +35,24 @@ def history_path() -> Path:
 
 
 def autosave_path() -> Path:
-    """Where a story the user left without saving is kept."""
-    return state_directory() / "unsaved.tom"
+    """Where this session keeps a story left without saving: a file of its own, named by the
+    time, so that the next session's never overwrites it."""
+    folder = state_directory()
+    stamp = datetime.now().strftime("%Y-%m-%dT%H-%M-%S")
+    names = itertools.chain([f"unsaved-{stamp}"], (f"unsaved-{stamp}-{n}" for n in itertools.count(2)))
+    return next(path for name in names if not (path := folder / f"{name}.tom").exists())
+
+
+def newest_unsaved() -> Path | None:
+    """The story kept last by a session left without saving, if any is still there."""
+
+    def modified(path: Path) -> float:
+        try:
+            return path.stat().st_mtime
+        except OSError:
+            return 0.0
+
+    return max(state_directory().glob(UNSAVED), key=modified, default=None)
 
 
 def open_history(warn: Callable[[str], None]) -> History:
