@@ -66,7 +66,7 @@ class TomError(Exception):
             for part in (printable(self.source or "<input>"), self.line, self.column)
             if part is not None
         )
-        out = [f"{place}: error: {_lines_printable(self.message)}"]
+        out = [f"{place}: error: {printable_lines(self.message)}"]
         if self.text is not None and self.line is not None:
             text = self.text.rstrip("\n")
             start = (self.column or 1) - 1
@@ -78,9 +78,9 @@ class TomError(Exception):
             if self.column is not None:
                 out.append(" " * (len(gutter) - 2) + "| " + " " * (column - 1) + "^" * max(1, escaped_width))
         if self.expected:
-            out.append(f"  expected: {_lines_printable(self.expected)}")
+            out.append(f"  expected: {printable_lines(self.expected)}")
         if self.hint:
-            out.append(f"  hint: {_lines_printable(self.hint)}")
+            out.append(f"  hint: {printable_lines(self.hint)}")
         return "\n".join(out)
 
 
@@ -94,7 +94,7 @@ def pointing_at(message: str, name: object = None, hint: str | None = None, **ex
     return TomError(message, column=column, width=max(1, width), hint=hint, **extra)
 
 
-def _lines_printable(text: str) -> str:
+def printable_lines(text: str) -> str:
     """A message's own line breaks kept (a hint may list several lines), each line `printable`."""
     return "\n".join(printable(line) for line in text.split("\n"))
 

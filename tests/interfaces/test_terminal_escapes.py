@@ -52,3 +52,12 @@ def test_a_failed_expectation_is_echoed_escaped(tmp_path: Path):
     story.write_text("Sally is in the room.\nIs Sally in the room\x1b[2J? => no\n")
     result = tom("check", str(story))
     _no_raw_escapes(result.stdout + result.stderr)
+
+
+def test_a_file_name_written_by_draw_is_echoed_escaped(tmp_path: Path):
+    story = tmp_path / "s.tom"
+    story.write_text("Sally is in the room.\n")
+    result = tom("draw", str(story), "-o", str(tmp_path / "s\x1b]0;PWNED\x07.dot"))
+    assert result.returncode == 0
+    _no_raw_escapes(result.stdout + result.stderr)
+    assert r"s\x1b]0;PWNED\x07.dot" in result.stdout.decode()

@@ -38,7 +38,7 @@ def draw(
     why: Why = None,
 ) -> None:
     """Draw the epistemic state as the paper's figures do, bisimilar worlds merged."""
-    from tomcli.errors import TomError
+    from tomcli.errors import TomError, printable, printable_lines
     from tomcli.interfaces.draw import files as draw_files
     from tomcli.interfaces.draw.graphs import Replay
     from tomcli.interfaces.draw.why import highlight
@@ -74,10 +74,14 @@ def draw(
         report(error if error.source else error.at(source_name(file)))  # (the picture's own refusals)
         raise typer.Exit(1) from None
     except draw_files.DotMissing as missing:
-        typer.echo(f"error: {missing}\nwrote the DOT text to {missing.written} instead", err=True)
+        typer.echo(
+            printable_lines(f"error: {missing}")
+            + f"\nwrote the DOT text to {printable(str(missing.written))} instead",
+            err=True,
+        )
         raise typer.Exit(1) from None
-    typer.echo(f"wrote {written}")
+    typer.echo(f"wrote {printable(str(written))}")
     for snapshot in snapshots:
-        typer.echo(f"  {snapshot.summary()}")
+        typer.echo(f"  {printable(snapshot.summary())}")
         if snapshot.why is not None:
-            typer.echo(f"  {snapshot.why.question} {snapshot.why.say}")
+            typer.echo(f"  {printable(f'{snapshot.why.question} {snapshot.why.say}')}")

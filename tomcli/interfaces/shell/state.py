@@ -9,7 +9,7 @@ from pathlib import Path
 from rich.console import Console
 from rich.text import Text
 
-from tomcli.errors import TomError
+from tomcli.errors import TomError, printable
 from tomcli.interfaces.replace_file import replace_file
 from tomcli.interfaces.speech.protocol import Spoken
 from tomcli.interfaces.speech.voice import Voice
@@ -136,7 +136,8 @@ class ScreenSink:
         self.state = state
 
     def speak(self, reply: Spoken) -> None:
-        line = Text(("» " if reply.kind == "announcement" else "") + reply.say, style=answer_style(reply))
+        said = printable(reply.say)
+        line = Text(("» " if reply.kind == "announcement" else "") + said, style=answer_style(reply))
         self.state.console.print(line)
         if self.state.show_formula and isinstance(reply, Reply):
             self.state.console.print(Text(f"  {reply.answer.formula}", style="dim"))
