@@ -38,11 +38,11 @@ def draw(
     why: Why = None,
 ) -> None:
     """Draw the epistemic state as the paper's figures do, bisimilar worlds merged."""
-    from tomcli.errors import TomError
+    from tomcli.errors import TomError, printable, printable_lines
     from tomcli.interfaces.draw import files as draw_files
     from tomcli.interfaces.draw.graphs import Replay
     from tomcli.interfaces.draw.why import highlight
-    from tomcli.interfaces.outputs import refuse_inputs_as_outputs
+    from tomcli.interfaces.outputs import names_an_input, refuse_inputs_as_outputs
     from tomcli.interfaces.stories import report
     from tomcli.logic.engines import DEFAULT_ENGINES
     from tomcli.sources import STDIN, source_name, story_lines
@@ -55,6 +55,9 @@ def draw(
             "--why highlights one state: leave out --steps (--at LINE picks the state)", param_hint="'--why'"
         )
     refuse_inputs_as_outputs({"--output" if output else "the picture (name it with -o)": target}, [file])
+    fallback = target.with_suffix(".dot")  # the DOT text, written there without Graphviz, unless it is read
+    if names_an_input(fallback, [file]):
+        fallback = target.with_suffix(".fallback.dot")
     try:
         lines = story_lines(file)
         if at is not None and at > len(lines):
@@ -65,16 +68,20 @@ def draw(
             path = highlight(snapshots[-1].state, replay.session, why, engines=DEFAULT_ENGINES)
             snapshots[-1] = replace(snapshots[-1], why=path)
         written = draw_files.write_drawing(
-            snapshots, target, steps=steps, hide_observability=no_observability, dpi=dpi
+            snapshots, target, steps=steps, hide_observability=no_observability, dpi=dpi, fallback=fallback
         )
     except TomError as error:
         report(error if error.source else error.at(source_name(file)))  # (the picture's own refusals)
         raise typer.Exit(1) from None
     except draw_files.DotMissing as missing:
-        typer.echo(f"error: {missing}\nwrote the DOT text to {missing.written} instead", err=True)
+        typer.echo(
+            printable_lines(f"error: {missing}")
+            + f"\nwrote the DOT text to {printable(str(missing.written))} instead",
+            err=True,
+        )
         raise typer.Exit(1) from None
-    typer.echo(f"wrote {written}")
+    typer.echo(f"wrote {printable(str(written))}")
     for snapshot in snapshots:
-        typer.echo(f"  {snapshot.summary()}")
+        typer.echo(f"  {printable(snapshot.summary())}")
         if snapshot.why is not None:
-            typer.echo(f"  {snapshot.why.question} {snapshot.why.say}")
+            typer.echo(f"  {printable(f'{snapshot.why.question} {snapshot.why.say}')}")
