@@ -127,12 +127,13 @@ def test_beliefs_table():
     _, out = typed(lines(*SALLY_ANNE, "Sally puts the ball in the box.", ":beliefs"))
     assert "Sally is not in the room" in out  # she is out: the ball sentence is refused
     row = next(line for line in out.splitlines() if "Sally" in line and "marble" in line)
-    assert row.split("│")[1:-1] == [
-        " Sally ",
-        " marble ",
-        " basket            ",
-        " —                     ",
-        " basket               ",
+    assert [cell.strip() for cell in row.split("│")[1:-1]] == [
+        "Sally",
+        "marble",
+        "basket",
+        "—",
+        "basket",
+        "box",
     ]
     anne = next(line for line in out.splitlines() if "Anne" in line and "marble" in line)
     assert "box" in anne.split("│")[3] and "basket" in anne.split("│")[4]

@@ -124,7 +124,7 @@ def test_save_over_an_existing_file_on_a_full_disk_keeps_the_old_file(tmp_path, 
             raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
 
     monkeypatch.setattr(os, "fdopen", FullDisk)
-    run_command(shell, f":save {saved}")
+    run_command(shell, f":save! {saved}")
     monkeypatch.undo()
     out = shell.console.export_text()
     assert "cannot write" in out and "No space left on device" in out

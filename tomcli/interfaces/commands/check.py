@@ -11,13 +11,13 @@ import typer
 
 from tomcli.errors import TomError
 from tomcli.interfaces.commands.options import Containers, ContainersOption, StrictOption, TrustOption
+from tomcli.interfaces.expectations import expected_and_got
 from tomcli.interfaces.junit import Case, junit_xml
 from tomcli.interfaces.outputs import atomic_output, refuse_inputs_as_outputs, usage_error
 from tomcli.interfaces.stories import Refusal, replay, report, story_files
 from tomcli.interfaces.terminal import progress, red
-from tomcli.language.ast import Said, TrustPolicy
+from tomcli.language.ast import TrustPolicy
 from tomcli.sources import STDIN, source_name
-from tomcli.story.render import show
 from tomcli.story.session import Reply
 
 
@@ -82,10 +82,7 @@ def _checked(reply: Reply, verbose: bool) -> Case:
         if verbose:
             print(f"ok   {where}: {reply.question}")
         return case
-    if isinstance(reply.expected, Said):
-        expected, got = f'"{reply.expected.text}"', f'"{reply.answer.say}"'
-    else:
-        expected, got = show(reply.expected), f"{show(reply.answer.value)} ({reply.answer.say})"  # type: ignore[arg-type]
+    expected, got = expected_and_got(reply)
     print(f"{red('FAIL')} {where}: {reply.question}")
     print(f"  expected: {expected}")
     print(f"  got:      {got}")

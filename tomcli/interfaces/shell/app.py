@@ -21,12 +21,13 @@ from prompt_toolkit.input import Input
 from prompt_toolkit.output import Output
 
 from tomcli.errors import TomError
-from tomcli.interfaces.shell.commands import changes_story, load_command_modules, run_command
+from tomcli.interfaces.shell.commands import changes_story, find, load_command_modules, run_command
 from tomcli.interfaces.shell.completer import StoryCompleter
 from tomcli.interfaces.shell.history import autosave_path, open_history
 from tomcli.interfaces.shell.state import SHELL_SOURCE, ScreenSink, ShellState, screen
 from tomcli.interfaces.speech.registry import VoiceSettings
 from tomcli.interfaces.speech.voice import open_voice
+from tomcli.language.parser import parse_line
 from tomcli.sources import (
     SHELL_INPUT,
     STDIN_NAME,
@@ -52,7 +53,52 @@ def handle(shell: ShellState, line: str) -> None:
     if text.startswith(":"):
         run_command(shell, text)
     elif text:
-        shell.tell(line.rstrip("\r\n"))
+        forgotten = forgotten_colon(text)
+        if forgotten is None or parses(text):
+            shell.tell(line.rstrip("\r\n"))
+        else:
+            shell.error(
+                TomError(
+                    f"'{text.split()[0]}' is not a story sentence or question",
+                    column=1,
+                    width=len(text.split()[0]),
+                    hint=f"did you mean ':{forgotten}'? (the shell's commands begin with ':')",
+                ).at(SHELL_SOURCE, shell.line_number, text)
+            )
+
+
+def forgotten_colon(text: str) -> str | None:
+    """The command a line names in its first word, without the ':' (`help` for `:help`), if any."""
+    word = text.split()[0].rstrip("?!.").lower()
+    try:
+        return find(word).name
+    except TomError:
+        return None
+
+
+def parses(text: str) -> bool:
+    try:
+        parse_line(text)
+    except TomError:
+        return False
+    return True
+
+
+def handle_pasted(shell: ShellState, text: str) -> None:
+    """Several lines at once (a paste): each run as if typed, up to the first one refused."""
+    pasted = text.splitlines()
+    for number, line in enumerate(pasted, start=1):
+        failures = shell.failures
+        interruptible(shell, line)
+        if shell.failures > failures and number < len(pasted):
+            rest = len(pasted) - number
+            shell.warn(
+                f"pasted line {number} of {len(pasted)} was refused: the {rest} line{'s' * (rest != 1)} "
+                f"after it {'was' if rest == 1 else 'were'} not run"
+            )
+            return
+        if not shell.running:
+            return
 
 
 def interruptible(shell: ShellState, line: str) -> None:
@@ -85,6 +131,14 @@ def keep_unsaved(shell: ShellState) -> None:
     )
 
 
+def rescued_notice() -> str | None:
+    """At start-up: a story left unsaved last time is waiting in the state directory."""
+    path = autosave_path()
+    if not path.is_file():
+        return None
+    return f"a story was not saved last time: it is kept in {path} (':load {path}' brings it back)"
+
+
 def interactive(
     shell: ShellState,
     history: History | None = None,
@@ -103,6 +157,9 @@ def interactive(
         output=output,
     )
     shell.note(WELCOME)
+    notice = rescued_notice()
+    if notice is not None:
+        shell.note(notice, style="yellow")
     while shell.running:
         try:
             line = prompt.prompt(PROMPT)
@@ -110,7 +167,7 @@ def interactive(
             continue
         except EOFError:
             break
-        interruptible(shell, line)
+        handle_pasted(shell, line)
     keep_unsaved(shell)
     return 0
 
@@ -132,12 +189,12 @@ def batch(shell: ShellState, stream: BinaryIO) -> int:
     return 1 if shell.failures else 0
 
 
-def start(voice: VoiceSettings, story: str | None, strict: bool = False) -> int:
-    """`tom shell`: prompt on a terminal, batch mode otherwise; `strict` refuses names that look
-    like typos."""
+def start(voice: VoiceSettings, story: str | None, session: Session) -> int:
+    """`tom shell`: prompt on a terminal, batch mode otherwise, telling `session` (empty, with the
+    settings of the command line)."""
     is_batch = not sys.stdin.isatty()
     shell = ShellState(
-        session=Session(SHELL_SOURCE, strict=strict),
+        session=session,
         console=screen(is_batch),
         errors_to=screen(is_batch, stderr=True) if is_batch else None,
         batch=is_batch,

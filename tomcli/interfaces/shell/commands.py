@@ -31,17 +31,16 @@ from rich.table import Table
 
 from tomcli.errors import TomError
 from tomcli.interfaces.shell.state import ShellState
-from tomcli.interfaces.stories import tell_lines
 from tomcli.language import ast
 from tomcli.language.parser import parse_line
 from tomcli.sources import read_lines
 from tomcli.story.questions.registry import ask
 from tomcli.story.render import show
 
-Handler = Callable[[ShellState, str], None]
+Handler = Callable[..., None]  # (shell, argument), and `force=` for a `forcible` command
 
 # Modules that register more commands (imported by `load_command_modules`).
-COMMAND_MODULES: tuple[str, ...] = ("tomcli.interfaces.draw.shell",)
+COMMAND_MODULES: tuple[str, ...] = ("tomcli.interfaces.draw.shell", "tomcli.interfaces.shell.edit")
 
 
 @dataclass(frozen=True)
@@ -56,6 +55,7 @@ class Command:
     choices: tuple[str, ...] = ()
     path: bool = False
     changes_story: bool = False
+    forcible: bool = False  # `:name! …` runs it with `force=True` (to overwrite a file)
 
     @property
     def synopsis(self) -> str:
@@ -75,6 +75,7 @@ def command(
     choices: tuple[str, ...] = (),
     path: bool = False,
     changes_story: bool = False,
+    forcible: bool = False,
 ) -> Callable[[Handler], Handler]:
     """Register the decorated function as `:name`; a second registration of a name is a bug."""
 
@@ -82,7 +83,7 @@ def command(
         for key in (name, *aliases):
             if key in COMMANDS or key in _BY_ALIAS:
                 raise ValueError(f"the shell command ':{key}' is registered twice")
-        COMMANDS[name] = Command(name, usage, help, handler, aliases, choices, path, changes_story)
+        COMMANDS[name] = Command(name, usage, help, handler, aliases, choices, path, changes_story, forcible)
         _BY_ALIAS.update(dict.fromkeys(aliases, name))
         return handler
 
@@ -111,7 +112,14 @@ def run_command(shell: ShellState, line: str) -> None:
     try:
         if not name:
             raise TomError("a ':' on its own is not a command", hint="':help' lists the commands")
-        find(name).handler(shell, argument.strip())
+        forced = name.endswith("!")
+        chosen = find(name.removesuffix("!"))
+        if forced and not chosen.forcible:
+            raise TomError(f"':{chosen.name}' takes no '!'", hint=f"'{chosen.synopsis}'")
+        if forced:
+            chosen.handler(shell, argument.strip(), force=True)
+        else:
+            chosen.handler(shell, argument.strip())
     except TomError as error:
         shell.error(error)
 
@@ -122,7 +130,7 @@ def changes_story(line: str) -> bool:
     if not text.startswith(":"):
         return bool(text)
     try:
-        return find(text[1:].partition(" ")[0]).changes_story
+        return find(text[1:].partition(" ")[0].removesuffix("!")).changes_story
     except TomError:
         return False
 
@@ -157,24 +165,42 @@ def _load(shell: ShellState, argument: str) -> None:
             raise
         hint = "check the file's name (Tab completes it); ':load' reads one .tom story file"
         raise replace(error, hint=hint) from None
-    before = shell.session.mark()
+    empty = shell.session.mark() == 0
     try:
-        replies = list(tell_lines(shell.session, path, lines))
+        told = shell.tell_file(path, lines)
     except TomError:
-        shell.session.rollback(before)
         shell.note("nothing was loaded", style="yellow")
         raise
-    shell.voice.speak(replies)
-    if before == 0:  # the story is all in that file
-        shell.saved = list(shell.session.accepted)
-    told = shell.session.mark() - before
+    if empty:  # the story is all in that file
+        shell.saved, shell.story_file = shell.session.accepted, Path(path)
     shell.note(f"loaded {told} line{'s' * (told != 1)} from {path}")
 
 
-@command("save", "FILE", "write the story so far as a .tom file that replays to the same state", path=True)
-def _save(shell: ShellState, argument: str) -> None:
-    path = Path(_path_argument(argument, "save")).expanduser()
+@command(
+    "save",
+    "[FILE]",
+    "write the story so far, with the questions and comments loaded, as a .tom file that replays "
+    "to the same state (FILE: the file loaded or saved before; ':save!' overwrites another file)",
+    path=True,
+    forcible=True,
+)
+def _save(shell: ShellState, argument: str, force: bool = False) -> None:
+    if not argument and shell.story_file is not None:
+        path = shell.story_file
+    else:
+        path = Path(_path_argument(argument, "save"))
+    if path != shell.story_file:
+        refuse_overwrite(path, "save", force)
     shell.note(f"saved {shell.save(path)} lines to {path}")
+
+
+def refuse_overwrite(path: Path, name: str, force: bool) -> None:
+    """An existing file is replaced only with `:name!`: a typo in a name must not lose a story."""
+    if path.exists() and not force:
+        raise TomError(
+            f"'{path}' exists: it was not overwritten",
+            hint=f"':{name}! {path}' replaces it; or give another file name",
+        )
 
 
 @command("undo", "", "take back the last story sentence", changes_story=True)
@@ -187,7 +213,18 @@ def _undo(shell: ShellState, argument: str) -> None:
     session.rollback(session.mark() - 1)
     if kept:
         session.feed(kept, number)  # the line's earlier sentences, which it told before
+    shell.undone.append(taken)
     shell.note(f"took back: {taken}")
+
+
+@command("redo", "", "tell again the sentence the last ':undo' took back", changes_story=True)
+def _redo(shell: ShellState, argument: str) -> None:
+    if not shell.undone:
+        raise TomError("nothing to redo", hint="':redo' tells again what ':undo' took back, until a new line")
+    *rest, sentence = shell.undone
+    if shell.tell(sentence):
+        shell.undone = rest
+        shell.note(f"told again: {sentence}")
 
 
 def _without_last_sentence(line: str) -> tuple[str, str]:
@@ -203,6 +240,7 @@ def _without_last_sentence(line: str) -> tuple[str, str]:
 @command("reset", "", "forget the whole story and start again")
 def _reset(shell: ShellState, argument: str) -> None:
     shell.session = replace(shell.session)  # the same settings (containers, trust, limits, …), a new story
+    shell.kept, shell.undone, shell.story_file = [], [], None
     shell.note("the story is empty again")
 
 
@@ -226,10 +264,13 @@ def _formula(shell: ShellState, argument: str) -> None:
 
 @command("why", "[QUESTION]", "why the last answer (or QUESTION's) is so: the events seen and missed")
 def _why(shell: ShellState, argument: str) -> None:
-    question = argument.strip().rstrip("?").strip()
+    question = argument.strip()
     if question[:4].lower() == "why ":
-        question = question[4:]
-    shell.tell(f"Why {question}?" if question else "Why?")
+        question = question[4:].lstrip()
+        question = question[:1].upper() + question[1:]
+    if question and not shell.tell(question if question.endswith("?") else f"{question}?"):
+        return
+    shell.tell("Why?")
 
 
 @command("speaker", "[NAME|off]", "who says 'I have come to pick up …' when a line names nobody")
@@ -271,6 +312,8 @@ def _beliefs(shell: ShellState, argument: str) -> None:
     table.add_column("believes it is in", style="cyan")
     for other in agents:
         table.add_column(f"thinks {other} believes")
+    table.add_column("really is in", style="green")
+    really = {obj: _believed_place(shell, [], obj) for obj in objects}
     for agent in agents:
         for obj in objects:
             table.add_row(
@@ -278,6 +321,7 @@ def _beliefs(shell: ShellState, argument: str) -> None:
                 obj,
                 _believed_place(shell, [agent], obj),
                 *("—" if other == agent else _believed_place(shell, [agent, other], obj) for other in agents),
+                really[obj],
             )
     shell.console.print(table)
 

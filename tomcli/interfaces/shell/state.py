@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+from collections import defaultdict
+from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
 from datetime import UTC, datetime
 from pathlib import Path
@@ -10,13 +12,16 @@ from rich.console import Console
 from rich.text import Text
 
 from tomcli.errors import TomError
+from tomcli.interfaces.expectations import expected_and_got
 from tomcli.interfaces.replace_file import replace_file
 from tomcli.interfaces.speech.protocol import Spoken
 from tomcli.interfaces.speech.voice import Voice
+from tomcli.interfaces.stories import tell_lines
 from tomcli.story.lookalikes import as_warning
 from tomcli.story.session import Reply, Session
 
 SHELL_SOURCE = "<shell>"
+SAVED_HEADER = "# Saved by the tom shell"
 
 
 def screen(batch: bool, stderr: bool = False) -> Console:
@@ -47,6 +52,11 @@ class ShellState:
     entries: int = 0  # lines read so far, `:commands` included
     failures: int = 0
     saved: list[tuple[int, str]] = field(default_factory=list)  # the story as last saved or loaded
+    story_file: Path | None = None  # the file the story was loaded from or last saved to
+    # Lines of loaded files that told nothing (questions, expectations, comments), each with the
+    # number of story lines before it, so that `:save` writes them back where they were.
+    kept: list[tuple[int, str]] = field(default_factory=list)
+    undone: list[str] = field(default_factory=list)  # sentences `:undo` took back, for `:redo`
 
     @property
     def line_number(self) -> int:
@@ -60,11 +70,15 @@ class ShellState:
 
     def tell(self, text: str) -> bool:
         """Tell or ask one line; if it is refused, print why, and nothing changes."""
+        before = self.session.mark()
         try:
             replies = self.session.feed(text, self.line_number)
         except TomError as error:
             self.error(error)
             return False
+        if self.session.mark() > before:  # a new story line: what was undone is no longer redone
+            self.undone = []
+        self.failures += sum(reply.passed is False for reply in replies)
         for slip in self.session.warnings:
             (self.errors_to or self.console).print(Text(as_warning(slip), style="yellow"))
         self.voice.speak(replies)
@@ -78,19 +92,51 @@ class ShellState:
             fresh.feed(text, number)
         self.session = fresh
 
+    def tell_file(self, path: str, lines: Sequence[str]) -> int:
+        """Tell a file's lines after the story so far, all or nothing (a refused line raises, and the
+        story is as it was); its lines that told nothing are kept for `:save`.  The lines told."""
+        before = self.session.mark()
+        try:
+            replies = list(tell_lines(self.session, path, lines))
+        except TomError:
+            self.session.rollback(before)
+            raise
+        self.voice.speak(replies)
+        self.failures += sum(reply.passed is False for reply in replies)
+        told = {number for number, _ in self.session.accepted[before:]}
+        position = before
+        for number, text in enumerate(lines, start=1):
+            if number in told:
+                position += 1
+            elif not text.startswith(SAVED_HEADER):
+                self.kept.append((position, text))
+        return self.session.mark() - before
+
+    def story_lines(self) -> list[str]:
+        """The story as a file: each line told, with the questions and comments loaded around it."""
+        accepted = self.session.accepted
+        around: defaultdict[int, list[str]] = defaultdict(list)
+        for position, text in self.kept:
+            around[position].append(text)
+        lines: list[str] = []
+        for position, (_, text) in enumerate(accepted):
+            lines += [*around[position], text]
+        return lines + around[len(accepted)]
+
     def save(self, path: Path) -> int:
         """Write the story so far as a `.tom` file, whole or not at all; the number of lines written."""
         stamp = datetime.now(UTC).strftime("%Y-%m-%d %H:%M UTC")
-        lines = list(self.session.accepted)
-        text = "".join(f"{line}\n" for _, line in lines)
+        lines = self.story_lines()
+        text = "".join(f"{line}\n" for line in lines)
         try:
-            replace_file(path, f"# Saved by the tom shell, {stamp}.\n{text}".encode())
+            replace_file(path, f"{SAVED_HEADER}, {stamp}.\n{text}".encode())
         except OSError as error:
             raise TomError(
                 f"cannot write '{path}': {error.strerror}",
                 hint="check that the folder exists and is writable (the old file, if any, is unchanged)",
             ) from None
-        self.saved = lines
+        self.saved = self.session.accepted
+        self.story_file = path
         return len(lines)
 
     def error(self, error: TomError) -> None:
@@ -138,8 +184,22 @@ class ScreenSink:
     def speak(self, reply: Spoken) -> None:
         line = Text(("» " if reply.kind == "announcement" else "") + reply.say, style=answer_style(reply))
         self.state.console.print(line)
-        if self.state.show_formula and isinstance(reply, Reply):
+        if not isinstance(reply, Reply):
+            return
+        if self.state.show_formula:
             self.state.console.print(Text(f"  {reply.answer.formula}", style="dim"))
+        if reply.passed is not None:
+            self.state.console.print(expectation(reply), highlight=False)
 
     def close(self) -> None:
         """The screen stays."""
+
+
+def expectation(reply: Reply) -> Text:
+    """An expectation met (`ok`) or missed (`FAIL`, what was expected and what was got), as `tom check`
+    prints it."""
+    where = f"{reply.source}:{reply.line}: {reply.question}"
+    if reply.passed:
+        return Text(f"ok   {where}", style="green")
+    expected, got = expected_and_got(reply)
+    return Text(f"FAIL {where}\n  expected: {expected}\n  got:      {got}", style="bold red")
