@@ -88,3 +88,24 @@ def test_draw_writes_json(shell, tmp_path):
 def test_draw_writes_pdf(shell, tmp_path):
     run_command(shell, f":draw {tmp_path / 'now.pdf'}")
     assert (tmp_path / "now.pdf").read_bytes().startswith(b"%PDF-")
+
+
+def test_draw_without_a_name_says_where_it_wrote_and_never_overwrites(shell, tmp_path, monkeypatch):
+    """`:draw` wrote state.svg into the current directory without saying where, over any old one."""
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "state.svg").write_text("an old picture")
+    run_command(shell, ":draw")
+    assert (tmp_path / "state.svg").read_text() == "an old picture"
+    refused = output(shell)  # (each `output` takes what was printed since the last)
+    assert "'state.svg' exists" in refused and "':draw! state.svg'" in refused
+    run_command(shell, f":draw {tmp_path / 'now.dot'}")
+    run_command(shell, f":draw {tmp_path / 'now.dot'}")
+    assert f"wrote {tmp_path / 'now.dot'}" in output(shell) and shell.failures == 2
+    run_command(shell, f":draw! {tmp_path / 'now.dot'} --why Where is the red cube?")
+    assert shell.failures == 2
+
+
+def test_draw_names_the_whole_path_of_a_relative_file(shell, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    run_command(shell, ":draw here.dot")
+    assert f"wrote {tmp_path / 'here.dot'} (" in output(shell)

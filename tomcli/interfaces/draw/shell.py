@@ -13,7 +13,7 @@ from tomcli.errors import TomError
 from tomcli.interfaces.draw.files import INSTALL_DOT, DotMissing, write_drawing
 from tomcli.interfaces.draw.graphs import Replay, Snapshot, state_table
 from tomcli.interfaces.draw.why import highlight
-from tomcli.interfaces.shell.commands import command
+from tomcli.interfaces.shell.commands import command, refuse_overwrite
 from tomcli.interfaces.shell.state import ShellState
 
 DEFAULT_PICTURE = "state.svg"
@@ -23,13 +23,15 @@ WHY = re.compile(r"(?:^|\s)--why(?:\s+|$)")
 @command(
     "draw",
     "[FILE]",
-    f"write the current state as .svg, .png, .pdf, .dot or .json (default {DEFAULT_PICTURE}); "
-    "add --why QUESTION to highlight the worlds it follows",
+    f"write the current state as .svg, .png, .pdf, .dot or .json (default {DEFAULT_PICTURE}) and say "
+    "where; add --why QUESTION to highlight the worlds it follows (':draw!' overwrites a file)",
     path=True,
+    forcible=True,
 )
-def draw_state(shell: ShellState, argument: str) -> None:
+def draw_state(shell: ShellState, argument: str, force: bool = False) -> None:
     name, question = _split_why(argument, "draw")
     path = Path(name or DEFAULT_PICTURE).expanduser()
+    refuse_overwrite(path, "draw", force)
     snapshot = _current(shell, question, "draw")
     try:
         written = write_drawing([snapshot], path)
@@ -38,7 +40,7 @@ def draw_state(shell: ShellState, argument: str) -> None:
             f"cannot draw '{path}' without Graphviz: wrote the DOT text to {missing.written}",
             hint=INSTALL_DOT,
         ) from None
-    shell.note(f"wrote {written} ({snapshot.summary()})", style="")
+    shell.note(f"wrote {written.absolute()} ({snapshot.summary()})", style="")
     if snapshot.why is not None:
         shell.note(f"{snapshot.why.question} {snapshot.why.say}", style="")
 
