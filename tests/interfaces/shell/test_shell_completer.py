@@ -23,7 +23,7 @@ def test_openings_at_the_start_of_a_line():
     found = completions("Wh")
     assert ("Where is the ", -2) in found and ("Who believes that ", -2) in found
     assert ("Sally puts the ", 0) in completions("")
-    assert ("Anne enters the room.", -2) in completions("an")
+    assert ("Anne leaves the room.", -2) in completions("an")  # Anne is in: not "enters"
     assert ("Sally: I have come to pick up the ", -3) in completions("Sal")
 
 
@@ -38,7 +38,7 @@ def test_names_named_so_far_complete_mid_line():
 def test_verbs_complete_after_an_agent():
     assert ("picks up ", -2) in completions("Sally pi")
     assert ("stops watching ", -7) in completions("Sally stops w")
-    assert ("believes ", -1) in completions("Does Anne b")
+    assert ("believe ", -1) in completions("Does Anne b")
     assert not {text for text, _ in completions("Where is the r")} & {"reaches for ", "removes "}
 
 
@@ -76,10 +76,5 @@ def test_to_the_offers_containers_not_believes_that():
 def test_rooms_complete_where_a_room_stands():
     assert {text for text, _ in completions("Sally leaves the ", ROOMS_STORY)} == {"hall", "kitchen"}
     assert completions("Anne enters the k", ROOMS_STORY) == {("kitchen", -1)}
-    assert {text for text, _ in completions("Anne puts the ball in the ", ROOMS_STORY)} == {
-        "box",
-        "basket",
-        "hall",
-        "kitchen",
-    }
+    assert {text for text, _ in completions("Anne puts the ball in the ", ROOMS_STORY)} == {"box", "basket"}
     assert {text for text, _ in completions("Sally enters the ")} == {"room"}  # the one room

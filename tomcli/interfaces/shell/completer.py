@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable, Iterable, Iterator
+from functools import cache
 
 from prompt_toolkit.completion import CompleteEvent, Completer, Completion, PathCompleter
 from prompt_toolkit.document import Document
@@ -19,10 +20,13 @@ from tomcli.language import vocabulary
 from tomcli.story.story import Story
 from tomcli.story.world import World
 
-# The word before "the" says what may follow it.
+# The word before "the" says what may follow it; after a verb that moves a thing, a container.
 ROOM_VERBS = frozenset({"enters", "enter", "entered", "leaves", "leave", "left", "exits", "exit"})
 PLACE_WORDS = frozenset({"in", "into", "inside", "to", "from", "of", "onto", "out"})
+MOVING_VERBS = ("PUT", "MOVE", "TAKE", "REMOVE")  # the grammar's terminals of verbs that move a thing
 DEFAULT_ROOM = "room"
+# Openings whose agent must be in the room (the rest of `AGENT_OPENINGS` have conditions of their own).
+ACTIONS_IN_THE_ROOM = (" leaves ", " puts ", " moves ", " takes ", " reaches ")
 _AFTER_THE = re.compile(r"^(?:.*\s)?(\S+)\s+the\s+([^.?!,:;]*)$", re.IGNORECASE)  # the last "the"
 
 
@@ -42,7 +46,12 @@ class StoryCompleter(Completer):
         if " " not in before.strip():
             openings = [
                 *vocabulary.QUESTION_OPENINGS,
-                *(o.format(a) for a in story.world.agents for o in vocabulary.AGENT_OPENINGS),
+                *(
+                    opening.format(agent)
+                    for agent in story.world.agents
+                    for opening in vocabulary.AGENT_OPENINGS
+                    if _fits(opening, agent, story)
+                ),
             ]
             yield from _prefixed(before.lstrip(), openings, "sentence")
             if before.strip():
@@ -55,8 +64,10 @@ class StoryCompleter(Completer):
         names = [(a, "agent") for a in story.world.agents]
         names += [(t, "container" if t in story.world.containers else "object") for t in story.world.things]
         names += [(j, "") for j in vocabulary.JOINERS]
-        yield from _suffix_matches(before, names)
-        yield from _verbs_after_agent(before, story.world.agents)
+        plain = _after_does(before, story.world.agents)
+        for completion in (*_suffix_matches(before, names), *_verbs_after_agent(before, story.world.agents)):
+            if not (plain and _inflected(completion.text)):
+                yield completion
 
     def _command(self, before: str, event: CompleteEvent) -> Iterator[Completion]:
         name, space, argument = before[1:].partition(" ")
@@ -98,6 +109,8 @@ def _names_after_the(before: str, world: World) -> list[Completion] | None:
     rooms = [(room, "room") for room in sorted(world.rooms.known) or [DEFAULT_ROOM]]
     if word in ROOM_VERBS:
         names = rooms
+    elif word in PLACE_WORDS and _moves_a_thing(before[: found.start(2)]):
+        names = containers
     elif word in PLACE_WORDS:
         names = containers + rooms
     else:
@@ -133,3 +146,39 @@ def _verbs_after_agent(before: str, agents: Iterable[str]) -> Iterator[Completio
         for form in vocabulary.verb_forms():
             if form.startswith(typed.lower()) and form != typed.lower():
                 yield Completion(f"{form} ", start_position=-len(typed), display_meta="verb")
+
+
+def _fits(opening: str, agent: str, story: Story) -> bool:
+    """Whether the story would take an opening of `AGENT_OPENINGS` for `agent` now: `enters` only
+    from outside, `leaves` and the actions only inside, `is in the room.` only before the first event."""
+    rest = opening.removeprefix("{}")
+    inside = agent in story.world.present
+    if rest == " enters the room.":
+        return not inside and not story.world.rooms.named
+    if rest == " is in the room.":
+        return not story.started and not story.world.rooms.named
+    return inside if rest.startswith(ACTIONS_IN_THE_ROOM) else True
+
+
+def _moves_a_thing(before: str) -> bool:
+    """The sentence so far has a verb that puts a thing somewhere (`puts`, `moves … to`, `takes`)."""
+    return _moving_verb().search(re.split(r"[.?!]\s", before)[-1]) is not None
+
+
+@cache
+def _moving_verb() -> re.Pattern[str]:
+    forms = sorted({form for verb in MOVING_VERBS for form in vocabulary.forms(verb)}, key=len, reverse=True)
+    return re.compile(rf"\b(?:{'|'.join(map(re.escape, forms))})\b", re.IGNORECASE)
+
+
+def _after_does(before: str, agents: Iterable[str]) -> bool:
+    """The word being typed follows `does`/`do`/`did` and an agent: the verb comes in its plain form."""
+    return any(
+        re.search(rf"\b(?:does|do|did) {re.escape(agent)} \S*$", before, re.IGNORECASE) for agent in agents
+    )
+
+
+def _inflected(phrase: str) -> bool:
+    """`thinks that`, `believes`, `saw`…: a first word that is not a verb's plain form."""
+    first = phrase.split(" ", 1)[0].lower()
+    return first.endswith(("s", "ed")) or first in ("saw", "thought", "knew")
