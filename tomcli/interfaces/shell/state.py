@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 from collections import defaultdict
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
@@ -17,6 +18,7 @@ from tomcli.interfaces.replace_file import replace_file
 from tomcli.interfaces.speech.protocol import Spoken
 from tomcli.interfaces.speech.voice import Voice
 from tomcli.interfaces.stories import tell_lines
+from tomcli.language.parser import parse_line
 from tomcli.story.lookalikes import as_warning
 from tomcli.story.session import Reply, Session
 
@@ -69,18 +71,25 @@ class ShellState:
         return self.session.accepted != self.saved
 
     def tell(self, text: str) -> bool:
-        """Tell or ask one line; if it is refused, print why, and nothing changes."""
-        before = self.session.mark()
-        try:
-            replies = self.session.feed(text, self.line_number)
-        except TomError as error:
-            self.error(error)
-            return False
-        if self.session.mark() > before:  # a new story line: what was undone is no longer redone
+        """Tell or ask one line; if it is refused, print why, and nothing changes.  At the prompt
+        each sentence of the line is told as a line of its own, so that `:history`, `Why?` and a
+        saved file number the sentences alike; in batch mode a line keeps the input's number."""
+        mark = self.session.mark()
+        replies: list[Spoken] = []
+        for offset, sentence in [(0, text)] if self.batch else sentences(text):
+            try:
+                replies += self.session.feed(sentence, self.line_number)
+            except TomError as error:
+                self.session.rollback(mark)
+                self.error(_within(error, text, offset))
+                return False
+            for slip in self.session.warnings:
+                (self.errors_to or self.console).print(
+                    Text(as_warning(_within(slip, text, offset)), style="yellow")
+                )
+        if self.session.mark() > mark:  # a new story line: what was undone is no longer redone
             self.undone = []
-        self.failures += sum(reply.passed is False for reply in replies)
-        for slip in self.session.warnings:
-            (self.errors_to or self.console).print(Text(as_warning(slip), style="yellow"))
+        self.failures += sum(isinstance(reply, Reply) and reply.passed is False for reply in replies)
         self.voice.speak(replies)
         return True
 
@@ -203,3 +212,22 @@ def expectation(reply: Reply) -> Text:
         return Text(f"ok   {where}", style="green")
     expected, got = expected_and_got(reply)
     return Text(f"FAIL {where}\n  expected: {expected}\n  got:      {got}", style="bold red")
+
+
+def sentences(text: str) -> list[tuple[int, str]]:
+    """A line's sentences and questions, each with where it starts in the line (a line that does not
+    parse is one piece: telling it reports the error)."""
+    try:
+        items = parse_line(text)
+    except TomError:
+        return [(0, text)]
+    cuts = [0, *(item.span[0] - 1 for item in items[1:]), len(text)]
+    pieces = [(start, text[start:end]) for start, end in itertools.pairwise(cuts)]
+    return [(start + len(piece) - len(piece.lstrip()), piece.strip()) for start, piece in pieces]
+
+
+def _within(error: TomError, text: str, offset: int) -> TomError:
+    """An error placed in one sentence of a line, placed in the whole line as it was typed."""
+    if error.column is None or error.text == text:
+        return error
+    return replace(error, column=error.column + offset, text=text)
