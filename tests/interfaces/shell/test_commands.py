@@ -109,6 +109,12 @@ def test_edit_with_an_editor_that_fails_or_is_unset_keeps_the_story(tmp_path, mo
     monkeypatch.delenv("EDITOR")
     shell, out = typed(lines(*SALLY_ANNE, ":edit"))
     assert "$EDITOR is not set" in out and told(shell) == SALLY_ANNE
+    monkeypatch.setenv("EDITOR", "'vi")
+    shell, out = typed(lines(*SALLY_ANNE, ":edit"))
+    assert "$EDITOR cannot be read as a command" in out and told(shell) == SALLY_ANNE
+    monkeypatch.setenv("EDITOR", str(tmp_path / "no-such-editor"))
+    shell, out = typed(lines(*SALLY_ANNE, ":edit"))
+    assert "cannot start the editor" in out and told(shell) == SALLY_ANNE
 
 
 def test_edit_that_breaks_the_story_keeps_the_story_as_it_was(tmp_path, monkeypatch):

@@ -142,3 +142,22 @@ def test_a_real_terminal(tmp_path):
         "Sally leaves.",
         "Anne moves the marble to the box.",
     ]
+
+
+@requires("tmux", "tmux")
+def test_a_paste_of_several_lines_runs_each_line(tmp_path):
+    """A bracketed paste of several lines was refused whole ("unexpected character '\\n'")."""
+    tmux, screen_shows, name, env = terminal(tmp_path, f"{sys.executable} -m tomcli")
+    try:
+        screen_shows("tom>")
+        story = "Sally and Anne are in the room.\nSally puts the marble in the basket.\nSally leaves.\n"
+        tmux("set-buffer", "-b", name, story + "Where is the marble?")
+        tmux("paste-buffer", "-p", "-b", name, "-t", name)  # -p: bracketed, as a terminal pastes
+        tmux("send-keys", "-t", name, "Enter")
+        screen_shows("The marble is in the basket.")
+        tmux("send-keys", "-t", name, ":history", "Enter")
+        screen_shows("3  Sally leaves.")
+    finally:
+        subprocess.run(
+            ["tmux", "-L", name, "kill-server"], capture_output=True, env=env
+        )  # our own server only

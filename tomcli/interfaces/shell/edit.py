@@ -25,7 +25,10 @@ EDITOR_HINT = "set it to your editor first, e.g. 'export EDITOR=nano', then ':ed
 
 @command("edit", "", "open the story in $EDITOR and tell it again as edited", changes_story=True)
 def edit(shell: ShellState, argument: str) -> None:
-    editor = shlex.split(os.environ.get("EDITOR", ""))
+    try:
+        editor = shlex.split(os.environ.get("EDITOR", ""))
+    except ValueError as error:  # an unclosed quote
+        raise TomError(f"$EDITOR cannot be read as a command: {error}", hint=EDITOR_HINT) from None
     if not editor:
         raise TomError("$EDITOR is not set: there is no editor to open the story in", hint=EDITOR_HINT)
     with tempfile.TemporaryDirectory(prefix="tom-edit-") as folder:
