@@ -64,3 +64,19 @@ def test_start_up_names_a_story_rescued_last_time(private_state_directory):
     assert notice is not None and f"':load {autosave_path()}'" in notice
     shell.note(notice)
     assert "not saved last time" in shell.console.export_text()
+
+
+def test_ctrl_c_in_a_pasted_line_stops_the_paste(monkeypatch):
+    from tomcli.interfaces.shell import app
+
+    told = []
+
+    def interrupted_at_the_second(shell, line):
+        told.append(line)
+        if len(told) == 2:
+            raise KeyboardInterrupt
+
+    monkeypatch.setattr(app, "handle", interrupted_at_the_second)
+    _, out = typed(pasted(*SALLY_ANNE))
+    assert told == SALLY_ANNE[:2] and "interrupted" in out
+    assert "the 2 lines after it were not run" in out

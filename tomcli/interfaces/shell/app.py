@@ -85,24 +85,26 @@ def parses(text: str) -> bool:
 
 
 def handle_pasted(shell: ShellState, text: str) -> None:
-    """Several lines at once (a paste): each run as if typed, up to the first one refused."""
+    """Several lines at once (a paste): each run as if typed, up to the first one refused or
+    interrupted (Ctrl-C)."""
     pasted = text.splitlines()
     for number, line in enumerate(pasted, start=1):
         failures = shell.failures
-        interruptible(shell, line)
-        if shell.failures > failures and number < len(pasted):
-            rest = len(pasted) - number
-            shell.warn(
-                f"pasted line {number} of {len(pasted)} was refused: the {rest} line{'s' * (rest != 1)} "
-                f"after it {'was' if rest == 1 else 'were'} not run"
-            )
-            return
+        finished = interruptible(shell, line)
         if not shell.running:
             return
+        if (shell.failures > failures or not finished) and number < len(pasted):
+            rest = len(pasted) - number
+            shell.warn(
+                f"pasted line {number} of {len(pasted)} was {'refused' if finished else 'interrupted'}: "
+                f"the {rest} line{'s' * (rest != 1)} after it {'was' if rest == 1 else 'were'} not run"
+            )
+            return
 
 
-def interruptible(shell: ShellState, line: str) -> None:
-    """`handle`, but Ctrl-C returns to the prompt with the story as it was before the line."""
+def interruptible(shell: ShellState, line: str) -> bool:
+    """`handle`, but Ctrl-C returns to the prompt with the story as it was before the line;
+    whether the line ran to its end."""
     mark = shell.session.mark()
     try:
         handle(shell, line)
@@ -111,6 +113,8 @@ def interruptible(shell: ShellState, line: str) -> None:
             shell.restore(mark)
         told = len(shell.session.accepted)
         shell.warn(f"interrupted: the story is as it was ({told} line{'s' * (told != 1)})")
+        return False
+    return True
 
 
 def keep_unsaved(shell: ShellState) -> None:
