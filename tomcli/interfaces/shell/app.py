@@ -21,12 +21,13 @@ from prompt_toolkit.input import Input
 from prompt_toolkit.output import Output
 
 from tomcli.errors import TomError
-from tomcli.interfaces.shell.commands import changes_story, load_command_modules, run_command
+from tomcli.interfaces.shell.commands import changes_story, find, load_command_modules, run_command
 from tomcli.interfaces.shell.completer import StoryCompleter
 from tomcli.interfaces.shell.history import autosave_path, newest_unsaved, open_history
 from tomcli.interfaces.shell.state import SHELL_SOURCE, ScreenSink, ShellState, screen
 from tomcli.interfaces.speech.registry import VoiceSettings
 from tomcli.interfaces.speech.voice import open_voice
+from tomcli.language.parser import parse_line
 from tomcli.sources import (
     SHELL_INPUT,
     STDIN_NAME,
@@ -52,11 +53,58 @@ def handle(shell: ShellState, line: str) -> None:
     if text.startswith(":"):
         run_command(shell, text)
     elif text:
-        shell.tell(line.rstrip("\r\n"))
+        forgotten = forgotten_colon(text)
+        if forgotten is None or parses(text):
+            shell.tell(line.rstrip("\r\n"))
+        else:
+            shell.error(
+                TomError(
+                    f"'{text.split()[0]}' is not a story sentence or question",
+                    column=1,
+                    width=len(text.split()[0]),
+                    hint=f"did you mean ':{forgotten}'? (the shell's commands begin with ':')",
+                ).at(SHELL_SOURCE, shell.line_number, text)
+            )
 
 
-def interruptible(shell: ShellState, line: str) -> None:
-    """`handle`, but Ctrl-C returns to the prompt with the story as it was before the line."""
+def forgotten_colon(text: str) -> str | None:
+    """The command a line names in its first word, without the ':' (`help` for `:help`), if any."""
+    word = text.split()[0].rstrip("?!.").lower()
+    try:
+        return find(word).name
+    except TomError:
+        return None
+
+
+def parses(text: str) -> bool:
+    try:
+        parse_line(text)
+    except TomError:
+        return False
+    return True
+
+
+def handle_pasted(shell: ShellState, text: str) -> None:
+    """Several lines at once (a paste): each run as if typed, up to the first one refused or
+    interrupted (Ctrl-C)."""
+    pasted = text.splitlines()
+    for number, line in enumerate(pasted, start=1):
+        failures = shell.failures
+        finished = interruptible(shell, line)
+        if not shell.running:
+            return
+        if (shell.failures > failures or not finished) and number < len(pasted):
+            rest = len(pasted) - number
+            shell.warn(
+                f"pasted line {number} of {len(pasted)} was {'refused' if finished else 'interrupted'}: "
+                f"the {rest} line{'s' * (rest != 1)} after it {'was' if rest == 1 else 'were'} not run"
+            )
+            return
+
+
+def interruptible(shell: ShellState, line: str) -> bool:
+    """`handle`, but Ctrl-C returns to the prompt with the story as it was before the line;
+    whether the line ran to its end."""
     mark = shell.session.mark()
     try:
         handle(shell, line)
@@ -65,6 +113,8 @@ def interruptible(shell: ShellState, line: str) -> None:
             shell.restore(mark)
         told = len(shell.session.accepted)
         shell.warn(f"interrupted: the story is as it was ({told} line{'s' * (told != 1)})")
+        return False
+    return True
 
 
 def keep_unsaved(shell: ShellState) -> None:
@@ -85,6 +135,14 @@ def keep_unsaved(shell: ShellState) -> None:
     )
 
 
+def rescued_notice() -> str | None:
+    """At start-up: the newest story an earlier session left unsaved, waiting in the state directory."""
+    kept = newest_unsaved()
+    if kept is None:
+        return None
+    return f"a story left unsaved is kept in {kept} (':load {kept}' brings it back)"
+
+
 def interactive(
     shell: ShellState,
     history: History | None = None,
@@ -103,9 +161,9 @@ def interactive(
         output=output,
     )
     shell.note(WELCOME)
-    kept = newest_unsaved()
-    if kept is not None:
-        shell.note(f"a story left unsaved is kept in {kept} (':load {kept}' brings it back)", style="yellow")
+    notice = rescued_notice()
+    if notice is not None:
+        shell.note(notice, style="yellow")
     while shell.running:
         try:
             line = prompt.prompt(PROMPT)
@@ -113,7 +171,7 @@ def interactive(
             continue
         except EOFError:
             break
-        interruptible(shell, line)
+        handle_pasted(shell, line)
     keep_unsaved(shell)
     return 0
 
@@ -135,12 +193,12 @@ def batch(shell: ShellState, stream: BinaryIO) -> int:
     return 1 if shell.failures else 0
 
 
-def start(voice: VoiceSettings, story: str | None, strict: bool = False) -> int:
-    """`tom shell`: prompt on a terminal, batch mode otherwise; `strict` refuses names that look
-    like typos."""
+def start(voice: VoiceSettings, story: str | None, session: Session) -> int:
+    """`tom shell`: prompt on a terminal, batch mode otherwise, telling `session` (empty, with the
+    settings of the command line)."""
     is_batch = not sys.stdin.isatty()
     shell = ShellState(
-        session=Session(SHELL_SOURCE, strict=strict),
+        session=session,
         console=screen(is_batch),
         errors_to=screen(is_batch, stderr=True) if is_batch else None,
         batch=is_batch,
