@@ -1,5 +1,5 @@
 """The user's cache directory for tomcli, where what is built once is kept between runs (the built
-parser, compiled bytecode).
+parser).
 
 A cached parser is a pickle, and unpickling runs code: so a file is loaded only from a folder that
 no one but the current user can write to (`private_cache_home`), and only if no one else can have

@@ -1,4 +1,5 @@
-"""Where the shell keeps its files: `$XDG_STATE_HOME/tomcli/` (history, and an unsaved story).
+"""Where the shell keeps its files: the user's state directory (`platformdirs`; on Linux
+`$XDG_STATE_HOME/tomcli/`): history, and the stories left unsaved.
 
 The XDG base directory specification puts history in the state directory, which falls
 back to `~/.local/state` when `XDG_STATE_HOME` is unset or not absolute.  A history file
@@ -14,6 +15,7 @@ from collections.abc import Callable, Iterable
 from datetime import datetime
 from pathlib import Path
 
+import platformdirs
 from prompt_toolkit.history import FileHistory, History, InMemoryHistory
 
 APP_NAME = "tomcli"
@@ -21,13 +23,10 @@ UNSAVED = "unsaved-*.tom"
 
 
 def state_directory() -> Path:
-    configured = os.environ.get("XDG_STATE_HOME", "")
-    base = (
-        Path(configured)
-        if configured and Path(configured).is_absolute()
-        else Path.home() / ".local" / "state"
-    )
-    return base / APP_NAME
+    configured = os.environ.get("XDG_STATE_HOME", "").strip()
+    if configured and not os.path.isabs(configured):  # the XDG spec says to ignore a relative one
+        return Path.home() / ".local" / "state" / APP_NAME
+    return Path(platformdirs.user_state_dir(APP_NAME, appauthor=False))
 
 
 def history_path() -> Path:
