@@ -72,7 +72,7 @@ def kind_corrections(things: int = 1000) -> list[str]:
     return [json.dumps({"t": round(0.01 * k, 2), **event}) for k, event in enumerate(events)]
 
 
-def hour_of_people(people: int = 100, seed: int = 16) -> list[str]:
+def hour_of_people(people: int = 100, seed: int = 16, seconds: int = 3600) -> list[str]:
     """One event a second for an hour: a hundred people come and go and move five cubes among
     three boxes, with a question every ten events."""
     rng = random.Random(seed)
@@ -81,7 +81,7 @@ def hour_of_people(people: int = 100, seed: int = 16) -> list[str]:
     records: list[dict] = [{"event": "entities", "agents": names, "objects": cubes, "containers": boxes}]
     inside: list[str] = []
     held: dict[str, str] = {}
-    for second in range(3600):
+    for second in range(seconds):
         choice = rng.random()
         outside = [p for p in names if p not in inside]
         if second % 10 == 9:
@@ -138,22 +138,26 @@ def main() -> None:
 
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     add_markdown_option(parser)
-    with markdown_output(parser.parse_args().markdown):
-        print_table()
+    parser.add_argument("--quick", action="store_true", help="each stream a tenth as long (the docs tests)")
+    arguments = parser.parse_args()
+    with markdown_output(arguments.markdown):
+        print_table(0.1 if arguments.quick else 1.0)
 
 
-def print_table() -> None:
+def print_table(scale: float = 1.0) -> None:
+    """The table; with `scale` below 1 every stream is that much shorter, its rows named alike."""
     parse_line("Where is the red cube?")  # the grammar loads once, when the robot starts
     print("frames through triggers + cleaner + story + belief engine (JSON parsing included)")
     for path in sorted(SCENARIOS.glob("*.frames.jsonl")):
         lines = path.read_text().splitlines()
         measure(path.name, lines)
-        measure(f"{path.name} x10", lines + [_shifted(line, k) for k in range(1, 10) for line in lines])
+        copies = range(1, round(10 * scale))
+        measure(f"{path.name} x10", lines + [_shifted(line, k) for k in copies for line in lines])
     for minutes in (2, 10):
-        measure(f"busy session, {minutes} min", busy_session(minutes).lines)
+        measure(f"busy session, {minutes} min", busy_session(minutes * scale).lines)
     print("event streams: the cost per event stays bounded")
-    measure("1,000 kinds corrected", kind_corrections())
-    measure("an hour of 100 people", hour_of_people())
+    measure("1,000 kinds corrected", kind_corrections(round(1000 * scale)))
+    measure("an hour of 100 people", hour_of_people(seconds=round(3600 * scale)))
 
 
 def _shifted(line: str, copy: int) -> str:

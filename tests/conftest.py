@@ -1,10 +1,34 @@
-"""Shared fixtures: the story helpers live in `tests.support`, imported by the test modules."""
+"""Shared fixtures and the Hypothesis profiles; the story helpers live in `tests.support`.
+
+Profiles, chosen by `HYPOTHESIS_PROFILE` (`ci` where the `CI` variable is set, else `dev`):
+
+- `ci`: the same examples at every run (derandomized, no example database), so a red CI run
+  is red again on a laptop;
+- `dev`: as many examples, random ones, remembered in `.hypothesis/` to replay a failure;
+- `thorough`: ten times as many, random, for a long run before a release.
+
+None has a deadline: on a loaded machine an example's time says nothing about the code.
+A test whose examples cost unusually much or little scales the count with `tests.support.examples`.
+"""
 
 from __future__ import annotations
 
 import pytest
+from hypothesis import settings
 
+from tests.support.examples import PROFILE
 from tests.support.storytelling import SCENARIOS
+
+EXAMPLES = 25  # per property test under `ci` and `dev`: the suite stays within a minute on 2 cores
+
+settings.register_profile("ci", max_examples=EXAMPLES, deadline=None, derandomize=True, database=None)
+settings.register_profile("dev", max_examples=EXAMPLES, deadline=None)
+settings.register_profile("thorough", max_examples=10 * EXAMPLES, deadline=None)
+settings.load_profile(PROFILE)
+
+
+def pytest_report_header(config: pytest.Config) -> str:
+    return f"hypothesis profile: {PROFILE} ({settings.default.max_examples} examples a property)"
 
 
 @pytest.fixture

@@ -14,6 +14,7 @@ import sys
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from tests.support.examples import examples
 from tomcli.errors import TomError
 from tomcli.story.session import Session
 
@@ -151,13 +152,13 @@ def told_checked(lines: list[str]) -> None:
     assert state(replayed) == state(session)
 
 
-@settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(suppress_health_check=[HealthCheck.too_slow])
 @given(LINES)
 def test_mutated_lines_raise_only_tom_errors_and_refusals_change_nothing(lines):
     told_checked(lines)
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=examples(0.4))
 @given(st.binary(max_size=200))
 def test_random_bytes_raise_only_tom_errors(data):
     told_checked(data.decode("utf-8", errors="replace").split("\n"))

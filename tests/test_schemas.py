@@ -21,6 +21,8 @@ import pytest
 from jsonschema import Draft202012Validator
 from referencing import Registry, Resource
 
+from tests.support.samples import WHOLE_BENCHMARKS, sample_of
+
 ROOT = Path(__file__).resolve().parents[1]
 SCHEMAS = ROOT / "docs" / "schemas"
 SCENARIOS = sorted((ROOT / "scenarios").glob("*.tom"))
@@ -160,9 +162,10 @@ def test_tom_eval_json_records_follow_their_schema(tmp_path: Path):
     ("format_name", "data"),
     [("tomi", TOMI), ("hitom", HITOM)],
 )
-def test_tom_eval_json_records_on_the_shared_benchmarks(format_name: str, data: Path):
+def test_tom_eval_json_records_on_the_shared_benchmarks(format_name: str, data: Path, tmp_path: Path):
     if not data.exists():
         pytest.skip(f"needs {data}: benchmark data, not part of this repository")
+    data = data if WHOLE_BENCHMARKS else sample_of(data, tmp_path)
     done = tom("eval", format_name, data, "--json")
     for record in json_lines(done.stdout):
         assert_valid("eval-record.schema.json", record, f"{data.name}:{record['line']}")  # type: ignore[index]

@@ -6,7 +6,9 @@ shares, with this venv's `tom` first on PATH, so the files an example writes (`d
 `val.txt`) land there, and a file a page shows with `$ cat FILE` is made from what it shows.
 The shown output is the terminal's: standard output and standard error together.  In it, a line
 `...` (or `…`) stands for any lines, a `…` within a line for any text, and in a benchmark's
-output a timing for any number.
+output a timing for any number.  The examples that evaluate whole benchmark splits read small
+samples of them (`tests.support.samples`), their tables checked by shape, any counts; under the
+`thorough` Hypothesis profile they read the whole files and every number is checked.
 """
 
 from __future__ import annotations
@@ -25,6 +27,8 @@ from pathlib import Path
 
 import pytest
 
+from tests.support.samples import WHOLE_BENCHMARKS, sampled_copy
+
 ROOT = Path(__file__).resolve().parents[2]
 README = ROOT / "README.md"
 PAGES = (README, *sorted((ROOT / "docs").rglob("*.md")))  # the README and every page of the site
@@ -32,6 +36,8 @@ SHARED = ROOT.parent / "shared"  # the benchmark data the pages read as ../share
 ELISION = ("...", "…")
 TIMING = re.compile(r"\s*\d[\d,.]*(?=\s*(?:ms\b|s\b|frames/s|x real time))")  # `51.4 ms`, `150x real time`
 SLOW = ("tom eval ", "benchmarks/perception.py")  # seconds each: whole benchmark files
+NUMBER = re.compile(r"\s*\d[\d,.]*")  # in a sample's table, any count or percentage
+QUICK = "benchmarks/perception.py"  # takes `--quick`: every stream a tenth as long
 UNSET = ("COLUMNS", "LINES", "FORCE_COLOR", "NO_COLOR", "TOM_ROBOT_URL", "TOM_ESPEAK")  # would change output
 
 
@@ -48,6 +54,12 @@ class Example:
     def timed(self) -> bool:
         """A benchmark prints timings, which differ from run to run."""
         return "benchmarks/" in self.command
+
+    @property
+    def sampled(self) -> bool:
+        """It reads a sample of a benchmark split, or runs a benchmark `--quick`, and shows the
+        whole run's numbers."""
+        return not WHOLE_BENCHMARKS and ("../shared/data/" in self.command or QUICK in self.command)
 
     @property
     def slow(self) -> bool:
@@ -98,23 +110,25 @@ def missing(example: Example) -> str | None:
     return None
 
 
-def line_pattern(shown: str, timed: bool) -> re.Pattern[str]:
-    """A shown line as a regular expression: `…` is any text; in a benchmark, timings any number."""
+def line_pattern(shown: str, timed: bool, sampled: bool = False) -> re.Pattern[str]:
+    """A shown line as a regular expression: `…` is any text; in a benchmark, timings any number;
+    in a sample, every number."""
 
     def literal(text: str) -> str:
-        return r"\s*[\d.,]+".join(map(re.escape, TIMING.split(text))) if timed else re.escape(text)
+        numbers = NUMBER if sampled else TIMING if timed else None
+        return r"\s*[\d.,]+".join(map(re.escape, numbers.split(text))) if numbers else re.escape(text)
 
     return re.compile(".*".join(map(literal, shown.split("…"))))
 
 
-def matches(shown: Sequence[str], got: Sequence[str], timed: bool) -> bool:
+def matches(shown: Sequence[str], got: Sequence[str], timed: bool, sampled: bool = False) -> bool:
     """Whether `got` is what the README shows, elisions standing for any lines (in order)."""
     parts: list[list[re.Pattern[str]]] = [[]]
     for line in shown:
         if line.strip() in ELISION:
             parts.append([])
         else:
-            parts[-1].append(line_pattern(line, timed))
+            parts[-1].append(line_pattern(line, timed, sampled))
 
     def fits(part: list[re.Pattern[str]], start: int) -> bool:
         return all(pattern.fullmatch(got[start + k]) for k, pattern in enumerate(part))
@@ -143,8 +157,10 @@ def project(tmp_path_factory: pytest.TempPathFactory) -> Path:
     for name in ("scenarios", "benchmarks"):
         (project / name).symlink_to(ROOT / name)
     (project / "docs").mkdir()
-    if SHARED.is_dir():
+    if SHARED.is_dir() and WHOLE_BENCHMARKS:
         (top / "shared").symlink_to(SHARED)
+    elif SHARED.is_dir():
+        sampled_copy(SHARED, top / "shared")
     for example in EXAMPLES:
         if example.shown_file is not None:
             (project / example.shown_file).write_text("\n".join(example.shown) + "\n", encoding="utf-8")
@@ -166,6 +182,8 @@ def outputs(request: pytest.FixtureRequest, project: Path) -> Iterator[dict[Exam
 def run(example: Example, cwd: Path) -> list[str]:
     """The lines the command prints to a terminal, stdout and stderr in the order written."""
     command = re.sub(r"(?<!\S)\.venv/bin/python\b", shlex.quote(sys.executable), example.command)
+    if example.sampled:
+        command = command.replace(QUICK, f"{QUICK} --quick")
     env = {key: value for key, value in os.environ.items() if key not in UNSET}
     env |= {
         "PATH": f"{Path(sys.executable).parent}{os.pathsep}{env.get('PATH', '')}",
@@ -226,6 +244,14 @@ def test_timings_are_any_number_only_in_benchmarks():
     assert not matches(shown, [got[0].replace("7 worlds", "9 worlds")], timed=True)
 
 
+def test_a_sample_s_table_matches_by_shape_any_counts():
+    shown = ["question type   passed    total  accuracy", "reality            999      999    100.0%"]
+    got = ["question type   passed    total  accuracy", "reality             50       50    100.0%"]
+    assert matches(shown, got, timed=False, sampled=True)
+    assert not matches(shown, got, timed=False)
+    assert not matches(shown, [got[0], got[1].replace("reality", "memory ")], timed=False, sampled=True)
+
+
 @pytest.mark.parametrize(
     "example",
     [pytest.param(e, marks=[pytest.mark.slow] if e.slow else [], id=e.where) for e in EXAMPLES],
@@ -235,7 +261,7 @@ def test_transcript(example: Example, outputs: dict[Example, Future[list[str]]])
     if reason:
         pytest.skip(reason)
     got = outputs[example].result()
-    if not matches(example.shown, got, example.timed):
+    if not matches(example.shown, got, example.timed, example.sampled):
         pytest.fail(
             f"{example.where}: `$ {example.command}` printed\n"
             + "\n".join(got)

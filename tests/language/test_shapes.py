@@ -7,6 +7,7 @@ import re
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from tests.support.examples import examples
 from tomcli.errors import TomError
 from tomcli.language import ast
 from tomcli.language.parser import _story_parser
@@ -90,7 +91,7 @@ def outcome(parse, text: str) -> str:
         return f"error: {error!r}"
 
 
-@settings(max_examples=400, deadline=None)
+@settings(max_examples=examples(4))
 @given(lines(), st.lists(st.sampled_from("0123456789"), max_size=12), st.lists(st.sampled_from("0123456789")))
 def test_a_line_read_by_shape_is_parsed_as_the_parser_parses_it(first, digits, more):
     parser = _story_parser()

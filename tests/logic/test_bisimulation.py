@@ -8,6 +8,7 @@ from itertools import product
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from tests.support.examples import examples
 from tomcli.errors import TomError
 from tomcli.logic.bisimulation import coarsest_partition, contract
 from tomcli.logic.engines import preferring
@@ -128,7 +129,6 @@ def test_the_actual_world_is_world_zero_of_the_contraction():
     assert contraction.size == 2
 
 
-@settings(max_examples=60, deadline=None)
 @given(stories, st.lists(formulas, min_size=1, max_size=6))
 def test_every_world_satisfies_what_its_block_satisfies(lines, checks):
     state = told(lines)
@@ -140,7 +140,6 @@ def test_every_world_satisfies_what_its_block_satisfies(lines, checks):
             )
 
 
-@settings(max_examples=60, deadline=None)
 @given(stories)
 def test_blocks_are_exactly_the_greatest_bisimulation(lines):
     state = told(lines)
@@ -163,7 +162,7 @@ def random_models(draw) -> EpistemicModel:
     return model(size, labels, edges).model
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=examples(2))
 @given(random_models())
 def test_blocks_are_the_greatest_bisimulation_of_any_model(kripke):
     block = coarsest_partition(kripke)
@@ -172,7 +171,6 @@ def test_blocks_are_the_greatest_bisimulation_of_any_model(kripke):
         assert (block[w] == block[v]) == ((w, v) in bisimilar)
 
 
-@settings(max_examples=60, deadline=None)
 @given(stories)
 def test_the_contraction_is_minimal(lines):
     contracted = contract(told(lines)).state.model

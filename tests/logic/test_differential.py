@@ -3,7 +3,7 @@ implementation of Definitions 2–4 (tests/literal_del.py), on random stories an
 
 from __future__ import annotations
 
-from hypothesis import given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 from tests.support.literal_del import LiteralStory
@@ -37,7 +37,6 @@ def _schedule(plan: Plan, questions) -> dict[int, list]:
     return by_time
 
 
-@settings(max_examples=150, deadline=None)
 @given(stories, asked)
 def test_every_answer_agrees_with_the_literal_implementation(plan, questions):
     sessions = [Session("<random>", preferring(engine)) for engine in ENGINES]
@@ -90,7 +89,6 @@ engine_steps = st.lists(
 )
 
 
-@settings(max_examples=60, deadline=None)
 @given(
     engine_steps,
     st.sets(st.sampled_from(AGENTS)),

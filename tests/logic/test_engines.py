@@ -6,6 +6,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from tests.support.examples import examples
 from tests.support.random_stories import CONTAINERS, OBJECTS, plan_story
 from tests.support.storytelling import tell
 from tomcli.logic.actions import Action, Assignment, PresenceChange
@@ -158,7 +159,7 @@ def test_view_engine_shortcut_for_belief_chains_matches_the_semantics():
 STEPS = st.lists(st.tuples(*(st.integers(0, 9) for _ in range(4))), max_size=12)
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=examples(0.4))
 @given(STEPS, st.booleans())
 def test_an_agent_named_late_on_the_general_engine_is_as_if_replayed(steps, publicly):
     """Naming an agent late stays cheap: `add_agent` joins an "unaware" world instead of replaying the

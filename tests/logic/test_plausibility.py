@@ -7,6 +7,7 @@ from itertools import product
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from tests.support.examples import examples
 from tests.support.paper_stories import AGENTS, CONTAINERS, OBJECTS, paper_stories
 from tomcli.logic.actions import Action, Assignment, Witnessed
 from tomcli.logic.engines import preferring
@@ -133,7 +134,7 @@ def same_model(left: PlausibilityModel, right: PlausibilityModel) -> bool:
     }
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=examples(3))
 @given(plausibility_models(), st.integers(0, 5))
 def test_contraction_is_the_literal_partition_refinement(model, actual):
     actual %= len(model)
@@ -142,7 +143,7 @@ def test_contraction_is_the_literal_partition_refinement(model, actual):
     assert at == literal_at and same_model(fast, literal)
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=examples(3))
 @given(plausibility_models(), st.integers(0, 5))
 def test_the_minimal_model_is_the_reachable_part_contracted(model, actual):
     actual %= len(model)
@@ -152,7 +153,7 @@ def test_the_minimal_model_is_the_reachable_part_contracted(model, actual):
     assert at == literal_at and same_model(fast, literal)
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=examples(3))
 @given(plausibility_models(), st.sampled_from([BOX_1, BOX_2]), st.booleans())
 def test_an_event_everyone_observes_gives_the_two_copy_product(model, atom, positive):
     """The shortcut for public events (`_public`) against Definition 3's two copies, contracted."""
@@ -204,7 +205,7 @@ def told_stories(draw) -> list[str]:
     return lines
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=examples(0.4))
 @given(told_stories())
 def test_belief_stays_consistent_after_any_sequence_of_tellings(lines):
     session = Session("<test>")
@@ -222,7 +223,7 @@ def test_belief_stays_consistent_after_any_sequence_of_tellings(lines):
             assert model.successors(world, agent), "every agent considers some world most plausible"
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=examples(0.4))
 @given(paper_stories(), st.sampled_from(OBJECTS), st.sampled_from(CONTAINERS), st.sampled_from(CONTAINERS))
 def test_conditional_belief_is_plain_belief_when_nothing_is_told(lines, obj, given_in, then_in):
     session = Session("<test>", preferring("general"))
@@ -251,7 +252,7 @@ def sighted_models(draw) -> PlausibilityModel:
     return model.reachable_part(0)[0].contracted(0)[0]
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=examples(3))
 @given(
     sighted_models(),
     st.sampled_from(["A", "B"]),

@@ -5,6 +5,7 @@ from __future__ import annotations
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from tests.support.examples import examples
 from tests.support.random_stories import (
     AGENTS,
     CONTAINERS,
@@ -30,7 +31,7 @@ def _answers(session: Session, texts: list[str]) -> list:
     return [reply.answer.value for text in texts for reply in session.feed(text)]
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=examples(0.4))
 @given(stories, asked)
 def test_one_line_or_line_by_line_or_replayed_gives_the_same_answers(plan, drawn):
     texts = _questions(plan, drawn)
@@ -57,7 +58,7 @@ def _introspection_laws(agents):
     return [Iff(Believes(i, Believes(i, phi)), Believes(i, phi)) for i in agents for phi in propositions]
 
 
-@settings(max_examples=25, deadline=None)
+@settings(max_examples=examples(0.25))
 @given(stories)
 def test_introspection_b_i_b_i_phi_iff_b_i_phi_in_every_state_reached(plan):
     literal = plan.literal()
@@ -75,7 +76,7 @@ def test_introspection_b_i_b_i_phi_iff_b_i_phi_in_every_state_reached(plan):
             assert all(session.story.engine.holds(law) for session in sessions), law
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=examples(0.4))
 @given(st.sets(st.sampled_from(OBJECTS)), st.sets(st.sampled_from(AGENTS[1:])), steps)
 def test_an_agent_who_watched_every_event_believes_exactly_what_is_true(placed, others, drawn):
     """A is in the room from the start and never leaves: B_A p ↔ p and B_A ¬p ↔ ¬p."""
@@ -96,7 +97,7 @@ def test_an_agent_who_watched_every_event_believes_exactly_what_is_true(placed, 
             assert reply.answer.value == ((where,) if where else ())
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=examples(0.4))
 @given(stories, st.lists(st.lists(st.sampled_from(AGENTS), min_size=1, max_size=5), min_size=1, max_size=6))
 def test_structural_fact_belief_chains_reach_one_world_fixed_by_the_set_of_agents(plan, chains):
     """In the literal model, B_i1 … B_ik from the actual world reaches exactly one world: s0

@@ -6,7 +6,7 @@ from collections.abc import Callable
 from itertools import product
 
 import pytest
-from hypothesis import given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 from tests.support.example_2 import CUBE, X, Y, example_2
@@ -165,7 +165,6 @@ def states(draw) -> EpistemicState:
     return EpistemicState(EpistemicModel(worlds, {"A": draw(pairs), "B": draw(pairs)}, labels), 0)
 
 
-@settings(max_examples=150, deadline=None)
 @given(states(), FORMULAS)
 def test_joined_and_narrowed_answers_are_definition_4s(state, query):
     """Solving conjuncts apart and joining them, with alike constants tried once, changes no answer."""

@@ -7,6 +7,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from tests.support.examples import examples
 from tests.support.literal_del import LiteralStory
 from tests.support.storytelling import answer, tell
 from tomcli.errors import TomError
@@ -91,7 +92,6 @@ def _group(names: list[str]) -> str:
     return names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1]
 
 
-@settings(max_examples=60, deadline=None)
 @given(
     st.lists(
         st.tuples(st.integers(0, 3), st.integers(0, 2), st.integers(0, 2), st.integers(1, 7)), max_size=7
@@ -244,7 +244,7 @@ def _spelled(story: list[tuple[str, tuple]], choice: int) -> str:
     return "\n".join(lines)
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=examples(0.4))
 @given(
     st.lists(st.tuples(st.integers(0, 6), st.integers(0, 2), st.integers(0, 5)), max_size=10),
     st.integers(1, 5),

@@ -5,7 +5,7 @@ from __future__ import annotations
 from itertools import product
 
 import pytest
-from hypothesis import given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 from tests.support.literal_del import LiteralStory, sees
@@ -126,7 +126,6 @@ def _literal(events: list[tuple[str, ...]]) -> LiteralStory:
     return story
 
 
-@settings(max_examples=60, deadline=None)
 @given(gaze_stories())
 def test_looking_away_and_back_is_definition_3(events):
     session = tell("\n".join(_sentence(e) for e in events))

@@ -11,6 +11,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from tests.support.examples import examples
 from tests.support.room_stories import AGENTS, CHAINS, OBJECTS, PLACED, SETUP, Literal, events, plan
 from tests.support.storytelling import answer, tell
 from tomcli.errors import TomError
@@ -276,7 +277,6 @@ def test_taking_from_a_container_in_another_room_is_refused_with_a_hint():
 # ------------------------------------------------------------ differential: engines, literal Definition 3
 
 
-@settings(max_examples=80, deadline=None)
 @given(events, st.booleans())
 def test_random_room_stories_agree_across_engines_and_with_literal_definition_3(draws, open_containers):
     literal = Literal(open_containers)
@@ -296,7 +296,7 @@ def test_random_room_stories_agree_across_engines_and_with_literal_definition_3(
             assert session.story.engine.holds(formula) == expected, (formula, lines)
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=examples(0.4))
 @given(events, st.booleans(), st.integers(0, 13))
 def test_narrated_facts_agree_across_engines(draws, open_containers, when):
     lines = plan(draws, Literal(open_containers))

@@ -9,7 +9,7 @@ from __future__ import annotations
 from itertools import product
 
 import pytest
-from hypothesis import given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 from tests.support.paper_stories import AGENTS, CONTAINERS, OBJECTS, paper_stories
@@ -36,7 +36,6 @@ def beliefs(engine, agents=AGENTS, depth: int = 3) -> dict:
     return out
 
 
-@settings(max_examples=60, deadline=None)
 @given(paper_stories())
 def test_general_engine_equals_the_papers_semantics_without_the_new_features(lines):
     answers = []
@@ -81,7 +80,6 @@ def room_stories(draw) -> list[str]:
     return lines
 
 
-@settings(max_examples=60, deadline=None)
 @given(room_stories(), st.booleans())
 def test_general_engine_equals_definition_3_on_stories_with_named_rooms(lines, open_containers):
     answers = []

@@ -14,6 +14,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from tests.support.examples import examples
 from tomcli.errors import TomError
 from tomcli.logic.actions import Action, Assignment, PresenceChange, Witnessed
 from tomcli.logic.formulas import Sees, in_atom
@@ -97,7 +98,6 @@ def told(story: list[str]) -> list[object]:
     return outcomes
 
 
-@settings(max_examples=150, deadline=None)
 @given(lines())
 def test_rooms_followed_only_after_someone_moved_as_after_every_action(story):
     fast = told(story)
@@ -143,7 +143,7 @@ def one_by_one(location: dict[str, str], first: dict[str, str], assignments: fro
             del location[obj]
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=examples(3))
 @given(st.lists(assignments, max_size=6), locations, st.booleans())
 def test_reality_after_actions_is_their_assignments_applied_one_by_one(actions, start, witnessed):
     world = World(location=dict(start), first_location=dict(start))
@@ -161,7 +161,7 @@ spellings = st.sampled_from(
 )
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=examples(2))
 @given(st.lists(st.tuples(st.booleans(), spellings), max_size=12))
 def test_a_name_is_found_by_any_spelling_before_and_after_names_are_added(steps):
     table, names = NameTable(), dict[str, str]()

@@ -18,6 +18,7 @@ from hypothesis import strategies as st
 from rich.console import Console
 from typer.testing import CliRunner
 
+from tests.support.examples import examples
 from tests.support.paper_stories import AGENTS as TOLD_AGENTS
 from tests.support.paper_stories import CONTAINERS as TOLD_CONTAINERS
 from tests.support.paper_stories import OBJECTS as TOLD_OBJECTS
@@ -118,7 +119,6 @@ def test_every_chain_of_sally_anne_highlights_the_worlds_it_reaches(chain):
     assert_path_is_the_chain(replay, snapshot, list(chain))
 
 
-@settings(max_examples=60, deadline=None)
 @given(
     stories, st.integers(0, 8), st.lists(st.integers(0, 9), max_size=4), st.integers(0, 9), st.integers(0, 9)
 )
@@ -131,7 +131,7 @@ def test_on_random_stories_the_highlighted_worlds_are_those_the_chain_reaches(pl
     assert_path_is_the_chain(replay, snapshot, chain_of(question.formula))
 
 
-@settings(max_examples=30, deadline=None)
+@settings(max_examples=examples(0.3))
 @given(room_events, st.sampled_from(ROOM_CHAINS), st.sampled_from(ROOM_OBJECTS))
 def test_in_named_rooms_the_highlighted_worlds_are_those_the_chain_reaches(draws, chain, obj):
     lines = ROOM_SETUP + plan_rooms(draws, Literal(open_containers=False))
@@ -159,7 +159,7 @@ def told_stories(draw) -> tuple[list[str], str]:
     return lines, question
 
 
-@settings(max_examples=30, deadline=None)
+@settings(max_examples=examples(0.3))
 @given(told_stories())
 def test_after_telling_the_path_follows_the_most_plausible_worlds(told):
     lines, question = told

@@ -9,6 +9,7 @@ from collections import Counter
 
 import pytest
 
+from tests.support.samples import whole_benchmark
 from tests.support.storytelling import SHARED
 from tomcli.errors import TomError
 from tomcli.interfaces.evaluate.evaluator import Evaluator
@@ -137,6 +138,7 @@ def test_tom_eval_hitom_prints_the_scores(small, tmp_path):
     assert "Bob privately told Anne" in written and "=> red_basket" in written
 
 
+@whole_benchmark
 @pytest.mark.skipif(not HITOM.is_file(), reason="Hi-ToM is not in ../shared/data/hitom")
 def test_hitom_is_matched_wherever_the_two_label_copies_agree():
     """Orders 0 and 1 (both copies agree) are matched everywhere, with and without telling;

@@ -16,6 +16,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from tests.support import room_stories as rooms
+from tests.support.examples import examples
 from tests.support.general_stories import CHAINS, CONTAINERS, OBJECTS, plans, story_lines
 from tests.support.storytelling import say, told
 from tomcli.errors import TomError
@@ -242,7 +243,7 @@ def _assert_faithful(session: Session, target: Target) -> None:
     assert _replayed(session, explanation, keep_missed=True) == answer, (target, explanation.say)
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=examples(2))
 @given(plans, st.integers(0, len(CHAINS) - 1), st.integers(0, 1))
 def test_explanations_are_faithful_on_random_stories_with_watching_and_telling(plan, chain, obj):
     trust, steps = plan
@@ -261,7 +262,6 @@ def test_explanations_are_faithful_on_random_stories_with_watching_and_telling(p
             _assert_faithful(session, Target(CHAINS[chain], in_atom(OBJECTS[obj], container)))
 
 
-@settings(max_examples=60, deadline=None)
 @given(
     st.lists(st.tuples(st.integers(0, 2), st.integers(0, 5), st.integers(0, 5)), max_size=14), st.booleans()
 )

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import pytest
-from hypothesis import given, settings
+from hypothesis import given
 
 from tests.support.random_stories import stories
 from tests.support.storytelling import say, told
@@ -166,7 +166,6 @@ def test_the_shell_and_tom_run_explain_the_new_forms(tmp_path):
     assert result.exit_code == 0 and "  Sally put the marble in the basket (line 2)." in result.output
 
 
-@settings(max_examples=150, deadline=None)
 @given(stories)
 def test_who_sees_whom_is_explained_faithfully_on_random_stories(plan):
     """Told only up to the line an explanation names, the story gives the same answer (no later action

@@ -15,6 +15,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from typer.testing import CliRunner
 
+from tests.support.examples import examples
 from tests.support.random_stories import AGENTS as PAPER_AGENTS
 from tests.support.random_stories import CONTAINERS as PAPER_CONTAINERS
 from tests.support.random_stories import OBJECTS as PAPER_OBJECTS
@@ -176,7 +177,6 @@ def _assert_faithful(session: Session, target: Target) -> None:
     assert _replayed_without(session, explanation, keep_missed=True) == answer, target
 
 
-@settings(max_examples=60, deadline=None)
 @given(stories, st.integers(0, 6))
 def test_explanations_are_faithful_on_random_stories_of_the_paper(plan, chain_draw):
     session = told("\n".join(plan.lines()))
@@ -190,7 +190,6 @@ def test_explanations_are_faithful_on_random_stories_of_the_paper(plan, chain_dr
     assert set(named) <= set(PAPER_AGENTS)
 
 
-@settings(max_examples=60, deadline=None)
 @given(
     st.lists(st.tuples(st.integers(0, 2), st.integers(0, 5), st.integers(0, 5)), max_size=14), st.booleans()
 )
@@ -204,7 +203,7 @@ def test_explanations_are_faithful_on_random_stories_with_rooms(draws, open_cont
                 _assert_faithful(session, Target(chain, in_atom(obj, container)))
 
 
-@settings(max_examples=30, deadline=None)
+@settings(max_examples=examples(0.3))
 @given(
     st.lists(st.tuples(st.integers(0, 2), st.integers(0, 5), st.integers(0, 5)), max_size=14), st.booleans()
 )
@@ -253,7 +252,6 @@ def assignments_seen(story: Story, atom: GroundAtom) -> list[tuple[int, bool, fr
     return log[::-1]
 
 
-@settings(max_examples=60, deadline=None)
 @given(stories, st.integers(0, 6))
 def test_who_missed_each_assignment_is_what_the_engine_says_of_each_one(plan, chain_draw):
     """`ViewEngine.unobserved` (flips leapfrogged) against the actions replayed one by one."""

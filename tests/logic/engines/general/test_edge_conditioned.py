@@ -12,6 +12,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from tests.logic.test_plausibility import literal_contracted, same_model
+from tests.support.examples import examples
 from tomcli.logic.actions import Action, Assignment, Claim, Tell
 from tomcli.logic.engines.general.edge_conditioned import sees, tell_update
 from tomcli.logic.formulas import Believes, Not, Sees, in_atom
@@ -113,7 +114,7 @@ def literal_tell(model: PlausibilityModel, tell: Tell, watched: frozenset) -> tu
     return literal_contracted(reachable, at)
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=examples(3))
 @given(sighted_models(), tellings(), st.frozensets(st.sampled_from(PAIRS)))
 def test_a_telling_is_the_literal_update(model, tell, watched):
     fast, fast_at = tell_update(model, 0, tell, watched, step=0)

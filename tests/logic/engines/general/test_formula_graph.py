@@ -5,6 +5,7 @@ from __future__ import annotations
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from tests.support.examples import examples
 from tomcli.logic.engines.general.formula_graph import FALSE, TRUE, Nodes, WorldSets, at_only_world
 from tomcli.logic.formulas import And, Atom, Believes, Iff, Implies, Not, Or, Sees
 from tomcli.logic.plausibility import PlausibilityModel
@@ -40,7 +41,7 @@ formulas = st.recursive(
 )
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=examples(3))
 @given(models(), formulas)
 def test_a_formula_holds_at_the_worlds_its_bitset_names(model, formula):
     nodes = Nodes()
@@ -50,7 +51,7 @@ def test_a_formula_holds_at_the_worlds_its_bitset_names(model, formula):
         assert worlds.holds(nodes, node, world) == holds(model, world, formula), (formula, world)
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=examples(2))
 @given(models(), formulas, formulas, st.sampled_from(AGENTS))
 def test_conditional_belief_is_the_models(model, condition, formula, agent):
     nodes = Nodes()
@@ -60,7 +61,7 @@ def test_conditional_belief_is_the_models(model, condition, formula, agent):
         assert worlds.holds(nodes, node, world) == model.believes_given(world, agent, condition, formula)
 
 
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=examples(2))
 @given(formulas, st.frozensets(st.sampled_from([P, Q, Sees("a", "b")])))
 def test_at_a_world_every_agent_takes_to_be_the_only_one_beliefs_are_truths(formula, label):
     model = PlausibilityModel([label], {agent: [{0: 0}] for agent in AGENTS})

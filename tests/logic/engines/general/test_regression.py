@@ -12,9 +12,10 @@ from __future__ import annotations
 from itertools import product
 
 import pytest
-from hypothesis import assume, given, settings
+from hypothesis import assume, given
 from hypothesis import strategies as st
 
+from tests.support.samples import WHOLE_BENCHMARKS
 from tests.support.storytelling import SHARED, answer, say
 from tomcli.errors import TomError
 from tomcli.interfaces.formats.hitom import read_hitom
@@ -101,7 +102,6 @@ def beliefs(session: Session) -> dict[str, bool]:
     return values
 
 
-@settings(max_examples=150, deadline=None)
 @given(telling_stories(), st.data())
 def test_answers_by_regression_equal_the_built_models(lines, data):
     built = told(lines, None)
@@ -126,7 +126,7 @@ def test_hitom_stories_with_tellings_answer_alike_by_regression_from_their_first
         for e in read_hitom(str(HITOM), None)
         if e.question_type.startswith("MC") and " Tell" in e.question_type
     ]
-    for example in examples[::3]:
+    for example in examples[:: 3 if WHOLE_BENCHMARKS else 15]:  # 100 stories, or 20 of them
         lines = [line for _, line in example.story]
         replies = [
             session.feed(example.question)[0].answer.value
