@@ -5,15 +5,15 @@ Every record `tom run --json` prints for every scenario (with and without `--exp
 --json`, and every event `tom track --events-out` writes validate against their schema; and each
 line of the shipped event and frame recordings validates, but exactly the lines the reader itself
 refuses as malformed (it points at them with a column: `FILE:LINE:COL: warning`).  The commands run
-as subprocesses, as a user runs them.
+in this process (`tests.support.cli`); the entry point's own process is tested in tests/test_main.py.
 """
 
 from __future__ import annotations
 
+import contextlib
 import json
 import re
 import subprocess
-import sys
 from functools import cache
 from pathlib import Path
 
@@ -21,6 +21,7 @@ import pytest
 from jsonschema import Draft202012Validator
 from referencing import Registry, Resource
 
+from tests.support.cli import tom as run_tom
 from tests.support.samples import WHOLE_BENCHMARKS, sample_of
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -57,13 +58,12 @@ def validator(name: str) -> Draft202012Validator:
     return Draft202012Validator(schema, registry=registry())
 
 
-def tom(*arguments: str | Path, cwd: Path = ROOT) -> subprocess.CompletedProcess[str]:
-    return subprocess.run(
-        [sys.executable, "-m", "tomcli", *map(str, arguments)],
-        cwd=cwd,
-        capture_output=True,
-        encoding="utf-8",
-        timeout=300,
+def tom(*arguments: str | Path) -> subprocess.CompletedProcess[str]:
+    """`tom ARGUMENTS` from the project's root, in this process, its output as text."""
+    with contextlib.chdir(ROOT):
+        ran = run_tom(*map(str, arguments))
+    return subprocess.CompletedProcess(
+        list(map(str, arguments)), ran.returncode, ran.stdout.decode(), ran.stderr.decode()
     )
 
 

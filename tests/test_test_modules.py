@@ -29,21 +29,6 @@ DOCSTRING_ONLY = {
     "tomcli/story/questions/__init__.py",
     "tomcli/story/sentences/__init__.py",
 }
-# Modules still tested only from other test modules, each to get its own.
-NOT_YET = {
-    "tomcli/__init__.py",
-    "tomcli/interfaces/commands/shell.py",
-    "tomcli/interfaces/shapes.py",
-    "tomcli/language/node.py",
-    "tomcli/logic/engines/__init__.py",
-    "tomcli/logic/engines/explicit.py",
-    "tomcli/logic/engines/general/engine.py",
-    "tomcli/logic/engines/general/event_paths.py",
-    "tomcli/logic/engines/view.py",
-    "tomcli/story/conversation.py",
-    "tomcli/story/sentences/events.py",
-    "tomcli/story/sentences/witnesses.py",
-}
 
 
 def where_tested(module: Path) -> Path:
@@ -59,16 +44,14 @@ def test_every_module_has_a_test_module_named_after_it():
     untested = sorted(
         name
         for name, path in modules.items()
-        if name not in DOCSTRING_ONLY | NOT_YET and not where_tested(path).is_file()
+        if name not in DOCSTRING_ONLY and not where_tested(path).is_file()
     )
     assert untested == [], "no test module named after: " + ", ".join(untested)
 
 
-def test_the_lists_name_only_modules_that_exist_and_need_them():
-    for name in DOCSTRING_ONLY | NOT_YET:
+def test_the_list_names_only_modules_that_exist():
+    for name in DOCSTRING_ONLY:
         assert (ROOT / name).is_file(), f"{name} is gone: take it off the list"
-    for name in NOT_YET:
-        assert not where_tested(ROOT / name).is_file(), f"{name} has its test module now: take it off NOT_YET"
 
 
 def test_where_a_module_s_tests_belong():

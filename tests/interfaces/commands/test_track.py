@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import json
 import random
+import select
 import subprocess
 import sys
-import time
 
 from tests.support.cli import Ran
 from tests.support.cli import tom as run_tom
@@ -136,10 +136,10 @@ def test_a_live_stream_is_answered_while_it_is_still_open():
             b'{"t": 5.1, "event": "ask", "text": "Does Sally see Sally?"}\n'
         )
         live.stdin.flush()
-        started = time.monotonic()
+        # Answered before the stream ends: with standard input still open (a hang guard, no timing).
+        assert select.select([live.stdout], [], [], 60)[0], "no answer while the stream was open"
         assert live.stdout.readline() == b"Does Sally see Sally?\n"
         assert live.stdout.readline() == b"  Yes.\n"
-        assert time.monotonic() - started < 10
         live.stdin.close()
         assert live.wait(timeout=30) == 0
 
@@ -194,9 +194,9 @@ def test_events_out_never_overwrites_the_stream(tmp_path):
 def test_not_a_number_is_refused_for_every_size_and_time():
     for option in ("--window", "--radius", "--debounce", "--reach", "--lost-after"):
         for value in ("nan", "inf"):
-            result = tom("--frames", "-", option, value, stdin=b"")
+            result = tom("--frames", "-", option, value)  # refused before any input: in this process
             assert result.returncode == 2 and b"not a number of seconds or metres" in result.stderr, option
-    opening = tom("--frames", "-", "--opening", "0.2,nan,0.2", stdin=b"")
+    opening = tom("--frames", "-", "--opening", "0.2,nan,0.2")
     assert opening.returncode == 2 and b"three sizes in metres" in opening.stderr
 
 

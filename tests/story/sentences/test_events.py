@@ -1,0 +1,50 @@
+"""The story's events as actions: entering and leaving, putting, taking and moving, facts before
+and after the first event, and looking into a container."""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.support.storytelling import answer, tell
+from tomcli.errors import TomError
+from tomcli.story.sentences.events import put_action, put_assignments, removal_assignments
+
+SALLY_ANNE = "Sally and Anne are in the room.\nSally puts the marble in the basket.\nSally leaves.\n"
+
+
+def test_a_put_makes_the_object_in_that_container_and_nowhere_else():
+    assert put_action("Sally", "marble", "basket").actor == "Sally"
+    assert len(removal_assignments("marble", frozenset({"basket", "box"}))) == 2
+    assert put_assignments("marble", "basket") != put_assignments("marble", "box")
+    session = tell("Sally is in the room.\nThe ball is in the box.\nSally puts the marble in the basket.")
+    assert answer(session, "Is the marble in the basket?") is True
+    assert answer(session, "Is the marble in the box?") is False
+
+
+def test_who_left_misses_a_move_and_who_stayed_sees_it():
+    session = tell(SALLY_ANNE + "Anne moves the marble to the box.")
+    assert answer(session, "Where does Sally believe the marble is?") == ("basket",)
+    assert answer(session, "Where does Anne believe the marble is?") == ("box",)
+    assert answer(session, "Where is the marble?") == ("box",)
+
+
+def test_taking_an_object_leaves_it_in_no_container():
+    session = tell("Sally is in the room.\nSally puts the marble in the basket.\nSally takes the marble.")
+    assert answer(session, "Where is the marble?") == ()
+
+
+def test_a_fact_before_the_first_event_is_the_initial_state_everyone_present_sees():
+    session = tell("Sally and Anne are in the room.\nThe marble is in the box.\nSally leaves.")
+    assert answer(session, "Where does Sally believe the marble is?") == ("box",)
+
+
+def test_looking_in_a_container_shows_what_is_in_it():
+    session = tell(SALLY_ANNE + "Anne moves the marble to the box.\nSally enters.\nSally looked in the box.")
+    assert answer(session, "Where does Sally believe the marble is?") == ("box",)
+
+
+def test_an_agent_out_of_the_room_cannot_move_and_the_story_stays():
+    session = tell(SALLY_ANNE)
+    with pytest.raises(TomError, match="Sally is not in the room, so cannot move anything"):
+        session.feed("Sally moves the marble to the box.")
+    assert answer(session, "Where is the marble?") == ("basket",)
