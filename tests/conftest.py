@@ -27,8 +27,27 @@ settings.register_profile("thorough", max_examples=10 * EXAMPLES, deadline=None)
 settings.load_profile(PROFILE)
 
 
+def pytest_addoption(parser: pytest.Parser, pluginmanager: pytest.PytestPluginManager) -> None:
+    """With `-p no:xdist`, the `-n` and `--dist` that `addopts` gives xdist are taken and ignored,
+    so the suite still runs, in this one process."""
+    if not pluginmanager.has_plugin("xdist"):
+        group = parser.getgroup("xdist", "without pytest-xdist (-p no:xdist): ignored")
+        group._addoption("-n", "--numprocesses", dest="numprocesses", help="ignored without xdist")
+        group.addoption("--dist", dest="dist", help="ignored without xdist")
+
+
 def pytest_report_header(config: pytest.Config) -> str:
     return f"hypothesis profile: {PROFILE} ({settings.default.max_examples} examples a property)"
+
+
+@pytest.fixture(scope="session", autouse=True)
+def private_user_directories(tmp_path_factory: pytest.TempPathFactory):
+    """Each worker's caches and shell state in folders of its own, never the user's: the commands
+    the tests run (in process or as processes) write there."""
+    with pytest.MonkeyPatch.context() as patch:
+        for variable in ("XDG_CACHE_HOME", "XDG_STATE_HOME"):
+            patch.setenv(variable, str(tmp_path_factory.mktemp(variable.lower())))
+        yield
 
 
 @pytest.fixture
