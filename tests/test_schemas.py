@@ -5,21 +5,24 @@ Every record `tom run --json` prints for every scenario (with and without `--exp
 --json`, and every event `tom track --events-out` writes validate against their schema; and each
 line of the shipped event and frame recordings validates, but exactly the lines the reader itself
 refuses as malformed (it points at them with a column: `FILE:LINE:COL: warning`).  The commands run
-as subprocesses, as a user runs them.
+in this process (`tests.support.cli`); the entry point's own process is tested in tests/test_main.py.
 """
 
 from __future__ import annotations
 
+import contextlib
 import json
 import re
 import subprocess
-import sys
 from functools import cache
 from pathlib import Path
 
 import pytest
 from jsonschema import Draft202012Validator
 from referencing import Registry, Resource
+
+from tests.support.cli import tom as run_tom
+from tests.support.samples import WHOLE_BENCHMARKS, sample_of
 
 ROOT = Path(__file__).resolve().parents[1]
 SCHEMAS = ROOT / "docs" / "schemas"
@@ -55,13 +58,12 @@ def validator(name: str) -> Draft202012Validator:
     return Draft202012Validator(schema, registry=registry())
 
 
-def tom(*arguments: str | Path, cwd: Path = ROOT) -> subprocess.CompletedProcess[str]:
-    return subprocess.run(
-        [sys.executable, "-m", "tomcli", *map(str, arguments)],
-        cwd=cwd,
-        capture_output=True,
-        encoding="utf-8",
-        timeout=300,
+def tom(*arguments: str | Path) -> subprocess.CompletedProcess[str]:
+    """`tom ARGUMENTS` from the project's root, in this process, its output as text."""
+    with contextlib.chdir(ROOT):
+        ran = run_tom(*map(str, arguments))
+    return subprocess.CompletedProcess(
+        list(map(str, arguments)), ran.returncode, ran.stdout.decode(), ran.stderr.decode()
     )
 
 
@@ -176,9 +178,10 @@ def test_tom_eval_json_records_follow_their_schema(tmp_path: Path):
     ("format_name", "data"),
     [("tomi", TOMI), ("hitom", HITOM)],
 )
-def test_tom_eval_json_records_on_the_shared_benchmarks(format_name: str, data: Path):
+def test_tom_eval_json_records_on_the_shared_benchmarks(format_name: str, data: Path, tmp_path: Path):
     if not data.exists():
         pytest.skip(f"needs {data}: benchmark data, not part of this repository")
+    data = data if WHOLE_BENCHMARKS else sample_of(data, tmp_path)
     done = tom("eval", format_name, data, "--json")
     for record in json_lines(done.stdout):
         assert_valid("eval-record.schema.json", record, f"{data.name}:{record['line']}")  # type: ignore[index]

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from tomcli.interfaces.replace_file import replace_file
+from tomcli.interfaces.replace_file import replace_file, replacing
 
 
 def test_a_fifo_is_written_to_and_stays_a_fifo(tmp_path: Path):
@@ -59,3 +59,34 @@ def test_a_read_only_file_is_refused_and_kept(tmp_path: Path):
     with pytest.raises(PermissionError, match="read-only"):
         replace_file(kept, b"overwritten\n")
     assert kept.read_text() == "precious\n" and os.listdir(tmp_path) == ["kept.xml"]
+
+
+def test_writes_a_new_file_and_replaces_an_old_one(tmp_path):
+    path = tmp_path / "story.tom"
+    replace_file(path, b"first\n")
+    replace_file(path, "second ✓\n".encode())
+    assert path.read_text(encoding="utf-8") == "second ✓\n"
+    assert [p.name for p in tmp_path.iterdir()] == ["story.tom"]
+
+
+def test_keeps_the_old_files_permissions(tmp_path):
+    path = tmp_path / "story.tom"
+    path.write_text("old")
+    path.chmod(0o640)
+    replace_file(path, b"new")
+    assert path.stat().st_mode & 0o777 == 0o640
+
+
+def test_a_failed_write_leaves_the_old_file_and_no_temporary(tmp_path):
+    path = tmp_path / "story.tom"
+    path.write_text("old")
+    with pytest.raises(OSError, match="disk full"), replacing(path) as handle:
+        handle.write("half")
+        raise OSError("disk full")
+    assert path.read_text() == "old"
+    assert [p.name for p in tmp_path.iterdir()] == ["story.tom"]
+
+
+def test_a_missing_folder_is_an_os_error(tmp_path):
+    with pytest.raises(FileNotFoundError):
+        replace_file(tmp_path / "absent" / "story.tom", b"text")

@@ -8,6 +8,7 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+from tests.support.examples import examples
 from tests.support.storytelling import one, tell
 from tomcli.errors import TomError
 from tomcli.language import vocabulary
@@ -113,7 +114,7 @@ def names_of(session: Session) -> list[str]:
     return [*world.agents, *world.things, *world.room_names]
 
 
-@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@settings(max_examples=examples(3), suppress_health_check=[HealthCheck.too_slow])
 @given(line_with_insertions())
 def test_no_name_ever_holds_a_function_word(line):
     session = tell(SETUP)

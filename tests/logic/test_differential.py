@@ -3,7 +3,7 @@ implementation of Definitions 2–4 (tests/literal_del.py), on random stories an
 
 from __future__ import annotations
 
-from hypothesis import given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 from tests.support.literal_del import LiteralStory
@@ -38,13 +38,11 @@ def _schedule(plan: Plan, questions) -> dict[int, list]:
     return by_time
 
 
-@settings(max_examples=150, deadline=None)
 @given(stories, asked)
 def test_every_answer_agrees_with_the_literal_implementation(plan, questions):
     _agree_with_the_literal_implementation(plan, questions)
 
 
-@settings(max_examples=100, deadline=None)
 @given(hiding_stories, asked)
 def test_a_hiding_is_the_literal_private_action(plan, questions):
     """`i hides c in b`: the move there, observed by i alone (Definition 3 with the observers {i})."""
@@ -103,7 +101,6 @@ engine_steps = st.lists(
 )
 
 
-@settings(max_examples=60, deadline=None)
 @given(
     engine_steps,
     st.sets(st.sampled_from(AGENTS)),

@@ -2,8 +2,11 @@
 
 from __future__ import annotations
 
+import pytest
 from typer.testing import CliRunner
 
+from tests.support.cli import tom
+from tests.support.storytelling import SCENARIOS
 from tomcli.interfaces.cli import app
 from tomcli.interfaces.shell import app as shell_app
 from tomcli.language.ast import TrustPolicy
@@ -28,3 +31,27 @@ def test_shell_defaults_are_those_of_run(monkeypatch):
     assert CliRunner().invoke(app, ["shell"]).exit_code == 0
     session = started[0]
     assert not session.open_containers and session.trust is TrustPolicy.everyone and not session.strict
+
+
+SALLY_ANNE = b"Sally and Anne are in the room.\nSally puts the marble in the basket.\nSally leaves.\n"
+
+
+SALLY_ANNE += b"Anne moves the marble to the box.\nWhere will Sally look for the marble?\n"
+
+
+@pytest.fixture(autouse=True)
+def private_state_directory(monkeypatch, tmp_path):
+    monkeypatch.setenv("XDG_STATE_HOME", str(tmp_path / "state"))
+
+
+@pytest.mark.parametrize("command", [["shell"], []])
+def test_piped_lines_are_told_and_answered(command):
+    ran = tom(*command, stdin=SALLY_ANNE)
+    assert ran.returncode == 0, ran.stderr
+    assert "Sally will look for the marble in the basket." in ran.stdout.decode()
+
+
+def test_a_story_given_is_told_first():
+    ran = tom("shell", "--story", str(SCENARIOS / "sally_anne.tom"), stdin=b"Where is the red cube?\n")
+    assert ran.returncode == 0, ran.stderr
+    assert ran.stdout.decode().splitlines()[-1].strip() == "The red cube is in box 2."

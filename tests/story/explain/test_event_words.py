@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import re
 
-from hypothesis import given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 
 from tests.support.storytelling import told
@@ -93,7 +93,6 @@ def _assert_worded_from_their_sentences(session: Session, lines: list[str], targ
             assert not _names(event, AGENTS) & _names(who, AGENTS), (who, event, explanation.say)
 
 
-@settings(max_examples=80, deadline=None)
 @given(draws, st.booleans())
 def test_every_event_an_explanation_names_is_worded_from_its_own_sentence(draws, open_containers):
     lines = plan(draws)

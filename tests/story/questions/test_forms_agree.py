@@ -8,6 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from tests.support import general_stories, room_stories
+from tests.support.examples import examples
 from tests.support.storytelling import question, told
 from tomcli.story.questions.answer import Answer
 from tomcli.story.questions.registry import ask
@@ -52,7 +53,7 @@ def assert_forms_agree(session: Session, agents: list[str], things: tuple[str, .
                     ]
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=examples(0.4))
 @given(general_stories.plans)
 def test_forms_of_one_query_answer_alike_after_tellings_and_watches(drawn):
     trust, steps = drawn
@@ -61,7 +62,7 @@ def test_forms_of_one_query_answer_alike_after_tellings_and_watches(drawn):
     assert_forms_agree(session, agents, general_stories.OBJECTS)
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=examples(0.4))
 @given(room_stories.events, st.booleans())
 def test_forms_of_one_query_answer_alike_in_named_rooms(draws, open_containers):
     lines = room_stories.SETUP + room_stories.plan(draws, room_stories.Literal(open_containers))
@@ -73,7 +74,7 @@ def test_forms_of_one_query_answer_alike_in_named_rooms(draws, open_containers):
 PLUM_IN_THE_HALL = ["Zed entered the hall.", "The plum is in the hall."]  # the container `hall`, once …
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=examples(0.4))
 @given(room_stories.events, st.booleans(), st.booleans())
 def test_forms_of_one_query_answer_alike_about_an_object_placed_in_a_room(draws, open_containers, moved):
     """… the plum is moved (an object), or stays where it is (then a container placed in the room)."""

@@ -8,6 +8,7 @@ from hypothesis import given, settings
 
 from tests.story.explain.test_view import SALLY_ANNE, SALLY_MISSED, SALLY_SAW, TO_SALLY, TO_SALLY_SHORT
 from tests.support import general_stories
+from tests.support.examples import examples
 from tests.support.storytelling import question, say, told
 from tomcli.errors import TomError
 from tomcli.logic.formulas import in_atom
@@ -147,7 +148,7 @@ def test_why_after_no_container_names_each_place_ruled_out():
     )
 
 
-@settings(max_examples=40, deadline=None)
+@settings(max_examples=examples(0.4))
 @given(general_stories.plans)
 def test_why_after_no_place_found_rests_on_the_places_not_ruled_out(drawn):
     """Faithful: the places said possible are exactly those the chain does not rule out (B ¬In fails
