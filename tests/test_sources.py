@@ -11,19 +11,25 @@ import pytest
 
 from tomcli.errors import TomError
 from tomcli.sources import (
+    ENDLESS,
     EVENTS,
     OVERLONG,
     SHELL_INPUT,
     InputLimits,
+    SettingError,
     bounded_lines,
     decode_line,
     decode_lines,
+    holds_lone_surrogate,
     json_prefix,
     json_value,
+    line_too_long,
     open_binary,
     read_lines,
+    read_text,
     source_name,
     split_lines,
+    standard_input,
     story_lines,
 )
 
@@ -150,13 +156,52 @@ def test_an_input_past_the_limit_is_refused_without_reading_it_all(monkeypatch):
     assert endless.asked <= 1001
 
 
-@pytest.mark.parametrize("value", ["many", "0", "-5"])
-def test_a_limit_that_is_not_a_number_of_bytes_says_so_and_the_default_holds(monkeypatch, capsys, value):
-    monkeypatch.setenv("TOM_MAX_LINE_BYTES", value)
-    assert InputLimits.from_environment() == InputLimits() == InputLimits.from_environment()
-    assert capsys.readouterr().err == (
-        f"warning: TOM_MAX_LINE_BYTES={value!r} is not a number of bytes; reading with the default, 65536\n"
-    )
+BAD_LIMITS = [
+    "many",
+    "0",
+    "-5",
+    "²",
+    "1e6",
+    "99999999999999999999999",
+    "1099511627776",
+    "9223372036854775806",
+]
+
+
+@pytest.mark.parametrize("name", ["TOM_MAX_LINE_BYTES", "TOM_MAX_INPUT_BYTES"])
+@pytest.mark.parametrize("value", BAD_LIMITS)
+def test_a_limit_that_is_not_a_number_of_bytes_in_range_is_a_setting_error(monkeypatch, name, value):
+    monkeypatch.setenv(name, value)
+    with pytest.raises(SettingError) as refused:
+        InputLimits.from_environment()
+    assert refused.value.message == f"{name}={value!r} is not a number of bytes from 1 to 1073741824"
+    assert refused.value.render().startswith("error: ") and "default" in refused.value.hint
+
+
+def test_a_limit_in_range_is_taken_and_an_empty_one_is_the_default(monkeypatch):
+    monkeypatch.setenv("TOM_MAX_LINE_BYTES", " 1073741824 ")
+    monkeypatch.setenv("TOM_MAX_INPUT_BYTES", "")
+    assert InputLimits.from_environment() == InputLimits(line_bytes=1 << 30)
+
+
+def test_a_story_is_read_in_chunks_so_a_large_limit_allocates_nothing_up_front(monkeypatch):
+    asked: list[int] = []
+
+    class Empty(io.RawIOBase):
+        def readinto(self, buffer) -> int:
+            asked.append(len(buffer))
+            return 0
+
+    monkeypatch.setattr(sys, "stdin", types.SimpleNamespace(buffer=Empty()))
+    monkeypatch.setenv("TOM_MAX_INPUT_BYTES", str(1 << 30))
+    assert story_lines("-") == [] and max(asked) <= 1 << 20
+
+
+def test_a_closed_standard_input_is_a_setting_error(monkeypatch):
+    monkeypatch.setattr(sys, "stdin", None)
+    for read in (standard_input, lambda: story_lines("-")):
+        with pytest.raises(SettingError, match="standard input is closed"):
+            read()
 
 
 def test_a_stream_is_read_line_by_line_and_an_overlong_line_is_skipped(monkeypatch):
@@ -165,9 +210,56 @@ def test_a_stream_is_read_line_by_line_and_an_overlong_line_is_skipped(monkeypat
     assert list(bounded_lines(stream)) == [b"short\r\n", OVERLONG, b"12345678\r\n", b"last"]
 
 
+def test_a_line_that_never_ends_stops_the_stream_past_the_input_limit(monkeypatch):
+    monkeypatch.setenv("TOM_MAX_LINE_BYTES", "8")
+    monkeypatch.setenv("TOM_MAX_INPUT_BYTES", "1000")
+    zeros = io.BufferedReader(Zeros())
+    assert list(bounded_lines(zeros)) == [ENDLESS]
+    error = line_too_long("<stdin>", 1, 8, ENDLESS)
+    assert error.message == "the line is longer than 8 bytes and has no line break: reading stopped"
+
+
+class Zeros(io.RawIOBase):
+    """`/dev/zero`: as many NUL bytes as asked for, for ever."""
+
+    def readable(self) -> bool:
+        return True
+
+    def readinto(self, buffer) -> int:
+        buffer[:] = bytes(len(buffer))
+        return len(buffer)
+
+
 def test_json_nested_too_deeply_is_bad_json_not_a_recursion_error():
     deep = "[" * 100_000 + "]" * 100_000
     for decode in (json_value, json_prefix):
         with pytest.raises(json.JSONDecodeError, match="nested too deeply"):
             decode(deep)
     assert json_value(' {"a": [1]} ') == {"a": [1]} and json_prefix('{"a": 1} {') == ({"a": 1}, 8)
+
+
+def test_an_integer_past_pythons_digit_limit_is_bad_json_with_its_column():
+    for decode in (json_value, json_prefix):
+        with pytest.raises(json.JSONDecodeError) as refused:
+            decode('{"n": ' + "7" * 5000 + "}")
+        assert (refused.value.msg, refused.value.colno) == ("a number longer than 4300 digits", 7)
+
+
+@pytest.mark.parametrize("text", ['"\\ud800"', '{"a": ["x\\udc00"]}', '{"\\udbff": 1}'])
+def test_a_lone_surrogate_is_not_valid_unicode(text):
+    for decode in (json_value, json_prefix):
+        with pytest.raises(json.JSONDecodeError, match="not valid Unicode: a lone surrogate"):
+            decode(text)
+
+
+def test_a_surrogate_pair_and_an_escaped_backslash_are_valid():
+    assert json_value('["\\ud83d\\ude00", "\\\\ud800"]') == ["\U0001f600", "\\ud800"]
+    assert not holds_lone_surrogate({"a": ("x", {"\U0001f600"})}) and holds_lone_surrogate(["\ud800"])
+
+
+def test_a_document_is_bounded_by_the_input_limit_not_the_line_limit(tmp_path, monkeypatch):
+    document = tmp_path / "hitom.json"
+    document.write_text(json.dumps({"data": ["x" * 200_000]}), encoding="utf-8")
+    assert json_value(read_text(str(document))) == {"data": ["x" * 200_000]}
+    monkeypatch.setenv("TOM_MAX_INPUT_BYTES", "1000")
+    assert refusal(read_text, str(document)).message == "the input is larger than 1000 bytes"

@@ -11,10 +11,10 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import sys
 from collections.abc import Iterator
 from dataclasses import dataclass
-from functools import cache
 from pathlib import Path
 from typing import BinaryIO
 
@@ -48,6 +48,12 @@ EVENTS = SourceKind(
     noun="stream",
     directory_hint="give one .jsonl file",
 )
+DOCUMENT = SourceKind(
+    encoding_hint="save the file as UTF-8 text",
+    binary_hint="is this a binary file? benchmark files are UTF-8 text",
+    noun="file",
+    directory_hint="give a file",
+)
 # Lines piped into `tom shell`: only their encoding is checked here (the parser reports a NUL
 # byte or a byte-order mark as an unexpected character).
 SHELL_INPUT = SourceKind(encoding_hint="send the story as UTF-8 text", binary_hint=None, strip_bom=False)
@@ -55,6 +61,9 @@ SHELL_INPUT = SourceKind(encoding_hint="send the story as UTF-8 text", binary_hi
 
 LINE_ENV = "TOM_MAX_LINE_BYTES"
 INPUT_ENV = "TOM_MAX_INPUT_BYTES"
+
+
+LIMIT_RANGE = (1, 1 << 30)  # what either setting may be: a byte to a gibibyte
 
 
 @dataclass(frozen=True)
@@ -68,28 +77,42 @@ class InputLimits:
 
     @classmethod
     def from_environment(cls) -> InputLimits:
-        """The defaults, raised (or lowered) by `TOM_MAX_LINE_BYTES` and `TOM_MAX_INPUT_BYTES`."""
+        """The defaults, raised (or lowered) by `TOM_MAX_LINE_BYTES` and `TOM_MAX_INPUT_BYTES`;
+        a setting that is not a number of bytes in `LIMIT_RANGE` is a `SettingError`."""
         default = cls()
         return cls(
             _bytes_setting(LINE_ENV, default.line_bytes), _bytes_setting(INPUT_ENV, default.input_bytes)
         )
 
 
+class SettingError(Exception):
+    """How `tom` was started (an environment variable, a closed standard input) is wrong, not
+    the input: not a `TomError`, so no command takes it for one bad line; `tom` exits 2."""
+
+    def __init__(self, message: str, hint: str) -> None:
+        super().__init__(message)
+        self.message, self.hint = message, hint
+
+    def render(self) -> str:
+        return f"error: {self.message}\n  hint: {self.hint}"
+
+
+_ASCII_DIGITS = re.compile(r"[0-9]+")
+
+
 def _bytes_setting(name: str, default: int) -> int:
-    """A limit from the environment; one that is not a number of bytes is said (once) and the
-    default used, so that a typo in a setting never stops a reader half-way through a stream."""
+    """A limit from the environment: ASCII digits only (`isdigit` also takes `²`), within
+    `LIMIT_RANGE` (a limit of a terabyte is a `MemoryError`, not a limit)."""
     text = os.environ.get(name, "").strip()
     if not text:
         return default
-    if not text.isdigit() or int(text) == 0:
-        _warn_once(f"{name}={text!r} is not a number of bytes; reading with the default, {default}")
-        return default
-    return int(text)
-
-
-@cache
-def _warn_once(message: str) -> None:
-    print(f"warning: {message}", file=sys.stderr, flush=True)
+    low, high = LIMIT_RANGE
+    if _ASCII_DIGITS.fullmatch(text) and low <= int(text) <= high:
+        return int(text)
+    raise SettingError(
+        f"{name}={text[:40]!r} is not a number of bytes from {low} to {high}",
+        hint=f"unset it to read with the default, {default} bytes",
+    )
 
 
 def source_name(path: str) -> str:
@@ -100,32 +123,75 @@ def source_name(path: str) -> str:
 def story_lines(path: str) -> list[str]:
     """A story's lines: `-` is standard input, anything else a file."""
     if path == STDIN:
-        return decode_lines(_read_whole(sys.stdin.buffer, STDIN_NAME), STDIN_NAME)
+        return decode_lines(_read_whole(standard_input(), STDIN_NAME), STDIN_NAME)
     return read_lines(path)
+
+
+def standard_input() -> BinaryIO:
+    """Standard input's bytes; started with `<&-` there are none, which is a usage error."""
+    if sys.stdin is None:
+        raise SettingError("standard input is closed", hint="give a file, or pipe the input in")
+    return sys.stdin.buffer
 
 
 def read_lines(path: str) -> list[str]:
     """A story file's lines, refusing a missing file, a directory, NUL bytes, non-UTF-8 and
     lines or files past the `InputLimits`, with a position."""
+    return decode_lines(_file_bytes(path, STORY), path)
+
+
+def read_text(path: str) -> str:
+    """A whole document (a JSON file, a CSV table) as text, bounded by the input limit only: a
+    document written on one line is not a line, and the reader places its own records."""
+    return _decode(_file_bytes(path, DOCUMENT), path, DOCUMENT, "file")
+
+
+def _file_bytes(path: str, kind: SourceKind) -> bytes:
     try:
         with Path(path).open("rb") as opened:
-            data = _read_whole(opened, path)
+            return _read_whole(opened, path)
     except OSError as error:
-        raise _unreadable(path, error, STORY) from None
-    return decode_lines(data, path)
+        raise _unreadable(path, error, kind) from None
 
 
 def _read_whole(stream: BinaryIO, source: str) -> bytes:
-    """All of a story, or a `TomError` as soon as it passes the size limit (`/dev/zero` never ends)."""
+    """All of a story, or a `TomError` as soon as it passes the size limit (`/dev/zero` never ends);
+    read a mebibyte at a time, so that memory grows with the input, not with the limit."""
     limit = InputLimits.from_environment().input_bytes
-    data = stream.read(limit + 1)
-    if len(data) > limit:
+    chunks: list[bytes] = []
+    size = 0
+    while size <= limit and (chunk := stream.read(min(READ_CHUNK, limit + 1 - size))):
+        chunks.append(chunk)
+        size += len(chunk)
+    if size > limit:
         raise TomError(
             f"the input is larger than {limit} bytes",
             source=source,
             hint=f"is this a story? to read bigger ones, set {INPUT_ENV} to more bytes",
         )
-    return data
+    return b"".join(chunks)
+
+
+READ_CHUNK = 1 << 20
+
+
+def files_under(folder: str, suffix: str) -> tuple[list[str], list[str]]:
+    """Every regular file named `*suffix` under a folder, in sorted order, and what was skipped,
+    said for a person: a FIFO or device so named (reading it would wait for ever), a subfolder
+    that cannot be read."""
+    found: list[Path] = []
+    skipped: list[str] = []
+
+    def unreadable(error: OSError) -> None:
+        skipped.append(f"cannot read the folder '{error.filename}' ({error.strerror}): skipped")
+
+    for root, _, names in os.walk(folder, onerror=unreadable):
+        for path in (Path(root, name) for name in names if name.endswith(suffix)):
+            if path.is_file():
+                found.append(path)
+            else:
+                skipped.append(f"'{path}' is not a regular file (a pipe or a device): skipped")
+    return [str(path) for path in sorted(found)], sorted(skipped)
 
 
 def open_binary(path: str, kind: SourceKind) -> BinaryIO:
@@ -161,23 +227,34 @@ def decode_line(raw: bytes, source: str, line: int, kind: SourceKind) -> str:
     return _decode(raw, source, kind, "line", line).removesuffix("\n").removesuffix("\r")
 
 
+@dataclass(frozen=True)
 class Overlong:
-    """Where a line past the `InputLimits` was: its bytes are skipped, not held."""
+    """Where a line past the `InputLimits` was: its bytes are skipped, not held.  `endless`: no line
+    break came within the input limit either (`/dev/zero`), so reading stopped there."""
+
+    endless: bool = False
 
 
 OVERLONG = Overlong()
+ENDLESS = Overlong(endless=True)
 
 
 def bounded_lines(stream: BinaryIO) -> Iterator[bytes | Overlong]:
     """Each line of a binary stream, with its line break, as it arrives; `OVERLONG` for a line
-    longer than the `InputLimits`."""
-    limit = InputLimits.from_environment().line_bytes
-    while line := stream.readline(limit + 2):  # the limit, and "\r\n"
-        if not too_long(line, limit):
+    longer than the `InputLimits` (its rest skipped to the next line break), and `ENDLESS`, the
+    last, for one whose line break does not come within the input limit."""
+    limits = InputLimits.from_environment()
+    while line := stream.readline(limits.line_bytes + 2):  # the limit, and "\r\n"
+        if not too_long(line, limits.line_bytes):
             yield line
             continue
-        while line and not line.endswith(b"\n"):
-            line = stream.readline(1 << 16)
+        skipped = len(line)
+        while line and not line.endswith(b"\n") and skipped <= limits.input_bytes:
+            line = stream.readline(READ_CHUNK)
+            skipped += len(line)
+        if skipped > limits.input_bytes:
+            yield ENDLESS
+            return
         yield OVERLONG
 
 
@@ -186,10 +263,11 @@ def too_long(line: bytes, limit: int) -> bool:
     return len(line.removesuffix(b"\n").removesuffix(b"\r")) > limit
 
 
-def line_too_long(source: str, line: int, limit: int) -> TomError:
+def line_too_long(source: str, line: int, limit: int, overlong: Overlong = OVERLONG) -> TomError:
     """The refusal of a line past `InputLimits.line_bytes`, placed where it passes the limit."""
+    endless = " and has no line break: reading stopped" if overlong.endless else ""
     return TomError(
-        f"the line is longer than {limit} bytes",
+        f"the line is longer than {limit} bytes{endless}",
         column=limit + 1,
         source=source,
         line=line,
@@ -197,25 +275,68 @@ def line_too_long(source: str, line: int, limit: int) -> TomError:
     )
 
 
+def text_too_long(line: str, limit: int) -> bool:
+    """Is a line of text longer than `limit` bytes in UTF-8 (encoded only when it may be)?"""
+    return len(line) > limit or (len(line) * 4 > limit and len(line.encode("utf-8", "surrogatepass")) > limit)
+
+
 def json_value(text: str) -> object:
-    """`json.loads`, but JSON nested too deeply to decode is a `json.JSONDecodeError` like any
-    other bad line (not a RecursionError that ends the stream)."""
-    try:
-        return json.loads(text)
-    except RecursionError:
-        raise json.JSONDecodeError("nested too deeply", text, 0) from None
+    """`json.loads`, but JSON that cannot be held is a `json.JSONDecodeError` like any other bad
+    line, not an exception that ends the stream: nesting too deep to decode, an integer longer than
+    Python converts (4,300 digits), a string with a lone surrogate (`"\\ud800"`, not Unicode)."""
+    return json_prefix(text, whole=True)[0]
 
 
-def json_prefix(text: str) -> tuple[object, int]:
-    """The JSON value at the start of `text` and where it ends (`JSONDecoder.raw_decode`), too
-    deep nesting being a `json.JSONDecodeError`."""
+def json_prefix(text: str, *, whole: bool = False) -> tuple[object, int]:
+    """The JSON value at the start of `text` and where it ends (`JSONDecoder.raw_decode`; `whole`:
+    the value is all of `text`, as `json.loads` reads it), refused as `json_value` says."""
     try:
-        return _DECODER.raw_decode(text)
+        value, end = (json.loads(text), len(text)) if whole else _DECODER.raw_decode(text)
     except RecursionError:
         raise json.JSONDecodeError("nested too deeply", text, 0) from None
+    except json.JSONDecodeError:
+        raise
+    except ValueError:  # Python's bound on converting digits to an int
+        long_number = LONG_NUMBER.search(text)
+        raise json.JSONDecodeError(
+            f"a number longer than {sys.get_int_max_str_digits()} digits",
+            text,
+            long_number.start() if long_number else 0,
+        ) from None
+    _refuse_lone_surrogates(value, text)
+    return value, end
 
 
 _DECODER = json.JSONDecoder()
+LONG_NUMBER = re.compile(rf"\d{{{sys.get_int_max_str_digits() + 1},}}")
+SURROGATE_ESCAPE = re.compile(r"\\u[dD][89a-fA-F][0-9a-fA-F]{2}")
+SURROGATE = re.compile("[\ud800-\udfff]")
+
+
+def _refuse_lone_surrogates(value: object, text: str) -> None:
+    """A `json.JSONDecodeError` at the first surrogate escape if a string of `value` holds a lone
+    surrogate (one that would fail to be written out as UTF-8)."""
+    if SURROGATE_ESCAPE.search(text) and holds_lone_surrogate(value):  # only an escape makes one
+        found = SURROGATE_ESCAPE.search(text)
+        where = found.start() if found else 0
+        escape = text[where : where + 6]
+        raise json.JSONDecodeError(f"not valid Unicode: a lone surrogate {escape}", text, where)
+
+
+def holds_lone_surrogate(value: object) -> bool:
+    """Does a string in `value` (lists, dicts, tuples and sets of them) hold a lone surrogate, which
+    no UTF-8 output can write?  (Python and JSON escapes make them; UTF-8 input cannot.)"""
+    pending = [value]
+    while pending:
+        item = pending.pop()
+        if isinstance(item, dict):
+            pending.extend(item.keys())
+            pending.extend(item.values())
+        elif isinstance(item, list | tuple | set | frozenset):
+            pending.extend(item)
+        elif isinstance(item, str) and SURROGATE.search(item):
+            return True
+    return False
 
 
 def _decode(data: bytes, source: str, kind: SourceKind, unit: str, line: int = 1) -> str:

@@ -100,13 +100,19 @@ def _no_command(
 def main() -> None:
     """Run the command.  A standard output that cannot be written (closed, a full disk) is one line
     on stderr and exit 1; a reader that stopped reading (`tom run … | head`) ends it quietly, exit 1."""
+    from tomcli.sources import InputLimits, SettingError
+
     if sys.stdout is None:  # started with `>&-`
         _stop("standard output is closed")
     try:
         try:
+            InputLimits.from_environment()  # a bad setting stops `tom` before any input is read
             app(prog_name="tom")  # also as `python -m tomcli`, so completion scripts name `tom`
         finally:
             sys.stdout.flush()
+    except SettingError as error:
+        print(error.render(), file=sys.stderr)
+        raise SystemExit(2) from None
     except OSError as error:
         if error.errno not in STDOUT_FAILURES or error.filename is not None:
             raise

@@ -59,7 +59,8 @@ def heard_lines(stream: BinaryIO, warn: Callable[[str], None]) -> Iterator[str]:
     for number, raw in enumerate(bounded_lines(stream), start=1):
         if isinstance(raw, Overlong):
             limit = InputLimits.from_environment().line_bytes
-            warn(f"line {number}: longer than {limit} bytes; skipped (set {LINE_ENV} to read longer lines)")
+            skipped = "no line break follows: reading stopped" if raw.endless else "skipped"
+            warn(f"line {number}: longer than {limit} bytes; {skipped} (set {LINE_ENV} to read longer lines)")
             yield "\n"
         else:
             yield raw.decode("utf-8", errors="replace")

@@ -14,7 +14,7 @@ from pathlib import Path
 
 from tomcli.errors import TomError
 from tomcli.language import ast
-from tomcli.sources import STDIN, source_name, story_lines
+from tomcli.sources import STDIN, files_under, source_name, story_lines
 from tomcli.story.lookalikes import as_warning
 from tomcli.story.session import NO_LIMITS, Limits, Reply, Session
 
@@ -104,11 +104,14 @@ def _stories(lines: Sequence[str]) -> Iterator[tuple[int, int]]:
 
 def story_files(paths: list[str]) -> Iterator[str]:
     """Files as given, and every `.tom` file under a directory, in sorted order (a directory with
-    none is passed on as it is, so that reading it reports the problem)."""
+    none is passed on as it is, so that reading it reports the problem); what a directory's walk
+    skipped (a pipe named `x.tom`, a folder that cannot be read) is warned of."""
     for path in paths:
-        stories = sorted(Path(path).rglob("*.tom")) if path != STDIN and Path(path).is_dir() else []
+        stories, skipped = files_under(path, ".tom") if path != STDIN and Path(path).is_dir() else ([], [])
+        for note in skipped:
+            print(f"warning: {note}", file=sys.stderr)
         if stories:
-            yield from map(str, stories)
+            yield from stories
         else:
             yield path
 

@@ -7,12 +7,12 @@ from __future__ import annotations
 import json
 import os
 import select
-import sys
 from collections.abc import Iterator
 
 from tomcli.errors import TomError
 from tomcli.perception.events import EXAMPLE
 from tomcli.sources import (
+    ENDLESS,
     EVENTS,
     OVERLONG,
     InputLimits,
@@ -22,6 +22,7 @@ from tomcli.sources import (
     json_value,
     line_too_long,
     open_binary,
+    standard_input,
     too_long,
 )
 
@@ -40,16 +41,18 @@ def stream_lines(path: str, idle: float | None = None) -> Iterator[tuple[int, st
     if opened is not None:
         raws = bounded_lines(opened)
     else:
-        raws = _live(sys.stdin.buffer.fileno(), idle) if idle else bounded_lines(sys.stdin.buffer)
-    number = 0
+        stdin = standard_input()
+        raws = _live(stdin.fileno(), idle) if idle else bounded_lines(stdin)
+    number, previous = 0, None
     try:
         for raw in raws:
             if raw is None:
                 yield number, None
                 continue
-            number += 1
+            number += 0 if raw is ENDLESS and previous is OVERLONG else 1  # (a live line said twice)
+            previous = raw
             if isinstance(raw, Overlong):
-                yield number, line_too_long(source, number, InputLimits.from_environment().line_bytes)
+                yield number, line_too_long(source, number, InputLimits.from_environment().line_bytes, raw)
             else:
                 yield number, _decode(raw, source, number)
     finally:
@@ -59,9 +62,11 @@ def stream_lines(path: str, idle: float | None = None) -> Iterator[tuple[int, st
 
 def _live(fd: int, idle: float) -> Iterator[bytes | Overlong | None]:
     """Lines from a file descriptor as they come (`OVERLONG` for one past the limit, whose bytes
-    are dropped as they come), and `None` for each `idle` seconds of silence."""
-    limit = InputLimits.from_environment().line_bytes
-    pending, skipping = b"", False
+    are dropped as they come, then `ENDLESS` if no line break comes within the input limit),
+    and `None` for each `idle` seconds of silence."""
+    limits = InputLimits.from_environment()
+    limit = limits.line_bytes
+    pending, skipping, skipped = b"", False, 0  # skipped: bytes of a skipped line so far
     while True:
         ready, _, _ = select.select([fd], [], [], idle)
         if not ready:
@@ -78,6 +83,10 @@ def _live(fd: int, idle: float) -> Iterator[bytes | Overlong | None]:
                 skipping = False
                 continue
             yield OVERLONG if too_long(line, limit) else line + b"\n"
+        skipped = skipped + len(chunk) if skipping else 0
+        if skipped > limits.input_bytes:  # no line break is coming (`/dev/zero`)
+            yield ENDLESS
+            return
         if too_long(pending, limit):
             if not skipping:
                 yield OVERLONG
@@ -100,7 +109,7 @@ def json_record(text: str, source: str, line: int) -> dict | None:
         record = json_value(text)
     except json.JSONDecodeError as error:
         raise TomError(
-            f"not JSON: {error.msg.lower()}",
+            f"not JSON: {error.msg[:1].lower()}{error.msg[1:]}",
             column=error.colno,
             source=source,
             line=line,

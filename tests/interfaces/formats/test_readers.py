@@ -170,3 +170,74 @@ def test_a_bad_csv_row_is_refused_and_the_rows_after_it_are_read(tmp_path):
     assert short.refusal.line == 2 and short.refusal.hint
     assert deep.refusal is not None and "nested too deeply" in deep.refusal.message and deep.refusal.line == 3
     assert good.refusal is None and (good.line, good.index) == (4 + NUMBERED.count("\n"), 3)
+
+
+GOOD_RECORD = json.dumps({"story": NUMBERED, "question": QUESTION, "answer": "box"})
+
+
+@pytest.mark.parametrize(
+    ("bad_line", "message"),
+    [
+        ('{"story": "x", "question": "q", "answer": ' + "9" * 5000 + "}", "a number longer than 4300 digits"),
+        ('{"story": "x", "question": "q", "answer": "\\ud800"}', "not valid Unicode: a lone surrogate"),
+        (
+            json.dumps({"story": "x" * 70_000, "question": "q", "answer": "a"}),
+            "the line is longer than 65536",
+        ),
+    ],
+)
+def test_a_json_line_that_cannot_be_held_is_one_refused_record(tmp_path, bad_line, message):
+    path = tmp_path / "s.jsonl"
+    path.write_text(f"{GOOD_RECORD}\n{bad_line}\n{GOOD_RECORD}\n", encoding="utf-8")
+    first, bad, last = formats()["jsonl"].read(str(path))
+    assert first.refusal is None and last.refusal is None and last.line == 3
+    assert bad.refusal is not None and message in bad.refusal.message and bad.refusal.line == 2
+
+
+@pytest.mark.parametrize(
+    ("answer", "message"),
+    [
+        ("{[1]: 2}", "unhashable type: 'list'"),
+        ("{{}}", "unhashable type: 'dict'"),
+        ("['\\ud800']", "not valid Unicode"),
+    ],
+)
+def test_a_csv_cell_python_cannot_build_refuses_its_row(tmp_path, answer, message):
+    path = tmp_path / "s.csv"
+    with path.open("w", newline="", encoding="utf-8") as handle:
+        writer = csv.writer(handle)
+        writer.writerow(["story", "question", "answer"])
+        writer.writerow(["Mila entered the den.", "Where is Mila?", answer])
+        writer.writerow([NUMBERED, QUESTION, "box"])
+    bad, good = formats()["csv"].read(str(path))
+    assert bad.refusal is not None and message in bad.refusal.message
+    assert (bad.refusal.source, bad.refusal.line, bad.refusal.text) == (str(path), 2, answer)
+    assert good.refusal is None
+
+
+def test_a_csv_row_past_the_line_limit_is_refused_and_the_rest_read(tmp_path):
+    path = tmp_path / "s.csv"
+    with path.open("w", newline="", encoding="utf-8") as handle:
+        writer = csv.writer(handle)
+        writer.writerow(["story", "question", "answer"])
+        writer.writerow(["A enters. " * 7_000, QUESTION, "box"])
+        writer.writerow([NUMBERED, QUESTION, "box"])
+    long, good = formats()["csv"].read(str(path))
+    assert long.refusal is not None and long.refusal.message == "a row longer than 65536 bytes"
+    assert long.refusal.line == 2 and good.refusal is None
+
+
+def test_a_hitom_document_on_one_line_is_not_refused_as_a_long_line(tmp_path):
+    row = {
+        "story": "1 Mila entered the den.",
+        "question": "Where is Mila?",
+        "answer": "den",
+        "question_order": 0,
+        "deception": False,
+        "prompting_type": "VP",
+    }
+    path = tmp_path / "hitom.json"
+    path.write_text(json.dumps({"data": [row] * 600}), encoding="utf-8")
+    assert path.stat().st_size > 1 << 16 and "\n" not in path.read_text()
+    examples = list(formats()["hitom"].read(str(path)))
+    assert len(examples) == 600 and all(example.refusal is None for example in examples)

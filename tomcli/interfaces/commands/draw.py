@@ -8,13 +8,14 @@ from typing import Annotated
 
 import typer
 
+from tomcli.errors import TomError
+from tomcli.interfaces.commands.options import DpiOption, MaxWorldsOption
+from tomcli.logic.engines import MAX_WORLDS
+
 Story = Annotated[str, typer.Argument(help="The story file (.tom); '-' reads standard input.")]
 AtLine = Annotated[int | None, typer.Option("--at", min=1, help="The state after line AT (default: the end)")]
 Output = Annotated[
     str | None, typer.Option("--output", "-o", help="out.svg, .png, .pdf, .dot or .json [STORY.svg]")
-]
-Dpi = Annotated[
-    float | None, typer.Option("--dpi", min=1, max=2400, help="Resolution of PNG (and the scale of SVG/PDF).")
 ]
 HideSight = Annotated[bool, typer.Option("--no-observability", help="Hide who sees whom in the worlds.")]
 Steps = Annotated[bool, typer.Option("--steps", help="s0, s1, … side by side with the actions between them.")]
@@ -27,18 +28,23 @@ Why = Annotated[
     ),
 ]
 
+OUT_OF_MEMORY = TomError(
+    "not enough memory to draw this story (the story file is untouched)",
+    hint="draw an earlier state with --at LINE, leave out --steps, or bound the model with --max-worlds N",
+)
+
 
 def draw(
     file: Story,
     at: AtLine = None,
     output: Output = None,
-    dpi: Dpi = None,
+    dpi: DpiOption = None,
     no_observability: HideSight = False,
     steps: Steps = False,
     why: Why = None,
+    max_worlds: MaxWorldsOption = MAX_WORLDS,
 ) -> None:
     """Draw the epistemic state as the paper's figures do, bisimilar worlds merged."""
-    from tomcli.errors import TomError
     from tomcli.interfaces.draw import files as draw_files
     from tomcli.interfaces.draw.graphs import Replay
     from tomcli.interfaces.draw.why import highlight
@@ -46,6 +52,7 @@ def draw(
     from tomcli.interfaces.stories import report
     from tomcli.logic.engines import DEFAULT_ENGINES
     from tomcli.sources import STDIN, source_name, story_lines
+    from tomcli.story.session import Limits
 
     target = Path(output) if output else Path(("story" if file == STDIN else Path(file).stem) + ".svg")
     if target.suffix.lower() not in draw_files.FORMATS:
@@ -59,7 +66,7 @@ def draw(
         lines = story_lines(file)
         if at is not None and at > len(lines):
             raise typer.BadParameter(f"the story has {len(lines)} lines", param_hint="'--at'")
-        replay = Replay.of_lines(source_name(file), enumerate(lines[:at], start=1))
+        replay = Replay.of_lines(source_name(file), enumerate(lines[:at], start=1), Limits(max_worlds))
         snapshots = replay.steps() if steps else [replay.final()]
         if why is not None:
             path = highlight(snapshots[-1].state, replay.session, why, engines=DEFAULT_ENGINES)
@@ -67,6 +74,9 @@ def draw(
         written = draw_files.write_drawing(
             snapshots, target, steps=steps, hide_observability=no_observability, dpi=dpi
         )
+    except MemoryError:  # a picture's states, and `dot`'s input, are held at once
+        report(OUT_OF_MEMORY.at(source_name(file)))
+        raise typer.Exit(1) from None
     except TomError as error:
         report(error if error.source else error.at(source_name(file)))  # (the picture's own refusals)
         raise typer.Exit(1) from None

@@ -11,7 +11,6 @@ stderr, and changes nothing: the stream goes on.
 
 from __future__ import annotations
 
-import sys
 from typing import Annotated
 
 import typer
@@ -59,7 +58,7 @@ def listen(
     from tomcli.interfaces.speech.voice import open_voice
     from tomcli.interfaces.stories import print_warnings, report, tell_lines
     from tomcli.interfaces.transcripts import normalise, utterances
-    from tomcli.sources import STDIN_NAME, read_lines
+    from tomcli.sources import STDIN_NAME, read_lines, standard_input
     from tomcli.story.session import Limits, Session
 
     session = Session(
@@ -73,7 +72,7 @@ def listen(
         raise typer.Exit(1) from None
     with open_voice(voice.settings()) as speaking:
         for number, heard in utterances(
-            heard_lines(sys.stdin.buffer, warn_on_stderr), input_format, warn_on_stderr
+            heard_lines(standard_input(), warn_on_stderr), input_format, warn_on_stderr
         ):
             text = normalise(heard, session.story.world.agents)
             if not text:

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+from collections.abc import Callable
 from enum import StrEnum
 from typing import Annotated
 
@@ -46,13 +48,38 @@ MaxWorldsOption = Annotated[
         ),
     ),
 ]
+
+
+def finite_between(low: float, high: float, unit: str) -> Callable[[float | None], float | None]:
+    """An option's check that its number is finite and within [low, high]: click's `min`/`max`
+    let `nan` through (it compares false), and `inf` or `1e30` seconds overflow the system's timer."""
+
+    def check(value: float | None) -> float | None:
+        if value is not None and not (math.isfinite(value) and low <= value <= high):
+            raise typer.BadParameter(f"{value:g} is not a number of {unit} from {low:g} to {high:g}")
+        return value
+
+    return check
+
+
+TIMEOUT_RANGE = (0.001, 86_400.0)  # a millisecond to a day
 TimeoutOption = Annotated[
     float | None,
     typer.Option(
         "--timeout",
-        min=0.001,
         metavar="SECONDS",
-        help="Refuse a sentence or question that takes longer (the story so far is kept).",
+        callback=finite_between(*TIMEOUT_RANGE, "seconds"),
+        help="Refuse a sentence or question that takes longer (the story so far is kept); "
+        f"{TIMEOUT_RANGE[0]:g} to {TIMEOUT_RANGE[1]:g}.",
+    ),
+]
+DPI_RANGE = (1.0, 600.0)  # past 600, `dot` needs gigabytes for a large picture (memory grows as dpi²)
+DpiOption = Annotated[
+    float | None,
+    typer.Option(
+        "--dpi",
+        callback=finite_between(*DPI_RANGE, "dots per inch"),
+        help=f"Resolution of PNG (and the scale of SVG/PDF), {DPI_RANGE[0]:g} to {DPI_RANGE[1]:g}.",
     ),
 ]
 StrictOption = Annotated[

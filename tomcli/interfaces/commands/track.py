@@ -5,7 +5,6 @@ on standard error, and the count comes at the end.
 
 from __future__ import annotations
 
-import json
 import math
 import sys
 from collections.abc import Callable, Iterator
@@ -20,6 +19,7 @@ from tomcli.interfaces.commands.options import MaxWorldsOption, TimeoutOption
 from tomcli.interfaces.commands.voice import VoiceOptions, speaks
 from tomcli.interfaces.outputs import refuse_inputs_as_outputs, usage_error
 from tomcli.interfaces.speech.voice import open_voice
+from tomcli.json_lines import json_line
 from tomcli.logic.engines import MAX_WORLDS
 
 if TYPE_CHECKING:
@@ -181,7 +181,7 @@ def _events_file(path: str | None) -> Iterator[Callable[[Event], None] | None]:
 
     def write(event: Event) -> None:
         try:
-            handle.write(json.dumps(event.to_json(), ensure_ascii=False) + "\n")
+            handle.write(json_line(event.to_json()) + "\n")
             handle.flush()
         except OSError as error:  # a full disk: the stream stops, saying why
             raise TomError(f"cannot write --events-out '{path}': {error.strerror}", source=path) from None

@@ -26,7 +26,7 @@ from tomcli.logic.engines import BeliefEngine, RankingEngine, create, preferring
 from tomcli.logic.formulas import Atom, Sees
 from tomcli.logic.models import EpistemicState, Label, World
 from tomcli.logic.plausibility import PlausibilityModel
-from tomcli.story.session import Session
+from tomcli.story.session import NO_LIMITS, Limits, Session
 
 Ranks = Mapping[tuple[str, World, World], int]  # (agent, from, to) -> rank 1, 2, …
 
@@ -108,9 +108,10 @@ class Replay:
     causes: list[str] = field(default_factory=list)
 
     @classmethod
-    def of_lines(cls, source: str, lines: Iterable[tuple[int, str]]) -> Replay:
-        """A story file's lines; raises `TomError` (placed) at the first bad one."""
-        return cls(Session(source, preferring("explicit"))).told(lines)
+    def of_lines(cls, source: str, lines: Iterable[tuple[int, str]], limits: Limits = NO_LIMITS) -> Replay:
+        """A story file's lines; raises `TomError` (placed) at the first bad one, or at the first
+        past `limits` (`--max-worlds`)."""
+        return cls(Session(source, preferring("explicit"), limits=limits)).told(lines)
 
     @classmethod
     def of_session(cls, session: Session) -> Replay:

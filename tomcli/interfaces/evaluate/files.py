@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import json
 import sys
 
 from tomcli.errors import TomError
@@ -12,6 +11,7 @@ from tomcli.interfaces.evaluate.parallel import answered
 from tomcli.interfaces.formats import Example, Format
 from tomcli.interfaces.stories import report
 from tomcli.interfaces.terminal import progress
+from tomcli.json_lines import json_line
 
 SHOWN_REFUSALS = 5  # refusals shown with their error as they happen; `--json` has them all
 
@@ -42,7 +42,7 @@ def score_files(
                 outcomes.append(outcome)
                 show_refusal(outcome, shown)
                 if json_out:
-                    print(json.dumps(outcome.to_json(), ensure_ascii=False))
+                    print(json_line(outcome.to_json()))
                 if written is not None and not outcome.passed:
                     written.write(outcome)
                 advance()

@@ -8,16 +8,24 @@ import csv
 import io
 import json
 from collections.abc import Iterator
+from dataclasses import replace
 
 from tomcli.errors import TomError
 from tomcli.interfaces.formats import Example, Fields, reader, story_sentences, unreadable
 from tomcli.interfaces.formats.jsonl import gold_label
-from tomcli.sources import read_lines
+from tomcli.sources import (
+    LINE_ENV,
+    InputLimits,
+    holds_lone_surrogate,
+    read_text,
+    split_lines,
+    text_too_long,
+)
 
 
 @reader("csv", open_containers=True, description="CSV with story, question, answer, question_type columns")
 def read_csv(path: str, fields: Fields) -> Iterator[Example]:
-    rows = csv.DictReader(io.StringIO("\n".join(read_lines(path))))
+    rows = csv.DictReader(io.StringIO("\n".join(split_lines(read_text(path)))))
     required = (fields.story, fields.question, fields.answer)
     missing = [name for name in required if name not in (rows.fieldnames or [])]
     if missing:
@@ -53,6 +61,14 @@ def _example(path: str, fields: Fields, row: dict[str, str], line: int, index: i
             line=line,
             hint="each row has a cell for every column of the header",
         )
+    limit = InputLimits.from_environment().line_bytes
+    if text_too_long("".join(map(str, row.values())), limit):
+        raise TomError(
+            f"a row longer than {limit} bytes",
+            source=path,
+            line=line,
+            hint=f"to read longer rows, set {LINE_ENV} to more bytes",
+        )
     try:
         return Example(
             story=tuple((line, sentence) for sentence in story_sentences(_story(row[fields.story]))),
@@ -67,6 +83,8 @@ def _example(path: str, fields: Fields, row: dict[str, str], line: int, index: i
         raise TomError(
             "a cell nested too deeply to read", source=path, line=line, hint="stories are text or lists"
         ) from None
+    except TomError as error:
+        raise replace(error.at(path, line), hint="stories are text or lists, answers text") from None
 
 
 def _story(cell: str) -> object:
@@ -76,13 +94,20 @@ def _story(cell: str) -> object:
 
 
 def _literal(cell: str) -> object:
-    """A cell written as a JSON or Python literal (a list, a boolean), else the text."""
+    """A cell written as a JSON or Python literal (a list, a boolean), else the text; a literal
+    Python can parse but not build (`{[1]: 2}`, `{{}}`) or whose text is not Unicode (`'\\ud800'`)
+    is a `TomError`, placed on its row by the caller."""
     text = cell.strip()
     if text[:1] not in "[{" and text not in ("True", "False", "true", "false"):
         return cell
     for parse in (json.loads, ast.literal_eval):
         try:
-            return parse(text)
+            value = parse(text)
         except (ValueError, SyntaxError):
             continue
+        except TypeError as error:
+            raise TomError(f"a cell that is not a literal tomcli can read: {error}", text=cell) from None
+        if holds_lone_surrogate(value):
+            raise TomError("a cell that is not valid Unicode (a lone surrogate)", text=cell)
+        return value
     return cell

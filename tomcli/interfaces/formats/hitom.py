@@ -23,7 +23,7 @@ from pathlib import Path
 from tomcli.errors import TomError
 from tomcli.interfaces.formats import Example, Fields, reader, unreadable
 from tomcli.language.vocabulary import POLICY_SENTENCES
-from tomcli.sources import json_value, read_lines, split_lines
+from tomcli.sources import json_value, read_lines, read_text, split_lines
 
 FIELDS = ("story", "question", "answer", "question_order", "deception", "prompting_type")
 COPIES = {"VP": "MC", "CoTP": "CoT"}  # vanilla (multiple-choice) prompting, chain of thought
@@ -49,7 +49,7 @@ def read_hitom(path: str, fields: Fields) -> Iterator[Example]:
     if Path(path).is_dir() or ORDER_FILE.match(Path(path).name):
         yield from _read_folder(path)
         return
-    rows = _rows(path, "\n".join(read_lines(path)))
+    rows = _rows(path, read_text(path))  # a document, often on one line: bounded by the input limit
     for index, row in enumerate(rows, start=1):
         try:
             example = _row_example(path, row, index)

@@ -8,18 +8,22 @@ from collections.abc import Iterator
 
 from tomcli.errors import TomError
 from tomcli.interfaces.formats import Example, Fields, reader, story_sentences, unreadable
-from tomcli.sources import json_value, read_lines
+from tomcli.sources import InputLimits, json_value, line_too_long, read_text, split_lines, text_too_long
 
 
 @reader("jsonl", open_containers=True, description="JSON lines with story, question, answer, question_type")
 def read_jsonl(path: str, fields: Fields) -> Iterator[Example]:
-    """One example a line; a line that is not a good record is an unreadable one, and reading goes on."""
+    """One example a line; a line that is not a good record (or is past the line limit) is an
+    unreadable one, and reading goes on."""
     count = 0
-    for number, text in enumerate(read_lines(path), start=1):
+    limit = InputLimits.from_environment().line_bytes
+    for number, text in enumerate(split_lines(read_text(path)), start=1):
         if not text.strip():
             continue
         count += 1
         try:
+            if text_too_long(text, limit):
+                raise line_too_long(path, number, limit)
             example = _example(path, fields, number, text, count)
         except TomError as error:
             example = unreadable(error, count)

@@ -35,6 +35,7 @@ from tomcli.sources import (
     bounded_lines,
     decode_line,
     line_too_long,
+    standard_input,
 )
 from tomcli.story.session import Session
 
@@ -120,7 +121,8 @@ def batch(shell: ShellState, stream: BinaryIO) -> int:
     for raw in bounded_lines(stream):
         try:
             if isinstance(raw, Overlong):
-                raise line_too_long(STDIN_NAME, shell.entries + 1, InputLimits.from_environment().line_bytes)
+                limit = InputLimits.from_environment().line_bytes
+                raise line_too_long(STDIN_NAME, shell.entries + 1, limit, raw)
             line = decode_line(raw, STDIN_NAME, shell.entries + 1, SHELL_INPUT)
         except TomError as error:
             shell.entries += 1
@@ -135,7 +137,7 @@ def batch(shell: ShellState, stream: BinaryIO) -> int:
 def start(voice: VoiceSettings, story: str | None, strict: bool = False) -> int:
     """`tom shell`: prompt on a terminal, batch mode otherwise; `strict` refuses names that look
     like typos."""
-    is_batch = not sys.stdin.isatty()
+    is_batch = sys.stdin is None or not sys.stdin.isatty()
     shell = ShellState(
         session=Session(SHELL_SOURCE, strict=strict),
         console=screen(is_batch),
@@ -147,4 +149,4 @@ def start(voice: VoiceSettings, story: str | None, strict: bool = False) -> int:
     with shell.voice:
         if story:
             run_command(shell, f":load {story}")
-        return batch(shell, sys.stdin.buffer) if is_batch else interactive(shell)
+        return batch(shell, standard_input()) if is_batch else interactive(shell)

@@ -2,10 +2,9 @@
 
 from __future__ import annotations
 
-import json
-
 from tomcli.interfaces.speech.protocol import Spoken
 from tomcli.interfaces.speech.registry import VoiceSettings, sink
+from tomcli.json_lines import json_line
 
 
 class JsonlSink:
@@ -14,7 +13,7 @@ class JsonlSink:
     name = "jsonl"
 
     def speak(self, reply: Spoken) -> None:
-        print(json.dumps(reply.to_json(), ensure_ascii=False), flush=True)
+        print(json_line(reply.to_json()), flush=True)
 
     def close(self) -> None:
         """Nothing to release."""

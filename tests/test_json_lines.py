@@ -1,0 +1,15 @@
+"""JSON Lines output: one record a line for every reader, whatever characters its strings hold."""
+
+from __future__ import annotations
+
+import json
+
+from tomcli.json_lines import json_line
+
+
+def test_line_separators_and_lone_surrogates_are_escaped_and_the_rest_kept():
+    value = {"text": "Where\u2028is\u0085it?\u2029", "name": "Zoë", "odd": "\ud800"}
+    line = json_line(value)
+    assert line.splitlines() == [line] and line.encode("utf-8")
+    assert "\\u2028" in line and "\\u0085" in line and "\\u2029" in line and "\\ud800" in line
+    assert "Zoë" in line and json.loads(line) == value
