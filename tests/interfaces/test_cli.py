@@ -120,3 +120,30 @@ def test_help_shows_the_help_of_every_argument(command):
         text = getattr(argument, "help", None)
         assert text, f"{command} {argument.name} has no help"
         assert " ".join(text.split())[:30] in shown.replace("│ ", ""), (command, argument.name)
+
+
+@pytest.mark.parametrize(
+    ("name", "value"),
+    [
+        ("TOM_MAX_INPUT_BYTES", "²"),
+        ("TOM_MAX_INPUT_BYTES", "99999999999999999999999"),
+        ("TOM_MAX_INPUT_BYTES", "1099511627776"),
+        ("TOM_MAX_LINE_BYTES", "9223372036854775806"),
+    ],
+)
+def test_a_bad_limit_in_the_environment_is_a_usage_error_naming_it(name, value):
+    result = tom_process("run", str(SCENARIOS / "sally_anne.tom"), env={name: value})
+    err = result.stderr.decode()
+    assert result.returncode == 2 and "Traceback" not in err and result.stdout == b""
+    assert err.startswith(f"error: {name}={value!r} is not a number of bytes from 1 to 1073741824\n")
+
+
+@pytest.mark.parametrize("args", [["run", "-"], ["shell"], ["listen"], ["track"], ["draw", "-"]])
+def test_a_closed_standard_input_is_a_usage_error(args):
+    result = subprocess.run(
+        [sys.executable, "-m", "tomcli", *args], stdin=subprocess.DEVNULL, capture_output=True, timeout=60,
+        preexec_fn=lambda: os.close(0),
+    )  # fmt: skip
+    err = result.stderr.decode()
+    assert result.returncode == 2 and "Traceback" not in err
+    assert err.startswith("error: standard input is closed\n")

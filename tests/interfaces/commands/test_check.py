@@ -55,3 +55,24 @@ def test_one_file_may_hold_several_stories_each_told_on_its_own(tmp_path):
     assert err.startswith(f"{story}:2:1: error: B is not in the room")
     assert "1 more line of this story not read" in err
     assert f"{story}:7:12: error: no agent called 'A' in the story" in err  # A was in the other story
+
+
+def test_check_of_a_directory_skips_pipes_and_unreadable_folders_saying_so(tmp_path, monkeypatch):
+    import os
+
+    (tmp_path / "a.tom").write_text("Sally enters.\nIs Sally in the room? => yes\n")
+    os.mkfifo(tmp_path / "waits.tom")  # reading it would wait for a writer for ever
+    (tmp_path / "locked").mkdir()
+    scandir = os.scandir
+
+    def refusing(path="."):
+        if str(path).endswith("locked"):
+            raise PermissionError(13, "Permission denied", str(path))
+        return scandir(path)
+
+    monkeypatch.setattr(os, "scandir", refusing)
+    result = tom("check", str(tmp_path))
+    err = result.stderr.decode()
+    assert result.returncode == 0 and result.stdout.decode().endswith("1 passed, 0 failed\n")
+    assert f"warning: '{tmp_path / 'waits.tom'}' is not a regular file (a pipe or a device): skipped" in err
+    assert f"warning: cannot read the folder '{tmp_path / 'locked'}' (Permission denied): skipped" in err

@@ -59,6 +59,9 @@ def test_without_dot_it_says_how_to_install_and_writes_dot(draw, tmp_path, monke
     [
         (["--at", "99"], 2, "the story has 40 lines"),
         (["-o", "out.bmp"], 2, "'.bmp': use .svg, .png, .pdf, .dot or .json"),
+        (["--dpi", "nan"], 2, "nan is not a number of dots per inch"),
+        (["--dpi", "2400"], 2, "2400 is not a number of dots per inch"),
+        (["--max-worlds", "0"], 2, "--max-worlds"),
     ],
 )
 def test_bad_options_are_usage_errors(draw, args, code, says):
@@ -169,3 +172,22 @@ def test_a_story_past_the_bound_on_worlds_is_refused_at_its_file_with_a_hint(dra
     assert result.exit_code == 1 and "Traceback" not in result.output
     assert f"{story}: error: the model is too large to draw" in result.output
     assert "--at" in result.output
+
+
+def test_a_model_past_max_worlds_is_refused_with_the_line(draw, tmp_path):
+    result = draw(str(SCENARIOS / "sally_anne.tom"), "--max-worlds", "1", "-o", str(tmp_path / "s.svg"))
+    assert result.exit_code == 1 and "sally_anne.tom:" in result.output
+    assert "Traceback" not in result.output and not (tmp_path / "s.svg").exists()
+
+
+def test_running_out_of_memory_is_reported_with_a_hint(draw, tmp_path, monkeypatch):
+    from tomcli.interfaces.draw.graphs import Replay
+
+    def exhausted(self):
+        raise MemoryError
+
+    monkeypatch.setattr(Replay, "steps", exhausted)
+    result = draw(str(SCENARIOS / "sally_anne.tom"), "--steps", "-o", str(tmp_path / "s.svg"))
+    assert (result.exit_code == 1 and result.exception is None) or isinstance(result.exception, SystemExit)
+    assert "not enough memory to draw this story" in result.output
+    assert "--at LINE" in result.output and "--max-worlds N" in result.output

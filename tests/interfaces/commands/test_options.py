@@ -69,3 +69,20 @@ def test_a_bad_value_is_a_usage_error(args, says):
     result = invoke(*args)
     assert result.exit_code == 2
     assert says in " ".join(result.output.replace("│", " ").split())
+
+
+@pytest.mark.parametrize("command", ["run", "listen", "track"])
+@pytest.mark.parametrize("value", ["nan", "inf", "-inf", "1e30", "0", "100000"])
+def test_a_timeout_that_is_not_finite_and_in_range_is_a_usage_error(command, value):
+    from tests.support.cli import tom
+
+    result = tom(command, "--timeout", value, *(["-"] if command == "run" else []), stdin=b"")
+    said = " ".join(result.stderr.decode().replace("│", " ").split())  # (typer draws a box)
+    assert result.returncode == 2 and "is not a number of seconds from 0.001 to 86400" in said
+
+
+def test_a_timeout_in_range_is_taken():
+    from tests.support.cli import tom
+
+    result = tom("run", "--timeout", "86400", "-", stdin=b"Sally enters.\nWhere is Sally?\n")
+    assert result.returncode == 0 and b"Sally is in the room." in result.stdout
