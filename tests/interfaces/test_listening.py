@@ -25,3 +25,16 @@ def test_heard_lines_keep_their_numbers_past_bad_bytes_and_overlong_lines(monkey
     stream = io.BytesIO(b"hello \xff robot\n" + b"x" * 100 + b"\nwhere is sally\n")
     assert list(heard_lines(stream, warnings.append)) == ["hello \ufffd robot\n", "\n", "where is sally\n"]
     assert len(warnings) == 1 and warnings[0].startswith("line 2: longer than 32 bytes")
+
+
+def test_a_line_that_never_ends_stops_the_listener_with_a_warning(monkeypatch):
+    from tests.test_sources import Zeros
+
+    monkeypatch.setenv(LINE_ENV, "32")
+    monkeypatch.setenv("TOM_MAX_INPUT_BYTES", "1000")
+    warnings: list[str] = []
+    assert list(heard_lines(io.BufferedReader(Zeros()), warnings.append)) == ["\n"]
+    assert warnings == [
+        "line 1: longer than 32 bytes; no line break follows: reading stopped "
+        "(set TOM_MAX_LINE_BYTES to read longer lines)"
+    ]

@@ -85,3 +85,41 @@ def test_a_live_line_past_the_limit_is_dropped_as_it_comes(monkeypatch):
     os.close(write)
     assert list(lines) == []
     os.close(read)
+
+
+def test_a_file_whose_line_never_ends_stops_with_one_error(monkeypatch):
+    monkeypatch.setenv("TOM_MAX_INPUT_BYTES", "100000")
+    lines = list(stream_lines("/dev/zero"))
+    assert len(lines) == 1 and lines[0][0] == 1 and isinstance(lines[0][1], TomError)
+    assert lines[0][1].message == "the line is longer than 65536 bytes and has no line break: reading stopped"
+
+
+def test_a_live_line_that_never_ends_stops_the_stream_on_that_line(monkeypatch):
+    monkeypatch.setenv("TOM_MAX_LINE_BYTES", "64")
+    monkeypatch.setenv("TOM_MAX_INPUT_BYTES", "1000")
+    read, write = os.pipe()
+    monkeypatch.setattr(
+        sys, "stdin", types.SimpleNamespace(buffer=types.SimpleNamespace(fileno=lambda: read))
+    )
+    os.write(write, b"y" * 3000)
+    said = [(number, getattr(error, "message", error)) for number, error in stream_lines("-", idle=0.05)]
+    assert said == [
+        (1, "the line is longer than 64 bytes"),
+        (1, "the line is longer than 64 bytes and has no line break: reading stopped"),
+    ]
+    os.close(write)
+    os.close(read)
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ('{"n": ' + "1" * 5000 + "}", "not JSON: a number longer than 4300 digits"),
+        ('{"text": "\\udfff"}', "not JSON: not valid Unicode: a lone surrogate \\udfff"),
+    ],
+)
+def test_json_that_cannot_be_held_is_an_error_for_its_line(text, message):
+    with pytest.raises(TomError) as refused:
+        json_record(text, "s.jsonl", 7)
+    error = refused.value
+    assert (error.message, error.source, error.line) == (message, "s.jsonl", 7)

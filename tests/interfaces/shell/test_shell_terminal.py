@@ -44,6 +44,18 @@ def test_batch_mode_survives_bad_bytes_and_says_to_sinks():
     assert result.stdout.startswith(b'{"file": "<shell>", "line": 3,')
 
 
+def test_batch_mode_stops_at_a_line_that_never_ends():
+    with open("/dev/zero", "rb") as zeros:
+        result = subprocess.run(
+            [sys.executable, "-m", "tomcli", "shell"], stdin=zeros, capture_output=True, timeout=60,
+            env={**os.environ, "TOM_MAX_INPUT_BYTES": "1000000"},
+        )  # fmt: skip
+    assert result.returncode == 1 and b"Traceback" not in result.stderr
+    assert (
+        b"<stdin>:1:65537: error: the line is longer than 65536 bytes and has no line break" in result.stderr
+    )
+
+
 def terminal(tmp_path, tom_command: str):
     """A private tmux server running `tom_command` in a 120×40 pane: (tmux, screen_shows, name)."""
     name = f"tomcli-test-{os.getpid()}-{tmp_path.name}"  # also the name of a private tmux server socket
