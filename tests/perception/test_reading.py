@@ -102,7 +102,8 @@ def test_a_live_line_that_never_ends_stops_the_stream_on_that_line(monkeypatch):
         sys, "stdin", types.SimpleNamespace(buffer=types.SimpleNamespace(fileno=lambda: read))
     )
     os.write(write, b"y" * 3000)
-    said = [(number, getattr(error, "message", error)) for number, error in stream_lines("-", idle=0.05)]
+    lines = stream_lines("-", idle=0.05)
+    said = [(number, getattr(error, "message", error)) for number, error in lines if error is not None]
     assert said == [
         (1, "the line is longer than 64 bytes"),
         (1, "the line is longer than 64 bytes and has no line break: reading stopped"),

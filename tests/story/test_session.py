@@ -277,3 +277,19 @@ def test_an_engine_move_past_the_bound_on_worlds_goes_on_by_regression():
     session.feed("A moves the marble to box 2.")
     assert answer(session, "Where does B think the marble is?") == ("box 2",)
     assert answer(session, "Where does A think that B thinks the marble is?") == ("box 1",)
+
+
+@pytest.mark.parametrize(
+    ("line", "echo"),
+    [
+        ("((In(marble, box)))?", "((In(marble, box)))?"),
+        ("(In(marble, box))?", "(In(marble, box))?"),
+        ("Sally leaves. (In(marble, box))?", "(In(marble, box))?"),
+        ("In(marble, box)?", "In(marble, box)?"),
+    ],
+)
+def test_a_formal_question_is_echoed_with_its_parentheses(line, echo):
+    session = Session()
+    session.feed("Sally enters. The marble is in the box.")
+    (reply,) = session.feed(line)
+    assert reply.question == echo

@@ -83,14 +83,15 @@ def _live(fd: int, idle: float) -> Iterator[bytes | Overlong | None]:
                 skipping = False
                 continue
             yield OVERLONG if too_long(line, limit) else line + b"\n"
-        skipped = skipped + len(chunk) if skipping else 0
-        if skipped > limits.input_bytes:  # no line break is coming (`/dev/zero`)
-            yield ENDLESS
-            return
         if too_long(pending, limit):
             if not skipping:
                 yield OVERLONG
+                skipped = 0
+            skipped += len(pending)
             pending, skipping = b"", True
+            if skipped > limits.input_bytes:  # no line break is coming (`/dev/zero`)
+                yield ENDLESS
+                return
 
 
 def _decode(raw: bytes, source: str, line: int) -> str | TomError:

@@ -295,9 +295,16 @@ def _alarm(seconds: float) -> Iterator[None]:
 
 
 def _question_text(text: str, span: ast.Span) -> str:
-    """The question as written, with closing parentheses and its "?" (which the grammar drops)."""
-    end = span[1] - 1
+    """The question as written, with its parentheses and its "?" (which the grammar drops): the
+    span is widened over parentheses on both sides, then trimmed to those that pair up."""
+    start, end = span[0] - 1, span[1] - 1
+    while start > 0 and text[start - 1] in "( \t":
+        start -= 1
     while end < len(text) and text[end] in ") \t":
         end += 1
-    question = text[span[0] - 1 : end].strip()
+    question = text[start:end].strip()
+    while question.startswith("(") and question.count("(") > question.count(")"):
+        question = question[1:].lstrip()
+    while question.endswith(")") and question.count(")") > question.count("("):
+        question = question[:-1].rstrip()
     return question + "?" if text[end : end + 1] == "?" else question
