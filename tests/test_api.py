@@ -93,3 +93,9 @@ def test_importing_tomcli_costs_nothing_until_used():
     code = "import sys, tomcli; print('tomcli.api' in sys.modules, 'lark' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.split() == ["False", "False"]
+
+
+def test_tell_takes_windows_line_ends_without_keeping_the_cr():
+    tom = tomcli.Tom()
+    tom.tell("Sally enters.\r\nThe marble is in the box.\r")
+    assert tom._session.accepted == [(1, "Sally enters."), (2, "The marble is in the box.")]

@@ -60,7 +60,7 @@ class Tom:
         mark = self._session.mark()
         answers: list[Answer] = []
         try:
-            for line in text.split("\n"):
+            for line in (part.removesuffix("\r") for part in text.split("\n")):  # `\r\n` ends a line too
                 self._line += 1
                 answers.extend(
                     reply.answer for reply in self._session.feed(line, self._line) if reply.kind != SILENT
