@@ -264,3 +264,9 @@ def test_limits_bound_the_work_as_on_the_command_line():
         tom.tell("Sally puts the marble in the basket.")
     assert (refused.value.line, tom.lines) == (2, ("Sally and Anne are in the room.",))
     assert tomcli.Tom(timeout=5.0).tell(SALLY_ANNE) == []
+
+
+def test_tell_takes_windows_line_ends_without_keeping_the_cr():
+    tom = tomcli.Tom()
+    tom.tell("Sally enters.\r\nThe marble is in the box.\r")
+    assert tom._session.accepted == [(1, "Sally enters."), (2, "The marble is in the box.")]

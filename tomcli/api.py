@@ -154,7 +154,7 @@ class Tom:
         """
         _require_text(text, "tell takes story text")
         told = self._told
-        lines = text.split("\n")
+        lines = [part.removesuffix("\r") for part in text.split("\n")]  # `\r\n` ends a line too
         self._told += len(lines)
         try:
             return self._tell_lines(self._settings.source, enumerate(lines, start=told + 1))

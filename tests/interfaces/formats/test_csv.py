@@ -52,3 +52,36 @@ def test_a_bad_csv_row_is_refused_and_the_rows_after_it_are_read(tmp_path):
     assert short.refusal.line == 2 and short.refusal.hint
     assert deep.refusal is not None and "nested too deeply" in deep.refusal.message and deep.refusal.line == 3
     assert good.refusal is None and (good.line, good.index) == (4 + NUMBERED.count("\n"), 3)
+
+
+@pytest.mark.parametrize(
+    ("answer", "message"),
+    [
+        ("{[1]: 2}", "unhashable type: 'list'"),
+        ("{{}}", "unhashable type: 'dict'"),
+        ("['\\ud800']", "not valid Unicode"),
+    ],
+)
+def test_a_csv_cell_python_cannot_build_refuses_its_row(tmp_path, answer, message):
+    path = tmp_path / "s.csv"
+    with path.open("w", newline="", encoding="utf-8") as handle:
+        writer = csv.writer(handle)
+        writer.writerow(["story", "question", "answer"])
+        writer.writerow(["Mila entered the den.", "Where is Mila?", answer])
+        writer.writerow([NUMBERED, QUESTION, "box"])
+    bad, good = formats()["csv"].read(str(path))
+    assert bad.refusal is not None and message in bad.refusal.message
+    assert (bad.refusal.source, bad.refusal.line, bad.refusal.text) == (str(path), 2, answer)
+    assert good.refusal is None
+
+
+def test_a_csv_row_past_the_line_limit_is_refused_and_the_rest_read(tmp_path):
+    path = tmp_path / "s.csv"
+    with path.open("w", newline="", encoding="utf-8") as handle:
+        writer = csv.writer(handle)
+        writer.writerow(["story", "question", "answer"])
+        writer.writerow(["A enters. " * 7_000, QUESTION, "box"])
+        writer.writerow([NUMBERED, QUESTION, "box"])
+    long, good = formats()["csv"].read(str(path))
+    assert long.refusal is not None and long.refusal.message == "a row longer than 65536 bytes"
+    assert long.refusal.line == 2 and good.refusal is None

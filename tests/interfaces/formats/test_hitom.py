@@ -3,6 +3,7 @@ answer refused, and the shared file's score."""
 
 from __future__ import annotations
 
+import json
 from pathlib import Path
 
 import pytest
@@ -68,3 +69,19 @@ def test_a_hitom_prompt_without_its_answer_is_refused(tmp_path):
 @pytest.mark.skipif(not HITOM.is_file(), reason="Hi-ToM is not in ../shared/data/hitom")
 def test_the_shared_hitom_file_scores_at_least_as_before():
     assert sum(passed("hitom", HITOM)) >= 997  # of 1,200, before the readers took fields and CSV
+
+
+def test_a_hitom_document_on_one_line_is_not_refused_as_a_long_line(tmp_path):
+    row = {
+        "story": "1 Mila entered the den.",
+        "question": "Where is Mila?",
+        "answer": "den",
+        "question_order": 0,
+        "deception": False,
+        "prompting_type": "VP",
+    }
+    path = tmp_path / "hitom.json"
+    path.write_text(json.dumps({"data": [row] * 600}), encoding="utf-8")
+    assert path.stat().st_size > 1 << 16 and "\n" not in path.read_text()
+    examples = list(formats()["hitom"].read(str(path)))
+    assert len(examples) == 600 and all(example.refusal is None for example in examples)

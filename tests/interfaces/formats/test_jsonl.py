@@ -41,3 +41,25 @@ def test_json_lines_field_names_are_the_user_s(tmp_path, tom_app):
     [unread] = formats()["jsonl"].read(str(path))
     assert unread.refusal is not None and unread.question_type == "unreadable"
     assert "a record without story, question, answer" in unread.refusal.message
+
+
+GOOD_RECORD = json.dumps({"story": NUMBERED, "question": QUESTION, "answer": "box"})
+
+
+@pytest.mark.parametrize(
+    ("bad_line", "message"),
+    [
+        ('{"story": "x", "question": "q", "answer": ' + "9" * 5000 + "}", "a number longer than 4300 digits"),
+        ('{"story": "x", "question": "q", "answer": "\\ud800"}', "not valid Unicode: a lone surrogate"),
+        (
+            json.dumps({"story": "x" * 70_000, "question": "q", "answer": "a"}),
+            "the line is longer than 65536",
+        ),
+    ],
+)
+def test_a_json_line_that_cannot_be_held_is_one_refused_record(tmp_path, bad_line, message):
+    path = tmp_path / "s.jsonl"
+    path.write_text(f"{GOOD_RECORD}\n{bad_line}\n{GOOD_RECORD}\n", encoding="utf-8")
+    first, bad, last = formats()["jsonl"].read(str(path))
+    assert first.refusal is None and last.refusal is None and last.line == 3
+    assert bad.refusal is not None and message in bad.refusal.message and bad.refusal.line == 2

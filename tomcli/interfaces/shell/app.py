@@ -36,6 +36,7 @@ from tomcli.sources import (
     bounded_lines,
     decode_line,
     line_too_long,
+    standard_input,
 )
 from tomcli.story.session import Session
 
@@ -181,7 +182,8 @@ def batch(shell: ShellState, stream: BinaryIO) -> int:
     for raw in bounded_lines(stream):
         try:
             if isinstance(raw, Overlong):
-                raise line_too_long(STDIN_NAME, shell.entries + 1, InputLimits.from_environment().line_bytes)
+                limit = InputLimits.from_environment().line_bytes
+                raise line_too_long(STDIN_NAME, shell.entries + 1, limit, raw)
             line = decode_line(raw, STDIN_NAME, shell.entries + 1, SHELL_INPUT)
         except TomError as error:
             shell.entries += 1
@@ -196,7 +198,7 @@ def batch(shell: ShellState, stream: BinaryIO) -> int:
 def start(voice: VoiceSettings, story: str | None, session: Session) -> int:
     """`tom shell`: prompt on a terminal, batch mode otherwise, telling `session` (empty, with the
     settings of the command line)."""
-    is_batch = not sys.stdin.isatty()
+    is_batch = sys.stdin is None or not sys.stdin.isatty()
     shell = ShellState(
         session=session,
         console=screen(is_batch),
@@ -208,4 +210,4 @@ def start(voice: VoiceSettings, story: str | None, session: Session) -> int:
     with shell.voice:
         if story:
             run_command(shell, f":load {story}")
-        return batch(shell, sys.stdin.buffer) if is_batch else interactive(shell)
+        return batch(shell, standard_input()) if is_batch else interactive(shell)
