@@ -5,26 +5,12 @@ from __future__ import annotations
 
 import pytest
 
-from tomcli.logic.actions import Action, Assignment, PresenceChange, WatchAction
+from tests.support.engine_stories import CHAINS, SALLY_ANNE, SEEING
+from tomcli.logic.actions import Action, Assignment, WatchAction
 from tomcli.logic.engines import UnsupportedAction
 from tomcli.logic.engines.explicit import ExplicitEngine
 from tomcli.logic.engines.view import FastPathError, ViewEngine
-from tomcli.logic.formulas import Believes, Not, Sees, in_atom
-
-IN_1, IN_2 = in_atom("cube", "box 1"), in_atom("cube", "box 2")
-SEEING = [Sees("A", "B"), Sees("B", "A")]
-SALLY_ANNE = [
-    Action("A", frozenset({Assignment(IN_1, True)})),
-    PresenceChange("A", frozenset({"B"})),
-    Action("B", frozenset({Assignment(IN_1, False), Assignment(IN_2, True)})),
-]
-CHAINS = [
-    IN_2,
-    Believes("A", IN_1),
-    Believes("B", IN_2),
-    Believes("B", Believes("A", IN_1)),
-    Not(Believes("A", IN_2)),
-]
+from tomcli.logic.formulas import Sees
 
 
 def told(engine):

@@ -3,26 +3,12 @@ agent named late, and regression once an update would pass the bound on worlds."
 
 from __future__ import annotations
 
+from tests.support.engine_stories import CHAINS, IN_1, IN_2, SALLY_ANNE, SEEING
 from tests.support.storytelling import tell
-from tomcli.logic.actions import Action, Assignment, PresenceChange, WatchAction
+from tomcli.logic.actions import WatchAction
 from tomcli.logic.engines.explicit import ExplicitEngine
 from tomcli.logic.engines.general.engine import GeneralEngine
-from tomcli.logic.formulas import Believes, Not, Sees, in_atom
-
-IN_1, IN_2 = in_atom("cube", "box 1"), in_atom("cube", "box 2")
-SEEING = [Sees("A", "B"), Sees("B", "A")]
-SALLY_ANNE = [
-    Action("A", frozenset({Assignment(IN_1, True)})),
-    PresenceChange("A", frozenset({"B"})),
-    Action("B", frozenset({Assignment(IN_1, False), Assignment(IN_2, True)})),
-]
-CHAINS = [
-    IN_2,
-    Believes("A", IN_1),
-    Believes("B", IN_2),
-    Believes("B", Believes("A", IN_1)),
-    Not(Believes("A", IN_2)),
-]
+from tomcli.logic.formulas import Believes, in_atom
 
 
 def told(engine, specs=SALLY_ANNE):
