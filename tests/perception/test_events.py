@@ -100,3 +100,12 @@ def test_an_event_reads_back_from_its_json():
     line = '{"t": 2.5, "event": "appear", "entity": "red cube", "kind": "object", "expect": ["x"]}'
     event = parse(line)
     assert parse(json.dumps(event.to_json())) == event
+
+
+def test_the_speaker_of_a_say_event_may_be_named_agent_as_in_every_other_event():
+    said = event_from(
+        json_record('{"t": 1, "event": "say", "agent": "anne", "text": "I have come"}', "s", 1), "s", 1
+    )
+    assert said.data == {"speaker": "anne", "text": "I have come"}
+    both = json_record('{"t": 1, "event": "say", "speaker": "bo", "agent": "anne", "text": "hi"}', "s", 1)
+    assert event_from(both, "s", 1)["speaker"] == "bo"  # the event's own field wins

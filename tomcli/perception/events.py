@@ -25,6 +25,8 @@ FIELDS: dict[str, tuple[str, ...]] = {
     "say": ("speaker", "text"),
     "entities": (),
 }
+# Another spelling of a field, as other events name it: the one who speaks is an `agent` too.
+SYNONYMS = {("say", "agent"): "speaker"}
 DECLARED = {"agents": "agent", "objects": "object", "containers": "container"}
 EXAMPLE = '{"t": 1.2, "event": "appear", "entity": "sally"}'
 Value = str | bool | list[str]  # a text field, an `expect` answer, or a declared list of names
@@ -132,6 +134,9 @@ def event_from(record: dict, text: str, source: str = "<stdin>", line: int | Non
             hint=f"for example {EXAMPLE}",
         )
     data: dict[str, Value] = {}
+    for (synonym_kind, synonym), key in SYNONYMS.items():
+        if kind == synonym_kind and key not in record and synonym in record:
+            record = {**record, key: record[synonym]}
     for key in FIELDS[kind]:
         value = record.get(key)
         if not isinstance(value, str) or not value.strip():
