@@ -13,22 +13,13 @@ import re
 from hypothesis import given
 from hypothesis import strategies as st
 
+from tests.support.room_stories import OBJECTS, PLACED, ROOMS, SETUP
 from tests.support.storytelling import told
 from tomcli.logic.formulas import in_atom
 from tomcli.story.explain.explanation import Target, explain
 from tomcli.story.session import Session
 
-ROOMS = ("hall", "den")
 AGENTS = ("Ann", "Bo", "Cy")
-OBJECTS = ("cube", "ball")
-PLACED = {"box": "hall", "bin": "hall", "jar": "den"}
-SETUP = [
-    "The cube is in the box.",
-    "The ball is in the jar.",
-    "The box is in the hall.",
-    "The bin is in the hall.",
-    "The jar is in the den.",
-]
 CHAINS = [("Ann",), ("Bo",), ("Ann", "Bo"), ("Bo", "Cy"), ("Cy", "Ann", "Bo")]
 EVENT = re.compile(r"(?:^|\. )([^.:;]*?) (saw|did not see) (.+?) \(line (\d+)\)")
 
