@@ -139,3 +139,13 @@ def test_a_line_that_does_not_parse_goes_on_only_if_it_reads_as_a_question(tmp_p
     story.write_text("A is in the room.\nA putz the cube in box 1.\nWhere is the cube?\n")
     stops = tom("run", str(story))
     assert "1 more line of this story not read" in stops.stderr.decode()
+
+
+def test_several_files_each_get_a_header_on_the_console_and_none_in_json():
+    story = b"A is in the room.\nA puts the cube in box 1.\nWhere is the cube?\n"
+    shown = tom("run", "-", str(SCENARIOS / "sally_anne.tom"), stdin=story).stdout.decode().splitlines()
+    assert shown[:3] == ["==> <stdin> <==", "Where is the cube?", "  The cube is in box 1."]
+    assert shown[3:5] == ["", f"==> {SCENARIOS / 'sally_anne.tom'} <=="]
+    assert "==>" not in tom("run", str(SCENARIOS / "sally_anne.tom")).stdout.decode()
+    records = tom("run", "--json", "-", str(SCENARIOS / "sally_anne.tom"), stdin=story).stdout.decode()
+    assert all(line.startswith("{") for line in records.splitlines())

@@ -9,7 +9,7 @@ from typing import Annotated
 import typer
 from click.core import ParameterSource
 
-from tomcli.errors import TomError
+from tomcli.errors import TomError, printable
 from tomcli.interfaces.commands.options import (
     Containers,
     ContainersOption,
@@ -24,6 +24,7 @@ from tomcli.interfaces.speech.voice import open_voice
 from tomcli.interfaces.stories import Refusal, replay, report
 from tomcli.language.ast import TrustPolicy
 from tomcli.logic.engines import MAX_WORLDS
+from tomcli.sources import source_name
 from tomcli.story.session import Limits
 
 
@@ -53,8 +54,11 @@ def run(
         print("warning: --json prints JSON records in place of the console's answers", file=sys.stderr)
     failed = False
     settings = voice.settings(json_instead_of_console(voice.say) if json_out else None)
+    headed = len(files) > 1 and "console" in settings.sinks  # whose answers are these? (JSON says)
     with open_voice(settings) as speaking:
-        for path in files:
+        for number, path in enumerate(files):
+            if headed:
+                print(f"{chr(10) if number else ''}==> {printable(source_name(path))} <==", flush=True)
             try:
                 told_lines = replay(
                     path,
