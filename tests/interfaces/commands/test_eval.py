@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import json
 import re
+import subprocess
+import sys
 
 import pytest
 from typer.testing import CliRunner
@@ -190,3 +192,19 @@ def test_an_output_in_a_missing_folder_is_a_usage_error(tomi_file, tmp_path, tom
     )
     assert result.exit_code == 2 and "cannot write --summary-json" in result.stderr
     assert "No such file or directory" in result.stderr
+
+
+def test_a_reader_that_stops_reading_costs_no_output_file(tomi_file, tmp_path):
+    """`tom eval … --json --summary-json s.json --disagreements d.tom | head -2` wrote neither file."""
+    summary, disagreements = tmp_path / "s.json", tmp_path / "d.tom"
+    arguments = ["eval", "tomi", str(tomi_file), "--summary-json", str(summary), "--disagreements"]
+    for json_out in (["--json"], []):
+        summary.unlink(missing_ok=True)
+        disagreements.unlink(missing_ok=True)
+        command = [sys.executable, "-m", "tomcli", *arguments, str(disagreements), *json_out]
+        with subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE) as process:
+            assert process.stdout is not None and process.stderr is not None
+            process.stdout.close()  # the reader is gone before the first record
+            errors = process.stderr.read().decode()
+        assert "Broken pipe" not in errors and "Traceback" not in errors
+        assert json.loads(summary.read_text())["total"] and disagreements.read_text().startswith("#")

@@ -95,8 +95,6 @@ def evaluate(
         )
         processes = jobs or os.cpu_count() or 1
         outcomes, unreadable = score_files(chosen, files, evaluator, processes, json_out, written)
-        stream = sys.stderr if json_out else sys.stdout
-        print("\n".join(summary(outcomes, evaluator.shapes, stream)), file=stream)
         if summary_out is not None:
             json.dump(
                 summary_json(outcomes, evaluator.shapes, unreadable),
@@ -105,4 +103,7 @@ def evaluate(
                 indent=2,
             )
             summary_out.write("\n")
+    # After the files are written whole: a reader that stopped reading stdout costs none of them.
+    stream = sys.stderr if json_out else sys.stdout
+    print("\n".join(summary(outcomes, evaluator.shapes, stream)), file=stream)
     raise typer.Exit(0 if not unreadable and all(o.passed for o in outcomes) else 1)

@@ -16,6 +16,23 @@ from tomcli.json_lines import json_line
 SHOWN_REFUSALS = 5  # refusals shown with their error as they happen; `--json` has them all
 
 
+class Records:
+    """`--json`'s records on standard output.  A reader that stops reading (`… | head -2`) stops
+    only them: scoring and the files being written go on, and the command's last flush of
+    standard output reports the closed pipe once they are done."""
+
+    def __init__(self) -> None:
+        self.stopped = False
+
+    def print(self, outcome: Outcome) -> None:
+        if self.stopped:
+            return
+        try:
+            print(json_line(outcome.to_json()))
+        except BrokenPipeError:
+            self.stopped = True
+
+
 def score_files(
     chosen: Format,
     files: list[str],
@@ -29,6 +46,7 @@ def score_files(
     outcomes: list[Outcome] = []
     unreadable: list[str] = []
     shown: set[str] = set()
+    records = Records()
     with progress("answering", None) as advance:
         for path in files:
             examples: list[Example] = []
@@ -42,7 +60,7 @@ def score_files(
                 outcomes.append(outcome)
                 show_refusal(outcome, shown)
                 if json_out:
-                    print(json_line(outcome.to_json()))
+                    records.print(outcome)
                 if written is not None and not outcome.passed:
                     written.write(outcome)
                 advance()
