@@ -8,29 +8,26 @@ from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from typing import BinaryIO
 
+from tomcli.errors import TomError
+from tomcli.interfaces.stories import Unanswered
+from tomcli.language import ast
+from tomcli.language.parser import parse_line
+
 SORRY = "Sorry, I did not understand that."
 
 
 @dataclass(frozen=True)
-class Apology:
-    """What the robot says to an utterance it could not understand (a `Spoken` for the sinks)."""
+class Apology(Unanswered):
+    """What the robot says to an utterance it could not understand (a `Spoken` for the sinks):
+    an unanswered line that, unlike a story's, is said aloud."""
 
-    source: str
-    line: int
-    question: str
-    reason: str
     kind: str = "not understood"
     say: str = SORRY
-    because: None = None  # an apology explains nothing
 
     @classmethod
     def to(cls, text: str, source: str, line: int, heard: str, reason: str) -> Apology:
         """The apology for `text` (what was `heard`, normalised): a line of story sentences that
         parses was understood, and refused as impossible, so the robot says why."""
-        from tomcli.errors import TomError
-        from tomcli.language import ast
-        from tomcli.language.parser import parse_line
-
         try:
             items = parse_line(text)
         except TomError:
@@ -38,16 +35,6 @@ class Apology:
         if any(isinstance(item, ast.Asked | ast.Announcing) for item in items):
             return cls(source, line, heard, reason)  # a name misheard in a question, most likely
         return cls(source, line, heard, reason, "refused", f"Sorry, {reason}.")
-
-    def to_json(self) -> dict:
-        return {
-            "file": self.source,
-            "line": self.line,
-            "question": self.question,
-            "say": self.say,
-            "kind": self.kind,
-            "error": self.reason,
-        }
 
 
 def heard_lines(stream: BinaryIO, warn: Callable[[str], None]) -> Iterator[str]:

@@ -34,8 +34,9 @@ QUESTION_LINE = re.compile(
 
 @dataclass(frozen=True)
 class Unanswered:
-    """A question line that got no answer, refused or not read after a refused sentence: a record
-    for the sinks that keep records (`tom run --json`), never spoken; the error goes to stderr."""
+    """A line that got no answer: here a question refused, or not read after a refused sentence, a
+    record for the sinks that keep records (`tom run --json`), never spoken (the error goes to
+    stderr); `tom listen`'s apology is one it says aloud."""
 
     source: str
     line: int
