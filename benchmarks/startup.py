@@ -1,5 +1,8 @@
 """Start-up of `tom run` on a ten-line story, above a bare `python -c pass` (the aim: at most 0.15 s).
 
+Beside them, importing the command-line and parsing packages alone (`click`, `typer`, `lark`) shows
+how much of the start-up is theirs before tomcli reads its grammar or the story.
+
 The tree is installed as users get it, `pip install .` (not editable) into a virtual environment of
 its own, where Python is free to write bytecode; `--against DIR` also installs the tree in DIR (an
 older or altered copy) into another.  The commands run alternately, each timed by the CPU time of
@@ -70,6 +73,8 @@ def report(options: argparse.Namespace) -> None:
         python = installed(TREE, folder / "venv")
         commands = {
             "python -c pass": [str(python), "-c", "pass"],
+            # What the design's own packages cost before tomcli reads a line: the floor under `tom run`.
+            "import click, typer, lark": [str(python), "-c", "import click, typer, lark"],
             "tom run": [str(python.parent / "tom"), "run", str(story)],
         }
         if options.against:
