@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from tests.support.storytelling import SCENARIOS
-from tomcli.interfaces.transcripts import normalise, utterances
+from tomcli.interfaces.transcripts import normalise, reading, utterances
 from tomcli.language import ast
 from tomcli.language.parser import parse_line
 from tomcli.story.session import Session
@@ -217,3 +217,46 @@ def test_a_vosk_object_that_never_ends_is_dropped_at_the_line_limit(monkeypatch)
     lines = ['{"words": [\n', *(["1,\n"] * 100), "2]}\n", '{"text": "sally enters"}\n']
     assert list(utterances(lines, "vosk", warnings.append)) == [(103, "sally enters")]
     assert warnings[0] == "line 1: a JSON object longer than 100 bytes; skipped"
+
+
+def _reading_after(story: str, heard: str) -> str:
+    """What `tom listen` tells for `heard`, after the story lines `story`."""
+    session = Session("<stdin>")
+    for number, line in enumerate(story.splitlines(), start=1):
+        session.feed(line, number)
+    return reading(heard, session.story.world.agents, session.story.world.knows)
+
+
+@pytest.mark.parametrize(
+    ("story", "heard"),
+    [
+        ("Anne is in the room.", "Anne puts the t - shirt in the box."),
+        ("", "A1 entered the room."),
+        ("Jack is in the room.", "Jack saw a cat."),
+        ("Mia is in the room. The plum is in the box.", "Where does Mia really think the plum is?"),
+        ("Sally is in the room. The marble is in the box.", "B_Sally In(marble, x) => box"),
+        ("Sally is in the room. The marble is in the box.", "Where is the marble? # a comment"),
+    ],
+)
+def test_a_line_the_grammar_reads_is_told_as_heard(story, heard):
+    assert _reading_after(story, heard) == heard
+
+
+@pytest.mark.parametrize(
+    ("story", "heard", "told"),
+    [
+        ("", "Um, Sally and Anne are in the room.", "Sally and Anne are in the room."),
+        (
+            "Sally and Anne are in the room.",
+            "Anne moves the red cube to box two.",
+            "Anne moves the red cube to box 2.",
+        ),
+        (
+            "Sally and Anne are in the room.",
+            "sally puts the cube in to box one",
+            "Sally puts the cube into box 1",
+        ),
+    ],
+)
+def test_the_repair_is_told_where_it_reads_better_or_the_grammar_refuses(story, heard, told):
+    assert _reading_after(story, heard) == told

@@ -16,7 +16,10 @@ import re
 from collections.abc import Callable, Iterable, Iterator
 from functools import cache
 
-from tomcli.language import vocabulary
+from tomcli.errors import TomError
+from tomcli.language import ast, vocabulary
+from tomcli.language.node import Node
+from tomcli.language.parser import parse_line
 from tomcli.sources import InputLimits, json_prefix, json_value
 
 FILLERS = {"um", "umm", "uh", "uhh", "uhm", "er", "erm", "ah", "hmm", "mm", "mhm", "okay", "ok", "please"}
@@ -83,6 +86,50 @@ def normalise(text: str, agents: Iterable[str] = ()) -> str:
     words = _TOKEN.findall(_split_digits(re.sub(r"\[[^\]]*\]|\([^)]*\)", " ", text.lower())))
     spoken = [part for w in words if w not in FILLERS for part in _number_parts(w)]
     return " ".join(filter(None, (_sentence(words, known) for words in _sentences(spoken))))
+
+
+def reading(heard: str, agents: Iterable[str], known: Callable[[str], bool]) -> str:
+    """What to tell for an utterance: as heard wherever the grammar reads it (a story line as
+    `tom run` reads it: `t - shirt`, `A1`, `really`, formal queries, comments, expectations), the
+    repair (`normalise`) only where the grammar refuses it, or where the repair reads better: with
+    fewer names the story does not know (`Um, Sally and Anne are …`: no agent `Um`), or the same
+    names with numbers said in words written as digits (`box two` is `box 2`)."""
+    repaired = normalise(heard, agents)
+    try:
+        as_heard = parse_line(heard)
+    except TomError:
+        return repaired
+    try:
+        as_repaired = parse_line(repaired)
+    except TomError:
+        return heard
+    if as_repaired == as_heard:
+        return heard
+    unknown_heard = sum(not known(name) for name in _names(as_heard))
+    unknown_repaired = sum(not known(name) for name in _names(as_repaired))
+    if unknown_repaired < unknown_heard:
+        return repaired
+    if unknown_repaired == unknown_heard and _names(as_repaired) == {
+        _with_digits(name) for name in _names(as_heard)
+    }:
+        return repaired
+    return heard
+
+
+def _names(items: object) -> set[str]:
+    """Every name a parsed line uses (agents, things, rooms, those an aside mentions)."""
+    if isinstance(items, ast.Name):
+        return {items.text}
+    if isinstance(items, Node):
+        return set().union(*(_names(getattr(items, field)) for field in items.fields))
+    if isinstance(items, tuple | list | frozenset | set):
+        return set().union(*(_names(item) for item in items))
+    return set()
+
+
+def _with_digits(name: str) -> str:
+    """A name with its numbers said in words written in digits (`box twenty two`: `box 22`)."""
+    return " ".join(_numbers([part for word in name.split() for part in _number_parts(word)]))
 
 
 def _sentences(words: list[str]) -> list[list[str]]:

@@ -69,6 +69,10 @@ class World:
             return room
         raise _unknown(name or ast.Name(room), "room", self.room_names)
 
+    def knows(self, text: str) -> bool:
+        """Has the story named this (an agent, an object or container, or a room)?"""
+        return text in self.agents or text in self.things or text in self.room_names
+
     def lookalike(self, text: str, agent: bool) -> str | None:
         """The known name a new name is one slip from (`teh ball`: `the ball`); None if it is known."""
         table, index = (self.agents, self.agent_lookalikes) if agent else (self.things, self.thing_lookalikes)

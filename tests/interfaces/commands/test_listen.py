@@ -7,7 +7,11 @@ import os
 import subprocess
 import sys
 
+import pytest
+
+from tests.support.cli import tom
 from tests.support.speech import recording_espeak, said_lines
+from tests.support.storytelling import SCENARIOS
 
 WHISPER = """\
  Um, Sally and Anne are in the room.
@@ -39,7 +43,7 @@ def test_whisper_text_is_answered_and_noise_gets_an_apology():
         "  Sally believes the red cube is in box 1.",
         "where is the blue ball",
         "  Sorry, I did not understand that.",
-        "Where is the red cube",
+        "where is the red cube",
         "  The red cube is in box 2.",
     ]
     assert "<stdin>:6:14: error: no object or container called 'blue ball'" in result.stderr.decode()
@@ -166,3 +170,11 @@ def test_why_is_spoken_short_and_printed_whole(tmp_path):
     out = result.stdout.decode()
     assert f"  Sally saw Sally put the red cube in box 1 (line 2). Sally {missed} (line 4)" in out
     assert f"  You put the red cube in box 1 (line 2). You {missed} (line 4): you had left" in out
+
+
+@pytest.mark.parametrize("scenario", sorted(SCENARIOS.glob("*.tom")), ids=lambda path: path.stem)
+def test_every_scenario_heard_as_text_gets_the_answers_tom_run_gives(scenario):
+    """A story file read aloud line by line is a story as written: nothing to repair."""
+    ran = tom("run", str(scenario))
+    heard = tom("listen", stdin=scenario.read_bytes())
+    assert ran.stdout and heard.stdout.decode() == ran.stdout.decode()

@@ -57,7 +57,7 @@ def listen(
     from tomcli.interfaces.listening import Apology, heard_lines, warn_on_stderr
     from tomcli.interfaces.speech.voice import open_voice
     from tomcli.interfaces.stories import print_warnings, report, tell_lines
-    from tomcli.interfaces.transcripts import normalise, utterances
+    from tomcli.interfaces.transcripts import reading, utterances
     from tomcli.sources import STDIN_NAME, read_lines, standard_input
     from tomcli.story.session import Limits, Session
 
@@ -74,7 +74,8 @@ def listen(
         for number, heard in utterances(
             heard_lines(standard_input(), warn_on_stderr), input_format, warn_on_stderr
         ):
-            text = normalise(heard, session.story.world.agents)
+            world = session.story.world
+            text = reading(heard, world.agents, world.knows)
             if not text:
                 continue
             try:
