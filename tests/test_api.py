@@ -11,7 +11,7 @@ import pytest
 
 import tomcli
 import tomcli.api
-from tests.support.storytelling import SCENARIOS
+from tests.support.storytelling import SCENARIOS, TWO_STORIES
 from tomcli.logic.formulas import Atom, Believes, Var
 
 SALLY_ANNE = (
@@ -270,3 +270,13 @@ def test_tell_takes_windows_line_ends_without_keeping_the_cr():
     tom = tomcli.Tom()
     tom.tell("Sally enters.\r\nThe marble is in the box.\r")
     assert tom._session.accepted == [(1, "Sally enters."), (2, "The marble is in the box.")]
+
+
+def test_load_reads_a_file_of_several_stories_as_run_does(tmp_path):
+    """`load` refused the `---` between two stories with a traceback of `TomError`."""
+    story = tmp_path / "two.tom"
+    story.write_text(TWO_STORIES.replace("=> box", "=> basket"))
+    tom = tomcli.load(str(story))
+    assert tom.agents == ("Bob", "Ann") and tom.objects == ("cube",)
+    checks = tom.check()
+    assert checks.passed == 1 and [answer.value for answer in checks.failed] == [("box",)]

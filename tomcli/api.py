@@ -325,7 +325,10 @@ def load(
     timeout: float | None = None,
 ) -> Tom:
     """A `Tom` told every line of a story file (its questions are answered on the way, and
-    counted by `check`); lines told after it are the caller's own (`<tell>:1`, …)."""
+    counted by `check`); lines told after it are the caller's own (`<tell>:1`, …).  A file of
+    several stories (`---` between them, as `tom run` reads it) has each told on its own: the
+    `Tom` holds the last one, and `check` counts the expectations of all."""
+    from tomcli.interfaces.stories import story_ranges
     from tomcli.sources import read_lines
 
     tom = Tom(
@@ -341,7 +344,13 @@ def load(
         raise StoryNotFound(
             f"cannot open '{path}': no such file", source=path, hint=f"paths are read from {Path.cwd()}"
         )
-    tom._tell_lines(path, enumerate(read_lines(path), start=1))
+    lines = read_lines(path)
+    expecting: list[Answer | WhyAnswer] = []
+    for start, end in story_ranges(lines):
+        tom.reset()
+        tom._tell_lines(path, enumerate(lines[start:end], start=start + 1))
+        expecting += tom._expecting
+    tom._expecting = expecting
     return tom
 
 

@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import pytest
 
+from tests.support.storytelling import TWO_STORIES
 from tomcli.errors import TomError
-from tomcli.interfaces.stories import Refusal, replay, story_files, tell_lines
+from tomcli.interfaces.stories import Refusal, replay, story_files, story_ranges, tell_lines, tell_stories
 from tomcli.story.session import Session
 
 
@@ -52,3 +53,23 @@ def test_a_story_refused_at_its_last_line_has_nothing_unread(tmp_path):
     story.write_text("A enters.\nB leaves.\n")
     (refusal,) = replay(str(story))
     assert refusal.unread == 0 and refusal.render() == refusal.error.render()
+
+
+def test_story_ranges_are_cut_at_the_story_breaks():
+    assert story_ranges(TWO_STORIES.splitlines()) == [(0, 3), (4, 7)]
+    assert story_ranges([]) == [(0, 0)] and story_ranges(["---"]) == [(0, 0), (1, 1)]
+
+
+def test_tell_stories_leaves_the_session_with_the_last_story_each_told_on_its_own():
+    session = Session("<shell>")
+    replies = list(tell_stories(session, "two.tom", TWO_STORIES.splitlines()))
+    assert [(r.line, r.passed) for r in replies] == [(3, True), (7, True)]
+    assert session.accepted == [(5, "Bob and Ann are in the room."), (6, "Bob puts the cube in the box.")]
+
+
+def test_tell_stories_places_a_refused_line_of_an_earlier_story_in_the_file():
+    lines = ["A enters.", "B leaves.", "---", "C enters."]
+    session = Session("<shell>")
+    with pytest.raises(TomError) as refused:
+        list(tell_stories(session, "two.tom", lines))
+    assert (refused.value.source, refused.value.line) == ("two.tom", 2) and not session.accepted

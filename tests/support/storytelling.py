@@ -16,6 +16,18 @@ SCENARIOS = ROOT / "scenarios"
 SHARED = ROOT.parent / "shared"
 
 
+# A file of two stories, as `tom eval --disagreements` writes them: the second knows nothing of the first.
+TWO_STORIES = """\
+Sally and Anne are in the room.
+Sally puts the marble in the basket.
+Where is the marble? => basket
+---
+Bob and Ann are in the room.
+Bob puts the cube in the box.
+Where is the cube? => box
+"""
+
+
 def tell(text: str, engine: str | None = None) -> Session:
     """A session that has been told every line of `text` (preferring the engine of that name)."""
     session = Session("<test>") if engine is None else Session("<test>", preferring(engine))

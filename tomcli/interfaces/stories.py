@@ -11,7 +11,7 @@ from __future__ import annotations
 import re
 import sys
 from collections.abc import Iterable, Iterator, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from tomcli.errors import TomError
@@ -84,16 +84,26 @@ def only_asks(text: str) -> bool:
     return bool(items) and all(type(item) is ast.Asked for item in items)
 
 
-def tell_lines(session: Session, source: str, lines: Iterable[str]) -> Iterator[Reply]:
-    """Feed a file's lines (numbered from 1) to a session, yielding its replies as they come;
+def tell_lines(session: Session, source: str, lines: Iterable[str], first: int = 1) -> Iterator[Reply]:
+    """Feed a file's lines (numbered from `first`) to a session, yielding its replies as they come;
     the first refused line stops it with a `TomError` placed in `source` at that line."""
-    for number, text in enumerate(lines, start=1):
+    for number, text in enumerate(lines, start=first):
         try:
             replies = session.feed(text, number)
         except TomError as error:
             raise error.at(source, number, text) from None
         print_warnings(session, source)
         yield from replies
+
+
+def tell_stories(session: Session, source: str, lines: Sequence[str]) -> Iterator[Reply]:
+    """A file's lines told as `tom run` tells them, for what goes on with one story (`:load`,
+    `--story`, `tomcli.load`): each story before the last to a session of its own with the same
+    settings, the last one to `session`; the first refused line raises, as `tell_lines` does."""
+    *earlier, (start, end) = story_ranges(lines)
+    for before, stop in earlier:
+        yield from tell_lines(replace(session), source, lines[before:stop], before + 1)
+    yield from tell_lines(session, source, lines[start:end], start + 1)
 
 
 def replay(
@@ -113,7 +123,7 @@ def replay(
     with its explanation (`--explain`)."""
     source = source_name(path)
     lines = story_lines(path)
-    for start, end in _stories(lines):
+    for start, end in story_ranges(lines):
         session = Session(
             source,
             open_containers=open_containers,
@@ -159,14 +169,14 @@ def _unanswered(source: str, index: int, text: str, error: TomError) -> Unanswer
     return Unanswered(source, index + 1, text.strip(), f"line {index + 1}{column}: {error.message}")
 
 
-def _stories(lines: Sequence[str]) -> Iterator[tuple[int, int]]:
-    """Each story's lines, as a range of indices, between the `---` lines."""
-    start = 0
+def story_ranges(lines: Sequence[str]) -> list[tuple[int, int]]:
+    """Each story's lines, as a range of indices, between the `---` lines (one story at least)."""
+    ranges, start = [], 0
     for index, text in enumerate(lines):
         if text.strip() == STORY_BREAK:
-            yield start, index
+            ranges.append((start, index))
             start = index + 1
-    yield start, len(lines)
+    return [*ranges, (start, len(lines))]
 
 
 def story_files(paths: list[str]) -> Iterator[str]:

@@ -11,7 +11,7 @@ import pytest
 from typer.testing import CliRunner
 
 from tests.support.programs import requires
-from tests.support.storytelling import SCENARIOS
+from tests.support.storytelling import SCENARIOS, TWO_STORIES
 
 SVG_TEXT = "{http://www.w3.org/2000/svg}text"
 runner = CliRunner()
@@ -202,3 +202,22 @@ def test_running_out_of_memory_is_reported_with_a_hint(draw, tmp_path, monkeypat
     assert (result.exit_code == 1 and result.exception is None) or isinstance(result.exception, SystemExit)
     assert "not enough memory to draw this story" in result.output
     assert "--at LINE" in result.output and "--max-worlds N" in result.output
+
+
+def test_a_file_of_several_stories_draws_the_one_at_the_line_asked(draw, tmp_path):
+    """`tom draw` refused the `---` between two stories, which `tom run` reads."""
+    story = tmp_path / "two.tom"
+    story.write_text(TWO_STORIES)
+    last = draw(str(story), "-o", str(tmp_path / "last.json"))
+    assert last.exit_code == 0, last.output
+    assert "drawing story 2, lines 5-7" in last.stderr
+    assert (
+        "cube" in (tmp_path / "last.json").read_text()
+        and "marble" not in (tmp_path / "last.json").read_text()
+    )
+    first = draw(str(story), "--at", "2", "-o", str(tmp_path / "first.json"))
+    assert first.exit_code == 0 and "drawing story 1" in first.stderr
+    assert (
+        "marble" in (tmp_path / "first.json").read_text()
+        and "cube" not in (tmp_path / "first.json").read_text()
+    )

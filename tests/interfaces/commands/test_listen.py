@@ -11,7 +11,7 @@ import pytest
 
 from tests.support.cli import tom
 from tests.support.speech import recording_espeak, said_lines
-from tests.support.storytelling import SCENARIOS
+from tests.support.storytelling import SCENARIOS, TWO_STORIES
 
 WHISPER = """\
  Um, Sally and Anne are in the room.
@@ -178,3 +178,10 @@ def test_every_scenario_heard_as_text_gets_the_answers_tom_run_gives(scenario):
     ran = tom("run", str(scenario))
     heard = tom("listen", stdin=scenario.read_bytes())
     assert ran.stdout and heard.stdout.decode() == ran.stdout.decode()
+
+
+def test_a_story_file_of_several_stories_goes_on_with_the_last(tmp_path):
+    story = tmp_path / "two.tom"
+    story.write_text(TWO_STORIES)
+    heard = tom("listen", "--story", str(story), stdin=b"where is the cube\n")
+    assert heard.returncode == 0 and heard.stdout.decode() == "where is the cube\n  The cube is in the box.\n"

@@ -6,7 +6,7 @@ import pytest
 from typer.testing import CliRunner
 
 from tests.support.cli import tom
-from tests.support.storytelling import SCENARIOS
+from tests.support.storytelling import SCENARIOS, TWO_STORIES
 from tomcli.interfaces.cli import app
 from tomcli.interfaces.shell import app as shell_app
 from tomcli.language.ast import TrustPolicy
@@ -55,3 +55,12 @@ def test_a_story_given_is_told_first():
     ran = tom("shell", "--story", str(SCENARIOS / "sally_anne.tom"), stdin=b"Where is the red cube?\n")
     assert ran.returncode == 0, ran.stderr
     assert ran.stdout.decode().splitlines()[-1].strip() == "The red cube is in box 2."
+
+
+def test_shell_story_option_reads_a_file_of_several_stories(tmp_path):
+    story = tmp_path / "two.tom"
+    story.write_text(TWO_STORIES)
+    result = tom("shell", "--story", str(story), stdin=b"Where is the cube?\nWhere is the marble?\n")
+    out = result.stdout.decode() + result.stderr.decode()
+    assert "loaded 2 lines" in out and out.count("The cube is in the box.") == 2
+    assert "no object or container called 'marble'" in out

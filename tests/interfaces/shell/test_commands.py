@@ -8,7 +8,7 @@ import sys
 import pytest
 
 from tests.support.shell import SALLY_ANNE, lines, new_shell, typed
-from tests.support.storytelling import SCENARIOS
+from tests.support.storytelling import SCENARIOS, TWO_STORIES
 from tomcli.interfaces.shell.app import handle
 from tomcli.interfaces.shell.commands import COMMANDS, command, find, load_command_modules, run_command
 from tomcli.interfaces.shell.state import ShellState
@@ -319,3 +319,14 @@ def test_blank_lines_and_comments_do_nothing():
     for line in ("", "   ", "# a comment"):
         handle(shell, line)
     assert shell.failures == 0 and shell.session.accepted == []
+
+
+def test_load_tells_a_file_of_several_stories_as_run_does(tmp_path):
+    """`:load` refused the `---` between two stories."""
+    story = tmp_path / "two.tom"
+    story.write_text(TWO_STORIES)
+    shell, out = typed(lines(f":load {story}", "Where is the cube?", ":save"))
+    assert "The marble is in the basket." in out and "The cube is in the box." in out
+    assert "holds 2 stories" in out and "':save' needs a file name" in out
+    assert told(shell) == ["Bob and Ann are in the room.", "Bob puts the cube in the box."]
+    assert shell.failures == 1 and story.read_text() == TWO_STORIES  # (`:save` had no file to write back)

@@ -70,7 +70,10 @@ def draw(
         lines = story_lines(file)
         if at is not None and at > len(lines):
             raise typer.BadParameter(f"the story has {len(lines)} lines", param_hint="'--at'")
-        replay = Replay.of_lines(source_name(file), enumerate(lines[:at], start=1), Limits(max_worlds))
+        start, end = _story_at(source_name(file), lines, at)
+        replay = Replay.of_lines(
+            source_name(file), enumerate(lines[start:end], start=start + 1), Limits(max_worlds)
+        )
         snapshots = replay.steps() if steps else [replay.final()]
         if why is not None:
             path = highlight(snapshots[-1].state, replay.session, why, engines=DEFAULT_ENGINES)
@@ -96,3 +99,24 @@ def draw(
         typer.echo(f"  {printable(snapshot.summary())}")
         if snapshot.why is not None:
             typer.echo(f"  {printable(f'{snapshot.why.question} {snapshot.why.say}')}")
+
+
+def _story_at(source: str, lines: list[str], at: int | None) -> tuple[int, int]:
+    """The lines (a range of indices) to draw up to line `at`: in a file of several stories (`---`
+    between them, as `tom run` reads it), those of the story that line is in (at a `---`, the
+    story it ends), by default the last one, said on stderr."""
+    from tomcli.errors import printable
+    from tomcli.interfaces.stories import story_ranges
+
+    stories = story_ranges(lines)
+    upto = len(lines) if at is None else at
+    number, (start, end) = next((n, r) for n, r in enumerate(stories, start=1) if upto <= r[1] + 1)
+    if len(stories) > 1:
+        typer.echo(
+            printable(
+                f"{source}: the file holds {len(stories)} stories ('---' between them); drawing story "
+                f"{number}, lines {start + 1}-{end} (--at LINE draws the story that line is in)"
+            ),
+            err=True,
+        )
+    return start, min(end, upto)

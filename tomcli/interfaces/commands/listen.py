@@ -56,7 +56,7 @@ def listen(
     from tomcli.errors import TomError
     from tomcli.interfaces.listening import Apology, heard_lines, warn_on_stderr
     from tomcli.interfaces.speech.voice import open_voice
-    from tomcli.interfaces.stories import print_warnings, report, tell_lines
+    from tomcli.interfaces.stories import print_warnings, report, tell_stories
     from tomcli.interfaces.transcripts import reading, utterances
     from tomcli.sources import STDIN_NAME, read_lines, standard_input
     from tomcli.story.session import Limits, Session
@@ -66,7 +66,7 @@ def listen(
     )
     try:
         if story:
-            list(tell_lines(session, story, read_lines(story)))  # its questions are not answered aloud
+            list(tell_stories(session, story, read_lines(story)))  # its questions are not answered aloud
     except TomError as error:
         report(error)
         raise typer.Exit(1) from None

@@ -31,6 +31,7 @@ from rich.table import Table
 
 from tomcli.errors import TomError
 from tomcli.interfaces.shell.state import ShellState
+from tomcli.interfaces.stories import story_ranges
 from tomcli.language import ast
 from tomcli.language.parser import parse_line
 from tomcli.sources import read_lines
@@ -171,9 +172,16 @@ def _load(shell: ShellState, argument: str) -> None:
     except TomError:
         shell.note("nothing was loaded", style="yellow")
         raise
-    if empty:  # the story is all in that file
+    stories = len(story_ranges(lines))
+    if empty and stories == 1:  # the story is all in that file (`:save` may write it back)
         shell.saved, shell.story_file = shell.session.accepted, Path(path)
     shell.note(f"loaded {told} line{'s' * (told != 1)} from {path}")
+    if stories > 1:
+        shell.note(
+            f"the file holds {stories} stories ('---' between them): each before the last was told "
+            "on its own; the session goes on with the last (':save FILE' writes that one)",
+            style="yellow",
+        )
 
 
 @command(

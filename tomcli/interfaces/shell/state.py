@@ -17,7 +17,7 @@ from tomcli.interfaces.expectations import expected_and_got
 from tomcli.interfaces.replace_file import replace_file
 from tomcli.interfaces.speech.protocol import Spoken
 from tomcli.interfaces.speech.voice import Voice
-from tomcli.interfaces.stories import tell_lines
+from tomcli.interfaces.stories import story_ranges, tell_stories
 from tomcli.language.parser import parse_line
 from tomcli.story.lookalikes import as_warning
 from tomcli.story.session import Reply, Session
@@ -103,10 +103,12 @@ class ShellState:
 
     def tell_file(self, path: str, lines: Sequence[str]) -> int:
         """Tell a file's lines after the story so far, all or nothing (a refused line raises, and the
-        story is as it was); its lines that told nothing are kept for `:save`.  The lines told."""
+        story is as it was); its lines that told nothing are kept for `:save`.  The lines told.
+        A file of several stories (`---` between them) is told as `tom run` tells it: each story
+        before the last on its own, its answers shown; the last one after the story so far."""
         before = self.session.mark()
         try:
-            replies = list(tell_lines(self.session, path, lines))
+            replies = list(tell_stories(self.session, path, lines))
         except TomError:
             self.session.rollback(before)
             raise
@@ -114,7 +116,8 @@ class ShellState:
         self.failures += sum(reply.passed is False for reply in replies)
         told = {number for number, _ in self.session.accepted[before:]}
         position = before
-        for number, text in enumerate(lines, start=1):
+        start, end = story_ranges(lines)[-1]
+        for number, text in enumerate(lines[start:end], start=start + 1):
             if number in told:
                 position += 1
             elif not text.startswith(SAVED_HEADER):
