@@ -19,5 +19,10 @@ def json_line(value: object) -> str:
     return UNSAFE.sub(_escape, json.dumps(value, ensure_ascii=False))
 
 
+def json_text(value: object) -> str:
+    """`value` as indented JSON (a file a person reads), with the same characters escaped."""
+    return UNSAFE.sub(_escape, json.dumps(value, ensure_ascii=False, indent=2))
+
+
 def _escape(match: re.Match[str]) -> str:
     return f"\\u{ord(match.group()):04x}"

@@ -62,6 +62,9 @@ def test_without_dot_it_says_how_to_install_and_writes_dot(draw, tmp_path, monke
         (["--dpi", "nan"], 2, "nan is not a number of dots per inch"),
         (["--dpi", "2400"], 2, "2400 is not a number of dots per inch"),
         (["--max-worlds", "0"], 2, "--max-worlds"),
+        (["-o", "-", "--format", "png"], 2, "PNG is binary: write it to a file"),
+        (["-o", "-", "--format", "gif"], 2, "unknown format 'gif'"),
+        (["-o", "out.svg", "--format", "json"], 2, "goes with -o -"),
     ],
 )
 def test_bad_options_are_usage_errors(draw, args, code, says):
@@ -221,3 +224,34 @@ def test_a_file_of_several_stories_draws_the_one_at_the_line_asked(draw, tmp_pat
         "marble" in (tmp_path / "first.json").read_text()
         and "cube" not in (tmp_path / "first.json").read_text()
     )
+
+
+def test_without_o_an_existing_picture_is_not_replaced(draw, tmp_path, monkeypatch):
+    """`tom draw FILE` wrote over FILE's .svg without a word."""
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "sally_anne.svg").write_text("a picture of my own")
+    refused = draw(str(SCENARIOS / "sally_anne.tom"))
+    assert refused.exit_code == 2 and "'-o sally_anne.svg' replaces it" in refused.output
+    assert (tmp_path / "sally_anne.svg").read_text() == "a picture of my own"
+    assert draw(str(SCENARIOS / "sally_anne.tom"), "-o", "sally_anne.dot").exit_code == 0
+
+
+@pytest.mark.parametrize(("chosen", "starts"), [([], "digraph {"), (["--format", "json"], "{")])
+def test_o_dash_writes_text_to_standard_output_and_the_summary_to_stderr(
+    draw, tmp_path, monkeypatch, chosen, starts
+):
+    """`-o -` was refused ("'': use .svg…")."""
+    monkeypatch.chdir(tmp_path)
+    result = draw(str(SCENARIOS / "sally_anne.tom"), "-o", "-", *chosen)
+    assert result.exit_code == 0, result.output
+    assert result.stdout.startswith(starts) and "wrote" not in result.stdout
+    assert "wrote standard output" in result.stderr and "s4: 2 worlds" in result.stderr
+    if chosen:
+        assert json.loads(result.stdout)["schema"] == "tomcli-model/1"
+    assert not list(tmp_path.iterdir())  # (no file besides)
+
+
+@requires("dot", "graphviz")
+def test_o_dash_writes_svg_to_standard_output(draw):
+    result = draw(str(SCENARIOS / "second_order.tom"), "-o", "-", "--format", "svg")
+    assert result.exit_code == 0 and ET.fromstring(result.stdout_bytes).tag.endswith("svg")

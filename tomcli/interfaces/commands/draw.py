@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import sys
 from dataclasses import replace
 from pathlib import Path
 from typing import Annotated
@@ -15,7 +16,21 @@ from tomcli.logic.engines import MAX_WORLDS
 Story = Annotated[str, typer.Argument(help="The story file (.tom); '-' reads standard input.")]
 AtLine = Annotated[int | None, typer.Option("--at", min=1, help="The state after line AT (default: the end)")]
 Output = Annotated[
-    str | None, typer.Option("--output", "-o", help="out.svg, .png, .pdf, .dot or .json [STORY.svg]")
+    str | None,
+    typer.Option(
+        "--output",
+        "-o",
+        help="out.svg, .png, .pdf, .dot or .json; '-': standard output, as --format says "
+        "[STORY.svg, if no such file yet]",
+    ),
+]
+Format = Annotated[
+    str | None,
+    typer.Option(
+        "--format",
+        metavar="FORMAT",
+        help="With -o -: dot (the default), json or svg; PNG and PDF need a file.",
+    ),
 ]
 HideSight = Annotated[bool, typer.Option("--no-observability", help="Hide who sees whom in the worlds.")]
 Steps = Annotated[bool, typer.Option("--steps", help="s0, s1, … side by side with the actions between them.")]
@@ -43,26 +58,39 @@ def draw(
     steps: Steps = False,
     why: Why = None,
     max_worlds: MaxWorldsOption = MAX_WORLDS,
+    output_format: Format = None,
 ) -> None:
     """Draw the epistemic state as the paper's figures do, bisimilar worlds merged."""
+    import graphviz
+
     from tomcli.errors import TomError, printable, printable_lines
     from tomcli.interfaces.draw import files as draw_files
     from tomcli.interfaces.draw.graphs import Replay
     from tomcli.interfaces.draw.why import highlight
-    from tomcli.interfaces.outputs import names_an_input, refuse_inputs_as_outputs
+    from tomcli.interfaces.outputs import names_an_input, refuse_inputs_as_outputs, usage_error
     from tomcli.interfaces.stories import report
     from tomcli.logic.engines import DEFAULT_ENGINES
     from tomcli.sources import STDIN, source_name, story_lines
     from tomcli.story.session import Limits
 
+    to_stdout = output == STDIN
+    kind = _stdout_format(output_format) if to_stdout else None
+    if output_format is not None and not to_stdout:
+        raise typer.BadParameter("goes with -o -; a file's suffix names its format", param_hint="'--format'")
     target = Path(output) if output else Path(("story" if file == STDIN else Path(file).stem) + ".svg")
-    if target.suffix.lower() not in draw_files.FORMATS:
+    if not to_stdout and target.suffix.lower() not in draw_files.FORMATS:
         raise typer.BadParameter(f"'{target.suffix}': use {draw_files.SUFFIXES}", param_hint="'--output'")
     if why is not None and steps:
         raise typer.BadParameter(
             "--why highlights one state: leave out --steps (--at LINE picks the state)", param_hint="'--why'"
         )
-    refuse_inputs_as_outputs({"--output" if output else "the picture (name it with -o)": target}, [file])
+    if not to_stdout:
+        refuse_inputs_as_outputs({"--output" if output else "the picture (name it with -o)": target}, [file])
+    if output is None and target.exists():
+        usage_error(
+            f"'{target}' exists, and tom draw replaces only the file -o names: "
+            f"'-o {target}' replaces it, '-o OTHER.svg' writes another"
+        )
     fallback = target.with_suffix(".dot")  # the DOT text, written there without Graphviz, unless it is read
     if names_an_input(fallback, [file]):
         fallback = target.with_suffix(".fallback.dot")
@@ -78,14 +106,33 @@ def draw(
         if why is not None:
             path = highlight(snapshots[-1].state, replay.session, why, engines=DEFAULT_ENGINES)
             snapshots[-1] = replace(snapshots[-1], why=path)
-        written = draw_files.write_drawing(
-            snapshots, target, steps=steps, hide_observability=no_observability, dpi=dpi, fallback=fallback
-        )
+        if kind is None:
+            written = str(
+                draw_files.write_drawing(
+                    snapshots,
+                    target,
+                    steps=steps,
+                    hide_observability=no_observability,
+                    dpi=dpi,
+                    fallback=fallback,
+                )
+            )
+        else:
+            data = draw_files.drawing_data(
+                snapshots, kind, steps=steps, hide_observability=no_observability, dpi=dpi
+            )
+            _to_standard_output(data)
+            written = "standard output"
     except MemoryError:  # a picture's states, and `dot`'s input, are held at once
         report(OUT_OF_MEMORY.at(source_name(file)))
         raise typer.Exit(1) from None
     except TomError as error:
         report(error if error.source else error.at(source_name(file)))  # (the picture's own refusals)
+        raise typer.Exit(1) from None
+    except graphviz.ExecutableNotFound:  # (only for SVG to standard output: a file gets the DOT text)
+        report(
+            TomError(f"cannot draw SVG: {draw_files.INSTALL_DOT}", hint="--format dot writes the DOT text")
+        )
         raise typer.Exit(1) from None
     except draw_files.DotMissing as missing:
         typer.echo(
@@ -94,11 +141,34 @@ def draw(
             err=True,
         )
         raise typer.Exit(1) from None
-    typer.echo(f"wrote {printable(str(written))}")
+    typer.echo(f"wrote {printable(written)}", err=to_stdout)  # (stdout is the picture's, if it is `-`)
     for snapshot in snapshots:
-        typer.echo(f"  {printable(snapshot.summary())}")
+        typer.echo(f"  {printable(snapshot.summary())}", err=to_stdout)
         if snapshot.why is not None:
-            typer.echo(f"  {printable(f'{snapshot.why.question} {snapshot.why.say}')}")
+            typer.echo(f"  {printable(f'{snapshot.why.question} {snapshot.why.say}')}", err=to_stdout)
+
+
+def _stdout_format(chosen: str | None) -> str:
+    """The format `-o -` writes: text only (DOT by default), since a terminal or pipe takes text."""
+    from tomcli.interfaces.draw.files import FORMATS, TEXT_FORMATS
+
+    kind = chosen.lower().lstrip(".") if chosen else "dot"
+    if kind in TEXT_FORMATS:
+        return kind
+    if kind in FORMATS.values():
+        raise typer.BadParameter(
+            f"{kind.upper()} is binary: write it to a file (-o FILE.{kind}); standard output takes "
+            f"{', '.join(TEXT_FORMATS)}",
+            param_hint="'--format'",
+        )
+    raise typer.BadParameter(
+        f"unknown format '{chosen}'; choose from {', '.join(TEXT_FORMATS)}", param_hint="'--format'"
+    )
+
+
+def _to_standard_output(data: bytes) -> None:
+    sys.stdout.buffer.write(data)
+    sys.stdout.flush()
 
 
 def _story_at(source: str, lines: list[str], at: int | None) -> tuple[int, int]:

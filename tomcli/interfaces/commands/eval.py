@@ -10,7 +10,6 @@ shown, and the refused sentences counted by shape at the end of the summary.
 
 from __future__ import annotations
 
-import json
 import os
 import sys
 from contextlib import ExitStack
@@ -27,6 +26,7 @@ from tomcli.interfaces.evaluate.files import score_files
 from tomcli.interfaces.evaluate.scoring import summary, summary_json
 from tomcli.interfaces.formats import Fields
 from tomcli.interfaces.outputs import atomic_output, refuse_inputs_as_outputs, usage_error
+from tomcli.json_lines import json_text
 from tomcli.sources import STDIN
 
 
@@ -96,13 +96,7 @@ def evaluate(
         processes = jobs or os.cpu_count() or 1
         outcomes, unreadable = score_files(chosen, files, evaluator, processes, json_out, written)
         if summary_out is not None:
-            json.dump(
-                summary_json(outcomes, evaluator.shapes, unreadable),
-                summary_out,
-                ensure_ascii=False,
-                indent=2,
-            )
-            summary_out.write("\n")
+            summary_out.write(json_text(summary_json(outcomes, evaluator.shapes, unreadable)) + "\n")
     # After the files are written whole: a reader that stopped reading stdout costs none of them.
     stream = sys.stderr if json_out else sys.stdout
     print("\n".join(summary(outcomes, evaluator.shapes, stream)), file=stream)

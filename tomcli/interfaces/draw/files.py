@@ -6,7 +6,7 @@ The file's suffix picks the format.  Every file is written whole or not at all
 
 from __future__ import annotations
 
-import json
+from functools import partial
 from pathlib import Path
 
 import graphviz
@@ -15,6 +15,7 @@ from tomcli.errors import TomError
 from tomcli.interfaces.draw.graphs import Snapshot, evolution_graph, state_graph
 from tomcli.interfaces.draw.models_json import models_json
 from tomcli.interfaces.replace_file import replace_file
+from tomcli.json_lines import json_text
 
 FORMATS = {".svg": "svg", ".png": "png", ".pdf": "pdf", ".dot": "dot", ".gv": "dot", ".json": "json"}
 SUFFIXES = ".svg, .png, .pdf, .dot or .json"
@@ -45,6 +46,29 @@ def output_format(path: Path) -> str:
         ) from None
 
 
+TEXT_FORMATS = ("dot", "json", "svg")  # what standard output (`-o -`) can take; PNG and PDF need a file
+
+
+def drawing_data(
+    snapshots: list[Snapshot],
+    kind: str,
+    *,
+    steps: bool = False,
+    hide_observability: bool = False,
+    dpi: float | None = None,
+) -> bytes:
+    """The last state (or with `steps` the whole evolution) in the format `kind`; SVG, PNG and PDF
+    raise `graphviz.ExecutableNotFound` without `dot`."""
+    if kind == "json":
+        chosen = snapshots if steps else snapshots[-1:]
+        return (json_text(models_json(chosen)) + "\n").encode()
+    if steps:
+        graph = evolution_graph(snapshots, hide_observability)
+    else:
+        graph = state_graph(snapshots[-1], hide_observability)
+    return picture_data(graph, kind, dpi)
+
+
 def write_drawing(
     snapshots: list[Snapshot],
     path: Path,
@@ -56,32 +80,32 @@ def write_drawing(
 ) -> Path:
     """The last state (or with `steps` the whole evolution) in the format `path` names (without
     `dot`, the DOT text goes to `fallback`, by default `path` as .dot)."""
-    if output_format(path) == "json":
-        chosen = snapshots if steps else snapshots[-1:]
-        return _write(path, (json.dumps(models_json(chosen), ensure_ascii=False, indent=2) + "\n").encode())
-    if steps:
-        graph = evolution_graph(snapshots, hide_observability)
-    else:
-        graph = state_graph(snapshots[-1], hide_observability)
-    return write_picture(graph, path, dpi, fallback)
+    drawn = partial(drawing_data, snapshots, steps=steps, hide_observability=hide_observability, dpi=dpi)
+    try:
+        return _write(path, drawn(output_format(path)))
+    except graphviz.ExecutableNotFound:
+        raise DotMissing(_write(fallback or path.with_suffix(".dot"), drawn("dot"))) from None
 
 
 def write_picture(
     graph: graphviz.Digraph, path: Path, dpi: float | None = None, fallback: Path | None = None
 ) -> Path:
     """Write SVG/PNG/PDF with `dot`, or the DOT text; without `dot`, write DOT and raise `DotMissing`."""
-    kind = output_format(path)
+    try:
+        return _write(path, picture_data(graph, output_format(path), dpi))
+    except graphviz.ExecutableNotFound:
+        dot_text = picture_data(graph, "dot", dpi)
+        raise DotMissing(_write(fallback or path.with_suffix(".dot"), dot_text)) from None
+
+
+def picture_data(graph: graphviz.Digraph, kind: str, dpi: float | None = None) -> bytes:
+    """A graph as DOT text, or drawn by `dot` (`graphviz.ExecutableNotFound` without it)."""
     if dpi is not None:
         graph = graph.copy()
         graph.attr(dpi=f"{dpi:g}")
     if kind == "dot":
-        return _write(path, graph.source.encode("utf-8"))
-    try:
-        data = graph.pipe(format=kind)
-    except graphviz.ExecutableNotFound:
-        dot_text = graph.source.encode("utf-8")
-        raise DotMissing(_write(fallback or path.with_suffix(".dot"), dot_text)) from None
-    return _write(path, data)
+        return graph.source.encode("utf-8")
+    return graph.pipe(format=kind)
 
 
 def _write(path: Path, data: bytes) -> Path:
