@@ -104,9 +104,9 @@ def test_bad_lines_in_frames_are_warnings_and_the_stream_goes_on():
     assert replies == []
 
 
-def test_a_frame_is_not_an_event():
-    _, _, warnings = replay("e", lines=['{"t": 0.02, "entities": {}}'])
-    assert warnings == ["the line names no event"]
+def test_a_line_neither_event_nor_frame_is_a_warning():
+    tracker, _, warnings = replay("e", lines=['{"t": 0.02, "entities": ["sally"]}'])
+    assert warnings == ["the line names no event"] and not tracker.frames
 
 
 class FakeClock:
@@ -146,11 +146,13 @@ def test_the_quiet_time_counts_from_the_last_line():
     assert replies == []  # ten quiet seconds before this line do not release it
 
 
-def test_a_frame_in_an_event_stream_says_to_read_frames():
+def test_a_frame_in_an_event_stream_makes_it_a_stream_of_frames():
+    """A frames file read without --frames was detected, then each frame refused."""
     tracker, _, warnings = replay(
-        "e.jsonl", lines=['{"t": 0.02, "entities": {}}', '{"t": 0.04, "entities": {}}']
+        "e.jsonl", lines=['{"t": 0.0, "event": "appear", "entity": "sally"}', '{"t": 0.02, "entities": {}}']
     )
-    assert tracker.first_frame == 1 and warnings == ["the line names no event"] * 2
+    assert tracker.first_frame == 2 and tracker.frames and tracker.triggers.frames == 1
+    assert warnings == [] and tracker.bridge.events == 1
 
 
 def test_every_event_told_to_the_story_is_seen_in_order():

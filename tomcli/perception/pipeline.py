@@ -21,10 +21,13 @@ from tomcli.sources import STDIN_NAME
 from tomcli.story.session import NO_LIMITS, Limits
 
 
-def frames_hint(source: str) -> str:
-    """How to read a frames file that was read as events."""
+def frames_notice(source: str, line: int) -> str:
+    """What is said when a stream read as events turns out to hold frames."""
     stream = "-" if source == STDIN_NAME else source
-    return f"a frames file is read through the triggers: tom track {stream} --frames"
+    return (
+        f"notice: {source}:{line}: the stream holds frames of 3-D positions: reading it through the "
+        f"triggers, as 'tom track {stream} --frames' does"
+    )
 
 
 @dataclass
@@ -40,7 +43,8 @@ class Tracker:
     debounce: float = 0.5
     warnings: int = 0
     on_event: Callable[[Event], None] | None = None  # sees each event as the story is told it
-    first_frame: int | None = None  # the line of the first frame in a stream read as events
+    first_frame: int | None = None  # the line of the first frame in a stream read as events, which
+    # from then on is read as frames (events travel among frames, so nothing read before changes)
     limits: Limits = NO_LIMITS  # `--max-worlds` and `--timeout`, for each event
     log_silence: bool = False  # announcements not made come as SILENT replies too (see `Bridge`)
     clock: Callable[[], float] = time.monotonic  # the wall clock a quiet live stream runs on (`idle`)
@@ -53,7 +57,7 @@ class Tracker:
 
     def feed(self, line: int, text: str | TomError) -> None:
         """One line of the stream; a bad line is a warning and changes nothing.  A frame in a
-        stream read as events is one too, and `first_frame` says where it was."""
+        stream read as events makes it a stream of frames, and `first_frame` says where it was."""
         self._heard = self.clock()
         try:
             if isinstance(text, TomError):
@@ -61,22 +65,13 @@ class Tracker:
             record = json_record(text, self.source, line)
             if record is None:
                 return
+            if not self.frames and "event" not in record and isinstance(record.get("entities"), dict):
+                self.frames, self.first_frame = True, line
             if self.frames and "event" not in record:
                 frame = frame_from(record, text, self.source, line)
                 self._take(self.triggers.step(frame))
                 self._apply(self.cleaner.advance(frame.t))
                 return
-            if "event" not in record and isinstance(record.get("entities"), dict):
-                self.first_frame = self.first_frame or line
-                raise TomError(
-                    "the line names no event",
-                    column=1,
-                    source=self.source,
-                    line=line,
-                    text=text,
-                    expected="an event: this line is a frame of 3-D positions",
-                    hint=frames_hint(self.source),
-                )
             event = event_from(record, text, self.source, line)
         except TomError as error:
             self._warn(Notice(error.message, self.source, line, error.hint, error))

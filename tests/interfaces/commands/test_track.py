@@ -148,15 +148,17 @@ def test_a_live_stream_is_answered_while_it_is_still_open():
         assert live.wait(timeout=30) == 0
 
 
-def test_a_frames_file_read_as_events_says_to_use_frames():
-    frames = SCENARIOS / "second_order.frames.jsonl"
-    result = tom(str(frames))
+def test_a_frames_file_read_without_frames_is_read_as_frames_with_a_notice():
+    """A frames file given without --frames was detected, and then refused."""
+    frames = SCENARIOS / "sally_anne.frames.jsonl"
+    result = tom(str(frames), "--check")
     err = result.stderr.decode()
-    assert result.returncode == 1 and err.count("error:") == 1 and err.count("warning:") == 1
-    assert f"{frames}:2: error: the stream holds frames of 3-D positions, not events" in err
-    assert err.endswith(f"hint: a frames file is read through the triggers: tom track {frames} --frames\n")
-    piped = tom(stdin=frames.read_bytes())
-    assert piped.returncode == 1 and "tom track - --frames" in piped.stderr.decode()
+    assert result.returncode == 0 and b"6 passed, 0 failed" in result.stdout
+    assert f"notice: {frames}:2: the stream holds frames of 3-D positions" in err
+    assert f"as 'tom track {frames} --frames' does" in err and "783 frames, 23 events" in err
+    assert result.stdout == tom("--frames", str(frames), "--check").stdout
+    piped = tom("--check", stdin=frames.read_bytes())
+    assert piped.returncode == 0 and "'tom track - --frames'" in piped.stderr.decode()
 
 
 def test_frames_is_a_flag_before_or_after_the_file():

@@ -98,7 +98,7 @@ def track(
     """Follow a perception stream: events (Section 5.1) or 3-D frames through triggers (Section 4)."""
     from tomcli.interfaces.stories import report
     from tomcli.perception.events import Notice
-    from tomcli.perception.pipeline import Tracker, frames_hint
+    from tomcli.perception.pipeline import Tracker, frames_notice
     from tomcli.perception.reading import stream_lines
     from tomcli.perception.triggers import Geometry
     from tomcli.sources import STDIN, source_name
@@ -136,13 +136,8 @@ def track(
                     tracker.idle()
                 else:
                     tracker.feed(number, text)
-                if tracker.first_frame is not None:
-                    raise TomError(
-                        "the stream holds frames of 3-D positions, not events",
-                        source=source,
-                        line=tracker.first_frame,
-                        hint=frames_hint(source),
-                    )
+                if tracker.first_frame == number:
+                    print(frames_notice(source, number), file=sys.stderr, flush=True)
         except TomError as error:
             report(error)
             raise typer.Exit(1) from None
@@ -150,7 +145,7 @@ def track(
             print("interrupted: applying what was held back", file=sys.stderr)
         tracker.finish()
     checks = tracker.bridge.checks
-    seen = f"{tracker.triggers.frames} frames, " if frames else ""
+    seen = f"{tracker.triggers.frames} frames, " if tracker.frames else ""
     events = tracker.bridge.events
     print(
         f"{printable(source)}: {seen}{events} event{'' if events == 1 else 's'}, {tracker.warnings} "
