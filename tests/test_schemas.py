@@ -1,6 +1,7 @@
 """The JSON Schemas the docs publish (`docs/schemas/`) describe what the commands really write and read.
 
-Every record `tom run --json` prints for every scenario (with and without `--explain`), every model
+Every record `tom run --json` prints for every scenario (with and without `--explain`), and
+`tom check --json`, `tom listen --json` and `tom track --json` print in the same shape, every model
 `tom draw -o FILE.json` writes for every scenario (`--steps`, `--why`), every record of `tom eval
 --json`, and every event `tom track --events-out` writes validate against their schema; and each
 line of the shipped event and frame recordings validates, but exactly the lines the reader itself
@@ -119,6 +120,8 @@ def test_the_run_schema_is_closed_and_exact():
         {**good, "answer": "box 1"},
         {**good, "kind": "unanswered", "error": "refused"},  # an unanswered question has no answer
         {**good, "error": "refused"},  # an error comes only with an unanswered question
+        {**good, "kind": "refused", "error": "line 1: no"},  # a refused line has no answer
+        {"file": "f", "line": 1, "question": "q", "say": "Sorry.", "kind": "unanswered", "error": "e"},
     ):
         assert not validator("run-record.schema.json").is_valid(bad), bad
 
@@ -135,6 +138,71 @@ def test_every_question_line_gets_a_record_that_follows_the_schema(tmp_path: Pat
     assert [(r["line"], r.get("kind")) for r in records] == [(2, "unanswered"), (4, None), (6, "unanswered")]  # type: ignore[index]
     for record in records:
         assert_valid("run-record.schema.json", record, f"refused.tom:{record['line']}")  # type: ignore[index]
+
+
+REFUSED_STORY = (
+    "Sally and Anne are in the room.\nWhere is the zorb?\nThe marble is in the basket.\n"
+    "Where is the marble? => basket\nSally flies away.\nWhere is the marble? => basket\n"
+)
+
+
+def test_tom_check_json_gives_a_record_per_expectation_and_refused_line(tmp_path: Path):
+    """`tom check` had no --json."""
+    story = tmp_path / "refused.tom"
+    story.write_text(REFUSED_STORY, encoding="utf-8")
+    (tmp_path / "bad.tom").write_bytes(b"\xff\n")
+    done = tom("check", "--json", tmp_path)
+    records = json_lines(done.stdout)
+    assert [(Path(r["file"]).name, r["line"], r.get("kind"), r.get("passed")) for r in records] == [  # type: ignore[index]
+        ("bad.tom", 1, "refused", None),
+        ("refused.tom", 2, "unanswered", None),
+        ("refused.tom", 4, None, True),
+        ("refused.tom", 5, "refused", None),
+        ("refused.tom", 6, "unanswered", None),
+    ]
+    assert done.returncode == 1 and "1 passed, 3 failed" in done.stderr  # (a refused sentence: one case)
+    for record in records:
+        assert_valid("run-record.schema.json", record, f"check --json {record}")
+
+
+def test_tom_check_json_on_every_scenario_follows_the_schema():
+    done = tom("check", "--json", "scenarios")
+    records = json_lines(done.stdout)
+    assert done.returncode == 0 and f"{len(records)} passed, 0 failed" in done.stderr
+    for record in records:
+        assert record["passed"] is True  # type: ignore[index]
+        assert_valid("run-record.schema.json", record, f"check --json {record}")
+
+
+@pytest.mark.parametrize("scenario", SCENARIOS, ids=[path.stem for path in SCENARIOS])
+def test_tom_listen_json_records_are_the_run_records(scenario: Path):
+    """`tom listen --json` prints what `tom run --json` prints for a story read aloud."""
+    with contextlib.chdir(ROOT):
+        heard = run_tom("listen", "--json", stdin=scenario.read_bytes())
+    records = json_lines(heard.stdout.decode())
+    ran = run_records(False)[scenario.name]
+    assert [{**r, "file": "<stdin>"} for r in ran] == records  # type: ignore[dict-item]
+
+
+def test_tom_listen_json_apologies_follow_the_schema():
+    with contextlib.chdir(ROOT):
+        heard = run_tom(
+            "listen", "--json", stdin=b"sally enters\nanne leaves\nanne flies away\nwhere is sally\n"
+        )
+    records = json_lines(heard.stdout.decode())
+    assert [r["kind"] for r in records] == ["refused", "not understood", "not understood"]  # type: ignore[index]
+    for record in records:
+        assert_valid("run-record.schema.json", record, f"listen --json {record}")
+
+
+@pytest.mark.parametrize("recording", RECORDINGS, ids=[path.name for path in RECORDINGS])
+def test_tom_track_json_records_follow_the_schema(recording: Path):
+    """`tom track` had no --json: its records were only the jsonl sink's, with the check on stdout."""
+    done = tom("track", recording, "--json", "--check")
+    records = json_lines(done.stdout)
+    assert records and "passed, 0 failed" in done.stderr
+    for record in records:
+        assert_valid("run-record.schema.json", record, f"{recording.name}:{record['line']}")  # type: ignore[index]
 
 
 @pytest.mark.parametrize("scenario", SCENARIOS, ids=[path.stem for path in SCENARIOS])

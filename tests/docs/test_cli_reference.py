@@ -43,6 +43,6 @@ def test_the_reference_has_a_section_for_every_command():
 
 def test_the_reference_shows_each_command_s_options_and_help():
     reference = hook().reference()
-    assert "| `--json` | One JSON object per question, per line. |" in reference
+    assert "| `--json` | One JSON object per line on stdout, as tom run --json writes them" in reference
     assert "tom draw [OPTIONS] FILE" in reference
     assert "Follow a perception stream" in reference

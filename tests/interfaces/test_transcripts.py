@@ -236,6 +236,10 @@ def _reading_after(story: str, heard: str) -> str:
         ("Mia is in the room. The plum is in the box.", "Where does Mia really think the plum is?"),
         ("Sally is in the room. The marble is in the box.", "B_Sally In(marble, x) => box"),
         ("Sally is in the room. The marble is in the box.", "Where is the marble? # a comment"),
+        (
+            "Sally and Anne are in the room. The cube is in box 1.",
+            "Where do Sally and Anne think the cube is? => (Sally, box 1), (Anne, box 1)",
+        ),
     ],
 )
 def test_a_line_the_grammar_reads_is_told_as_heard(story, heard):

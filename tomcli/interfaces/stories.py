@@ -22,6 +22,7 @@ from tomcli.sources import STDIN, files_under, source_name, story_lines
 from tomcli.story.lookalikes import as_warning
 from tomcli.story.session import NO_LIMITS, Limits, Reply, Session
 
+REFUSED = "refused"  # the kind of a record for a refused sentence, or a file that cannot be read
 STORY_BREAK = "---"  # a line of its own between two stories of one file
 # A line that reads as one question even where it does not parse: a question's first word, no
 # sentence break, a question mark at the end (an expectation or a comment may follow).
@@ -66,6 +67,15 @@ class Refusal:
     error: TomError
     unread: int
     unanswered: tuple[Unanswered, ...] = ()
+
+    def records(self) -> tuple[Unanswered, ...]:
+        """What `--json` says of it: the refused sentence (kind `refused`; a refused question is
+        one of `unanswered`), then the question lines it leaves without an answer."""
+        error = self.error
+        if any(unanswered.line == error.line for unanswered in self.unanswered):
+            return self.unanswered
+        refused = _unanswered(error.source or "", (error.line or 1) - 1, error.text or "", error, REFUSED)
+        return (refused, *self.unanswered)
 
     def render(self) -> str:
         if not self.unread:
@@ -164,9 +174,9 @@ def _replies_of(session: Session, lines: Sequence[str], start: int, end: int) ->
             return
 
 
-def _unanswered(source: str, index: int, text: str, error: TomError) -> Unanswered:
+def _unanswered(source: str, index: int, text: str, error: TomError, kind: str = UNANSWERED) -> Unanswered:
     column = f", column {error.column}" if error.column else ""
-    return Unanswered(source, index + 1, text.strip(), f"line {index + 1}{column}: {error.message}")
+    return Unanswered(source, index + 1, text.strip(), f"line {index + 1}{column}: {error.message}", kind)
 
 
 def story_ranges(lines: Sequence[str]) -> list[tuple[int, int]]:

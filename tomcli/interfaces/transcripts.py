@@ -109,11 +109,17 @@ def reading(heard: str, agents: Iterable[str], known: Callable[[str], bool]) -> 
     unknown_repaired = sum(not known(name) for name in _names(as_repaired))
     if unknown_repaired < unknown_heard:
         return repaired
-    if unknown_repaired == unknown_heard and _names(as_repaired) == {
-        _with_digits(name) for name in _names(as_heard)
-    }:
+    if unknown_repaired == unknown_heard and _parses_as(_with_digits(heard), as_repaired):
         return repaired
     return heard
+
+
+def _parses_as(text: str, items: tuple[ast.Item, ...]) -> bool:
+    """Does `text` read as `items`?"""
+    try:
+        return parse_line(text) == items
+    except TomError:
+        return False
 
 
 def _names(items: object) -> set[str]:
@@ -127,9 +133,18 @@ def _names(items: object) -> set[str]:
     return set()
 
 
-def _with_digits(name: str) -> str:
-    """A name with its numbers said in words written in digits (`box twenty two`: `box 22`)."""
-    return " ".join(_numbers([part for word in name.split() for part in _number_parts(word)]))
+_NUMBER_WORD = "|".join([*NUMBERS, *TENS])
+# Numbers said in words, one or several (`twenty two`, `twenty-two`), but not the `one` of `no one`.
+_NUMBER_RUN = re.compile(rf"(?<!\bno )\b(?:{_NUMBER_WORD})(?:[ -](?:{_NUMBER_WORD}))*\b")
+
+
+def _with_digits(text: str) -> str:
+    """A line with its numbers said in words written in digits (`box twenty two`: `box 22`), and
+    nothing else changed."""
+    return _NUMBER_RUN.sub(
+        lambda run: " ".join(_numbers([part for word in run[0].split() for part in _number_parts(word)])),
+        text,
+    )
 
 
 def _sentences(words: list[str]) -> list[list[str]]:

@@ -10,12 +10,19 @@ from typing import Annotated
 import typer
 
 from tomcli.errors import TomError, printable
-from tomcli.interfaces.commands.options import Containers, ContainersOption, StrictOption, TrustOption
+from tomcli.interfaces.commands.options import (
+    Containers,
+    ContainersOption,
+    JsonOption,
+    StrictOption,
+    TrustOption,
+)
 from tomcli.interfaces.expectations import expected_and_got
 from tomcli.interfaces.junit import Case, junit_xml
 from tomcli.interfaces.outputs import atomic_output, refuse_inputs_as_outputs, usage_error
-from tomcli.interfaces.stories import Refusal, replay, report, story_files
+from tomcli.interfaces.stories import REFUSED, Refusal, Unanswered, replay, report, story_files
 from tomcli.interfaces.terminal import progress, red
+from tomcli.json_lines import json_line
 from tomcli.language.ast import TrustPolicy
 from tomcli.sources import STDIN, source_name
 from tomcli.story.session import Reply
@@ -27,6 +34,7 @@ def check(
     containers: ContainersOption = Containers.closed,
     trust: TrustOption = TrustPolicy.everyone,
     strict: StrictOption = False,
+    json_out: JsonOption = False,
     junit: Annotated[
         Path | None,
         typer.Option(
@@ -45,37 +53,50 @@ def check(
         junit_file = outputs.enter_context(atomic_output(junit, "--junit")) if junit else None
         with progress("checking", len(files)) as advance:
             for path in files:
-                cases.extend(_check_file(path, verbose, containers is Containers.open, trust, strict))
+                cases.extend(
+                    _check_file(path, verbose, containers is Containers.open, trust, strict, json_out)
+                )
                 advance()
         failed = sum(case.failure is not None or case.error is not None for case in cases)
-        print(f"{len(cases) - failed} passed, {red(f'{failed} failed') if failed else '0 failed'}")
+        counts = f"{len(cases) - failed} passed, {red(f'{failed} failed') if failed else '0 failed'}"
+        print(counts, file=sys.stderr if json_out else sys.stdout)  # (stdout holds only JSON records)
         if junit_file is not None:
             junit_file.write(junit_xml(cases))
     raise typer.Exit(1 if failed else 0)
 
 
 def _check_file(
-    path: str, verbose: bool, open_containers: bool, trust: TrustPolicy, strict: bool
+    path: str, verbose: bool, open_containers: bool, trust: TrustPolicy, strict: bool, json_out: bool
 ) -> list[Case]:
-    """A file's expectations checked, failures printed as they come; a file without any is warned of."""
+    """A file's expectations checked, failures printed as they come (with `json_out`, every
+    expectation and refused line as a JSON record); a file without any is warned of."""
     source = source_name(path)
     cases: list[Case] = []
     try:
         for told in replay(path, open_containers, trust, strict=strict):
             if isinstance(told, Refusal):
                 report(told)
+                _print_records(json_out, [record.to_json() for record in told.records()])
                 cases.append(Case(source, told.error.line, f"line {told.error.line}", error=told.render()))
             elif told.passed is not None:
-                cases.append(_checked(told, verbose))
+                _print_records(json_out, [told.to_json()])
+                cases.append(_checked(told, verbose and not json_out, quiet=json_out))
     except TomError as error:
         report(error)
+        _print_records(json_out, [Unanswered(source, error.line or 1, "", error.message, REFUSED).to_json()])
         return [Case(source, error.line, "read", error=error.render())]
     if not cases:
         print(f"warning: {printable(source)} has no expectations ('Question? => answer')", file=sys.stderr)
     return cases
 
 
-def _checked(reply: Reply, verbose: bool) -> Case:
+def _print_records(json_out: bool, records: list[dict]) -> None:
+    for record in records if json_out else []:
+        print(json_line(record), flush=True)
+
+
+def _checked(reply: Reply, verbose: bool, quiet: bool = False) -> Case:
+    """The expectation's case, printed if it failed (or with `verbose`), unless `quiet`."""
     where = printable(f"{reply.source}:{reply.line}")
     case = Case(reply.source, reply.line, f"line {reply.line}: {reply.question}")
     if reply.passed:
@@ -83,7 +104,8 @@ def _checked(reply: Reply, verbose: bool) -> Case:
             print(f"ok   {where}: {printable(reply.question)}")
         return case
     expected, got = expected_and_got(reply)
-    print(f"{red('FAIL')} {where}: {printable(reply.question)}")
-    print(f"  expected: {printable(expected)}")
-    print(f"  got:      {printable(got)}")
+    if not quiet:
+        print(f"{red('FAIL')} {where}: {printable(reply.question)}")
+        print(f"  expected: {printable(expected)}")
+        print(f"  got:      {printable(got)}")
     return Case(case.file, case.line, case.name, failure=f"expected: {expected}\ngot:      {got}")

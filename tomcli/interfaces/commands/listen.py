@@ -15,7 +15,13 @@ from typing import Annotated
 
 import typer
 
-from tomcli.interfaces.commands.options import MaxWorldsOption, StoryOption, StrictOption, TimeoutOption
+from tomcli.interfaces.commands.options import (
+    JsonOption,
+    MaxWorldsOption,
+    StoryOption,
+    StrictOption,
+    TimeoutOption,
+)
 from tomcli.interfaces.commands.voice import VoiceOptions, speaks
 from tomcli.logic.engines import MAX_WORLDS
 
@@ -30,6 +36,7 @@ def _check_input(value: str) -> str:
 
 @speaks
 def listen(
+    context: typer.Context,
     *,
     input_format: Annotated[
         str,
@@ -48,6 +55,7 @@ def listen(
         ),
     ] = None,
     voice: VoiceOptions,
+    json_out: JsonOption = False,
     strict: StrictOption = False,
     max_worlds: MaxWorldsOption = MAX_WORLDS,
     timeout: TimeoutOption = None,
@@ -70,7 +78,7 @@ def listen(
     except TomError as error:
         report(error)
         raise typer.Exit(1) from None
-    with open_voice(voice.settings()) as speaking:
+    with open_voice(voice.json_settings(json_out, context)) as speaking:
         for number, heard in utterances(
             heard_lines(standard_input(), warn_on_stderr), input_format, warn_on_stderr
         ):

@@ -90,3 +90,11 @@ StrictOption = Annotated[
         "without it, such a name is warned of.",
     ),
 ]
+JsonOption = Annotated[
+    bool,
+    typer.Option(
+        "--json",
+        help="One JSON object per line on stdout, as tom run --json writes them "
+        "(docs/schemas/run-record.schema.json); messages stay on stderr.",
+    ),
+]

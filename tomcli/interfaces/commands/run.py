@@ -3,23 +3,21 @@ module imports no other command, and nothing that only `tom check` or another co
 
 from __future__ import annotations
 
-import sys
 from typing import Annotated
 
 import typer
-from click.core import ParameterSource
 
 from tomcli.errors import TomError, printable
 from tomcli.interfaces.commands.options import (
     Containers,
     ContainersOption,
+    JsonOption,
     MaxWorldsOption,
     StrictOption,
     TimeoutOption,
     TrustOption,
 )
 from tomcli.interfaces.commands.voice import VoiceOptions, speaks
-from tomcli.interfaces.speech.registry import json_instead_of_console, sink_names
 from tomcli.interfaces.speech.voice import open_voice
 from tomcli.interfaces.stories import Refusal, replay, report
 from tomcli.language.ast import TrustPolicy
@@ -33,7 +31,7 @@ def run(
     context: typer.Context,
     files: Annotated[list[str], typer.Argument(help="Story files (.tom); '-' reads standard input.")],
     *,
-    json_out: Annotated[bool, typer.Option("--json", help="One JSON object per question, per line.")] = False,
+    json_out: JsonOption = False,
     voice: VoiceOptions,
     containers: ContainersOption = Containers.closed,
     trust: TrustOption = TrustPolicy.everyone,
@@ -49,11 +47,8 @@ def run(
     ] = False,
 ) -> None:
     """Tell each story and answer its questions."""
-    given = context.get_parameter_source("say") is not ParameterSource.DEFAULT
-    if json_out and given and "console" in sink_names(voice.say):
-        print("warning: --json prints JSON records in place of the console's answers", file=sys.stderr)
     failed = False
-    settings = voice.settings(json_instead_of_console(voice.say) if json_out else None)
+    settings = voice.json_settings(json_out, context)
     headed = len(files) > 1 and "console" in settings.sinks  # whose answers are these? (JSON says)
     with open_voice(settings) as speaking:
         for number, path in enumerate(files):

@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING, Annotated, Any
 import typer
 
 from tomcli.errors import TomError, printable
-from tomcli.interfaces.commands.options import MaxWorldsOption, TimeoutOption
+from tomcli.interfaces.commands.options import JsonOption, MaxWorldsOption, TimeoutOption
 from tomcli.interfaces.commands.voice import VoiceOptions, speaks
 from tomcli.interfaces.outputs import atomic_output, refuse_inputs_as_outputs
 from tomcli.interfaces.speech.voice import open_voice
@@ -79,6 +79,7 @@ Quiet = Annotated[bool, typer.Option("--quiet", "-q", help="Count the warnings w
 
 @speaks
 def track(
+    context: typer.Context,
     stream: Stream = None,
     *,
     frames: Frames = False,
@@ -92,6 +93,7 @@ def track(
     check: Check = False,
     quiet: Quiet = False,
     voice: VoiceOptions,
+    json_out: JsonOption = False,
     max_worlds: MaxWorldsOption = MAX_WORLDS,
     timeout: TimeoutOption = None,
 ) -> None:
@@ -117,7 +119,7 @@ def track(
 
     if events_out is not None:
         refuse_inputs_as_outputs({"--events-out": Path(events_out)}, [path])
-    with open_voice(voice.settings()) as speaking, _events_file(events_out) as record:
+    with open_voice(voice.json_settings(json_out, context)) as speaking, _events_file(events_out) as record:
         tracker = Tracker(
             source,
             lambda reply: speaking.speak([reply]),
@@ -153,11 +155,16 @@ def track(
         file=sys.stderr,
     )
     if check:
+        report_to = sys.stderr if json_out else sys.stdout  # (stdout holds only JSON records)
         for failed in (c for c in checks if not c.passed):
-            print(printable(f"FAIL {failed.event.source}:{failed.event.line}: {failed.event.describe()}"))
-            print(f"  expected: {printable(str(failed.expected))}\n  got:      {printable(str(failed.got))}")
+            where = f"{failed.event.source}:{failed.event.line}"
+            print(printable(f"FAIL {where}: {failed.event.describe()}"), file=report_to)
+            print(
+                f"  expected: {printable(str(failed.expected))}\n  got:      {printable(str(failed.got))}",
+                file=report_to,
+            )
         failures = sum(not c.passed for c in checks)
-        print(f"{len(checks) - failures} passed, {failures} failed")
+        print(f"{len(checks) - failures} passed, {failures} failed", file=report_to)
         raise typer.Exit(speaking.exit_code(failures > 0))
     raise typer.Exit(speaking.exit_code())
 

@@ -9,16 +9,19 @@ from __future__ import annotations
 
 import functools
 import inspect
+import sys
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Annotated, Any, TypeVar
 
 import typer
+from click.core import ParameterSource
 
 from tomcli.interfaces.speech.registry import (
     SinkOption,
     SinkSettingError,
     VoiceSettings,
+    json_instead_of_console,
     say_help,
     sink_names,
     sink_options,
@@ -49,6 +52,17 @@ class VoiceOptions:
             return voice_settings(self.say if say is None else say, **self.options)
         except SinkSettingError as error:
             raise usage_error(error) from None
+
+    def json_settings(self, json_out: bool, context: typer.Context) -> VoiceSettings:
+        """The settings of a command with `--json`: the JSON records in place of the console's
+        plain text (said on stderr if `--say` asked for the console too)."""
+        if not json_out:
+            return self.settings()
+        if context.get_parameter_source(SAY) is not ParameterSource.DEFAULT and "console" in sink_names(
+            self.say
+        ):
+            print("warning: --json prints JSON records in place of the console's answers", file=sys.stderr)
+        return self.settings(json_instead_of_console(self.say))
 
 
 def _check_say(value: str) -> str:
