@@ -6,7 +6,15 @@ import pytest
 
 from tests.support.storytelling import TWO_STORIES
 from tomcli.errors import TomError
-from tomcli.interfaces.stories import Refusal, replay, story_files, story_ranges, tell_lines, tell_stories
+from tomcli.interfaces.stories import (
+    Refusal,
+    asks,
+    replay,
+    story_files,
+    story_ranges,
+    tell_lines,
+    tell_stories,
+)
 from tomcli.story.session import Session
 
 
@@ -73,3 +81,33 @@ def test_tell_stories_places_a_refused_line_of_an_earlier_story_in_the_file():
     with pytest.raises(TomError) as refused:
         list(tell_stories(session, "two.tom", lines))
     assert (refused.value.source, refused.value.line) == ("two.tom", 2) and not session.accepted
+
+
+@pytest.mark.parametrize(
+    ("text", "asking"),
+    [
+        ("Anne leaves. Where is the marble?", True),
+        ("Sally flies. Where is the marble?", True),  # (does not parse: its last sentence asks)
+        ("Where is the marble", True),
+        ("Anne leaves.", False),
+        ("Sally flies away.", False),
+    ],
+)
+def test_asks_finds_a_question_among_sentences(text, asking):
+    assert asks(text) is asking
+
+
+def test_a_refused_or_unread_line_that_asks_among_sentences_is_unanswered(tmp_path):
+    """`tom run --json` gave no record for a question that shared its line with a sentence."""
+    story = tmp_path / "s.tom"
+    story.write_text(
+        "Sally and Anne are in the room.\nSally puts the marble in the basket.\n"
+        "Anne leaves. Where is the zorb?\nAnne enters. Where is the marble?\n"
+    )
+    (refusal,) = replay(str(story))
+    assert isinstance(refusal, Refusal) and refusal.sentence and refusal.unread == 1
+    assert [(u.line, u.error.split(":")[0]) for u in refusal.unanswered] == [
+        (3, "line 3, column 27"),
+        (4, "not read"),
+    ]
+    assert [r.kind for r in refusal.records()] == ["refused", "unanswered", "unanswered"]

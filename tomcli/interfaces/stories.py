@@ -31,6 +31,7 @@ QUESTION_LINE = re.compile(
     r"\b[^.?!#]*\?\s*(=>.*|#.*)?",
     re.IGNORECASE,
 )
+SENTENCE_BREAK = re.compile(r"(?<=[.!;])\s+")
 
 
 @dataclass(frozen=True)
@@ -67,12 +68,13 @@ class Refusal:
     error: TomError
     unread: int
     unanswered: tuple[Unanswered, ...] = ()
+    sentence: bool = True  # a line that tells (not one that only asks)
 
     def records(self) -> tuple[Unanswered, ...]:
         """What `--json` says of it: the refused sentence (kind `refused`; a refused question is
         one of `unanswered`), then the question lines it leaves without an answer."""
         error = self.error
-        if any(unanswered.line == error.line for unanswered in self.unanswered):
+        if not self.sentence:
             return self.unanswered
         refused = _unanswered(error.source or "", (error.line or 1) - 1, error.text or "", error, REFUSED)
         return (refused, *self.unanswered)
@@ -92,6 +94,16 @@ def only_asks(text: str) -> bool:
     except TomError:
         return QUESTION_LINE.fullmatch(text) is not None
     return bool(items) and all(type(item) is ast.Asked for item in items)
+
+
+def asks(text: str) -> bool:
+    """Does the line ask something (alone or among sentences), so that `--json` owes it a record
+    if it is not answered?  Where it does not parse: one of its sentences reads as a question."""
+    try:
+        items = parse_line(text)
+    except TomError:
+        return any(QUESTION_LINE.fullmatch(part) for part in SENTENCE_BREAK.split(text))
+    return any(type(item) is ast.Asked for item in items)
 
 
 def tell_lines(session: Session, source: str, lines: Iterable[str], first: int = 1) -> Iterator[Reply]:
@@ -158,19 +170,18 @@ def _replies_of(session: Session, lines: Sequence[str], start: int, end: int) ->
                 yield from replies
         except TomError as error:
             placed = error.at(session.source, number + 1, lines[number])
+            own = (_unanswered(session.source, number, lines[number], placed),)
             if only_asks(lines[number]):
-                yield Refusal(placed, 0, (_unanswered(session.source, number, lines[number], placed),))
+                yield Refusal(placed, 0, own, sentence=False)
                 continue
             rest = [
                 (n, text) for n, text in enumerate(lines[number + 1 : end], start=number + 1) if text.strip()
             ]
             stopped = f"not read: the story stopped at its line {number + 1}, which was refused"
             unanswered = tuple(
-                Unanswered(session.source, n + 1, text.strip(), stopped)
-                for n, text in rest
-                if only_asks(text)
+                Unanswered(session.source, n + 1, text.strip(), stopped) for n, text in rest if asks(text)
             )
-            yield Refusal(placed, len(rest), unanswered)
+            yield Refusal(placed, len(rest), (*own, *unanswered) if asks(lines[number]) else unanswered)
             return
 
 
