@@ -152,7 +152,7 @@ def _stdout_format(chosen: str | None) -> str:
     """The format `-o -` writes: text only (DOT by default), since a terminal or pipe takes text."""
     from tomcli.interfaces.draw.files import FORMATS, TEXT_FORMATS
 
-    kind = chosen.lower().lstrip(".") if chosen else "dot"
+    kind = "dot" if chosen is None else chosen.lower().lstrip(".")
     if kind in TEXT_FORMATS:
         return kind
     if kind in FORMATS.values():
