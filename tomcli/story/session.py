@@ -67,7 +67,7 @@ class Reply:
             "file": self.source,
             "line": self.line,
             "question": self.question,
-            "formula": str(self.answer.formula),
+            "formula": self.answer.query,
             "answer": as_json(self.answer.value),
             "say": self.answer.say,
         }

@@ -235,6 +235,16 @@ def test_a_group_is_asked_where_each_of_them_thinks_in_turn(engine, text, rows, 
     assert str(answer.formula).startswith("B_x")
 
 
+def test_a_groups_query_names_only_the_agents_asked_and_asks_as_they_are_answered():
+    """A group's formula was `B_x …`, as if every agent were asked."""
+    session = tell(FALSE_BELIEF + "\nBob enters the room.")
+    (reply,) = session.feed("Where do Anne and Sally believe that Sally thinks the cube is?")
+    query = reply.answer.query
+    assert query == "B_Anne B_Sally In(cube, x); B_Sally B_Sally In(cube, x)" and "Bob" not in query
+    assert [r.answer.value for r in session.feed(query)] == [("box 1",), ("box 1",)]
+    assert reply.to_json()["formula"] == query
+
+
 def test_a_groups_answers_are_expected_as_rows_and_explained_each_in_turn():
     session = tell(FALSE_BELIEF)
     (reply,) = session.feed("Where do Sally and Anne think the cube is? => (Sally, box 1), (Anne, box 2)")

@@ -62,7 +62,7 @@ def why_json(why: Highlight) -> dict[str, Any]:
         ends.append({"world": world_name(world), **verdict})
     return {
         "question": why.question,
-        "formula": str(why.reply.answer.formula),
+        "formula": why.reply.answer.query,
         "answer": as_json(why.reply.answer.value),
         "say": why.say,
         "chain": list(followed.chain),

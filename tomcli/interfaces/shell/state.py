@@ -200,7 +200,7 @@ class ScreenSink:
         if not isinstance(reply, Reply):
             return
         if self.state.show_formula:
-            self.state.console.print(Text(f"  {reply.answer.formula}", style="dim"))
+            self.state.console.print(Text(f"  {reply.answer.query}", style="dim"))
         if reply.passed is not None:
             self.state.console.print(expectation(reply), highlight=False)
 

@@ -34,3 +34,9 @@ class Answer:
     expected: Expectation | None = None
     passed: bool | None = None
     because: tuple[Because, ...] | None = None
+
+    @property
+    def query(self) -> str:
+        """The query as one line would ask it: for a group's question, each agent's own query, with
+        `;` between them (sentences of one line), since its `B_x …` would ask every agent."""
+        return "; ".join(part.query for part in self.parts) if self.parts else str(self.formula)
