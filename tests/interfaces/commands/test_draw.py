@@ -255,3 +255,11 @@ def test_o_dash_writes_text_to_standard_output_and_the_summary_to_stderr(
 def test_o_dash_writes_svg_to_standard_output(draw):
     result = draw(str(SCENARIOS / "second_order.tom"), "-o", "-", "--format", "svg")
     assert result.exit_code == 0 and ET.fromstring(result.stdout_bytes).tag.endswith("svg")
+
+
+def test_o_dash_svg_without_dot_says_so_and_writes_nothing(draw, tmp_path, monkeypatch):
+    monkeypatch.setenv("PATH", str(tmp_path))
+    monkeypatch.chdir(tmp_path)
+    result = draw(str(SCENARIOS / "sally_anne.tom"), "-o", "-", "--format", "svg")
+    assert result.exit_code == 1 and result.stdout == "" and not list(tmp_path.iterdir())
+    assert "cannot draw SVG" in result.stderr and "--format dot writes the DOT text" in result.stderr
