@@ -5,7 +5,8 @@ the red cube is", "anne moves the cube in to box two".  `normalise` undoes the n
 fillers and a wake word go, number words become digits, split words are joined, `a`
 becomes `the`, and agent names get their capital back (known agents as the story spells
 them, new ones from where they stand: before any verb the grammar knows, after "does").
-`utterances` reads the three input formats of `tom listen`: plain text lines, JSON
+`reading` tells the repair only where the line as heard does not read as well: a story file read
+aloud is told as `tom run` reads it.  `utterances` reads the three input formats of `tom listen`: plain text lines, JSON
 Lines with a `text` field, and Vosk's multi-line JSON objects.
 """
 
