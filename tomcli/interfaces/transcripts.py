@@ -6,8 +6,8 @@ fillers and a wake word go, number words become digits, split words are joined, 
 becomes `the`, and agent names get their capital back (known agents as the story spells
 them, new ones from where they stand: before any verb the grammar knows, after "does").
 `reading` tells the repair only where the line as heard does not read as well: a story file read
-aloud is told as `tom run` reads it.  `utterances` reads the three input formats of `tom listen`: plain text lines, JSON
-Lines with a `text` field, and Vosk's multi-line JSON objects.
+aloud is told as `tom run` reads it.  `utterances` reads the three input formats of `tom
+listen`: plain text lines, JSON Lines with a `text` field, and Vosk's multi-line JSON objects.
 """
 
 from __future__ import annotations
