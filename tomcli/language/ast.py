@@ -84,6 +84,23 @@ class Fact(Node):
     span: Span = NOWHERE
 
 
+class PutBack(Node):
+    """`Anne puts the marble back.`: a put into the container the story last took it out of."""
+
+    agent: Name
+    obj: Name
+    span: Span = NOWHERE
+
+
+class Prior(Node):
+    """`Everyone thinks there are smarties in the tube.`: a belief all hold from the start, true
+    until a later fact about the same container says what it really holds (the Smarties task)."""
+
+    obj: Name
+    container: Name
+    span: Span = NOWHERE
+
+
 class Presence(Node):
     """`A, B and C are in the room.`: present from the start, seeing each other."""
 
@@ -244,7 +261,7 @@ class Noticed(Node):
     span: Span = NOWHERE
 
 
-Benchmark = Together | Look | Setting | Aside | Away | Stay | Observed | Noticed
+Benchmark = Together | Look | Setting | Aside | Away | Stay | Observed | Noticed | PutBack | Prior
 
 Statement = Enter | Leave | Put | Hide | Remove | Move | Fact | Presence | Gaze | Conversation | Benchmark
 
@@ -318,19 +335,23 @@ class Formal(Node):
 
 
 class Knows(Node):
-    """`Does [B believe that] A know where c is?`: A's belief about c is true and certain."""
+    """`Does [B believe that] A know where [C thinks] c is?`: A's belief about c (about C's belief
+    about c) is true and certain."""
 
     believers: tuple[Name, ...]
     agent: Name
     obj: Name
+    inner: tuple[Name, ...] = ()
 
 
 class KnowsThat(Node):
-    """`Does [B believe that] A know that p?`: knowledge as true belief, `p ∧ B_A p`."""
+    """`Does [B believe that] A know that [C thinks] p?`: knowledge as true belief, `p ∧ B_A p`
+    (with C, `B_C p ∧ B_A B_C p`)."""
 
     believers: tuple[Name, ...]
     agent: Name
     proposition: Proposition
+    inner: tuple[Name, ...] = ()
 
 
 class InRoom(Node):
@@ -351,6 +372,20 @@ class WherePut(Node):
 
     agent: Name
     obj: Name
+
+
+class WhoPut(Node):
+    """`Who put the marble [in the basket]?`: memory, the agent of the story's last put of it (there)."""
+
+    obj: Name
+    container: Name | None
+
+
+class LookingIn(Node):
+    """`Which box will Sally look in?`: where she will look for the one object the story has."""
+
+    believers: tuple[Name, ...]
+    agent: Name
 
 
 class Why(Node):
@@ -374,6 +409,8 @@ Question = (
     | InRoom
     | WhereWas
     | WherePut
+    | WhoPut
+    | LookingIn
     | Why
 )
 

@@ -49,6 +49,11 @@ def _of(children: Children, kind: type[T]) -> list[T]:
     return [c for c in children if isinstance(c, kind)]
 
 
+def _is(child: object, terminal: str) -> bool:
+    """Whether a child is a token of that terminal."""
+    return isinstance(child, Token) and child.type == terminal
+
+
 # Capitalised words the grammar would read as agents' names, but that name no one the story can know.
 # `He`, `She`, `They` open a story sentence about the agent the sentence before names (`Referring`);
 # the others, and these in a question, are refused rather than taken for new agents.
@@ -365,6 +370,76 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
         group: tuple[ast.Name, ...] = next(c for c in children if isinstance(c, tuple))
         return ast.Noticed(group, children[-1], _span([*group, *children]))
 
+    # ------------------------------------------------------------ the classic tasks as people tell them
+    def facts(self, children: Children) -> ast.Together:
+        """`The marble is in the basket and the ball is in the box.`, `The marble and the ball are in
+        the box.`: a fact for each object, in order."""
+        names = _of(children, ast.Name)
+        if len(children) > 1 and any(isinstance(c, Token) and c.type == "ARE" for c in children[-3:]):
+            *objects, container = names  # several objects, one place
+            pairs = [(obj, container) for obj in objects]
+        else:
+            pairs = list(zip(names[::2], names[1::2], strict=True))
+        span = _span(children)
+        return ast.Together(tuple(ast.Fact(obj, place, span) for obj, place in pairs), span)
+
+    def nested_fact(self, children: Children) -> ast.Together:
+        """`The cube is in the box in the kitchen.`: the cube in the box, the box in the kitchen."""
+        obj, container, room = _of(children, ast.Name)
+        span = _span(children)
+        return ast.Together((ast.Fact(obj, container, span), ast.Fact(container, room, span)), span)
+
+    def puts(self, children: Children) -> ast.Together:
+        """`Sally puts the marble and the ball in the basket.`: a put of each, in order."""
+        agent, *objects, container = _names(children)
+        kind = ast.Hide if _hiding(_verb(children)) else ast.Put
+        span = _span(children)
+        return ast.Together(tuple(kind(agent, obj, container, span) for obj in objects), span)
+
+    def put_back(self, children: Children) -> ast.PutBack:
+        agent, obj = _names(children)
+        return ast.PutBack(agent, obj, _span(children))
+
+    def opening(self, children: Children) -> ast.Aside:
+        """`Anne opens the tube.`: the engine models no lids, so it changes no belief (looking inside does)."""
+        return _aside("opening", children)
+
+    def open_and_look(self, children: Children) -> ast.Together:
+        """`Anne opens the tube and looks inside.`: the opening, then a look into what she opened."""
+        opened = self.opening(children[:3])
+        agent, container = opened.mentioned_agents[0], opened.mentioned_things[0]
+        return ast.Together((opened, ast.Look(agent, container, _span(children))), _span(children))
+
+    def going_away(self, children: Children) -> ast.Leave | ast.Together:
+        """`Maxi goes out to the playground.`, `Sally goes home.`: a leaving; where to is out of the story."""
+        return _each(ast.Leave, [c for c in children if not isinstance(c, ast.Name)])
+
+    def saw_that(self, children: Children) -> ast.Noticed:
+        """`Both Sally and Anne saw that the marble is in the basket.`: a fact seen by those named."""
+        group = tuple(_agents(children[: next(i for i, c in enumerate(children) if _is(c, "SEE"))]))
+        return ast.Noticed(group, children[-1], _span([*group, *children]))
+
+    def saw_in(self, children: Children) -> ast.Noticed:
+        """`Sally and Anne saw the marble in the basket.`: as `… saw that the marble is in the basket`."""
+        obj, container = _of(children, ast.Name)
+        return self.saw_that([*children[:-2], ast.InProp(obj, container, span=_span([obj, container]))])
+
+    def prior(self, children: Children) -> ast.Prior:
+        """`Everyone thinks [that] there are smarties in the tube.`: where all believe something is."""
+        claim = children[-1]
+        if isinstance(claim, ast.Name):  # `… there are smarties in the tube`
+            obj, container = _of(children, ast.Name)
+            return ast.Prior(obj, container, _span(children))
+        if isinstance(claim, ast.InProp) and not claim.negated:
+            return ast.Prior(claim.obj, claim.container, _span(children))
+        everyone = children[0]
+        raise pointing_at(
+            "a belief everyone holds from the start says where something is",
+            ast.Name(str(everyone), _columns(everyone)),
+            expected="'Everyone thinks there are smarties in the tube.'",
+            hint="say where all believe it is: 'Everyone thinks the smarties are in the tube.'",
+        )
+
     # ------------------------------------------------------------ watching, telling, trust
     def secret_watch(self, children: Children) -> ast.Watch:
         watcher, watched = _agents(children)
@@ -463,6 +538,33 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
 
     def who(self, children: Children) -> _Spanned[ast.Question]:
         return _Spanned(ast.Who(_believers(children), children[-1]), _span(children))
+
+    def which_looks(self, children: Children) -> _Spanned[ast.Question]:
+        """`Which box will Sally look in [for the marble]?`: where she will look (for the one object)."""
+        believers = _believers(children)
+        agent = _agents(children)[-1]
+        things = _things(children)[1:]  # the first is the noun after "which"
+        if things:
+            return _Spanned(ast.Where((*believers, agent), things[0], looks=True), _span(children))
+        return _Spanned(ast.LookingIn(believers, agent), _span(children))
+
+    def whether_knows_belief(self, children: Children) -> _Spanned[ast.Question]:
+        """`Does Anne know that Sally thinks p?`: the believers after "know" hold p, and Anne knows it."""
+        at = next(i for i, c in enumerate(children) if _is(c, "KNOW"))
+        agent = _agents(children[:at])[-1]
+        knows = ast.KnowsThat(_believers(children[:at]), agent, children[-1], _believers(children[at:]))
+        return _Spanned(knows, _span(children))
+
+    def whether_knows_where_belief(self, children: Children) -> _Spanned[ast.Question]:
+        """`Does Anne know where Sally thinks the marble is?`: whether Anne's belief about Sally's is true."""
+        at = next(i for i, c in enumerate(children) if _is(c, "KNOW"))
+        agent = _agents(children[:at])[-1]
+        knows = ast.Knows(_believers(children[:at]), agent, _things(children)[-1], _believers(children[at:]))
+        return _Spanned(knows, _span(children))
+
+    def who_put(self, children: Children) -> _Spanned[ast.Question]:
+        obj, *container = _of(children, ast.Name)
+        return _Spanned(ast.WhoPut(obj, container[0] if container else None), _span(children))
 
     def why_believes(self, children: Children) -> _Spanned[ast.Question]:
         return _Spanned(ast.Why(_believers(children), children[-1]), _span(children))

@@ -19,6 +19,21 @@ def the(name: str) -> str:
     return name if name.split()[-1].isdigit() else f"the {name}"
 
 
+@lru_cache(maxsize=4096)
+def plural(name: str) -> bool:
+    """`pencils`, `smarties`, `the sweets`: a name whose last word ends in a plural `-s` (not `-ss`,
+    `-us`, `-is`: `glass`, `asparagus`, `tennis`); a numbered name (`box 1`) never."""
+    last = name.replace("_", " ").split()[-1].lower()
+    return len(last) > 2 and last.endswith("s") and not last.endswith(("ss", "us", "is"))
+
+
+def be(name: str, past: bool = False) -> str:
+    """The verb after a name: `the marble is`, `the pencils are` (`was`, `were`)."""
+    if plural(name):
+        return "were" if past else "are"
+    return "was" if past else "is"
+
+
 def listing(items: Iterable[str]) -> str:
     """`a`, `a and b`, `a, b and c`."""
     shown = list(items)
@@ -56,10 +71,10 @@ def describe(formula: Formula) -> str:
     """A proposition of a question in words: `the marble is in the basket`, `Sally sees Anne`."""
     if isinstance(formula, Not) and isinstance(formula.operand, Atom):
         obj, container = formula.operand.args
-        return f"{the(str(obj))} is not in {the(str(container))}"
+        return f"{the(str(obj))} {be(str(obj))} not in {the(str(container))}"
     if isinstance(formula, Atom):
         obj, container = formula.args
-        return f"{the(str(obj))} is in {the(str(container))}"
+        return f"{the(str(obj))} {be(str(obj))} in {the(str(container))}"
     if isinstance(formula, Sees):
         return f"{formula.observer} sees {formula.observed}"
     return str(formula)
@@ -92,18 +107,18 @@ def where(
         if looks:
             searched = f"{_prefix(rest[:-1])}{rest[-1]} will look" if rest else "to look"
             return capitalise(f"{first} is not sure where {searched} for {the(obj)}.")
-        return capitalise(f"{first} is not sure where {_prefix(rest)}{the(obj)} is.")
+        return capitalise(f"{first} is not sure where {_prefix(rest)}{the(obj)} {be(obj)}.")
     if looks and believers:
         *outer, searcher = believers
         inside = f"in {_listing_the(places)}" if places else f"in no {container_noun(containers)}"
         return capitalise(_prefix(outer) + f"{searcher} will look for {the(obj)} {inside}.")
-    return capitalise(_prefix(believers) + f"{the(obj)} is {_whereabouts(places, containers)}.")
+    return capitalise(_prefix(believers) + f"{the(obj)} {be(obj)} {_whereabouts(places, containers)}.")
 
 
 def where_was(obj: str, first: str | None) -> str:
     """`Where was c at the beginning?`: the first container the story put it in."""
     inside = f"in {the(first)}" if first else "not in any container"
-    return f"At the beginning, the {obj} was {inside}."
+    return f"At the beginning, the {obj} {be(obj, past=True)} {inside}."
 
 
 def present(room: str, agents: Sequence[str]) -> str:
@@ -123,7 +138,7 @@ def where_agent(agent: str, room: str | None, named_rooms: bool) -> str:
 def what_in(believers: Sequence[str], container: str, objects: Sequence[str]) -> str:
     """`What [does A believe] is in b?`."""
     if objects:
-        verb = "is" if len(objects) == 1 else "are"
+        verb = be(objects[0]) if len(objects) == 1 else "are"
         return capitalise(_prefix(believers) + f"{_listing_the(objects)} {verb} in {the(container)}.")
     return capitalise(_prefix(believers) + f"nothing is in {the(container)}.")
 
@@ -139,8 +154,8 @@ def who(believers: Sequence[str], proposition: Formula, agents: Sequence[str]) -
 def who_knows(obj: str, agents: Sequence[str]) -> str:
     """`Who knows where c is?`: `Anne knows where the marble is.`, or `Nobody knows …`."""
     if not agents:
-        return f"Nobody knows where {the(obj)} is."
-    return f"{listing(agents)} {'knows' if len(agents) == 1 else 'know'} where {the(obj)} is."
+        return f"Nobody knows where {the(obj)} {be(obj)}."
+    return f"{listing(agents)} {'knows' if len(agents) == 1 else 'know'} where {the(obj)} {be(obj)}."
 
 
 def names(found: Sequence[str]) -> str:
@@ -158,7 +173,7 @@ def rows(found: Sequence[Sequence[str]]) -> str:
 
 def pick_up(obj: str, places: Sequence[str]) -> str:
     """Said to someone who came for `obj` and does not know where it is."""
-    return f"The {obj} is in {_listing_the(places)}."
+    return f"The {obj} {be(obj)} in {_listing_the(places)}."
 
 
 def reach(obj: str, places: Sequence[str], containers: Collection[str]) -> str:
@@ -173,7 +188,7 @@ def reach(obj: str, places: Sequence[str], containers: Collection[str]) -> str:
 
 def knows_where(agent: str, obj: str) -> str:
     """Why nothing is said to someone who came for `obj`: she believes where it really is."""
-    return f"{agent} knows where {the(obj)} is."
+    return f"{agent} knows where {the(obj)} {be(obj)}."
 
 
 def no_false_belief_in(agent: str, container: str) -> str:

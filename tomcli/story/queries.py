@@ -11,7 +11,7 @@ from functools import reduce
 
 from tomcli.errors import TomError
 from tomcli.logic import queries
-from tomcli.logic.formulas import And, Atom, Believes, Formula, Not, Or, Term, Var, in_atom
+from tomcli.logic.formulas import And, Atom, Believes, Formula, Not, Or, Term, Var, believes_chain, in_atom
 from tomcli.story.story import Story
 
 X, Y = Var("x"), Var("y")
@@ -38,8 +38,9 @@ def reach_query(agent: str, container: str) -> Formula:
     return And(Not(in_atom(X, container)), Believes(agent, in_atom(X, container)))
 
 
-def knows_where(story: Story, agent: Term, obj: str) -> Formula:
-    """A knows where c is: for every container, A believes truly whether c is in it."""
+def knows_where(story: Story, agent: Term, obj: str, inner: tuple[str, ...] = ()) -> Formula:
+    """A knows where c is: for every container, A believes truly whether c is in it; with an inner
+    chain of believers (`… where Sally thinks c is`), whether they believe it is."""
     if not story.world.containers:
         raise TomError(
             "there is no container in the story yet",
@@ -48,7 +49,7 @@ def knows_where(story: Story, agent: Term, obj: str) -> Formula:
         )
     parts: list[Formula] = []
     for container in sorted(story.world.containers):
-        atom = in_atom(obj, container)
+        atom = believes_chain(inner, in_atom(obj, container))
         parts.append(Or(And(atom, Believes(agent, atom)), And(Not(atom), Believes(agent, Not(atom)))))
     return reduce(And, parts)
 

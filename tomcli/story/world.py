@@ -38,6 +38,10 @@ class World:
     roster: Roster = field(default_factory=Roster)
     location: dict[str, str] = field(default_factory=dict)  # reality: object -> container
     first_location: dict[str, str] = field(default_factory=dict)  # memory: where each object was first
+    taken_from: dict[str, str] = field(default_factory=dict)  # memory: where each was last taken out of
+    # `Everyone thinks there are smarties in the tube.`: container -> what all believe it holds, until
+    # a fact says what it really holds (`tomcli.story.sentences.contents`)
+    believed: dict[str, frozenset[str]] = field(default_factory=dict)
     rooms: Rooms = field(default_factory=Rooms)
     initial_present: list[str] = field(default_factory=list)  # who the setup puts in the room(s), in order
     # `The pear is in the pantry.` with a room `pantry` places a container pear there, until a later
@@ -173,7 +177,15 @@ class World:
                 self.location[obj] = container
                 self.first_location.setdefault(obj, container)
             elif self.location.get(obj) in cleared:
-                del self.location[obj]
+                self.taken_from[obj] = self.location.pop(obj)
+        self.revision += 1
+
+    def believe(self, container: str, obj: str | None) -> None:
+        """All believe `obj` is in `container` from the start; None: the story said what it really holds."""
+        if obj is None:
+            self.believed.pop(container, None)
+        else:
+            self.believed[container] = self.believed.get(container, frozenset()) | {obj}
         self.revision += 1
 
     def place(self, container: str, room: str) -> str | None:

@@ -103,7 +103,8 @@ def from_the_start(
     """φ's value in s0, when the view saw no assignment to it (with the set-up line that said so)."""
     initially = atom in story.initial_facts
     obj, container = english.the(str(atom.args[0])), english.the(str(atom.args[1]))
-    start = f"At the start, {obj} was {'' if initially else 'not '}in {container}"
+    was = english.be(str(atom.args[0]), past=True)
+    start = f"At the start, {obj} {was} {'' if initially else 'not '}in {container}"
     if initially and lines:
         line = _setup_line(story, atom, placing, times)
         start += f" (line {line})" if line else ""

@@ -140,9 +140,12 @@ def _where_was_rests_on(story: Story, q: ast.WhereWas, answer: Answer) -> tuple[
     return (FirstPlace(answer.formula, story.world.resolve_thing(q.obj), first),)
 
 
-def last_put(story: Story, agent: str, obj: str) -> tuple[int, ast.Statement, str] | None:
-    """The agent's last put of the object (a put, hiding or move, as a sentence kind registers what
-    it places and who acts): the index of its sentence, the sentence or its part, and the container."""
+def last_put(
+    story: Story, agent: str | None, obj: str, into: str | None = None
+) -> tuple[int, ast.Statement, str] | None:
+    """The agent's (anyone's, with None) last put of the object (into `into`, if given: a put, hiding
+    or move, as a sentence kind registers what it places and who acts): the index of its sentence,
+    the sentence or its part, and the container."""
     world = story.world
     for index in reversed(range(story.mark())):
         statement = story.statement(index)
@@ -150,10 +153,10 @@ def last_put(story: Story, agent: str, obj: str) -> tuple[int, ast.Statement, st
             statement = statement.action
         for told in reversed(statement.statements if isinstance(statement, ast.Together) else (statement,)):
             placed, actor = placed_by(told), actor_of(told)
-            if placed is None or actor is None or world.agents.get(actor) != agent:
+            if placed is None or actor is None or agent not in (None, world.agents.get(actor)):
                 continue
             container = world.things.get(placed[1].text)
-            if world.things.get(placed[0].text) == obj and container is not None:
+            if world.things.get(placed[0].text) == obj and container is not None and into in (None, container):
                 return index, told, container
     return None
 
@@ -172,6 +175,42 @@ def _where_put(story: Story, q: ast.WherePut) -> Answer:
     _index, told, container = found
     _subject, _base, done = event_words(told, in_atom(obj, container), "")
     return Answer(in_atom(obj, X), (container,), f"{english.capitalise(done)}.")
+
+
+@answers(
+    ast.WhoPut,
+    off_the_model="'Who put …' is answered from the story's sentences, not from the worlds of the model",
+)
+def _who_put(story: Story, q: ast.WhoPut) -> Answer:
+    """Memory: the agent of the story's last put of c (in b, if the question names it)."""
+    world = story.world
+    obj = world.resolve_thing(q.obj)
+    container = world.resolve_thing(q.container) if q.container is not None else None
+    found = last_put(story, None, obj, container)
+    formula = in_atom(obj, container or X)
+    if found is None:
+        where = f" in {english.the(container)}" if container else ""
+        return Answer(formula, (), f"Nobody put {english.the(obj)}{where}.")
+    _index, told, placed = found
+    _subject, _base, done = event_words(told, in_atom(obj, placed), "")
+    actor = world.agents.get(actor_of(told) or "")
+    return Answer(formula, (actor,) if actor else (), f"{english.capitalise(done)}.")
+
+
+@answers(ast.LookingIn)
+def _looking_in(story: Story, q: ast.LookingIn) -> Answer:
+    """`Which box will Sally look in?`: `Where will Sally look for c?` for the story's one object."""
+    objects = sorted(story.world.objects)
+    if len(objects) != 1:
+        candidates = f": {english.listing(objects)}" if objects else ""
+        raise TomError(
+            f"the question does not say what {q.agent.text} will look for, and the story has "
+            f"{len(objects)} objects{candidates}",
+            column=None,
+            expected="'… look in for the marble?'",
+            hint=f"name it: 'Which box will {q.agent.text} look in for the {(objects or ['marble'])[0]}?'",
+        )
+    return where(story, ast.Where((*q.believers, q.agent), ast.Name(objects[0]), looks=True))
 
 
 def _put_nowhere(agent: str, obj: str) -> str:
@@ -266,14 +305,17 @@ def _knows(story: Story, q: ast.Knows) -> Answer:
     """`Does [B believe that] A know where c is?`: `knows_where` under the chain of believers."""
     believers = _believers(story, q.believers)
     agent, obj = story.world.resolve_agent(q.agent), story.world.resolve_thing(q.obj)
-    formula = believes_chain(believers, knows_where(story, agent, obj))
+    formula = believes_chain(believers, knows_where(story, agent, obj, _believers(story, q.inner)))
     value = story.engine.holds(formula)
     return Answer(formula, value, english.yes_no(value))
 
 
 @explains(ast.Knows, "whether someone knows where it is")
 def _knows_rests_on(story: Story, q: ast.Knows, answer: Answer) -> tuple[Grounds, ...]:
-    """`Does A know where c is?`, its names resolved (the queries wait for a `Why?`)."""
+    """`Does A know where c is?`, its names resolved (the queries wait for a `Why?`); not explained
+    yet of another's belief (`… know where Sally thinks c is?`)."""
+    if q.inner:
+        return ()
     world = story.world
     chain = tuple(world.resolve_agent(name) for name in q.believers)
     agent, obj = world.resolve_agent(q.agent), world.resolve_thing(q.obj)
@@ -284,7 +326,8 @@ def _knows_rests_on(story: Story, q: ast.Knows, answer: Answer) -> tuple[Grounds
 def _knows_that(story: Story, q: ast.KnowsThat) -> Answer:
     """`Does A know that p?`: knowledge is true belief, `p ∧ B_A p` (under the chain of believers)."""
     believers = _believers(story, q.believers)
-    agent, proposition = story.world.resolve_agent(q.agent), _proposition(story, q.proposition)
+    agent = story.world.resolve_agent(q.agent)
+    proposition = believes_chain(_believers(story, q.inner), _proposition(story, q.proposition))
     formula = believes_chain(believers, And(proposition, Believes(agent, proposition)))
     value = story.engine.holds(formula)
     return Answer(formula, value, english.yes_no(value))
@@ -294,7 +337,7 @@ def _knows_that(story: Story, q: ast.KnowsThat) -> Answer:
 def _knows_that_rests_on(story: Story, q: ast.KnowsThat, answer: Answer) -> tuple[Grounds, ...]:
     """`Does A know that p?` for p about where something is (not who sees whom)."""
     proposition = q.proposition
-    if not isinstance(proposition, ast.InProp):
+    if not isinstance(proposition, ast.InProp) or q.inner:  # of another's belief: not explained yet
         return ()
     world = story.world
     chain = tuple(world.resolve_agent(name) for name in q.believers)

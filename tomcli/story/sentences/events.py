@@ -29,6 +29,7 @@ from tomcli.logic.actions import Action, Assignment
 from tomcli.logic.formulas import Sees, in_atom
 from tomcli.memo import CACHE_SIZE
 from tomcli.story import checks, english
+from tomcli.story.sentences import contents
 from tomcli.story.handlers import Event, Explained, Naming, StoryContext, event_of, handles
 from tomcli.story.rooms import UNNAMED, entering, leaving, narrated, seeing
 from tomcli.story.world import World
@@ -125,8 +126,10 @@ def enter(story: StoryContext, s: ast.Enter) -> None:
 
 @handles(ast.Leave, explained=LEAVING)
 def leave(story: StoryContext, s: ast.Leave) -> None:
+    """`i leaves [the r]`; with named rooms and none said (`Maxi goes home.`), the room i is in."""
     world = story.world
-    room = checks.room(world, s.room)
+    here = world.rooms.agent_room.get(world.agents.get(s.agent.text) or "") if s.room is None else None
+    room = here if here is not None and world.rooms.named else checks.room(world, s.room)
     agent = checks.leaving(world, s.agent, room)
     if room == UNNAMED:
         world.depart(agent)
@@ -301,7 +304,7 @@ def move(story: StoryContext, s: ast.Move) -> None:
 def fact_event(obj: ast.Name, container: ast.Name) -> Event:
     """A fact narrated or noticed, as its sentence told it (the atom may be another container's,
     which the fact takes the object out of): no one did it."""
-    where = f"{english.the(obj.text)} was in {english.the(container.text)}"
+    where = f"{english.the(obj.text)} {english.be(obj.text, past=True)} in {english.the(container.text)}"
     return None, f"that {where}", where
 
 
@@ -312,8 +315,11 @@ def fact_event(obj: ast.Name, container: ast.Name) -> Event:
     ),
 )
 def fact(story: StoryContext, s: ast.Fact) -> None:
-    """Where a container is, where an object is at the start, or a fact narrated mid-story."""
+    """Where a container is, where an object is at the start, a fact narrated mid-story, or what a
+    container everyone believes to hold something else really holds (`contents.real_contents`)."""
     world = story.world
+    if world.believed and contents.real_contents(story, s):
+        return
     names_a_room = s.container.text in world.room_names and not _object_in_container(world, s)
     if names_a_room or world.things.get(s.obj.text) in world.containers:
         _placement(story, s)
