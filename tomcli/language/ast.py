@@ -36,9 +36,13 @@ class Enter(Node):
 
 
 class Leave(Node):
+    """`Sally leaves [the room]`; `out`: she goes out of the story (`goes home`, `goes out to play`),
+    from whichever room she is in."""
+
     agent: Name
     room: Name | None
     span: Span = NOWHERE
+    out: bool = False
 
 
 class Put(Node):

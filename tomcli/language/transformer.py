@@ -401,7 +401,7 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
         return ast.PutBack(agent, obj, _span(children))
 
     def opening(self, children: Children) -> ast.Aside:
-        """`Anne opens the tube.`: the engine models no lids, so it changes no belief (looking inside does)."""
+        """`Anne opens the tube.`: the engine models no lids, so it changes no belief (a look does)."""
         return _aside("opening", children)
 
     def open_and_look(self, children: Children) -> ast.Together:
@@ -412,7 +412,10 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
 
     def going_away(self, children: Children) -> ast.Leave | ast.Together:
         """`Maxi goes out to the playground.`, `Sally goes home.`: a leaving; where to is out of the story."""
-        return _each(ast.Leave, [c for c in children if not isinstance(c, ast.Name)])
+        group: tuple[ast.Name, ...] = next(c for c in children if isinstance(c, tuple))
+        span = _span([*group, *children])
+        each = tuple(ast.Leave(agent, None, span, out=True) for agent in group)
+        return each[0] if len(each) == 1 else ast.Together(each, span)
 
     def saw_that(self, children: Children) -> ast.Noticed:
         """`Both Sally and Anne saw that the marble is in the basket.`: a fact seen by those named."""

@@ -96,8 +96,8 @@ TERMINALS: dict[str, Terminal] = {
     "OFF": Terminal("'off'"),
     "PICK": Terminal("'picks'", verb=True),
     "UP": Terminal("'up'"),
-    "WHERE_S": Terminal("\"where's\""),
-    "WHAT_S": Terminal("\"what's\""),
+    "WHERE_S": Terminal('"where\'s"'),
+    "WHAT_S": Terminal('"what\'s"'),
     "TO_BE": Terminal("'to be'"),
     "_IN_FACT": Terminal("'in fact'"),
     # watching, telling, trust (beyond the paper)

@@ -156,7 +156,11 @@ def last_put(
             if placed is None or actor is None or agent not in (None, world.agents.get(actor)):
                 continue
             container = world.things.get(placed[1].text)
-            if world.things.get(placed[0].text) == obj and container is not None and into in (None, container):
+            if (
+                world.things.get(placed[0].text) == obj
+                and container is not None
+                and into in (None, container)
+            ):
                 return index, told, container
     return None
 
@@ -189,12 +193,23 @@ def _who_put(story: Story, q: ast.WhoPut) -> Answer:
     found = last_put(story, None, obj, container)
     formula = in_atom(obj, container or X)
     if found is None:
-        where = f" in {english.the(container)}" if container else ""
-        return Answer(formula, (), f"Nobody put {english.the(obj)}{where}.")
+        return Answer(formula, (), _nobody_put(obj, container))
     _index, told, placed = found
     _subject, _base, done = event_words(told, in_atom(obj, placed), "")
     actor = world.agents.get(actor_of(told) or "")
     return Answer(formula, (actor,) if actor else (), f"{english.capitalise(done)}.")
+
+
+def _nobody_put(obj: str, container: str | None) -> str:
+    return f"Nobody put {english.the(obj)}{f' in {english.the(container)}' if container else ''}."
+
+
+@explains(ast.WhoPut, "who put it somewhere")
+def _who_put_rests_on(story: Story, q: ast.WhoPut, answer: Answer) -> tuple[Grounds, ...]:
+    """The sentence of that put."""
+    world = story.world
+    into = world.resolve_thing(q.container) if q.container is not None else None
+    return (LastPut(answer.formula, None, world.resolve_thing(q.obj), into),)
 
 
 @answers(ast.LookingIn)
@@ -210,7 +225,18 @@ def _looking_in(story: Story, q: ast.LookingIn) -> Answer:
             expected="'… look in for the marble?'",
             hint=f"name it: 'Which box will {q.agent.text} look in for the {(objects or ['marble'])[0]}?'",
         )
-    return where(story, ast.Where((*q.believers, q.agent), ast.Name(objects[0]), looks=True))
+    return where(story, _looked_for(story, q))
+
+
+def _looked_for(story: Story, q: ast.LookingIn) -> ast.Where:
+    """`Where will Sally look for c?`, c the story's one object (`_looking_in` refuses any other story)."""
+    (obj,) = story.world.objects
+    return ast.Where((*q.believers, q.agent), ast.Name(obj), looks=True)
+
+
+@explains(ast.LookingIn, "which container someone will look in")
+def _looking_in_rests_on(story: Story, q: ast.LookingIn, answer: Answer) -> tuple[Grounds, ...]:
+    return rests_on(story, _looked_for(story, q), answer)
 
 
 def _put_nowhere(agent: str, obj: str) -> str:
@@ -226,16 +252,19 @@ def _where_put_rests_on(story: Story, q: ast.WherePut, answer: Answer) -> tuple[
 
 @dataclass(frozen=True)
 class LastPut:
-    """`Where did Sally put the marble?`: the sentence of her last put of it, if she put it anywhere."""
+    """`Where did Sally put the marble?`: the sentence of her last put of it, if she put it anywhere;
+    `Who put the marble [in the box]?` (no agent): the last put of it by anyone (into that container)."""
 
     formula: Formula
-    agent: str
+    agent: str | None
     obj: str
+    into: str | None = None
 
     def explained(self, story: Story, placing: Placing, times: Clock | None) -> Explanation:
-        found = last_put(story, self.agent, self.obj)
+        found = last_put(story, self.agent, self.obj, self.into)
         if found is None:
-            return Explanation(self, (), _put_nowhere(self.agent, self.obj), holds=True)
+            nowhere = _put_nowhere(self.agent, self.obj) if self.agent else _nobody_put(self.obj, self.into)
+            return Explanation(self, (), nowhere, holds=True)
         index, told, container = found
         line, sentence = sentence_of(told, placing(index))
         _subject, _base, done = event_words(told, in_atom(self.obj, container), sentence)

@@ -42,7 +42,8 @@ def put_back(story: StoryContext, s: ast.PutBack) -> None:
 
 
 def _prior_event(s: ast.Prior, _obj: str, _container: str, _text: str, _name: Naming) -> Event:
-    where = f"everyone thought {english.the(s.obj.text)} {english.be(s.obj.text, past=True)} in {english.the(s.container.text)}"
+    obj, container = english.the(s.obj.text), english.the(s.container.text)
+    where = f"everyone thought {obj} {english.be(s.obj.text, past=True)} in {container}"
     return None, f"that {where}", where
 
 

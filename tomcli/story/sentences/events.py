@@ -29,9 +29,9 @@ from tomcli.logic.actions import Action, Assignment
 from tomcli.logic.formulas import Sees, in_atom
 from tomcli.memo import CACHE_SIZE
 from tomcli.story import checks, english
-from tomcli.story.sentences import contents
 from tomcli.story.handlers import Event, Explained, Naming, StoryContext, event_of, handles
 from tomcli.story.rooms import UNNAMED, entering, leaving, narrated, seeing
+from tomcli.story.sentences import contents
 from tomcli.story.world import World
 
 
@@ -126,9 +126,9 @@ def enter(story: StoryContext, s: ast.Enter) -> None:
 
 @handles(ast.Leave, explained=LEAVING)
 def leave(story: StoryContext, s: ast.Leave) -> None:
-    """`i leaves [the r]`; with named rooms and none said (`Maxi goes home.`), the room i is in."""
+    """`i leaves [the r]`; going out of the story (`Maxi goes home.`), with named rooms, the room i is in."""
     world = story.world
-    here = world.rooms.agent_room.get(world.agents.get(s.agent.text) or "") if s.room is None else None
+    here = world.rooms.agent_room.get(world.agents.get(s.agent.text) or "") if s.out else None
     room = here if here is not None and world.rooms.named else checks.room(world, s.room)
     agent = checks.leaving(world, s.agent, room)
     if room == UNNAMED:
