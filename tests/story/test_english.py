@@ -191,3 +191,34 @@ def test_presence_in_words():
     assert english.where_agent("Sally", "hall", named_rooms=True) == "Sally is in the hall."
     assert english.where_agent("Sally", None, named_rooms=True) == "Sally is not in any room."
     assert english.where_agent("Sally", None, named_rooms=False) == "Sally is not in the room."
+
+
+@pytest.mark.parametrize(
+    ("name", "plural"),
+    [
+        ("pencils", True),
+        ("smarties", True),
+        ("red crayons", True),
+        ("marble", False),
+        ("glass", False),
+        ("asparagus", False),
+        ("tennis", False),
+        ("box 1", False),
+        ("green_boots", True),
+    ],
+)
+def test_a_plural_name_takes_are(name, plural):
+    assert english.plural(name) is plural
+    assert english.be(name) == ("are" if plural else "is")
+    assert english.be(name, past=True) == ("were" if plural else "was")
+
+
+def test_answers_about_plural_objects_say_are():
+    assert english.where((), "pencils", ("tube",), {"tube"}) == "The pencils are in the tube."
+    assert (
+        english.where(("Sally",), "pencils", (), {"tube"})
+        == "Sally believes the pencils are not in any container."
+    )
+    assert english.what_in((), "tube", ("pencils",)) == "The pencils are in the tube."
+    assert english.where_was("pencils", "tube") == "At the beginning, the pencils were in the tube."
+    assert english.where((), "marble", ("box",), {"box"}) == "The marble is in the box."

@@ -17,6 +17,7 @@ from tomcli.errors import TomError
 from tomcli.language import ast
 from tomcli.logic.formulas import (
     And,
+    Atom,
     Believes,
     Formula,
     Not,
@@ -144,8 +145,8 @@ def last_put(
     story: Story, agent: str | None, obj: str, into: str | None = None
 ) -> tuple[int, ast.Statement, str] | None:
     """The agent's (anyone's, with None) last put of the object (into `into`, if given: a put, hiding
-    or move, as a sentence kind registers what it places and who acts): the index of its sentence,
-    the sentence or its part, and the container."""
+    or move, as a sentence kind registers what it places and who acts; a put back, by the place its
+    action put it): the index of its sentence, the sentence or its part, and the container."""
     world = story.world
     for index in reversed(range(story.mark())):
         statement = story.statement(index)
@@ -153,15 +154,26 @@ def last_put(
             statement = statement.action
         for told in reversed(statement.statements if isinstance(statement, ast.Together) else (statement,)):
             placed, actor = placed_by(told), actor_of(told)
-            if placed is None or actor is None or agent not in (None, world.agents.get(actor)):
+            if actor is None or agent not in (None, world.agents.get(actor)):
                 continue
-            container = world.things.get(placed[1].text)
-            if (
-                world.things.get(placed[0].text) == obj
-                and container is not None
-                and into in (None, container)
-            ):
+            if placed is None:  # a put back names no container: its one action does
+                container = _put_by_actions(story, index, obj) if told is statement else None
+            elif world.things.get(placed[0].text) == obj:
+                container = world.things.get(placed[1].text)
+            else:
+                container = None
+            if container is not None and into in (None, container):
                 return index, told, container
+    return None
+
+
+def _put_by_actions(story: Story, index: int, obj: str) -> str | None:
+    """The container the actions of the `index`-th sentence put the object in, if they put it in one."""
+    for action in story.told(index).actions:
+        for assignment in getattr(action, "assignments", ()):
+            atom = assignment.atom
+            if assignment.positive and isinstance(atom, Atom) and len(atom.args) == 2 and atom.args[0] == obj:
+                return str(atom.args[1])
     return None
 
 

@@ -21,7 +21,7 @@ from tomcli.story.handlers import Event, Explained, Naming, StoryContext, handle
 
 
 def _put_back_event(s: ast.PutBack, obj: str, container: str, _text: str, name: Naming) -> Event:
-    done = f"put {obj} back in {english.the(container)}"
+    done = f"put {obj} back in {container}"
     return name(s.agent), done, done
 
 
