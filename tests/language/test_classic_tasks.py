@@ -100,6 +100,8 @@ def test_opening_and_looking_inside_is_a_look_into_what_was_opened():
         ("Which box will Sally look in for the marble?", ast.Where((A,), MARBLE, looks=True)),
         ("Which box will Sally look in?", ast.LookingIn((), A)),
         ("Which box does Anne think Sally will look in?", ast.LookingIn((B,), A)),
+        ("Where will Sally look?", ast.LookingIn((), A)),
+        ("Where does Anne think Sally will look first?", ast.LookingIn((B,), A)),
         ("Who put the marble in the box?", ast.WhoPut(MARBLE, BOX)),
         ("Who put the marble?", ast.WhoPut(MARBLE, None)),
         (

@@ -551,6 +551,10 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
             return _Spanned(ast.Where((*believers, agent), things[0], looks=True), _span(children))
         return _Spanned(ast.LookingIn(believers, agent), _span(children))
 
+    def looking_in(self, children: Children) -> _Spanned[ast.Question]:
+        """`Where will Sally look?`: where she will look for the one object the story has."""
+        return _Spanned(ast.LookingIn(_believers(children), _agents(children)[-1]), _span(children))
+
     def whether_knows_belief(self, children: Children) -> _Spanned[ast.Question]:
         """`Does Anne know that Sally thinks p?`: the believers after "know" hold p, and Anne knows it."""
         at = next(i for i, c in enumerate(children) if _is(c, "KNOW"))
