@@ -99,7 +99,7 @@ TERMINALS: dict[str, Terminal] = {
     "WHERE_S": Terminal('"where\'s"'),
     "WHAT_S": Terminal('"what\'s"'),
     "TO_BE": Terminal("'to be'"),
-    "LOOK_END": Terminal("'look'"),
+    "LOOK_END": Terminal("'look'", verb=True),
     "_IN_FACT": Terminal("'in fact'"),
     # watching, telling, trust (beyond the paper)
     "SECRETLY": Terminal("'secretly'", verb=True),
