@@ -51,6 +51,9 @@ MARBLE, BALL, BASKET, BOX = (ast.Name(n) for n in ("marble", "ball", "basket", "
             ast.Noticed((A, B), ast.InProp(MARBLE, BASKET)),
         ),
         ("Now Sally comes back.", ast.Enter(A, None)),
+        ("Sally goes to the playground.", ast.GoTo(A, ast.Name("playground"))),
+        ("Sally goes back to the kitchen.", ast.Enter(A, ast.Name("kitchen"))),  # a return
+        ("Sally puts the marble in the basket!", ast.Put(A, MARBLE, BASKET)),
     ],
 )
 def test_a_classic_sentence_reads_as_meant(text, read):
@@ -59,6 +62,11 @@ def test_a_classic_sentence_reads_as_meant(text, read):
         assert isinstance(item, ast.Aside) and item.kind == read.kind
     else:
         assert item == read
+
+
+def test_taking_it_out_is_a_pick_up_of_what_the_sentence_before_names():
+    item = one("Anne takes it out.")
+    assert isinstance(item, ast.Referring) and item.statement == ast.Remove(B, ast.Name("it"), None)
 
 
 def test_several_objects_in_one_sentence_are_a_sentence_for_each():
@@ -104,6 +112,7 @@ def test_opening_and_looking_inside_is_a_look_into_what_was_opened():
         ("Where does Anne think Sally will look first?", ast.LookingIn((B,), A)),
         ("Who put the marble in the box?", ast.WhoPut(MARBLE, BOX)),
         ("Who put the marble?", ast.WhoPut(MARBLE, None)),
+        ("Who has the marble?", ast.WhoHas(MARBLE)),
         (
             "Does Anne know that Sally thinks the marble is in the basket?",
             ast.KnowsThat((), B, ast.InProp(MARBLE, BASKET), (A,)),

@@ -95,11 +95,11 @@ def test_a_hint_never_suggests_the_word_refused():
 
 
 def test_a_story_sentence_is_offered_no_formal_query_signs():
-    error = error_of("Sally puts the marble in the basket!")
+    error = error_of("Sally puts the marble in the basket~")  # `!` ends a sentence, as `.` does
     assert not {"'&'", "')'", "'->'", "'<->'", "'=>'"} & set(error.expected.split(", "))
     assert error.hint == "the nearest sentence this reads: 'Sally puts the marble in the basket.'"
     assert "')'" in error_of("In(a, b) & In(c").expected  # a formal query is offered its signs
-    assert error_of("Where is the marble !").hint == "the nearest sentence this reads: 'Where is the marble?'"
+    assert error_of("Where is the marble ~").hint == "the nearest sentence this reads: 'Where is the marble?'"
 
 
 @pytest.mark.parametrize("text", ["it leaves.", "them enters the room.", "him leaves."])

@@ -123,13 +123,13 @@ def test_every_sentence_type_registers_what_explanations_say_of_it():
     assert says == set(HANDLERS) - SAYS_NOTHING_OF
     assert _registering("event") == {
         *(ast.Put, ast.Hide, ast.Move, ast.Remove, ast.Look, ast.Fact, ast.Enter, ast.Together),
-        *(ast.Observed, ast.Noticed, ast.PutBack, ast.Prior),
+        *(ast.Observed, ast.Noticed, ast.PutBack, ast.Prior, ast.GoTo),
     }
-    assert outing_kinds() == {ast.Leave, ast.Gaze, ast.Enter, ast.StopWatching}
+    assert outing_kinds() == {ast.Leave, ast.Gaze, ast.Enter, ast.StopWatching, ast.GoTo}
     assert _registering("witnessed") == {ast.Observed, ast.Noticed, ast.Hide}  # a hiding: by its agent alone
     assert _registering("placed") == {ast.Put, ast.Hide, ast.Move, ast.Fact, ast.Prior}
-    assert _registering("presence") == {ast.Enter, ast.Leave, ast.Presence}
-    assert _registering("sight") == {ast.Enter, ast.Leave, ast.Gaze}
+    assert _registering("presence") == {ast.Enter, ast.Leave, ast.Presence, ast.GoTo}
+    assert _registering("sight") == {ast.Enter, ast.Leave, ast.Gaze, ast.GoTo}
 
 
 def test_a_sentence_s_words_are_looked_up_by_its_kind():

@@ -96,6 +96,15 @@ class PutBack(Node):
     span: Span = NOWHERE
 
 
+class GoTo(Node):
+    """`Maxi goes to the playground.`: entering it where the story names its rooms; in a story of
+    the one room, a place elsewhere, so leaving the room."""
+
+    agent: Name
+    place: Name
+    span: Span = NOWHERE
+
+
 class Prior(Node):
     """`Everyone thinks there are smarties in the tube.`: a belief all hold from the start, true
     until a later fact about the same container says what it really holds (the Smarties task)."""
@@ -265,7 +274,7 @@ class Noticed(Node):
     span: Span = NOWHERE
 
 
-Benchmark = Together | Look | Setting | Aside | Away | Stay | Observed | Noticed | PutBack | Prior
+Benchmark = Together | Look | Setting | Aside | Away | Stay | Observed | Noticed | PutBack | Prior | GoTo
 
 Statement = Enter | Leave | Put | Hide | Remove | Move | Fact | Presence | Gaze | Conversation | Benchmark
 
@@ -385,6 +394,13 @@ class WhoPut(Node):
     container: Name | None
 
 
+class WhoHas(Node):
+    """`Who has the marble?`: memory, who last took it and has put it nowhere since, or who the story
+    says has it (`Sally has a marble.`)."""
+
+    obj: Name
+
+
 class LookingIn(Node):
     """`Which box will Sally look in?`: where she will look for the one object the story has."""
 
@@ -414,6 +430,7 @@ Question = (
     | WhereWas
     | WherePut
     | WhoPut
+    | WhoHas
     | LookingIn
     | Why
 )

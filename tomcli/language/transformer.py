@@ -417,6 +417,14 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
         each = tuple(ast.Leave(agent, None, span, out=True) for agent in group)
         return each[0] if len(each) == 1 else ast.Together(each, span)
 
+    def going_to(self, children: Children) -> ast.GoTo | ast.Together:
+        """`Maxi goes to the playground.`: a going for each agent named (`tomcli.story.sentences.events`)."""
+        group: tuple[ast.Name, ...] = next(c for c in children if isinstance(c, tuple))
+        (place,) = _of(children, ast.Name)
+        span = _span([*group, *children])
+        each = tuple(ast.GoTo(agent, place, span) for agent in group)
+        return each[0] if len(each) == 1 else ast.Together(each, span)
+
     def saw_that(self, children: Children) -> ast.Noticed:
         """`Both Sally and Anne saw that the marble is in the basket.`: a fact seen by those named."""
         group = tuple(_agents(children[: next(i for i, c in enumerate(children) if _is(c, "SEE"))]))
@@ -568,6 +576,9 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
         agent = _agents(children[:at])[-1]
         knows = ast.Knows(_believers(children[:at]), agent, _things(children)[-1], _believers(children[at:]))
         return _Spanned(knows, _span(children))
+
+    def who_has(self, children: Children) -> _Spanned[ast.Question]:
+        return _Spanned(ast.WhoHas(_of(children, ast.Name)[0]), _span(children))
 
     def who_put(self, children: Children) -> _Spanned[ast.Question]:
         obj, *container = _of(children, ast.Name)

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import pytest
 
-from tests.support.storytelling import answer, tell
+from tests.support.storytelling import answer, say, tell
 from tomcli.errors import TomError
 from tomcli.story.sentences.events import put_action, put_assignments, removal_assignments
 
@@ -48,3 +48,25 @@ def test_an_agent_out_of_the_room_cannot_move_and_the_story_stays():
     with pytest.raises(TomError, match="Sally is not in the room, so cannot move anything"):
         session.feed("Sally moves the marble to the box.")
     assert answer(session, "Where is the marble?") == ("basket",)
+
+
+@pytest.mark.parametrize("verb", ["went to", "headed to", "goes to", "ran to"])
+def test_going_to_a_named_room_is_entering_it(verb):
+    """Where the story names its rooms, `went to the garage` is `entered the garage`."""
+    story = (
+        "Ella entered the hall.\nThe apple is in the box.\nThe box is in the hall.\nElla exited the hall.\n"
+    )
+    went, entered = tell(story + f"Ella {verb} the garage.\n"), tell(story + "Ella entered the garage.\n")
+    for question in ("Where is Ella?", "Is Ella in the hall?", "Where does Ella think the apple is?"):
+        assert answer(went, question) == answer(entered, question)
+
+
+def test_going_to_a_place_from_the_one_room_is_leaving_it():
+    """In the paper's one room, `the playground` is elsewhere: Maxi leaves, and misses the move."""
+    session = tell(
+        "Maxi and Mum are in the room.\nMaxi puts the chocolate in the blue cupboard.\n"
+        "Maxi goes to the playground.\nMum moves the chocolate to the green cupboard.\n"
+    )
+    assert answer(session, "Is Maxi in the room?") is False
+    assert answer(session, "Where does Maxi think the chocolate is?") == ("blue cupboard",)
+    assert say(session, "Why?").endswith("Maxi had gone to the playground (line 3).")

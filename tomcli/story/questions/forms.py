@@ -68,6 +68,12 @@ def where(story: Story, q: ast.Where) -> Answer:
     believers = _believers(story, q.believers)
     obj = story.world.resolve_thing(q.obj)
     formula = believes_chain(believers, in_atom(obj, X))
+    room = _room_of_container(story, obj)
+    if room is not None:  # `The van is in the park.` with a room `park`: the room it stands in
+        say = english.where(
+            believers, obj, (room,), story.world.containers, looks=q.looks and bool(believers)
+        )
+        return Answer(formula, (room,), say)
     places = solutions(story, formula)
     looks = q.looks and bool(believers)
     sure = bool(places) or not believers or _believes_in_none(story, believers, obj)
@@ -75,10 +81,21 @@ def where(story: Story, q: ast.Where) -> Answer:
     return Answer(formula, places, say)
 
 
+def _room_of_container(story: Story, name: str) -> str | None:
+    """The room a container (never an object) was placed in: containers do not move, and where the
+    story placed one is common ground (`The van is in the park.`, `The box is in the kitchen.`)."""
+    world = story.world
+    if name in world.objects or name not in world.containers:
+        return None
+    return world.rooms.container_room.get(name)
+
+
 @explains(ast.Where, "where something is or where someone thinks it is")
 def _where_rests_on(story: Story, q: ast.Where, answer: Answer) -> tuple[Grounds, ...]:
     """The belief in the place found; with none, the places the chain does not rule out, or those
-    it does."""
+    it does; nothing for a container's room (read off the story, not the model)."""
+    if _room_of_container(story, story.world.resolve_thing(q.obj)) is not None:
+        return ()
     if answer.value:
         return _believed(story, q, answer)
     believers = _believers(story, q.believers)
@@ -222,6 +239,48 @@ def _who_put_rests_on(story: Story, q: ast.WhoPut, answer: Answer) -> tuple[Grou
     world = story.world
     into = world.resolve_thing(q.container) if q.container is not None else None
     return (LastPut(answer.formula, None, world.resolve_thing(q.obj), into),)
+
+
+@answers(
+    ast.WhoHas,
+    off_the_model="'Who has …' is answered from the story's sentences, not from the worlds of the model",
+)
+def _who_has(story: Story, q: ast.WhoHas) -> Answer:
+    """Memory: the last sentence about the object says who has it: a take with no put since, or
+    `Sally has a marble.`; a sentence that puts it somewhere says no one does."""
+    world = story.world
+    obj = world.things.get(q.obj.text) or q.obj.text  # `Sally has a marble.` names it for no one else
+    holder = _holder(story, obj)
+    formula = in_atom(obj, X)
+    if holder is None:
+        world.resolve_thing(q.obj)  # a name no sentence told is refused, with the closest one
+        return Answer(formula, (), f"Nobody has {english.the(obj)}.")
+    return Answer(formula, (holder,), f"{holder} has {english.the(obj)}.")
+
+
+def _holder(story: Story, obj: str) -> str | None:
+    world = story.world
+    for index in reversed(range(story.mark())):
+        statement = story.statement(index)
+        for told in reversed(statement.statements if isinstance(statement, ast.Together) else (statement,)):
+            if isinstance(told, ast.Aside):
+                pairs = zip(told.mentioned_agents, told.mentioned_things, strict=False)
+                owner = next(
+                    (a for a, thing in pairs if (world.things.get(thing.text) or thing.text) == obj), None
+                )
+                if told.kind == "possession" and owner is not None:
+                    return world.agents.get(owner.text)
+            elif isinstance(told, ast.Remove) and world.things.get(told.obj.text) == obj:
+                return world.agents.get(told.agent.text)
+            elif _put_by_actions(story, index, obj) is not None:
+                return None
+    return None
+
+
+@explains(ast.WhoHas, "who has it")
+def _who_has_rests_on(story: Story, q: ast.WhoHas, answer: Answer) -> tuple[Grounds, ...]:
+    """Not explained yet: the answer is the story's last sentence about the object."""
+    return ()
 
 
 @answers(ast.LookingIn)

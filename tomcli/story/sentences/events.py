@@ -30,6 +30,7 @@ from tomcli.logic.formulas import Sees, in_atom
 from tomcli.memo import CACHE_SIZE
 from tomcli.story import checks, english
 from tomcli.story.handlers import Event, Explained, Naming, StoryContext, event_of, handles
+from tomcli.story.names import name_key
 from tomcli.story.rooms import UNNAMED, entering, leaving, narrated, seeing
 from tomcli.story.sentences import contents
 from tomcli.story.world import World
@@ -138,6 +139,38 @@ def leave(story: StoryContext, s: ast.Leave) -> None:
         occupants = world.rooms.occupants(room)  # before i left
         world.depart(agent)
         story.act(leaving(agent, occupants))
+
+
+def _gone_to(s: ast.GoTo) -> str:
+    return f"went to {english.the(s.place.text)}"
+
+
+GOING = Explained(
+    event=lambda s, _obj, container, _text, name: _entering((s.agent,), container, name),
+    actor=lambda s: s.agent.text,
+    outing=lambda s: (s.agent, f"had gone to {english.the(s.place.text)}"),
+    presence=lambda s: ((s.agent,), _gone_to(s)),
+    sight=lambda s: (s.agent, _gone_to(s)),
+    shows=lambda s, world: _shown_going(s, world),
+)
+
+
+def _shown_going(s: ast.GoTo, world: World) -> frozenset[str]:
+    """Going to a named room shows its containers as entering it does; leaving the one room, none."""
+    entering_shows = ENTERING.shows
+    if not world.rooms.named or entering_shows is None:
+        return frozenset()
+    return entering_shows(ast.Enter(s.agent, s.place), world)
+
+
+@handles(ast.GoTo, explained=GOING)
+def go_to(story: StoryContext, s: ast.GoTo) -> None:
+    """`Maxi goes to the playground.`: entering it where the story names its rooms; in the paper's
+    one room (`the room`, no other named), a place elsewhere, so Maxi leaves the room."""
+    elsewhere = story.world.rooms.named is False and name_key(s.place.text) != UNNAMED
+    story.tell_part(
+        ast.Leave(s.agent, None, s.span, out=True) if elsewhere else ast.Enter(s.agent, s.place, s.span)
+    )
 
 
 def _together_event(s: ast.Together, obj: str, container: str, text: str, name: Naming) -> Event:
