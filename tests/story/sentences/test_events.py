@@ -4,7 +4,10 @@ and after the first event, and looking into a container."""
 from __future__ import annotations
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
+from tests.support.examples import examples
 from tests.support.storytelling import answer, say, tell
 from tomcli.errors import TomError
 from tomcli.story.sentences.events import put_action, put_assignments, removal_assignments
@@ -70,3 +73,34 @@ def test_going_to_a_place_from_the_one_room_is_leaving_it():
     assert answer(session, "Is Maxi in the room?") is False
     assert answer(session, "Where does Maxi think the chocolate is?") == ("blue cupboard",)
     assert say(session, "Why?").endswith("Maxi had gone to the playground (line 3).")
+
+
+OBJECTS = ("marble", "ball", "red cube", "pencils", "sweets")
+
+
+@settings(max_examples=examples(0.3))
+@given(
+    st.lists(st.sampled_from(OBJECTS), min_size=2, max_size=4, unique=True),
+    st.sampled_from(["basket", "box", "blue cupboard"]),
+    st.booleans(),
+)
+def test_several_objects_in_one_sentence_tell_as_one_sentence_each(objects, container, as_fact):
+    """`puts the marble and the ball in the box`, `The marble and the ball are in the box.` and
+    `The marble is in the box and the ball is in the box.` are the sentences one by one."""
+    listed = ", ".join(f"the {o}" for o in objects[:-1]) + f" and the {objects[-1]}"
+    if as_fact:
+        together = f"{listed.capitalize()} are in the {container}."
+        each = " ".join(f"The {o} is in the {container}." for o in objects)
+        joined = " and ".join(f"the {o} is in the {container}" for o in objects).capitalize() + "."
+    else:
+        together = f"Sally puts {listed} in the {container}."
+        each = " ".join(f"Sally puts the {o} in the {container}." for o in objects)
+        joined = together
+    setup = "Sally and Anne are in the room.\n"
+    sessions = [
+        tell(setup + text + "\nSally leaves.\nAnne moves the " + objects[0] + " to the crate.\n")
+        for text in (together, each, joined)
+    ]
+    for question in (f"What is in the {container}?", f"What does Sally think is in the {container}?"):
+        assert len({answer(session, question) for session in sessions}) == 1
+    assert answer(sessions[0], f"What does Sally think is in the {container}?") == tuple(sorted(objects))
