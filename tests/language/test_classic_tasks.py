@@ -113,6 +113,8 @@ def test_opening_and_looking_inside_is_a_look_into_what_was_opened():
         ("Who put the marble in the box?", ast.WhoPut(MARBLE, BOX)),
         ("Who put the marble?", ast.WhoPut(MARBLE, None)),
         ("Who has the marble?", ast.WhoHas(MARBLE)),
+        ("Who saw Sally put the marble in the basket?", ast.WhoSaw(ast.Put(A, MARBLE, BASKET))),
+        ("Who saw Anne move the marble to the box?", ast.WhoSaw(ast.Move(B, MARBLE, None, BOX))),
         (
             "Does Anne know that Sally thinks the marble is in the basket?",
             ast.KnowsThat((), B, ast.InProp(MARBLE, BASKET), (A,)),

@@ -401,6 +401,13 @@ class WhoHas(Node):
     obj: Name
 
 
+class WhoSaw(Node):
+    """`Who saw Sally put the marble in the basket?`: memory, who observed the story's last such action
+    (Definition 3: the actor and whoever saw the actor then, as its witness sentence says)."""
+
+    action: Put | Hide | Remove | Move
+
+
 class LookingIn(Node):
     """`Which box will Sally look in?`: where she will look for the one object the story has."""
 
@@ -431,6 +438,7 @@ Question = (
     | WherePut
     | WhoPut
     | WhoHas
+    | WhoSaw
     | LookingIn
     | Why
 )

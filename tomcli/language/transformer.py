@@ -580,6 +580,9 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
     def who_has(self, children: Children) -> _Spanned[ast.Question]:
         return _Spanned(ast.WhoHas(_of(children, ast.Name)[0]), _span(children))
 
+    def who_saw(self, children: Children) -> _Spanned[ast.Question]:
+        return _Spanned(ast.WhoSaw(children[-1]), _span(children))
+
     def who_put(self, children: Children) -> _Spanned[ast.Question]:
         obj, *container = _of(children, ast.Name)
         return _Spanned(ast.WhoPut(obj, container[0] if container else None), _span(children))

@@ -177,6 +177,14 @@ class Story:
         """Handle one sentence as part of the one being told (no history entry of its own)."""
         handler_for(statement)(self, statement)
 
+    def before(self, index: int) -> Story:
+        """The story as it stood before its `index`-th sentence: a new story told the sentences before
+        it, knowing the rooms of containers that the whole story showed (what was seen then)."""
+        past = Story(self.engines, self.open_containers, self.trust, self.strict)
+        past.max_worlds = self.max_worlds
+        past._retell(self._told[:index], self.world.rooms.container_room, self.world.read_as_objects)
+        return past
+
     def mark(self) -> int:
         """A point to come back to with `rollback`: the number of sentences told."""
         return len(self._told)

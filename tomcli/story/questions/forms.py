@@ -43,7 +43,7 @@ from tomcli.story.explain.explanation import (
 )
 from tomcli.story.explain.grounds import FirstPlace, Headed, KnowsThat, KnowsWhere, Presence, Sight, Unplaced
 from tomcli.story.explain.words import event_words
-from tomcli.story.handlers import actor_of, placed_by
+from tomcli.story.handlers import actor_of, placed_by, witnessed_of
 from tomcli.story.queries import X, Y, knows_where, present_query, query, solutions
 from tomcli.story.questions.answer import Answer
 from tomcli.story.questions.registry import answers, explains, rests_on
@@ -280,6 +280,77 @@ def _holder(story: Story, obj: str) -> str | None:
 @explains(ast.WhoHas, "who has it")
 def _who_has_rests_on(story: Story, q: ast.WhoHas, answer: Answer) -> tuple[Grounds, ...]:
     """Not explained yet: the answer is the story's last sentence about the object."""
+    return ()
+
+
+@answers(
+    ast.WhoSaw,
+    off_the_model="'Who saw …' is answered from the story's sentences and who saw whom then, "
+    "not from the worlds of the model",
+)
+def _who_saw(story: Story, q: ast.WhoSaw) -> Answer:
+    """Memory: the observers of the story's last such action, in the state before it (Definition 3:
+    the actor and whoever saw the actor; a witness sentence names them, a hiding has none but the actor)."""
+    world = story.world
+    asked = q.action
+    actor, obj = world.resolve_agent(asked.agent), world.resolve_thing(asked.obj)
+    found = _last_such(story, asked, actor, obj)
+    formula = Sees(X, actor)
+    if found is None:
+        into = placed_by(asked)
+        _subject, asked_words, _done = event_words(asked, in_atom(obj, into[1].text if into else obj), "")
+        raise TomError(
+            f"the story does not tell that {asked_words}",
+            column=None,
+            expected="an action the story told",
+            hint=f"ask of a sentence the story told, e.g. 'Where did {actor} put {english.the(obj)}?'",
+        )
+    index, told = found
+    before = story.before(index)
+    seeing = {k for k in before.world.agents if k != actor and before.holds(Sees(k, actor))}
+    witnessed = witnessed_of(story.statement(index))
+    if witnessed is None:
+        observers = {actor} | seeing
+    else:
+        named = {world.resolve_agent(name) for name in witnessed[0]}
+        observers = {actor} | named if witnessed[1] else ({actor} | seeing) - named
+    agents = tuple(sorted(observers))
+    container = placed_by(told)
+    _subject, base, _done = event_words(
+        told, in_atom(obj, world.resolve_thing(container[1]) if container else obj), ""
+    )
+    return Answer(formula, agents, f"{english.listing(agents)} saw {base}.")
+
+
+def _last_such(
+    story: Story, asked: ast.Put | ast.Hide | ast.Remove | ast.Move, actor: str, obj: str
+) -> tuple[int, ast.Statement] | None:
+    """The story's last sentence (or part) of the asked kind, by that agent, of that object (and into
+    the container the question names, if any)."""
+    world = story.world
+    into = placed_by(asked)
+    for index in reversed(range(story.mark())):
+        statement = story.statement(index)
+        if isinstance(statement, ast.Observed):
+            statement = statement.action
+        for told in reversed(statement.statements if isinstance(statement, ast.Together) else (statement,)):
+            if type(told) is not type(asked) or not isinstance(
+                told, ast.Put | ast.Hide | ast.Remove | ast.Move
+            ):
+                continue
+            if world.agents.get(told.agent.text) != actor or world.things.get(told.obj.text) != obj:
+                continue
+            placed = placed_by(told)
+            if into is None or (
+                placed is not None and world.things.get(placed[1].text) == world.things.get(into[1].text)
+            ):
+                return index, told
+    return None
+
+
+@explains(ast.WhoSaw, "who saw something done")
+def _who_saw_rests_on(story: Story, q: ast.WhoSaw, answer: Answer) -> tuple[Grounds, ...]:
+    """Not explained yet: the answer is who saw the actor when the sentence was told."""
     return ()
 
 
