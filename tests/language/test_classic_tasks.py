@@ -20,13 +20,13 @@ MARBLE, BALL, BASKET, BOX = (ast.Name(n) for n in ("marble", "ball", "basket", "
     [
         ("The pencils are in the tube.", ast.Fact(ast.Name("pencils"), ast.Name("tube"))),
         ("There are smarties in the tube.", ast.Fact(ast.Name("smarties"), ast.Name("tube"))),
-        ("The cake is on the table.", ast.Fact(ast.Name("cake"), ast.Name("table"))),
-        ("The key is under the mat.", ast.Fact(ast.Name("key"), ast.Name("mat"))),
-        ("The cake is on top of the fridge.", ast.Fact(ast.Name("cake"), ast.Name("fridge"))),
+        ("The cake is on the table.", ast.Fact(ast.Name("cake"), ast.Name("table"), at=ast.At.on)),
+        ("The key is under the mat.", ast.Fact(ast.Name("key"), ast.Name("mat"), at=ast.At.under)),
+        ("The cake is on top of the fridge.", ast.Fact(ast.Name("cake"), ast.Name("fridge"), at=ast.At.on)),
         ("The tube really contains pencils.", ast.Fact(ast.Name("pencils"), ast.Name("tube"))),
         ("In fact, the tube holds pencils.", ast.Fact(ast.Name("pencils"), ast.Name("tube"))),
         ("The pencils are really in the tube.", ast.Fact(ast.Name("pencils"), ast.Name("tube"))),
-        ("Sally puts the marble on the table.", ast.Put(A, MARBLE, ast.Name("table"))),
+        ("Sally puts the marble on the table.", ast.Put(A, MARBLE, ast.Name("table"), at=ast.At.on)),
         ("Sally takes the marble from the basket to the box.", ast.Move(A, MARBLE, BASKET, BOX)),
         ("Sally takes the cake off the table.", ast.Remove(A, ast.Name("cake"), ast.Name("table"))),
         ("Sally picks the marble up.", ast.Remove(A, MARBLE, None)),
@@ -150,6 +150,7 @@ def test_a_near_miss_is_refused_not_misread(text):
 def test_a_place_word_never_joins_a_name(obj, place, preposition):
     """`on`, `under` and the rest name the place; they are never part of the object's name."""
     (fact,) = parse_line(f"The {obj} is {preposition} the {place}.")
-    assert fact == ast.Fact(ast.Name(obj), ast.Name(place))
+    assert isinstance(fact, ast.Fact) and (fact.obj.text, fact.container.text) == (obj, place)
+    assert fact.at == {"on": ast.At.on, "under": ast.At.under}.get(preposition, ast.At.inside)
     (put,) = parse_line(f"Sally puts the {obj} {'on' if preposition == 'on' else 'in'} the {place}.")
     assert isinstance(put, ast.Put) and (put.obj.text, put.container.text) == (obj, place)

@@ -222,3 +222,19 @@ def test_answers_about_plural_objects_say_are():
     assert english.what_in((), "tube", ("pencils",)) == "The pencils are in the tube."
     assert english.where_was("pencils", "tube") == "At the beginning, the pencils were in the tube."
     assert english.where((), "marble", ("box",), {"box"}) == "The marble is in the box."
+
+
+def test_a_place_is_said_as_the_story_said_it():
+    at = {"table": "on", "mat": "under"}
+    assert english.where((), "cake", ("table",), {"table"}, at=at) == "The cake is on the table."
+    assert (
+        english.where(("Tim",), "key", ("mat",), {"mat"}, at=at) == "Tim believes the key is under the mat."
+    )
+    assert english.where(("Tim",), "cake", ("table",), {"table"}, looks=True, at=at) == (
+        "Tim will look for the cake on the table."
+    )
+    assert english.where((), "cake", ("box", "table"), {"box", "table"}, at=at) == (
+        "The cake is in the box and on the table."
+    )
+    assert english.what_in((), "mat", ("key",), at) == "The key is under the mat."
+    assert english.what_in((), "table", (), at) == "Nothing is on the table."

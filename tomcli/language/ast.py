@@ -45,11 +45,22 @@ class Leave(Node):
     out: bool = False
 
 
+class At(StrEnum):
+    """How a sentence says an object is at a place: `in the box`, `on the table`, `under the mat`,
+    `behind the sofa`.  The logic has one relation, `In`; answers say the place as the story did."""
+
+    inside = "in"
+    on = "on"
+    under = "under"
+    behind = "behind"
+
+
 class Put(Node):
     agent: Name
     obj: Name
     container: Name
     span: Span = NOWHERE
+    at: At = At.inside
 
 
 class Hide(Node):
@@ -86,6 +97,7 @@ class Fact(Node):
     obj: Name
     container: Name
     span: Span = NOWHERE
+    at: At = At.inside
 
 
 class PutBack(Node):

@@ -133,6 +133,21 @@ def _names(children: Children) -> list[ast.Name]:
     return out
 
 
+_AT = {"under": ast.At.under, "underneath": ast.At.under, "beneath": ast.At.under, "behind": ast.At.behind}
+
+
+def _at(children: Children) -> ast.At:
+    """`on the table`, `under the mat`: the place word a sentence uses (`in`, unless it says another)."""
+    word = next((str(c).lower() for c in children if isinstance(c, Token) and c.type == "ON"), None)
+    return ast.At.inside if word is None else _AT.get(word, ast.At.on)
+
+
+def _clause_fact(clause: Children, span: ast.Span) -> ast.Fact:
+    """One clause of `The marble is in the basket and the ball is on the table.`"""
+    obj, container = _of(clause, ast.Name)
+    return ast.Fact(obj, container, span, _at(clause))
+
+
 def _verb(children: Children) -> Token:
     """The `PUT` word of a sentence (`puts`, `hid`, …)."""
     return next(c for c in children if isinstance(c, Token) and c.type == "PUT")
@@ -263,8 +278,9 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
     def put(self, children: Children) -> ast.Put | ast.Hide:
         """`puts`, `places`, `drops`, …; `hides` is a put that only the one who hides it sees."""
         agent, obj, container = _names(children)
-        kind = ast.Hide if _hiding(_verb(children)) else ast.Put
-        return kind(agent, obj, container, _span(children))
+        if _hiding(_verb(children)):
+            return ast.Hide(agent, obj, container, _span(children))
+        return ast.Put(agent, obj, container, _span(children), _at(children))
 
     def remove(self, children: Children) -> ast.Remove:
         agent, obj, container = _names(children)
@@ -342,7 +358,7 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
 
     def fact(self, children: Children) -> ast.Fact:
         obj, container = _of(children, ast.Name)
-        return ast.Fact(obj, container, _span(children))
+        return ast.Fact(obj, container, _span(children), _at(children))
 
     def presence(self, children: Children) -> ast.Presence:
         group: tuple[ast.Name, ...] = next(c for c in children if isinstance(c, tuple))
@@ -372,29 +388,35 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
 
     # ------------------------------------------------------------ the classic tasks as people tell them
     def facts(self, children: Children) -> ast.Together:
-        """`The marble is in the basket and the ball is in the box.`, `The marble and the ball are in
-        the box.`: a fact for each object, in order."""
-        names = _of(children, ast.Name)
-        if len(children) > 1 and any(isinstance(c, Token) and c.type == "ARE" for c in children[-3:]):
-            *objects, container = names  # several objects, one place
-            pairs = [(obj, container) for obj in objects]
-        else:
-            pairs = list(zip(names[::2], names[1::2], strict=True))
+        """`The marble is in the basket and the ball is in the box.`: a fact for each clause, in order."""
+        clauses: list[Children] = [[]]
+        for child in children:
+            if _is(child, "AND"):
+                clauses.append([])
+            else:
+                clauses[-1].append(child)
         span = _span(children)
-        return ast.Together(tuple(ast.Fact(obj, place, span) for obj, place in pairs), span)
+        return ast.Together(tuple(_clause_fact(clause, span) for clause in clauses), span)
+
+    def facts_each(self, children: Children) -> ast.Together:
+        """`The marble and the ball are in the box.`: a fact for each object, in order."""
+        *objects, container = _of(children, ast.Name)
+        span, at = _span(children), _at(children)
+        return ast.Together(tuple(ast.Fact(obj, container, span, at) for obj in objects), span)
 
     def nested_fact(self, children: Children) -> ast.Together:
         """`The cube is in the box in the kitchen.`: the cube in the box, the box in the kitchen."""
         obj, container, room = _of(children, ast.Name)
-        span = _span(children)
-        return ast.Together((ast.Fact(obj, container, span), ast.Fact(container, room, span)), span)
+        span, at = _span(children), _at(children[: children.index(container)])
+        return ast.Together((ast.Fact(obj, container, span, at), ast.Fact(container, room, span)), span)
 
     def puts(self, children: Children) -> ast.Together:
         """`Sally puts the marble and the ball in the basket.`: a put of each, in order."""
         agent, *objects, container = _names(children)
-        kind = ast.Hide if _hiding(_verb(children)) else ast.Put
-        span = _span(children)
-        return ast.Together(tuple(kind(agent, obj, container, span) for obj in objects), span)
+        span, at = _span(children), _at(children)
+        if _hiding(_verb(children)):
+            return ast.Together(tuple(ast.Hide(agent, obj, container, span) for obj in objects), span)
+        return ast.Together(tuple(ast.Put(agent, obj, container, span, at) for obj in objects), span)
 
     def put_back(self, children: Children) -> ast.PutBack:
         agent, obj = _names(children)

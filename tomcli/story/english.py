@@ -7,7 +7,7 @@ only choose the words.  Error messages use `the` too.
 
 from __future__ import annotations
 
-from collections.abc import Collection, Iterable, Sequence
+from collections.abc import Collection, Iterable, Mapping, Sequence
 from functools import lru_cache
 
 from tomcli.logic.formulas import Atom, Formula, Not, Sees
@@ -95,6 +95,7 @@ def where(
     *,
     looks: bool = False,
     sure: bool = True,
+    at: Mapping[str, str] | None = None,
 ) -> str:
     """`Where [does A believe …] c is?` and `Where will A look for c?`.
 
@@ -110,9 +111,10 @@ def where(
         return capitalise(f"{first} is not sure where {_prefix(rest)}{the(obj)} {be(obj)}.")
     if looks and believers:
         *outer, searcher = believers
-        inside = f"in {_listing_the(places)}" if places else f"in no {container_noun(containers)}"
+        inside = _places(places, at) if places else f"in no {container_noun(containers)}"
         return capitalise(_prefix(outer) + f"{searcher} will look for {the(obj)} {inside}.")
-    return capitalise(_prefix(believers) + f"{the(obj)} {be(obj)} {_whereabouts(places, containers)}.")
+    whereabouts = _places(places, at) if places else f"not in any {container_noun(containers)}"
+    return capitalise(_prefix(believers) + f"{the(obj)} {be(obj)} {whereabouts}.")
 
 
 def where_was(obj: str, first: str | None) -> str:
@@ -135,12 +137,15 @@ def where_agent(agent: str, room: str | None, named_rooms: bool) -> str:
     return f"{agent} is not in {'any room' if named_rooms else 'the room'}."
 
 
-def what_in(believers: Sequence[str], container: str, objects: Sequence[str]) -> str:
-    """`What [does A believe] is in b?`."""
+def what_in(
+    believers: Sequence[str], container: str, objects: Sequence[str], at: Mapping[str, str] | None = None
+) -> str:
+    """`What [does A believe] is in b?` (`on the table`, where the story said so)."""
+    where = _places((container,), at)
     if objects:
         verb = be(objects[0]) if len(objects) == 1 else "are"
-        return capitalise(_prefix(believers) + f"{_listing_the(objects)} {verb} in {the(container)}.")
-    return capitalise(_prefix(believers) + f"nothing is in {the(container)}.")
+        return capitalise(_prefix(believers) + f"{_listing_the(objects)} {verb} {where}.")
+    return capitalise(_prefix(believers) + f"nothing is {where}.")
 
 
 def who(believers: Sequence[str], proposition: Formula, agents: Sequence[str]) -> str:
@@ -213,5 +218,9 @@ def _listing_the(items: Iterable[str]) -> str:
     return listing(map(the, items))
 
 
-def _whereabouts(places: Sequence[str], containers: Collection[str]) -> str:
-    return f"in {_listing_the(places)}" if places else f"not in any {container_noun(containers)}"
+def _places(places: Sequence[str], at: Mapping[str, str] | None) -> str:
+    """`in the basket`, `on the table`, `in the basket and on the table`: as the story said each."""
+    words = at or {}
+    if len({words.get(place, "in") for place in places}) == 1:
+        return f"{words.get(places[0], 'in')} {_listing_the(places)}"
+    return listing(f"{words.get(place, 'in')} {the(place)}" for place in places)

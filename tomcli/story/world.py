@@ -42,6 +42,7 @@ class World:
     # `Everyone thinks there are smarties in the tube.`: container -> what all believe it holds, until
     # a fact says what it really holds (`tomcli.story.sentences.contents`)
     believed: dict[str, frozenset[str]] = field(default_factory=dict)
+    at: dict[str, str] = field(default_factory=dict)  # container -> `on`, `under`, … where the story said so
     rooms: Rooms = field(default_factory=Rooms)
     initial_present: list[str] = field(default_factory=list)  # who the setup puts in the room(s), in order
     # `The pear is in the pantry.` with a room `pantry` places a container pear there, until a later
@@ -179,6 +180,12 @@ class World:
             elif self.location.get(obj) in cleared:
                 self.taken_from[obj] = self.location.pop(obj)
         self.revision += 1
+
+    def said_at(self, container: str | None, at: ast.At) -> None:
+        """The story said an object is `on`, `under`, … the container (answers say so); the first wins."""
+        if container is not None and at is not ast.At.inside and container not in self.at:
+            self.at[container] = at.value
+            self.revision += 1
 
     def believe(self, container: str, obj: str | None) -> None:
         """All believe `obj` is in `container` from the start; None: the story said what it really holds."""

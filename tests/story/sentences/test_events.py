@@ -104,3 +104,14 @@ def test_several_objects_in_one_sentence_tell_as_one_sentence_each(objects, cont
     for question in (f"What is in the {container}?", f"What does Sally think is in the {container}?"):
         assert len({answer(session, question) for session in sessions}) == 1
     assert answer(sessions[0], f"What does Sally think is in the {container}?") == tuple(sorted(objects))
+
+
+def test_on_and_under_are_places_and_answers_say_them_so():
+    session = tell(
+        "Tim and Kim are in the room.\nThe cake is on the table.\nThe key is under the mat.\n"
+        "Tim leaves the room.\nKim moves the cake to the fridge.\n"
+    )
+    assert answer(session, "Where does Tim think the cake is?") == ("table",)
+    assert say(session, "Where does Tim think the cake is?") == "Tim believes the cake is on the table."
+    assert say(session, "Where is the key?") == "The key is under the mat."
+    assert say(session, "Where is the cake?") == "The cake is in the fridge."

@@ -77,7 +77,9 @@ def where(story: Story, q: ast.Where) -> Answer:
     places = solutions(story, formula)
     looks = q.looks and bool(believers)
     sure = bool(places) or not believers or _believes_in_none(story, believers, obj)
-    say = english.where(believers, obj, places, story.world.containers, looks=looks, sure=sure)
+    say = english.where(
+        believers, obj, places, story.world.containers, looks=looks, sure=sure, at=story.world.at
+    )
     return Answer(formula, places, say)
 
 
@@ -421,7 +423,7 @@ def _what_in(story: Story, q: ast.WhatIn) -> Answer:
     container = story.world.resolve_thing(q.container)
     formula = believes_chain(believers, in_atom(X, container))
     objects = solutions(story, formula)
-    return Answer(formula, objects, english.what_in(believers, container, objects))
+    return Answer(formula, objects, english.what_in(believers, container, objects, story.world.at))
 
 
 explains(ast.WhatIn, "what is in a container")(_believed)

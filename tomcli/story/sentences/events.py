@@ -249,6 +249,7 @@ def put(story: StoryContext, s: ast.Put) -> None:
     use(story, s.agent, [s.container])
     agent, obj, container = story.agent(s.agent), story.obj(s.obj), story.container(s.container)
     story.act(put_action(agent, obj, container))
+    world.said_at(container, s.at)
 
 
 def _hide_event(s: ast.Hide, obj: str, _container: str, _text: str, name: Naming) -> Event:
@@ -351,8 +352,13 @@ def fact(story: StoryContext, s: ast.Fact) -> None:
     """Where a container is, where an object is at the start, a fact narrated mid-story, or what a
     container everyone believes to hold something else really holds (`contents.real_contents`)."""
     world = story.world
-    if world.believed and contents.real_contents(story, s):
-        return
+    if not (world.believed and contents.real_contents(story, s)):
+        _fact(story, s)
+    world.said_at(world.things.get(s.container.text), s.at)
+
+
+def _fact(story: StoryContext, s: ast.Fact) -> None:
+    world = story.world
     names_a_room = s.container.text in world.room_names and not _object_in_container(world, s)
     if names_a_room or world.things.get(s.obj.text) in world.containers:
         _placement(story, s)
