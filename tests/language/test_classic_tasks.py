@@ -81,6 +81,31 @@ def test_several_objects_in_one_sentence_are_a_sentence_for_each():
     )
 
 
+@pytest.mark.parametrize(
+    ("text", "plain"),
+    [
+        (
+            "Sally moves the marble to the box and Anne saw it.",
+            "Sally moves the marble to the box and Anne witnessed it.",
+        ),
+        (
+            "Sally moves the marble to the box, but Anne did not see it.",
+            "Sally moves the marble to the box, but Anne did not notice.",
+        ),
+        (
+            "Sally moves the marble to the box and both Anne and Bob saw it.",
+            "Sally moves the marble to the box and Anne and Bob witnessed it.",
+        ),
+        (
+            "Sally moves the marble to the box and both Anne and Bob noticed.",
+            "Sally moves the marble to the box and Anne and Bob noticed.",
+        ),
+    ],
+)
+def test_witnesses_named_as_people_name_them(text, plain):
+    assert one(text) == one(plain)
+
+
 def test_a_place_inside_a_place_is_two_facts():
     assert one("The cube is in the box in the kitchen.") == ast.Together(
         (ast.Fact(ast.Name("cube"), BOX), ast.Fact(BOX, ast.Name("kitchen")))
