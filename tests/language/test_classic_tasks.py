@@ -106,6 +106,12 @@ def test_witnesses_named_as_people_name_them(text, plain):
     assert one(text) == one(plain)
 
 
+def test_putting_back_and_leaving_is_the_two_sentences():
+    assert one("Anne puts the marble back and leaves the room.") == ast.Together(
+        (ast.PutBack(B, MARBLE), ast.Leave(B, ast.Name("room")))
+    )
+
+
 def test_a_place_inside_a_place_is_two_facts():
     assert one("The cube is in the box in the kitchen.") == ast.Together(
         (ast.Fact(ast.Name("cube"), BOX), ast.Fact(BOX, ast.Name("kitchen")))

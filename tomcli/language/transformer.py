@@ -422,6 +422,11 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
         agent, obj = _names(children)
         return ast.PutBack(agent, obj, _span(children))
 
+    def put_back_and_leave(self, children: Children) -> ast.Together:
+        """`Anne puts the marble back and leaves.`: the put back, then her leaving."""
+        at = next(i for i, c in enumerate(children) if _is(c, "BACK_END"))
+        return self.and_leave([self.put_back(children[: at + 1]), *children[at + 1 :]])
+
     def opening(self, children: Children) -> ast.Aside:
         """`Anne opens the tube.`: the engine models no lids, so it changes no belief (a look does)."""
         return _aside("opening", children)
