@@ -36,9 +36,23 @@ class Enter(Node):
 
 
 class Leave(Node):
+    """`Sally leaves [the room]`; `out`: she goes out of the story (`goes home`, `goes out to play`),
+    from whichever room she is in."""
+
     agent: Name
     room: Name | None
     span: Span = NOWHERE
+    out: bool = False
+
+
+class At(StrEnum):
+    """How a sentence says an object is at a place: `in the box`, `on the table`, `under the mat`,
+    `behind the sofa`.  The logic has one relation, `In`; answers say the place as the story did."""
+
+    inside = "in"
+    on = "on"
+    under = "under"
+    behind = "behind"
 
 
 class Put(Node):
@@ -46,6 +60,7 @@ class Put(Node):
     obj: Name
     container: Name
     span: Span = NOWHERE
+    at: At = At.inside
 
 
 class Hide(Node):
@@ -78,6 +93,33 @@ class Move(Node):
 
 class Fact(Node):
     """`The red cube is in box 1.`: common knowledge in the initial state."""
+
+    obj: Name
+    container: Name
+    span: Span = NOWHERE
+    at: At = At.inside
+
+
+class PutBack(Node):
+    """`Anne puts the marble back.`: a put into the container the story last took it out of."""
+
+    agent: Name
+    obj: Name
+    span: Span = NOWHERE
+
+
+class GoTo(Node):
+    """`Maxi goes to the playground.`: entering it where the story names its rooms; in a story of
+    the one room, a place elsewhere, so leaving the room."""
+
+    agent: Name
+    place: Name
+    span: Span = NOWHERE
+
+
+class Prior(Node):
+    """`Everyone thinks there are smarties in the tube.`: a belief all hold from the start, true
+    until a later fact about the same container says what it really holds (the Smarties task)."""
 
     obj: Name
     container: Name
@@ -244,7 +286,7 @@ class Noticed(Node):
     span: Span = NOWHERE
 
 
-Benchmark = Together | Look | Setting | Aside | Away | Stay | Observed | Noticed
+Benchmark = Together | Look | Setting | Aside | Away | Stay | Observed | Noticed | PutBack | Prior | GoTo
 
 Statement = Enter | Leave | Put | Hide | Remove | Move | Fact | Presence | Gaze | Conversation | Benchmark
 
@@ -318,19 +360,23 @@ class Formal(Node):
 
 
 class Knows(Node):
-    """`Does [B believe that] A know where c is?`: A's belief about c is true and certain."""
+    """`Does [B believe that] A know where [C thinks] c is?`: A's belief about c (about C's belief
+    about c) is true and certain."""
 
     believers: tuple[Name, ...]
     agent: Name
     obj: Name
+    inner: tuple[Name, ...] = ()
 
 
 class KnowsThat(Node):
-    """`Does [B believe that] A know that p?`: knowledge as true belief, `p ∧ B_A p`."""
+    """`Does [B believe that] A know that [C thinks] p?`: knowledge as true belief, `p ∧ B_A p`
+    (with C, `B_C p ∧ B_A B_C p`)."""
 
     believers: tuple[Name, ...]
     agent: Name
     proposition: Proposition
+    inner: tuple[Name, ...] = ()
 
 
 class InRoom(Node):
@@ -351,6 +397,34 @@ class WherePut(Node):
 
     agent: Name
     obj: Name
+
+
+class WhoPut(Node):
+    """`Who put the marble [in the basket]?`: memory, the agent of the story's last put of it (there)."""
+
+    obj: Name
+    container: Name | None
+
+
+class WhoHas(Node):
+    """`Who has the marble?`: memory, who last took it and has put it nowhere since, or who the story
+    says has it (`Sally has a marble.`)."""
+
+    obj: Name
+
+
+class WhoSaw(Node):
+    """`Who saw Sally put the marble in the basket?`: memory, who observed the story's last such action
+    (Definition 3: the actor and whoever saw the actor then, as its witness sentence says)."""
+
+    action: Put | Hide | Remove | Move
+
+
+class LookingIn(Node):
+    """`Which box will Sally look in?`: where she will look for the one object the story has."""
+
+    believers: tuple[Name, ...]
+    agent: Name
 
 
 class Why(Node):
@@ -374,6 +448,10 @@ Question = (
     | InRoom
     | WhereWas
     | WherePut
+    | WhoPut
+    | WhoHas
+    | WhoSaw
+    | LookingIn
     | Why
 )
 

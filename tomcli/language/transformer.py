@@ -49,6 +49,11 @@ def _of(children: Children, kind: type[T]) -> list[T]:
     return [c for c in children if isinstance(c, kind)]
 
 
+def _is(child: object, terminal: str) -> bool:
+    """Whether a child is a token of that terminal."""
+    return isinstance(child, Token) and child.type == terminal
+
+
 # Capitalised words the grammar would read as agents' names, but that name no one the story can know.
 # `He`, `She`, `They` open a story sentence about the agent the sentence before names (`Referring`);
 # the others, and these in a question, are refused rather than taken for new agents.
@@ -126,6 +131,21 @@ def _names(children: Children) -> list[ast.Name]:
         elif isinstance(c, Token) and c.type == "AGENT":
             out.append(_agent(c))
     return out
+
+
+_AT = {"under": ast.At.under, "underneath": ast.At.under, "beneath": ast.At.under, "behind": ast.At.behind}
+
+
+def _at(children: Children) -> ast.At:
+    """`on the table`, `under the mat`: the place word a sentence uses (`in`, unless it says another)."""
+    word = next((str(c).lower() for c in children if isinstance(c, Token) and c.type == "ON"), None)
+    return ast.At.inside if word is None else _AT.get(word, ast.At.on)
+
+
+def _clause_fact(clause: Children, span: ast.Span) -> ast.Fact:
+    """One clause of `The marble is in the basket and the ball is on the table.`"""
+    obj, container = _of(clause, ast.Name)
+    return ast.Fact(obj, container, span, _at(clause))
 
 
 def _verb(children: Children) -> Token:
@@ -258,8 +278,9 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
     def put(self, children: Children) -> ast.Put | ast.Hide:
         """`puts`, `places`, `drops`, …; `hides` is a put that only the one who hides it sees."""
         agent, obj, container = _names(children)
-        kind = ast.Hide if _hiding(_verb(children)) else ast.Put
-        return kind(agent, obj, container, _span(children))
+        if _hiding(_verb(children)):
+            return ast.Hide(agent, obj, container, _span(children))
+        return ast.Put(agent, obj, container, _span(children), _at(children))
 
     def remove(self, children: Children) -> ast.Remove:
         agent, obj, container = _names(children)
@@ -337,7 +358,7 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
 
     def fact(self, children: Children) -> ast.Fact:
         obj, container = _of(children, ast.Name)
-        return ast.Fact(obj, container, _span(children))
+        return ast.Fact(obj, container, _span(children), _at(children))
 
     def presence(self, children: Children) -> ast.Presence:
         group: tuple[ast.Name, ...] = next(c for c in children if isinstance(c, tuple))
@@ -364,6 +385,98 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
     def noticed(self, children: Children) -> ast.Noticed:
         group: tuple[ast.Name, ...] = next(c for c in children if isinstance(c, tuple))
         return ast.Noticed(group, children[-1], _span([*group, *children]))
+
+    # ------------------------------------------------------------ the classic tasks as people tell them
+    def facts(self, children: Children) -> ast.Together:
+        """`The marble is in the basket and the ball is in the box.`: a fact for each clause, in order."""
+        clauses: list[Children] = [[]]
+        for child in children:
+            if _is(child, "AND"):
+                clauses.append([])
+            else:
+                clauses[-1].append(child)
+        span = _span(children)
+        return ast.Together(tuple(_clause_fact(clause, span) for clause in clauses), span)
+
+    def facts_each(self, children: Children) -> ast.Together:
+        """`The marble and the ball are in the box.`: a fact for each object, in order."""
+        *objects, container = _of(children, ast.Name)
+        span, at = _span(children), _at(children)
+        return ast.Together(tuple(ast.Fact(obj, container, span, at) for obj in objects), span)
+
+    def nested_fact(self, children: Children) -> ast.Together:
+        """`The cube is in the box in the kitchen.`: the cube in the box, the box in the kitchen."""
+        obj, container, room = _of(children, ast.Name)
+        span, at = _span(children), _at(children[: children.index(container)])
+        return ast.Together((ast.Fact(obj, container, span, at), ast.Fact(container, room, span)), span)
+
+    def puts(self, children: Children) -> ast.Together:
+        """`Sally puts the marble and the ball in the basket.`: a put of each, in order."""
+        agent, *objects, container = _names(children)
+        span, at = _span(children), _at(children)
+        if _hiding(_verb(children)):
+            return ast.Together(tuple(ast.Hide(agent, obj, container, span) for obj in objects), span)
+        return ast.Together(tuple(ast.Put(agent, obj, container, span, at) for obj in objects), span)
+
+    def put_back(self, children: Children) -> ast.PutBack:
+        agent, obj = _names(children)
+        return ast.PutBack(agent, obj, _span(children))
+
+    def put_back_and_leave(self, children: Children) -> ast.Together:
+        """`Anne puts the marble back and leaves.`: the put back, then her leaving."""
+        at = next(i for i, c in enumerate(children) if _is(c, "BACK_END"))
+        return self.and_leave([self.put_back(children[: at + 1]), *children[at + 1 :]])
+
+    def opening(self, children: Children) -> ast.Aside:
+        """`Anne opens the tube.`: the engine models no lids, so it changes no belief (a look does)."""
+        return _aside("opening", children)
+
+    def open_and_look(self, children: Children) -> ast.Together:
+        """`Anne opens the tube and looks inside.`: the opening, then a look into what she opened."""
+        opened = self.opening(children[:3])
+        agent, container = opened.mentioned_agents[0], opened.mentioned_things[0]
+        return ast.Together((opened, ast.Look(agent, container, _span(children))), _span(children))
+
+    def going_away(self, children: Children) -> ast.Leave | ast.Together:
+        """`Maxi goes out to the playground.`, `Sally goes home.`: a leaving; where to is out of the story."""
+        group: tuple[ast.Name, ...] = next(c for c in children if isinstance(c, tuple))
+        span = _span([*group, *children])
+        each = tuple(ast.Leave(agent, None, span, out=True) for agent in group)
+        return each[0] if len(each) == 1 else ast.Together(each, span)
+
+    def going_to(self, children: Children) -> ast.GoTo | ast.Together:
+        """`Maxi goes to the playground.`: a going for each agent named (`tomcli.story.sentences.events`)."""
+        group: tuple[ast.Name, ...] = next(c for c in children if isinstance(c, tuple))
+        (place,) = _of(children, ast.Name)
+        span = _span([*group, *children])
+        each = tuple(ast.GoTo(agent, place, span) for agent in group)
+        return each[0] if len(each) == 1 else ast.Together(each, span)
+
+    def saw_that(self, children: Children) -> ast.Noticed:
+        """`Both Sally and Anne saw that the marble is in the basket.`: a fact seen by those named."""
+        group = tuple(_agents(children[: next(i for i, c in enumerate(children) if _is(c, "SEE"))]))
+        return ast.Noticed(group, children[-1], _span([*group, *children]))
+
+    def saw_in(self, children: Children) -> ast.Noticed:
+        """`Sally and Anne saw the marble in the basket.`: as `… saw that the marble is in the basket`."""
+        obj, container = _of(children, ast.Name)
+        return self.saw_that([*children[:-2], ast.InProp(obj, container, span=_span([obj, container]))])
+
+    def prior(self, children: Children) -> ast.Prior:
+        """`Everyone thinks [that] there are smarties in the tube.`: where all believe something is."""
+        claim = children[-1]
+        if isinstance(claim, ast.Name):  # `… there are smarties in the tube`
+            obj, container = _of(children, ast.Name)
+            return ast.Prior(obj, container, _span(children))
+        if isinstance(claim, ast.InProp) and not claim.negated:
+            return ast.Prior(claim.obj, claim.container, _span(children))
+        everyone = children[0]
+        raise pointing_at(
+            "a belief everyone holds from the start says where something is",
+            ast.Name(str(everyone), _columns(everyone)),
+            expected="'Everyone thinks there are smarties in the tube.'",
+            hint="say where all believe it is: 'Everyone thinks the smarties are in the tube.'",
+        )
 
     # ------------------------------------------------------------ watching, telling, trust
     def secret_watch(self, children: Children) -> ast.Watch:
@@ -463,6 +576,43 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
 
     def who(self, children: Children) -> _Spanned[ast.Question]:
         return _Spanned(ast.Who(_believers(children), children[-1]), _span(children))
+
+    def which_looks(self, children: Children) -> _Spanned[ast.Question]:
+        """`Which box will Sally look in [for the marble]?`: where she will look (for the one object)."""
+        believers = _believers(children)
+        agent = _agents(children)[-1]
+        things = _things(children)[1:]  # the first is the noun after "which"
+        if things:
+            return _Spanned(ast.Where((*believers, agent), things[0], looks=True), _span(children))
+        return _Spanned(ast.LookingIn(believers, agent), _span(children))
+
+    def looking_in(self, children: Children) -> _Spanned[ast.Question]:
+        """`Where will Sally look?`: where she will look for the one object the story has."""
+        return _Spanned(ast.LookingIn(_believers(children), _agents(children)[-1]), _span(children))
+
+    def whether_knows_belief(self, children: Children) -> _Spanned[ast.Question]:
+        """`Does Anne know that Sally thinks p?`: the believers after "know" hold p, and Anne knows it."""
+        at = next(i for i, c in enumerate(children) if _is(c, "KNOW"))
+        agent = _agents(children[:at])[-1]
+        knows = ast.KnowsThat(_believers(children[:at]), agent, children[-1], _believers(children[at:]))
+        return _Spanned(knows, _span(children))
+
+    def whether_knows_where_belief(self, children: Children) -> _Spanned[ast.Question]:
+        """`Does Anne know where Sally thinks the marble is?`: whether Anne's belief about Sally's is true."""
+        at = next(i for i, c in enumerate(children) if _is(c, "KNOW"))
+        agent = _agents(children[:at])[-1]
+        knows = ast.Knows(_believers(children[:at]), agent, _things(children)[-1], _believers(children[at:]))
+        return _Spanned(knows, _span(children))
+
+    def who_has(self, children: Children) -> _Spanned[ast.Question]:
+        return _Spanned(ast.WhoHas(_of(children, ast.Name)[0]), _span(children))
+
+    def who_saw(self, children: Children) -> _Spanned[ast.Question]:
+        return _Spanned(ast.WhoSaw(children[-1]), _span(children))
+
+    def who_put(self, children: Children) -> _Spanned[ast.Question]:
+        obj, *container = _of(children, ast.Name)
+        return _Spanned(ast.WhoPut(obj, container[0] if container else None), _span(children))
 
     def why_believes(self, children: Children) -> _Spanned[ast.Question]:
         return _Spanned(ast.Why(_believers(children), children[-1]), _span(children))

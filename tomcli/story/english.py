@@ -7,7 +7,7 @@ only choose the words.  Error messages use `the` too.
 
 from __future__ import annotations
 
-from collections.abc import Collection, Iterable, Sequence
+from collections.abc import Collection, Iterable, Mapping, Sequence
 from functools import lru_cache
 
 from tomcli.logic.formulas import Atom, Formula, Not, Sees
@@ -17,6 +17,21 @@ from tomcli.logic.formulas import Atom, Formula, Not, Sees
 def the(name: str) -> str:
     """`box 1` reads well bare; `basket` wants an article."""
     return name if name.split()[-1].isdigit() else f"the {name}"
+
+
+@lru_cache(maxsize=4096)
+def plural(name: str) -> bool:
+    """`pencils`, `smarties`, `the sweets`: a name whose last word ends in a plural `-s` (not `-ss`,
+    `-us`, `-is`: `glass`, `asparagus`, `tennis`); a numbered name (`box 1`) never."""
+    last = name.replace("_", " ").split()[-1].lower()
+    return len(last) > 2 and last.endswith("s") and not last.endswith(("ss", "us", "is"))
+
+
+def be(name: str, past: bool = False) -> str:
+    """The verb after a name: `the marble is`, `the pencils are` (`was`, `were`)."""
+    if plural(name):
+        return "were" if past else "are"
+    return "was" if past else "is"
 
 
 def listing(items: Iterable[str]) -> str:
@@ -56,10 +71,10 @@ def describe(formula: Formula) -> str:
     """A proposition of a question in words: `the marble is in the basket`, `Sally sees Anne`."""
     if isinstance(formula, Not) and isinstance(formula.operand, Atom):
         obj, container = formula.operand.args
-        return f"{the(str(obj))} is not in {the(str(container))}"
+        return f"{the(str(obj))} {be(str(obj))} not in {the(str(container))}"
     if isinstance(formula, Atom):
         obj, container = formula.args
-        return f"{the(str(obj))} is in {the(str(container))}"
+        return f"{the(str(obj))} {be(str(obj))} in {the(str(container))}"
     if isinstance(formula, Sees):
         return f"{formula.observer} sees {formula.observed}"
     return str(formula)
@@ -80,6 +95,7 @@ def where(
     *,
     looks: bool = False,
     sure: bool = True,
+    at: Mapping[str, str] | None = None,
 ) -> str:
     """`Where [does A believe …] c is?` and `Where will A look for c?`.
 
@@ -92,18 +108,19 @@ def where(
         if looks:
             searched = f"{_prefix(rest[:-1])}{rest[-1]} will look" if rest else "to look"
             return capitalise(f"{first} is not sure where {searched} for {the(obj)}.")
-        return capitalise(f"{first} is not sure where {_prefix(rest)}{the(obj)} is.")
+        return capitalise(f"{first} is not sure where {_prefix(rest)}{the(obj)} {be(obj)}.")
     if looks and believers:
         *outer, searcher = believers
-        inside = f"in {_listing_the(places)}" if places else f"in no {container_noun(containers)}"
+        inside = _places(places, at) if places else f"in no {container_noun(containers)}"
         return capitalise(_prefix(outer) + f"{searcher} will look for {the(obj)} {inside}.")
-    return capitalise(_prefix(believers) + f"{the(obj)} is {_whereabouts(places, containers)}.")
+    whereabouts = _places(places, at) if places else f"not in any {container_noun(containers)}"
+    return capitalise(_prefix(believers) + f"{the(obj)} {be(obj)} {whereabouts}.")
 
 
 def where_was(obj: str, first: str | None) -> str:
     """`Where was c at the beginning?`: the first container the story put it in."""
     inside = f"in {the(first)}" if first else "not in any container"
-    return f"At the beginning, the {obj} was {inside}."
+    return f"At the beginning, the {obj} {be(obj, past=True)} {inside}."
 
 
 def present(room: str, agents: Sequence[str]) -> str:
@@ -120,12 +137,15 @@ def where_agent(agent: str, room: str | None, named_rooms: bool) -> str:
     return f"{agent} is not in {'any room' if named_rooms else 'the room'}."
 
 
-def what_in(believers: Sequence[str], container: str, objects: Sequence[str]) -> str:
-    """`What [does A believe] is in b?`."""
+def what_in(
+    believers: Sequence[str], container: str, objects: Sequence[str], at: Mapping[str, str] | None = None
+) -> str:
+    """`What [does A believe] is in b?` (`on the table`, where the story said so)."""
+    where = _places((container,), at)
     if objects:
-        verb = "is" if len(objects) == 1 else "are"
-        return capitalise(_prefix(believers) + f"{_listing_the(objects)} {verb} in {the(container)}.")
-    return capitalise(_prefix(believers) + f"nothing is in {the(container)}.")
+        verb = be(objects[0]) if len(objects) == 1 else "are"
+        return capitalise(_prefix(believers) + f"{_listing_the(objects)} {verb} {where}.")
+    return capitalise(_prefix(believers) + f"nothing is {where}.")
 
 
 def who(believers: Sequence[str], proposition: Formula, agents: Sequence[str]) -> str:
@@ -139,8 +159,8 @@ def who(believers: Sequence[str], proposition: Formula, agents: Sequence[str]) -
 def who_knows(obj: str, agents: Sequence[str]) -> str:
     """`Who knows where c is?`: `Anne knows where the marble is.`, or `Nobody knows …`."""
     if not agents:
-        return f"Nobody knows where {the(obj)} is."
-    return f"{listing(agents)} {'knows' if len(agents) == 1 else 'know'} where {the(obj)} is."
+        return f"Nobody knows where {the(obj)} {be(obj)}."
+    return f"{listing(agents)} {'knows' if len(agents) == 1 else 'know'} where {the(obj)} {be(obj)}."
 
 
 def names(found: Sequence[str]) -> str:
@@ -158,7 +178,7 @@ def rows(found: Sequence[Sequence[str]]) -> str:
 
 def pick_up(obj: str, places: Sequence[str]) -> str:
     """Said to someone who came for `obj` and does not know where it is."""
-    return f"The {obj} is in {_listing_the(places)}."
+    return f"The {obj} {be(obj)} in {_listing_the(places)}."
 
 
 def reach(obj: str, places: Sequence[str], containers: Collection[str]) -> str:
@@ -173,7 +193,7 @@ def reach(obj: str, places: Sequence[str], containers: Collection[str]) -> str:
 
 def knows_where(agent: str, obj: str) -> str:
     """Why nothing is said to someone who came for `obj`: she believes where it really is."""
-    return f"{agent} knows where {the(obj)} is."
+    return f"{agent} knows where {the(obj)} {be(obj)}."
 
 
 def no_false_belief_in(agent: str, container: str) -> str:
@@ -198,5 +218,9 @@ def _listing_the(items: Iterable[str]) -> str:
     return listing(map(the, items))
 
 
-def _whereabouts(places: Sequence[str], containers: Collection[str]) -> str:
-    return f"in {_listing_the(places)}" if places else f"not in any {container_noun(containers)}"
+def _places(places: Sequence[str], at: Mapping[str, str] | None) -> str:
+    """`in the basket`, `on the table`, `in the basket and on the table`: as the story said each."""
+    words = at or {}
+    if len({words.get(place, "in") for place in places}) == 1:
+        return f"{words.get(places[0], 'in')} {_listing_the(places)}"
+    return listing(f"{words.get(place, 'in')} {the(place)}" for place in places)

@@ -39,7 +39,7 @@ from tomcli.story.conversation import Conversation
 from tomcli.story.handlers import AFTER_ACTION, HANDLERS, handler_for
 from tomcli.story.lookalikes import slip
 from tomcli.story.names import name_key
-from tomcli.story.sentences import events, telling, witnesses  # noqa: F401  (importing them registers their handlers)
+from tomcli.story.sentences import contents, events, telling, witnesses  # noqa: F401  (importing them registers their handlers)
 from tomcli.story.world import World
 
 
@@ -176,6 +176,14 @@ class Story:
     def tell_part(self, statement: ast.Statement) -> None:
         """Handle one sentence as part of the one being told (no history entry of its own)."""
         handler_for(statement)(self, statement)
+
+    def before(self, index: int) -> Story:
+        """The story as it stood before its `index`-th sentence: a new story told the sentences before
+        it, knowing the rooms of containers that the whole story showed (what was seen then)."""
+        past = Story(self.engines, self.open_containers, self.trust, self.strict)
+        past.max_worlds = self.max_worlds
+        past._retell(self._told[:index], self.world.rooms.container_room, self.world.read_as_objects)
+        return past
 
     def mark(self) -> int:
         """A point to come back to with `rollback`: the number of sentences told."""

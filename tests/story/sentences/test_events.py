@@ -4,8 +4,11 @@ and after the first event, and looking into a container."""
 from __future__ import annotations
 
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
-from tests.support.storytelling import answer, tell
+from tests.support.examples import examples
+from tests.support.storytelling import answer, say, tell
 from tomcli.errors import TomError
 from tomcli.story.sentences.events import put_action, put_assignments, removal_assignments
 
@@ -48,3 +51,67 @@ def test_an_agent_out_of_the_room_cannot_move_and_the_story_stays():
     with pytest.raises(TomError, match="Sally is not in the room, so cannot move anything"):
         session.feed("Sally moves the marble to the box.")
     assert answer(session, "Where is the marble?") == ("basket",)
+
+
+@pytest.mark.parametrize("verb", ["went to", "headed to", "goes to", "ran to"])
+def test_going_to_a_named_room_is_entering_it(verb):
+    """Where the story names its rooms, `went to the garage` is `entered the garage`."""
+    story = (
+        "Ella entered the hall.\nThe apple is in the box.\nThe box is in the hall.\nElla exited the hall.\n"
+    )
+    went, entered = tell(story + f"Ella {verb} the garage.\n"), tell(story + "Ella entered the garage.\n")
+    for question in ("Where is Ella?", "Is Ella in the hall?", "Where does Ella think the apple is?"):
+        assert answer(went, question) == answer(entered, question)
+
+
+def test_going_to_a_place_from_the_one_room_is_leaving_it():
+    """In the paper's one room, `the playground` is elsewhere: Maxi leaves, and misses the move."""
+    session = tell(
+        "Maxi and Mum are in the room.\nMaxi puts the chocolate in the blue cupboard.\n"
+        "Maxi goes to the playground.\nMum moves the chocolate to the green cupboard.\n"
+    )
+    assert answer(session, "Is Maxi in the room?") is False
+    assert answer(session, "Where does Maxi think the chocolate is?") == ("blue cupboard",)
+    assert say(session, "Why?").endswith("Maxi had gone to the playground (line 3).")
+
+
+OBJECTS = ("marble", "ball", "red cube", "pencils", "sweets")
+
+
+@settings(max_examples=examples(0.3))
+@given(
+    st.lists(st.sampled_from(OBJECTS), min_size=2, max_size=4, unique=True),
+    st.sampled_from(["basket", "box", "blue cupboard"]),
+    st.booleans(),
+)
+def test_several_objects_in_one_sentence_tell_as_one_sentence_each(objects, container, as_fact):
+    """`puts the marble and the ball in the box`, `The marble and the ball are in the box.` and
+    `The marble is in the box and the ball is in the box.` are the sentences one by one."""
+    listed = ", ".join(f"the {o}" for o in objects[:-1]) + f" and the {objects[-1]}"
+    if as_fact:
+        together = f"{listed.capitalize()} are in the {container}."
+        each = " ".join(f"The {o} is in the {container}." for o in objects)
+        joined = " and ".join(f"the {o} is in the {container}" for o in objects).capitalize() + "."
+    else:
+        together = f"Sally puts {listed} in the {container}."
+        each = " ".join(f"Sally puts the {o} in the {container}." for o in objects)
+        joined = together
+    setup = "Sally and Anne are in the room.\n"
+    sessions = [
+        tell(setup + text + "\nSally leaves.\nAnne moves the " + objects[0] + " to the crate.\n")
+        for text in (together, each, joined)
+    ]
+    for question in (f"What is in the {container}?", f"What does Sally think is in the {container}?"):
+        assert len({answer(session, question) for session in sessions}) == 1
+    assert answer(sessions[0], f"What does Sally think is in the {container}?") == tuple(sorted(objects))
+
+
+def test_on_and_under_are_places_and_answers_say_them_so():
+    session = tell(
+        "Tim and Kim are in the room.\nThe cake is on the table.\nThe key is under the mat.\n"
+        "Tim leaves the room.\nKim moves the cake to the fridge.\n"
+    )
+    assert answer(session, "Where does Tim think the cake is?") == ("table",)
+    assert say(session, "Where does Tim think the cake is?") == "Tim believes the cake is on the table."
+    assert say(session, "Where is the key?") == "The key is under the mat."
+    assert say(session, "Where is the cake?") == "The cake is in the fridge."

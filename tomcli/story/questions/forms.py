@@ -17,6 +17,7 @@ from tomcli.errors import TomError
 from tomcli.language import ast
 from tomcli.logic.formulas import (
     And,
+    Atom,
     Believes,
     Formula,
     Not,
@@ -42,7 +43,7 @@ from tomcli.story.explain.explanation import (
 )
 from tomcli.story.explain.grounds import FirstPlace, Headed, KnowsThat, KnowsWhere, Presence, Sight, Unplaced
 from tomcli.story.explain.words import event_words
-from tomcli.story.handlers import actor_of, placed_by
+from tomcli.story.handlers import actor_of, placed_by, witnessed_of
 from tomcli.story.queries import X, Y, knows_where, present_query, query, solutions
 from tomcli.story.questions.answer import Answer
 from tomcli.story.questions.registry import answers, explains, rests_on
@@ -67,17 +68,36 @@ def where(story: Story, q: ast.Where) -> Answer:
     believers = _believers(story, q.believers)
     obj = story.world.resolve_thing(q.obj)
     formula = believes_chain(believers, in_atom(obj, X))
+    room = _room_of_container(story, obj)
+    if room is not None:  # `The van is in the park.` with a room `park`: the room it stands in
+        say = english.where(
+            believers, obj, (room,), story.world.containers, looks=q.looks and bool(believers)
+        )
+        return Answer(formula, (room,), say)
     places = solutions(story, formula)
     looks = q.looks and bool(believers)
     sure = bool(places) or not believers or _believes_in_none(story, believers, obj)
-    say = english.where(believers, obj, places, story.world.containers, looks=looks, sure=sure)
+    say = english.where(
+        believers, obj, places, story.world.containers, looks=looks, sure=sure, at=story.world.at
+    )
     return Answer(formula, places, say)
+
+
+def _room_of_container(story: Story, name: str) -> str | None:
+    """The room a container (never an object) was placed in: containers do not move, and where the
+    story placed one is common ground (`The van is in the park.`, `The box is in the kitchen.`)."""
+    world = story.world
+    if name in world.objects or name not in world.containers:
+        return None
+    return world.rooms.container_room.get(name)
 
 
 @explains(ast.Where, "where something is or where someone thinks it is")
 def _where_rests_on(story: Story, q: ast.Where, answer: Answer) -> tuple[Grounds, ...]:
     """The belief in the place found; with none, the places the chain does not rule out, or those
-    it does."""
+    it does; nothing for a container's room (read off the story, not the model)."""
+    if _room_of_container(story, story.world.resolve_thing(q.obj)) is not None:
+        return ()
     if answer.value:
         return _believed(story, q, answer)
     believers = _believers(story, q.believers)
@@ -140,9 +160,12 @@ def _where_was_rests_on(story: Story, q: ast.WhereWas, answer: Answer) -> tuple[
     return (FirstPlace(answer.formula, story.world.resolve_thing(q.obj), first),)
 
 
-def last_put(story: Story, agent: str, obj: str) -> tuple[int, ast.Statement, str] | None:
-    """The agent's last put of the object (a put, hiding or move, as a sentence kind registers what
-    it places and who acts): the index of its sentence, the sentence or its part, and the container."""
+def last_put(
+    story: Story, agent: str | None, obj: str, into: str | None = None
+) -> tuple[int, ast.Statement, str] | None:
+    """The agent's (anyone's, with None) last put of the object (into `into`, if given: a put, hiding
+    or move, as a sentence kind registers what it places and who acts; a put back, by the place its
+    action put it): the index of its sentence, the sentence or its part, and the container."""
     world = story.world
     for index in reversed(range(story.mark())):
         statement = story.statement(index)
@@ -150,11 +173,26 @@ def last_put(story: Story, agent: str, obj: str) -> tuple[int, ast.Statement, st
             statement = statement.action
         for told in reversed(statement.statements if isinstance(statement, ast.Together) else (statement,)):
             placed, actor = placed_by(told), actor_of(told)
-            if placed is None or actor is None or world.agents.get(actor) != agent:
+            if actor is None or agent not in (None, world.agents.get(actor)):
                 continue
-            container = world.things.get(placed[1].text)
-            if world.things.get(placed[0].text) == obj and container is not None:
+            if placed is None:  # a put back names no container: its one action does
+                container = _put_by_actions(story, index, obj) if told is statement else None
+            elif world.things.get(placed[0].text) == obj:
+                container = world.things.get(placed[1].text)
+            else:
+                container = None
+            if container is not None and into in (None, container):
                 return index, told, container
+    return None
+
+
+def _put_by_actions(story: Story, index: int, obj: str) -> str | None:
+    """The container the actions of the `index`-th sentence put the object in, if they put it in one."""
+    for action in story.told(index).actions:
+        for assignment in getattr(action, "assignments", ()):
+            atom = assignment.atom
+            if assignment.positive and isinstance(atom, Atom) and len(atom.args) == 2 and atom.args[0] == obj:
+                return str(atom.args[1])
     return None
 
 
@@ -174,6 +212,177 @@ def _where_put(story: Story, q: ast.WherePut) -> Answer:
     return Answer(in_atom(obj, X), (container,), f"{english.capitalise(done)}.")
 
 
+@answers(
+    ast.WhoPut,
+    off_the_model="'Who put …' is answered from the story's sentences, not from the worlds of the model",
+)
+def _who_put(story: Story, q: ast.WhoPut) -> Answer:
+    """Memory: the agent of the story's last put of c (in b, if the question names it)."""
+    world = story.world
+    obj = world.resolve_thing(q.obj)
+    container = world.resolve_thing(q.container) if q.container is not None else None
+    found = last_put(story, None, obj, container)
+    formula = in_atom(obj, container or X)
+    if found is None:
+        return Answer(formula, (), _nobody_put(obj, container))
+    _index, told, placed = found
+    _subject, _base, done = event_words(told, in_atom(obj, placed), "")
+    actor = world.agents.get(actor_of(told) or "")
+    return Answer(formula, (actor,) if actor else (), f"{english.capitalise(done)}.")
+
+
+def _nobody_put(obj: str, container: str | None) -> str:
+    return f"Nobody put {english.the(obj)}{f' in {english.the(container)}' if container else ''}."
+
+
+@explains(ast.WhoPut, "who put it somewhere")
+def _who_put_rests_on(story: Story, q: ast.WhoPut, answer: Answer) -> tuple[Grounds, ...]:
+    """The sentence of that put."""
+    world = story.world
+    into = world.resolve_thing(q.container) if q.container is not None else None
+    return (LastPut(answer.formula, None, world.resolve_thing(q.obj), into),)
+
+
+@answers(
+    ast.WhoHas,
+    off_the_model="'Who has …' is answered from the story's sentences, not from the worlds of the model",
+)
+def _who_has(story: Story, q: ast.WhoHas) -> Answer:
+    """Memory: the last sentence about the object says who has it: a take with no put since, or
+    `Sally has a marble.`; a sentence that puts it somewhere says no one does."""
+    world = story.world
+    obj = world.things.get(q.obj.text) or q.obj.text  # `Sally has a marble.` names it for no one else
+    holder = _holder(story, obj)
+    formula = in_atom(obj, X)
+    if holder is None:
+        world.resolve_thing(q.obj)  # a name no sentence told is refused, with the closest one
+        return Answer(formula, (), f"Nobody has {english.the(obj)}.")
+    return Answer(formula, (holder,), f"{holder} has {english.the(obj)}.")
+
+
+def _holder(story: Story, obj: str) -> str | None:
+    world = story.world
+    for index in reversed(range(story.mark())):
+        statement = story.statement(index)
+        for told in reversed(statement.statements if isinstance(statement, ast.Together) else (statement,)):
+            if isinstance(told, ast.Aside):
+                pairs = zip(told.mentioned_agents, told.mentioned_things, strict=False)
+                owner = next(
+                    (a for a, thing in pairs if (world.things.get(thing.text) or thing.text) == obj), None
+                )
+                if told.kind == "possession" and owner is not None:
+                    return world.agents.get(owner.text)
+            elif isinstance(told, ast.Remove) and world.things.get(told.obj.text) == obj:
+                return world.agents.get(told.agent.text)
+            elif _put_by_actions(story, index, obj) is not None:
+                return None
+    return None
+
+
+@explains(ast.WhoHas, "who has it")
+def _who_has_rests_on(story: Story, q: ast.WhoHas, answer: Answer) -> tuple[Grounds, ...]:
+    """Not explained yet: the answer is the story's last sentence about the object."""
+    return ()
+
+
+@answers(
+    ast.WhoSaw,
+    off_the_model="'Who saw …' is answered from the story's sentences and who saw whom then, "
+    "not from the worlds of the model",
+)
+def _who_saw(story: Story, q: ast.WhoSaw) -> Answer:
+    """Memory: the observers of the story's last such action, in the state before it (Definition 3:
+    the actor and whoever saw the actor; a witness sentence names them, a hiding has none but the actor)."""
+    world = story.world
+    asked = q.action
+    actor, obj = world.resolve_agent(asked.agent), world.resolve_thing(asked.obj)
+    found = _last_such(story, asked, actor, obj)
+    formula = Sees(X, actor)
+    if found is None:
+        into = placed_by(asked)
+        _subject, asked_words, _done = event_words(asked, in_atom(obj, into[1].text if into else obj), "")
+        raise TomError(
+            f"the story does not tell that {asked_words}",
+            column=None,
+            expected="an action the story told",
+            hint=f"ask of a sentence the story told, e.g. 'Where did {actor} put {english.the(obj)}?'",
+        )
+    index, told = found
+    before = story.before(index)
+    seeing = {k for k in before.world.agents if k != actor and before.holds(Sees(k, actor))}
+    witnessed = witnessed_of(story.statement(index))
+    if witnessed is None:
+        observers = {actor} | seeing
+    else:
+        named = {world.resolve_agent(name) for name in witnessed[0]}
+        observers = {actor} | named if witnessed[1] else ({actor} | seeing) - named
+    agents = tuple(sorted(observers))
+    container = placed_by(told)
+    _subject, base, _done = event_words(
+        told, in_atom(obj, world.resolve_thing(container[1]) if container else obj), ""
+    )
+    return Answer(formula, agents, f"{english.listing(agents)} saw {base}.")
+
+
+def _last_such(
+    story: Story, asked: ast.Put | ast.Hide | ast.Remove | ast.Move, actor: str, obj: str
+) -> tuple[int, ast.Statement] | None:
+    """The story's last sentence (or part) of the asked kind, by that agent, of that object (and into
+    the container the question names, if any)."""
+    world = story.world
+    into = placed_by(asked)
+    for index in reversed(range(story.mark())):
+        statement = story.statement(index)
+        if isinstance(statement, ast.Observed):
+            statement = statement.action
+        for told in reversed(statement.statements if isinstance(statement, ast.Together) else (statement,)):
+            if type(told) is not type(asked) or not isinstance(
+                told, ast.Put | ast.Hide | ast.Remove | ast.Move
+            ):
+                continue
+            if world.agents.get(told.agent.text) != actor or world.things.get(told.obj.text) != obj:
+                continue
+            placed = placed_by(told)
+            if into is None or (
+                placed is not None and world.things.get(placed[1].text) == world.things.get(into[1].text)
+            ):
+                return index, told
+    return None
+
+
+@explains(ast.WhoSaw, "who saw something done")
+def _who_saw_rests_on(story: Story, q: ast.WhoSaw, answer: Answer) -> tuple[Grounds, ...]:
+    """Not explained yet: the answer is who saw the actor when the sentence was told."""
+    return ()
+
+
+@answers(ast.LookingIn)
+def _looking_in(story: Story, q: ast.LookingIn) -> Answer:
+    """`Which box will Sally look in?`: `Where will Sally look for c?` for the story's one object."""
+    objects = sorted(story.world.objects)
+    if len(objects) != 1:
+        candidates = f": {english.listing(objects)}" if objects else ""
+        raise TomError(
+            f"the question does not say what {q.agent.text} will look for, and the story has "
+            f"{len(objects)} objects{candidates}",
+            column=None,
+            expected="'… look in for the marble?'",
+            hint=f"name it: 'Which box will {q.agent.text} look in for the {(objects or ['marble'])[0]}?'",
+        )
+    return where(story, _looked_for(story, q))
+
+
+def _looked_for(story: Story, q: ast.LookingIn) -> ast.Where:
+    """`Where will Sally look for c?`, c the story's one object (`_looking_in` refuses any other story)."""
+    (obj,) = story.world.objects
+    return ast.Where((*q.believers, q.agent), ast.Name(obj), looks=True)
+
+
+@explains(ast.LookingIn, "which container someone will look in")
+def _looking_in_rests_on(story: Story, q: ast.LookingIn, answer: Answer) -> tuple[Grounds, ...]:
+    return rests_on(story, _looked_for(story, q), answer)
+
+
 def _put_nowhere(agent: str, obj: str) -> str:
     return f"{agent} did not put {english.the(obj)} anywhere."
 
@@ -187,16 +396,19 @@ def _where_put_rests_on(story: Story, q: ast.WherePut, answer: Answer) -> tuple[
 
 @dataclass(frozen=True)
 class LastPut:
-    """`Where did Sally put the marble?`: the sentence of her last put of it, if she put it anywhere."""
+    """`Where did Sally put the marble?`: the sentence of her last put of it, if she put it anywhere;
+    `Who put the marble [in the box]?` (no agent): the last put of it by anyone (into that container)."""
 
     formula: Formula
-    agent: str
+    agent: str | None
     obj: str
+    into: str | None = None
 
     def explained(self, story: Story, placing: Placing, times: Clock | None) -> Explanation:
-        found = last_put(story, self.agent, self.obj)
+        found = last_put(story, self.agent, self.obj, self.into)
         if found is None:
-            return Explanation(self, (), _put_nowhere(self.agent, self.obj), holds=True)
+            nowhere = _put_nowhere(self.agent, self.obj) if self.agent else _nobody_put(self.obj, self.into)
+            return Explanation(self, (), nowhere, holds=True)
         index, told, container = found
         line, sentence = sentence_of(told, placing(index))
         _subject, _base, done = event_words(told, in_atom(self.obj, container), sentence)
@@ -211,7 +423,7 @@ def _what_in(story: Story, q: ast.WhatIn) -> Answer:
     container = story.world.resolve_thing(q.container)
     formula = believes_chain(believers, in_atom(X, container))
     objects = solutions(story, formula)
-    return Answer(formula, objects, english.what_in(believers, container, objects))
+    return Answer(formula, objects, english.what_in(believers, container, objects, story.world.at))
 
 
 explains(ast.WhatIn, "what is in a container")(_believed)
@@ -266,14 +478,17 @@ def _knows(story: Story, q: ast.Knows) -> Answer:
     """`Does [B believe that] A know where c is?`: `knows_where` under the chain of believers."""
     believers = _believers(story, q.believers)
     agent, obj = story.world.resolve_agent(q.agent), story.world.resolve_thing(q.obj)
-    formula = believes_chain(believers, knows_where(story, agent, obj))
+    formula = believes_chain(believers, knows_where(story, agent, obj, _believers(story, q.inner)))
     value = story.engine.holds(formula)
     return Answer(formula, value, english.yes_no(value))
 
 
 @explains(ast.Knows, "whether someone knows where it is")
 def _knows_rests_on(story: Story, q: ast.Knows, answer: Answer) -> tuple[Grounds, ...]:
-    """`Does A know where c is?`, its names resolved (the queries wait for a `Why?`)."""
+    """`Does A know where c is?`, its names resolved (the queries wait for a `Why?`); not explained
+    yet of another's belief (`… know where Sally thinks c is?`)."""
+    if q.inner:
+        return ()
     world = story.world
     chain = tuple(world.resolve_agent(name) for name in q.believers)
     agent, obj = world.resolve_agent(q.agent), world.resolve_thing(q.obj)
@@ -284,7 +499,8 @@ def _knows_rests_on(story: Story, q: ast.Knows, answer: Answer) -> tuple[Grounds
 def _knows_that(story: Story, q: ast.KnowsThat) -> Answer:
     """`Does A know that p?`: knowledge is true belief, `p ∧ B_A p` (under the chain of believers)."""
     believers = _believers(story, q.believers)
-    agent, proposition = story.world.resolve_agent(q.agent), _proposition(story, q.proposition)
+    agent = story.world.resolve_agent(q.agent)
+    proposition = believes_chain(_believers(story, q.inner), _proposition(story, q.proposition))
     formula = believes_chain(believers, And(proposition, Believes(agent, proposition)))
     value = story.engine.holds(formula)
     return Answer(formula, value, english.yes_no(value))
@@ -294,7 +510,7 @@ def _knows_that(story: Story, q: ast.KnowsThat) -> Answer:
 def _knows_that_rests_on(story: Story, q: ast.KnowsThat, answer: Answer) -> tuple[Grounds, ...]:
     """`Does A know that p?` for p about where something is (not who sees whom)."""
     proposition = q.proposition
-    if not isinstance(proposition, ast.InProp):
+    if not isinstance(proposition, ast.InProp) or q.inner:  # of another's belief: not explained yet
         return ()
     world = story.world
     chain = tuple(world.resolve_agent(name) for name in q.believers)

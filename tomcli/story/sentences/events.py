@@ -30,7 +30,9 @@ from tomcli.logic.formulas import Sees, in_atom
 from tomcli.memo import CACHE_SIZE
 from tomcli.story import checks, english
 from tomcli.story.handlers import Event, Explained, Naming, StoryContext, event_of, handles
+from tomcli.story.names import name_key
 from tomcli.story.rooms import UNNAMED, entering, leaving, narrated, seeing
+from tomcli.story.sentences import contents
 from tomcli.story.world import World
 
 
@@ -125,8 +127,10 @@ def enter(story: StoryContext, s: ast.Enter) -> None:
 
 @handles(ast.Leave, explained=LEAVING)
 def leave(story: StoryContext, s: ast.Leave) -> None:
+    """`i leaves [the r]`; going out of the story (`Maxi goes home.`), with named rooms, the room i is in."""
     world = story.world
-    room = checks.room(world, s.room)
+    here = world.rooms.agent_room.get(world.agents.get(s.agent.text) or "") if s.out else None
+    room = here if here is not None and world.rooms.named else checks.room(world, s.room)
     agent = checks.leaving(world, s.agent, room)
     if room == UNNAMED:
         world.depart(agent)
@@ -135,6 +139,38 @@ def leave(story: StoryContext, s: ast.Leave) -> None:
         occupants = world.rooms.occupants(room)  # before i left
         world.depart(agent)
         story.act(leaving(agent, occupants))
+
+
+def _gone_to(s: ast.GoTo) -> str:
+    return f"went to {english.the(s.place.text)}"
+
+
+GOING = Explained(
+    event=lambda s, _obj, container, _text, name: _entering((s.agent,), container, name),
+    actor=lambda s: s.agent.text,
+    outing=lambda s: (s.agent, f"had gone to {english.the(s.place.text)}"),
+    presence=lambda s: ((s.agent,), _gone_to(s)),
+    sight=lambda s: (s.agent, _gone_to(s)),
+    shows=lambda s, world: _shown_going(s, world),
+)
+
+
+def _shown_going(s: ast.GoTo, world: World) -> frozenset[str]:
+    """Going to a named room shows its containers as entering it does; leaving the one room, none."""
+    entering_shows = ENTERING.shows
+    if not world.rooms.named or entering_shows is None:
+        return frozenset()
+    return entering_shows(ast.Enter(s.agent, s.place), world)
+
+
+@handles(ast.GoTo, explained=GOING)
+def go_to(story: StoryContext, s: ast.GoTo) -> None:
+    """`Maxi goes to the playground.`: entering it where the story names its rooms; in the paper's
+    one room (`the room`, no other named), a place elsewhere, so Maxi leaves the room."""
+    elsewhere = story.world.rooms.named is False and name_key(s.place.text) != UNNAMED
+    story.tell_part(
+        ast.Leave(s.agent, None, s.span, out=True) if elsewhere else ast.Enter(s.agent, s.place, s.span)
+    )
 
 
 def _together_event(s: ast.Together, obj: str, container: str, text: str, name: Naming) -> Event:
@@ -213,6 +249,7 @@ def put(story: StoryContext, s: ast.Put) -> None:
     use(story, s.agent, [s.container])
     agent, obj, container = story.agent(s.agent), story.obj(s.obj), story.container(s.container)
     story.act(put_action(agent, obj, container))
+    world.said_at(container, s.at)
 
 
 def _hide_event(s: ast.Hide, obj: str, _container: str, _text: str, name: Naming) -> Event:
@@ -301,7 +338,7 @@ def move(story: StoryContext, s: ast.Move) -> None:
 def fact_event(obj: ast.Name, container: ast.Name) -> Event:
     """A fact narrated or noticed, as its sentence told it (the atom may be another container's,
     which the fact takes the object out of): no one did it."""
-    where = f"{english.the(obj.text)} was in {english.the(container.text)}"
+    where = f"{english.the(obj.text)} {english.be(obj.text, past=True)} in {english.the(container.text)}"
     return None, f"that {where}", where
 
 
@@ -312,7 +349,15 @@ def fact_event(obj: ast.Name, container: ast.Name) -> Event:
     ),
 )
 def fact(story: StoryContext, s: ast.Fact) -> None:
-    """Where a container is, where an object is at the start, or a fact narrated mid-story."""
+    """Where a container is, where an object is at the start, a fact narrated mid-story, or what a
+    container everyone believes to hold something else really holds (`contents.real_contents`)."""
+    world = story.world
+    if not (world.believed and contents.real_contents(story, s)):
+        _fact(story, s)
+    world.said_at(world.things.get(s.container.text), s.at)
+
+
+def _fact(story: StoryContext, s: ast.Fact) -> None:
     world = story.world
     names_a_room = s.container.text in world.room_names and not _object_in_container(world, s)
     if names_a_room or world.things.get(s.obj.text) in world.containers:
