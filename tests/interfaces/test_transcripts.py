@@ -250,6 +250,8 @@ def test_a_line_the_grammar_reads_is_told_as_heard(story, heard):
     ("story", "heard", "told"),
     [
         ("", "Um, Sally and Anne are in the room.", "Sally and Anne are in the room."),
+        # A recogniser writes no capitals: as heard, two things in a room; repaired, two agents.
+        ("", "sally and anne are in the room", "Sally and Anne are in the room"),
         (
             "Sally and Anne are in the room.",
             "Anne moves the red cube to box two.",

@@ -93,8 +93,10 @@ def reading(heard: str, agents: Iterable[str], known: Callable[[str], bool]) -> 
     """What to tell for an utterance: as heard wherever the grammar reads it (a story line as
     `tom run` reads it: `t - shirt`, `A1`, `really`, formal queries, comments, expectations), the
     repair (`normalise`) only where the grammar refuses it, or where the repair reads better: with
-    fewer names the story does not know (`Um, Sally and Anne are …`: no agent `Um`), or the same
-    names with numbers said in words written as digits (`box two` is `box 2`)."""
+    agents where the line as heard has things of the same words (`sally and anne are in the room`:
+    a recogniser writes no capitals), with fewer names the story does not know (`Um, Sally and Anne
+    are …`: no agent `Um`), or the same names with numbers said in words written as digits (`box
+    two` is `box 2`)."""
     repaired = normalise(heard, agents)
     try:
         as_heard = parse_line(heard)
@@ -106,6 +108,9 @@ def reading(heard: str, agents: Iterable[str], known: Callable[[str], bool]) -> 
         return heard
     if as_repaired == as_heard:
         return heard
+    things_heard = _names(as_heard)
+    if any(name[:1].isupper() and name.lower() in things_heard for name in _names(as_repaired)):
+        return repaired
     unknown_heard = sum(not known(name) for name in _names(as_heard))
     unknown_repaired = sum(not known(name) for name in _names(as_repaired))
     if unknown_repaired < unknown_heard:
