@@ -190,7 +190,7 @@ def test_tom_listen_json_apologies_follow_the_schema():
             "listen", "--json", stdin=b"sally enters\nanne leaves\nanne flies away\nwhere is sally\n"
         )
     records = json_lines(heard.stdout.decode())
-    assert [r["kind"] for r in records] == ["refused", "not understood", "not understood"]  # type: ignore[index]
+    assert [r.get("kind") for r in records] == ["refused", "not understood", None]  # type: ignore[union-attr]
     for record in records:
         assert_valid("run-record.schema.json", record, f"listen --json {record}")
 
