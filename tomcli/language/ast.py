@@ -112,13 +112,25 @@ class StopWatching(Node):
     span: Span = NOWHERE
 
 
+class Way(StrEnum):
+    """How a telling reaches its hearers: where they are together (whoever else sees the teller sees
+    that something is said), in secret (no one else sees anything), or apart (`phones`, `writes to`:
+    they need not be together)."""
+
+    together = "together"
+    secretly = "secretly"
+    apart = "apart"
+
+
 class Tell(Node):
-    """`Anne [privately] tells Sally [and Bob] that …`; no listeners: `Anne announces that …`."""
+    """`Anne [privately|secretly] tells Sally [and Bob] that …`, `Anne phones Sally and tells her that
+    …`; no listeners: `Anne announces that …`."""
 
     speaker: Name
     listeners: tuple[Name, ...]
     claim: Proposition
     span: Span = NOWHERE
+    way: Way = Way.together
 
 
 class TrustPolicy(StrEnum):

@@ -382,6 +382,31 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
         listeners: tuple[ast.Name, ...] = next(c for c in children if isinstance(c, tuple))
         return ast.Tell(_agents(children)[0], listeners, children[-1], _span(children))
 
+    def secret_tell(self, children: Children) -> ast.Tell:
+        told = self.tell(children)
+        return ast.Tell(told.speaker, told.listeners, told.claim, told.span, ast.Way.secretly)
+
+    def write_tell(self, children: Children) -> ast.Tell:
+        """`Anne writes to Sally that …`: a telling that needs no meeting."""
+        told = self.tell(children)
+        return ast.Tell(told.speaker, told.listeners, told.claim, told.span, ast.Way.apart)
+
+    def call(self, children: Children) -> ast.Aside:
+        """`Anne phones Sally.`: a call in which nothing is told changes no belief."""
+        called: tuple[ast.Name, ...] = children[-1]
+        return ast.Aside("call", _span([*children[:-1], *called]), (*_agents(children), *called))
+
+    def call_tell(self, children: Children) -> ast.Tell:
+        """`Anne phones Sally and tells her that …`: the one told is the one called."""
+        caller, callee, *hearer = _agents(children)
+        if hearer and hearer[0].text.lower() != callee.text.lower():
+            raise pointing_at(
+                f"{caller.text} phoned {callee.text}, so cannot tell {hearer[0].text} on that call",
+                hearer[0],
+                hint=f"write '{caller.text} phones {hearer[0].text} and tells them that …'",
+            )
+        return ast.Tell(caller, (callee,), children[-1], _span(children), ast.Way.apart)
+
     def announce(self, children: Children) -> ast.Tell:
         return ast.Tell(_agents(children)[0], (), children[-1], _span(children))
 

@@ -212,7 +212,8 @@ class Tell:
     whether l trusts the speaker (the speaker and l itself always can).  A hearer who
     cannot tell presumes that l kept its mind.  `alternatives` are the other claims a
     *bystander* of a private telling (an agent who sees the speaker but does not hear)
-    cannot tell from this one: it knows that something was said, not what.
+    cannot tell from this one: it knows that something was said, not what.  A `secret` telling
+    has no bystanders: whoever does not hear it sees nothing happen, as for a secret watch.
 
     Update (an action plausibility model with action-priority update, Baltag & Smets):
     copies of the state — the telling did not happen (for agents who did not see it);
@@ -238,6 +239,7 @@ class Tell:
     accepting: frozenset[str]
     known: frozenset[tuple[str, str]] | None = None  # None: every hearer knows who accepts
     alternatives: tuple[Claim, ...] = ()
+    secret: bool = False
 
     def hearers(self, seeing: frozenset[str]) -> frozenset[str]:
         """Who hears it, at a world where `seeing` see the speaker."""
@@ -246,8 +248,8 @@ class Tell:
         return seeing
 
     def bystanders(self, seeing: frozenset[str], hearers: frozenset[str]) -> frozenset[str]:
-        """Who sees the speaker tell but does not hear it (no one, for an announcement)."""
-        if self.listeners is None:
+        """Who sees the speaker tell but does not hear it (no one, for an announcement or a secret)."""
+        if self.listeners is None or self.secret:
             return frozenset()
         return seeing - hearers
 
@@ -269,7 +271,7 @@ class Tell:
 
     def __str__(self) -> str:
         to = "everyone who sees them" if self.listeners is None else ", ".join(sorted(self.listeners))
-        return f"{self.speaker} tells {to}: {self.claim}"
+        return f"{self.speaker} {'secretly ' * self.secret}tells {to}: {self.claim}"
 
 
 GeneralSpec = ActionSpec | WatchAction | Tell  # every action a story applies

@@ -26,8 +26,8 @@ def is_present(world: World, agent: str) -> bool:
     return world.agents.get(agent) in world.present
 
 
-def present(world: World, name: ast.Name, doing: str) -> None:
-    """Refuse an action by an agent who is not in any room."""
+def present(world: World, name: ast.Name, doing: str, also: str | None = None) -> None:
+    """Refuse an action by an agent who is not in any room (`also`: another way to write it, for the hint)."""
     if world.agents.get(name.text) in world.present:  # `is_present`, without a call: every action asks
         return
     who = world.agents.get(name.text) or name.text
@@ -37,7 +37,7 @@ def present(world: World, name: ast.Name, doing: str) -> None:
         f"{who} is not in {where}, so cannot {doing}",
         name,
         expected=f"{who} in {where}",
-        hint=f"write '{who} enters {room}.' first",
+        hint=f"write '{who} enters {room}.' first" + (f", or {also}" if also else ""),
     )
 
 
@@ -316,6 +316,32 @@ def watched(
             hint=f"{watcher} is watching {', '.join(sorted(watching))}",
         )
     return watcher, [chosen]
+
+
+def within_earshot(world: World, s: ast.Tell) -> None:
+    """Refuse a telling face to face by a teller who is in no room, or to a hearer not in the
+    teller's room (an announcement is heard by whoever sees the teller, so only the teller counts)."""
+    speaker = world.agents.get(s.speaker.text) or s.speaker.text
+    here = world.room_of(speaker)
+    hearer = s.listeners[0].text if s.listeners else "Sally"
+    if here is None:
+        present(world, s.speaker, "tell anyone anything", also=_apart(speaker, hearer))
+    for name in s.listeners:
+        heard = world.agents.get(name.text) or name.text
+        if world.room_of(heard) != here:
+            room = "the room" if here == UNNAMED else f"the {here}"
+            raise pointing_at(
+                f"{heard} is not in {room} with {speaker}, so cannot hear {speaker} tell anything",
+                name,
+                expected=f"{heard} in {room}",
+                hint=f"write '{heard} enters {room}.' first, or {_apart(speaker, heard)}",
+            )
+
+
+def _apart(speaker: str, hearer: str) -> str:
+    """A telling that needs no meeting, as a hint writes it."""
+    phoned = f"'{speaker} phones {hearer} and tells them that …'"
+    return f"say how they talk: {phoned} or '{speaker} writes to {hearer} that …'"
 
 
 def claim(s: ast.Tell) -> ast.InProp:

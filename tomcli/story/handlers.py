@@ -64,11 +64,12 @@ class StoryContext(Protocol):
     def agent(self, name: ast.Name) -> str:
         """The agent of that name, named now if it is new (out of sight of everyone)."""
 
-    def obj(self, name: ast.Name) -> str:
-        """The object of that name, named now if it is new."""
+    def obj(self, name: ast.Name, supposed: bool = False) -> str:
+        """The object of that name, named now if it is new; `supposed`: the sentence takes it as known
+        (`moves`, `takes`), so a new one is warned of (`--strict`: refused)."""
 
-    def container(self, name: ast.Name) -> str:
-        """The container of that name, named now if it is new."""
+    def container(self, name: ast.Name, supposed: bool = False) -> str:
+        """The container of that name, named now if it is new (and warned of if `supposed`, as `obj`)."""
 
     def placed_container(self, name: ast.Name) -> str:
         """The container `The c is in the r.` names, named now if it is new (it may yet be an object)."""

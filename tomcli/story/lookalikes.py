@@ -1,4 +1,5 @@
-"""New names that look like slips of known ones: `teh ball` for `the ball`, `Sallly` for `Sally`.
+"""New names that look like slips of known ones: `teh ball` for `the ball`, `Sallly` for `Sally`;
+and new names first met where a sentence supposes them known (`Anne moves the marbel to the box.`).
 
 A story creates a name the first time it is written, so a typo silently becomes a second
 object.  `Lookalikes` indexes the names a story knows by their one-letter deletions, so that
@@ -81,6 +82,24 @@ def slip(name: ast.Name, known: str, warning: bool = False) -> TomError:
         f"'{name.text}' is a new name, one typo away from '{known}'",
         name,
         hint=f"did you mean '{known}'?" + (" (--strict refuses such a name)" if warning else ""),
+    )
+
+
+# How a name of each kind is introduced, for the hint of one a sentence took as known.
+INTRODUCED_BY = {
+    "object": "place it first ('The {name} is in the box.' or 'Sally puts the {name} in the box.')",
+    "container": "name it first ('The marble is in the {name}.')",
+}
+
+
+def unintroduced(name: ast.Name, kind: str, warning: bool = False) -> TomError:
+    """The warning (or, with `--strict`, the error) for a new name first met in a sentence that
+    supposes the story already knows it (`Anne moves the marbel …`): a typo, or a name never introduced."""
+    how = INTRODUCED_BY[kind].format(name=name.text)
+    return pointing_at(
+        f"'{name.text}' is a new {kind}: no earlier sentence introduced it",
+        name,
+        hint=f"{how}, or check the spelling" + (" (--strict refuses such a name)" if warning else ""),
     )
 
 

@@ -37,7 +37,7 @@ from tomcli.logic.engines import (
 from tomcli.logic.formulas import Formula, GroundAtom, in_atom
 from tomcli.story.conversation import Conversation
 from tomcli.story.handlers import AFTER_ACTION, HANDLERS, handler_for
-from tomcli.story.lookalikes import slip
+from tomcli.story.lookalikes import slip, unintroduced
 from tomcli.story.names import name_key
 from tomcli.story.sentences import events, telling, witnesses  # noqa: F401  (importing them registers their handlers)
 from tomcli.story.world import World
@@ -235,23 +235,24 @@ class Story:
         self.engine.add_agent(agent)
         return agent
 
-    def obj(self, name: ast.Name) -> str:
+    def obj(self, name: ast.Name, supposed: bool = False) -> str:
         known = self.world.things.get(name.text)
         if known is not None and known in self.world.objects:
             return known
         if known in self.world.placed_only:  # `The pear is in the pantry.` meant an object
             raise _Reread(frozenset({name_key(known)}))
-        self._new_name(name, agent=False)
+        self._new_name(name, agent=False, invented="object" if supposed and known is None else None)
         return self.world.name_object(name.text)
 
-    def container(self, name: ast.Name) -> str:
+    def container(self, name: ast.Name, supposed: bool = False) -> str:
         world = self.world
         known = world.things.get(name.text)
         if known is not None and known in world.containers:
             if world.placed_only:
                 world.used_as_container(known)
             return known
-        self._new_container(name)
+        unheard = supposed and known is None and name.text not in world.room_names
+        self._new_container(name, "container" if unheard else None)
         return world.name_container(name.text)
 
     def placed_container(self, name: ast.Name) -> str:
@@ -262,7 +263,7 @@ class Story:
         self._new_container(name)
         return self.world.name_placed_container(name.text)
 
-    def _new_container(self, name: ast.Name) -> None:
+    def _new_container(self, name: ast.Name, invented: str | None = None) -> None:
         """A container about to be named.  A room's name (`The cellar is in the hall.`) means that
         what `The c is in the cellar.` placed in the room is in this container: read it again so."""
         world = self.world
@@ -270,16 +271,21 @@ class Story:
         placed = world.placed_in_room_only(room) if room is not None else ()
         if placed:
             raise _Reread(frozenset(map(name_key, placed)))
-        self._new_name(name, agent=False)
+        self._new_name(name, agent=False, invented=invented)
 
-    def _new_name(self, name: ast.Name, agent: bool) -> None:
-        """A name about to be used: if it is new and one slip from a known one, warn (strict: refuse)."""
+    def _new_name(self, name: ast.Name, agent: bool, invented: str | None = None) -> None:
+        """A name about to be used: if it is new and one slip from a known one, or `invented` (the
+        kind of a new name its sentence supposes the story knows), warn (strict: refuse)."""
         known = self.world.lookalike(name.text, agent)
-        if known is None:
+        if known is not None:
+            warning = slip(name, known, warning=not self.strict)
+        elif invented is not None and name_key(name.text) not in self.world.mentioned:
+            warning = unintroduced(name, invented, warning=not self.strict)
+        else:
             return
         if self.strict:
-            raise slip(name, known)
-        self._warnings.append(slip(name, known, warning=True))
+            raise warning
+        self._warnings.append(warning)
 
     def place(self, container: str, room: str) -> None:
         """Fix a container's room, re-reading the story if a narrated fact guessed another.

@@ -44,6 +44,9 @@ class World:
     # sentence says otherwise (`Story` re-reads): these containers, and the names read as objects.
     placed_only: set[str] = field(default_factory=set)
     read_as_objects: frozenset[str] = frozenset()  # name keys
+    mentioned: set[str] = field(
+        default_factory=set
+    )  # keys of things only an aside named (`Sally has a marble.`)
     revision: int = 0  # how many changes the world has seen
     moves: int = 0  # how many times an agent arrived or departed (`Conversation.moved` follows them)
     last_moved: str | None = None  # who did, the last time
@@ -113,6 +116,13 @@ class World:
         container = self.name_container(text)
         self.placed_only.add(container)
         return container
+
+    def mention(self, names: tuple[ast.Name, ...]) -> None:
+        """An aside (`Sally has a marble.`) named these things without saying what they are: a later
+        sentence that takes one as known has not invented it."""
+        if names:
+            self.mentioned.update(name_key(name.text) for name in names)
+            self.revision += 1
 
     def used_as_container(self, container: str) -> None:
         """A sentence other than its placement used it as a container: it is one."""

@@ -53,6 +53,8 @@ REGRESSING = (
     "by regression from the last model it built, with no worlds whose records an explanation is read from."
 )
 
+SECRET = "it was told in secret"  # why no one but the hearers saw a secret telling
+
 
 class Recording(Protocol):
     """What an explanation reads of the general engine: its worlds (the actual one is world 0, as
@@ -222,13 +224,15 @@ class _Path:
             before, now = self.taken[j - 1].get(step), self.taken[j].get(step)
             agent = self.target.believers[j - 1]
             if isinstance(before, Said) and now is None:
-                reason = self._unseen(step, j, agent)
+                reason = SECRET if spec.secret else self._unseen(step, j, agent)
                 return False, f"{self._clause(agent, f'did not see {base}')} (line {line}): {reason}.", reason
             if isinstance(before, Said) and isinstance(now, Said) and now.claim != before.claim:
                 return True, f"{self._something(spec, [agent], line)}.", self._something(spec, [agent])
         agent = self.target.believers[-1]
         final = self.taken[-1].get(step)
         if spec.listeners is not None and agent not in spec.listeners | {spec.speaker}:
+            if spec.secret:  # nothing to see, as for a secret watch
+                return False, f"{self._clause(agent, f'did not see {base}')} (line {line}): {SECRET}.", SECRET
             return True, f"{self._something(spec, [agent], line)}.", self._something(spec, [agent])
         if agent == spec.speaker:
             return True, f"{english.capitalise(past)} (line {line}).", f"{agent} said it"
@@ -256,7 +260,7 @@ class _Path:
 
     def _bystanders(self, spec: Tell, step: int) -> list[str]:
         """The agents of the view who saw the private telling at `step` but did not hear it."""
-        if spec.listeners is None:
+        if spec.listeners is None or spec.secret:
             return []
         hearers = spec.listeners | {spec.speaker}
         found = [

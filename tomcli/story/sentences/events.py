@@ -269,7 +269,7 @@ def remove(story: StoryContext, s: ast.Remove) -> None:
         source = [_source(story, s.obj)]
         checks.reachable(world, s.agent, source)
         use(story, s.agent, source)
-    agent, obj = story.agent(s.agent), story.obj(s.obj)
+    agent, obj = story.agent(s.agent), story.obj(s.obj, supposed=True)  # taken from where it was
     story.act(removal_action(agent, obj, story.world.containers))
 
 
@@ -292,7 +292,7 @@ def move(story: StoryContext, s: ast.Move) -> None:
         used = [_source(story, s.obj), s.target]
         checks.reachable(world, s.agent, used)
         use(story, s.agent, used)
-    agent, obj = story.agent(s.agent), story.obj(s.obj)
+    agent, obj = story.agent(s.agent), story.obj(s.obj, supposed=True)  # moved from where it was
     container = story.container(s.target)
     story.act(removal_action(agent, obj, story.world.containers))
     story.act(put_action(agent, obj, container))
@@ -393,7 +393,7 @@ def looked(story: StoryContext, s: ast.Look) -> None:
     checks.present(story.world, s.agent, "look into anything")
     checks.reachable(story.world, s.agent, [s.container])
     use(story, s.agent, [s.container])
-    agent, container = story.agent(s.agent), story.container(s.container)
+    agent, container = story.agent(s.agent), story.container(s.container, supposed=True)
     look(story, agent, [container])
 
 
@@ -437,7 +437,9 @@ def setting(story: StoryContext, s: ast.Setting) -> None:
 
 @handles(ast.Aside)
 def aside(story: StoryContext, s: ast.Aside) -> None:
-    """A sentence that changes no belief: recognised, and kept out of the engine."""
+    """A sentence that changes no belief: recognised, and kept out of the engine (the things it
+    names are introduced, for a later `Sally takes the marble.`)."""
+    story.world.mention(s.mentioned_things)
 
 
 # ---------------------------------------------------------------------- using containers

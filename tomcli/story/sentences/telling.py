@@ -10,7 +10,10 @@
   public presence change by someone else (Section 5.1) would end it in every world, so
   the watcher then resumes watching, unnoticed as before.
 - `Anne tells Sally that …` (private: Sally hears it; whoever else sees Anne knows that
-  she told Sally something about where the object is, not what), `Anne announces that …` /
+  she told Sally something about where the object is, not what; they must be together, as
+  an actor must be present to act), `Anne secretly tells Sally that …` (no one else sees
+  anything, as for a secret watch), `Anne phones Sally and tells her that …` / `Anne writes
+  to Sally that …` (a private telling that needs no meeting), `Anne announces that …` /
   `Anne publicly claimed that …` (whoever sees Anne hears it): a `Tell` on plausibility
   models.  Whether a hearer believes the claim is the story's trust policy.
 - `Agents trust everyone | nobody | those who left after them.` sets the policy for the
@@ -81,12 +84,15 @@ def stop_watching(story: StoryContext, s: ast.StopWatching) -> None:
 
 @handles(ast.Tell)
 def tell(story: StoryContext, s: ast.Tell) -> None:
-
+    """A telling is checked like an action: the teller and the hearers must be where they can talk,
+    unless the sentence says how they talk apart (`ast.Way.apart`)."""
     told = checks.claim(s)
     world, conversation = story.world, story.conversation
+    if s.way != ast.Way.apart:
+        checks.within_earshot(world, s)
     speaker = story.agent(s.speaker)
     told_to = frozenset(story.agent(name) for name in s.listeners)  # none: everyone who sees the speaker
-    obj, container = story.obj(told.obj), story.container(told.container)
+    obj, container = story.obj(told.obj, supposed=True), story.container(told.container)
     claim = location_claim(obj, container, told.negated, world.containers)
     room = claim_room(story, obj, speaker)
     # What a bystander of a private telling cannot rule out: any claim that the object is, or
@@ -105,7 +111,8 @@ def tell(story: StoryContext, s: ast.Tell) -> None:
         (h, k) for h in world.agents for k in hearers if conversation.knows_trust(h, k, speaker, room)
     )
     listeners = told_to or None
-    story.act(Tell(speaker, listeners, claim.formula, claim.repair, accepting, known, alternatives))
+    secret = s.way == ast.Way.secretly
+    story.act(Tell(speaker, listeners, claim.formula, claim.repair, accepting, known, alternatives, secret))
 
 
 @after_action

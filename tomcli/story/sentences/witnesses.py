@@ -63,11 +63,11 @@ class _SeenBy:
     def agent(self, name: ast.Name) -> str:
         return self._story.agent(name)
 
-    def obj(self, name: ast.Name) -> str:
-        return self._story.obj(name)
+    def obj(self, name: ast.Name, supposed: bool = False) -> str:
+        return self._story.obj(name, supposed)
 
-    def container(self, name: ast.Name) -> str:
-        return self._story.container(name)
+    def container(self, name: ast.Name, supposed: bool = False) -> str:
+        return self._story.container(name, supposed)
 
     def placed_container(self, name: ast.Name) -> str:
         return self._story.placed_container(name)

@@ -343,7 +343,7 @@ def _telling(
     else:
         hearing = tell.listeners | {tell.speaker}
         hears = {a: nodes.constant(a in hearing) for a in agents}
-        sees_only = {a: FALSE if a in hearing else sees[a] for a in agents}
+        sees_only = {a: FALSE if a in hearing or tell.secret else sees[a] for a in agents}
     formulas = [nodes.of(c.formula) for c in claims]
     return Telling(
         speaker=tell.speaker,
