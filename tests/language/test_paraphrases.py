@@ -115,7 +115,18 @@ SAME = [
     ("Aiden enjoys the tangerine.", "Aiden loves the tangerine."),
     ("Aiden despised the tangerine.", "Aiden loves the tangerine."),
     # telling
-    ("Avery secretly told Owen that the ball is in it.", "Avery privately told Owen that the ball is in it."),
+    (
+        "Anne phoned Sally, and told her that the marble is in the box.",
+        "Anne wrote to Sally that the marble is in the box.",
+    ),
+    (
+        "Anne calls Sally and tells Sally that the marble is in the box.",
+        "Anne writes to Sally that the marble is in the box.",
+    ),
+    (
+        "Anne texted Sally that the marble is in the box.",
+        "Anne wrote to Sally that the marble is in the box.",
+    ),
     ("Anne informed Sally that the marble is in the box.", "Anne told Sally that the marble is in the box."),
     (
         "Anne whispered to Sally that the marble is in the box.",
@@ -323,7 +334,7 @@ def test_a_telling_may_have_several_listeners():
         Avery leaves.
         Owen moves the lettuce to the tub.
         Owen leaves.
-        Bob told Owen and Avery that the lettuce is in the basket.
+        Bob wrote to Owen and Avery that the lettuce is in the basket.
         """
     )
     assert answer(session, "Where does Avery think the lettuce is?") == ("basket",)

@@ -99,7 +99,7 @@ def test_a_fact_reads_the_same_at_the_start_and_mid_story():
     ("text", "column", "expected"),
     [
         ("Ella licks the apple.", 6, None),
-        ("Jack saw the cat.", 10, "'a'"),
+        ("Jack saw the cat.", 10, "'a', an agent's name (a capitalised word)"),  # (`saw Anne put …`)
         ("Jack lost the watch.", 11, "'his'"),
         ("Phone buzzed.", 7, None),
         ("The containers are ajar.", 20, "'closed', 'open'"),

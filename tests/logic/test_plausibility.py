@@ -195,7 +195,7 @@ def told_stories(draw) -> list[str]:
         sentence = draw(
             st.sampled_from(
                 [
-                    f"{speaker} tells {listener} that the {obj} is {negated}in {container}.",
+                    f"{speaker} writes to {listener} that the {obj} is {negated}in {container}.",
                     f"{speaker} announces that the {obj} is {negated}in {container}.",
                     f"Agents trust {draw(st.sampled_from(POLICIES))}.",
                 ]

@@ -15,7 +15,7 @@ STORY = """Sally and Anne are in the room.
 Sally puts the marble in the basket.
 Sally leaves the room.
 Anne secretly watches Sally.
-Anne tells Bob that the marble is in the box.
+Anne writes to Bob that the marble is in the box.
 """
 ROOMS = """Theo entered the sun_room.
 Mia entered the sun_room.

@@ -54,7 +54,8 @@ def story_lines(trust: int, steps: list[tuple[int, int, int, int]]) -> list[str]
             obj, container = OBJECTS[second % 2], CONTAINERS[third % 3]
             if third % 2:
                 listener = others[second % len(others)]
-                lines.append(f"{speaker} tells {listener} that the {obj} is in the {container}.")
+                how = TELLINGS[(first + second) % 3] if listener in inside else "writes to"
+                lines.append(f"{speaker} {how} {listener} that the {obj} is in the {container}.")
             else:
                 lines.append(f"{speaker} announces that the {obj} is in the {container}.")
         elif kind == 6 and watching:
@@ -62,6 +63,10 @@ def story_lines(trust: int, steps: list[tuple[int, int, int, int]]) -> list[str]
             watching.discard(watcher)
             lines.append(f"{watcher} stops watching.")
     return lines
+
+
+# A telling where the teller and the hearer are together, in each of its ways (apart, it is written).
+TELLINGS = ("tells", "privately tells", "secretly tells")
 
 
 CHAINS = [

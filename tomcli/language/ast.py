@@ -205,6 +205,14 @@ class Away(Node):
     span: Span = NOWHERE
 
 
+class Saw(Node):
+    """`Sally saw Anne put the marble in the basket.`: Sally sees Anne, checked after the action."""
+
+    agent: Name
+    actor: Name
+    span: Span = NOWHERE
+
+
 class Stay(Node):
     """`Jack made no movements and stayed in the porch for 1 minute.`: nothing happens."""
 
@@ -256,7 +264,7 @@ class Noticed(Node):
     span: Span = NOWHERE
 
 
-Benchmark = Together | Look | Setting | Aside | Away | Stay | Observed | Noticed
+Benchmark = Together | Look | Setting | Aside | Away | Saw | Stay | Observed | Noticed
 
 Statement = Enter | Leave | Put | Hide | Remove | Move | Fact | Presence | Gaze | Conversation | Benchmark
 

@@ -146,10 +146,13 @@ def _hint(word: str, expected: set[str], text: str, position: int, reads: Reads)
 
 
 def _word_hint(word: str, expected: set[str]) -> str | None:
-    """A "did you mean": first among the forms that fit here (`believe` after `does`), then any."""
+    """A "did you mean": first among the forms that fit here (`believe` after `does`), then any; none
+    for a word the grammar knows (`believes` told as a story sentence is no slip of `leaves`)."""
     import difflib  # only a line with a slip needs it
 
     word = word.lower()
+    if word in vocabulary.keyword_words():
+        return None
 
     def other(form: str) -> bool:  # never the word refused, nor a phrase around it (`ran away`)
         return word not in form.split()

@@ -69,6 +69,10 @@ def is_pronoun(name: ast.Name) -> bool:
     return is_personal(name) or name.text in OBJECT_PRONOUNS
 
 
+# An action's verb, as a hint writes a sentence of it (`Sally puts …`).
+_ACTING: dict[type, str] = {ast.Put: "puts", ast.Hide: "hides", ast.Move: "moves", ast.Remove: "takes"}
+
+
 def _agent(token: Token) -> ast.Name:
     """An agent's name as written; a pronoun other than `PERSONAL` is refused, not taken for a new agent."""
     name = ast.Name(str(token), _columns(token))
@@ -313,6 +317,19 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
         absent = ast.Away(_agents(children)[0], actor, _span(children[:3]))
         parts = statement.statements if isinstance(statement, ast.Together) else (statement,)
         return ast.Together((*parts, absent), _span(children))
+
+    def saw_action(self, children: Children) -> ast.Together:
+        """`Sally saw Anne put the marble in the basket.`: the action, then the check that Sally saw it;
+        `Sally saw Sally put …` is refused (whoever acts sees it: the sentence means the action)."""
+        seer, action = _agent(children[0]), children[-1]
+        if seer.text.lower() == action.agent.text.lower():
+            verb = _ACTING[type(action)]
+            raise pointing_at(
+                f"'{seer.text} saw {action.agent.text} …': whoever acts sees what they do",
+                action.agent,
+                hint=f"write '{action.agent.text} {verb} …', without '{seer.text} {children[1]}'",
+            )
+        return ast.Together((action, ast.Saw(seer, action.agent, _span(children[:2]))), _span(children))
 
     def away_after(self, children: Children) -> ast.Together:
         """`Anne moves the marble while Sally is away.`: read as `While Sally is away, Anne moves …`."""

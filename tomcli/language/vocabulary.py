@@ -94,6 +94,9 @@ TERMINALS: dict[str, Terminal] = {
     "PRIVATELY": Terminal("'privately'", verb=True),
     "PUBLICLY": Terminal("'publicly'", verb=True),
     "TELL": Terminal("'tells'", verb=True, suggested=("tells", "told")),
+    "CALL": Terminal("'phones'", verb=True, suggested=("phones", "calls")),
+    "WRITE_TO": Terminal("'writes to'", verb=True, suggested=("writes to",)),
+    "HEARER": Terminal("'her', 'him' or 'them'"),
     "ANNOUNCE": Terminal("'announces'", verb=True, suggested=("announces",)),
     "CLAIM": Terminal("'claims'", verb=True, suggested=("claimed",)),
     "EVERYONE": Terminal("'everyone'"),
@@ -215,6 +218,13 @@ def function_words() -> frozenset[str]:
     if listed is None:
         raise ValueError(f"WORD does not open with the words it refuses: {pattern!r}")
     return frozenset(listed[1].split("|"))
+
+
+@cache
+def keyword_words() -> frozenset[str]:
+    """Every word some keyword terminal spells (`believes`, `out`, `of`): a word the grammar knows,
+    so a "did you mean" for it would offer another word, not its spelling."""
+    return frozenset(word for terminal in TERMINALS for form in forms(terminal) for word in form.split())
 
 
 def spellings(pattern: str) -> tuple[str, ...]:

@@ -86,6 +86,19 @@ def away(world: World, name: ast.Name, actor: str | None, sees_actor: Callable[[
     )
 
 
+def saw(world: World, name: ast.Name, actor: str, sees_actor: bool) -> None:
+    """Refuse `Sally saw Anne put …` where Sally does not see Anne."""
+    if sees_actor:
+        return
+    agent = world.agents.get(name.text) or name.text
+    raise pointing_at(
+        f"{agent} does not see {actor}, so cannot have seen that",
+        name,
+        expected=f"{agent} in the room with {actor}, or watching {actor}",
+        hint=f"write '{agent} enters the room.' before this sentence, or tell the action alone",
+    )
+
+
 def staying(world: World, name: ast.Name, room: str) -> None:
     """Refuse an agent staying in a room it is not in."""
     agent = world.agents.get(name.text)
@@ -320,12 +333,13 @@ def watched(
 
 def within_earshot(world: World, s: ast.Tell) -> None:
     """Refuse a telling face to face by a teller who is in no room, or to a hearer not in the
-    teller's room (an announcement is heard by whoever sees the teller, so only the teller counts)."""
+    teller's room (an announcement is heard by whoever sees the teller: it needs no check)."""
+    if not s.listeners:
+        return
     speaker = world.agents.get(s.speaker.text) or s.speaker.text
     here = world.room_of(speaker)
-    hearer = s.listeners[0].text if s.listeners else "Sally"
     if here is None:
-        present(world, s.speaker, "tell anyone anything", also=_apart(speaker, hearer))
+        present(world, s.speaker, "tell anyone anything", also=_apart(speaker, s.listeners[0].text))
     for name in s.listeners:
         heard = world.agents.get(name.text) or name.text
         if world.room_of(heard) != here:

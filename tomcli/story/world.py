@@ -85,6 +85,16 @@ class World:
         """The containers only a `The c is in the r.` has named, that it placed in this room."""
         return [c for c in self.placed_only if self.rooms.container_room.get(c) == room]
 
+    def names(self) -> dict[str, tuple[str, ...]]:
+        """The story's names by kind (`agent`, `object`, `container`, `room`), in order of first
+        mention: what the shell's `:names` lists, and its notices of new names compare."""
+        return {
+            "agent": tuple(self.agents),
+            "object": tuple(thing for thing in self.things if thing in self.objects),
+            "container": tuple(thing for thing in self.things if thing in self.containers),
+            "room": tuple(self.room_names),
+        }
+
     def room_of(self, agent: str) -> str | None:
         """The agent's room: a named one, the paper's single room, or None (outside)."""
         return self.rooms.agent_room.get(agent) or (UNNAMED if agent in self.present else None)

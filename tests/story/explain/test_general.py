@@ -36,7 +36,7 @@ LIE = """Sally and Anne are in the room.
 Sally puts the marble in the basket.
 Sally leaves the room.
 Anne moves the marble to the box.
-Anne tells Sally that the marble is in the crate."""
+Anne writes to Sally that the marble is in the crate."""
 
 
 # ---------------------------------------------------------------- watching
@@ -96,7 +96,7 @@ def test_a_telling_missed_is_explained_by_the_exit_that_took_the_speaker_out_of_
         Sally leaves.
         Anne moves the marble to the box.
         Anne leaves the room.
-        Bob privately told Anne that the marble is in the basket.
+        Bob wrote to Anne that the marble is in the basket.
         """
     )
     assert say(session, "Why does Sally believe the marble is in the basket?").endswith(
@@ -171,7 +171,7 @@ def test_the_explain_option_and_json_on_the_general_engine():
     assert reply.to_json()["because"] == [
         {
             "line": 5,
-            "sentence": "Anne tells Sally that the marble is in the crate",
+            "sentence": "Anne writes to Sally that the marble is in the crate",
             "seen": True,
             "reason": "Sally believed it",
         }

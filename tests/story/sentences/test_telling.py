@@ -29,7 +29,7 @@ def test_telling_what_the_listener_already_believes_changes_nothing_but_the_high
 
 
 def test_a_contradicting_claim_changes_the_listeners_mind_without_inconsistency():
-    session = tell(FALSE_BELIEF + "Anne tells Sally that the marble is in the box.")
+    session = tell(FALSE_BELIEF + "Anne writes to Sally that the marble is in the box.")
     assert answer(session, "Where does Sally believe the marble is?") == ("box",)
     assert answer(session, "Does Sally believe the marble is in the basket?") is False
     assert answer(session, "Does Sally believe the marble is not in the box?") is False
@@ -53,14 +53,14 @@ def test_a_lie_the_listener_believes_and_the_liar_knows_it():
 
 def test_a_later_claim_overrides_an_earlier_one():
     session = tell(
-        FALSE_BELIEF + "Anne tells Sally that the marble is in the crate.\n"
-        "Anne tells Sally that the marble is in the box."
+        FALSE_BELIEF + "Anne writes to Sally that the marble is in the crate.\n"
+        "Anne writes to Sally that the marble is in the box."
     )
     assert answer(session, "Where does Sally believe the marble is?") == ("box",)
 
 
 def test_a_negative_claim_removes_the_object_from_that_container_only():
-    session = tell(FALSE_BELIEF + "Anne tells Sally that the marble is not in the basket.")
+    session = tell(FALSE_BELIEF + "Anne writes to Sally that the marble is not in the basket.")
     assert answer(session, "Does Sally believe the marble is in the basket?") is False
     assert answer(session, "Where does Sally believe the marble is?") == ()
 
@@ -95,7 +95,7 @@ def test_a_bystander_knows_something_was_said_but_not_what():
 
 
 def test_no_definite_belief_is_not_a_belief_that_it_is_nowhere():
-    session = tell(FALSE_BELIEF + "Anne tells Sally that the marble is not in the basket.")
+    session = tell(FALSE_BELIEF + "Anne writes to Sally that the marble is not in the basket.")
     (reply,) = session.feed("Where does Sally believe the marble is?")
     assert reply.answer.say == "Sally believes the marble is not in any container."
 
@@ -149,7 +149,7 @@ def test_an_announcement_is_heard_by_whoever_sees_the_speaker():
 @pytest.mark.parametrize(("policy", "believed"), [("everyone", "box"), ("nobody", "basket")])
 def test_trust_everyone_or_nobody(policy, believed):
     session = tell(
-        f"Agents trust {policy}.\n" + FALSE_BELIEF + "Anne tells Sally that the marble is in the box."
+        f"Agents trust {policy}.\n" + FALSE_BELIEF + "Anne writes to Sally that the marble is in the box."
     )
     assert answer(session, "Where does Sally believe the marble is?") == (believed,)
     assert answer(session, "Where does Anne believe that Sally believes the marble is?") == (believed,)
@@ -161,14 +161,14 @@ def test_hitoms_rule_trusts_only_speakers_who_left_later():
         "Sally puts the marble in the basket.\nSally leaves.\nAnne moves the marble to the box.\n"
         "Anne leaves.\n"
     )
-    believing = tell(story + "Anne tells Sally that the marble is in the box.")
+    believing = tell(story + "Anne writes to Sally that the marble is in the box.")
     assert answer(believing, "Where does Sally believe the marble is?") == ("box",)
-    doubting = tell(story + "Sally tells Anne that the marble is in the basket.")
+    doubting = tell(story + "Sally writes to Anne that the marble is in the basket.")
     assert answer(doubting, "Where does Anne believe the marble is?") == ("box",)
-    stranger = tell(story + "Sally tells Carol that the marble is in the basket.")
+    stranger = tell(story + "Sally writes to Carol that the marble is in the basket.")
     assert answer(stranger, "Where does Carol believe the marble is?") == ("basket",)
     # Bob never left: a listener still in the room did not leave before anyone.
-    stayer = tell(story + "Anne tells Bob that the marble is in the crate.")
+    stayer = tell(story + "Anne writes to Bob that the marble is in the crate.")
     assert answer(stayer, "Where does Bob believe the marble is?") == ("box",)
 
 
@@ -198,7 +198,7 @@ def test_bad_tellings_are_refused_and_change_nothing(line, message):
 
 
 def test_a_refused_line_after_a_telling_keeps_the_telling():
-    session = tell(FALSE_BELIEF + "Anne tells Sally that the marble is in the box.")
+    session = tell(FALSE_BELIEF + "Anne writes to Sally that the marble is in the box.")
     with pytest.raises(TomError):
         session.feed("Sally tells Sally that the marble is in the box.")
     assert answer(session, "Where does Sally believe the marble is?") == ("box",)

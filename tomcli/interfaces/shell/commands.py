@@ -331,6 +331,16 @@ def _believed_place(shell: ShellState, believers: list[str], obj: str) -> str:
     return show(ask(shell.session.story, question).value)
 
 
+@command("names", "", "the story's names by kind: agents, objects, containers and rooms")
+def _names(shell: ShellState, argument: str) -> None:
+    named = {kind: names for kind, names in shell.session.story.world.names().items() if names}
+    if not named:
+        shell.note("the story names nothing yet")
+    for kind, names in named.items():
+        plural = f"{kind}s:"
+        shell.console.print(f"{plural:<12}{', '.join(names)}", highlight=False, markup=False)
+
+
 @command("quit", "", "leave the shell (so does Ctrl-D)", aliases=("q", "exit"))
 def _quit(shell: ShellState, argument: str) -> None:
     shell.running = False

@@ -76,6 +76,7 @@ class ShellState:
         saved file number the sentences alike; in batch mode a line keeps the input's number."""
         mark = self.session.mark()
         replies: list[Spoken] = []
+        names = self.session.story.world.names()
         for offset, sentence in [(0, text)] if self.batch else sentences(text):
             try:
                 replies += self.session.feed(sentence, self.line_number)
@@ -89,9 +90,23 @@ class ShellState:
                 )
         if self.session.mark() > mark:  # a new story line: what was undone is no longer redone
             self.undone = []
+        if not self.batch:
+            self._announce_names(names)
         self.failures += sum(isinstance(reply, Reply) and reply.passed is False for reply in replies)
         self.voice.speak(replies)
         return True
+
+    def _announce_names(self, before: dict[str, tuple[str, ...]]) -> None:
+        """At the prompt, a notice of the names the line gave the story, by kind (`new object: marbel`),
+        so that a name read otherwise than meant shows where it first appears."""
+        after = self.session.story.world.names()
+        new = [
+            f"{kind} {', '.join(added)}"
+            for kind, names in after.items()
+            if (added := [name for name in names if name not in before[kind]])
+        ]
+        if new:
+            self.note(f"new: {'; '.join(new)}")
 
     def restore(self, mark: int) -> None:
         """After Ctrl-C: the session with its first `mark` lines, retold from their text, since an

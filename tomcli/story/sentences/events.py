@@ -160,6 +160,18 @@ def away(story: StoryContext, s: ast.Away) -> None:
     checks.away(story.world, s.agent, actor, lambda agent: actor is None or story.holds(Sees(agent, actor)))
 
 
+@handles(ast.Saw)
+def saw(story: StoryContext, s: ast.Saw) -> None:
+    """`Sally saw Anne put …`: refused unless Sally sees Anne (she is in the room, or watching)."""
+    actor = story.world.agents.get(s.actor.text) or s.actor.text
+    checks.saw(
+        story.world,
+        s.agent,
+        actor,
+        story.holds(Sees(story.world.agents.get(s.agent.text) or s.agent.text, actor)),
+    )
+
+
 @handles(ast.Stay)
 def stay(story: StoryContext, s: ast.Stay) -> None:
     checks.staying(story.world, s.agent, checks.room(story.world, s.room))

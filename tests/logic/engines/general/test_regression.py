@@ -51,7 +51,9 @@ def telling_stories(draw) -> list[str]:
             watching = {pair for pair in watching if agent not in pair}
         elif kind == 2 and other != agent:
             negated = draw(st.booleans())
-            lines.append(f"{agent} tells {other} that the marble is {'not ' * negated}in the {container}.")
+            together = agent in inside and other in inside
+            how = draw(st.sampled_from(["tells", "secretly tells"] if together else ["writes to"]))
+            lines.append(f"{agent} {how} {other} that the marble is {'not ' * negated}in the {container}.")
         elif kind == 3:
             lines.append(f"{agent} announces that the marble is in the {container}.")
         elif kind == 4 and agent not in inside and other in inside and (agent, other) not in watching:
