@@ -1,6 +1,9 @@
-"""A name never holds a pronoun, an adverb or a function word: a sentence with one is read as its
+"""A story's names come from its sentences, and a name the reader had to invent is announced.
+
+A name never holds a pronoun, an adverb or a function word: a sentence with one is read as its
 writer meant (`puts the marble back in the basket`) or refused there, never read with a new name
-like "marble back" or "park with his van"."""
+like "marble back" or "park with his van".  A new name first met in a sentence that supposes the
+story knows it (`Anne moves the marbel …`) is warned of where it stands, and refused with `strict`."""
 
 from __future__ import annotations
 
@@ -9,8 +12,9 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from tests.support.examples import examples
-from tests.support.storytelling import one, tell
+from tests.support.storytelling import SCENARIOS, one, tell
 from tomcli.errors import TomError
+from tomcli.interfaces.stories import story_lines
 from tomcli.language import vocabulary
 from tomcli.language.parser import parse_line
 from tomcli.story.names import name_key
@@ -125,3 +129,91 @@ def test_no_name_ever_holds_a_function_word(line):
     for name in names_of(session):
         held = set(name_key(name).split()) & vocabulary.function_words()
         assert not held, (line, name)
+
+
+@settings(max_examples=examples(2), suppress_health_check=[HealthCheck.too_slow])
+@given(st.lists(line_with_insertions(), min_size=2, max_size=5))
+def test_no_story_of_such_lines_ever_names_a_function_word(lines):
+    """Line after line, refused or not: a pronoun or opener may find what a line before it named."""
+    session = tell(SETUP)
+    for line in lines:
+        try:
+            session.feed(line)
+        except TomError:
+            continue
+        for name in names_of(session):
+            assert not set(name_key(name).split()) & vocabulary.function_words(), (lines, line, name)
+
+
+# ---------------------------------------------------------------- names announced where they first appear
+
+AFTER_SETUP = "Sally and Anne are in the room.\nSally puts the marble in the basket."
+
+
+@pytest.mark.parametrize(
+    ("line", "kind", "column"),
+    [
+        ("Anne moves the ball to the box.", "object", 16),
+        ("Anne takes the ball.", "object", 16),
+        ("Anne picks up the ball.", "object", 19),
+        ("Anne takes the ball out of the basket.", None, None),  # refused: no ball is known
+        ("Anne looks in the drawer.", "container", 19),
+        ("Anne tells Sally that the cake is in the basket.", "object", 27),
+    ],
+)
+def test_a_new_name_a_sentence_supposes_known_is_announced_where_it_stands(line, kind, column):
+    session = tell(AFTER_SETUP)
+    if kind is None:
+        with pytest.raises(TomError, match="no object or container called 'ball'"):
+            session.feed(line, 3)
+        return
+    session.feed(line, 3)
+    (warning,) = session.warnings
+    assert warning.message.endswith(f"is a new {kind}: no earlier sentence introduced it")
+    assert (warning.line, warning.column) == (3, column)
+    assert "--strict" in (warning.hint or "")
+
+
+@pytest.mark.parametrize(
+    "story",
+    [
+        AFTER_SETUP + "\nAnne moves the marble to the box.",
+        "Sally entered the kitchen.\nThe apple is in the crate.\nSally moved the apple to the tub.",
+        "Sally is in the room.\nThere is a marble in the box.\nSally takes the marble out of the box.",
+        "Sally is in the room.\nSally has a marble.\nShe takes the marble.",
+        "Sally is in the room.\nSally hides the marble in the box.\nSally looks in the box.",
+        "Sally is in the room.\nThe box holds the marble.\nSally phones Bob and tells him it is in the tin.",
+    ],
+)
+def test_names_a_sentence_introduces_are_not_announced(story):
+    session = Session("<test>")
+    for number, line in enumerate(story.splitlines(), start=1):
+        session.feed(line, number)
+        assert session.warnings == (), line
+
+
+@pytest.mark.parametrize("path", sorted(SCENARIOS.glob("*.tom")), ids=lambda path: path.name)
+def test_no_scenario_invents_a_name(path):
+    """The stories as people and benchmarks write them introduce each name before taking it as known."""
+    session = Session(str(path))
+    for number, line in enumerate(story_lines(str(path)), start=1):
+        if line.strip() == "---":
+            session = Session(str(path))
+            continue
+        session.feed(line, number)
+        assert session.warnings == (), (number, line)
+
+
+def test_strict_refuses_an_invented_name_and_keeps_the_story():
+    session = Session("<test>", strict=True)
+    for number, line in enumerate(AFTER_SETUP.splitlines(), start=1):
+        session.feed(line, number)
+    with pytest.raises(TomError) as refused:
+        session.feed("Anne moves the marbel to the box. Anne leaves.", 3)
+    assert "one typo away from 'marble'" in refused.value.message  # a lookalike says which it may be
+    with pytest.raises(TomError, match="'ball' is a new object") as refused:
+        session.feed("Anne moves the ball to the box.", 3)
+    assert refused.value.column == 16 and "--strict" not in (refused.value.hint or "")
+    assert list(session.story.world.objects) == ["marble"] and session.story.world.agents.get("Anne") in (
+        session.story.world.present
+    )

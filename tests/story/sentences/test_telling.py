@@ -217,3 +217,121 @@ def test_the_trust_policy_is_chosen_on_the_command_line_and_the_story_wins(tmp_p
     story = tmp_path / "trusting.tom"
     story.write_text("Agents trust everyone.\n" + (SCENARIOS / "beyond_lie.tom").read_text())
     assert first_answer("--trust", "nobody", str(story)) == "  Sally believes the marble is in the crate."
+
+
+# ---------------------------------------------------------------- where they can talk
+
+
+QUESTIONS = [
+    "Where does Sally believe the marble is?",
+    "Where does Anne believe that Sally believes the marble is?",
+    "Where does Bob believe the marble is?",
+    "Where does Bob believe that Sally believes the marble is?",
+]
+
+
+@pytest.mark.parametrize(
+    ("story", "line", "column", "message"),
+    [
+        (
+            FALSE_BELIEF,
+            "Anne tells Sally that the marble is in the box.",
+            12,
+            "Sally is not in the room with Anne",
+        ),
+        (
+            FALSE_BELIEF,
+            "Anne secretly tells Sally that the marble is in the box.",
+            21,
+            "Sally is not in the room",
+        ),
+        (
+            FALSE_BELIEF,
+            "Sally tells Anne that the marble is in the box.",
+            1,
+            "Sally is not in the room, so cannot",
+        ),
+        (
+            FALSE_BELIEF,
+            "Anne tells Carol that the marble is in the box.",
+            12,
+            "Carol is not in the room with Anne",
+        ),
+        (
+            "Sally entered the kitchen.\nAnne entered the hall.\nSally put the marble in the basket.\n",
+            "Anne told Sally that the marble is in the box.",
+            11,
+            "Sally is not in the hall with Anne",
+        ),
+    ],
+)
+def test_a_telling_face_to_face_is_refused_where_they_cannot_talk(story, line, column, message):
+    session = tell(story)
+    before = [answer(session, q) for q in QUESTIONS[:2]]
+    with pytest.raises(TomError) as refused:
+        session.feed(line, 9)
+    assert message in refused.value.message and refused.value.column == column
+    assert "phones" in (refused.value.hint or "") and "writes to" in (refused.value.hint or "")
+    assert [answer(session, q) for q in QUESTIONS[:2]] == before  # the story is as it was
+    assert session.story.engine_name == "view"
+
+
+@pytest.mark.parametrize(
+    "line",
+    [
+        "Anne phones Sally and tells her that the marble is in the crate.",
+        "Anne called Sally, and told her that the marble is in the crate.",
+        "Anne rings Sally and tells Sally that the marble is in the crate.",
+        "Anne writes to Sally that the marble is in the crate.",
+        "Anne texted Sally that the marble is in the crate.",
+    ],
+)
+def test_a_telling_apart_needs_no_meeting_and_is_a_private_telling(line):
+    apart = tell(FALSE_BELIEF + "Bob enters the room.\n" + line)
+    met = tell(
+        FALSE_BELIEF
+        + "Bob enters the room.\nSally enters the room.\nAnne tells Sally that the marble is in the crate."
+    )
+    assert answer(apart, "Where does Sally believe the marble is?") == ("crate",)
+    assert answer(apart, "Where does Anne believe that Sally believes the marble is?") == ("crate",)
+    # Bob sees Anne on the phone as he would see her talk: something was said, not what.
+    assert answer(apart, "Where does Bob believe that Sally believes the marble is?") == ()
+    assert answer(met, "Where does Bob believe that Sally believes the marble is?") == ()
+
+
+def test_a_call_alone_changes_no_belief_and_a_call_tells_only_the_one_called():
+    session = tell(FALSE_BELIEF + "Anne phones Sally.")
+    assert session.story.engine_name == "view"
+    assert answer(session, "Where does Sally believe the marble is?") == ("basket",)
+    with pytest.raises(TomError, match="cannot tell Bob on that call") as refused:
+        session.feed("Anne phones Sally and tells Bob that the marble is in the box.")
+    assert refused.value.column == 29
+
+
+SECRET = """Sally, Anne and Bob are in the room.
+Sally puts the marble in the basket.
+Sally leaves the room.
+Anne moves the marble to the box.
+Sally enters the room.
+"""
+
+
+def test_a_secret_telling_is_unseen_by_the_others_as_a_secret_watch_is():
+    secret = tell(SECRET + "Anne secretly tells Sally that the marble is in the crate.")
+    private = tell(SECRET + "Anne tells Sally that the marble is in the crate.")
+    untold = tell(SECRET)
+    assert answer(secret, QUESTIONS[0]) == answer(private, QUESTIONS[0]) == ("crate",)
+    assert answer(secret, QUESTIONS[1]) == ("crate",)
+    # Bob saw nothing: every belief of his is as if nothing was said, to any depth.
+    deeper = "Where does Bob believe that Anne believes that Sally believes the marble is?"
+    for question in [*QUESTIONS[2:4], deeper]:
+        assert answer(secret, question) == answer(untold, question), question
+    assert answer(private, QUESTIONS[3]) == ()  # (a bystander of a private telling is not sure)
+    # Anne knows Bob did not hear: she thinks he still thinks Sally believes what she saw.
+    knows_bob = "Where does Anne believe that Bob believes that Sally believes the marble is?"
+    assert answer(secret, knows_bob) == ("basket",)
+    assert answer(private, knows_bob) == ()
+    (reply,) = secret.feed("Why does Bob believe that Sally believes the marble is in the basket?")
+    assert reply.say.endswith(
+        "Bob did not see Anne tell Sally that the marble is in the crate (line 6): it was told in secret."
+    )
