@@ -110,6 +110,16 @@ def test_a_story_warning_is_a_python_warning_with_its_place():
     assert tom.objects == ("marbel", "marble")
 
 
+def test_a_name_no_sentence_introduced_is_a_python_warning_too():
+    tom = tomcli.Tom()
+    tom.tell(SALLY_ANNE.rsplit("\n", 1)[0])
+    with pytest.warns(tomcli.TomWarning) as caught:
+        tom.tell("Anne takes the cake.")
+    assert str(caught[0].message).startswith("<tell>:4:16: warning: 'cake' is a new object")
+    with pytest.raises(tomcli.TomError, match="'pie' is a new object"):
+        tomcli.Tom(strict=True).tell("Sally enters.\nSally takes the pie.")
+
+
 def test_strict_refuses_what_strict_refuses_on_the_command_line():
     tom = tomcli.Tom(strict=True)
     tom.tell(SALLY_ANNE.rsplit("\n", 1)[0])

@@ -5,6 +5,7 @@ from __future__ import annotations
 import pytest
 
 from tomcli.errors import TomError
+from tomcli.language import vocabulary
 from tomcli.language.parser import parse_line
 
 
@@ -111,3 +112,24 @@ def test_a_lowercase_pronoun_gets_no_capitalisation_hint(text):
 @pytest.mark.parametrize("text", ["\r<", "\r:", " ,;!"])
 def test_a_line_of_no_words_is_refused_without_a_rewritten_line(text):
     assert "nearest sentence" not in (error_of(text).hint or "")
+
+
+@pytest.mark.parametrize(
+    ("text", "asked"),
+    [
+        ("Sally believes the marble is in the box.", "Does Sally believe that the marble is in the box?"),
+        ("Anne knows that the marble is in the box.", "Does Anne know that the marble is in the box?"),
+    ],
+)
+def test_a_word_the_grammar_knows_is_no_slip_of_another(text, asked):
+    """`believes` told as a story sentence is no misspelt `leaves`: the hint is the question it may mean."""
+    assert error_of(text).hint == f"the nearest sentence this reads: '{asked}'"
+
+
+@pytest.mark.parametrize("word", sorted(w for w in vocabulary.keyword_words() if w.isalpha()))
+def test_a_known_word_where_it_cannot_stand_gets_no_did_you_mean(word):
+    try:
+        parse_line(f"Sally puts the marble {word}.")
+    except TomError as error:
+        if error.message == f"unexpected word '{word}'":  # (refused at the word, not after it)
+            assert not (error.hint or "").startswith("did you mean"), (word, error.hint)

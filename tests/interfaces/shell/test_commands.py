@@ -319,3 +319,24 @@ def test_blank_lines_and_comments_do_nothing():
     for line in ("", "   ", "# a comment"):
         handle(shell, line)
     assert shell.failures == 0 and shell.session.accepted == []
+
+
+def test_names_lists_the_storys_names_by_kind():
+    shell = new_shell()
+    run_command(shell, ":names")
+    assert "the story names nothing yet" in shell.console.export_text()
+    for line in [
+        "Sally entered the kitchen.",
+        "Anne entered the kitchen.",
+        "Sally put the marble in the basket.",
+    ]:
+        assert shell.tell(line)
+    assert shell.tell("Anne moved the marble to the box.")
+    run_command(shell, ":names")
+    listed = shell.console.export_text().splitlines()[-4:]
+    assert listed == [
+        "agents:     Sally, Anne",
+        "objects:    marble",
+        "containers: basket, box",
+        "rooms:      kitchen",
+    ]

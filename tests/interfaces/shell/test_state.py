@@ -259,3 +259,22 @@ def test_saved_text_is_what_was_told(tmp_path):
     for line in SALLY_ANNE:
         shell.tell(line)
     assert shell.save(Path(tmp_path / "s.tom")) == 4 and not shell.unsaved
+
+
+def test_each_new_name_is_noted_where_it_first_appears_at_the_prompt():
+    shell = new_shell()
+    shell.tell("Sally and Anne are in the room.")
+    shell.tell("Sally puts the marble in the basket. Anne moves the marbel to the box.")
+    shell.tell("Where is the marble?")
+    out = shell.console.export_text()
+    assert "new: agent Sally, Anne" in out
+    assert "new: object marble, marbel; container basket, box" in out
+    assert "'marbel' is a new name, one typo away from 'marble'" in out
+    assert out.count("new:") == 2  # a question names nothing new
+
+
+def test_batch_mode_notes_no_new_names():
+    shell = new_shell()
+    shell.batch = True
+    shell.tell("Sally is in the room.")
+    assert "new:" not in shell.console.export_text()

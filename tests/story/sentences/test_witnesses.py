@@ -1,5 +1,5 @@
 """Witnesses named by the sentence: an action seen by exactly those named, or by all but them, and
-a fact noticed by those named."""
+a fact noticed by those named; `Sally saw Anne put …`, the action seen by one who sees its actor."""
 
 from __future__ import annotations
 
@@ -7,6 +7,7 @@ import pytest
 
 from tests.support.storytelling import answer, tell
 from tomcli.errors import TomError
+from tomcli.language.parser import parse_line
 
 ROOM = "A, B and C are in the room.\nThe ball is in the box.\n"
 
@@ -35,3 +36,32 @@ def test_a_witness_who_is_no_agent_is_refused_and_changes_nothing():
     with pytest.raises(TomError, match="no agent called 'Zed'"):
         session.feed("A moves the ball to the basket and Zed witnessed it.")
     assert answer(session, "Where is the ball?") == ("box",)
+
+
+# ---------------------------------------------------------------- `Sally saw Anne put …`
+
+
+def test_saw_someone_act_is_the_action_and_a_check_that_it_was_seen():
+    seen = tell("Sally and Anne are in the room.\nSally saw Anne put the marble in the basket.")
+    plain = tell("Sally and Anne are in the room.\nAnne puts the marble in the basket.")
+    question = "Where does Sally believe that Anne believes the marble is?"
+    assert answer(seen, question) == answer(plain, question) == ("basket",)
+    session = tell("Sally and Anne are in the room.\nSally leaves.")
+    with pytest.raises(TomError, match="Sally does not see Anne, so cannot have seen that") as refused:
+        session.feed("Sally saw Anne put the marble in the basket.", 3)
+    assert refused.value.column == 1
+    assert session.story.world.objects == set()  # the put was taken back with it
+
+
+@pytest.mark.parametrize(
+    ("line", "hint"),
+    [
+        ("Sally saw Sally put the marble in the basket.", "write 'Sally puts …', without 'Sally saw'"),
+        ("Anne saw Anne move the marble to the box.", "write 'Anne moves …', without 'Anne saw'"),
+    ],
+)
+def test_saw_oneself_act_is_refused_with_the_sentence_it_means(line, hint):
+    with pytest.raises(TomError) as refused:
+        parse_line(line)
+    assert refused.value.hint == hint and "whoever acts sees what they do" in refused.value.message
+    assert refused.value.column == line.index(" saw ") + 6
