@@ -10,10 +10,10 @@ extracted with `git archive` into a temporary directory; nothing in git changes)
 - `bystanders N×k`: N agents in one room, one false belief, then k private tellings, each
   followed by someone stepping out and back (the issue's worst case);
 - `watching 30×100`: 30 agents move the marble and leave one by one, every third watching
-  the next through the window, then 100 private tellings among them out of sight;
+  the next through the window, then 100 private tellings among them out of sight (in writing);
 - `after 30×3000`: 30 agents, six private tellings with bystanders (past the default bound),
   then 3,000 moves, exits and entries;
-- `marble 5×k`: five agents leave one by one, then tell each other where the marble is
+- `marble 5×k`: five agents leave one by one, then write to each other where the marble is
   (every tenth telling an announcement), under Hi-ToM's trust rule;
 - `tom eval hitom` on the shared Hi-ToM file and `tom eval tomi` on the shared ToMi validation
   split (wall time of the whole command, best of three runs, with its default `--jobs`: one
@@ -63,6 +63,19 @@ def bystanders(agents: int, tellings: int) -> list[str]:
     return lines
 
 
+def apart() -> str:
+    """How the tree being measured writes a telling out of sight: `writes to` (a telling face to face
+    needs the teller and the hearer together), or `tells` on a tree older than that rule."""
+    from tomcli.errors import TomError
+    from tomcli.language.parser import parse_line
+
+    try:
+        parse_line("Ann writes to Bob that the marble is in box 1.")
+    except TomError:
+        return "tells"
+    return "writes to"
+
+
 def watching(agents: int, tellings: int) -> list[str]:
     names = [f"A{i}" for i in range(agents)]
     lines = [
@@ -74,10 +87,10 @@ def watching(agents: int, tellings: int) -> list[str]:
         lines += [f"{name} moves the marble to box {i % 3 + 1}.", f"{name} leaves the room."]
         if i % 3 == 1 and i + 1 < agents:
             lines.append(f"{name} watches {names[i + 1]} through the window.")
+    telling = apart()
     for t in range(tellings):
-        lines.append(
-            f"{names[t % agents]} tells {names[(t * 7 + 1) % agents]} that the marble is in box {t % 3 + 1}."
-        )
+        speaker, listener = names[t % agents], names[(t * 7 + 1) % agents]
+        lines.append(f"{speaker} {telling} {listener} that the marble is in box {t % 3 + 1}.")
     return lines
 
 
@@ -107,9 +120,10 @@ def marble(agents: int, tellings: int) -> list[str]:
     lines.append("Ann puts the marble in box 1.")
     for number, agent in enumerate(names):
         lines += [f"{agent} moves the marble to box {number % 3 + 1}.", f"{agent} leaves the room."]
+    telling = apart()
     for t in range(tellings):
         speaker, listener = names[t % agents], names[(t + 1) % agents]
-        lines.append(f"{speaker} tells {listener} that the marble is in box {t % 3 + 1}.")
+        lines.append(f"{speaker} {telling} {listener} that the marble is in box {t % 3 + 1}.")
         if t % 10 == 9:
             lines.append(f"{speaker} announces that the marble is in box {(t + 1) % 3 + 1}.")
     return lines
