@@ -103,6 +103,7 @@ def test_telling_does_not_import_the_story():
 
 SAYS_NOTHING_OF = {  # sentence kinds whose actions no explanation names (no event, no outing, …)
     ast.Away,
+    ast.Saw,
     ast.Stay,
     ast.Setting,
     ast.Aside,
