@@ -145,6 +145,34 @@ def test_no_story_of_such_lines_ever_names_a_function_word(lines):
             assert not set(name_key(name).split()) & vocabulary.function_words(), (lines, line, name)
 
 
+# Trailing phrases that hold a word the story could track: read (the word names something) or refused.
+CONTENT_PHRASES = {"with his van": "van", "to play": "play", "to the playground": "playground"}
+CONTENT_PHRASES |= {"in the morning": "morning", "with the lid": "lid", "for the party": "party"}
+
+
+@st.composite
+def line_with_a_phrase(draw: st.DrawFn) -> tuple[str, str]:
+    """A plain line with a phrase that holds a content word put in one of its slots, and that word."""
+    words = draw(st.sampled_from(SENTENCES)).rstrip(".?").split()
+    end = "?" if words[0] in ("Where", "Is") else "."
+    phrase = draw(st.sampled_from(sorted(CONTENT_PHRASES)))
+    slot = draw(st.integers(1, len(words)))
+    words[slot:slot] = phrase.split()
+    return " ".join(words) + end, CONTENT_PHRASES[phrase]
+
+
+@settings(max_examples=examples(3), suppress_health_check=[HealthCheck.too_slow])
+@given(line_with_a_phrase())
+def test_a_phrase_is_read_or_refused_never_swallowed(drawn):
+    line, word = drawn
+    session = tell(SETUP)
+    try:
+        session.feed(line)
+    except TomError:
+        return
+    assert any(word in name_key(name).split() for name in names_of(session)), line
+
+
 # ---------------------------------------------------------------- names announced where they first appear
 
 AFTER_SETUP = "Sally and Anne are in the room.\nSally puts the marble in the basket."
