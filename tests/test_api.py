@@ -138,7 +138,7 @@ def test_why_is_answered_by_an_explanation_of_the_answer_before():
     why = tom.ask("Why?")
     assert isinstance(why, tomcli.WhyAnswer) and not isinstance(why, tomcli.Answer)
     assert why.about == where
-    assert why.text.startswith("Sally saw Sally put the marble in the basket (line 2).")
+    assert why.text.startswith("Sally put the marble in the basket (line 2).")
     assert why.say == why.text
     assert [(event.line, event.seen) for event in why.because] == [(2, True), (4, False)]
     assert why.because[1].reason == "Sally had left the room (line 3)"

@@ -318,7 +318,7 @@ def test_an_action_and_a_going_explain_themselves_by_their_parts():
     assert answer(session, "Where will Sally look for her marble?") == ("basket",)
     (why,) = session.feed("Why?")
     assert why.answer.say == (
-        "Sally saw Sally put the marble in the basket (line 2). Sally did not see Anne move the marble"
+        "Sally put the marble in the basket (line 2). Sally did not see Anne move the marble"
         " to the box (line 3): Sally had left the room (line 2)."
     )
 

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import pytest
@@ -11,6 +12,8 @@ from tomcli.language.parser import parse_line
 from tomcli.logic.engines import preferring
 from tomcli.story.session import Session
 
+# `Sally saw Sally put …`: an explanation says `Sally put …` where the one who saw it is the actor.
+SAW_ONESELF = re.compile(r"\b(\w+) saw \1\b")
 ROOT = Path(__file__).resolve().parents[2]
 SCENARIOS = ROOT / "scenarios"
 SHARED = ROOT.parent / "shared"

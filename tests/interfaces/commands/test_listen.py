@@ -164,5 +164,5 @@ def test_why_is_spoken_short_and_printed_whole(tmp_path):
         f"You {missed}: you had left the room.",
     ]
     out = result.stdout.decode()
-    assert f"  Sally saw Sally put the red cube in box 1 (line 2). Sally {missed} (line 4)" in out
+    assert f"  Sally put the red cube in box 1 (line 2). Sally {missed} (line 4)" in out
     assert f"  You put the red cube in box 1 (line 2). You {missed} (line 4): you had left" in out

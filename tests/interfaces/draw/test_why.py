@@ -235,7 +235,7 @@ def test_the_table_says_when_the_chain_stands_at_each_world():
 def test_why_questions_draw_their_claims_path_with_tom_runs_explanation():
     _, snapshot = drawn(SALLY_ANNE, "Why does A believe the red cube is in box 1?")
     assert snapshot.why is not None and snapshot.why.followed.chain == ("A",)
-    assert snapshot.why.say.startswith("A saw A put the red cube in box 1 (line 2).")
+    assert snapshot.why.say.startswith("A put the red cube in box 1 (line 2).")
 
 
 # ---------------------------------------------------------------- the command line and the shell

@@ -34,7 +34,7 @@ def test_a_voice_says_an_explanation_short_and_text_says_it_whole(tmp_path, caps
     session = sally_anne()
     session.feed("Where does Sally believe the cube is?")
     (why,) = session.feed("Why?")
-    assert why.say == f"Sally saw Sally put the cube in box 1 (line 2). {MISSED}"
+    assert why.say == f"Sally put the cube in box 1 (line 2). {MISSED}"
     assert spoken(why) == MISSED_SHORT
     command, said = recording_espeak(tmp_path)
     Voice([ConsoleSink(), JsonlSink(), EspeakSink(command)]).speak([why])

@@ -18,7 +18,7 @@ from hypothesis import strategies as st
 from tests.support import room_stories as rooms
 from tests.support.examples import examples
 from tests.support.general_stories import CHAINS, CONTAINERS, OBJECTS, plans, story_lines
-from tests.support.storytelling import say, told
+from tests.support.storytelling import SAW_ONESELF, say, told
 from tomcli.errors import TomError
 from tomcli.logic.actions import Action, Claim, GeneralSpec, Tell, Witnessed
 from tomcli.logic.engines import create
@@ -82,8 +82,7 @@ def test_a_believed_lie_is_explained_by_the_telling():
         "Sally believed Anne: Anne told Sally that the marble is in the crate (line 5)."
     )
     assert say(session, "Why does Anne believe the marble is in the box?") == (
-        "Anne saw Anne move the marble to the box (line 4). Anne told Sally that the marble is in the "
-        "crate (line 5)."
+        "Anne moved the marble to the box (line 4). Anne told Sally that the marble is in the crate (line 5)."
     )
 
 
@@ -239,6 +238,7 @@ def _assert_faithful(session: Session, target: Target) -> None:
     explanation = explain(session.story, target, lambda index: (index + 1, ""))
     assert explanation.available
     answer = session.story.holds(target.formula)
+    assert not SAW_ONESELF.search(explanation.say), explanation.say
     assert _replayed(session, explanation, keep_missed=False) == answer, (target, explanation.say)
     assert _replayed(session, explanation, keep_missed=True) == answer, (target, explanation.say)
 

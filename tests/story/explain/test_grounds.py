@@ -15,11 +15,11 @@ Sally puts the marble in the basket.
 Sally leaves the room.
 Anne moves the marble to the box."""
 SALLY_BELIEVES = (
-    "Sally saw Sally put the marble in the basket (line 2). "
+    "Sally put the marble in the basket (line 2). "
     "Sally did not see Anne move the marble to the box (line 4): Sally had left the room (line 3)."
 )
 IN_THE_BOX = "The marble is in the box: Anne moved the marble to the box (line 4)."
-ANNE_SAW = "Anne saw Anne move the marble to the box (line 4)."
+ANNE_SAW = "Anne moved the marble to the box (line 4)."
 
 
 @pytest.mark.parametrize(
@@ -88,7 +88,7 @@ def test_who_believes_on_the_general_engine_reads_each_belief_from_its_records()
     session.feed("Who believes the marble is in the box?")
     assert say(session, "Why?") == (
         "Sally believes it: Sally believed Anne: Anne told Sally that the marble is in the box (line 6). "
-        "Anne believes it: Anne saw Anne move the marble to the box (line 4). "
+        "Anne believes it: Anne moved the marble to the box (line 4). "
         "Anne told Sally that the marble is in the box (line 6)."
     )
 

@@ -21,7 +21,7 @@ from tests.support.random_stories import CONTAINERS as PAPER_CONTAINERS
 from tests.support.random_stories import OBJECTS as PAPER_OBJECTS
 from tests.support.random_stories import stories
 from tests.support.room_stories import CHAINS, OBJECTS, PLACED, SETUP, Literal, plan
-from tests.support.storytelling import say, told
+from tests.support.storytelling import SAW_ONESELF, say, told
 from tomcli.language import ast
 from tomcli.language.parser import parse_line
 from tomcli.logic.actions import Action, Assigning, Witnessed, obs
@@ -35,7 +35,7 @@ SALLY_ANNE = """Sally and Anne are in the room.
 Sally puts the cube in box 1.
 Sally leaves the room.
 Anne moves the cube to box 2."""
-SALLY_SAW = "Sally saw Sally put the cube in box 1 (line 2)."
+SALLY_SAW = "Sally put the cube in box 1 (line 2)."
 SALLY_MISSED = "Sally did not see Anne move the cube to box 2 (line 4): Sally had left the room (line 3)."
 TO_SALLY = (  # the same explanation, said to Sally after the robot spoke to her (Section 6.3)
     "You put the cube in box 1 (line 2). "
@@ -58,7 +58,7 @@ TO_SALLY_SHORT = "You did not see Anne move the cube to box 2: you had left the 
             f"Anne and Sally both saw Sally put the cube in box 1 (line 2). {SALLY_MISSED}",
         ),
         ("Why is the cube in box 2?", "Anne moved the cube to box 2 (line 4)."),
-        ("Why does Anne believe the cube is in box 2?", "Anne saw Anne move the cube to box 2 (line 4)."),
+        ("Why does Anne believe the cube is in box 2?", "Anne moved the cube to box 2 (line 4)."),
     ],
 )
 def test_why_questions_name_the_events_seen_and_missed(question, expected):
@@ -140,7 +140,7 @@ def test_the_shell_why_command():
     run_command(shell, ":why")
     run_command(shell, ":why does Anne believe the cube is in box 2?")
     shown = shell.console.export_text()
-    assert SALLY_MISSED in shown and "Anne saw Anne move the cube to box 2 (line 4)." in shown
+    assert SALLY_MISSED in shown and "Anne moved the cube to box 2 (line 4)." in shown
 
 
 # ---------------------------------------------------------------- faithfulness on random stories
@@ -171,6 +171,7 @@ def _assert_faithful(session: Session, target: Target) -> None:
     assert explanation.available
     answer = session.story.holds(target.formula)
     assert explanation.holds == answer  # read from the records, as `Why?` says it
+    assert not SAW_ONESELF.search(explanation.say), explanation.say
     seen = [event for event in explanation.because if event.seen]
     assert len(seen) <= 1 and all(not event.seen for event in explanation.because[1 if seen else 0 :])
     assert _replayed_without(session, explanation, keep_missed=False) == answer, target

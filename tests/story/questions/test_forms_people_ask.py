@@ -240,4 +240,4 @@ def test_a_groups_answers_are_expected_as_rows_and_explained_each_in_turn():
     (reply,) = session.feed("Where do Sally and Anne think the cube is? => (Sally, box 1), (Anne, box 2)")
     assert reply.passed
     (reply,) = session.feed("Why?")
-    assert reply.say.startswith("Sally saw Sally put the cube in box 1") and "Anne saw Anne move" in reply.say
+    assert reply.say.startswith("Sally put the cube in box 1") and "Anne moved" in reply.say

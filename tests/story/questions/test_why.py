@@ -31,7 +31,7 @@ def test_why_alone_explains_the_answer_before_it():
     session.feed("Where does Sally believe the cube is?")
     assert say(session, "Why?") == f"{SALLY_SAW} {SALLY_MISSED}"
     session.feed("What does Anne believe is in box 2?")
-    assert say(session, "Why?") == "Anne saw Anne move the cube to box 2 (line 4)."
+    assert say(session, "Why?") == "Anne moved the cube to box 2 (line 4)."
 
 
 def test_why_with_no_answer_before_it_is_refused_and_keeps_the_story():
@@ -143,8 +143,8 @@ def test_why_after_no_container_names_each_place_ruled_out():
         say(session, "Where does Ivan think the van is?") == "Ivan believes the van is not in any container."
     )
     assert say(session, "Why?") == (
-        "Ivan believes the van is not in the box: Ivan saw Ivan pick up the van (line 5). "
-        "Ivan believes the van is not in the church: Ivan saw Ivan pick up the van (line 5)."
+        "Ivan believes the van is not in the box: Ivan picked up the van (line 5). "
+        "Ivan believes the van is not in the church: Ivan picked up the van (line 5)."
     )
 
 

@@ -186,8 +186,10 @@ class _Path:
         because.append(
             Because(line, sentence, True, f"{who} saw it" if self.view else "it happened", (step,))
         )
-        if subject == "you" and self.view == (self.listener,):  # `You put …`, not `You saw you put …`
-            said.append(f"{english.capitalise(past)} (line {line}).")
+        if self.view == (subject,) or (subject == "you" and self.view == (self.listener,)):
+            said.append(
+                f"{english.capitalise(past)} (line {line})."
+            )  # `Sally put …`, not `Sally saw Sally put …`
             return
         said.append(
             english.capitalise(f"{who} saw {base} (line {line}).")

@@ -316,9 +316,10 @@ class _Words:
         return decisive_event(statement, self._atom, sentence, self._name, made, self._world)
 
     def seen(self, view: tuple[str, ...], event: Event) -> str:
-        """`Sally saw Sally put the cube in box 1` (to Sally: `You put …`), or `Anne moved …` for no view."""
+        """`Anne saw Sally put the cube in box 1`; `Sally put …` where Sally alone saw it (to Sally:
+        `You put …`), never `Sally saw Sally put …`; `Anne moved …` for no view."""
         subject, base, past = event
-        if not view:
+        if not view or view == (subject,):
             return english.capitalise(whole(subject, past))
         if subject == "you" and view == (self._listener,):
             return f"You {past}"
