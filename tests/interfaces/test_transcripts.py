@@ -84,6 +84,16 @@ AGENTS = ["Sally", "Anne"]
         ),  # a thing's name, not an agent's
         ("sally puts her marble in her basket", [], "Sally puts her marble in her basket"),
         ("agents trust no one", [], "agents trust no one"),
+        (
+            "anne phones sally and tells her that it is in box one",
+            [],
+            "Anne phones Sally and tells her that it is in box 1",
+        ),
+        (
+            "anne wrote to sally that the cube is in box one",
+            [],
+            "Anne wrote to Sally that the cube is in box 1",
+        ),
         ("who believes the cube is in box one? no one", AGENTS, "Who believes the cube is in box 1? No one"),
     ],
 )
@@ -103,6 +113,8 @@ def test_normalise(heard, agents, text):
         "zoë and mary-ann are in the room. mary-ann puts the red cube in box one.",
         "where does o'brien think zoë believes the red cube is",
         "agents trust no one",
+        "anne calls sally and tells her that the red cube is in box one",
+        "sally saw anne put the red cube in box two",
     ],
 )
 def test_normalised_text_parses(heard):

@@ -361,13 +361,15 @@ JOINERS = (
 BEFORE_AGENT = frozenset(
     {"does", "do", "did", "will", "would", "might", "may", "see", "sees", "saw", "watches", "watched"}
     | {"tells", "told", "informs", "informed", "while"}
+    | {"phones", "phoned", "calls", "called", "rings", "rang", "texts", "texted", "emails", "emailed"}
 )
 # `… said to sally that …`: after these and "to" stands the listener, an agent
-SPEAKING_TO = frozenset({"says", "said", "whispers", "whispered", "lies", "lied"})
+SPEAKING_TO = frozenset({"says", "said", "whispers", "whispered", "lies", "lied", "writes", "wrote"})
 
 # Words that are never an agent's name, besides the verbs (recognisers hear some that no sentence uses).
 KEYWORDS = frozenset(
     {"the", "a", "an", "where", "what", "who", "whom", "which", "why", "does", "do", "did", "will", "would"}
     | {"is", "are", "was", "were", "in", "into", "inside", "from", "to", "not", "and", "that"}
     | {"it", "i", "box", "room", "nothing", "nobody", "everyone", "anyone", "there", "here", "this"}
+    | {"her", "him", "them", "his"}  # `… phones Sally and tells her that …`: the one called, no name
 )
