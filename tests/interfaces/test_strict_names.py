@@ -41,8 +41,9 @@ def test_strict_makes_the_typo_an_error(command, story, warning, error):
         assert result.returncode == 1
 
 
-def test_check_warns_of_a_typo_without_failing():
-    story = TYPO.replace(b"Where is the ball?", b"Where is the ball? => box 1")
+@STORIES
+def test_check_warns_of_a_typo_without_failing(story, warning, error):
+    story = story.replace(b"Where is the ball?", b"Where is the ball? => box 1")
     result = tom("check", "-", stdin=story)
     assert result.returncode == 0, result.stdout
-    assert WARNING in result.stderr.decode()
+    assert warning in result.stderr.decode()

@@ -110,3 +110,25 @@ def test_numbered_and_short_names_never_warn():
     session.feed("Sally puts obj 7 in box 3.")
     session.feed("Sally puts obj 8 in box 4.")
     assert session.warnings == ()
+
+
+ROOMS = "Sally entered the kitchen.\nAnne entered the kitchen.\nSally exited the kitchen.\n"
+
+
+@pytest.mark.parametrize(
+    ("line", "column"),
+    [("Sally entered the kithcen.", 19), ("Sally is in the kitchn.", 17)],
+)
+def test_a_room_one_slip_from_a_known_room_is_warned_of_and_refused_with_strict(line, column):
+    session = tell(ROOMS)
+    session.feed(line, 4)
+    (warning,) = session.warnings
+    assert "one typo away from 'kitchen'" in warning.message and warning.column == column
+    strict = Session("<test>", strict=True)
+    for number, told in enumerate(ROOMS.splitlines(), start=1):
+        strict.feed(told, number)
+    with pytest.raises(TomError, match="one typo away from 'kitchen'"):
+        strict.feed(line, 4)
+    assert list(strict.story.world.room_names) == ["kitchen"]
+    session.feed("Anne entered the pantry.", 5)  # a room of its own
+    assert session.warnings == ()

@@ -71,6 +71,9 @@ class StoryContext(Protocol):
     def container(self, name: ast.Name, supposed: bool = False) -> str:
         """The container of that name, named now if it is new (and warned of if `supposed`, as `obj`)."""
 
+    def new_room(self, name: ast.Name) -> None:
+        """A sentence is about to name this room: a new one a slip from a known one is warned of."""
+
     def placed_container(self, name: ast.Name) -> str:
         """The container `The c is in the r.` names, named now if it is new (it may yet be an object)."""
 

@@ -273,10 +273,17 @@ class Story:
             raise _Reread(frozenset(map(name_key, placed)))
         self._new_name(name, agent=False, invented=invented)
 
+    def new_room(self, name: ast.Name) -> None:
+        """A room about to be named: if it is new and one slip from a known one, warn (strict: refuse)."""
+        self._warn(name, self.world.room_lookalike(name.text))
+
     def _new_name(self, name: ast.Name, agent: bool, invented: str | None = None) -> None:
         """A name about to be used: if it is new and one slip from a known one, or `invented` (the
         kind of a new name its sentence supposes the story knows), warn (strict: refuse)."""
-        known = self.world.lookalike(name.text, agent)
+        self._warn(name, self.world.lookalike(name.text, agent), invented)
+
+    def _warn(self, name: ast.Name, known: str | None, invented: str | None = None) -> None:
+        """Warn of a new name one slip from `known`, or else `invented` (strict: refuse it)."""
         if known is not None:
             warning = slip(name, known, warning=not self.strict)
         elif invented is not None and name_key(name.text) not in self.world.mentioned:

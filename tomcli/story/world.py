@@ -31,6 +31,7 @@ class World:
     agent_lookalikes: Lookalikes = field(default_factory=Lookalikes)  # finds `Sallly` near `Sally`
     thing_lookalikes: Lookalikes = field(default_factory=Lookalikes)  # finds `teh ball` near `ball`
     room_names: NameTable = field(default_factory=NameTable)  # rooms have their own: `the pantry` may be both
+    room_lookalikes: Lookalikes = field(default_factory=Lookalikes)  # finds `kithcen` near `kitchen`
     objects: set[str] = field(default_factory=set)
     containers: frozenset[str] = frozenset()  # one set while no container is added (removals name them all)
     present: set[str] = field(default_factory=set)
@@ -76,6 +77,10 @@ class World:
         """The known name a new name is one slip from (`teh ball`: `the ball`); None if it is known."""
         table, index = (self.agents, self.agent_lookalikes) if agent else (self.things, self.thing_lookalikes)
         return None if text in table else index.near(name_key(text))
+
+    def room_lookalike(self, text: str) -> str | None:
+        """The known room a new room's name is one slip from (`kithcen`: `kitchen`); None if it is known."""
+        return None if text in self.room_names else self.room_lookalikes.near(name_key(text))
 
     def read_as_object(self, name: ast.Name) -> bool:
         """Has a later sentence shown that this name, placed in a room, is an object?"""
@@ -146,7 +151,7 @@ class World:
             self.rooms.named = room != UNNAMED
             self.revision += 1
         if room != UNNAMED and room not in self.rooms.known:
-            self._named(self.room_names, room)
+            self._named(self.room_names, room, self.room_lookalikes)
             self.rooms.known.add(room)
             self.revision += 1
 

@@ -109,6 +109,7 @@ def enter(story: StoryContext, s: ast.Enter) -> None:
     world = story.world
     room = checks.room(world, s.room)
     checks.outside(world, s.agent, room)
+    _new_room(story, s.room, room)
     world.add_room(room)
     agent = story.agent(s.agent)
     if agent in world.present:  # in another room (Hi-ToM): leaving it is part of going
@@ -189,10 +190,17 @@ def presence(story: StoryContext, s: ast.Presence) -> None:
     checks.setup(story.started, s.agents[0], "who is in the room")
     checks.different_agents(s.agents)
     room = checks.room(story.world, s.room)
+    _new_room(story, s.room, room)
     story.world.add_room(room)
     for name in s.agents:
         story.world.start_in(story.agent(name), room)
     story.restart()
+
+
+def _new_room(story: StoryContext, name: ast.Name | None, room: str) -> None:
+    """A room a sentence names, as `checks.room` read it: a new one a slip from a known one is warned of."""
+    if name is not None and room != UNNAMED:
+        story.new_room(name)
 
 
 def _narrated_presence(story: StoryContext, s: ast.Presence) -> None:
@@ -354,6 +362,7 @@ def _placement(story: StoryContext, s: ast.Fact) -> None:
     """`The green_bucket is in the front_yard.`: where a container is, for good."""
     room = checks.room(story.world, s.container)
     checks.placement(story.world, s, room)
+    _new_room(story, s.container, room)
     story.world.add_room(room)
     container = story.placed_container(s.obj)
     if room != UNNAMED:

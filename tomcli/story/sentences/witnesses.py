@@ -69,6 +69,9 @@ class _SeenBy:
     def container(self, name: ast.Name, supposed: bool = False) -> str:
         return self._story.container(name, supposed)
 
+    def new_room(self, name: ast.Name) -> None:
+        self._story.new_room(name)
+
     def placed_container(self, name: ast.Name) -> str:
         return self._story.placed_container(name)
 
