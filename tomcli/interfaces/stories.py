@@ -11,7 +11,7 @@ from __future__ import annotations
 import re
 import sys
 from collections.abc import Iterable, Iterator, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from tomcli.errors import TomError
@@ -22,6 +22,7 @@ from tomcli.sources import STDIN, files_under, source_name, story_lines
 from tomcli.story.lookalikes import as_warning
 from tomcli.story.session import NO_LIMITS, Limits, Reply, Session
 
+REFUSED = "refused"  # the kind of a record for a refused sentence, or a file that cannot be read
 STORY_BREAK = "---"  # a line of its own between two stories of one file
 # A line that reads as one question even where it does not parse: a question's first word, no
 # sentence break, a question mark at the end (an expectation or a comment may follow).
@@ -30,6 +31,7 @@ QUESTION_LINE = re.compile(
     r"\b[^.?!#]*\?\s*(=>.*|#.*)?",
     re.IGNORECASE,
 )
+SENTENCE_BREAK = re.compile(r"(?<=[.!;])\s+")
 
 
 @dataclass(frozen=True)
@@ -66,6 +68,16 @@ class Refusal:
     error: TomError
     unread: int
     unanswered: tuple[Unanswered, ...] = ()
+    sentence: bool = True  # a line that tells (not one that only asks)
+
+    def records(self) -> tuple[Unanswered, ...]:
+        """What `--json` says of it: the refused sentence (kind `refused`; a refused question is
+        one of `unanswered`), then the question lines it leaves without an answer."""
+        error = self.error
+        if not self.sentence:
+            return self.unanswered
+        refused = _unanswered(error.source or "", (error.line or 1) - 1, error.text or "", error, REFUSED)
+        return (refused, *self.unanswered)
 
     def render(self) -> str:
         if not self.unread:
@@ -84,16 +96,36 @@ def only_asks(text: str) -> bool:
     return bool(items) and all(type(item) is ast.Asked for item in items)
 
 
-def tell_lines(session: Session, source: str, lines: Iterable[str]) -> Iterator[Reply]:
-    """Feed a file's lines (numbered from 1) to a session, yielding its replies as they come;
+def asks(text: str) -> bool:
+    """Does the line ask something (alone or among sentences), so that `--json` owes it a record
+    if it is not answered?  Where it does not parse: one of its sentences reads as a question."""
+    try:
+        items = parse_line(text)
+    except TomError:
+        return any(QUESTION_LINE.fullmatch(part) for part in SENTENCE_BREAK.split(text))
+    return any(type(item) is ast.Asked for item in items)
+
+
+def tell_lines(session: Session, source: str, lines: Iterable[str], first: int = 1) -> Iterator[Reply]:
+    """Feed a file's lines (numbered from `first`) to a session, yielding its replies as they come;
     the first refused line stops it with a `TomError` placed in `source` at that line."""
-    for number, text in enumerate(lines, start=1):
+    for number, text in enumerate(lines, start=first):
         try:
             replies = session.feed(text, number)
         except TomError as error:
             raise error.at(source, number, text) from None
         print_warnings(session, source)
         yield from replies
+
+
+def tell_stories(session: Session, source: str, lines: Sequence[str]) -> Iterator[Reply]:
+    """A file's lines told as `tom run` tells them, for what goes on with one story (`:load`,
+    `--story`, `tomcli.load`): each story before the last to a session of its own with the same
+    settings, the last one to `session`; the first refused line raises, as `tell_lines` does."""
+    *earlier, (start, end) = story_ranges(lines)
+    for before, stop in earlier:
+        yield from tell_lines(replace(session), source, lines[before:stop], before + 1)
+    yield from tell_lines(session, source, lines[start:end], start + 1)
 
 
 def replay(
@@ -113,7 +145,7 @@ def replay(
     with its explanation (`--explain`)."""
     source = source_name(path)
     lines = story_lines(path)
-    for start, end in _stories(lines):
+    for start, end in story_ranges(lines):
         session = Session(
             source,
             open_containers=open_containers,
@@ -138,35 +170,34 @@ def _replies_of(session: Session, lines: Sequence[str], start: int, end: int) ->
                 yield from replies
         except TomError as error:
             placed = error.at(session.source, number + 1, lines[number])
+            own = (_unanswered(session.source, number, lines[number], placed),)
             if only_asks(lines[number]):
-                yield Refusal(placed, 0, (_unanswered(session.source, number, lines[number], placed),))
+                yield Refusal(placed, 0, own, sentence=False)
                 continue
             rest = [
                 (n, text) for n, text in enumerate(lines[number + 1 : end], start=number + 1) if text.strip()
             ]
             stopped = f"not read: the story stopped at its line {number + 1}, which was refused"
             unanswered = tuple(
-                Unanswered(session.source, n + 1, text.strip(), stopped)
-                for n, text in rest
-                if only_asks(text)
+                Unanswered(session.source, n + 1, text.strip(), stopped) for n, text in rest if asks(text)
             )
-            yield Refusal(placed, len(rest), unanswered)
+            yield Refusal(placed, len(rest), (*own, *unanswered) if asks(lines[number]) else unanswered)
             return
 
 
-def _unanswered(source: str, index: int, text: str, error: TomError) -> Unanswered:
+def _unanswered(source: str, index: int, text: str, error: TomError, kind: str = UNANSWERED) -> Unanswered:
     column = f", column {error.column}" if error.column else ""
-    return Unanswered(source, index + 1, text.strip(), f"line {index + 1}{column}: {error.message}")
+    return Unanswered(source, index + 1, text.strip(), f"line {index + 1}{column}: {error.message}", kind)
 
 
-def _stories(lines: Sequence[str]) -> Iterator[tuple[int, int]]:
-    """Each story's lines, as a range of indices, between the `---` lines."""
-    start = 0
+def story_ranges(lines: Sequence[str]) -> list[tuple[int, int]]:
+    """Each story's lines, as a range of indices, between the `---` lines (one story at least)."""
+    ranges, start = [], 0
     for index, text in enumerate(lines):
         if text.strip() == STORY_BREAK:
-            yield start, index
+            ranges.append((start, index))
             start = index + 1
-    yield start, len(lines)
+    return [*ranges, (start, len(lines))]
 
 
 def story_files(paths: list[str]) -> Iterator[str]:

@@ -15,7 +15,13 @@ from typing import Annotated
 
 import typer
 
-from tomcli.interfaces.commands.options import MaxWorldsOption, StoryOption, StrictOption, TimeoutOption
+from tomcli.interfaces.commands.options import (
+    JsonOption,
+    MaxWorldsOption,
+    StoryOption,
+    StrictOption,
+    TimeoutOption,
+)
 from tomcli.interfaces.commands.voice import VoiceOptions, speaks
 from tomcli.logic.engines import MAX_WORLDS
 
@@ -30,6 +36,7 @@ def _check_input(value: str) -> str:
 
 @speaks
 def listen(
+    context: typer.Context,
     *,
     input_format: Annotated[
         str,
@@ -48,6 +55,7 @@ def listen(
         ),
     ] = None,
     voice: VoiceOptions,
+    json_out: JsonOption = False,
     strict: StrictOption = False,
     max_worlds: MaxWorldsOption = MAX_WORLDS,
     timeout: TimeoutOption = None,
@@ -56,8 +64,8 @@ def listen(
     from tomcli.errors import TomError
     from tomcli.interfaces.listening import Apology, heard_lines, warn_on_stderr
     from tomcli.interfaces.speech.voice import open_voice
-    from tomcli.interfaces.stories import print_warnings, report, tell_lines
-    from tomcli.interfaces.transcripts import normalise, utterances
+    from tomcli.interfaces.stories import print_warnings, report, tell_stories
+    from tomcli.interfaces.transcripts import reading, utterances
     from tomcli.sources import STDIN_NAME, read_lines, standard_input
     from tomcli.story.session import Limits, Session
 
@@ -66,15 +74,16 @@ def listen(
     )
     try:
         if story:
-            list(tell_lines(session, story, read_lines(story)))  # its questions are not answered aloud
+            list(tell_stories(session, story, read_lines(story)))  # its questions are not answered aloud
     except TomError as error:
         report(error)
         raise typer.Exit(1) from None
-    with open_voice(voice.settings()) as speaking:
+    with open_voice(voice.json_settings(json_out, context)) as speaking:
         for number, heard in utterances(
             heard_lines(standard_input(), warn_on_stderr), input_format, warn_on_stderr
         ):
-            text = normalise(heard, session.story.world.agents)
+            world = session.story.world
+            text = reading(heard, world.agents, world.knows)
             if not text:
                 continue
             try:
