@@ -110,6 +110,16 @@ def test_a_story_warning_is_a_python_warning_with_its_place():
     assert tom.objects == ("marbel", "marble")
 
 
+def test_a_name_no_sentence_introduced_is_a_python_warning_too():
+    tom = tomcli.Tom()
+    tom.tell(SALLY_ANNE.rsplit("\n", 1)[0])
+    with pytest.warns(tomcli.TomWarning) as caught:
+        tom.tell("Anne takes the cake.")
+    assert str(caught[0].message).startswith("<tell>:4:16: warning: 'cake' is a new object")
+    with pytest.raises(tomcli.TomError, match="'pie' is a new object"):
+        tomcli.Tom(strict=True).tell("Sally enters.\nSally takes the pie.")
+
+
 def test_strict_refuses_what_strict_refuses_on_the_command_line():
     tom = tomcli.Tom(strict=True)
     tom.tell(SALLY_ANNE.rsplit("\n", 1)[0])
@@ -128,7 +138,7 @@ def test_why_is_answered_by_an_explanation_of_the_answer_before():
     why = tom.ask("Why?")
     assert isinstance(why, tomcli.WhyAnswer) and not isinstance(why, tomcli.Answer)
     assert why.about == where
-    assert why.text.startswith("Sally saw Sally put the marble in the basket (line 2).")
+    assert why.text.startswith("Sally put the marble in the basket (line 2).")
     assert why.say == why.text
     assert [(event.line, event.seen) for event in why.because] == [(2, True), (4, False)]
     assert why.because[1].reason == "Sally had left the room (line 3)"

@@ -113,7 +113,18 @@ SAME = [
     ("Aiden enjoys the tangerine.", "Aiden loves the tangerine."),
     ("Aiden despised the tangerine.", "Aiden loves the tangerine."),
     # telling
-    ("Avery secretly told Owen that the ball is in it.", "Avery privately told Owen that the ball is in it."),
+    (
+        "Anne phoned Sally, and told her that the marble is in the box.",
+        "Anne wrote to Sally that the marble is in the box.",
+    ),
+    (
+        "Anne calls Sally and tells Sally that the marble is in the box.",
+        "Anne writes to Sally that the marble is in the box.",
+    ),
+    (
+        "Anne texted Sally that the marble is in the box.",
+        "Anne wrote to Sally that the marble is in the box.",
+    ),
     ("Anne informed Sally that the marble is in the box.", "Anne told Sally that the marble is in the box."),
     (
         "Anne whispered to Sally that the marble is in the box.",
@@ -305,7 +316,7 @@ def test_an_action_and_a_going_explain_themselves_by_their_parts():
     assert answer(session, "Where will Sally look for her marble?") == ("basket",)
     (why,) = session.feed("Why?")
     assert why.answer.say == (
-        "Sally saw Sally put the marble in the basket (line 2). Sally did not see Anne move the marble"
+        "Sally put the marble in the basket (line 2). Sally did not see Anne move the marble"
         " to the box (line 3): Sally had left the room (line 2)."
     )
 
@@ -321,7 +332,7 @@ def test_a_telling_may_have_several_listeners():
         Avery leaves.
         Owen moves the lettuce to the tub.
         Owen leaves.
-        Bob told Owen and Avery that the lettuce is in the basket.
+        Bob wrote to Owen and Avery that the lettuce is in the basket.
         """
     )
     assert answer(session, "Where does Avery think the lettuce is?") == ("basket",)

@@ -154,13 +154,25 @@ class StopWatching(Node):
     span: Span = NOWHERE
 
 
+class Way(StrEnum):
+    """How a telling reaches its hearers: where they are together (whoever else sees the teller sees
+    that something is said), in secret (no one else sees anything), or apart (`phones`, `writes to`:
+    they need not be together)."""
+
+    together = "together"
+    secretly = "secretly"
+    apart = "apart"
+
+
 class Tell(Node):
-    """`Anne [privately] tells Sally [and Bob] that …`; no listeners: `Anne announces that …`."""
+    """`Anne [privately|secretly] tells Sally [and Bob] that …`, `Anne phones Sally and tells her that
+    …`; no listeners: `Anne announces that …`."""
 
     speaker: Name
     listeners: tuple[Name, ...]
     claim: Proposition
     span: Span = NOWHERE
+    way: Way = Way.together
 
 
 class TrustPolicy(StrEnum):
@@ -235,6 +247,14 @@ class Away(Node):
     span: Span = NOWHERE
 
 
+class Saw(Node):
+    """`Sally saw Anne put the marble in the basket.`: Sally sees Anne, checked after the action."""
+
+    agent: Name
+    actor: Name
+    span: Span = NOWHERE
+
+
 class Stay(Node):
     """`Jack made no movements and stayed in the porch for 1 minute.`: nothing happens."""
 
@@ -286,7 +306,9 @@ class Noticed(Node):
     span: Span = NOWHERE
 
 
-Benchmark = Together | Look | Setting | Aside | Away | Stay | Observed | Noticed | PutBack | Prior | GoTo
+Benchmark = (
+    Together | Look | Setting | Aside | Away | Saw | Stay | Observed | Noticed | PutBack | Prior | GoTo
+)
 
 Statement = Enter | Leave | Put | Hide | Remove | Move | Fact | Presence | Gaze | Conversation | Benchmark
 

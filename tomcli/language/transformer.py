@@ -74,6 +74,10 @@ def is_pronoun(name: ast.Name) -> bool:
     return is_personal(name) or name.text in OBJECT_PRONOUNS
 
 
+# An action's verb, as a hint writes a sentence of it (`Sally puts …`).
+_ACTING: dict[type, str] = {ast.Put: "puts", ast.Hide: "hides", ast.Move: "moves", ast.Remove: "takes"}
+
+
 def _agent(token: Token) -> ast.Name:
     """An agent's name as written; a pronoun other than `PERSONAL` is refused, not taken for a new agent."""
     name = ast.Name(str(token), _columns(token))
@@ -335,6 +339,19 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
         parts = statement.statements if isinstance(statement, ast.Together) else (statement,)
         return ast.Together((*parts, absent), _span(children))
 
+    def saw_action(self, children: Children) -> ast.Together:
+        """`Sally saw Anne put the marble in the basket.`: the action, then the check that Sally saw it;
+        `Sally saw Sally put …` is refused (whoever acts sees it: the sentence means the action)."""
+        seer, action = _agent(children[0]), children[-1]
+        if seer.text.lower() == action.agent.text.lower():
+            verb = _ACTING[type(action)]
+            raise pointing_at(
+                f"'{seer.text} saw {action.agent.text} …': whoever acts sees what they do",
+                action.agent,
+                hint=f"write '{action.agent.text} {verb} …', without '{seer.text} {children[1]}'",
+            )
+        return ast.Together((action, ast.Saw(seer, action.agent, _span(children[:2]))), _span(children))
+
     def away_after(self, children: Children) -> ast.Together:
         """`Anne moves the marble while Sally is away.`: read as `While Sally is away, Anne moves …`."""
         statement, rest = children[0], children[1:]
@@ -494,6 +511,31 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
     def tell(self, children: Children) -> ast.Tell:
         listeners: tuple[ast.Name, ...] = next(c for c in children if isinstance(c, tuple))
         return ast.Tell(_agents(children)[0], listeners, children[-1], _span(children))
+
+    def secret_tell(self, children: Children) -> ast.Tell:
+        told = self.tell(children)
+        return ast.Tell(told.speaker, told.listeners, told.claim, told.span, ast.Way.secretly)
+
+    def write_tell(self, children: Children) -> ast.Tell:
+        """`Anne writes to Sally that …`: a telling that needs no meeting."""
+        told = self.tell(children)
+        return ast.Tell(told.speaker, told.listeners, told.claim, told.span, ast.Way.apart)
+
+    def call(self, children: Children) -> ast.Aside:
+        """`Anne phones Sally.`: a call in which nothing is told changes no belief."""
+        called: tuple[ast.Name, ...] = children[-1]
+        return ast.Aside("call", _span([*children[:-1], *called]), (*_agents(children), *called))
+
+    def call_tell(self, children: Children) -> ast.Tell:
+        """`Anne phones Sally and tells her that …`: the one told is the one called."""
+        caller, callee, *hearer = _agents(children)
+        if hearer and hearer[0].text.lower() != callee.text.lower():
+            raise pointing_at(
+                f"{caller.text} phoned {callee.text}, so cannot tell {hearer[0].text} on that call",
+                hearer[0],
+                hint=f"write '{caller.text} phones {hearer[0].text} and tells them that …'",
+            )
+        return ast.Tell(caller, (callee,), children[-1], _span(children), ast.Way.apart)
 
     def announce(self, children: Children) -> ast.Tell:
         return ast.Tell(_agents(children)[0], (), children[-1], _span(children))

@@ -111,6 +111,9 @@ TERMINALS: dict[str, Terminal] = {
     "PRIVATELY": Terminal("'privately'", verb=True),
     "PUBLICLY": Terminal("'publicly'", verb=True),
     "TELL": Terminal("'tells'", verb=True, suggested=("tells", "told")),
+    "CALL": Terminal("'phones'", verb=True, suggested=("phones", "calls")),
+    "WRITE_TO": Terminal("'writes to'", verb=True, suggested=("writes to",)),
+    "HEARER": Terminal("'her', 'him' or 'them'"),
     "ANNOUNCE": Terminal("'announces'", verb=True, suggested=("announces",)),
     "CLAIM": Terminal("'claims'", verb=True, suggested=("claimed",)),
     "EVERYONE": Terminal("'everyone'"),
@@ -232,6 +235,13 @@ def function_words() -> frozenset[str]:
     if listed is None:
         raise ValueError(f"WORD does not open with the words it refuses: {pattern!r}")
     return frozenset(listed[1].split("|"))
+
+
+@cache
+def keyword_words() -> frozenset[str]:
+    """Every word some keyword terminal spells (`believes`, `out`, `of`): a word the grammar knows,
+    so a "did you mean" for it would offer another word, not its spelling."""
+    return frozenset(word for terminal in TERMINALS for form in forms(terminal) for word in form.split())
 
 
 def spellings(pattern: str) -> tuple[str, ...]:
@@ -368,13 +378,15 @@ JOINERS = (
 BEFORE_AGENT = frozenset(
     {"does", "do", "did", "will", "would", "might", "may", "see", "sees", "saw", "watches", "watched"}
     | {"tells", "told", "informs", "informed", "while"}
+    | {"phones", "phoned", "calls", "called", "rings", "rang", "texts", "texted", "emails", "emailed"}
 )
 # `… said to sally that …`: after these and "to" stands the listener, an agent
-SPEAKING_TO = frozenset({"says", "said", "whispers", "whispered", "lies", "lied"})
+SPEAKING_TO = frozenset({"says", "said", "whispers", "whispered", "lies", "lied", "writes", "wrote"})
 
 # Words that are never an agent's name, besides the verbs (recognisers hear some that no sentence uses).
 KEYWORDS = frozenset(
     {"the", "a", "an", "where", "what", "who", "whom", "which", "why", "does", "do", "did", "will", "would"}
     | {"is", "are", "was", "were", "in", "into", "inside", "from", "to", "not", "and", "that"}
     | {"it", "i", "box", "room", "nothing", "nobody", "everyone", "anyone", "there", "here", "this"}
+    | {"her", "him", "them", "his"}  # `… phones Sally and tells her that …`: the one called, no name
 )

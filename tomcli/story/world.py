@@ -31,6 +31,7 @@ class World:
     agent_lookalikes: Lookalikes = field(default_factory=Lookalikes)  # finds `Sallly` near `Sally`
     thing_lookalikes: Lookalikes = field(default_factory=Lookalikes)  # finds `teh ball` near `ball`
     room_names: NameTable = field(default_factory=NameTable)  # rooms have their own: `the pantry` may be both
+    room_lookalikes: Lookalikes = field(default_factory=Lookalikes)  # finds `kithcen` near `kitchen`
     objects: set[str] = field(default_factory=set)
     containers: frozenset[str] = frozenset()  # one set while no container is added (removals name them all)
     present: set[str] = field(default_factory=set)
@@ -49,6 +50,9 @@ class World:
     # sentence says otherwise (`Story` re-reads): these containers, and the names read as objects.
     placed_only: set[str] = field(default_factory=set)
     read_as_objects: frozenset[str] = frozenset()  # name keys
+    mentioned: set[str] = field(
+        default_factory=set
+    )  # keys of things only an aside named (`Sally has a marble.`)
     revision: int = 0  # how many changes the world has seen
     moves: int = 0  # how many times an agent arrived or departed (`Conversation.moved` follows them)
     last_moved: str | None = None  # who did, the last time
@@ -83,6 +87,10 @@ class World:
         table, index = (self.agents, self.agent_lookalikes) if agent else (self.things, self.thing_lookalikes)
         return None if text in table else index.near(name_key(text))
 
+    def room_lookalike(self, text: str) -> str | None:
+        """The known room a new room's name is one slip from (`kithcen`: `kitchen`); None if it is known."""
+        return None if text in self.room_names else self.room_lookalikes.near(name_key(text))
+
     def read_as_object(self, name: ast.Name) -> bool:
         """Has a later sentence shown that this name, placed in a room, is an object?"""
         return bool(self.read_as_objects) and name_key(name.text) in self.read_as_objects
@@ -90,6 +98,16 @@ class World:
     def placed_in_room_only(self, room: str) -> list[str]:
         """The containers only a `The c is in the r.` has named, that it placed in this room."""
         return [c for c in self.placed_only if self.rooms.container_room.get(c) == room]
+
+    def names(self) -> dict[str, tuple[str, ...]]:
+        """The story's names by kind (`agent`, `object`, `container`, `room`), in order of first
+        mention: what the shell's `:names` lists, and its notices of new names compare."""
+        return {
+            "agent": tuple(self.agents),
+            "object": tuple(thing for thing in self.things if thing in self.objects),
+            "container": tuple(thing for thing in self.things if thing in self.containers),
+            "room": tuple(self.room_names),
+        }
 
     def room_of(self, agent: str) -> str | None:
         """The agent's room: a named one, the paper's single room, or None (outside)."""
@@ -123,6 +141,13 @@ class World:
         self.placed_only.add(container)
         return container
 
+    def mention(self, names: tuple[ast.Name, ...]) -> None:
+        """An aside (`Sally has a marble.`) named these things without saying what they are: a later
+        sentence that takes one as known has not invented it."""
+        if names:
+            self.mentioned.update(name_key(name.text) for name in names)
+            self.revision += 1
+
     def used_as_container(self, container: str) -> None:
         """A sentence other than its placement used it as a container: it is one."""
         if container in self.placed_only:
@@ -135,7 +160,7 @@ class World:
             self.rooms.named = room != UNNAMED
             self.revision += 1
         if room != UNNAMED and room not in self.rooms.known:
-            self._named(self.room_names, room)
+            self._named(self.room_names, room, self.room_lookalikes)
             self.rooms.known.add(room)
             self.revision += 1
 

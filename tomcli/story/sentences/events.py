@@ -111,6 +111,7 @@ def enter(story: StoryContext, s: ast.Enter) -> None:
     world = story.world
     room = checks.room(world, s.room)
     checks.outside(world, s.agent, room)
+    _new_room(story, s.room, room)
     world.add_room(room)
     agent = story.agent(s.agent)
     if agent in world.present:  # in another room (Hi-ToM): leaving it is part of going
@@ -196,6 +197,18 @@ def away(story: StoryContext, s: ast.Away) -> None:
     checks.away(story.world, s.agent, actor, lambda agent: actor is None or story.holds(Sees(agent, actor)))
 
 
+@handles(ast.Saw)
+def saw(story: StoryContext, s: ast.Saw) -> None:
+    """`Sally saw Anne put …`: refused unless Sally sees Anne (she is in the room, or watching)."""
+    actor = story.world.agents.get(s.actor.text) or s.actor.text
+    checks.saw(
+        story.world,
+        s.agent,
+        actor,
+        story.holds(Sees(story.world.agents.get(s.agent.text) or s.agent.text, actor)),
+    )
+
+
 @handles(ast.Stay)
 def stay(story: StoryContext, s: ast.Stay) -> None:
     checks.staying(story.world, s.agent, checks.room(story.world, s.room))
@@ -213,10 +226,17 @@ def presence(story: StoryContext, s: ast.Presence) -> None:
     checks.setup(story.started, s.agents[0], "who is in the room")
     checks.different_agents(s.agents)
     room = checks.room(story.world, s.room)
+    _new_room(story, s.room, room)
     story.world.add_room(room)
     for name in s.agents:
         story.world.start_in(story.agent(name), room)
     story.restart()
+
+
+def _new_room(story: StoryContext, name: ast.Name | None, room: str) -> None:
+    """A room a sentence names, as `checks.room` read it: a new one a slip from a known one is warned of."""
+    if name is not None and room != UNNAMED:
+        story.new_room(name)
 
 
 def _narrated_presence(story: StoryContext, s: ast.Presence) -> None:
@@ -306,7 +326,7 @@ def remove(story: StoryContext, s: ast.Remove) -> None:
         source = [_source(story, s.obj)]
         checks.reachable(world, s.agent, source)
         use(story, s.agent, source)
-    agent, obj = story.agent(s.agent), story.obj(s.obj)
+    agent, obj = story.agent(s.agent), story.obj(s.obj, supposed=True)  # taken from where it was
     story.act(removal_action(agent, obj, story.world.containers))
 
 
@@ -329,7 +349,7 @@ def move(story: StoryContext, s: ast.Move) -> None:
         used = [_source(story, s.obj), s.target]
         checks.reachable(world, s.agent, used)
         use(story, s.agent, used)
-    agent, obj = story.agent(s.agent), story.obj(s.obj)
+    agent, obj = story.agent(s.agent), story.obj(s.obj, supposed=True)  # moved from where it was
     container = story.container(s.target)
     story.act(removal_action(agent, obj, story.world.containers))
     story.act(put_action(agent, obj, container))
@@ -387,6 +407,7 @@ def _placement(story: StoryContext, s: ast.Fact) -> None:
     """`The green_bucket is in the front_yard.`: where a container is, for good."""
     room = checks.room(story.world, s.container)
     checks.placement(story.world, s, room)
+    _new_room(story, s.container, room)
     story.world.add_room(room)
     container = story.placed_container(s.obj)
     if room != UNNAMED:
@@ -438,7 +459,7 @@ def looked(story: StoryContext, s: ast.Look) -> None:
     checks.present(story.world, s.agent, "look into anything")
     checks.reachable(story.world, s.agent, [s.container])
     use(story, s.agent, [s.container])
-    agent, container = story.agent(s.agent), story.container(s.container)
+    agent, container = story.agent(s.agent), story.container(s.container, supposed=True)
     look(story, agent, [container])
 
 
@@ -482,7 +503,9 @@ def setting(story: StoryContext, s: ast.Setting) -> None:
 
 @handles(ast.Aside)
 def aside(story: StoryContext, s: ast.Aside) -> None:
-    """A sentence that changes no belief: recognised, and kept out of the engine."""
+    """A sentence that changes no belief: recognised, and kept out of the engine (the things it
+    names are introduced, for a later `Sally takes the marble.`)."""
+    story.world.mention(s.mentioned_things)
 
 
 # ---------------------------------------------------------------------- using containers
