@@ -23,18 +23,28 @@ from itertools import chain
 
 from tomcli.errors import TomError
 from tomcli.language import ast
-from tomcli.logic.actions import Assigning, GeneralSpec
+from tomcli.logic.actions import (
+    Assigning,
+    GeneralSpec,
+    PresenceChange,
+    Tell,
+    WatchAction,
+    Witnessed,
+    obs,
+)
 from tomcli.logic.engines import (
     DEFAULT_ENGINES,
+    DOUBTING_ENGINE,
     MAX_WORLDS,
     BeliefEngine,
+    DoubtingEngine,
     ModelTooLarge,
     UnsupportedAction,
     check_names,
     create,
     sight_facts,
 )
-from tomcli.logic.formulas import Formula, GroundAtom, in_atom
+from tomcli.logic.formulas import Formula, GroundAtom, Sees, in_atom
 from tomcli.story.conversation import Conversation
 from tomcli.story.handlers import AFTER_ACTION, HANDLERS, handler_for
 from tomcli.story.lookalikes import slip
@@ -63,8 +73,12 @@ class Story:
         open_containers: bool = False,
         trust: ast.TrustPolicy = ast.TrustPolicy.everyone,
         strict: bool = False,
+        doubters: frozenset[str] = frozenset(),
     ) -> None:
-        self.engines = check_names(engines)
+        # Agents that know when they missed something (an agent's own point of view): told on the
+        # one engine that follows them, which keeps, per doubter, the events it missed.
+        self.doubters = doubters
+        self.engines = (DOUBTING_ENGINE,) if doubters else check_names(engines)
         self.strict = strict  # refuse a new name one slip from a known one, rather than warn of it
         self._warnings: list[TomError] = []  # of the sentence told last: its names' slips, a bound passed
         self.open_containers = open_containers  # the setting a story starts with (its sentence wins)
@@ -88,6 +102,8 @@ class Story:
         self._told: list[ast.Statement] = []
         self._actions: list[GeneralSpec] = []
         self._ends = array("l")
+        self.missed: dict[str, list[tuple[int, GeneralSpec]]] = {agent: [] for agent in self.doubters}
+        # (per doubter: each event it did not observe, with the index of the sentence that told it)
         self._initial_facts: tuple[GroundAtom, ...] = ()  # where things are in s0
         self._together: tuple[tuple[str, ...], ...] = ()  # who sees whom in s0, by rooms
         # Read these freely (plain attributes: some are read after every sentence), never set them:
@@ -206,6 +222,9 @@ class Story:
 
     # ------------------------------------------------------------------ for the handlers
     def act(self, action: GeneralSpec) -> None:
+        for doubter in self.doubters:
+            if not self._observes(doubter, action):
+                self.missed[doubter].append((len(self._told), action))
         try:
             try:
                 self.engine.apply(action)
@@ -225,6 +244,24 @@ class Story:
         self._actions.append(action)
         for hook in AFTER_ACTION:
             hook(self, action)
+
+    def _observes(self, agent: str, action: GeneralSpec) -> bool:
+        """Does the agent observe the action where it is taken, as Definition 3 decides (or a
+        witness sentence, or who hears a telling)?  Everyone observes who is in the room."""
+        if isinstance(action, PresenceChange):
+            return True
+        if isinstance(action, Witnessed):
+            return agent in action.observers
+        if isinstance(action, Tell):
+            if agent == action.speaker or action.listeners is not None:
+                return agent == action.speaker or agent in (action.listeners or ())
+            return self.holds(Sees(agent, action.speaker))
+        if isinstance(action, WatchAction):
+            if action.secret:
+                return agent == action.action.actor
+            action = action.action
+        actor = action.actor
+        return agent == actor or agent in obs(action.assignments) or self.holds(Sees(agent, actor))
 
     def agent(self, name: ast.Name) -> str:
         known = self.world.agents.get(name.text)
@@ -308,6 +345,9 @@ class Story:
         """A new engine of that name on s0 (who sees whom given by rooms, not n² facts)."""
         engine = create(name, list(self.world.agents), self._initial_facts, self._together)
         engine.max_worlds = self._max_worlds
+        if self.doubters:
+            assert isinstance(engine, DoubtingEngine), f"the {name} engine has no doubters"
+            engine.doubters = self.doubters
         return engine
 
     def _move_engine(self, action: GeneralSpec) -> None:

@@ -89,6 +89,20 @@ class RankingEngine(Protocol):
         """The reachable plausibility model; world `actual` of `explicit_state` is its world 0."""
 
 
+@runtime_checkable
+class DoubtingEngine(Protocol):
+    """An engine whose agents may know when they missed something (an agent's own point of view)."""
+
+    doubters: frozenset[str]
+    """Agents that, where they do not observe an event, consider less plausibly that it happened."""
+
+    def knows(self, agent: str, formula: Formula) -> bool:
+        """`K_a φ` at the actual world: φ holds in every world the agent cannot rule out."""
+
+
+DOUBTING_ENGINE = "general"  # the engine an agent's own point of view is told on
+
+
 class UnsupportedAction(ValueError):
     """`apply` refused an action the engine cannot take next, leaving the state as it was."""
 

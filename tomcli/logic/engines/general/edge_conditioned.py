@@ -17,6 +17,13 @@ rankings (`plausibility.py`), so that being told something can change an agent's
 - `WatchAction`: a change of what its actor sees; if secret only the actor observes it.
 - `Tell`: a speaker tells hearers a factual claim, seen but not heard by bystanders.
 
+An agent among `doubters` answers for itself and knows when it did not observe something
+(an agent's own point of view, `tomcli.story.mind`): where it does not observe an event, it
+still believes that nothing happened, but it considers, less plausibly, that the event did
+(ranked after every world where nothing did).  Its beliefs are those of the paper's agent;
+what it *knows*, truth in every world it considers, is then never false.  With no doubters
+every ranking is as before.
+
 (The action types themselves, `WatchAction`, `Tell` and `Claim`, are in `tomcli.logic.actions`.)
 
 With no watching and no telling, the rankings never leave rank 0 and every observer is
@@ -67,6 +74,7 @@ def ontic_update(
     secret: bool = False,
     *,
     step: int,
+    doubters: frozenset[str] = frozenset(),
 ) -> tuple[PlausibilityModel, World]:
     """Definition 3, with the observers among watched pairs decided in each world."""
     extra = obs(action.assignments) | {action.actor}
@@ -80,14 +88,30 @@ def ontic_update(
             return [agent in extra or sees(model, actual, actual, watched, agent, action.actor)] * len(worlds)
         return [sees(model, actual, w, watched, agent, action.actor) for w in worlds]
 
-    return _product(model, actual, action, observes, step)
+    return _product(model, actual, action, observes, step, doubters)
 
 
 def witnessed_update(
-    model: PlausibilityModel, actual: World, event: Witnessed, *, step: int
+    model: PlausibilityModel,
+    actual: World,
+    event: Witnessed,
+    *,
+    step: int,
+    doubters: frozenset[str] = frozenset(),
 ) -> tuple[PlausibilityModel, World]:
     """A narrated change seen by a fixed set of agents (the same in every world)."""
-    return _product(model, actual, event, lambda agent: [agent in event.observers] * len(model), step)
+    observes = lambda agent: [agent in event.observers] * len(model)  # noqa: E731
+    return _product(model, actual, event, observes, step, doubters)
+
+
+def doubting(offsets: tuple[int, ...]) -> PerRanking[dict[World, int]]:
+    """A doubter's row where it missed an event: its worlds where nothing happened first, then
+    their copies at each offset (where the event did), less plausible, each keeping its order."""
+    return PerRanking(
+        lambda ranking: normalised(
+            {v + shift: (rank, r) for rank, shift in enumerate((0, *offsets)) for v, r in ranking.items()}
+        )
+    )
 
 
 def _product(
@@ -96,22 +120,31 @@ def _product(
     event: Action | Witnessed,
     observes: Callable[[str], list[bool]],
     step: int,
+    doubters: frozenset[str] = frozenset(),
 ) -> tuple[PlausibilityModel, World]:
     """Copies SKIP (0…n-1) and DONE (n…2n-1); an observer at a DONE world sees it happen
-    (`observes(agent)`: whether it does, at each world)."""
+    (`observes(agent)`: whether it does, at each world).  A doubter that does not observe it
+    at a world has the same row at both copies of that world: `doubting`."""
     n = len(model)
     observing = {agent: observes(agent) for agent in model.agents}
     if all(all(worlds) for worlds in observing.values()):
         return _public(model, actual, event, step)
     labels = model.labels + copies(model.labels, step, HAPPENED, event.assignments)
     shifted = PerRanking(lambda ranking: {v + n: r for v, r in ranking.items()})  # a row's DONE copy
+    doubted = doubting((n,))
     rankings: dict[str, list[dict[World, int]]] = {}
     for agent, per_world in model.rankings.items():
         done = [
             shifted(ranking) if sees else ranking
             for sees, ranking in zip(observing[agent], per_world, strict=True)
         ]
-        rankings[agent] = per_world + done  # rows are shared, never changed in place
+        skipped = per_world
+        if agent in doubters:
+            done = [row if sees else doubted(row) for sees, row in zip(observing[agent], done, strict=True)]
+            skipped = [
+                row if sees else doubted(row) for sees, row in zip(observing[agent], per_world, strict=True)
+            ]
+        rankings[agent] = skipped + done  # rows are shared, never changed in place
     return PlausibilityModel(labels, rankings).minimal(actual + n)
 
 
@@ -133,7 +166,13 @@ def _public(
 
 
 def tell_update(
-    model: PlausibilityModel, actual: World, tell: Tell, watched: Watched, *, step: int
+    model: PlausibilityModel,
+    actual: World,
+    tell: Tell,
+    watched: Watched,
+    *,
+    step: int,
+    doubters: frozenset[str] = frozenset(),
 ) -> tuple[PlausibilityModel, World]:
     """The telling as described in `Tell`: a SKIP copy, then DONE and HIDDEN copies per claim and set."""
     n = len(model)
@@ -173,7 +212,7 @@ def tell_update(
                 made[key] = {v + shift: r for shift in shifts for v, r in ranking.items()}
             return made[key]
         if agent not in hearers[w]:
-            return ranking
+            return unheard(agent, ranking)
         plain = agent == tell.speaker or agent not in presumed
         done = offset(said, which if agent == tell.speaker else DONE, presumed)
         key = (id(ranking), said, done, plain)
@@ -190,13 +229,19 @@ def tell_update(
         keys |= {v + hidden: (False, 1, r) for v, r in ranking.items()}
         return normalised(keys)
 
+    doubted = doubting((offset(0, DONE, tell.accepting),))  # a doubter may have missed it said
+
+    def unheard(agent: str, ranking: dict[World, int]) -> dict[World, int]:
+        """The row of an agent that does not hear it: kept, or, for a doubter, `doubting`."""
+        return doubted(ranking) if agent in doubters else ranking
+
     involved = frozenset().union(*hearers, *bystanders)  # who hears or sees it said in some world
     rankings: dict[str, list[dict[World, int]]] = {}
     for agent, per_world in model.rankings.items():
         if agent not in involved:  # it keeps its row at every copy of every world
-            rankings[agent] = per_world * (1 + 2 * len(claims) * len(sets))
+            rankings[agent] = [unheard(agent, row) for row in per_world] * (1 + 2 * len(claims) * len(sets))
             continue
-        rows = list(per_world)
+        rows = [unheard(agent, row) if agent not in hearers[w] else row for w, row in enumerate(per_world)]
         for said in range(len(claims)):
             for accepting in sets:
                 presumed = tell.presumed(agent, accepting)

@@ -59,6 +59,7 @@ class GeneralEngine:
         self.actual: World = 0
         self.watched: Watched = frozenset()
         self.max_worlds: int | None = None
+        self.doubters: frozenset[str] = frozenset()  # agents that know when they missed something
         self.steps = 0
         self.regression: Regression | None = None
         self.past_bound: ModelTooLarge | None = None
@@ -116,6 +117,14 @@ class GeneralEngine:
             return self.regression.holds_node(nodes.belief(agent, nodes.of(condition), nodes.of(formula)))
         return self.model.believes_given(self.actual, agent, condition, formula)
 
+    def knows(self, agent: str, formula: Formula) -> bool:
+        """`K_a φ` at the actual world: φ holds in every world the agent cannot rule out, however
+        implausible (its hard information).  Past the bound, never: an answer is then hedged."""
+        if self.regression is not None:
+            return False
+        model = self.model
+        return all(holds(model, world, formula) for world in model.considers(self.actual, agent))
+
     def constants_at(self, predicate: str, position: int) -> frozenset[str]:
         """(Regressing: also those of every atom an update since may make true.)  Kept until the
         state changes: a question asks it once per formula it tries."""
@@ -172,18 +181,26 @@ class GeneralEngine:
     def _update(self, spec: Concrete) -> None:
         if isinstance(spec, Tell):
             self.model, self.actual = tell_update(
-                self.model, self.actual, spec, self.watched, step=self.steps
+                self.model, self.actual, spec, self.watched, step=self.steps, doubters=self.doubters
             )
         elif isinstance(spec, WatchAction):
             self.watched |= _watched_by(spec)
             self.model, self.actual = ontic_update(
-                self.model, self.actual, spec.action, self.watched, secret=spec.secret, step=self.steps
+                self.model,
+                self.actual,
+                spec.action,
+                self.watched,
+                secret=spec.secret,
+                step=self.steps,
+                doubters=self.doubters,
             )
         elif isinstance(spec, Witnessed):
-            self.model, self.actual = witnessed_update(self.model, self.actual, spec, step=self.steps)
+            self.model, self.actual = witnessed_update(
+                self.model, self.actual, spec, step=self.steps, doubters=self.doubters
+            )
         else:
             self.model, self.actual = ontic_update(
-                self.model, self.actual, spec, self.watched, step=self.steps
+                self.model, self.actual, spec, self.watched, step=self.steps, doubters=self.doubters
             )
 
 
