@@ -161,9 +161,12 @@ def believes_chain(agents: Sequence[Term], formula: Formula) -> Formula:
     return formula
 
 
+IN = "In"  # the predicate of where things are: `In(o, c)`
+
+
 def in_atom(obj: TermT, container: TermT) -> Atom[TermT]:
     """`In(obj, container)`, the story language's one predicate (ground if both are names)."""
-    return Atom("In", (obj, container))
+    return Atom(IN, (obj, container))
 
 
 def terms(formula: Formula) -> Iterator[tuple[Term, bool]]:

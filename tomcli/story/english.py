@@ -187,6 +187,11 @@ def believes(believers: Sequence[str], proposition: str, value: bool) -> str:
     return f"{first} {'believes' if value else 'does not believe'} {_prefix(rest, lead='that ')}{proposition}"
 
 
+def believing(believers: Sequence[str]) -> str:
+    """`A believes that B believes ` before a clause (nothing for no believers)."""
+    return _prefix(believers)
+
+
 def _prefix(believers: Sequence[str], lead: str = "") -> str:
     """`A believes that B believes ` for a chain of believers."""
     if not believers:

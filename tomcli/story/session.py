@@ -23,6 +23,7 @@ from tomcli.story import pronouns
 from tomcli.story.announcements import SILENT, Silence, announce, silence
 from tomcli.story.explain.explanation import Explanation, Grounds, Placing, clock_from_history
 from tomcli.story.explain.view import clock
+from tomcli.story.mind import announce_as, ask_as
 from tomcli.story.names import name_key
 from tomcli.story.questions.answer import Answer
 from tomcli.story.questions.registry import ask, rests_on
@@ -80,6 +81,8 @@ class Reply:
             record["passed"] = self.passed
         if self.because is not None:
             record["because"] = [event.to_json() for event in self.because.because]
+        if self.answer.knows is not None:
+            record["knows"] = self.answer.knows
         if self.kind != "answer":
             record["kind"] = self.kind
         if self.reason is not None:
@@ -123,6 +126,7 @@ class Session:
     strict: bool = False  # `--strict`: a new name one slip from a known one is an error, not a warning
     limits: Limits = NO_LIMITS  # `--max-worlds`, `--timeout`
     explain: bool = False  # `--explain`: every answer that can be explained gets its explanation
+    as_agent: str | None = None  # `--as`: answer as this agent believes (`tomcli.story.mind`)
     story: Story = field(init=False)
     last: tuple[Grounds, ...] = field(init=False, default=())  # what the last answer or
     # announcement rests on, one target per object (`Why?`)
@@ -133,7 +137,10 @@ class Session:
     _clock: list[int] = field(init=False, default_factory=list)  # per sentence told, `clock` after it
 
     def __post_init__(self) -> None:
-        self.story = Story(self.engines, self.open_containers, self.trust, strict=self.strict)
+        doubters = frozenset({self.as_agent}) if self.as_agent else frozenset()
+        self.story = Story(
+            self.engines, self.open_containers, self.trust, strict=self.strict, doubters=doubters
+        )
         self.story.max_worlds = self.limits.max_worlds
 
     def feed(self, text: str, line: int | None = None) -> list[Reply]:
@@ -206,8 +213,11 @@ class Session:
             explained = why(self.story, item.question, self.last, placing, self._clock)
             answer = Answer(explained.formula, explained.holds, explained.say)
             return Reply(self.source, line, question, answer, item.expected, because=explained.explanation)
-        answer = ask(self.story, item.question)
-        self.last = rests_on(self.story, item.question, answer)
+        if self.as_agent is not None:
+            answer, self.last = ask_as(self.story, self.as_agent, item.question)
+        else:
+            answer = ask(self.story, item.question)
+            self.last = rests_on(self.story, item.question, answer)
         if not (self.explain and self.last):
             return Reply(self.source, line, question, answer, item.expected)
         because = explain_all(self.story, self.last, placing, self._clock)
@@ -226,7 +236,10 @@ class Session:
 
     def _announce(self, line: int, trigger: str, item: ast.Announcing) -> list[Reply]:
         """What the robot announces to an intent or a reach, or a SILENT reply saying why not."""
-        said = announce(self.story, item, self.speaker)
+        if self.as_agent is not None:
+            said = announce_as(self.story, self.as_agent, item, self.speaker)
+        else:
+            said = announce(self.story, item, self.speaker)
         if said:
             targets = (announced(self.story, answer.formula, answer.value) for answer in said)
             self.last = tuple(target for target in targets if target)

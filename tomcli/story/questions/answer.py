@@ -25,6 +25,8 @@ class Answer:
     `expected` and `passed`: a question told with an expectation (`=> box`, `=> "The …"`), what it
     expected (as `value` is written, or the English) and whether the answer met it; None without one.
     `because`: an answer explained (`--explain`), its decisive events, oldest first; None if not.
+    `knows`: an answer from an agent's own point of view (`tomcli.story.mind`), whether the agent
+    knows it (true in every world it considers) rather than only believes it; None from the narrator's.
     """
 
     formula: Formula
@@ -34,3 +36,4 @@ class Answer:
     expected: Expectation | None = None
     passed: bool | None = None
     because: tuple[Because, ...] | None = None
+    knows: bool | None = None

@@ -40,7 +40,7 @@ from collections.abc import Callable
 from tomcli.logic.actions import Action, Claim, Tell, Witnessed, obs
 from tomcli.logic.engines.general.histories import DONE as HAPPENED
 from tomcli.logic.engines.general.histories import Said, copies
-from tomcli.logic.formulas import Believes, Sees
+from tomcli.logic.formulas import IN, Atom, Believes, GroundAtom, Sees
 from tomcli.logic.plausibility import PerRanking, PlausibilityModel, World, normalised
 from tomcli.logic.semantics import holds
 
@@ -104,14 +104,29 @@ def witnessed_update(
     return _product(model, actual, event, observes, step, doubters)
 
 
-def doubting(offsets: tuple[int, ...]) -> PerRanking[dict[World, int]]:
+def doubting(
+    offsets: tuple[int, ...], possible: Callable[[World], bool] = lambda _world: True
+) -> PerRanking[dict[World, int]]:
     """A doubter's row where it missed an event: its worlds where nothing happened first, then
-    their copies at each offset (where the event did), less plausible, each keeping its order."""
+    their copies at each offset (where the event did), less plausible, each keeping its order;
+    of those copies, only the `possible` ones."""
     return PerRanking(
         lambda ranking: normalised(
-            {v + shift: (rank, r) for rank, shift in enumerate((0, *offsets)) for v, r in ranking.items()}
+            {
+                v + shift: (rank, r)
+                for rank, shift in enumerate((0, *offsets))
+                for v, r in ranking.items()
+                if not rank or possible(v + shift)
+            }
         )
     )
+
+
+def one_place(label: frozenset[GroundAtom]) -> bool:
+    """Is every object of the label in one container at most?  A doubter that missed a move does
+    not consider its put without its removal (a move is the two, Section 6.2)."""
+    placed = [atom.args[0] for atom in label if isinstance(atom, Atom) and atom.predicate == IN]
+    return len(placed) == len(set(placed))
 
 
 def _product(
@@ -131,7 +146,7 @@ def _product(
         return _public(model, actual, event, step)
     labels = model.labels + copies(model.labels, step, HAPPENED, event.assignments)
     shifted = PerRanking(lambda ranking: {v + n: r for v, r in ranking.items()})  # a row's DONE copy
-    doubted = doubting((n,))
+    doubted = doubting((n,), lambda world: one_place(labels[world]))
     rankings: dict[str, list[dict[World, int]]] = {}
     for agent, per_world in model.rankings.items():
         done = [

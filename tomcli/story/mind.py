@@ -1,0 +1,247 @@
+"""An agent's own point of view: answers as that agent believes them, hedged by what it knows.
+
+The narrator's point of view (the default) takes the story to be true.  An agent's own
+(`--as Pepper`, `Tom(as_agent="Pepper")`) answers every question as that agent believes
+it: the question is asked under `B_Pepper`, as if it began `Where does Pepper think …`.
+The story is told with the agent among the engine's doubters
+(`tomcli.logic.engines.general.edge_conditioned`): where it did not observe an event, it
+believes that nothing happened, but considers, less plausibly, that the event did.  So it
+*knows* (truth in every world it considers) only what nothing it missed could have changed,
+and an answer says which:
+
+    The cube is in box 2.                                  (it knows)
+    I think the cube is in box 2, but I did not see what Anne did.   (it only believes)
+    I don't know where the cube is.                        (it believes no answer)
+
+Each answer carries `knows`.  Who is in the room is known to everyone (Section 5.1) and
+answered as the narrator does; questions the narrator answers from the story's sentences
+rather than from beliefs (`Where was …`, `Where did … put …`) are refused: the agent may not
+have seen those sentences happen.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from contextlib import contextmanager
+from dataclasses import replace
+from functools import reduce
+from typing import Any, cast
+
+from tomcli.errors import TomError
+from tomcli.language import ast
+from tomcli.logic.actions import Action, GeneralSpec, Tell, WatchAction
+from tomcli.logic.engines import BeliefEngine, DoubtingEngine
+from tomcli.logic.formulas import And, Believes, Formula, Not, in_atom, substitute, variables
+from tomcli.logic.models import EpistemicState
+from tomcli.story import english
+from tomcli.story.announcements import announce
+from tomcli.story.explain.explanation import Grounds
+from tomcli.story.queries import X, whereabouts
+from tomcli.story.questions.answer import Answer
+from tomcli.story.questions.registry import ask, off_the_model, rests_on
+from tomcli.story.story import Story
+
+
+def unknown_agent(story: Story, agent: str) -> TomError | None:
+    """Why questions cannot be answered as `agent` yet (it is not in the story), if they cannot."""
+    if agent in story.world.agents:
+        return None
+    return TomError(
+        f"{agent} is not in the story yet: questions are answered as {agent} believes",
+        column=None,
+        hint=f"name {agent} first, e.g. '{agent} and Anne are in the room.'",
+    )
+
+
+def ask_as(story: Story, agent: str, question: ast.Question) -> tuple[Answer, tuple[Grounds, ...]]:
+    """The agent's own answer to `question`, and what it rests on (for `Why?`)."""
+    refused = unknown_agent(story, agent)
+    if refused is not None:
+        raise refused
+    if isinstance(question, ast.InRoom):  # everyone observes who is in the room (Section 5.1)
+        answer = ask(story, question)
+        return replace(answer, knows=True), rests_on(story, question, answer)
+    why_not = off_the_model(question)
+    if why_not is not None:
+        raise TomError(
+            f"asked as {agent}, this is not answered: {why_not}",
+            column=None,
+            hint=f"ask what {agent} believes, e.g. 'Where is the …?'",
+        )
+    engine = story.engine
+    assert isinstance(engine, DoubtingEngine), "an agent's own story is told on a doubting engine"
+    with _believed_by(story, agent):
+        answer = ask(story, question)
+    claim = _claim(story, answer.formula, answer.value)
+    believes = claim is not None and story.holds(Believes(agent, claim))
+    knows = believes and claim is not None and engine.knows(agent, claim)
+    if knows:
+        say = answer.say
+    elif believes:
+        say = hedged(answer.say, missed(story, agent))
+    else:
+        say = not_known(story, question)
+    rewritten = _asked_of(question, agent)
+    grounds: tuple[Grounds, ...] = ()
+    formula: Formula = Believes(agent, answer.formula)
+    if rewritten is not None:
+        own = ask(story, rewritten)
+        grounds, formula = rests_on(story, rewritten, own), own.formula
+    return replace(answer, formula=formula, say=say, knows=knows), grounds
+
+
+def _asked_of(question: ast.Question, agent: str) -> ast.Question | None:
+    """The question with the agent as its first believer (`Where does Pepper think …`), for the
+    forms that have believers; None for the others."""
+    if not isinstance(question, ast.Where | ast.Whether | ast.WhatIn | ast.Who | ast.Knows | ast.KnowsThat):
+        return None
+    believers = (ast.Name(agent), *question.believers)
+    fields = (believers if field == "believers" else getattr(question, field) for field in question.fields)
+    return cast(ast.Question, cast(Any, type(question))(*fields))
+
+
+def _claim(story: Story, formula: Formula, value: object) -> Formula | None:
+    """What an answer asserts, as one formula: the formula or its negation for a yes or no, the
+    rows found for a query, and for a query that found nothing that nothing fits.  None where the
+    answer asserts nothing one formula says (no row of a query of several variables)."""
+    if isinstance(value, bool):
+        return formula if value else Not(formula)
+    assert isinstance(value, tuple)
+    free = variables(formula)
+    rows = [row if isinstance(row, tuple) else (row,) for row in value]
+    if rows:
+        return reduce(And, (substitute(formula, dict(zip(free, row, strict=True))) for row in rows))
+    if len(free) != 1:
+        return None
+    world = story.world
+    names = sorted({*world.containers, *world.objects, *world.agents})
+    if not names:
+        return None
+    nowhere: list[Formula] = [Not(substitute(formula, {free[0]: name})) for name in names]
+    return reduce(And, nowhere)
+
+
+def missed(story: Story, agent: str) -> str:
+    """What the agent did not see, as the clause after "but" (who acted, never what they did)."""
+    actors: list[str] = []
+    unattributed = False
+    for _index, action in story.missed.get(agent, ()):
+        actor = _actor(action)
+        if actor is None:
+            unattributed = True
+        elif actor not in actors:
+            actors.append(actor)
+    if not actors:
+        return "I did not see everything that happened"
+    clause = f"I did not see what {english.listing(actors)} did"
+    return clause + (", nor everything else that happened" if unattributed else "")
+
+
+def _actor(action: GeneralSpec) -> str | None:
+    """Who took an action (None for a narrated fact, which no one in the story did)."""
+    if isinstance(action, Action):
+        return action.actor
+    if isinstance(action, WatchAction):
+        return action.action.actor
+    if isinstance(action, Tell):
+        return action.speaker
+    return None
+
+
+def hedged(say: str, but: str) -> str:
+    """An answer the agent believes but does not know: `I think …, but …`."""
+    body = say.rstrip(".")
+    if body in ("Yes", "No"):
+        return f"I think {'so' if body == 'Yes' else 'not'}, but {but}."
+    return f"I think {_lowered(body)}, but {but}."
+
+
+def _lowered(say: str) -> str:
+    """A sentence to go after other words: its first word in lower case, unless it is a name."""
+    first, _, rest = say.partition(" ")
+    return f"{first.lower()} {rest}" if first in ("The", "Nothing", "Nobody", "At", "If") else say
+
+
+def not_known(story: Story, question: ast.Question) -> str:
+    """What the agent says when it believes no answer to the question."""
+    if isinstance(question, ast.Where):
+        world = story.world
+        believers = [world.resolve_agent(name) for name in question.believers]
+        obj = english.the(world.resolve_thing(question.obj))
+        if question.looks and believers:
+            *outer, searcher = believers
+            return f"I don't know where {english.believing(outer)}{searcher} will look for {obj}."
+        return f"I don't know where {english.believing(believers)}{obj} is."
+    return "I don't know."
+
+
+@contextmanager
+def _believed_by(story: Story, agent: str) -> Iterator[None]:
+    """While in the block, the story's engine answers every formula φ as `B_agent φ`."""
+    engine = story.engine
+    story.engine = _Believed(engine, agent)
+    try:
+        yield
+    finally:
+        story.engine = engine
+
+
+class _Believed:
+    """An engine seen through an agent's beliefs: `holds(φ)` is `B_agent φ` (nothing else changes)."""
+
+    def __init__(self, engine: BeliefEngine, agent: str) -> None:
+        self._engine = engine
+        self._agent = agent
+        self.max_worlds = engine.max_worlds
+        self.past_bound = engine.past_bound
+
+    def add_agent(self, agent: str) -> None:
+        self._engine.add_agent(agent)
+
+    def apply(self, action: GeneralSpec) -> None:
+        raise AssertionError("an agent's point of view answers questions; it tells nothing")
+
+    def holds(self, formula: Formula) -> bool:
+        return self._engine.holds(Believes(self._agent, formula))
+
+    def constants_at(self, predicate: str, position: int) -> frozenset[str]:
+        return self._engine.constants_at(predicate, position)
+
+    def explicit_state(self) -> EpistemicState:
+        return self._engine.explicit_state()
+
+
+def announce_as(story: Story, agent: str, item: ast.Announcing, speaker: str | None = None) -> list[Answer]:
+    """Section 6.3 from the agent's beliefs: it tells someone where a thing is when it believes
+    them wrong, plainly if it knows it, hedged if it only believes it; it asks when it does not
+    know where the thing is itself."""
+    refused = unknown_agent(story, agent)
+    if refused is not None:
+        raise refused
+    engine = story.engine
+    assert isinstance(engine, DoubtingEngine), "an agent's own story is told on a doubting engine"
+    with _believed_by(story, agent):
+        said = announce(story, item, speaker)
+        if isinstance(item, ast.Intent):
+            obj = story.world.resolve_thing(item.obj)
+            if not whereabouts(story, obj):
+                question = f"Does anyone know where {english.the(obj)} is?"
+                return [Answer(Believes(agent, in_atom(obj, X)), (), question, knows=False)]
+    person = story.world.resolve_agent(
+        item.agent if isinstance(item, ast.Reach) else _intent_speaker(item, speaker)
+    )
+    spoken = []
+    for answer in said:
+        claim = _claim(story, answer.formula, answer.value)
+        knows = claim is not None and engine.knows(agent, claim)
+        body = _lowered(answer.say)
+        say = f"{person}, {body}" if knows else f"{person}, I think {body}"
+        spoken.append(replace(answer, formula=Believes(agent, answer.formula), say=say, knows=knows))
+    return spoken
+
+
+def _intent_speaker(item: ast.Intent, speaker: str | None) -> ast.Name:
+    """Who says an intent (`announce` has refused one that names nobody)."""
+    name = item.speaker or (ast.Name(speaker) if speaker else None)
+    assert name is not None, "announce refuses an intent that names no speaker"
+    return name
