@@ -37,6 +37,7 @@ from tomcli.logic.formulas import Believes, Formula, in_atom
 from tomcli.logic.models import EpistemicState
 from tomcli.story.announcements import SILENT
 from tomcli.story.lookalikes import as_warning
+from tomcli.story.mind import not_a_name
 from tomcli.story.queries import X, solutions
 from tomcli.story.questions.answer import Answer, Expectation
 from tomcli.story.questions.why_answer import WhyAnswer
@@ -103,6 +104,8 @@ class Tom:
     `explain`: every answer that can be explained carries its `because` (`--explain`);
     `max_worlds`, `timeout`: what one line may cost, in worlds and seconds, before it is refused
     with the story kept (`--max-worlds`, `--timeout`; the timeout holds on the main thread only);
+    `as_agent`: answer as that agent believes, in the first person, each answer with `knows`
+    (`--as`); None (the default) answers as the narrator, the story taken as true;
     `source`: how errors and warnings name the lines told.
     """
 
@@ -116,12 +119,16 @@ class Tom:
         explain: bool = False,
         max_worlds: int = MAX_WORLDS,
         timeout: float | None = None,
+        as_agent: str | None = None,
         source: str = TELL_SOURCE,
     ) -> None:
         if trust not in set(ast.TrustPolicy):  # (a StrEnum: its members are the strings themselves)
             raise ValueError(f"trust={trust!r}: choose one of {TRUST_CHOICES}")
         if max_worlds < 1:
             raise ValueError(f"max_worlds={max_worlds!r}: give a number of worlds, 1 or more")
+        problem = None if as_agent is None else not_a_name(as_agent)
+        if problem is not None:
+            raise ValueError(f"as_agent={as_agent!r}: {problem}")
         if timeout is not None and timeout <= 0:
             raise ValueError(f"timeout={timeout!r}: give seconds above 0, or None for no limit")
         self._settings = Session(
@@ -132,6 +139,7 @@ class Tom:
             strict=strict,
             limits=Limits(max_worlds, timeout),
             explain=explain,
+            as_agent=as_agent,
         )
         self.reset()
 

@@ -104,13 +104,14 @@ def replay(
     strict: bool = False,
     limits: Limits = NO_LIMITS,
     explain: bool = False,
+    as_agent: str | None = None,
 ) -> Iterator[Reply | Refusal]:
     """Every answer of a story file (`-`: standard input), in order, each story of it told on its
     own; a refused line ends its story with a `Refusal`.  A file that cannot be read raises `TomError`.
     `log_silence`: announcements not made come as SILENT replies too (see `Session`); `strict`: a new
     name one typo away from a known one is refused (without it, warned of on stderr); `limits`: the
     bounds on a line's worlds and time (`--max-worlds`, `--timeout`); `explain`: each answer comes
-    with its explanation (`--explain`)."""
+    with its explanation (`--explain`); `as_agent`: answers as that agent believes them (`--as`)."""
     source = source_name(path)
     lines = story_lines(path)
     for start, end in _stories(lines):
@@ -122,6 +123,7 @@ def replay(
             strict=strict,
             limits=limits,
             explain=explain,
+            as_agent=as_agent,
         )
         yield from _replies_of(session, lines, start, end)
 

@@ -27,6 +27,7 @@ from tomcli.perception.events import DECLARED, Event, Notice, Warn
 from tomcli.story import checks
 from tomcli.story.announcements import Silence, announce, announce_reach, reach_silence, silence
 from tomcli.story.english import the
+from tomcli.story.mind import announce_as, ask_as
 from tomcli.story.names import name_key
 from tomcli.story.questions.answer import Answer
 from tomcli.story.questions.registry import ask
@@ -65,6 +66,7 @@ class Bridge:
     respond: Respond
     limits: Limits = NO_LIMITS  # `--max-worlds` and `--timeout`, for each event
     log_silence: bool = False  # also respond SILENT, with the reason, to an announcement not made (for logs)
+    as_agent: str | None = None  # `--as`: answer and announce as this agent believes (`tomcli.story.mind`)
     kinds: dict[str, str] = field(default_factory=dict)  # name key -> agent | object | container
     closed: set[str] = field(default_factory=set)  # kinds an entities line listed completely
     holder: dict[str, str] = field(default_factory=dict)  # object -> the agent holding it
@@ -74,7 +76,7 @@ class Bridge:
     events: int = 0
 
     def __post_init__(self) -> None:
-        self._story = Story()
+        self._story = Story(doubters=frozenset({self.as_agent}) if self.as_agent else frozenset())
         self._story.max_worlds = self.limits.max_worlds
 
     @property
@@ -144,9 +146,13 @@ class Bridge:
         if agent is None or container is None:
             return
         # Nothing was ever put into a box the story has not heard of: no false belief about it.
-        answers = (
-            announce_reach(self.story, agent, container) if container in self.story.world.containers else []
-        )
+        answers = []
+        if container in self.story.world.containers:
+            answers = (
+                announce_as(self.story, self.as_agent, ast.Reach(ast.Name(agent), ast.Name(container)))
+                if self.as_agent is not None
+                else announce_reach(self.story, agent, container)
+            )
         self._speak(
             event, f"{agent} reaches for {the(container)}", answers, lambda: reach_silence(agent, container)
         )
@@ -159,7 +165,11 @@ class Bridge:
             self._ask(event)
         elif isinstance(item, ast.Intent):
             try:
-                answers = announce(self.story, item, speaker)
+                answers = (
+                    announce_as(self.story, self.as_agent, item, speaker)
+                    if self.as_agent is not None
+                    else announce(self.story, item, speaker)
+                )
             except TomError as error:
                 self.warn(Notice.about(event, f"{event.describe()}: {error.message}", error.hint))
                 return
@@ -179,7 +189,11 @@ class Bridge:
             expected = None if asked.expected is None else show(asked.expected)
         try:
             with time_limit(self.limits.timeout):
-                answer = ask(self.story, asked.question)
+                answer = (
+                    ask_as(self.story, self.as_agent, asked.question)[0]
+                    if self.as_agent is not None
+                    else ask(self.story, asked.question)
+                )
         except (LineTimeout, MemoryError) as error:
             self.warn(
                 Notice.about(event, f"{event.describe()}: not answered: {_exhausted(error, self.limits)}")

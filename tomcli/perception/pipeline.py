@@ -43,11 +43,12 @@ class Tracker:
     first_frame: int | None = None  # the line of the first frame in a stream read as events
     limits: Limits = NO_LIMITS  # `--max-worlds` and `--timeout`, for each event
     log_silence: bool = False  # announcements not made come as SILENT replies too (see `Bridge`)
+    as_agent: str | None = None  # `--as`: answers and announcements as this agent believes (`Bridge`)
     clock: Callable[[], float] = time.monotonic  # the wall clock a quiet live stream runs on (`idle`)
 
     def __post_init__(self) -> None:
         self._heard = self.clock()  # when the last line came
-        self.bridge = Bridge(self._warn, self.respond, self.limits, self.log_silence)
+        self.bridge = Bridge(self._warn, self.respond, self.limits, self.log_silence, self.as_agent)
         self.cleaner = EventCleaner(self._warn, self.window, self.debounce)
         self.triggers = Triggers(self._warn, self.geometry, self.source)
 

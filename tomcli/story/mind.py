@@ -42,6 +42,14 @@ from tomcli.story.questions.registry import ask, off_the_model, rests_on
 from tomcli.story.story import Story
 
 
+def not_a_name(name: str) -> str | None:
+    """Why `name` cannot be the agent answers are asked of (`--as`), if it cannot: it must be
+    written as stories write agents, capitalised (`Pepper`, `Mary-Ann`)."""
+    if name[:1].isupper() and name.replace("-", "").replace("'", "").isalnum():
+        return None
+    return f"{name!r} is not an agent's name: write it capitalised, e.g. 'Pepper'"
+
+
 def unknown_agent(story: Story, agent: str) -> TomError | None:
     """Why questions cannot be answered as `agent` yet (it is not in the story), if they cannot."""
     if agent in story.world.agents:

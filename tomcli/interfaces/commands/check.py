@@ -10,7 +10,13 @@ from typing import Annotated
 import typer
 
 from tomcli.errors import TomError, printable
-from tomcli.interfaces.commands.options import Containers, ContainersOption, StrictOption, TrustOption
+from tomcli.interfaces.commands.options import (
+    AsOption,
+    Containers,
+    ContainersOption,
+    StrictOption,
+    TrustOption,
+)
 from tomcli.interfaces.expectations import expected_and_got
 from tomcli.interfaces.junit import Case, junit_xml
 from tomcli.interfaces.outputs import atomic_output, refuse_inputs_as_outputs, usage_error
@@ -27,6 +33,7 @@ def check(
     containers: ContainersOption = Containers.closed,
     trust: TrustOption = TrustPolicy.everyone,
     strict: StrictOption = False,
+    as_agent: AsOption = None,
     junit: Annotated[
         Path | None,
         typer.Option(
@@ -45,7 +52,9 @@ def check(
         junit_file = outputs.enter_context(atomic_output(junit, "--junit")) if junit else None
         with progress("checking", len(files)) as advance:
             for path in files:
-                cases.extend(_check_file(path, verbose, containers is Containers.open, trust, strict))
+                cases.extend(
+                    _check_file(path, verbose, containers is Containers.open, trust, strict, as_agent)
+                )
                 advance()
         failed = sum(case.failure is not None or case.error is not None for case in cases)
         print(f"{len(cases) - failed} passed, {red(f'{failed} failed') if failed else '0 failed'}")
@@ -55,13 +64,13 @@ def check(
 
 
 def _check_file(
-    path: str, verbose: bool, open_containers: bool, trust: TrustPolicy, strict: bool
+    path: str, verbose: bool, open_containers: bool, trust: TrustPolicy, strict: bool, as_agent: str | None
 ) -> list[Case]:
     """A file's expectations checked, failures printed as they come; a file without any is warned of."""
     source = source_name(path)
     cases: list[Case] = []
     try:
-        for told in replay(path, open_containers, trust, strict=strict):
+        for told in replay(path, open_containers, trust, strict=strict, as_agent=as_agent):
             if isinstance(told, Refusal):
                 report(told)
                 cases.append(Case(source, told.error.line, f"line {told.error.line}", error=told.render()))

@@ -15,7 +15,13 @@ from typing import Annotated
 
 import typer
 
-from tomcli.interfaces.commands.options import MaxWorldsOption, StoryOption, StrictOption, TimeoutOption
+from tomcli.interfaces.commands.options import (
+    AsOption,
+    MaxWorldsOption,
+    StoryOption,
+    StrictOption,
+    TimeoutOption,
+)
 from tomcli.interfaces.commands.voice import VoiceOptions, speaks
 from tomcli.logic.engines import MAX_WORLDS
 
@@ -51,6 +57,7 @@ def listen(
     strict: StrictOption = False,
     max_worlds: MaxWorldsOption = MAX_WORLDS,
     timeout: TimeoutOption = None,
+    as_agent: AsOption = None,
 ) -> None:
     """Answer questions from a speech recogniser's transcript on standard input."""
     from tomcli.errors import TomError
@@ -62,7 +69,12 @@ def listen(
     from tomcli.story.session import Limits, Session
 
     session = Session(
-        STDIN_NAME, speaker=speaker, log_silence=True, strict=strict, limits=Limits(max_worlds, timeout)
+        STDIN_NAME,
+        speaker=speaker,
+        log_silence=True,
+        strict=strict,
+        limits=Limits(max_worlds, timeout),
+        as_agent=as_agent,
     )
     try:
         if story:

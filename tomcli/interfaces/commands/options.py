@@ -10,6 +10,7 @@ from typing import Annotated
 import typer
 
 from tomcli.language.ast import TrustPolicy
+from tomcli.story.mind import not_a_name
 
 
 class Containers(StrEnum):
@@ -80,6 +81,26 @@ DpiOption = Annotated[
         "--dpi",
         callback=finite_between(*DPI_RANGE, "dots per inch"),
         help=f"Resolution of PNG (and the scale of SVG/PDF), {DPI_RANGE[0]:g} to {DPI_RANGE[1]:g}.",
+    ),
+]
+
+
+def agent_name(value: str | None) -> str | None:
+    """`--as`'s check: an agent's name as stories write it (`tomcli.story.mind.not_a_name`)."""
+    problem = None if value is None else not_a_name(value)
+    if problem is not None:
+        raise typer.BadParameter(problem)
+    return value
+
+
+AsOption = Annotated[
+    str | None,
+    typer.Option(
+        "--as",
+        metavar="AGENT",
+        callback=agent_name,
+        help="Answer as AGENT believes, in the first person: plainly what it knows, hedged what it "
+        "only believes (JSON: 'knows'). Without it, the narrator answers: the story is true.",
     ),
 ]
 StrictOption = Annotated[

@@ -11,6 +11,7 @@ from click.core import ParameterSource
 
 from tomcli.errors import TomError, printable
 from tomcli.interfaces.commands.options import (
+    AsOption,
     Containers,
     ContainersOption,
     MaxWorldsOption,
@@ -40,6 +41,7 @@ def run(
     strict: StrictOption = False,
     max_worlds: MaxWorldsOption = MAX_WORLDS,
     timeout: TimeoutOption = None,
+    as_agent: AsOption = None,
     explain: Annotated[
         bool,
         typer.Option(
@@ -68,6 +70,7 @@ def run(
                     strict=strict,
                     limits=Limits(max_worlds, timeout),
                     explain=explain,
+                    as_agent=as_agent,
                 )
                 for told in told_lines:
                     if isinstance(told, Refusal):

@@ -5,6 +5,7 @@ from __future__ import annotations
 import typer
 
 from tomcli.interfaces.commands.options import (
+    AsOption,
     Containers,
     ContainersOption,
     MaxWorldsOption,
@@ -27,6 +28,7 @@ def shell(
     strict: StrictOption = False,
     max_worlds: MaxWorldsOption = MAX_WORLDS,
     timeout: TimeoutOption = None,
+    as_agent: AsOption = None,
 ) -> None:
     """Tell a story line by line and ask about it (what `tom` with no command does)."""
     from tomcli.interfaces.shell.app import start
@@ -39,5 +41,6 @@ def shell(
         trust=trust,
         strict=strict,
         limits=Limits(max_worlds, timeout),
+        as_agent=as_agent,
     )
     raise typer.Exit(start(voice.settings(), story, session))

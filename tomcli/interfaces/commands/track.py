@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING, Annotated, Any
 import typer
 
 from tomcli.errors import TomError, printable
-from tomcli.interfaces.commands.options import MaxWorldsOption, TimeoutOption
+from tomcli.interfaces.commands.options import AsOption, MaxWorldsOption, TimeoutOption
 from tomcli.interfaces.commands.voice import VoiceOptions, speaks
 from tomcli.interfaces.outputs import atomic_output, refuse_inputs_as_outputs
 from tomcli.interfaces.speech.voice import open_voice
@@ -94,6 +94,7 @@ def track(
     voice: VoiceOptions,
     max_worlds: MaxWorldsOption = MAX_WORLDS,
     timeout: TimeoutOption = None,
+    as_agent: AsOption = None,
 ) -> None:
     """Follow a perception stream: events (Section 5.1) or 3-D frames through triggers (Section 4)."""
     from tomcli.interfaces.stories import report
@@ -129,6 +130,7 @@ def track(
             on_event=record,
             limits=Limits(max_worlds, timeout),
             log_silence=True,
+            as_agent=as_agent,
         )
         try:
             for number, text in stream_lines(path, idle=min(window, debounce) / 2 or 0.05):
