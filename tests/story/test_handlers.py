@@ -125,11 +125,11 @@ def test_every_sentence_type_registers_what_explanations_say_of_it():
         *(ast.Put, ast.Hide, ast.Move, ast.Remove, ast.Look, ast.Fact, ast.Enter, ast.Together),
         *(ast.Observed, ast.Noticed),
     }
-    assert outing_kinds() == {ast.Leave, ast.Gaze, ast.Enter, ast.StopWatching}
+    assert outing_kinds() == {ast.Leave, ast.Gaze, ast.Enter, ast.StopWatching, ast.Unseen}
     assert _registering("witnessed") == {ast.Observed, ast.Noticed, ast.Hide}  # a hiding: by its agent alone
     assert _registering("placed") == {ast.Put, ast.Hide, ast.Move, ast.Fact}
     assert _registering("presence") == {ast.Enter, ast.Leave, ast.Presence}
-    assert _registering("sight") == {ast.Enter, ast.Leave, ast.Gaze}
+    assert _registering("sight") == {ast.Enter, ast.Leave, ast.Gaze, ast.Unseen}
 
 
 def test_a_sentence_s_words_are_looked_up_by_its_kind():

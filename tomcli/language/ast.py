@@ -246,7 +246,20 @@ class Noticed(Node):
 
 Benchmark = Together | Look | Setting | Aside | Away | Stay | Observed | Noticed
 
-Statement = Enter | Leave | Put | Hide | Remove | Move | Fact | Presence | Gaze | Conversation | Benchmark
+
+class Unseen(Node):
+    """`Pepper cannot see the basket.` (`seen` false) / `Pepper can see the basket again.` (true):
+    whether the agent observes what goes into the container or comes out of it."""
+
+    agent: Name
+    container: Name
+    seen: bool
+    span: Span = NOWHERE
+
+
+Statement = (
+    Enter | Leave | Put | Hide | Remove | Move | Fact | Presence | Gaze | Conversation | Benchmark | Unseen
+)
 
 
 # ---------------------------------------------------------------- questions

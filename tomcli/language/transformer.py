@@ -230,6 +230,14 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
         agent, container = _names(children)
         return ast.Look(agent, container, _span(children))
 
+    def cannot_see(self, children: Children) -> ast.Unseen:
+        agent, container = _names(children)
+        return ast.Unseen(agent, container, False, _span(children))
+
+    def can_see(self, children: Children) -> ast.Unseen:
+        agent, container = _names(children)
+        return ast.Unseen(agent, container, True, _span(children))
+
     def gaze(self, children: Children) -> ast.Gaze:
         (agent,) = _names(children)
         return ast.Gaze(agent, any(t.type == "LOOK_AWAY" for t in children), _span(children))

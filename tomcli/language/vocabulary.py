@@ -104,6 +104,10 @@ TERMINALS: dict[str, Terminal] = {
     "LOOK_IN": Terminal("'looked in'", verb=True, suggested=("looked in",)),
     "LOOK_AWAY": Terminal("'looks away'", verb=True),
     "LOOK_BACK": Terminal("'looks back'", verb=True),
+    # described in words, which sort after every quoted keyword: the first eight a syntax error
+    # lists after a name stay the commonest verbs
+    "CANNOT_SEE": Terminal("a container out of sight ('cannot see')", verb=True),
+    "CAN_SEE": Terminal("a container in sight again ('can see')", verb=True),
     "CONTAINERS": Terminal("'containers'"),
     "OPEN": Terminal("'open'"),
     "CLOSED": Terminal("'closed'"),

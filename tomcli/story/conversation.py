@@ -28,6 +28,7 @@ class Conversation:
     watches: dict[str, dict[str, bool]] = field(default_factory=dict)  # watcher -> watched -> secret
     rooms: dict[str, str | None] = field(default_factory=dict)  # agent -> its room, as of the last event
     revision: int = 0
+    unseen: dict[str, frozenset[str]] = field(default_factory=dict)  # agent -> containers it cannot see
     # `World.moves` when every agent's room here was last known to be the world's (`moved`)
     in_step: int = field(default=-1, init=False)
     # Each change of room as it is noted: who, from which room, to which, at which event, in four
@@ -91,6 +92,16 @@ class Conversation:
 
     def _left(self, agent: str, room: str) -> float:
         return self.stays[(agent, room)][-1][1]
+
+    def set_unseen(self, agent: str, container: str, unseen: bool) -> None:
+        """From now on the agent cannot see the container (`unseen`), or can again."""
+        containers = self.unseen.get(agent, frozenset())
+        containers = containers | {container} if unseen else containers - {container}
+        if containers:
+            self.unseen[agent] = containers
+        else:
+            self.unseen.pop(agent, None)
+        self.revision += 1
 
     def set_policy(self, policy: ast.TrustPolicy) -> None:
         self.policy = policy

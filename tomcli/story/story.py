@@ -24,6 +24,7 @@ from itertools import chain
 from tomcli.errors import TomError
 from tomcli.language import ast
 from tomcli.logic.actions import (
+    Action,
     Assigning,
     GeneralSpec,
     PresenceChange,
@@ -50,6 +51,7 @@ from tomcli.story.handlers import AFTER_ACTION, HANDLERS, handler_for
 from tomcli.story.lookalikes import slip
 from tomcli.story.names import name_key
 from tomcli.story.sentences import events, telling, witnesses  # noqa: F401  (importing them registers their handlers)
+from tomcli.story.sentences.sight import seen_only
 from tomcli.story.world import World
 
 
@@ -222,6 +224,8 @@ class Story:
 
     # ------------------------------------------------------------------ for the handlers
     def act(self, action: GeneralSpec) -> None:
+        if self.conversation.unseen and isinstance(action, Action):
+            action = seen_only(self, action)
         for doubter in self.doubters:
             if not self._observes(doubter, action):
                 self.missed[doubter].append((len(self._told), action))
