@@ -106,6 +106,8 @@ class Tom:
     with the story kept (`--max-worlds`, `--timeout`; the timeout holds on the main thread only);
     `as_agent`: answer as that agent believes, in the first person, each answer with `knows`
     (`--as`); None (the default) answers as the narrator, the story taken as true;
+    `sees_everything`: the agent `as_agent` names observes every event and hears every telling,
+    unseen by the others (the narrator as an agent of the story: its answers are the narrator's);
     `source`: how errors and warnings name the lines told.
     """
 
@@ -120,6 +122,7 @@ class Tom:
         max_worlds: int = MAX_WORLDS,
         timeout: float | None = None,
         as_agent: str | None = None,
+        sees_everything: bool = False,
         source: str = TELL_SOURCE,
     ) -> None:
         if trust not in set(ast.TrustPolicy):  # (a StrEnum: its members are the strings themselves)
@@ -129,6 +132,8 @@ class Tom:
         problem = None if as_agent is None else not_a_name(as_agent)
         if problem is not None:
             raise ValueError(f"as_agent={as_agent!r}: {problem}")
+        if sees_everything and as_agent is None:
+            raise ValueError("sees_everything=True: name the agent that sees it, with as_agent")
         if timeout is not None and timeout <= 0:
             raise ValueError(f"timeout={timeout!r}: give seconds above 0, or None for no limit")
         self._settings = Session(
@@ -140,6 +145,7 @@ class Tom:
             limits=Limits(max_worlds, timeout),
             explain=explain,
             as_agent=as_agent,
+            sees_everything=sees_everything,
         )
         self.reset()
 

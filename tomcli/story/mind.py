@@ -15,8 +15,8 @@ and an answer says which:
 
 Each answer carries `knows`.  Who is in the room is known to everyone (Section 5.1) and
 answered as the narrator does; questions the narrator answers from the story's sentences
-rather than from beliefs (`Where was …`, `Where did … put …`) are refused: the agent may not
-have seen those sentences happen.
+rather than from beliefs (`Where was …`, `Where did … put …`) are answered so too while the
+agent has missed nothing, and refused once it has: it may not have seen them happen.
 """
 
 from __future__ import annotations
@@ -70,6 +70,9 @@ def ask_as(story: Story, agent: str, question: ast.Question) -> tuple[Answer, tu
         answer = ask(story, question)
         return replace(answer, knows=True), rests_on(story, question, answer)
     why_not = off_the_model(question)
+    if why_not is not None and not story.missed.get(agent):  # it saw every sentence happen
+        answer = ask(story, question)
+        return replace(answer, knows=True), rests_on(story, question, answer)
     if why_not is not None:
         raise TomError(
             f"asked as {agent}, this is not answered: {why_not}",
@@ -243,7 +246,10 @@ def announce_as(story: Story, agent: str, item: ast.Announcing, speaker: str | N
         claim = _claim(story, answer.formula, answer.value)
         knows = claim is not None and engine.knows(agent, claim)
         body = _lowered(answer.say)
-        say = f"{person}, {body}" if knows else f"{person}, I think {body}"
+        if not knows:  # `I think the cube is …`; `if you are looking for the cube, I think it is …`
+            condition, comma, rest = body.partition(", ") if body.startswith("if ") else ("", "", body)
+            body = f"{condition}{comma}I think {rest}"
+        say = f"{person}, {body}"
         spoken.append(replace(answer, formula=Believes(agent, answer.formula), say=say, knows=knows))
     return spoken
 

@@ -127,6 +127,7 @@ class Session:
     limits: Limits = NO_LIMITS  # `--max-worlds`, `--timeout`
     explain: bool = False  # `--explain`: every answer that can be explained gets its explanation
     as_agent: str | None = None  # `--as`: answer as this agent believes (`tomcli.story.mind`)
+    sees_everything: bool = False  # … an agent that observes every event, unseen: the narrator's answers
     story: Story = field(init=False)
     last: tuple[Grounds, ...] = field(init=False, default=())  # what the last answer or
     # announcement rests on, one target per object (`Why?`)
@@ -137,9 +138,14 @@ class Session:
     _clock: list[int] = field(init=False, default_factory=list)  # per sentence told, `clock` after it
 
     def __post_init__(self) -> None:
-        doubters = frozenset({self.as_agent}) if self.as_agent else frozenset()
+        agent = frozenset({self.as_agent}) if self.as_agent else frozenset()
         self.story = Story(
-            self.engines, self.open_containers, self.trust, strict=self.strict, doubters=doubters
+            self.engines,
+            self.open_containers,
+            self.trust,
+            strict=self.strict,
+            doubters=agent,
+            all_seeing=agent if self.sees_everything else frozenset(),
         )
         self.story.max_worlds = self.limits.max_worlds
 

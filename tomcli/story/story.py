@@ -76,11 +76,14 @@ class Story:
         trust: ast.TrustPolicy = ast.TrustPolicy.everyone,
         strict: bool = False,
         doubters: frozenset[str] = frozenset(),
+        all_seeing: frozenset[str] = frozenset(),
     ) -> None:
-        # Agents that know when they missed something (an agent's own point of view): told on the
-        # one engine that follows them, which keeps, per doubter, the events it missed.
+        # Agents that know when they missed something (an agent's own point of view), and agents
+        # that see everything, unseen (the narrator in the story): told on the one engine that
+        # follows them; the story keeps, per doubter, the events it missed.
         self.doubters = doubters
-        self.engines = (DOUBTING_ENGINE,) if doubters else check_names(engines)
+        self.all_seeing = all_seeing
+        self.engines = (DOUBTING_ENGINE,) if doubters or all_seeing else check_names(engines)
         self.strict = strict  # refuse a new name one slip from a known one, rather than warn of it
         self._warnings: list[TomError] = []  # of the sentence told last: its names' slips, a bound passed
         self.open_containers = open_containers  # the setting a story starts with (its sentence wins)
@@ -98,6 +101,8 @@ class Story:
         # read them on every sentence), replaced only here.
         self.world = World(self.open_containers, read_as_objects=read_as_objects)
         self.world.rooms.container_room.update(placed)
+        for agent in sorted(self.all_seeing):  # in the story from the start, out of everyone's sight
+            self.world.name_agent(agent)
         self.conversation = Conversation(self.trust)
         # The history, kept flat (millions of small objects would keep the garbage collector
         # busy): the sentences told, every action in order, and where each sentence's actions end.
@@ -226,7 +231,7 @@ class Story:
     def act(self, action: GeneralSpec) -> None:
         if self.conversation.unseen and isinstance(action, Action):
             action = seen_only(self, action)
-        for doubter in self.doubters:
+        for doubter in self.doubters - self.all_seeing:
             if not self._observes(doubter, action):
                 self.missed[doubter].append((len(self._told), action))
         try:
@@ -349,9 +354,9 @@ class Story:
         """A new engine of that name on s0 (who sees whom given by rooms, not n² facts)."""
         engine = create(name, list(self.world.agents), self._initial_facts, self._together)
         engine.max_worlds = self._max_worlds
-        if self.doubters:
+        if self.doubters or self.all_seeing:
             assert isinstance(engine, DoubtingEngine), f"the {name} engine has no doubters"
-            engine.doubters = self.doubters
+            engine.doubters, engine.all_seeing = self.doubters, self.all_seeing
         return engine
 
     def _move_engine(self, action: GeneralSpec) -> None:

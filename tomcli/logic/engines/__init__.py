@@ -96,6 +96,9 @@ class DoubtingEngine(Protocol):
     doubters: frozenset[str]
     """Agents that, where they do not observe an event, consider less plausibly that it happened."""
 
+    all_seeing: frozenset[str]
+    """Agents that observe every event and hear every telling, unseen, keeping their own mind."""
+
     def knows(self, agent: str, formula: Formula) -> bool:
         """`K_a φ` at the actual world: φ holds in every world the agent cannot rule out."""
 

@@ -21,8 +21,10 @@ An agent among `doubters` answers for itself and knows when it did not observe s
 (an agent's own point of view, `tomcli.story.mind`): where it does not observe an event, it
 still believes that nothing happened, but it considers, less plausibly, that the event did
 (ranked after every world where nothing did).  Its beliefs are those of the paper's agent;
-what it *knows*, truth in every world it considers, is then never false.  With no doubters
-every ranking is as before.
+what it *knows*, truth in every world it considers, is then never false.  An agent among
+`all_seeing` observes every event and hears every telling, unseen (no one else's rankings
+change), keeping its own mind: the narrator as an agent of the story.  With neither, every
+ranking is as before.
 
 (The action types themselves, `WatchAction`, `Tell` and `Claim`, are in `tomcli.logic.actions`.)
 
@@ -75,6 +77,7 @@ def ontic_update(
     *,
     step: int,
     doubters: frozenset[str] = frozenset(),
+    all_seeing: frozenset[str] = frozenset(),
 ) -> tuple[PlausibilityModel, World]:
     """Definition 3, with the observers among watched pairs decided in each world."""
     extra = obs(action.assignments) | {action.actor}
@@ -88,7 +91,7 @@ def ontic_update(
             return [agent in extra or sees(model, actual, actual, watched, agent, action.actor)] * len(worlds)
         return [sees(model, actual, w, watched, agent, action.actor) for w in worlds]
 
-    return _product(model, actual, action, observes, step, doubters)
+    return _product(model, actual, action, observes, step, doubters, all_seeing)
 
 
 def witnessed_update(
@@ -98,10 +101,11 @@ def witnessed_update(
     *,
     step: int,
     doubters: frozenset[str] = frozenset(),
+    all_seeing: frozenset[str] = frozenset(),
 ) -> tuple[PlausibilityModel, World]:
     """A narrated change seen by a fixed set of agents (the same in every world)."""
     observes = lambda agent: [agent in event.observers] * len(model)  # noqa: E731
-    return _product(model, actual, event, observes, step, doubters)
+    return _product(model, actual, event, observes, step, doubters, all_seeing)
 
 
 def doubting(
@@ -136,12 +140,14 @@ def _product(
     observes: Callable[[str], list[bool]],
     step: int,
     doubters: frozenset[str] = frozenset(),
+    all_seeing: frozenset[str] = frozenset(),
 ) -> tuple[PlausibilityModel, World]:
     """Copies SKIP (0…n-1) and DONE (n…2n-1); an observer at a DONE world sees it happen
-    (`observes(agent)`: whether it does, at each world).  A doubter that does not observe it
-    at a world has the same row at both copies of that world: `doubting`."""
+    (`observes(agent)`: whether it does, at each world; an all-seeing agent does everywhere).
+    A doubter that does not observe it at a world has the same row at both copies of that world:
+    `doubting`."""
     n = len(model)
-    observing = {agent: observes(agent) for agent in model.agents}
+    observing = {agent: [True] * n if agent in all_seeing else observes(agent) for agent in model.agents}
     if all(all(worlds) for worlds in observing.values()):
         return _public(model, actual, event, step)
     labels = model.labels + copies(model.labels, step, HAPPENED, event.assignments)
@@ -188,12 +194,14 @@ def tell_update(
     *,
     step: int,
     doubters: frozenset[str] = frozenset(),
+    all_seeing: frozenset[str] = frozenset(),
 ) -> tuple[PlausibilityModel, World]:
-    """The telling as described in `Tell`: a SKIP copy, then DONE and HIDDEN copies per claim and set."""
+    """The telling as described in `Tell`: a SKIP copy, then DONE and HIDDEN copies per claim and
+    set.  An all-seeing agent hears it at every world, and keeps its mind (it accepts no claim)."""
     n = len(model)
     sets = tell.acceptance_sets(model.agents)
     seen_by = seeing(model, actual, watched, tell.speaker)
-    hearers = [tell.hearers(s) for s in seen_by]
+    hearers = [tell.hearers(s) | all_seeing for s in seen_by]
     bystanders = [tell.bystanders(s, h) for s, h in zip(seen_by, hearers, strict=True)]
     claims = [Claim(tell.claim, tell.repair)]
     if any(bystanders):

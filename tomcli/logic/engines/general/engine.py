@@ -60,6 +60,7 @@ class GeneralEngine:
         self.watched: Watched = frozenset()
         self.max_worlds: int | None = None
         self.doubters: frozenset[str] = frozenset()  # agents that know when they missed something
+        self.all_seeing: frozenset[str] = frozenset()  # agents that observe everything, unseen
         self.steps = 0
         self.regression: Regression | None = None
         self.past_bound: ModelTooLarge | None = None
@@ -181,7 +182,13 @@ class GeneralEngine:
     def _update(self, spec: Concrete) -> None:
         if isinstance(spec, Tell):
             self.model, self.actual = tell_update(
-                self.model, self.actual, spec, self.watched, step=self.steps, doubters=self.doubters
+                self.model,
+                self.actual,
+                spec,
+                self.watched,
+                step=self.steps,
+                doubters=self.doubters,
+                all_seeing=self.all_seeing,
             )
         elif isinstance(spec, WatchAction):
             self.watched |= _watched_by(spec)
@@ -193,14 +200,26 @@ class GeneralEngine:
                 secret=spec.secret,
                 step=self.steps,
                 doubters=self.doubters,
+                all_seeing=self.all_seeing,
             )
         elif isinstance(spec, Witnessed):
             self.model, self.actual = witnessed_update(
-                self.model, self.actual, spec, step=self.steps, doubters=self.doubters
+                self.model,
+                self.actual,
+                spec,
+                step=self.steps,
+                doubters=self.doubters,
+                all_seeing=self.all_seeing,
             )
         else:
             self.model, self.actual = ontic_update(
-                self.model, self.actual, spec, self.watched, step=self.steps, doubters=self.doubters
+                self.model,
+                self.actual,
+                spec,
+                self.watched,
+                step=self.steps,
+                doubters=self.doubters,
+                all_seeing=self.all_seeing,
             )
 
 

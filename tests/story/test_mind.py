@@ -1,0 +1,286 @@
+"""An agent's own point of view (`tomcli.story.mind`): what it believes, hedged by what it knows."""
+
+from __future__ import annotations
+
+import random
+from itertools import islice
+
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from tests.support.examples import examples
+from tests.support.storytelling import SHARED
+from tomcli.errors import TomError
+from tomcli.interfaces.formats import formats
+from tomcli.story.mind import hedged, not_a_name
+from tomcli.story.session import Reply, Session
+
+ROBOT = "Pepper"
+SALLY_ANNE = """\
+Pepper, Sally and Anne are in the room.
+Sally puts the cube in box 1.
+Pepper looks away.
+Anne moves the cube to box 2.
+Pepper looks back."""
+
+
+def robot(text: str, **settings: object) -> Session:
+    """A session answering as Pepper, told every line of `text`."""
+    session = Session("<test>", as_agent=ROBOT, **settings)  # type: ignore[arg-type]
+    for number, line in enumerate(text.splitlines(), start=1):
+        session.feed(line, number)
+    return session
+
+
+def narrator(text: str) -> Session:
+    session = Session("<test>")
+    for number, line in enumerate(text.splitlines(), start=1):
+        session.feed(line, number)
+    return session
+
+
+def reply(session: Session, question: str) -> Reply:
+    (answered,) = session.feed(question)
+    return answered
+
+
+def test_what_it_saw_and_nothing_since_could_change_it_knows():
+    session = robot("Pepper, Sally and Anne are in the room.\nSally puts the cube in box 1.")
+    answer = reply(session, "Where is the cube?")
+    assert (answer.say, answer.answer.knows, answer.answer.value) == (
+        "The cube is in box 1.",
+        True,
+        ("box 1",),
+    )
+    assert str(answer.answer.formula) == "B_Pepper In(cube, x)"
+    assert reply(session, "Is the cube in box 1?").say == "Yes."
+
+
+def test_what_it_missed_it_believes_did_not_happen_but_does_not_know():
+    session = robot(SALLY_ANNE)
+    answer = reply(session, "Where is the cube?")
+    assert answer.say == "I think the cube is in box 1, but I did not see what Anne did."
+    assert answer.answer.knows is False and answer.answer.value == ("box 1",)
+    assert reply(session, "Is the cube in box 1?").say == "I think so, but I did not see what Anne did."
+    assert reply(session, "Is the cube in box 2?").say == "I think not, but I did not see what Anne did."
+    # what the others saw, it knows they saw: Anne knows where the cube is, whatever Anne did
+    assert reply(session, "Does Anne know where the cube is?").answer.knows is True
+
+
+def test_the_narrator_says_the_same_story_as_before():
+    """The narrator's answers do not change: Pepper is an agent like any other, wrong as Sally is."""
+    session = narrator(SALLY_ANNE)
+    assert reply(session, "Where is the cube?").say == "The cube is in box 2."
+    assert (
+        reply(session, "Where does Pepper think the cube is?").say == "Pepper believes the cube is in box 1."
+    )
+    assert reply(session, "Where does Anne think Pepper thinks the cube is?").answer.value == ("box 1",)
+    assert reply(session, "Does Pepper know that the cube is in box 2?").answer.value is False
+    assert reply(session, "Where is the cube?").answer.knows is None
+    assert "knows" not in reply(session, "Where is the cube?").to_json()
+
+
+def test_looking_or_being_told_revises_it():
+    session = robot(SALLY_ANNE + "\nPepper looks in box 2.")
+    assert reply(session, "Where is the cube?").say == "The cube is in box 2."
+    told = robot(SALLY_ANNE + "\nAnne tells Pepper that the cube is in box 2.")
+    answer = reply(told, "Where is the cube?")
+    assert answer.answer.value == ("box 2",) and answer.answer.knows is False  # told, not seen
+
+
+def test_no_belief_is_said_as_not_knowing():
+    session = robot(
+        "Pepper, Anne and Bob are in the room.\nAnne puts the marble in the basket.\n"
+        "Anne privately told Bob that the marble is in the box."
+    )
+    assert reply(session, "Where does Bob think the marble is?").say == (
+        "I don't know where Bob believes the marble is."
+    )
+    answer = reply(session, "Does Bob believe the marble is in the basket?")
+    assert (answer.say, answer.answer.knows) == ("I don't know.", False)
+
+
+def test_each_answer_carries_knows_in_json_and_why_explains_its_belief():
+    session = robot(SALLY_ANNE)
+    assert reply(session, "Where is the cube?").to_json()["knows"] is False
+    why = reply(session, "Why?")
+    assert "Pepper saw Sally put the cube in box 1 (line 2)" in why.say
+
+
+def test_memory_questions_are_answered_until_it_misses_something():
+    session = robot("Pepper, Sally and Anne are in the room.\nSally puts the cube in box 1.")
+    assert reply(session, "Where was the cube at first?").answer.knows is True
+    session.feed("Pepper looks away.")
+    session.feed("Anne moves the cube to box 2.")
+    with pytest.raises(TomError, match="asked as Pepper, this is not answered"):
+        session.feed("Where did Anne put the cube?")
+
+
+def test_an_agent_not_in_the_story_is_refused_with_a_hint():
+    session = Session("<test>", as_agent="Robbie")
+    session.feed("Sally is in the room.")
+    with pytest.raises(TomError) as refused:
+        session.feed("Where is the cube?")
+    assert "Robbie is not in the story yet" in refused.value.message
+    assert "Robbie and Anne are in the room." in (refused.value.hint or "")
+    assert session.story.mark() == 1  # the story so far is intact
+    with pytest.raises(TomError, match="Robbie is not in the story yet"):
+        session.feed("Sally: I have come to pick up the cube.")
+
+
+def test_names_are_checked_as_stories_write_agents():
+    assert not_a_name("Pepper") is None and not_a_name("Mary-Ann") is None
+    assert not_a_name("pepper") is not None and not_a_name("") is not None and not_a_name("Pep per")
+
+
+def test_hedging_keeps_names_capitalised():
+    assert (
+        hedged("Anne believes the cube is in box 1.", "x")
+        == "I think Anne believes the cube is in box 1, but x."
+    )
+    assert hedged("The cube is in box 1.", "x") == "I think the cube is in box 1, but x."
+
+
+# ---------------------------------------------------------------------- announcements (Section 6.3)
+
+
+def test_it_tells_when_it_knows_hedges_when_it_believes_and_asks_when_it_does_not_know():
+    story = "Pepper, Sally and Anne are in the room.\nSally puts the cube in box 1.\nSally leaves.\n"
+    story += "Anne moves the cube to box 2.\nSally enters."
+    session = robot(story)
+    known = reply(session, "Sally: I have come to pick up the cube.")
+    assert (known.say, known.answer.knows, known.kind) == (
+        "Sally, the cube is in box 2.",
+        True,
+        "announcement",
+    )
+    session.feed("Pepper looks away.")
+    session.feed("Anne moves the cube to box 3.")
+    session.feed("Pepper looks back.")
+    believed = reply(session, "Sally: I have come to pick up the cube.")
+    assert (believed.say, believed.answer.knows) == ("Sally, I think the cube is in box 2.", False)
+    unknown = robot(
+        "Pepper and Anne are in the room.\nPepper leaves.\nAnne puts the ball in box 1.\nPepper enters."
+    )
+    asked = reply(unknown, "Anne: I have come to pick up the ball.")
+    assert asked.say == "Does anyone know where the ball is?"
+    assert reply(session, "Sally reaches for box 1.").say == (
+        "Sally, if you are looking for the cube, I think it is now in box 2."
+    )
+
+
+def test_it_keeps_quiet_when_it_believes_the_person_knows():
+    session = robot("Pepper, Sally and Anne are in the room.\nSally puts the cube in box 1.")
+    assert session.feed("Sally: I have come to pick up the cube.") == []
+
+
+# ---------------------------------------------------------------------- a robot that sees everything
+
+
+def _agree(story: list[str], question: str, open_containers: bool) -> None:
+    """The narrator and a robot that saw everything, unseen, answer alike, the robot knowing it."""
+    sessions = [
+        Session("<test>", open_containers=open_containers),
+        Session("<test>", open_containers=open_containers, as_agent=ROBOT, sees_everything=True),
+    ]
+    replies = []
+    for session in sessions:
+        try:
+            for number, line in enumerate(story, start=1):
+                session.feed(line, number)
+            replies.append(session.feed(question))
+        except TomError as error:
+            replies.append(error.message)  # type: ignore[arg-type]
+    told, seen = replies
+    assert (
+        [r.answer.value for r in told] == [r.answer.value for r in seen]
+        if not isinstance(told, str)
+        else told == seen
+    )
+    if not isinstance(seen, str):
+        assert [r.say for r in told] == [r.say for r in seen]
+        assert all(r.answer.knows for r in seen)
+
+
+@pytest.mark.parametrize(
+    ("name", "path", "count"),
+    [
+        ("tomi", SHARED / "data/tomi/fb_all_val.txt", 60),
+        ("hitom", SHARED / "data/hitom/Hi-ToM_data.json", 40),
+    ],
+)
+def test_a_robot_that_sees_everything_answers_the_shared_benchmarks_as_the_narrator(name, path, count):
+    if not path.is_file():
+        pytest.skip(f"{path} is not here (the shared benchmark data)")
+    reading = formats()[name]
+    for example in islice(reading.read(str(path)), 0, count * 7, 7):  # every 7th: all question kinds
+        _agree([text for _, text in example.story], example.question, reading.open_containers)
+
+
+# ---------------------------------------------------------------------- stories it partly missed
+
+AGENTS, OBJECTS, CONTAINERS = ("Sally", "Anne"), ("cube", "ball"), ("box 1", "box 2", "basket")
+
+
+def missed_story(seed: int, events: int, missed: int) -> tuple[list[str], set[str]]:
+    """A story of `events` events by Sally and Anne, Pepper missing `missed` of them (looking away,
+    out of the room, or not seeing the container), and the objects whose last change it missed."""
+    rng = random.Random(seed)
+    lines = ["Pepper, Sally and Anne are in the room."]
+    where: dict[str, str | None] = {}
+    unseen = set(rng.sample(range(events), missed))
+    last_missed: dict[str, bool] = {}
+    for index in range(events):
+        agent, obj = rng.choice(AGENTS), rng.choice(OBJECTS)
+        place = where.get(obj)
+        target = rng.choice([c for c in CONTAINERS if c != place])
+        sentence = (
+            f"{agent} puts the {obj} in {target}."
+            if place is None
+            else rng.choice(
+                [f"{agent} moves the {obj} to {target}.", f"{agent} takes the {obj} out of {place}."]
+            )
+        )
+        where[obj] = None if " out of " in sentence else target
+        if index in unseen:
+            how = rng.choice(["gaze", "room", "container"])
+            if how == "gaze":
+                lines += ["Pepper looks away.", sentence, "Pepper looks back."]
+            elif how == "room":
+                lines += ["Pepper leaves.", sentence, "Pepper enters."]
+            else:
+                hidden = [c for c in (place, target) if c and c in sentence]
+                lines += [f"Pepper cannot see {c}." for c in hidden]
+                lines += [sentence, *(f"Pepper can see {c} again." for c in hidden)]
+        else:
+            lines.append(sentence)
+        last_missed[obj] = index in unseen
+    return lines, {obj for obj, was in last_missed.items() if was}
+
+
+QUESTIONS = [
+    *(f"Where is the {o}?" for o in OBJECTS),
+    *(f"Is the {o} in {c}?" for o in OBJECTS for c in CONTAINERS),
+    *(f"Where does {a} think the {o} is?" for a in AGENTS for o in OBJECTS),
+    *(f"Does {a} know where the {o} is?" for a in AGENTS for o in OBJECTS),
+]
+
+
+@settings(max_examples=examples(0.5))
+@given(seed=st.integers(0, 10**6), missed=st.integers(1, 5), extra=st.integers(0, 4))
+def test_it_never_asserts_a_falsehood_and_hedges_what_it_last_missed(seed, missed, extra):
+    lines, doubtful = missed_story(seed, missed + extra, missed)
+    mind, truth = robot("\n".join(lines)), narrator("\n".join(lines))
+    for question in QUESTIONS:
+        try:
+            (own,) = mind.feed(question)
+        except TomError:  # an object the story never named
+            continue
+        (real,) = truth.feed(question)
+        if own.answer.knows:  # said plainly: it is so
+            assert own.answer.value == real.answer.value, (lines, question, own.say, real.say)
+        else:
+            assert own.say.startswith(("I think", "I don't know")), own.say
+        if question.startswith("Where is the ") and question[12:-1] in doubtful:
+            assert not own.answer.knows, (lines, question, own.say)
