@@ -10,6 +10,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from tests.support.examples import examples
+from tests.support.samples import WHOLE_BENCHMARKS
 from tests.support.storytelling import SHARED
 from tomcli.errors import TomError
 from tomcli.interfaces.formats import formats
@@ -178,29 +179,26 @@ def test_it_keeps_quiet_when_it_believes_the_person_knows():
 # ---------------------------------------------------------------------- a robot that sees everything
 
 
+def _answers(session: Session, story: list[str], question: str) -> list[tuple] | str:
+    """Each reply's value, words and `knows` to the question after the story; or why it was refused."""
+    try:
+        for number, line in enumerate(story, start=1):
+            session.feed(line, number)
+        return [(r.answer.value, r.say, r.answer.knows) for r in session.feed(question)]
+    except TomError as error:
+        return error.message
+
+
 def _agree(story: list[str], question: str, open_containers: bool) -> None:
     """The narrator and a robot that saw everything, unseen, answer alike, the robot knowing it."""
-    sessions = [
-        Session("<test>", open_containers=open_containers),
-        Session("<test>", open_containers=open_containers, as_agent=ROBOT, sees_everything=True),
-    ]
-    replies = []
-    for session in sessions:
-        try:
-            for number, line in enumerate(story, start=1):
-                session.feed(line, number)
-            replies.append(session.feed(question))
-        except TomError as error:
-            replies.append(error.message)  # type: ignore[arg-type]
-    told, seen = replies
-    assert (
-        [r.answer.value for r in told] == [r.answer.value for r in seen]
-        if not isinstance(told, str)
-        else told == seen
-    )
-    if not isinstance(seen, str):
-        assert [r.say for r in told] == [r.say for r in seen]
-        assert all(r.answer.knows for r in seen)
+    told = _answers(Session("<test>", open_containers=open_containers), story, question)
+    seeing = Session("<test>", open_containers=open_containers, as_agent=ROBOT, sees_everything=True)
+    seen = _answers(seeing, story, question)
+    if isinstance(told, str) or isinstance(seen, str):
+        assert told == seen, (story, question)
+        return
+    assert [(value, say, None) for value, say, _ in told] == [(value, say, None) for value, say, _ in seen]
+    assert all(knows for _, _, knows in seen) and told, (story, question)
 
 
 @pytest.mark.parametrize(
@@ -214,7 +212,8 @@ def test_a_robot_that_sees_everything_answers_the_shared_benchmarks_as_the_narra
     if not path.is_file():
         pytest.skip(f"{path} is not here (the shared benchmark data)")
     reading = formats()[name]
-    for example in islice(reading.read(str(path)), 0, count * 7, 7):  # every 7th: all question kinds
+    sample = islice(reading.read(str(path)), 0, count * 7, 7)  # every 7th: all question kinds
+    for example in reading.read(str(path)) if WHOLE_BENCHMARKS else sample:
         _agree([text for _, text in example.story], example.question, reading.open_containers)
 
 

@@ -6,6 +6,8 @@ import pytest
 
 from tests.support.storytelling import answer, tell
 from tomcli.errors import TomError
+from tomcli.language.parser import parse_line
+from tomcli.story.story import Story
 
 
 @pytest.fixture(params=["view", "explicit"])
@@ -211,3 +213,21 @@ def test_one_sentence_told_is_the_history_at_its_index():
     story = session.story
     assert [story.told(index) for index in range(story.mark())] == list(story.history)
     assert any(len(told.actions) == 2 for told in story.history)  # a move: a removal and a put
+
+
+def test_a_doubter_s_story_keeps_what_it_missed_on_the_engine_that_follows_it():
+    story = Story(doubters=frozenset({"Pepper"}))
+    lines = (
+        "Pepper, Sally and Anne are in the room. Sally puts the cube in box 1. Pepper looks away. "
+        "Anne moves the cube to box 2. Pepper looks back. "
+        "Anne privately told Sally that the cube is in box 2. "
+        "Anne tells everyone that the cube is in box 2."
+    )
+    for item in parse_line(lines):
+        story.tell(item)
+    assert story.engine_name == "general" and story.engine.doubters == {"Pepper"}
+    missed = [(index, type(action).__name__) for index, action in story.missed["Pepper"]]
+    # the move's two actions, and the private telling
+    assert missed == [(3, "Action"), (3, "Action"), (5, "Tell")]
+    story.rollback(2)
+    assert story.missed["Pepper"] == []  # told again from the start

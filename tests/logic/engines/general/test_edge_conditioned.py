@@ -14,7 +14,7 @@ from hypothesis import strategies as st
 from tests.logic.test_plausibility import literal_contracted, same_model
 from tests.support.examples import examples
 from tomcli.logic.actions import Action, Assignment, Claim, Tell
-from tomcli.logic.engines.general.edge_conditioned import sees, tell_update
+from tomcli.logic.engines.general.edge_conditioned import doubting, one_place, sees, tell_update
 from tomcli.logic.formulas import Believes, Not, Sees, in_atom
 from tomcli.logic.plausibility import PlausibilityModel, normalised
 from tomcli.logic.semantics import holds
@@ -120,3 +120,16 @@ def test_a_telling_is_the_literal_update(model, tell, watched):
     fast, fast_at = tell_update(model, 0, tell, watched, step=0)
     literal, literal_at = literal_tell(model, tell, watched)
     assert fast_at == literal_at and same_model(fast, literal)
+
+
+def test_a_doubter_s_row_ranks_what_it_missed_after_what_it_believes():
+    row = {0: 0, 1: 1}
+    assert doubting((2,))(row) == {0: 0, 1: 1, 2: 2, 3: 3}  # nothing happened first, each in order
+    assert doubting((2,), lambda world: world != 2)(row) == {0: 0, 1: 1, 3: 2}  # only possible copies
+    made = doubting((2,))
+    assert made(row) is made(row)  # once per row object, as every row of an update is
+
+
+def test_an_object_is_in_one_container_at_most():
+    assert one_place(frozenset({in_atom("c", "box"), in_atom("d", "box"), Sees("A", "B")}))
+    assert not one_place(frozenset({in_atom("c", "box"), in_atom("c", "basket")}))
