@@ -121,6 +121,18 @@ def test_the_run_schema_is_closed_and_exact():
         {**good, "error": "refused"},  # an error comes only with an unanswered question
     ):
         assert not validator("run-record.schema.json").is_valid(bad), bad
+    assert validator("run-record.schema.json").is_valid({**good, "knows": False})  # --as AGENT
+    assert not validator("run-record.schema.json").is_valid({**good, "knows": "no"})
+
+
+def test_tom_run_as_an_agent_writes_records_that_follow_the_schema():
+    robots = [path for path in SCENARIOS if path.name.startswith("robot_")]
+    assert len(robots) == 3
+    done = tom("run", "--json", "--as", "Pepper", *robots)
+    records = list(json_lines(done.stdout))
+    assert records and all("knows" in record for record in records if record.get("kind") != "unanswered")
+    for record in records:
+        assert_valid("run-record.schema.json", record, f"{record['file']}:{record['line']}")
 
 
 def test_every_question_line_gets_a_record_that_follows_the_schema(tmp_path: Path):

@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 
 from tests.support.examples import examples
 from tests.support.samples import WHOLE_BENCHMARKS
-from tests.support.storytelling import SHARED
+from tests.support.storytelling import SCENARIOS, SHARED
 from tomcli.errors import TomError
 from tomcli.interfaces.formats import formats
 from tomcli.story.mind import hedged, not_a_name
@@ -283,3 +283,33 @@ def test_it_never_asserts_a_falsehood_and_hedges_what_it_last_missed(seed, misse
             assert own.say.startswith(("I think", "I don't know")), own.say
         if question.startswith("Where is the ") and question[12:-1] in doubtful:
             assert not own.answer.knows, (lines, question, own.say)
+
+
+# ---------------------------------------------------------------------- the robot's scenarios
+
+
+def own_answers(name: str) -> dict[str, list[str]]:
+    """Each question of a scenario, with what Pepper answers to it, in order, told as the file says."""
+    session = Session(name, as_agent=ROBOT)
+    answers: dict[str, list[str]] = {}
+    for number, line in enumerate((SCENARIOS / name).read_text(encoding="utf-8").splitlines(), start=1):
+        for answered in session.feed(line, number):
+            answers.setdefault(answered.question, []).append(answered.say)
+    return answers
+
+
+def test_the_scenarios_show_the_robot_wrong_and_recovering_in_its_own_words():
+    wrong = own_answers("robot_false_belief.tom")
+    assert wrong["Where is the cube?"] == ["I think the cube is in box 1, but I did not see what Anne did."]
+    assert wrong["Does Pepper know where the cube is?"] == [
+        "Yes.",
+        "No. I think the cube is in box 1, but I did not see what Anne did.",
+    ]
+    looked = own_answers("robot_recovers_by_looking.tom")["Where does Pepper think the cube is?"]
+    assert looked[0] == "I think the cube is not in any box, but I did not see what Anne did."
+    assert looked[1] == "The cube is in box 2." and looked[-1] == "The cube is in box 3."
+    told = own_answers("robot_recovers_by_being_told.tom")["Where does Pepper think the cube is?"]
+    assert told == [  # told is not seen: still hedged, and an untrusted claim changes nothing
+        "I think the cube is in box 1, but I did not see what Anne did.",
+        *["I think the cube is in box 2, but I did not see what Anne did."] * 2,
+    ]

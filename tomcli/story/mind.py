@@ -66,6 +66,13 @@ def ask_as(story: Story, agent: str, question: ast.Question) -> tuple[Answer, tu
     refused = unknown_agent(story, agent)
     if refused is not None:
         raise refused
+    question = _of_itself(story, agent, question)
+    if (
+        isinstance(question, ast.Knows | ast.KnowsThat)
+        and not question.believers
+        and story.world.resolve_agent(question.agent) == agent
+    ):
+        return _knows_itself(story, agent, question)
     if isinstance(question, ast.InRoom):  # everyone observes who is in the room (Section 5.1)
         answer = ask(story, question)
         return replace(answer, knows=True), rests_on(story, question, answer)
@@ -101,12 +108,41 @@ def ask_as(story: Story, agent: str, question: ast.Question) -> tuple[Answer, tu
     return replace(answer, formula=formula, say=say, knows=knows), grounds
 
 
+def _of_itself(story: Story, agent: str, question: ast.Question) -> ast.Question:
+    """`Where does Pepper think …` asked of Pepper is `Where is …`: it believes that it believes φ
+    exactly when it believes φ (introspection), and says it in the first person."""
+    believers = getattr(question, "believers", ())
+    if not (believers and story.world.resolve_agent(believers[0]) == agent):
+        return question
+    return _with_believers(question, believers[1:])
+
+
+def _knows_itself(
+    story: Story, agent: str, question: ast.Knows | ast.KnowsThat
+) -> tuple[Answer, tuple[Grounds, ...]]:
+    """`Do I know where the cube is?` (or `that it is in box 2`): whether it knows, which it knows
+    (it knows what it considers possible); if not, what it believes instead."""
+    asked: ast.Question = (
+        ast.Where((), question.obj)
+        if isinstance(question, ast.Knows)
+        else ast.Whether((), question.proposition)
+    )
+    answer, grounds = ask_as(story, agent, asked)
+    knows = bool(answer.knows) and answer.value is not False
+    say = "Yes." if knows else f"No. {answer.say}"
+    return replace(answer, value=knows, say=say, knows=True), grounds
+
+
 def _asked_of(question: ast.Question, agent: str) -> ast.Question | None:
     """The question with the agent as its first believer (`Where does Pepper think …`), for the
     forms that have believers; None for the others."""
     if not isinstance(question, ast.Where | ast.Whether | ast.WhatIn | ast.Who | ast.Knows | ast.KnowsThat):
         return None
-    believers = (ast.Name(agent), *question.believers)
+    return _with_believers(question, (ast.Name(agent), *question.believers))
+
+
+def _with_believers(question: ast.Question, believers: tuple[ast.Name, ...]) -> ast.Question:
+    """The question with these believers instead of its own."""
     fields = (believers if field == "believers" else getattr(question, field) for field in question.fields)
     return cast(ast.Question, cast(Any, type(question))(*fields))
 

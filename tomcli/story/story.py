@@ -229,11 +229,12 @@ class Story:
 
     # ------------------------------------------------------------------ for the handlers
     def act(self, action: GeneralSpec) -> None:
+        done = action  # as told: what a doubter missed is kept so, with its actor
         if self.conversation.unseen and isinstance(action, Action):
             action = seen_only(self, action)
         for doubter in self.doubters - self.all_seeing:
             if not self._observes(doubter, action):
-                self.missed[doubter].append((len(self._told), action))
+                self.missed[doubter].append((len(self._told), done))
         try:
             try:
                 self.engine.apply(action)
