@@ -380,3 +380,35 @@ def test_a_question_past_the_timeout_is_a_warning_and_the_stream_goes_on(monkeyp
     monkeypatch.undo()
     bridge.handle(Event(3.0, "ask", {"text": "Does Sally see Sally?"}, "s", 3))
     assert [r.answer.value for r in replies] == [True]
+
+
+def test_as_an_agent_it_answers_and_announces_as_that_agent_believes():
+    records = [
+        {**DECLARATION, "agents": ["pepper", "sally", "anne"]},
+        *({"event": "appear", "entity": who} for who in ("pepper", "sally", "anne")),
+        {"event": "pickup", "agent": "sally", "object": "red cube"},
+        {"event": "put", "agent": "sally", "object": "red cube", "container": "box 1"},
+        {"event": "disappear", "entity": "pepper"},
+        {"event": "disappear", "entity": "sally"},
+        {"event": "pickup", "agent": "anne", "object": "red cube"},
+        {"event": "put", "agent": "anne", "object": "red cube", "container": "box 2"},
+        {"event": "appear", "entity": "pepper"},
+        {"event": "appear", "entity": "sally"},
+        {"event": "ask", "text": "Where is the red cube?"},
+        {"event": "reach", "agent": "sally", "container": "box 1"},
+    ]
+    said: dict[str | None, list[Reply]] = {}
+    for agent in ("Pepper", None):
+        bridge = Bridge(lambda notice: None, said.setdefault(agent, []).append, as_agent=agent)
+        for number, record in enumerate(records, start=1):
+            data = {k: v for k, v in record.items() if k != "event"}
+            bridge.handle(Event(number, record["event"], data, "s", number))
+    own, narrated = said["Pepper"], said[None]
+    assert [reply.say for reply in own] == [
+        "I think the red cube is in box 1, but I did not see what Anne did."
+    ]
+    assert own[0].answer.knows is False  # and, believing Sally right, it keeps quiet as she reaches
+    assert [reply.say for reply in narrated] == [
+        "The red cube is in box 2.",
+        "If you are looking for the red cube, it is now in box 2.",
+    ]

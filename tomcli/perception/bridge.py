@@ -76,7 +76,7 @@ class Bridge:
     events: int = 0
 
     def __post_init__(self) -> None:
-        self._story = Story(doubters=frozenset({self.as_agent}) if self.as_agent else frozenset())
+        self._story = Story(doubters=frozenset({self.as_agent})) if self.as_agent else Story()
         self._story.max_worlds = self.limits.max_worlds
 
     @property

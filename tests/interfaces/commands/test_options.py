@@ -86,3 +86,42 @@ def test_a_timeout_in_range_is_taken():
 
     result = tom("run", "--timeout", "86400", "-", stdin=b"Sally enters.\nWhere is Sally?\n")
     assert result.returncode == 0 and b"Sally is in the room." in result.stdout
+
+
+ROBOT_STORY = (
+    b"Pepper, Sally and Anne are in the room.\nSally puts the cube in box 1.\nPepper looks away.\n"
+    b"Anne moves the cube to box 2.\nPepper looks back.\nWhere is the cube?\n"
+)
+
+
+@pytest.mark.parametrize("command", ["run", "check", "listen", "track", "shell"])
+def test_as_is_one_option_of_every_command_that_answers(command):
+    from tests.support.cli import tom
+
+    result = tom(command, "--help")
+    assert result.returncode == 0 and b"--as" in result.stdout and b"AGENT" in result.stdout
+    refused = tom(command, "--as", "pepper", *(["-"] if command in ("run", "check") else []), stdin=b"")
+    said = " ".join(refused.stderr.decode().replace("│", " ").split())
+    assert refused.returncode == 2 and "'pepper' is not an agent's name" in said
+
+
+def test_run_as_an_agent_answers_in_its_own_words():
+    from tests.support.cli import tom
+
+    own = tom("run", "--as", "Pepper", "-", stdin=ROBOT_STORY)
+    assert own.returncode == 0
+    assert b"I think the cube is in box 1, but I did not see what Anne did." in own.stdout
+    told = tom("run", "-", stdin=ROBOT_STORY)
+    assert b"The cube is in box 2." in told.stdout  # the narrator's, as ever
+
+
+def test_listen_as_an_agent_answers_as_it_believes(tmp_path):
+    from tests.support.cli import tom
+
+    story = tmp_path / "robot.tom"
+    story.write_bytes(ROBOT_STORY)
+    heard = tom(
+        "listen", "--as", "Pepper", "--story", str(story), "--say", "jsonl", stdin=b"where is the cube\n"
+    )
+    assert heard.returncode == 0, heard.stderr
+    assert b'"knows": false' in heard.stdout
