@@ -388,7 +388,7 @@ class Bridge:
         """A new story told these sentences; only a held one (whose event `events` gives) can be
         refused, since the others were told in this order before."""
         old = self._story
-        story = Story(old.engines, old.open_containers, old.trust, old.strict)
+        story = Story(old.engines, old.open_containers, old.trust, old.strict, old.doubters, old.all_seeing)
         story.max_worlds = old.max_worlds
         for statement in statements:
             try:
