@@ -83,6 +83,7 @@ class Story:
         # follows them; the story keeps, per doubter, the events it missed.
         self.doubters = doubters
         self.all_seeing = all_seeing
+        self._missing = tuple(doubters - all_seeing)  # the doubters that may miss something
         self.engines = (DOUBTING_ENGINE,) if doubters or all_seeing else check_names(engines)
         self.strict = strict  # refuse a new name one slip from a known one, rather than warn of it
         self._warnings: list[TomError] = []  # of the sentence told last: its names' slips, a bound passed
@@ -232,7 +233,7 @@ class Story:
         done = action  # as told: what a doubter missed is kept so, with its actor
         if self.conversation.unseen and isinstance(action, Action):
             action = seen_only(self, action)
-        for doubter in self.doubters - self.all_seeing:
+        for doubter in self._missing:
             if not self._observes(doubter, action):
                 self.missed[doubter].append((len(self._told), done))
         try:
