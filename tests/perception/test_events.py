@@ -109,3 +109,13 @@ def test_the_speaker_of_a_say_event_may_be_named_agent_as_in_every_other_event()
     assert said.data == {"speaker": "anne", "text": "I have come"}
     both = json_record('{"t": 1, "event": "say", "speaker": "bo", "agent": "anne", "text": "hi"}', "s", 1)
     assert event_from(both, "s", 1)["speaker"] == "bo"  # the event's own field wins
+
+
+def test_a_pickup_or_put_may_be_marked_unseen_by_the_robot_s_camera():
+    put = parse(
+        '{"t": 1, "event": "put", "agent": "sally", "object": "cube", "container": "box 1", "unseen": true}'
+    )
+    assert put.data["unseen"] is True
+    assert "unseen" not in parse('{"t": 1, "event": "appear", "entity": "sally", "unseen": true}').data
+    refused = refusal('{"t": 1, "event": "pickup", "agent": "sally", "object": "cube", "unseen": "yes"}')
+    assert "'unseen' must be true or false" in refused.message

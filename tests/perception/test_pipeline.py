@@ -3,6 +3,8 @@ the warnings their noise calls for; bad lines never stop a stream."""
 
 from __future__ import annotations
 
+import json
+
 from tests.support.storytelling import SCENARIOS
 from tomcli.errors import TomError
 from tomcli.language import ast
@@ -162,3 +164,55 @@ def test_every_event_told_to_the_story_is_seen_in_order():
     assert len(told) == tracker.bridge.events and told[0].kind == "entities"
     assert [e.t for e in told[1:]] == sorted(e.t for e in told[1:])
     assert [e.kind for e in told].count("ask") == 6
+
+
+def with_camera(name: str, camera: dict) -> list[str]:
+    """A recording's lines, its first frame carrying the robot's camera pose (kept from then on)."""
+    lines = (SCENARIOS / name).read_text(encoding="utf-8").splitlines()
+    first = next(n for n, line in enumerate(lines) if line.startswith('{"t":') and '"entities":{' in line)
+    record = json.loads(lines[first])
+    lines[first] = json.dumps({**record, "camera": camera})
+    return lines
+
+
+def own_replies(lines: list[str]) -> dict[str, tuple[str, bool | None]]:
+    replies: list[Reply] = []
+    tracker = Tracker("f", replies.append, lambda n: None, frames=True, as_agent="Pepper")
+    for number, text in enumerate(lines, start=1):
+        tracker.feed(number, text)
+    tracker.finish()
+    return {r.question: (r.answer.say, r.answer.knows) for r in replies}
+
+
+def test_a_camera_that_sees_half_the_table_answers_as_that_half_allows():
+    """Sally puts the cube in box 1 (x = -0.3), Anne moves it to box 2 (x = +0.3) while Sally is out."""
+    box_1_side = own_replies(
+        with_camera("sally_anne.frames.jsonl", {"at": [0.1, 0.5, 0.85], "facing": [-1, 0, 0], "fov": 180})
+    )
+    # it saw Anne take the cube out of box 1, not where she put it
+    assert box_1_side["Where is the red cube?"] == (
+        "I think the red cube is not in any box, but I did not see what Anne did.",
+        False,
+    )
+    assert box_1_side["Where does Sally believe the red cube is?"] == (
+        "Sally believes the red cube is in box 1.",
+        True,
+    )
+    box_2_side = own_replies(
+        with_camera("sally_anne.frames.jsonl", {"at": [-0.1, 0.5, 0.85], "facing": [1, 0, 0], "fov": 180})
+    )
+    # it saw the cube put into box 2, not Sally's put into box 1 nor Anne's pickup from it
+    assert box_2_side["Where is the red cube?"] == ("The red cube is in box 2.", True)
+    assert box_2_side["Where does Anne believe the red cube is?"] == (
+        "Anne believes the red cube is in box 2.",
+        True,
+    )
+    assert box_2_side["Where does Sally believe the red cube is?"][1] is False
+    everything = own_replies(
+        with_camera("sally_anne.frames.jsonl", {"at": [0, 0.5, 2], "facing": [0, 0, -1], "fov": 360})
+    )
+    narrated = {r.question: r.answer.say for r in replay("sally_anne.frames.jsonl", frames=True)[1]}
+    reach = "Sally reaches for box 1"  # the robot addresses her by name
+    said = narrated.pop(reach)
+    assert everything.pop(reach) == (f"Sally, {said[0].lower()}{said[1:]}", True)
+    assert {question: say for question, (say, _) in everything.items()} == narrated

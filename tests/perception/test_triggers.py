@@ -9,7 +9,7 @@ import pytest
 
 from tomcli.errors import TomError
 from tomcli.perception.events import Event
-from tomcli.perception.triggers import Frame, Geometry, Triggers, frame_from
+from tomcli.perception.triggers import Camera, Frame, Geometry, Triggers, frame_from
 
 BOX = [0.0, 0.5, 0.85]
 TABLE = [0.4, 0.4, 0.78]
@@ -172,3 +172,48 @@ def test_what_is_kept_of_an_entity_goes_when_it_is_lost():
     triggers = scene.triggers
     assert set(triggers.last_seen) == set(triggers.tracked) == {"box 1", "p99", "vase99"}
     assert set(triggers.position) == {"box 1", "vase99"} and len(scene.warnings) == 100
+
+
+# ---------------------------------------------------------------------- the robot's camera
+
+LOOKING_AT_THE_BOX = {"at": [0.0, 0.0, 0.85], "facing": [0.0, 1.0, 0.0], "fov": 60}
+
+
+def test_a_camera_sees_the_cone_of_its_field_of_view():
+    camera = Camera((0.0, 0.0, 0.0), (1.0, 0.0, 0.0), 90)
+    assert camera.sees((1.0, 0.9, 0.0)) and camera.sees((0.0, 0.0, 0.0))  # 42°, and where it is
+    assert not camera.sees((1.0, 1.1, 0.0)) and not camera.sees((-1.0, 0.0, 0.0))  # 48°, behind it
+    assert Camera((0.0, 0.0, 0.0), (1.0, 0.0, 0.0), 360).sees((-1.0, 0.0, 0.0))
+
+
+@pytest.mark.parametrize(
+    "camera",
+    [
+        {"at": [0, 0, 0], "facing": [0, 0, 0], "fov": 90},
+        {"at": [0, 0], "facing": [1, 0, 0], "fov": 90},
+        {"fov": 0},
+        5,
+    ],
+)
+def test_a_camera_that_is_not_a_pose_is_refused_with_a_hint(camera):
+    text = json.dumps({"t": 1.0, "entities": {}, "camera": camera})
+    with pytest.raises(TomError) as refused:
+        frame_from(json.loads(text), text, "f", 1)
+    assert "camera" in refused.value.message and '"fov": degrees' in (refused.value.expected or "")
+
+
+def test_what_happens_out_of_the_camera_s_view_is_marked_unseen():
+    seen, unseen = Scene(), Scene()
+    for scene, facing in ((seen, [0.0, 1.0, 0.0]), (unseen, [0.0, -1.0, 0.0])):
+        scene.triggers.step(
+            frame_from(
+                {"t": 0.01, "entities": {}, "camera": {**LOOKING_AT_THE_BOX, "facing": facing}}, "", "f"
+            )
+        )
+    for scene in (seen, unseen):
+        scene.step(0.02, sally={"hand": [0.4, 0.4, 0.81]}, red_cube=TABLE, box_1=BOX)
+        scene.step(0.04, sally={"hand": [0.0, 0.5, 0.90]}, red_cube=[0.0, 0.5, 0.87], box_1=BOX)
+        scene.step(0.10, sally={"hand": [0.0, 0.5, 0.80]}, box_1=BOX)
+    assert seen.step(0.26, sally={"hand": AWAY}, box_1=BOX)[0] == "put(sally, red cube, box 1)"
+    assert unseen.step(0.26, sally={"hand": AWAY}, box_1=BOX)[0] == "put(sally, red cube, box 1, True)"
+    assert unseen.triggers.camera == Camera((0.0, 0.0, 0.85), (0.0, -1.0, 0.0), 60)  # kept from its frame

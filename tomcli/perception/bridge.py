@@ -90,8 +90,14 @@ class Bridge:
 
     # ------------------------------------------------------------------ events
     def handle(self, event: Event) -> None:
-        """Apply one (cleaned) event; anything that cannot be applied is a warning."""
+        """Apply one (cleaned) event; anything that cannot be applied is a warning.  Told as an
+        agent (`as_agent`), the agent is in the room from the first event that is not its own
+        appearing (its camera does not see itself)."""
         self.events += 1
+        robot = self.as_agent
+        if robot is not None and robot not in self._story.world.agents and not self._about(event, robot):
+            self.kinds[name_key(robot)] = "agent"
+            self._tell(event, ast.Enter(ast.Name(robot), None))
         getattr(self, f"_{event.kind}")(event)
 
     def _entities(self, event: Event) -> None:
@@ -130,7 +136,7 @@ class Bridge:
         if self.holder.get(obj) == agent:
             self.warn(Notice.about(event, f"{event.describe()}: {agent} already holds the {obj}; ignored"))
             return
-        if self._tell(event, ast.Remove(ast.Name(agent), ast.Name(obj), None)):
+        if self._tell(event, self._unseen(event, ast.Remove(ast.Name(agent), ast.Name(obj), None))):
             self.holder[obj] = agent
 
     def _put(self, event: Event) -> None:
@@ -138,8 +144,22 @@ class Bridge:
         obj, container = self._role(event, "object", "object"), self._role(event, "container", "container")
         if agent is None or obj is None or container is None:
             return
-        if self._tell(event, ast.Put(ast.Name(agent), ast.Name(obj), ast.Name(container))):
+        put = ast.Put(ast.Name(agent), ast.Name(obj), ast.Name(container))
+        if self._tell(event, self._unseen(event, put)):
             self.holder.pop(obj, None)
+
+    @staticmethod
+    def _about(event: Event, robot: str) -> bool:
+        """Is the event a declaration, or the robot's own appearing or disappearing?"""
+        entity = event.data.get("entity")
+        return event.kind == "entities" or (isinstance(entity, str) and agent_display(entity) == robot)
+
+    def _unseen(self, event: Event, action: ast.Put | ast.Remove) -> ast.Statement:
+        """The action, or, if the robot's camera did not see it and the story is the robot's,
+        the action `but the robot did not witness it`."""
+        if self.as_agent is None or event.data.get("unseen") is not True:
+            return action
+        return ast.Observed(action, (ast.Name(self.as_agent),), False)
 
     def _reach(self, event: Event) -> None:
         agent, container = self._acting(event, "reaches"), self._role(event, "container", "container")

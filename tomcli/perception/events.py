@@ -25,6 +25,7 @@ FIELDS: dict[str, tuple[str, ...]] = {
     "say": ("speaker", "text"),
     "entities": (),
 }
+UNSEEABLE = ("pickup", "put")  # the events a camera may miss: marked `"unseen": true`
 # Another spelling of a field, as other events name it: the one who speaks is an `agent` too.
 SYNONYMS = {("say", "agent"): "speaker"}
 DECLARED = {"agents": "agent", "objects": "object", "containers": "container"}
@@ -156,6 +157,10 @@ def event_from(record: dict, text: str, source: str = "<stdin>", line: int | Non
         data["kind"] = record["kind"]
     if "expect" in record:
         data["expect"] = _expectation(record["expect"], fail)
+    if kind in UNSEEABLE and "unseen" in record:  # out of the robot camera's view
+        if not isinstance(record["unseen"], bool):
+            raise fail("'unseen' must be true or false", "unseen", expected='"unseen": true')
+        data["unseen"] = record["unseen"]
     return Event(float(t), kind, data, source, line)
 
 

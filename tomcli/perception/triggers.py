@@ -10,6 +10,11 @@ centre of its opening).  An entity missing from a frame is not seen.  At every f
 - a cube held by i is lost while inside the bounding box at box b's opening: `put(i, c, b)`;
 - a hand that holds nothing comes near a box: `reach(i, b)`.
 
+A frame may carry the robot's camera pose (`"camera": {"at": [x, y, z], "facing": [x, y, z],
+"fov": degrees}`), kept until another frame changes it: a pickup of a cube or a put into a box
+outside its field of view (the cone of that angle around `facing`) is marked `unseen`, and a
+story told as the robot (`tom track --as`) does not have the robot observe it.
+
 Zones are left only at `hysteresis` times their size, so a hand trembling on the edge
 does not trigger twice.
 """
@@ -40,13 +45,33 @@ class Geometry:
 
 
 @dataclass(frozen=True)
+class Camera:
+    """Where the robot's camera is and looks, and how wide it sees (the whole angle, in degrees)."""
+
+    at: Point
+    facing: Point
+    fov: float
+
+    def sees(self, point: Point) -> bool:
+        """Is the point within the field of view (a cone of `fov` degrees about `facing`)?"""
+        towards = tuple(p - a for p, a in zip(point, self.at, strict=True))
+        length = math.hypot(*towards) * math.hypot(*self.facing)
+        if length == 0:
+            return True
+        cosine = sum(t * f for t, f in zip(towards, self.facing, strict=True)) / length
+        return math.degrees(math.acos(max(-1.0, min(1.0, cosine)))) <= self.fov / 2
+
+
+@dataclass(frozen=True)
 class Frame:
-    """One frame of the world model: agents' body parts and things' positions."""
+    """One frame of the world model: agents' body parts and things' positions, and the camera's
+    pose if the frame gives it."""
 
     t: float
     agents: dict[str, dict[str, Point]]
     things: dict[str, Point]
     line: int | None = None
+    camera: Camera | None = None
 
     @property
     def names(self) -> list[str]:
@@ -107,7 +132,18 @@ def frame_from(record: dict, text: str, source: str = "<stdin>", line: int | Non
                 name,
                 expected='[x, y, z] or {"hand": [x, y, z]}',
             )
-    return Frame(float(t), agents, things, line)
+    camera = record.get("camera")
+    if camera is None:
+        return Frame(float(t), agents, things, line)
+    pose = camera if isinstance(camera, dict) else {}
+    at, facing, fov = _point(pose.get("at")), _point(pose.get("facing")), pose.get("fov")
+    if at is None or facing is None or not is_seconds_or_metres(fov) or not 0 < fov <= 360 or not any(facing):
+        raise fail(
+            "the camera must give where it is, where it looks and how wide it sees",
+            "camera",
+            expected='"camera": {"at": [x, y, z], "facing": [x, y, z], "fov": degrees, 1 to 360}',
+        )
+    return Frame(float(t), agents, things, line, Camera(at, facing, float(fov)))
 
 
 def _point(value: object) -> Point | None:
@@ -137,6 +173,7 @@ class Triggers:
     touching: set[tuple[str, str]] = field(default_factory=set)  # (agent, cube): hand in its sphere
     near: set[tuple[str, str]] = field(default_factory=set)  # (agent, box): hand near it
     frames: int = 0
+    camera: Camera | None = None  # the robot's, as the last frame that gave it said
     _clock: float = -math.inf
     _unknown: set[str] = field(default_factory=set)
 
@@ -164,6 +201,8 @@ class Triggers:
             return []
         self._clock = frame.t
         self.frames += 1
+        if frame.camera is not None:
+            self.camera = frame.camera
         events: list[Event] = []
         for name in frame.names:
             if name not in self.tracked:
@@ -213,7 +252,8 @@ class Triggers:
             )
             if box is not None:
                 del self.held[name]
-                events.append(self._event(frame, "put", agent=holder, object=name, container=box))
+                put = self._event(frame, "put", agent=holder, object=name, container=box)
+                events.append(self._seen(put, self.position[box]))
         # What is kept of an entity no longer seen (a box's place aside) goes, so that an endless
         # stream of new ids keeps memory bounded.
         del self.last_seen[name]
@@ -233,7 +273,8 @@ class Triggers:
                 self.touching.add((agent, cube))
                 if self.held.get(cube) != agent:
                     self.held[cube] = agent
-                    events.append(self._event(frame, "pickup", agent=agent, object=cube))
+                    pickup = self._event(frame, "pickup", agent=agent, object=cube)
+                    events.append(self._seen(pickup, frame.things[cube]))
             elif (agent, cube) in self.touching and distance > g.pickup_radius * g.hysteresis:
                 self.touching.discard((agent, cube))
         holding = agent in self.held.values()
@@ -246,6 +287,12 @@ class Triggers:
             elif (agent, box) in self.near and distance > g.reach_distance * g.hysteresis:
                 self.near.discard((agent, box))
         return events
+
+    def _seen(self, event: Event, where: Point) -> Event:
+        """The event, marked `unseen` if it happened outside the camera's field of view."""
+        if self.camera is None or self.camera.sees(where):
+            return event
+        return Event(event.t, event.kind, {**event.data, "unseen": True}, event.source, event.line)
 
     def _event(self, frame: Frame, event: str, **data: str) -> Event:
         return Event(frame.t, event, dict(data), self.source, frame.line)

@@ -36,6 +36,7 @@ from tomcli.logic.models import EpistemicState
 from tomcli.story import english
 from tomcli.story.announcements import announce
 from tomcli.story.explain.explanation import Grounds
+from tomcli.story.handlers import actor_of
 from tomcli.story.queries import X, whereabouts
 from tomcli.story.questions.answer import Answer
 from tomcli.story.questions.registry import ask, off_the_model, rests_on
@@ -172,8 +173,10 @@ def missed(story: Story, agent: str) -> str:
     """What the agent did not see, as the clause after "but" (who acted, never what they did)."""
     actors: list[str] = []
     unattributed = False
-    for _index, action in story.missed.get(agent, ()):
-        actor = _actor(action)
+    world = story.world
+    for index, action in story.missed.get(agent, ()):
+        written = actor_of(story.statement(index)) if index < story.mark() else None
+        actor = _actor(action) or (world.agents.get(written) if written else None)
         if actor is None:
             unattributed = True
         elif actor not in actors:
@@ -274,13 +277,18 @@ def announce_as(story: Story, agent: str, item: ast.Announcing, speaker: str | N
             if not whereabouts(story, obj):
                 question = f"Does anyone know where {english.the(obj)} is?"
                 return [Answer(Believes(agent, in_atom(obj, X)), (), question, knows=False)]
+        # where it believes each thing it would speak of is: said too, so known too if said plainly
+        objects = [story.world.resolve_thing(item.obj)] if isinstance(item, ast.Intent) else []
+        places = {obj: whereabouts(story, obj) for obj in objects or [_announced(a) for a in said]}
     person = story.world.resolve_agent(
         item.agent if isinstance(item, ast.Reach) else _intent_speaker(item, speaker)
     )
     spoken = []
     for answer in said:
         claim = _claim(story, answer.formula, answer.value)
-        knows = claim is not None and engine.knows(agent, claim)
+        obj = objects[0] if objects else _announced(answer)
+        where = _claim(story, in_atom(obj, X), places[obj])
+        knows = claim is not None and where is not None and engine.knows(agent, And(claim, where))
         body = _lowered(answer.say)
         if not knows:  # `I think the cube is …`; `if you are looking for the cube, I think it is …`
             condition, comma, rest = body.partition(", ") if body.startswith("if ") else ("", "", body)
@@ -288,6 +296,12 @@ def announce_as(story: Story, agent: str, item: ast.Announcing, speaker: str | N
         say = f"{person}, {body}"
         spoken.append(replace(answer, formula=Believes(agent, answer.formula), say=say, knows=knows))
     return spoken
+
+
+def _announced(answer: Answer) -> str:
+    """The object an announcement to someone reaching for a box is about (`announce_reach`'s value)."""
+    assert isinstance(answer.value, tuple) and answer.value, "a reach's announcement names its object"
+    return str(answer.value[0])
 
 
 def _intent_speaker(item: ast.Intent, speaker: str | None) -> ast.Name:
