@@ -102,11 +102,19 @@ def test_no_belief_is_said_as_not_knowing():
     assert (answer.say, answer.answer.knows) == ("I don't know.", False)
 
 
-def test_each_answer_carries_knows_in_json_and_why_explains_its_belief():
+def test_each_answer_carries_knows_in_json_and_why_explains_it_as_the_agent_saw_it():
     session = robot(SALLY_ANNE)
     assert reply(session, "Where is the cube?").to_json()["knows"] is False
     why = reply(session, "Why?")
-    assert "Pepper saw Sally put the cube in box 1 (line 2)" in why.say
+    assert why.say == 'I saw "Sally puts the cube in box 1" (line 2). I did not see what happened on line 4.'
+    missed = why.to_json()["because"][-1]
+    assert missed == {"line": 4, "sentence": "", "seen": False, "reason": "Pepper did not see it"}  # not what
+    explained = robot(SALLY_ANNE, explain=True)
+    (answered,) = explained.feed("Where is the cube?")
+    assert answered.say.endswith("I did not see what happened on line 4.") and "moves" not in answered.say
+    seeing = robot("Pepper, Sally and Anne are in the room.\nSally puts the cube in box 1.")
+    reply(seeing, "Where is the cube?")
+    assert reply(seeing, "Why?").say == "Pepper saw Sally put the cube in box 1 (line 2)."  # missed nothing
 
 
 def test_memory_questions_are_answered_until_it_misses_something():

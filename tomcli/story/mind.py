@@ -35,7 +35,7 @@ from tomcli.logic.formulas import And, Believes, Formula, Not, in_atom, substitu
 from tomcli.logic.models import EpistemicState
 from tomcli.story import english
 from tomcli.story.announcements import announce
-from tomcli.story.explain.explanation import Grounds
+from tomcli.story.explain.explanation import Explanation, Grounds, Placing
 from tomcli.story.handlers import actor_of
 from tomcli.story.queries import X, whereabouts
 from tomcli.story.questions.answer import Answer
@@ -132,6 +132,25 @@ def _knows_itself(
     knows = bool(answer.knows) and answer.value is not False
     say = "Yes." if knows else f"No. {answer.say}"
     return replace(answer, value=knows, say=say, knows=True), grounds
+
+
+def own_explanation(story: Story, agent: str, explanation: Explanation, placing: Placing) -> Explanation:
+    """An explanation (`Why?`, `--explain`) as the agent itself can give it: the events it saw, and
+    the lines where it saw nothing, never what happened on them."""
+    missed_lines = {placing(index)[0] for index, _ in story.missed.get(agent, ())}
+    if not explanation.because or not missed_lines:
+        return explanation
+    because, said = [], []
+    for event in explanation.because:
+        if event.line in missed_lines:
+            because.append(replace(event, sentence="", seen=False, reason=f"{agent} did not see it"))
+            said.append(f"I did not see what happened on line {event.line}.")
+        else:
+            because.append(event)
+            noted = "" if event.seen else f"; {event.reason}"
+            said.append(f'I saw "{event.sentence}" (line {event.line}){noted}.')
+    say = " ".join(dict.fromkeys(said))
+    return replace(explanation, because=tuple(because), say=say, short=None)
 
 
 def _asked_of(question: ast.Question, agent: str) -> ast.Question | None:

@@ -23,7 +23,7 @@ from tomcli.story import pronouns
 from tomcli.story.announcements import SILENT, Silence, announce, silence
 from tomcli.story.explain.explanation import Explanation, Grounds, Placing, clock_from_history
 from tomcli.story.explain.view import clock
-from tomcli.story.mind import announce_as, ask_as
+from tomcli.story.mind import announce_as, ask_as, own_explanation
 from tomcli.story.names import name_key
 from tomcli.story.questions.answer import Answer
 from tomcli.story.questions.registry import ask, rests_on
@@ -217,8 +217,12 @@ class Session:
         placing = self._placing(line, text, mark)
         if isinstance(item.question, ast.Why):
             explained = why(self.story, item.question, self.last, placing, self._clock)
-            answer = Answer(explained.formula, explained.holds, explained.say)
-            return Reply(self.source, line, question, answer, item.expected, because=explained.explanation)
+            said, because = explained.say, explained.explanation
+            if self.as_agent is not None and because is not None:  # what the agent itself saw
+                own = own_explanation(self.story, self.as_agent, because, placing)
+                said, because = (said if own is because else own.say), own
+            answer = Answer(explained.formula, explained.holds, said)
+            return Reply(self.source, line, question, answer, item.expected, because=because)
         if self.as_agent is not None:
             answer, self.last = ask_as(self.story, self.as_agent, item.question)
         else:
@@ -227,6 +231,8 @@ class Session:
         if not (self.explain and self.last):
             return Reply(self.source, line, question, answer, item.expected)
         because = explain_all(self.story, self.last, placing, self._clock)
+        if self.as_agent is not None:
+            because = own_explanation(self.story, self.as_agent, because, placing)
         return Reply(self.source, line, question, answer, item.expected, because=because, say_because=True)
 
     def _placing(self, line: int, text: str, mark: int) -> Placing:
