@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-import random
 from itertools import islice
 
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from benchmarks.mind import QUESTIONS, missed_story
 from tests.support.examples import examples
 from tests.support.samples import WHOLE_BENCHMARKS
 from tests.support.storytelling import SCENARIOS, SHARED
@@ -226,52 +226,6 @@ def test_a_robot_that_sees_everything_answers_the_shared_benchmarks_as_the_narra
 
 
 # ---------------------------------------------------------------------- stories it partly missed
-
-AGENTS, OBJECTS, CONTAINERS = ("Sally", "Anne"), ("cube", "ball"), ("box 1", "box 2", "basket")
-
-
-def missed_story(seed: int, events: int, missed: int) -> tuple[list[str], set[str]]:
-    """A story of `events` events by Sally and Anne, Pepper missing `missed` of them (looking away,
-    out of the room, or not seeing the container), and the objects whose last change it missed."""
-    rng = random.Random(seed)
-    lines = ["Pepper, Sally and Anne are in the room."]
-    where: dict[str, str | None] = {}
-    unseen = set(rng.sample(range(events), missed))
-    last_missed: dict[str, bool] = {}
-    for index in range(events):
-        agent, obj = rng.choice(AGENTS), rng.choice(OBJECTS)
-        place = where.get(obj)
-        target = rng.choice([c for c in CONTAINERS if c != place])
-        sentence = (
-            f"{agent} puts the {obj} in {target}."
-            if place is None
-            else rng.choice(
-                [f"{agent} moves the {obj} to {target}.", f"{agent} takes the {obj} out of {place}."]
-            )
-        )
-        where[obj] = None if " out of " in sentence else target
-        if index in unseen:
-            how = rng.choice(["gaze", "room", "container"])
-            if how == "gaze":
-                lines += ["Pepper looks away.", sentence, "Pepper looks back."]
-            elif how == "room":
-                lines += ["Pepper leaves.", sentence, "Pepper enters."]
-            else:
-                hidden = [c for c in (place, target) if c and c in sentence]
-                lines += [f"Pepper cannot see {c}." for c in hidden]
-                lines += [sentence, *(f"Pepper can see {c} again." for c in hidden)]
-        else:
-            lines.append(sentence)
-        last_missed[obj] = index in unseen
-    return lines, {obj for obj, was in last_missed.items() if was}
-
-
-QUESTIONS = [
-    *(f"Where is the {o}?" for o in OBJECTS),
-    *(f"Is the {o} in {c}?" for o in OBJECTS for c in CONTAINERS),
-    *(f"Where does {a} think the {o} is?" for a in AGENTS for o in OBJECTS),
-    *(f"Does {a} know where the {o} is?" for a in AGENTS for o in OBJECTS),
-]
 
 
 @settings(max_examples=examples(0.5))

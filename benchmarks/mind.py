@@ -1,0 +1,125 @@
+"""The robot's own mind (tomcli/story/mind.py): what Pepper asserts after missing k events.
+
+    .venv/bin/python benchmarks/mind.py [--stories N] [--seed S]
+
+For k = 1…5 missed events (and, to show the model's growth, 8 and 12), N generated stories in
+which Sally and Anne put, move and take out a cube and a ball among three containers while
+Pepper misses k of the events (looking away, out of the room, or not seeing the container).
+Every story is asked, as Pepper (`--as Pepper`), where each thing is, whether each is in each
+container, where Sally and Anne think each is and whether they know where it is, and each
+answer is checked against the narrator's.  Prints, per k: the answers said plainly (known) and
+how many of them are true (all must be), the hedged ones (`I think …`) and their coverage (how
+many of them are true nonetheless), the `I don't know`s, the largest model Pepper's story built
+(worlds), and the seconds the stories took.
+"""
+
+from __future__ import annotations
+
+import argparse
+import random
+import sys
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+from tomcli.errors import TomError
+from tomcli.story.session import Session
+
+AGENTS, OBJECTS, CONTAINERS = ("Sally", "Anne"), ("cube", "ball"), ("box 1", "box 2", "basket")
+QUESTIONS = [
+    *(f"Where is the {o}?" for o in OBJECTS),
+    *(f"Is the {o} in {c}?" for o in OBJECTS for c in CONTAINERS),
+    *(f"Where does {a} think the {o} is?" for a in AGENTS for o in OBJECTS),
+    *(f"Does {a} know where the {o} is?" for a in AGENTS for o in OBJECTS),
+]
+MISSED = (1, 2, 3, 4, 5, 8, 12)
+
+
+def missed_story(seed: int, events: int, missed: int) -> tuple[list[str], set[str]]:
+    """A story of `events` events by Sally and Anne, Pepper missing `missed` of them (looking away,
+    out of the room, or not seeing the container), and the objects whose last change it missed."""
+    rng = random.Random(seed)
+    lines = ["Pepper, Sally and Anne are in the room."]
+    where: dict[str, str | None] = {}
+    unseen = set(rng.sample(range(events), missed))
+    last_missed: dict[str, bool] = {}
+    for index in range(events):
+        agent, obj = rng.choice(AGENTS), rng.choice(OBJECTS)
+        place = where.get(obj)
+        target = rng.choice([c for c in CONTAINERS if c != place])
+        moves = [f"{agent} moves the {obj} to {target}.", f"{agent} takes the {obj} out of {place}."]
+        sentence = f"{agent} puts the {obj} in {target}." if place is None else rng.choice(moves)
+        where[obj] = None if " out of " in sentence else target
+        if index in unseen:
+            how = rng.choice(["gaze", "room", "container"])
+            if how == "gaze":
+                lines += ["Pepper looks away.", sentence, "Pepper looks back."]
+            elif how == "room":
+                lines += ["Pepper leaves.", sentence, "Pepper enters."]
+            else:
+                hidden = [c for c in (place, target) if c and c in sentence]
+                lines += [f"Pepper cannot see {c}." for c in hidden]
+                lines += [sentence, *(f"Pepper can see {c} again." for c in hidden)]
+        else:
+            lines.append(sentence)
+        last_missed[obj] = index in unseen
+    return lines, {obj for obj, was in last_missed.items() if was}
+
+
+def told(lines: list[str], as_agent: str | None) -> Session:
+    session = Session("<bench>", as_agent=as_agent)
+    for number, line in enumerate(lines, start=1):
+        session.feed(line, number)
+    return session
+
+
+@dataclass
+class Tally:
+    """What Pepper said, per kind of answer, and how many of each were true."""
+
+    plain: list[bool] = field(default_factory=list)
+    hedged: list[bool] = field(default_factory=list)
+    unknown: int = 0
+    worlds: int = 0
+
+    def add(self, own: Session, real: Session) -> None:
+        for question in QUESTIONS:
+            try:
+                (mine,) = own.feed(question)
+            except TomError:  # a thing the story never named
+                continue
+            (truth,) = real.feed(question)
+            true = mine.answer.value == truth.answer.value
+            if mine.answer.knows:
+                self.plain.append(true)
+            elif mine.say.startswith("I don't know"):
+                self.unknown += 1
+            else:
+                self.hedged.append(true)
+        self.worlds = max(self.worlds, len(own.story.engine.plausibility_model()))  # type: ignore[attr-defined]
+
+
+def main(argv: list[str] | None = None) -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--stories", type=int, default=200, help="stories per k (default 200)")
+    parser.add_argument("--seed", type=int, default=0)
+    args = parser.parse_args(argv)
+    print("| missed k | answers | plain (true) | hedged (coverage) | I don't know | worlds (max) | seconds |")
+    print("| ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
+    for k in MISSED:
+        tally, start = Tally(), time.perf_counter()
+        for story in range(args.stories):
+            lines, _ = missed_story(args.seed * 100_003 + story * 31 + k, k + 4, k)
+            tally.add(told(lines, "Pepper"), told(lines, None))
+        seconds = time.perf_counter() - start
+        answers = len(tally.plain) + len(tally.hedged) + tally.unknown
+        plain = f"{len(tally.plain)} ({sum(tally.plain)})"
+        coverage = sum(tally.hedged) / len(tally.hedged) if tally.hedged else 1.0
+        hedged = f"{len(tally.hedged)} ({coverage:.0%})"
+        print(f"| {k} | {answers} | {plain} | {hedged} | {tally.unknown} | {tally.worlds} | {seconds:.1f} |")
+
+
+if __name__ == "__main__":
+    main()
