@@ -69,6 +69,21 @@ def test_what_it_missed_it_believes_did_not_happen_but_does_not_know():
     assert reply(session, "Does Anne know where the cube is?").answer.knows is True
 
 
+def test_what_it_missed_might_have_been_anything_done_to_anything():
+    session = robot(
+        "Pepper, Sally and Anne are in the room.\nSally puts the cube in box 1.\n"
+        "Sally puts the ball in box 2.\nPepper looks away.\nAnne moves the ball to box 1.\nPepper looks back."
+    )
+    # the cube did not move, but Anne might have moved it: Pepper does not know where it is
+    assert (
+        reply(session, "Where is the cube?").say
+        == "I think the cube is in box 1, but I did not see what Anne did."
+    )
+    session.feed("Pepper looks in box 1.")
+    assert reply(session, "Where is the cube?").answer.knows  # looking settles both
+    assert reply(session, "Where is the ball?").say == "The ball is in box 1."
+
+
 def test_the_narrator_says_the_same_story_as_before():
     """The narrator's answers do not change: Pepper is an agent like any other, wrong as Sally is."""
     session = narrator(SALLY_ANNE)

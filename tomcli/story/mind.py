@@ -5,9 +5,10 @@ The narrator's point of view (the default) takes the story to be true.  An agent
 it: the question is asked under `B_Pepper`, as if it began `Where does Pepper think …`.
 The story is told with the agent among the engine's doubters
 (`tomcli.logic.engines.general.edge_conditioned`): where it did not observe an event, it
-believes that nothing happened, but considers, less plausibly, that the event did.  So it
-*knows* (truth in every world it considers) only what nothing it missed could have changed,
-and an answer says which:
+believes that nothing happened, but considers, less plausibly, that the event did, or that it
+was anyone's taking any object from its place or putting it anywhere.  So it *knows* (truth in
+every world it considers) only what nothing it missed could have changed, and an answer says
+which:
 
     The cube is in box 2.                                  (it knows)
     I think the cube is in box 2, but I did not see what Anne did.   (it only believes)

@@ -26,6 +26,7 @@ from tomcli.language import ast
 from tomcli.logic.actions import (
     Action,
     Assigning,
+    Assignment,
     GeneralSpec,
     PresenceChange,
     Tell,
@@ -256,6 +257,19 @@ class Story:
         for hook in AFTER_ACTION:
             hook(self, action)
 
+    def _imagined(self, event: Action | Witnessed) -> tuple[frozenset[Assignment], ...]:
+        """What an event a doubter did not see might have been, for all it knows: anyone's taking
+        any object out of wherever it is, or putting it in any container (a move is the two)."""
+        world = self.world
+        containers = sorted(world.containers)
+        taken = [
+            frozenset(Assignment(in_atom(o, c), False) for c in containers) for o in sorted(world.objects)
+        ]
+        put = [
+            frozenset({Assignment(in_atom(o, c), True)}) for o in sorted(world.objects) for c in containers
+        ]
+        return (*taken, *put)
+
     def _observes(self, agent: str, action: GeneralSpec) -> bool:
         """Does the agent observe the action where it is taken, as Definition 3 decides (or a
         witness sentence, or who hears a telling)?  Everyone observes who is in the room."""
@@ -359,6 +373,7 @@ class Story:
         if self.doubters or self.all_seeing:
             assert isinstance(engine, DoubtingEngine), f"the {name} engine has no doubters"
             engine.doubters, engine.all_seeing = self.doubters, self.all_seeing
+            engine.imagined = self._imagined
         return engine
 
     def _move_engine(self, action: GeneralSpec) -> None:

@@ -24,7 +24,7 @@ from collections.abc import Callable, Iterable, Iterator
 from functools import cache
 from typing import TYPE_CHECKING, Protocol, cast, runtime_checkable
 
-from tomcli.logic.actions import GeneralSpec
+from tomcli.logic.actions import Action, Assignment, GeneralSpec, Witnessed
 from tomcli.logic.formulas import Formula, GroundAtom, Sees
 
 if TYPE_CHECKING:
@@ -98,6 +98,9 @@ class DoubtingEngine(Protocol):
 
     all_seeing: frozenset[str]
     """Agents that observe every event and hear every telling, unseen, keeping their own mind."""
+
+    imagined: Callable[[Action | Witnessed], tuple[frozenset[Assignment], ...]]
+    """What else an event a doubter missed might have been: the changes it also considers."""
 
     def knows(self, agent: str, formula: Formula) -> bool:
         """`K_a φ` at the actual world: φ holds in every world the agent cannot rule out."""

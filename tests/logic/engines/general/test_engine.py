@@ -123,3 +123,19 @@ def test_a_doubter_that_missed_a_move_knows_it_may_have_happened():
     assert engine.holds(Believes("D", Not(in_atom("c", "box 1"))))  # it believes nothing happened
     assert not engine.knows("D", Not(in_atom("c", "box 1")))  # but does not know it
     assert engine.knows("A", in_atom("c", "box 1"))  # the actor saw it, as before
+
+
+def test_a_doubter_considers_whatever_else_a_missed_event_might_have_been():
+    look_away = Action("D", frozenset({Assignment(Sees("D", "A"), False), Assignment(Sees("D", "B"), False)}))
+    put_ball = Action("A", frozenset({Assignment(in_atom("ball", "box 1"), True)}))
+    put_cube = Action("B", frozenset({Assignment(in_atom("c", "box 2"), True)}))
+    cube_taken = frozenset({Assignment(in_atom("c", box), False) for box in BOXES})
+    plain = _engine([put_cube, look_away, put_ball], doubters={"D"})
+    imagining = GeneralEngine(MINDS, (), [MINDS])
+    imagining.doubters, imagining.imagined = frozenset({"D"}), lambda _event: (cube_taken,)
+    told(imagining, [put_cube, look_away, put_ball])
+    cube_in_2 = in_atom("c", "box 2")
+    assert plain.knows("D", cube_in_2)  # only what happened, or nothing, is possible to it
+    assert not imagining.knows("D", cube_in_2)  # the cube might have been taken out meanwhile
+    assert imagining.holds(Believes("D", cube_in_2)) and imagining.knows("D", Not(in_atom("c", "basket")))
+    assert imagining.knows("A", in_atom("ball", "box 1"))  # what the actor did, it knows

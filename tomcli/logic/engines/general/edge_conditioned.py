@@ -19,8 +19,9 @@ rankings (`plausibility.py`), so that being told something can change an agent's
 
 An agent among `doubters` answers for itself and knows when it did not observe something
 (an agent's own point of view, `tomcli.story.mind`): where it does not observe an event, it
-still believes that nothing happened, but it considers, less plausibly, that the event did
-(ranked after every world where nothing did).  Its beliefs are those of the paper's agent;
+still believes that nothing happened, but it considers, less plausibly, that the event did, or
+any other change the engine's `imagined` says it might have been (ranked after every world
+where nothing did).  Its beliefs are those of the paper's agent;
 what it *knows*, truth in every world it considers, is then never false.  An agent among
 `all_seeing` observes every event and hears every telling, unseen (no one else's rankings
 change), keeping its own mind: the narrator as an agent of the story.  With neither, every
@@ -39,11 +40,11 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from tomcli.logic.actions import Action, Claim, Tell, Witnessed, obs
+from tomcli.logic.actions import Action, Assignment, Claim, Tell, Witnessed, obs
 from tomcli.logic.engines.general.histories import DONE as HAPPENED
 from tomcli.logic.engines.general.histories import Said, copies
 from tomcli.logic.formulas import IN, Atom, Believes, GroundAtom, Sees
-from tomcli.logic.plausibility import PerRanking, PlausibilityModel, World, normalised
+from tomcli.logic.plausibility import PerRanking, PlausibilityModel, Ranking, World, normalised
 from tomcli.logic.semantics import holds
 
 DONE, HIDDEN = 2, 3  # copies of a telling: it happened / it happened and a missed change made it true
@@ -78,6 +79,7 @@ def ontic_update(
     step: int,
     doubters: frozenset[str] = frozenset(),
     all_seeing: frozenset[str] = frozenset(),
+    imagined: tuple[frozenset[Assignment], ...] = (),
 ) -> tuple[PlausibilityModel, World]:
     """Definition 3, with the observers among watched pairs decided in each world."""
     extra = obs(action.assignments) | {action.actor}
@@ -91,7 +93,7 @@ def ontic_update(
             return [agent in extra or sees(model, actual, actual, watched, agent, action.actor)] * len(worlds)
         return [sees(model, actual, w, watched, agent, action.actor) for w in worlds]
 
-    return _product(model, actual, action, observes, step, doubters, all_seeing)
+    return _product(model, actual, action, observes, step, doubters, all_seeing, imagined)
 
 
 def witnessed_update(
@@ -102,25 +104,26 @@ def witnessed_update(
     step: int,
     doubters: frozenset[str] = frozenset(),
     all_seeing: frozenset[str] = frozenset(),
+    imagined: tuple[frozenset[Assignment], ...] = (),
 ) -> tuple[PlausibilityModel, World]:
     """A narrated change seen by a fixed set of agents (the same in every world)."""
     observes = lambda agent: [agent in event.observers] * len(model)  # noqa: E731
-    return _product(model, actual, event, observes, step, doubters, all_seeing)
+    return _product(model, actual, event, observes, step, doubters, all_seeing, imagined)
 
 
 def doubting(
     offsets: tuple[int, ...], possible: Callable[[World], bool] = lambda _world: True
 ) -> PerRanking[dict[World, int]]:
     """A doubter's row where it missed an event: its worlds where nothing happened first, then
-    their copies at each offset (where the event did), less plausible, each keeping its order;
-    of those copies, only the `possible` ones."""
+    their copies at each offset (where the event, or another it might have been, happened), all
+    equally less plausible, each keeping its order; of those copies, only the `possible` ones."""
     return PerRanking(
         lambda ranking: normalised(
             {
-                v + shift: (rank, r)
-                for rank, shift in enumerate((0, *offsets))
+                v + shift: (shift > 0, r)
+                for shift in (0, *offsets)
                 for v, r in ranking.items()
-                if not rank or possible(v + shift)
+                if not shift or possible(v + shift)
             }
         )
     )
@@ -141,32 +144,39 @@ def _product(
     step: int,
     doubters: frozenset[str] = frozenset(),
     all_seeing: frozenset[str] = frozenset(),
+    imagined: tuple[frozenset[Assignment], ...] = (),
 ) -> tuple[PlausibilityModel, World]:
     """Copies SKIP (0…n-1) and DONE (n…2n-1); an observer at a DONE world sees it happen
     (`observes(agent)`: whether it does, at each world; an all-seeing agent does everywhere).
     A doubter that does not observe it at a world has the same row at both copies of that world:
-    `doubting`."""
+    `doubting`.  Where a doubter misses it, each change in `imagined` (what else might have been
+    done unseen) makes one more copy, whose observers see that change instead: the doubter
+    considers them all, equally plausible, after the worlds where nothing happened."""
     n = len(model)
     observing = {agent: [True] * n if agent in all_seeing else observes(agent) for agent in model.agents}
     if all(all(worlds) for worlds in observing.values()):
         return _public(model, actual, event, step)
-    labels = model.labels + copies(model.labels, step, HAPPENED, event.assignments)
-    shifted = PerRanking(lambda ranking: {v + n: r for v, r in ranking.items()})  # a row's DONE copy
-    doubted = doubting((n,), lambda world: one_place(labels[world]))
+    missing = any(not all(observing[agent]) for agent in doubters if agent in observing)
+    changes = (event.assignments, *(c for c in imagined if c != event.assignments and missing))
+    labels = list(model.labels)
+    for change in changes:
+        labels += copies(model.labels, step, HAPPENED, change)
+    offsets = tuple(n * (1 + i) for i in range(len(changes)))
+    shifted = [PerRanking(_shifted(offset)) for offset in offsets]  # a row's copy at each offset
+    doubted = doubting(offsets, lambda world: one_place(labels[world]))
     rankings: dict[str, list[dict[World, int]]] = {}
     for agent, per_world in model.rankings.items():
-        done = [
-            shifted(ranking) if sees else ranking
-            for sees, ranking in zip(observing[agent], per_world, strict=True)
-        ]
-        skipped = per_world
-        if agent in doubters:
-            done = [row if sees else doubted(row) for sees, row in zip(observing[agent], done, strict=True)]
-            skipped = [
-                row if sees else doubted(row) for sees, row in zip(observing[agent], per_world, strict=True)
-            ]
-        rankings[agent] = skipped + done  # rows are shared, never changed in place
+        pairs, doubts = list(zip(observing[agent], per_world, strict=True)), agent in doubters
+        rows = [row if sees or not doubts else doubted(row) for sees, row in pairs]
+        for shift in shifted:  # rows are shared, never changed in place
+            rows += [shift(row) if sees else doubted(row) if doubts else row for sees, row in pairs]
+        rankings[agent] = rows
     return PlausibilityModel(labels, rankings).minimal(actual + n)
+
+
+def _shifted(offset: int) -> Callable[[Ranking], dict[World, int]]:
+    """A row moved to the copy of the state that starts at `offset`."""
+    return lambda ranking: {v + offset: r for v, r in ranking.items()}
 
 
 def _public(

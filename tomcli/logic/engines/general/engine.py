@@ -7,10 +7,10 @@ the paper's (tests/story/test_secret_watching.py).
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from itertools import chain
 
-from tomcli.logic.actions import Action, GeneralSpec, PresenceChange, Tell, WatchAction, Witnessed
+from tomcli.logic.actions import Action, Assignment, GeneralSpec, PresenceChange, Tell, WatchAction, Witnessed
 from tomcli.logic.engines import ModelTooLarge, Together, check_size, sight_facts
 from tomcli.logic.engines.general.edge_conditioned import (
     Watched,
@@ -31,6 +31,7 @@ RANKED_PER_WORLD = 100
 # Past the bound on worlds, the regression's formula nodes get this many per world, and at least MIN_NODES.
 NODES_PER_WORLD, MIN_NODES = 10, 1_000_000
 Concrete = Action | Witnessed | WatchAction | Tell  # an update, presence changes spelt out (`expand`)
+Imagining = Callable[[Action | Witnessed], tuple[frozenset[Assignment], ...]]
 
 
 class GeneralEngine:
@@ -61,6 +62,8 @@ class GeneralEngine:
         self.max_worlds: int | None = None
         self.doubters: frozenset[str] = frozenset()  # agents that know when they missed something
         self.all_seeing: frozenset[str] = frozenset()  # agents that observe everything, unseen
+        # what else a doubter may take an event it missed to have been (`edge_conditioned._product`)
+        self.imagined: Imagining = lambda _event: ()
         self.steps = 0
         self.regression: Regression | None = None
         self.past_bound: ModelTooLarge | None = None
@@ -210,6 +213,7 @@ class GeneralEngine:
                 step=self.steps,
                 doubters=self.doubters,
                 all_seeing=self.all_seeing,
+                imagined=self.imagined(spec) if self.doubters else (),
             )
         else:
             self.model, self.actual = ontic_update(
@@ -220,6 +224,7 @@ class GeneralEngine:
                 step=self.steps,
                 doubters=self.doubters,
                 all_seeing=self.all_seeing,
+                imagined=self.imagined(spec) if self.doubters else (),
             )
 
 
