@@ -19,13 +19,14 @@ import argparse
 import random
 import sys
 import time
+from collections.abc import Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from tomcli.errors import TomError
-from tomcli.story.session import Session
+from tomcli.story.session import Reply, Session
 
 AGENTS, OBJECTS, CONTAINERS = ("Sally", "Anne"), ("cube", "ball"), ("box 1", "box 2", "basket")
 QUESTIONS = [
@@ -68,6 +69,18 @@ def missed_story(seed: int, events: int, missed: int) -> tuple[list[str], set[st
     return lines, {obj for obj, was in last_missed.items() if was}
 
 
+def asked(own: Session, real: Session) -> Iterator[tuple[str, Reply, Reply]]:
+    """Each question, with Pepper's answer and the narrator's (questions about things the story
+    never named are left out)."""
+    for question in QUESTIONS:
+        try:
+            (mine,) = own.feed(question)
+        except TomError:
+            continue
+        (truth,) = real.feed(question)
+        yield question, mine, truth
+
+
 def told(lines: list[str], as_agent: str | None) -> Session:
     session = Session("<bench>", as_agent=as_agent)
     for number, line in enumerate(lines, start=1):
@@ -85,12 +98,7 @@ class Tally:
     worlds: int = 0
 
     def add(self, own: Session, real: Session) -> None:
-        for question in QUESTIONS:
-            try:
-                (mine,) = own.feed(question)
-            except TomError:  # a thing the story never named
-                continue
-            (truth,) = real.feed(question)
+        for _question, mine, truth in asked(own, real):
             true = mine.answer.value == truth.answer.value
             if mine.answer.knows:
                 self.plain.append(true)

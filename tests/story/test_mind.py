@@ -8,7 +8,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from benchmarks.mind import QUESTIONS, missed_story
+from benchmarks.mind import asked, missed_story
 from tests.support.examples import examples
 from tests.support.samples import WHOLE_BENCHMARKS
 from tests.support.storytelling import SCENARIOS, SHARED
@@ -248,12 +248,7 @@ def test_a_robot_that_sees_everything_answers_the_shared_benchmarks_as_the_narra
 def test_it_never_asserts_a_falsehood_and_hedges_what_it_last_missed(seed, missed, extra):
     lines, doubtful = missed_story(seed, missed + extra, missed)
     mind, truth = robot("\n".join(lines)), narrator("\n".join(lines))
-    for question in QUESTIONS:
-        try:
-            (own,) = mind.feed(question)
-        except TomError:  # an object the story never named
-            continue
-        (real,) = truth.feed(question)
+    for question, own, real in asked(mind, truth):
         if own.answer.knows:  # said plainly: it is so
             assert own.answer.value == real.answer.value, (lines, question, own.say, real.say)
         else:

@@ -39,6 +39,7 @@ Each update is the engine's `step`-th action: every world it makes records its e
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import dataclass
 
 from tomcli.logic.actions import Action, Assignment, Claim, Tell, Witnessed, obs
 from tomcli.logic.engines.general.histories import DONE as HAPPENED
@@ -51,6 +52,20 @@ DONE, HIDDEN = 2, 3  # copies of a telling: it happened / it happened and a miss
 
 
 Watched = frozenset[tuple[str, str]]  # (watcher, watched) pairs: the edge-conditioned ones
+
+
+@dataclass(frozen=True)
+class Minds:
+    """The agents of an update with minds of their own: `doubters`, that know when they missed
+    something, `all_seeing`, that observe everything unseen, and what a doubter takes an event it
+    missed to have possibly been instead (`imagined`)."""
+
+    doubters: frozenset[str] = frozenset()
+    all_seeing: frozenset[str] = frozenset()
+    imagined: tuple[frozenset[Assignment], ...] = ()
+
+
+PLAIN = Minds()  # the paper's agents
 
 
 def sees(model: PlausibilityModel, actual: World, world: World, watched: Watched, k: str, i: str) -> bool:
@@ -77,9 +92,7 @@ def ontic_update(
     secret: bool = False,
     *,
     step: int,
-    doubters: frozenset[str] = frozenset(),
-    all_seeing: frozenset[str] = frozenset(),
-    imagined: tuple[frozenset[Assignment], ...] = (),
+    minds: Minds = PLAIN,
 ) -> tuple[PlausibilityModel, World]:
     """Definition 3, with the observers among watched pairs decided in each world."""
     extra = obs(action.assignments) | {action.actor}
@@ -93,7 +106,7 @@ def ontic_update(
             return [agent in extra or sees(model, actual, actual, watched, agent, action.actor)] * len(worlds)
         return [sees(model, actual, w, watched, agent, action.actor) for w in worlds]
 
-    return _product(model, actual, action, observes, step, doubters, all_seeing, imagined)
+    return _product(model, actual, action, observes, step, minds)
 
 
 def witnessed_update(
@@ -102,13 +115,11 @@ def witnessed_update(
     event: Witnessed,
     *,
     step: int,
-    doubters: frozenset[str] = frozenset(),
-    all_seeing: frozenset[str] = frozenset(),
-    imagined: tuple[frozenset[Assignment], ...] = (),
+    minds: Minds = PLAIN,
 ) -> tuple[PlausibilityModel, World]:
     """A narrated change seen by a fixed set of agents (the same in every world)."""
     observes = lambda agent: [agent in event.observers] * len(model)  # noqa: E731
-    return _product(model, actual, event, observes, step, doubters, all_seeing, imagined)
+    return _product(model, actual, event, observes, step, minds)
 
 
 def doubting(
@@ -142,9 +153,7 @@ def _product(
     event: Action | Witnessed,
     observes: Callable[[str], list[bool]],
     step: int,
-    doubters: frozenset[str] = frozenset(),
-    all_seeing: frozenset[str] = frozenset(),
-    imagined: tuple[frozenset[Assignment], ...] = (),
+    minds: Minds = PLAIN,
 ) -> tuple[PlausibilityModel, World]:
     """Copies SKIP (0…n-1) and DONE (n…2n-1); an observer at a DONE world sees it happen
     (`observes(agent)`: whether it does, at each world; an all-seeing agent does everywhere).
@@ -153,11 +162,12 @@ def _product(
     done unseen) makes one more copy, whose observers see that change instead: the doubter
     considers them all, equally plausible, after the worlds where nothing happened."""
     n = len(model)
+    doubters, all_seeing = minds.doubters, minds.all_seeing
     observing = {agent: [True] * n if agent in all_seeing else observes(agent) for agent in model.agents}
     if all(all(worlds) for worlds in observing.values()):
         return _public(model, actual, event, step)
     missing = any(not all(observing[agent]) for agent in doubters if agent in observing)
-    changes = (event.assignments, *(c for c in imagined if c != event.assignments and missing))
+    changes = (event.assignments, *(c for c in minds.imagined if c != event.assignments and missing))
     labels = list(model.labels)
     for change in changes:
         labels += copies(model.labels, step, HAPPENED, change)
@@ -203,15 +213,14 @@ def tell_update(
     watched: Watched,
     *,
     step: int,
-    doubters: frozenset[str] = frozenset(),
-    all_seeing: frozenset[str] = frozenset(),
+    minds: Minds = PLAIN,
 ) -> tuple[PlausibilityModel, World]:
     """The telling as described in `Tell`: a SKIP copy, then DONE and HIDDEN copies per claim and
     set.  An all-seeing agent hears it at every world, and keeps its mind (it accepts no claim)."""
     n = len(model)
     sets = tell.acceptance_sets(model.agents)
     seen_by = seeing(model, actual, watched, tell.speaker)
-    hearers = [tell.hearers(s) | all_seeing for s in seen_by]
+    hearers = [tell.hearers(s) | minds.all_seeing for s in seen_by]
     bystanders = [tell.bystanders(s, h) for s, h in zip(seen_by, hearers, strict=True)]
     claims = [Claim(tell.claim, tell.repair)]
     if any(bystanders):
@@ -266,7 +275,7 @@ def tell_update(
 
     def unheard(agent: str, ranking: dict[World, int]) -> dict[World, int]:
         """The row of an agent that does not hear it: kept, or, for a doubter, `doubting`."""
-        return doubted(ranking) if agent in doubters else ranking
+        return doubted(ranking) if agent in minds.doubters else ranking
 
     involved = frozenset().union(*hearers, *bystanders)  # who hears or sees it said in some world
     rankings: dict[str, list[dict[World, int]]] = {}

@@ -13,6 +13,8 @@ from itertools import chain
 from tomcli.logic.actions import Action, Assignment, GeneralSpec, PresenceChange, Tell, WatchAction, Witnessed
 from tomcli.logic.engines import ModelTooLarge, Together, check_size, sight_facts
 from tomcli.logic.engines.general.edge_conditioned import (
+    PLAIN,
+    Minds,
     Watched,
     ontic_update,
     tell_update,
@@ -183,49 +185,31 @@ class GeneralEngine:
         regression.add(update_of(regression.nodes, spec, self.agents, self.watched, regression.now))
 
     def _update(self, spec: Concrete) -> None:
+        minds = self._minds(spec)
         if isinstance(spec, Tell):
             self.model, self.actual = tell_update(
-                self.model,
-                self.actual,
-                spec,
-                self.watched,
-                step=self.steps,
-                doubters=self.doubters,
-                all_seeing=self.all_seeing,
+                self.model, self.actual, spec, self.watched, step=self.steps, minds=minds
             )
         elif isinstance(spec, WatchAction):
             self.watched |= _watched_by(spec)
             self.model, self.actual = ontic_update(
-                self.model,
-                self.actual,
-                spec.action,
-                self.watched,
-                secret=spec.secret,
-                step=self.steps,
-                doubters=self.doubters,
-                all_seeing=self.all_seeing,
+                self.model, self.actual, spec.action, self.watched, spec.secret, step=self.steps, minds=minds
             )
         elif isinstance(spec, Witnessed):
             self.model, self.actual = witnessed_update(
-                self.model,
-                self.actual,
-                spec,
-                step=self.steps,
-                doubters=self.doubters,
-                all_seeing=self.all_seeing,
-                imagined=self.imagined(spec) if self.doubters else (),
+                self.model, self.actual, spec, step=self.steps, minds=minds
             )
         else:
             self.model, self.actual = ontic_update(
-                self.model,
-                self.actual,
-                spec,
-                self.watched,
-                step=self.steps,
-                doubters=self.doubters,
-                all_seeing=self.all_seeing,
-                imagined=self.imagined(spec) if self.doubters else (),
+                self.model, self.actual, spec, self.watched, step=self.steps, minds=minds
             )
+
+    def _minds(self, spec: Concrete) -> Minds:
+        """The doubters and all-seeing agents of the update, with what a doubter imagines instead."""
+        if not (self.doubters or self.all_seeing):
+            return PLAIN
+        imagined = self.imagined(spec) if self.doubters and isinstance(spec, Action | Witnessed) else ()
+        return Minds(self.doubters, self.all_seeing, imagined)
 
 
 def _watched_by(watch: WatchAction) -> Watched:
