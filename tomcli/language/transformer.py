@@ -238,6 +238,15 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
         agent, container = _names(children)
         return ast.Unseen(agent, container, True, _span(children))
 
+    def sight_of_agent(self, children: Children) -> ast.Unseen:
+        """`Pepper cannot see Anne.`: refused, not read as a container called `anne`."""
+        agent, other = _names(children)
+        raise pointing_at(
+            f"'cannot see' takes a container, and {other.text} is an agent",
+            other,
+            hint=f"for {agent.text} to stop seeing everyone in the room, write '{agent.text} looks away.'",
+        )
+
     def gaze(self, children: Children) -> ast.Gaze:
         (agent,) = _names(children)
         return ast.Gaze(agent, any(t.type == "LOOK_AWAY" for t in children), _span(children))

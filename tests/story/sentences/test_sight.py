@@ -62,3 +62,27 @@ def test_a_sentence_refused_after_it_leaves_the_story_as_it_was():
     with pytest.raises(TomError):
         session.feed("Pepper cannot see the basket. Bob moves the cube to the box.")  # Bob is not here
     assert session.story.conversation.unseen == {"Pepper": frozenset({"basket"})}
+
+
+@pytest.mark.parametrize(
+    ("line", "says", "hint"),
+    [
+        (
+            "Pepper cannot see the ball.",
+            "the ball is an object, not a container",
+            "Pepper cannot see the box.",
+        ),
+        (
+            "Pepper cannot see Anne.",
+            "'cannot see' takes a container, and Anne is an agent",
+            "Pepper looks away.",
+        ),
+        ("Pepper can see Anne.", "Anne is an agent", "Pepper looks away."),
+    ],
+)
+def test_a_sight_of_what_is_not_a_container_is_refused_with_a_hint(line, says, hint):
+    session = tell("Pepper, Sally and Anne are in the room.\nSally puts the ball in the box.")
+    with pytest.raises(TomError) as refused:
+        session.feed(line)
+    assert says in refused.value.message and hint in (refused.value.hint or "")
+    assert session.story.mark() == 2 and session.story.conversation.unseen == {}

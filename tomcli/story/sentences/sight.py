@@ -11,6 +11,7 @@ paper's.
 
 from __future__ import annotations
 
+from tomcli.errors import pointing_at
 from tomcli.language import ast
 from tomcli.logic.actions import Action, Witnessed
 from tomcli.logic.formulas import IN, Atom, Sees
@@ -32,6 +33,13 @@ def _sight(s: ast.Unseen) -> tuple[ast.Name, str]:
 
 @handles(ast.Unseen, explained=Explained(outing=_outing, sight=_sight))
 def unseen(story: StoryContext, s: ast.Unseen) -> None:
+    known = story.world.things.get(s.container.text)
+    if known is not None and known in story.world.objects:
+        raise pointing_at(
+            f"the {known} is an object, not a container",
+            s.container,
+            hint=f"'cannot see' takes a container: e.g. '{s.agent.text} cannot see the box.'",
+        )
     agent, container = story.agent(s.agent), story.container(s.container)
     story.conversation.set_unseen(agent, container, not s.seen)
 
