@@ -241,10 +241,20 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
     def sight_of_agent(self, children: Children) -> ast.Unseen:
         """`Pepper cannot see Anne.`: refused, not read as a container called `anne`."""
         agent, other = _names(children)
+        again = any(t.type == "CAN_SEE" for t in children if isinstance(t, Token))
+        verb, what, instead = (
+            ("can see", "see everyone in the room again", "looks back")
+            if again
+            else (
+                "cannot see",
+                "stop seeing everyone in the room",
+                "looks away",
+            )
+        )
         raise pointing_at(
-            f"'cannot see' takes a container, and {other.text} is an agent",
+            f"'{verb}' takes a container, and {other.text} is an agent",
             other,
-            hint=f"for {agent.text} to stop seeing everyone in the room, write '{agent.text} looks away.'",
+            hint=f"for {agent.text} to {what}, write '{agent.text} {instead}.'",
         )
 
     def gaze(self, children: Children) -> ast.Gaze:

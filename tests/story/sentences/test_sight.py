@@ -77,7 +77,7 @@ def test_a_sentence_refused_after_it_leaves_the_story_as_it_was():
             "'cannot see' takes a container, and Anne is an agent",
             "Pepper looks away.",
         ),
-        ("Pepper can see Anne.", "Anne is an agent", "Pepper looks away."),
+        ("Pepper can see Anne.", "'can see' takes a container, and Anne is an agent", "Pepper looks back."),
     ],
 )
 def test_a_sight_of_what_is_not_a_container_is_refused_with_a_hint(line, says, hint):
