@@ -23,7 +23,7 @@ from tomcli.logic.engines import create, preferring
 from tomcli.logic.formulas import Atom, Believes, Not, Sees, believes_chain
 from tomcli.story.session import Session
 
-ENGINES = ("view", "explicit", "contracting")
+ENGINES = ("view", "explicit", "contracting", "symbolic")
 
 
 def _schedule(plan: Plan, questions) -> dict[int, list]:

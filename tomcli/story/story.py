@@ -37,6 +37,7 @@ from tomcli.logic.actions import (
 from tomcli.logic.engines import (
     DEFAULT_ENGINES,
     DOUBTING_ENGINE,
+    DOUBTING_ENGINES,
     MAX_WORLDS,
     BeliefEngine,
     DoubtingEngine,
@@ -85,7 +86,9 @@ class Story:
         self.doubters = doubters
         self.all_seeing = all_seeing
         self._missing = tuple(doubters - all_seeing)  # the doubters that may miss something
-        self.engines = (DOUBTING_ENGINE,) if doubters or all_seeing else check_names(engines)
+        self.engines = check_names(engines)
+        if doubters or all_seeing:  # the engines of the list that follow them, else the one that does
+            self.engines = tuple(e for e in self.engines if e in DOUBTING_ENGINES) or (DOUBTING_ENGINE,)
         self.strict = strict  # refuse a new name one slip from a known one, rather than warn of it
         self._warnings: list[TomError] = []  # of the sentence told last: its names' slips, a bound passed
         self.open_containers = open_containers  # the setting a story starts with (its sentence wins)

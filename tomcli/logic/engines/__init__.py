@@ -11,6 +11,8 @@ on to the next one that follows its history and that action, replaying them.
   models; `contracting` also merges bisimilar worlds after each update.
 - `general` (`general.py`): edge-conditioned observability on plausibility models, for
   watching and telling (`tomcli.logic.engines.general.edge_conditioned`); it takes every action.
+- `symbolic` (`symbolic.py`): the paper's actions with doubters (an agent's own point of view)
+  as knowledge structures on BDDs; watching and telling it leaves to the general engine.
 
 tests/logic/test_differential.py checks them against a literal implementation.  A new
 engine is a module with a class that implements `BeliefEngine`, and a line in `ENGINES`.
@@ -37,6 +39,7 @@ ENGINES: dict[str, str] = {
     "explicit": "tomcli.logic.engines.explicit:ExplicitEngine",
     "contracting": "tomcli.logic.engines.explicit:ContractingEngine",
     "general": "tomcli.logic.engines.general.engine:GeneralEngine",
+    "symbolic": "tomcli.logic.engines.symbolic:SymbolicEngine",
 }
 DEFAULT_ENGINES = ("view", "general")  # the fast engine, then the one that takes every action
 MAX_WORLDS = 100_000  # the default bound on the worlds an engine may hold (`--max-worlds`)
@@ -106,7 +109,8 @@ class DoubtingEngine(Protocol):
         """`K_a φ` at the actual world: φ holds in every world the agent cannot rule out."""
 
 
-DOUBTING_ENGINE = "general"  # the engine an agent's own point of view is told on
+DOUBTING_ENGINE = "general"  # the engine an agent's own point of view is told on by default
+DOUBTING_ENGINES = ("symbolic", "general")  # the engines that follow doubters
 
 
 class UnsupportedAction(ValueError):

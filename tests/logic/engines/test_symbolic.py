@@ -1,0 +1,116 @@
+"""The symbolic engine against the explicit ones: the paper's actions on a thousand random stories,
+beliefs to depth 4; a doubter's beliefs and knowledge against the general engine's."""
+
+from __future__ import annotations
+
+import random
+
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from benchmarks.mind import asked, missed_story
+from tests.support.examples import examples
+from tomcli.logic.actions import Action, Assignment, PresenceChange, Tell
+from tomcli.logic.engines import ENGINES, create
+from tomcli.logic.engines.symbolic import SymbolicEngine
+from tomcli.logic.formulas import Believes, Formula, Not, Sees, believes_chain, in_atom
+from tomcli.story.session import Session
+
+AGENTS = ("A", "B", "C")
+BOXES = ("box 1", "box 2", "box 3")
+STORIES = 1_000
+
+
+def random_actions(rng: random.Random) -> list[Action | PresenceChange]:
+    """Entering and leaving (Section 5.1), puts, removals and looking away or back, in any order."""
+    present = set(rng.sample(AGENTS, rng.randint(0, 3)))
+    actions: list[Action | PresenceChange] = []
+    for _ in range(rng.randint(1, 8)):
+        actor = rng.choice(AGENTS)
+        kind = rng.choice(["presence", "put", "remove", "gaze"])
+        if kind == "presence":
+            present ^= {actor}
+            actions.append(PresenceChange(actor, frozenset(present)))
+            continue
+        if kind == "put":
+            change = {Assignment(in_atom(rng.choice(["c", "d"]), rng.choice(BOXES)), True)}
+        elif kind == "remove":
+            change = {Assignment(in_atom(rng.choice(["c", "d"]), box), False) for box in BOXES}
+        else:
+            seen = rng.random() < 0.5
+            change = {Assignment(Sees(actor, other), seen) for other in AGENTS if other != actor}
+        actions.append(Action(actor, frozenset(change)))
+    return actions
+
+
+def random_formulas(rng: random.Random, count: int) -> list[Formula]:
+    """Beliefs to depth 4 about where things are and who sees whom, some negated."""
+    formulas: list[Formula] = []
+    for _ in range(count):
+        chain = [rng.choice(AGENTS) for _ in range(rng.randint(0, 4))]
+        inner: Formula = (
+            in_atom(rng.choice(["c", "d"]), rng.choice(BOXES))
+            if rng.random() < 0.8
+            else Sees(rng.choice(AGENTS), rng.choice(AGENTS))
+        )
+        formulas.append(believes_chain(chain, Not(inner) if rng.random() < 0.3 else inner))
+    return formulas
+
+
+def test_it_answers_as_the_explicit_engines_on_a_thousand_random_stories():
+    rng = random.Random(2020)
+    checked = 0
+    for _ in range(STORIES):
+        initial = [in_atom("c", "box 1"), *(Sees(i, j) for i in ("A", "B") for j in ("A", "B") if i != j)]
+        engines = [create(name, AGENTS, initial) for name in ("explicit", "symbolic")]
+        for action in random_actions(rng):
+            for engine in engines:
+                engine.apply(action)
+        for formula in random_formulas(rng, 12):
+            explicit, symbolic = (engine.holds(formula) for engine in engines)
+            assert explicit == symbolic, formula
+            checked += 1
+    assert checked == 12 * STORIES
+
+
+def test_it_is_registered_and_leaves_telling_to_the_general_engine():
+    assert ENGINES["symbolic"] == "tomcli.logic.engines.symbolic:SymbolicEngine"
+    engine = SymbolicEngine(AGENTS, [])
+    tell = Tell("A", None, in_atom("c", "box 1"), frozenset(), frozenset())
+    assert engine.supports(Action("A", frozenset())) and not engine.supports(tell)
+    session = Session("<test>", engines=("symbolic", "general"), as_agent="A")
+    for line in (
+        "A and B are in the room.",
+        "B puts the cube in box 1.",
+        "B tells A that the cube is in box 2.",
+    ):
+        session.feed(line)
+    assert session.story.engine_name == "general"  # moved, replaying its history
+    (answer,) = session.feed("Where is the cube?")
+    assert answer.answer.value == ("box 2",) and answer.answer.knows is False
+
+
+def test_its_picture_is_the_worlds_belief_reaches():
+    engine = SymbolicEngine(("A", "B"), [], [("A", "B")])
+    engine.apply(PresenceChange("A", frozenset({"B"})))  # A leaves
+    engine.apply(Action("B", frozenset({Assignment(in_atom("c", "box 1"), True)})))
+    state = engine.explicit_state()
+    assert len(state.model.worlds) == 2 and in_atom("c", "box 1") in state.model.labels[state.actual]
+    assert engine.holds(Believes("B", in_atom("c", "box 1"))) and not engine.holds(
+        Believes("A", in_atom("c", "box 1"))
+    )
+
+
+@settings(max_examples=examples(0.5))
+@given(seed=st.integers(0, 10**6), missed=st.integers(1, 5), extra=st.integers(0, 3))
+def test_a_doubter_believes_and_knows_as_the_general_engine_says(seed, missed, extra):
+    lines, _ = missed_story(seed, missed + extra, missed)
+    general = Session("<general>", as_agent="Pepper")
+    symbolic = Session("<symbolic>", engines=("symbolic", "general"), as_agent="Pepper")
+    for number, line in enumerate(lines, start=1):
+        general.feed(line, number)
+        symbolic.feed(line, number)
+    assert symbolic.story.engine_name == "symbolic"
+    for question, plural, knowing in asked(general, symbolic):
+        said = (plural.answer.value, plural.say, plural.answer.knows)
+        assert said == (knowing.answer.value, knowing.say, knowing.answer.knows), (lines, question)
