@@ -1,6 +1,7 @@
 """The robot's own mind (tomcli/story/mind.py): what Pepper asserts after missing k events.
 
     .venv/bin/python benchmarks/mind.py [--stories N] [--seed S]
+    .venv/bin/python benchmarks/mind.py --scale 4 6 [--engines symbolic,general]
 
 For k = 1…5 missed events (and, to show the model's growth, 8 and 12), N generated stories in
 which Sally and Anne put, move and take out a cube and a ball among three containers while
@@ -11,6 +12,11 @@ answer is checked against the narrator's.  Prints, per k: the answers said plain
 how many of them are true (all must be), the hedged ones (`I think …`) and their coverage (how
 many of them are true nonetheless), the `I don't know`s, the largest model Pepper's story built
 (worlds), and the seconds the stories took.
+
+With `--scale M …`: a robot among 6 agents looks away while M things are put into 4 boxes, one
+each, then is asked 200 questions of depth up to 3 (where each thing is, where someone thinks it
+is, where someone thinks someone else thinks it is); prints, per engine and M, the seconds of the
+updates and of the questions.
 """
 
 from __future__ import annotations
@@ -109,11 +115,47 @@ class Tally:
         self.worlds = max(self.worlds, len(own.story.engine.plausibility_model()))  # type: ignore[attr-defined]
 
 
+def question(thing: int, chain: list[str]) -> str:
+    """`Where is the thing 3?`, `Where does A1 think the thing 3 is?`, `… think A2 thinks …`."""
+    if not chain:
+        return f"Where is the thing {thing}?"
+    first, *rest = chain
+    return f"Where does {first} think{''.join(f' {who} thinks' for who in rest)} the thing {thing} is?"
+
+
+def scale(placements: int, engines: tuple[str, ...]) -> tuple[float, float]:
+    """Seconds of the updates and of 200 questions, for a robot that missed `placements` puts."""
+    people = ["Pepper", *(f"A{i}" for i in range(1, 6))]
+    start = time.perf_counter()
+    session = Session("<scale>", engines=engines, as_agent="Pepper")
+    session.feed(", ".join(people[:-1]) + f" and {people[-1]} are in the room.")
+    session.feed("Pepper looks away.")
+    for m in range(placements):
+        session.feed(f"A{m % 5 + 1} puts the thing {m} in box {m % 4 + 1}.")
+    session.feed("Pepper looks back.")
+    updates = time.perf_counter() - start
+    rng, start = random.Random(1), time.perf_counter()
+    for _ in range(200):
+        thing, depth = rng.randrange(placements), rng.randint(0, 2)
+        session.feed(question(thing, [f"A{rng.randint(1, 5)}" for _ in range(depth)]))
+    return updates, time.perf_counter() - start
+
+
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--stories", type=int, default=200, help="stories per k (default 200)")
     parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--scale", type=int, nargs="+", metavar="M", help="missed placements to time")
+    parser.add_argument("--engines", default="symbolic,general", help="with --scale: engines to time")
     args = parser.parse_args(argv)
+    if args.scale:
+        print("| engine | missed placements | updates (s) | 200 questions (s) |")
+        print("| --- | ---: | ---: | ---: |")
+        for engine in args.engines.split(","):
+            for placements in args.scale:
+                updates, questions = scale(placements, (engine, "general"))
+                print(f"| {engine} | {placements} | {updates:.2f} | {questions:.2f} |", flush=True)
+        return
     print("| missed k | answers | plain (true) | hedged (coverage) | I don't know | worlds (max) | seconds |")
     print("| ---: | ---: | ---: | ---: | ---: | ---: | ---: |")
     for k in MISSED:
