@@ -254,6 +254,33 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
         agent, container = _names(children)
         return ast.Look(agent, container, _span(children))
 
+    def cannot_see(self, children: Children) -> ast.Unseen:
+        agent, container = _names(children)
+        return ast.Unseen(agent, container, False, _span(children))
+
+    def can_see(self, children: Children) -> ast.Unseen:
+        agent, container = _names(children)
+        return ast.Unseen(agent, container, True, _span(children))
+
+    def sight_of_agent(self, children: Children) -> ast.Unseen:
+        """`Pepper cannot see Anne.`: refused, not read as a container called `anne`."""
+        agent, other = _names(children)
+        again = any(t.type == "CAN_SEE" for t in children if isinstance(t, Token))
+        verb, what, instead = (
+            ("can see", "see everyone in the room again", "looks back")
+            if again
+            else (
+                "cannot see",
+                "stop seeing everyone in the room",
+                "looks away",
+            )
+        )
+        raise pointing_at(
+            f"'{verb}' takes a container, and {other.text} is an agent",
+            other,
+            hint=f"for {agent.text} to {what}, write '{agent.text} {instead}.'",
+        )
+
     def gaze(self, children: Children) -> ast.Gaze:
         (agent,) = _names(children)
         return ast.Gaze(agent, any(t.type == "LOOK_AWAY" for t in children), _span(children))

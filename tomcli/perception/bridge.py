@@ -27,6 +27,7 @@ from tomcli.perception.events import DECLARED, Event, Notice, Warn
 from tomcli.story import checks
 from tomcli.story.announcements import Silence, announce, announce_reach, reach_silence, silence
 from tomcli.story.english import the
+from tomcli.story.mind import announce_as, ask_as
 from tomcli.story.names import name_key
 from tomcli.story.questions.answer import Answer
 from tomcli.story.questions.registry import ask
@@ -65,6 +66,7 @@ class Bridge:
     respond: Respond
     limits: Limits = NO_LIMITS  # `--max-worlds` and `--timeout`, for each event
     log_silence: bool = False  # also respond SILENT, with the reason, to an announcement not made (for logs)
+    as_agent: str | None = None  # `--as`: answer and announce as this agent believes (`tomcli.story.mind`)
     kinds: dict[str, str] = field(default_factory=dict)  # name key -> agent | object | container
     closed: set[str] = field(default_factory=set)  # kinds an entities line listed completely
     holder: dict[str, str] = field(default_factory=dict)  # object -> the agent holding it
@@ -74,7 +76,7 @@ class Bridge:
     events: int = 0
 
     def __post_init__(self) -> None:
-        self._story = Story()
+        self._story = Story(doubters=frozenset({self.as_agent})) if self.as_agent else Story()
         self._story.max_worlds = self.limits.max_worlds
 
     @property
@@ -88,8 +90,14 @@ class Bridge:
 
     # ------------------------------------------------------------------ events
     def handle(self, event: Event) -> None:
-        """Apply one (cleaned) event; anything that cannot be applied is a warning."""
+        """Apply one (cleaned) event; anything that cannot be applied is a warning.  Told as an
+        agent (`as_agent`), the agent is in the room from the first event that is not its own
+        appearing (its camera does not see itself)."""
         self.events += 1
+        robot = self.as_agent
+        if robot is not None and robot not in self._story.world.agents and not self._about(event, robot):
+            self.kinds[name_key(robot)] = "agent"
+            self._tell(event, ast.Enter(ast.Name(robot), None))
         getattr(self, f"_{event.kind}")(event)
 
     def _entities(self, event: Event) -> None:
@@ -128,7 +136,7 @@ class Bridge:
         if self.holder.get(obj) == agent:
             self.warn(Notice.about(event, f"{event.describe()}: {agent} already holds the {obj}; ignored"))
             return
-        if self._tell(event, ast.Remove(ast.Name(agent), ast.Name(obj), None)):
+        if self._tell(event, self._unseen(event, ast.Remove(ast.Name(agent), ast.Name(obj), None))):
             self.holder[obj] = agent
 
     def _put(self, event: Event) -> None:
@@ -136,17 +144,35 @@ class Bridge:
         obj, container = self._role(event, "object", "object"), self._role(event, "container", "container")
         if agent is None or obj is None or container is None:
             return
-        if self._tell(event, ast.Put(ast.Name(agent), ast.Name(obj), ast.Name(container))):
+        put = ast.Put(ast.Name(agent), ast.Name(obj), ast.Name(container))
+        if self._tell(event, self._unseen(event, put)):
             self.holder.pop(obj, None)
+
+    @staticmethod
+    def _about(event: Event, robot: str) -> bool:
+        """Is the event a declaration, or the robot's own appearing or disappearing?"""
+        entity = event.data.get("entity")
+        return event.kind == "entities" or (isinstance(entity, str) and agent_display(entity) == robot)
+
+    def _unseen(self, event: Event, action: ast.Put | ast.Remove) -> ast.Statement:
+        """The action, or, if the robot's camera did not see it and the story is the robot's,
+        the action `but the robot did not witness it`."""
+        if self.as_agent is None or event.data.get("unseen") is not True:
+            return action
+        return ast.Observed(action, (ast.Name(self.as_agent),), False)
 
     def _reach(self, event: Event) -> None:
         agent, container = self._acting(event, "reaches"), self._role(event, "container", "container")
         if agent is None or container is None:
             return
         # Nothing was ever put into a box the story has not heard of: no false belief about it.
-        answers = (
-            announce_reach(self.story, agent, container) if container in self.story.world.containers else []
-        )
+        answers = []
+        if container in self.story.world.containers:
+            answers = (
+                announce_as(self.story, self.as_agent, ast.Reach(ast.Name(agent), ast.Name(container)))
+                if self.as_agent is not None
+                else announce_reach(self.story, agent, container)
+            )
         self._speak(
             event, f"{agent} reaches for {the(container)}", answers, lambda: reach_silence(agent, container)
         )
@@ -159,7 +185,11 @@ class Bridge:
             self._ask(event)
         elif isinstance(item, ast.Intent):
             try:
-                answers = announce(self.story, item, speaker)
+                answers = (
+                    announce_as(self.story, self.as_agent, item, speaker)
+                    if self.as_agent is not None
+                    else announce(self.story, item, speaker)
+                )
             except TomError as error:
                 self.warn(Notice.about(event, f"{event.describe()}: {error.message}", error.hint))
                 return
@@ -179,7 +209,11 @@ class Bridge:
             expected = None if asked.expected is None else show(asked.expected)
         try:
             with time_limit(self.limits.timeout):
-                answer = ask(self.story, asked.question)
+                answer = (
+                    ask_as(self.story, self.as_agent, asked.question)[0]
+                    if self.as_agent is not None
+                    else ask(self.story, asked.question)
+                )
         except (LineTimeout, MemoryError) as error:
             self.warn(
                 Notice.about(event, f"{event.describe()}: not answered: {_exhausted(error, self.limits)}")
@@ -374,7 +408,7 @@ class Bridge:
         """A new story told these sentences; only a held one (whose event `events` gives) can be
         refused, since the others were told in this order before."""
         old = self._story
-        story = Story(old.engines, old.open_containers, old.trust, old.strict)
+        story = Story(old.engines, old.open_containers, old.trust, old.strict, old.doubters, old.all_seeing)
         story.max_worlds = old.max_worlds
         for statement in statements:
             try:

@@ -23,23 +23,37 @@ from itertools import chain
 
 from tomcli.errors import TomError
 from tomcli.language import ast
-from tomcli.logic.actions import Assigning, GeneralSpec
+from tomcli.logic.actions import (
+    Action,
+    Assigning,
+    Assignment,
+    GeneralSpec,
+    PresenceChange,
+    Tell,
+    WatchAction,
+    Witnessed,
+    obs,
+)
 from tomcli.logic.engines import (
     DEFAULT_ENGINES,
+    DOUBTING_ENGINE,
+    DOUBTING_ENGINES,
     MAX_WORLDS,
     BeliefEngine,
+    DoubtingEngine,
     ModelTooLarge,
     UnsupportedAction,
     check_names,
     create,
     sight_facts,
 )
-from tomcli.logic.formulas import Formula, GroundAtom, in_atom
+from tomcli.logic.formulas import Formula, GroundAtom, Sees, in_atom
 from tomcli.story.conversation import Conversation
 from tomcli.story.handlers import AFTER_ACTION, HANDLERS, handler_for
 from tomcli.story.lookalikes import slip, unintroduced
 from tomcli.story.names import name_key
 from tomcli.story.sentences import contents, events, telling, witnesses  # noqa: F401  (importing them registers their handlers)
+from tomcli.story.sentences.sight import seen_only
 from tomcli.story.world import World
 
 
@@ -63,8 +77,18 @@ class Story:
         open_containers: bool = False,
         trust: ast.TrustPolicy = ast.TrustPolicy.everyone,
         strict: bool = False,
+        doubters: frozenset[str] = frozenset(),
+        all_seeing: frozenset[str] = frozenset(),
     ) -> None:
+        # Agents that know when they missed something (an agent's own point of view), and agents
+        # that see everything, unseen (the narrator in the story): told on the one engine that
+        # follows them; the story keeps, per doubter, the events it missed.
+        self.doubters = doubters
+        self.all_seeing = all_seeing
+        self._missing = tuple(doubters - all_seeing)  # the doubters that may miss something
         self.engines = check_names(engines)
+        if doubters or all_seeing:  # the engines of the list that follow them, else the one that does
+            self.engines = tuple(e for e in self.engines if e in DOUBTING_ENGINES) or (DOUBTING_ENGINE,)
         self.strict = strict  # refuse a new name one slip from a known one, rather than warn of it
         self._warnings: list[TomError] = []  # of the sentence told last: its names' slips, a bound passed
         self.open_containers = open_containers  # the setting a story starts with (its sentence wins)
@@ -82,12 +106,16 @@ class Story:
         # read them on every sentence), replaced only here.
         self.world = World(self.open_containers, read_as_objects=read_as_objects)
         self.world.rooms.container_room.update(placed)
+        for agent in sorted(self.all_seeing):  # in the story from the start, out of everyone's sight
+            self.world.name_agent(agent)
         self.conversation = Conversation(self.trust)
         # The history, kept flat (millions of small objects would keep the garbage collector
         # busy): the sentences told, every action in order, and where each sentence's actions end.
         self._told: list[ast.Statement] = []
         self._actions: list[GeneralSpec] = []
         self._ends = array("l")
+        self.missed: dict[str, list[tuple[int, GeneralSpec]]] = {agent: [] for agent in self.doubters}
+        # (per doubter: each event it did not observe, with the index of the sentence that told it)
         self._initial_facts: tuple[GroundAtom, ...] = ()  # where things are in s0
         self._together: tuple[tuple[str, ...], ...] = ()  # who sees whom in s0, by rooms
         # Read these freely (plain attributes: some are read after every sentence), never set them:
@@ -214,6 +242,12 @@ class Story:
 
     # ------------------------------------------------------------------ for the handlers
     def act(self, action: GeneralSpec) -> None:
+        done = action  # as told: what a doubter missed is kept so, with its actor
+        if self.conversation.unseen and isinstance(action, Action):
+            action = seen_only(self, action)
+        for doubter in self._missing:
+            if not self._observes(doubter, action):
+                self.missed[doubter].append((len(self._told), done))
         try:
             try:
                 self.engine.apply(action)
@@ -233,6 +267,37 @@ class Story:
         self._actions.append(action)
         for hook in AFTER_ACTION:
             hook(self, action)
+
+    def _imagined(self, event: Action | Witnessed) -> tuple[frozenset[Assignment], ...]:
+        """What an event a doubter did not see might have been, for all it knows: anyone's taking
+        any object out of wherever it is, or putting it in any container (a move is the two)."""
+        world = self.world
+        containers = sorted(world.containers)
+        taken = [
+            frozenset(Assignment(in_atom(o, c), False) for c in containers) for o in sorted(world.objects)
+        ]
+        put = [
+            frozenset({Assignment(in_atom(o, c), True)}) for o in sorted(world.objects) for c in containers
+        ]
+        return (*taken, *put)
+
+    def _observes(self, agent: str, action: GeneralSpec) -> bool:
+        """Does the agent observe the action where it is taken, as Definition 3 decides (or a
+        witness sentence, or who hears a telling)?  Everyone observes who is in the room."""
+        if isinstance(action, PresenceChange):
+            return True
+        if isinstance(action, Witnessed):
+            return agent in action.observers
+        if isinstance(action, Tell):
+            if agent == action.speaker or action.listeners is not None:
+                return agent == action.speaker or agent in (action.listeners or ())
+            return self.holds(Sees(agent, action.speaker))
+        if isinstance(action, WatchAction):
+            if action.secret:
+                return agent == action.action.actor
+            action = action.action
+        actor = action.actor
+        return agent == actor or agent in obs(action.assignments) or self.holds(Sees(agent, actor))
 
     def agent(self, name: ast.Name) -> str:
         known = self.world.agents.get(name.text)
@@ -329,6 +394,10 @@ class Story:
         """A new engine of that name on s0 (who sees whom given by rooms, not n² facts)."""
         engine = create(name, list(self.world.agents), self._initial_facts, self._together)
         engine.max_worlds = self._max_worlds
+        if self.doubters or self.all_seeing:
+            assert isinstance(engine, DoubtingEngine), f"the {name} engine has no doubters"
+            engine.doubters, engine.all_seeing = self.doubters, self.all_seeing
+            engine.imagined = self._imagined
         return engine
 
     def _move_engine(self, action: GeneralSpec) -> None:

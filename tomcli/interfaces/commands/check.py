@@ -11,6 +11,7 @@ import typer
 
 from tomcli.errors import TomError, printable
 from tomcli.interfaces.commands.options import (
+    AsOption,
     Containers,
     ContainersOption,
     JsonOption,
@@ -35,6 +36,7 @@ def check(
     trust: TrustOption = TrustPolicy.everyone,
     strict: StrictOption = False,
     json_out: JsonOption = False,
+    as_agent: AsOption = None,
     junit: Annotated[
         Path | None,
         typer.Option(
@@ -54,7 +56,9 @@ def check(
         with progress("checking", len(files)) as advance:
             for path in files:
                 cases.extend(
-                    _check_file(path, verbose, containers is Containers.open, trust, strict, json_out)
+                    _check_file(
+                        path, verbose, containers is Containers.open, trust, strict, json_out, as_agent
+                    )
                 )
                 advance()
         failed = sum(case.failure is not None or case.error is not None for case in cases)
@@ -66,14 +70,20 @@ def check(
 
 
 def _check_file(
-    path: str, verbose: bool, open_containers: bool, trust: TrustPolicy, strict: bool, json_out: bool
+    path: str,
+    verbose: bool,
+    open_containers: bool,
+    trust: TrustPolicy,
+    strict: bool,
+    json_out: bool,
+    as_agent: str | None,
 ) -> list[Case]:
     """A file's expectations checked, failures printed as they come (with `json_out`, every
     expectation and refused line as a JSON record); a file without any is warned of."""
     source = source_name(path)
     cases: list[Case] = []
     try:
-        for told in replay(path, open_containers, trust, strict=strict):
+        for told in replay(path, open_containers, trust, strict=strict, as_agent=as_agent):
             if isinstance(told, Refusal):
                 report(told)
                 _print_records(json_out, [record.to_json() for record in told.records()])

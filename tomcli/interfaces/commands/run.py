@@ -9,6 +9,7 @@ import typer
 
 from tomcli.errors import TomError, printable
 from tomcli.interfaces.commands.options import (
+    AsOption,
     Containers,
     ContainersOption,
     JsonOption,
@@ -38,6 +39,7 @@ def run(
     strict: StrictOption = False,
     max_worlds: MaxWorldsOption = MAX_WORLDS,
     timeout: TimeoutOption = None,
+    as_agent: AsOption = None,
     explain: Annotated[
         bool,
         typer.Option(
@@ -63,6 +65,7 @@ def run(
                     strict=strict,
                     limits=Limits(max_worlds, timeout),
                     explain=explain,
+                    as_agent=as_agent,
                 )
                 for told in told_lines:
                     if isinstance(told, Refusal):

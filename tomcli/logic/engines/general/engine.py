@@ -7,12 +7,14 @@ the paper's (tests/story/test_secret_watching.py).
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from itertools import chain
 
-from tomcli.logic.actions import Action, GeneralSpec, PresenceChange, Tell, WatchAction, Witnessed
+from tomcli.logic.actions import Action, Assignment, GeneralSpec, PresenceChange, Tell, WatchAction, Witnessed
 from tomcli.logic.engines import ModelTooLarge, Together, check_size, sight_facts
 from tomcli.logic.engines.general.edge_conditioned import (
+    PLAIN,
+    Minds,
     Watched,
     ontic_update,
     tell_update,
@@ -31,6 +33,7 @@ RANKED_PER_WORLD = 100
 # Past the bound on worlds, the regression's formula nodes get this many per world, and at least MIN_NODES.
 NODES_PER_WORLD, MIN_NODES = 10, 1_000_000
 Concrete = Action | Witnessed | WatchAction | Tell  # an update, presence changes spelt out (`expand`)
+Imagining = Callable[[Action | Witnessed], tuple[frozenset[Assignment], ...]]
 
 
 class GeneralEngine:
@@ -59,6 +62,10 @@ class GeneralEngine:
         self.actual: World = 0
         self.watched: Watched = frozenset()
         self.max_worlds: int | None = None
+        self.doubters: frozenset[str] = frozenset()  # agents that know when they missed something
+        self.all_seeing: frozenset[str] = frozenset()  # agents that observe everything, unseen
+        # what else a doubter may take an event it missed to have been (`edge_conditioned._product`)
+        self.imagined: Imagining = lambda _event: ()
         self.steps = 0
         self.regression: Regression | None = None
         self.past_bound: ModelTooLarge | None = None
@@ -116,6 +123,14 @@ class GeneralEngine:
             return self.regression.holds_node(nodes.belief(agent, nodes.of(condition), nodes.of(formula)))
         return self.model.believes_given(self.actual, agent, condition, formula)
 
+    def knows(self, agent: str, formula: Formula) -> bool:
+        """`K_a φ` at the actual world: φ holds in every world the agent cannot rule out, however
+        implausible (its hard information).  Past the bound, never: an answer is then hedged."""
+        if self.regression is not None:
+            return False
+        model = self.model
+        return all(holds(model, world, formula) for world in model.considers(self.actual, agent))
+
     def constants_at(self, predicate: str, position: int) -> frozenset[str]:
         """(Regressing: also those of every atom an update since may make true.)  Kept until the
         state changes: a question asks it once per formula it tries."""
@@ -170,21 +185,31 @@ class GeneralEngine:
         regression.add(update_of(regression.nodes, spec, self.agents, self.watched, regression.now))
 
     def _update(self, spec: Concrete) -> None:
+        minds = self._minds(spec)
         if isinstance(spec, Tell):
             self.model, self.actual = tell_update(
-                self.model, self.actual, spec, self.watched, step=self.steps
+                self.model, self.actual, spec, self.watched, step=self.steps, minds=minds
             )
         elif isinstance(spec, WatchAction):
             self.watched |= _watched_by(spec)
             self.model, self.actual = ontic_update(
-                self.model, self.actual, spec.action, self.watched, secret=spec.secret, step=self.steps
+                self.model, self.actual, spec.action, self.watched, spec.secret, step=self.steps, minds=minds
             )
         elif isinstance(spec, Witnessed):
-            self.model, self.actual = witnessed_update(self.model, self.actual, spec, step=self.steps)
+            self.model, self.actual = witnessed_update(
+                self.model, self.actual, spec, step=self.steps, minds=minds
+            )
         else:
             self.model, self.actual = ontic_update(
-                self.model, self.actual, spec, self.watched, step=self.steps
+                self.model, self.actual, spec, self.watched, step=self.steps, minds=minds
             )
+
+    def _minds(self, spec: Concrete) -> Minds:
+        """The doubters and all-seeing agents of the update, with what a doubter imagines instead."""
+        if not (self.doubters or self.all_seeing):
+            return PLAIN
+        imagined = self.imagined(spec) if self.doubters and isinstance(spec, Action | Witnessed) else ()
+        return Minds(self.doubters, self.all_seeing, imagined)
 
 
 def _watched_by(watch: WatchAction) -> Watched:
