@@ -245,6 +245,7 @@ def _reading_after(story: str, heard: str) -> str:
         ("Anne is in the room.", "Anne puts the t - shirt in the box."),
         ("", "A1 entered the room."),
         ("Jack is in the room.", "Jack saw a cat."),
+        ("", "Pepper, Sally and Anne are in the room."),  # the robot's name, not a wake word
         ("Mia is in the room. The plum is in the box.", "Where does Mia really think the plum is?"),
         ("Sally is in the room. The marble is in the box.", "B_Sally In(marble, x) => box"),
         ("Sally is in the room. The marble is in the box.", "Where is the marble? # a comment"),

@@ -92,11 +92,11 @@ def normalise(text: str, agents: Iterable[str] = ()) -> str:
 def reading(heard: str, agents: Iterable[str], known: Callable[[str], bool]) -> str:
     """What to tell for an utterance: as heard wherever the grammar reads it (a story line as
     `tom run` reads it: `t - shirt`, `A1`, `really`, formal queries, comments, expectations), the
-    repair (`normalise`) only where the grammar refuses it, or where the repair reads better: with
-    agents where the line as heard has things of the same words (`sally and anne are in the room`:
-    a recogniser writes no capitals), with fewer names the story does not know (`Um, Sally and Anne
-    are …`: no agent `Um`), or the same names with numbers said in words written as digits (`box
-    two` is `box 2`)."""
+    repair (`normalise`) only where the grammar refuses it, or where the repair reads better (but
+    never by dropping a wake word the line names as one of its agents): with agents where the line
+    as heard has things of the same words (`sally and anne are in the room`: a recogniser writes no
+    capitals), with fewer names the story does not know (`Um, Sally and Anne are …`: no agent
+    `Um`), or the same names with numbers said in words written as digits (`box two` is `box 2`)."""
     repaired = normalise(heard, agents)
     try:
         as_heard = parse_line(heard)
@@ -109,6 +109,9 @@ def reading(heard: str, agents: Iterable[str], known: Callable[[str], bool]) -> 
     if as_repaired == as_heard:
         return heard
     things_heard = _names(as_heard)
+    dropped = {name.lower() for name in things_heard} - {name.lower() for name in _names(as_repaired)}
+    if dropped and dropped <= set(WAKE_WORDS):  # `Pepper, Sally and Anne are …`: the robot is in the story
+        return heard
     if any(name[:1].isupper() and name.lower() in things_heard for name in _names(as_repaired)):
         return repaired
     unknown_heard = sum(not known(name) for name in _names(as_heard))
