@@ -1,0 +1,143 @@
+"""The whole pipeline against an independent model of the paper: English story in, answers out.
+
+`tests.support.reference` implements Definitions 1-4 and Section 5.1 from scratch (no tomcli
+code); the stories of `tests.support.reference_stories` are told to it and, in the story
+language, ToMi's wording or Hi-ToM's, to `tomcli.api` or to `tom eval`'s readers and evaluator.
+Every answer, of belief depth 0 to 4, must be the reference's.
+"""
+
+from __future__ import annotations
+
+import json
+import tempfile
+from pathlib import Path
+
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import tomcli
+from tests.support.examples import examples
+from tests.support.reference import Story
+from tests.support.reference_stories import Planned, chains, draws, expected, plan, question
+from tomcli.interfaces.evaluate.evaluator import Evaluator
+from tomcli.interfaces.formats import formats
+
+questions = st.lists(st.tuples(chains, st.integers(0, 11)), min_size=1, max_size=8)
+
+
+def test_the_reference_passes_the_paper_s_sally_anne_task():
+    """Example 2 and Figure 3: A falsely believes the cube is in box 1; B knows it."""
+    story = Story(("A", "B"))
+    story.enter("A", "room")
+    story.enter("B", "room")
+    story.put("A", "cube", "box 1")
+    story.leave("A")
+    story.move("B", "cube", "box 2")
+    assert story.where_believed((), "cube") == {"box 2"}
+    assert story.where_believed(("A",), "cube") == {"box 1"}
+    assert story.where_believed(("B", "A"), "cube") == {"box 1"}
+    assert story.believes_in(("B",), "cube", "box 2") and not story.believes_in(("A",), "cube", "box 2")
+    assert len(story.state.label) == 2  # s4: w_l and w_r
+
+
+def test_the_reference_passes_the_paper_s_second_order_task():
+    """Section 6.2, Figure 4: both know the cube is in box 2, each thinks the other thinks box 1."""
+    story = Story(("A", "B", "C"))
+    for agent in "ABC":
+        story.enter(agent, "room")
+    story.put("C", "cube", "box 1")
+    story.leave("A")
+    story.move("B", "cube", "box 2")
+    story.leave("B")
+    story.move("C", "cube", "box 1")
+    story.enter("A", "room")
+    story.move("A", "cube", "box 2")
+    story.leave("A")
+    assert story.where_believed(("A",), "cube") == story.where_believed(("B",), "cube") == {"box 2"}
+    assert story.where_believed(("A", "B"), "cube") == story.where_believed(("B", "A"), "cube") == {"box 1"}
+
+
+def test_an_agent_who_saw_nothing_believes_the_object_is_nowhere():
+    story = Story(("A", "B"))
+    story.enter("A", "room")
+    story.put("A", "cube", "box 1")
+    story.enter("B", "room")
+    assert story.where_believed(("B",), "cube") == set()
+    assert story.where_believed(("A", "B"), "cube") == set()  # A saw B come in after the put
+
+
+def _asked(story: Planned, picked: list[tuple[list[int], int]]):
+    return [q for q in (question(story.wording, story, p, w) for p, w in picked) if q is not None]
+
+
+@settings(max_examples=examples(2))
+@given(st.booleans(), draws, questions)
+def test_tomcli_answers_as_the_reference_in_the_story_language(open_containers, drawn, picked):
+    story = plan("story", open_containers, drawn)
+    tom = tomcli.Tom(open_containers=open_containers)
+    tom.tell("\n".join(story.lines))
+    for asked in _asked(story, picked):
+        answer = tom.ask(asked.text)
+        want = expected(story, asked)
+        if isinstance(want, bool):
+            assert answer.value is want, (story.lines, asked.text, answer.say)
+            continue
+        assert set(answer.value) == want, (story.lines, asked.text, answer.say)
+        if len(want) == 1 and not asked.first:
+            assert f"in the {next(iter(want))}" in answer.say or f"in {next(iter(want))}" in answer.say
+        elif not want:
+            assert "not in any" in answer.say, answer.say
+
+
+def _evaluated(format_name: str, text: str, suffix: str, open_containers: bool) -> list:
+    """`tom eval FORMAT` on that file's text: each example's outcome."""
+    with tempfile.TemporaryDirectory() as folder:
+        path = Path(folder) / f"stories{suffix}"
+        path.write_text(text)
+        read = formats()[format_name]
+        evaluator = Evaluator(open_containers=open_containers)
+        return [evaluator.outcome(example) for example in read.read(str(path))]
+
+
+def _gold(want: set[str]) -> str:
+    return ", ".join(sorted(want)) or "nowhere"
+
+
+@settings(max_examples=examples(2))
+@given(st.booleans(), draws, questions)
+def test_tom_eval_answers_toMi_stories_as_the_reference(open_containers, drawn, picked):
+    story = plan("tomi", open_containers, drawn)
+    asked = _asked(story, picked)
+    numbered = [f"{n} {line}" for n, line in enumerate(story.lines, start=1)]
+    blocks = [
+        "\n".join([*numbered, f"{len(numbered) + 1} {q.text}\t{_gold(expected(story, q))}\t1"]) for q in asked
+    ]
+    outcomes = _evaluated("tomi", "\n".join(blocks) + "\n", ".txt", open_containers)
+    assert len(outcomes) == len(asked)
+    for q, outcome in zip(asked, outcomes, strict=True):
+        assert outcome.refusal is None, (story.lines, q.text, outcome.error)
+        assert set(outcome.answer) == expected(story, q), (story.lines, q.text, outcome.say)
+
+
+@settings(max_examples=examples(2))
+@given(st.booleans(), draws, questions)
+def test_tom_eval_answers_hi_tom_stories_as_the_reference(open_containers, drawn, picked):
+    story = plan("hitom", open_containers, drawn)
+    asked = _asked(story, picked)
+    text = "\n".join(f"{n} {line}" for n, line in enumerate(story.lines, start=1))
+    rows = [
+        {
+            "story": text,
+            "question": q.text,
+            "answer": _gold(expected(story, q)),
+            "question_order": len(q.chain),
+            "deception": False,
+            "prompting_type": "CoTP",
+        }
+        for q in asked
+    ]
+    outcomes = _evaluated("hitom", json.dumps({"data": rows}), ".json", open_containers)
+    assert len(outcomes) == len(asked)
+    for q, outcome in zip(asked, outcomes, strict=True):
+        assert outcome.refusal is None, (story.lines, q.text, outcome.error)
+        assert set(outcome.answer) == expected(story, q), (story.lines, q.text, outcome.say)
