@@ -70,23 +70,33 @@ def _asked(story: Planned, picked: list[tuple[list[int], int]]):
     return [q for q in (question(story.wording, story, p, w) for p, w in picked) if q is not None]
 
 
-@settings(max_examples=examples(2))
-@given(st.booleans(), draws, questions)
-def test_tomcli_answers_as_the_reference_in_the_story_language(open_containers, drawn, picked):
-    story = plan("story", open_containers, drawn)
+def _agrees(answer: tomcli.Answer, want: bool | set[str], context: tuple) -> None:
+    """The value is the reference's, and the words say it (Example 4's answers)."""
+    if isinstance(want, bool):
+        assert answer.value is want, (*context, answer.say)
+        return
+    assert set(answer.value) == want, (*context, answer.say)
+    if len(want) == 1:
+        assert f"in the {next(iter(want))}" in answer.say, (*context, answer.say)
+    elif not want:
+        assert "not in any" in answer.say, (*context, answer.say)
+
+
+@settings(max_examples=examples(3))
+@given(st.booleans(), st.integers(0, 63), draws, questions)
+def test_tomcli_answers_as_the_reference_in_the_story_language(open_containers, setup, drawn, picked):
+    story = plan("story", open_containers, drawn, setup)
     tom = tomcli.Tom(open_containers=open_containers)
-    tom.tell("\n".join(story.lines))
+    told = 0
+    for after, asked, want in story.asked:  # questions mid-story, on the story so far
+        if after > told:
+            tom.tell("\n".join(story.lines[told:after]))
+            told = after
+        _agrees(tom.ask(asked.text), want, (story.lines[:after], asked.text))
+    if len(story.lines) > told:
+        tom.tell("\n".join(story.lines[told:]))
     for asked in _asked(story, picked):
-        answer = tom.ask(asked.text)
-        want = expected(story, asked)
-        if isinstance(want, bool):
-            assert answer.value is want, (story.lines, asked.text, answer.say)
-            continue
-        assert set(answer.value) == want, (story.lines, asked.text, answer.say)
-        if len(want) == 1 and not asked.first:
-            assert f"in the {next(iter(want))}" in answer.say or f"in {next(iter(want))}" in answer.say
-        elif not want:
-            assert "not in any" in answer.say, answer.say
+        _agrees(tom.ask(asked.text), expected(story, asked), (story.lines, asked.text))
 
 
 def _evaluated(format_name: str, text: str, suffix: str, open_containers: bool) -> list:

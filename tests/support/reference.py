@@ -148,6 +148,16 @@ class Story:
     def __post_init__(self) -> None:
         self.state = initial(self.agents)
 
+    def begin(self, facts: dict[str, str], present: list[str], room: str) -> None:
+        """s0 of a story's set-up: its facts true and those present seeing each other, all known to all."""
+        self.room.update(dict.fromkeys(present, room))
+        self.last_room = room
+        self.home.update(dict.fromkeys(facts.values(), room))
+        self.where.update(facts)
+        self.first.update(facts)
+        atoms = {("In", o, c) for o, c in facts.items()} | {("sees", j, k) for j in present for k in present}
+        self.state = State(self.state.relation, {0: frozenset(atoms)}, 0)
+
     def _presence(self, actor: str, room: str) -> None:
         """Section 5.1: `i: {+j◁k | j,k ∈ Φ} ∪ {-j◁k | (j,k) ∈ Φ×(A−Φ) ∪ (A−Φ)×Φ}`, Φ the room's agents."""
         inside = {a for a, r in self.room.items() if r == room}
@@ -173,12 +183,24 @@ class Story:
     def _look(self, agent: str, containers: list[str]) -> None:
         """`i: {±In(o, c) | c looked in, as it really is} ∪ {-In(o, x) | o seen in c, x elsewhere}`."""
         changes: set[Assignment] = set()
-        for obj, container in self.where.items():
+        for obj in self.first:  # every object the story has placed, held ones too
+            container = self.where.get(obj)
             changes |= {(container == c, ("In", obj, c)) for c in containers}
             if container in containers:
                 changes |= {(False, ("In", obj, x)) for x in self.home if x != container}
         if changes:
             self.state = self.state.update(agent, frozenset(changes))
+
+    def gaze(self, agent: str, away: bool) -> None:
+        """`i looks away`: `i: {-i◁k | k in i's room}`; `looks back` the same with `+`."""
+        others = [k for k, r in self.room.items() if r == self.room[agent] and k != agent]
+        if others:
+            self.state = self.state.update(agent, frozenset((not away, ("sees", agent, k)) for k in others))
+
+    def remove(self, agent: str, obj: str) -> None:
+        """`pickup(i, c)`: `i: -In(c, x)` for every container x."""
+        self.state = self.state.update(agent, frozenset((False, ("In", obj, x)) for x in self.home))
+        self.where.pop(obj, None)
 
     def _place(self, container: str) -> None:
         self.home.setdefault(container, self.last_room)
@@ -186,8 +208,7 @@ class Story:
     def move(self, agent: str, obj: str, container: str) -> None:
         """`i: -In(o, x)` for every container x, then `i: +In(o, c)` (as in Section 6.2)."""
         self.home.setdefault(container, self.room.get(agent, self.last_room))
-        removals = frozenset((False, ("In", obj, x)) for x in self.home)
-        self.state = self.state.update(agent, removals)
+        self.remove(agent, obj)
         self.put(agent, obj, container)
 
     def put(self, agent: str, obj: str, container: str) -> None:

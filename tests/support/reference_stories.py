@@ -12,9 +12,9 @@ from dataclasses import dataclass, field
 
 from hypothesis import strategies as st
 
-from tests.support.reference import Story
+from tests.support.reference import Story, believed
 
-AGENTS = ("Ava", "Ben", "Cleo", "Dan")
+AGENTS = ("Ava", "Ben", "Cleo", "Dan", "Eve")
 OBJECTS = ("apple", "lime")
 CONTAINERS = {"garage": ("red_box", "blue_crate", "green_bin"), "cellar": ("red_jar", "blue_tub")}
 DISTRACTIONS = ("{agent} likes the {thing}.", "{agent} hates the {thing}.")
@@ -29,6 +29,55 @@ class Planned:
     lines: list[str] = field(default_factory=list)
     named: list[str] = field(default_factory=list)  # agents, in the order the story names them
     objects: list[str] = field(default_factory=list)  # objects placed so far
+
+    asked: list[tuple[int, Question, bool | set[str]]] = field(default_factory=list)  # (after line, …)
+
+    def begin(self, setup: int, room: str) -> None:
+        """The set-up sentences `setup`'s bits choose: initial facts, and who is in the room."""
+        facts = {o: CONTAINERS[room][(setup >> 4) % 3] for k, o in enumerate(OBJECTS) if setup >> k & 1}
+        present = [a for k, a in enumerate(AGENTS) if setup >> (k + 2) & 1]
+        self.lines += [f"The {o} is in the {c}." for o, c in facts.items()]
+        if present:
+            self.lines.append(f"{_listed(present)} {'is' if len(present) == 1 else 'are'} in the room.")
+        self.objects += list(facts)
+        self._name(*present)
+        self.reference.begin(facts, present, room)
+
+    def ask(self, picks: list[int], which: int) -> None:
+        asked = question(self.wording, self, picks, which)
+        if asked is not None:
+            self.asked.append((len(self.lines), asked, expected(self, asked)))
+
+    def act(self, kind: int, actor: str, which: int, boxes: tuple[str, ...]) -> None:
+        """Event `kind` by `actor`, present in the room of `boxes`, if it is valid there."""
+        where = self.reference.where
+        held = [o for o in self.objects if o not in where]
+        placed = [
+            o for o in self.objects if o in where and self.reference.home[where[o]] == self.room_of(actor)
+        ]
+        if kind == 1:
+            self.leave(actor)
+        elif kind == 2 and len(self.objects) < len(OBJECTS):
+            self.place(actor, next(o for o in OBJECTS if o not in self.objects), boxes[which % len(boxes)])
+        elif kind == 3 and placed:
+            obj = placed[which % len(placed)]
+            targets = [b for b in boxes if b != where[obj]]
+            self.move(actor, obj, targets[which % len(targets)])
+        elif kind == 4:
+            self.idle(actor, which)
+        elif self.wording == "story" and kind == 6 and placed:
+            self.lines.append(f"{actor} picks up the {placed[which % len(placed)]}.")
+            self.reference.remove(actor, placed[which % len(placed)])
+        elif self.wording == "story" and kind == 6 and held:
+            self.lines.append(f"{actor} puts the {held[0]} in the {boxes[which % len(boxes)]}.")
+            self.reference.put(actor, held[0], boxes[which % len(boxes)])
+        elif self.wording == "story" and kind == 7:
+            self.lines.append(f"{actor} looks {'away' if which % 2 else 'back'}.")
+            self.reference.gaze(actor, bool(which % 2))
+        elif kind == 8 and self.objects and self.objects[which % len(self.objects)] in where:
+            obj = self.objects[which % len(self.objects)]  # a narrated fact mid-story: the truth, seen
+            self.lines.append(f"The {obj} is in the {where[obj]}.")
+            self.reference.narrate(obj, where[obj])
 
     def room_of(self, agent: str) -> str | None:
         return self.reference.room.get(agent)
@@ -85,42 +134,42 @@ def _listed(names: list[str]) -> str:
     return names[0] if len(names) == 1 else ", ".join(names[:-1]) + " and " + names[-1]
 
 
-def plan(wording: str, open_containers: bool, draws: list[tuple[int, int, int]]) -> Planned:
+def plan(wording: str, open_containers: bool, draws: list[tuple[int, int, int]], setup: int = 0) -> Planned:
     """The events the draws pick, each valid where it stands (a draw with nothing to do is skipped).
 
     ToMi's and the story language's stories keep to one room; Hi-ToM's go from room to room,
-    everyone who was in a room moving to the next one together, as its chapters do.
+    everyone who was in a room moving to the next one together, as its chapters do.  The story
+    language's stories may start from a set-up (`setup`'s bits: who is in the room, which
+    objects are where), and its agents also pick objects up and look away and back; a draw of
+    kind 9 asks a question there (`Planned.asked`).
     """
     story = Planned(wording, Story(AGENTS, open_containers))
     rooms = ["garage", "cellar"] if wording == "hitom" else ["garage"]
     room = rooms[0]
+    if wording == "story" and setup:
+        story.begin(setup, room)
     for kind, first, second in draws:
         inside, outside = story.here(room), [a for a in AGENTS if story.room_of(a) != room]
-        if kind == 0 or not inside:
+        if kind == 9:
+            story.ask([second, first][: first % 5], second)
+        elif kind == 0 or not inside:
             if outside:
                 many = wording == "hitom" and first % 3 == 0
                 story.enter(outside if many else [outside[first % len(outside)]], room)
-            continue
-        actor = inside[first % len(inside)]
-        boxes = CONTAINERS[room]
-        placed = [o for o in story.objects if story.reference.home[story.reference.where[o]] == room]
-        if kind == 1:
-            story.leave(actor)
-        elif kind == 2 and len(story.objects) < len(OBJECTS):
-            story.place(actor, next(o for o in OBJECTS if o not in story.objects), boxes[second % len(boxes)])
-        elif kind == 3 and placed:
-            obj = placed[second % len(placed)]
-            targets = [b for b in boxes if b != story.reference.where[obj]]
-            story.move(actor, obj, targets[second % len(targets)])
-        elif kind == 4:
-            story.idle(actor, second)
-        elif kind == 5 and len(rooms) > 1:  # Hi-ToM's next chapter: those in the room go on together
+        elif kind == 5 and len(rooms) > 1:  # Hi-ToM's next chapter: everyone named (or those in) go on
             room = rooms[1 - rooms.index(room)]
-            story.enter(inside, room)
+            story.enter(inside if first % 2 else [a for a in story.named if story.room_of(a) != room], room)
+        elif kind == 6 and len(rooms) > 1:  # one agent goes straight to the other room
+            story.enter([inside[first % len(inside)]], rooms[1 - rooms.index(room)])
+        else:
+            story.act(kind, inside[first % len(inside)], second, CONTAINERS[room])
     return story
 
 
-draws = st.lists(st.tuples(st.integers(0, 5), st.integers(0, 9), st.integers(0, 9)), min_size=3, max_size=18)
+KINDS = (0, 0, 1, 1, 2, 2, 3, 3, 3, 3, 4, 5, 6, 7, 8, 9)  # moves, comings and goings most often
+draws = st.lists(
+    st.tuples(st.sampled_from(KINDS), st.integers(0, 9), st.integers(0, 9)), min_size=6, max_size=30
+)
 chains = st.lists(st.integers(0, 9), max_size=4)
 
 
@@ -133,6 +182,7 @@ class Question:
     obj: str
     container: str = ""  # a yes/no question's container
     first: bool = False  # `Where was the O at the beginning?`
+    sees: tuple[str, str] = ("", "")  # a formal question's `sees(i, j)`
 
 
 def question(wording: str, story: Planned, picks: list[int], which: int) -> Question | None:
@@ -143,6 +193,10 @@ def question(wording: str, story: Planned, picks: list[int], which: int) -> Ques
     obj = story.objects[which % len(story.objects)]
     if not chain and which % 4 == 3:
         return Question(f"Where was the {obj} at the beginning?", chain, obj, first=True)
+    if wording == "story" and which % 6 == 5 and len(story.named) > 1:  # who sees whom, as a formula
+        i, j = story.named[which % len(story.named)], story.named[(which + 1) % len(story.named)]
+        text = " ".join([*(f"B_{a}" for a in chain), f"sees({i}, {j})"])
+        return Question(text, chain, "", sees=(i, j))
     if wording == "story" and which % 3 == 2:
         container = sorted(story.reference.home)[which % len(story.reference.home)]
         if not chain:
@@ -173,6 +227,8 @@ def _where(wording: str, chain: tuple[str, ...], obj: str, which: int) -> str:
 
 def expected(story: Planned, asked: Question) -> bool | set[str]:
     """The reference's answer: yes/no, or the set of containers."""
+    if asked.sees[0]:
+        return story.reference.state.holds(believed(asked.chain, ("atom", ("sees", *asked.sees))))
     if asked.first:
         return {story.reference.first[asked.obj]}
     if asked.container:
