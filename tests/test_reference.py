@@ -8,17 +8,31 @@ Every answer, of belief depth 0 to 4, must be the reference's.
 
 from __future__ import annotations
 
+import itertools
 import json
 import tempfile
+from collections import Counter
 from pathlib import Path
 
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import tomcli
 from tests.support.examples import examples
 from tests.support.reference import Story
-from tests.support.reference_stories import Planned, chains, draws, expected, plan, question
+from tests.support.reference_stories import (
+    Planned,
+    benchmark_answer,
+    benchmark_reference,
+    chains,
+    draws,
+    expected,
+    plan,
+    question,
+)
+from tests.support.samples import WHOLE_BENCHMARKS
+from tests.support.storytelling import SHARED
 from tomcli.interfaces.evaluate.evaluator import Evaluator
 from tomcli.interfaces.formats import formats
 
@@ -151,3 +165,41 @@ def test_tom_eval_answers_hi_tom_stories_as_the_reference(open_containers, drawn
     for q, outcome in zip(asked, outcomes, strict=True):
         assert outcome.refusal is None, (story.lines, q.text, outcome.error)
         assert set(outcome.answer) == expected(story, q), (story.lines, q.text, outcome.say)
+
+
+TOMI_DATA = SHARED / "data" / "tomi" / "fb_all_val.txt"
+HITOM_DATA = SHARED / "data" / "hitom" / "Hi-ToM_data.json"
+LABEL_BUG = ("second_order_0_no_tom", "second_order_1_no_tom")  # ToMi's README: gold contradicts story
+
+
+def _benchmark_against_reference(format_name: str, path: Path, every: int) -> Counter[str]:
+    """`tom eval`'s answers to every `every`-th example equal the reference's; where the gold
+    label differs from the reference (the paper wins), its question type is counted."""
+    evaluator = Evaluator(open_containers=True)
+    differs: Counter[str] = Counter()
+    compared = 0
+    for example in itertools.islice(formats()[format_name].read(str(path)), 0, None, every):
+        story = benchmark_reference([s for n, s in example.story if n > 0], open_containers=True)
+        want = None if story is None else benchmark_answer(story, example.question)
+        if want is None:  # a telling: beyond what the reference models
+            continue
+        outcome = evaluator.outcome(example)
+        assert outcome.refusal is None and set(outcome.answer) == want, (example, outcome.say, want)
+        compared += 1
+        if {example.gold} != want:
+            differs[example.question_type] += 1
+    assert compared > 0
+    return differs
+
+
+@pytest.mark.skipif(not TOMI_DATA.is_file(), reason="the ToMi splits are not in ../shared/data/tomi")
+def test_tom_eval_answers_the_toMi_split_as_the_reference():
+    """Where the gold label disagrees, it is the label bug ToMi's README names, never another type."""
+    differs = _benchmark_against_reference("tomi", TOMI_DATA, 1 if WHOLE_BENCHMARKS else 7)
+    assert set(differs) <= set(LABEL_BUG), differs
+
+
+@pytest.mark.skipif(not HITOM_DATA.is_file(), reason="Hi-ToM is not in ../shared/data/hitom")
+def test_tom_eval_answers_hi_tom_s_stories_without_tellings_as_the_reference():
+    differs = _benchmark_against_reference("hitom", HITOM_DATA, 1 if WHOLE_BENCHMARKS else 5)
+    assert all("No_Tell" in kind for kind in differs), differs

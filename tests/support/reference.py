@@ -132,7 +132,9 @@ class Story:
     """A story's events as the paper's actions, on the reference model.
 
     `room` says where each agent is (absent: outside every room); `home` where each container
-    stands, fixed when first used; `where` where each object really is, `first` where the
+    stands, fixed when first used (or known beforehand: a story told again with the `used` of
+    its first telling, as tomcli reads a story again when a container proves to be elsewhere
+    than a narration assumed); `where` where each object really is, `first` where the
     story first put it (for `Where was the O at the beginning?`).
     """
 
@@ -144,6 +146,8 @@ class Story:
     where: dict[str, str] = field(default_factory=dict)
     first: dict[str, str] = field(default_factory=dict)
     last_room: str = ""
+    entered: list[str] = field(default_factory=list)  # the rooms entered, in order
+    used: dict[str, str] = field(default_factory=dict)  # the room each container was first used in
 
     def __post_init__(self) -> None:
         self.state = initial(self.agents)
@@ -172,6 +176,7 @@ class Story:
             self.leave(agent)
         self.room[agent] = room
         self.last_room = room
+        self.entered.append(room)
         self._presence(agent, room)
         if self.open_containers:
             self._look(agent, [c for c, r in self.home.items() if r == room])
@@ -203,17 +208,25 @@ class Story:
         self.where.pop(obj, None)
 
     def _place(self, container: str) -> None:
-        self.home.setdefault(container, self.last_room)
+        """A container first named by a narrated fact stands in the room most recently entered
+        that someone is still in (as tomcli's documentation states it)."""
+        occupied = set(self.room.values())
+        self.home.setdefault(
+            container, next((r for r in reversed(self.entered) if r in occupied), self.last_room)
+        )
 
     def move(self, agent: str, obj: str, container: str) -> None:
         """`i: -In(o, x)` for every container x, then `i: +In(o, c)` (as in Section 6.2)."""
         self.home.setdefault(container, self.room.get(agent, self.last_room))
+        if obj in self.where:
+            self.used.setdefault(self.where[obj], self.room.get(agent, self.last_room))
         self.remove(agent, obj)
         self.put(agent, obj, container)
 
     def put(self, agent: str, obj: str, container: str) -> None:
         """`put(i, c, b)` is `i: +In(c, b)` (Section 5.1)."""
         self.home.setdefault(container, self.room.get(agent, self.last_room))
+        self.used.setdefault(container, self.room.get(agent, self.last_room))
         self.state = self.state.update(agent, frozenset({(True, ("In", obj, container))}))
         self.where[obj] = container
         self.first.setdefault(obj, container)

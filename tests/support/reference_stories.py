@@ -8,6 +8,7 @@ write; the reference is told the same events as the paper's actions while they a
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 
 from hypothesis import strategies as st
@@ -234,3 +235,58 @@ def expected(story: Planned, asked: Question) -> bool | set[str]:
     if asked.container:
         return story.reference.believes_in(asked.chain, asked.obj, asked.container)
     return story.reference.where_believed(asked.chain, asked.obj)
+
+
+ENTERED = re.compile(r"^(.+) entered the (\w+)\.?$")
+EXITED = re.compile(r"^(\w+) exited the (\w+)\.?$")
+MOVED = re.compile(r"^(\w+) moved the (\w+) to the (\w+)\.?$")
+IS_IN = re.compile(r"^The (\w+) is in the (\w+)\.?$")
+ASIDE = re.compile(r"^\w+ (likes|dislikes|loves|hates|lost|saw|made no movements)\b")
+QUESTIONS = (  # the benchmarks' questions, as (pattern, chain of the groups before the object)
+    re.compile(r"^Where is the (?P<obj>\w+) really\?$"),
+    re.compile(r"^Where will (\w+) look for the (?P<obj>\w+)\?$"),
+    re.compile(r"^Where does (\w+) think that (\w+) searches for the (?P<obj>\w+)\?$"),
+    re.compile(r"^Where does (\w+) really think the (?P<obj>\w+) is\?$"),
+    re.compile(
+        r"^Where does (\w+) think (\w+)(?: thinks (\w+))?(?: thinks (\w+))? thinks the (?P<obj>\w+) is\?$"
+    ),
+)
+BEGINNING = re.compile(r"^Where was the (\w+) at the beginning\?$")
+
+
+def benchmark_reference(sentences: list[str], open_containers: bool) -> Story | None:
+    """ToMi's or Hi-ToM's own sentences told to the reference; None for a sentence it does not model."""
+    names = [n for s in sentences if (m := ENTERED.match(s)) for n in re.split(r", | and ", m.group(1))]
+    first = _told(Story(tuple(dict.fromkeys(names)), open_containers), sentences)
+    if first is None:
+        return None
+    again = Story(first.agents, open_containers)
+    again.home.update(first.used)  # where the agents' own actions show each container stands
+    return _told(again, sentences)
+
+
+def _told(story: Story, sentences: list[str]) -> Story | None:
+    for sentence in sentences:
+        if m := ENTERED.match(sentence):
+            for name in re.split(r", | and ", m.group(1)):
+                story.enter(name, m.group(2))
+        elif m := EXITED.match(sentence):
+            story.leave(m.group(1))
+        elif m := MOVED.match(sentence):
+            story.move(*m.groups())
+        elif (m := IS_IN.match(sentence)) and m.group(2) not in story.room.values():
+            story.narrate(*m.groups())
+        elif not ASIDE.match(sentence):
+            return None
+    return story
+
+
+def benchmark_answer(story: Story, text: str) -> set[str] | None:
+    """The reference's answer to a benchmark question, or None for a form it does not model."""
+    if m := BEGINNING.match(text):
+        return {story.first[m.group(1)]}
+    for pattern in QUESTIONS:
+        if m := pattern.match(text):
+            chain = tuple(g for k, g in enumerate(m.groups()) if g and k < len(m.groups()) - 1)
+            return story.where_believed(chain, m.group("obj"))
+    return None
