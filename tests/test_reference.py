@@ -96,11 +96,16 @@ def _agrees(answer: tomcli.Answer, want: bool | set[str], context: tuple) -> Non
         assert "not in any" in answer.say, (*context, answer.say)
 
 
-@settings(max_examples=examples(3))
-@given(st.booleans(), st.integers(0, 63), draws, questions)
-def test_tomcli_answers_as_the_reference_in_the_story_language(open_containers, setup, drawn, picked):
+@pytest.mark.parametrize("engines", [("view", "general"), ("explicit",), ("contracting",), ("general",)])
+@settings(max_examples=examples(2))
+@given(open_containers=st.booleans(), setup=st.integers(0, 63), drawn=draws, picked=questions)
+def test_tomcli_answers_as_the_reference_in_the_story_language(
+    engines, open_containers, setup, drawn, picked
+):
+    """The default engines (the view engine gives way to the general one where the story looks
+    away), and each of the others alone."""
     story = plan("story", open_containers, drawn, setup)
-    tom = tomcli.Tom(open_containers=open_containers)
+    tom = tomcli.Tom(open_containers=open_containers, engines=engines)
     told = 0
     for after, asked, want in story.asked:  # questions mid-story, on the story so far
         if after > told:
