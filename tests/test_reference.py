@@ -19,6 +19,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 import tomcli
+from tests.support.cli import tom
 from tests.support.examples import examples
 from tests.support.reference import Story
 from tests.support.reference_stories import (
@@ -105,17 +106,39 @@ def test_tomcli_answers_as_the_reference_in_the_story_language(
     """The default engines (the view engine gives way to the general one where the story looks
     away), and each of the others alone."""
     story = plan("story", open_containers, drawn, setup)
-    tom = tomcli.Tom(open_containers=open_containers, engines=engines)
+    teller = tomcli.Tom(open_containers=open_containers, engines=engines)
     told = 0
     for after, asked, want in story.asked:  # questions mid-story, on the story so far
         if after > told:
-            tom.tell("\n".join(story.lines[told:after]))
+            teller.tell("\n".join(story.lines[told:after]))
             told = after
-        _agrees(tom.ask(asked.text), want, (story.lines[:after], asked.text))
+        _agrees(teller.ask(asked.text), want, (story.lines[:after], asked.text))
     if len(story.lines) > told:
-        tom.tell("\n".join(story.lines[told:]))
+        teller.tell("\n".join(story.lines[told:]))
     for asked in _asked(story, picked):
-        _agrees(tom.ask(asked.text), expected(story, asked), (story.lines, asked.text))
+        _agrees(teller.ask(asked.text), expected(story, asked), (story.lines, asked.text))
+
+
+def _as_set(value: object) -> bool | set[str]:
+    return value if isinstance(value, bool) else set(value)  # type: ignore[arg-type]
+
+
+@settings(max_examples=examples(1))
+@given(open_containers=st.booleans(), setup=st.integers(0, 63), drawn=draws, picked=questions)
+def test_tom_run_json_answers_as_the_reference(open_containers, setup, drawn, picked):
+    """`tom run --json -` on the story with its questions among its lines, as a file has them."""
+    story = plan("story", open_containers, drawn, setup)
+    lines, asked = list(story.lines), [(after, q, want) for after, q, want in story.asked]
+    asked += [(len(lines), q, expected(story, q)) for q in _asked(story, picked)]
+    for shift, (after, q, _) in enumerate(asked):
+        lines.insert(after + shift, q.text)
+    containers = "open" if open_containers else "closed"
+    ran = tom("run", "--json", "--containers", containers, "-", stdin="\n".join(lines).encode())
+    assert ran.returncode == 0, ran.stderr.decode()
+    records = [json.loads(line) for line in ran.stdout.decode().splitlines()]
+    assert [r["question"] for r in records] == [q.text for _, q, _ in asked]
+    for record, (_, _, want) in zip(records, asked, strict=True):
+        assert _as_set(record["answer"]) == want, (lines, record)
 
 
 def _evaluated(format_name: str, text: str, suffix: str, open_containers: bool) -> list:
