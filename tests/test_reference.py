@@ -12,6 +12,7 @@ import itertools
 import json
 import tempfile
 from collections import Counter
+from collections.abc import Callable
 from pathlib import Path
 
 import pytest
@@ -24,6 +25,7 @@ from tests.support.examples import examples
 from tests.support.reference import Story
 from tests.support.reference_stories import (
     Planned,
+    Question,
     benchmark_answer,
     benchmark_reference,
     chains,
@@ -155,33 +157,47 @@ def _gold(want: set[str]) -> str:
     return ", ".join(sorted(want)) or "nowhere"
 
 
+def _read_as_written(story: Planned, open_containers: bool) -> Callable[[Question], set[str]]:
+    """The reference's answers to the story's own sentences, read as `tom eval` reads them: a
+    container first narrated stands where later sentences show it (not where the plan put it)."""
+    reference = benchmark_reference(story.lines, open_containers)
+    assert reference is not None, story.lines
+
+    def answer(asked: Question) -> set[str]:
+        found = benchmark_answer(reference, asked.text)
+        assert found is not None, asked.text
+        return found
+
+    return answer
+
+
 @settings(max_examples=examples(2))
 @given(st.booleans(), draws, questions)
 def test_tom_eval_answers_toMi_stories_as_the_reference(open_containers, drawn, picked):
     story = plan("tomi", open_containers, drawn)
-    asked = _asked(story, picked)
+    asked, answer_of = _asked(story, picked), _read_as_written(story, open_containers)
     numbered = [f"{n} {line}" for n, line in enumerate(story.lines, start=1)]
     blocks = [
-        "\n".join([*numbered, f"{len(numbered) + 1} {q.text}\t{_gold(expected(story, q))}\t1"]) for q in asked
+        "\n".join([*numbered, f"{len(numbered) + 1} {q.text}\t{_gold(answer_of(q))}\t1"]) for q in asked
     ]
     outcomes = _evaluated("tomi", "\n".join(blocks) + "\n", ".txt", open_containers)
     assert len(outcomes) == len(asked)
     for q, outcome in zip(asked, outcomes, strict=True):
         assert outcome.refusal is None, (story.lines, q.text, outcome.error)
-        assert set(outcome.answer) == expected(story, q), (story.lines, q.text, outcome.say)
+        assert set(outcome.answer) == answer_of(q), (story.lines, q.text, outcome.say)
 
 
 @settings(max_examples=examples(2))
 @given(st.booleans(), draws, questions)
 def test_tom_eval_answers_hi_tom_stories_as_the_reference(open_containers, drawn, picked):
     story = plan("hitom", open_containers, drawn)
-    asked = _asked(story, picked)
+    asked, answer_of = _asked(story, picked), _read_as_written(story, open_containers)
     text = "\n".join(f"{n} {line}" for n, line in enumerate(story.lines, start=1))
     rows = [
         {
             "story": text,
             "question": q.text,
-            "answer": _gold(expected(story, q)),
+            "answer": _gold(answer_of(q)),
             "question_order": len(q.chain),
             "deception": False,
             "prompting_type": "CoTP",
@@ -192,7 +208,7 @@ def test_tom_eval_answers_hi_tom_stories_as_the_reference(open_containers, drawn
     assert len(outcomes) == len(asked)
     for q, outcome in zip(asked, outcomes, strict=True):
         assert outcome.refusal is None, (story.lines, q.text, outcome.error)
-        assert set(outcome.answer) == expected(story, q), (story.lines, q.text, outcome.say)
+        assert set(outcome.answer) == answer_of(q), (story.lines, q.text, outcome.say)
 
 
 TOMI_DATA = SHARED / "data" / "tomi" / "fb_all_val.txt"

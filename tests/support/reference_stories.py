@@ -242,14 +242,11 @@ EXITED = re.compile(r"^(\w+) exited the (\w+)\.?$")
 MOVED = re.compile(r"^(\w+) moved the (\w+) to the (\w+)\.?$")
 IS_IN = re.compile(r"^The (\w+) is in the (\w+)\.?$")
 ASIDE = re.compile(r"^\w+ (likes|dislikes|loves|hates|lost|saw|made no movements)\b")
-QUESTIONS = (  # the benchmarks' questions, as (pattern, chain of the groups before the object)
+QUESTIONS = (  # the benchmarks' questions: the believers come before the object, in order
     re.compile(r"^Where is the (?P<obj>\w+) really\?$"),
-    re.compile(r"^Where will (\w+) look for the (?P<obj>\w+)\?$"),
-    re.compile(r"^Where does (\w+) think that (\w+) searches for the (?P<obj>\w+)\?$"),
-    re.compile(r"^Where does (\w+) really think the (?P<obj>\w+) is\?$"),
-    re.compile(
-        r"^Where does (\w+) think (\w+)(?: thinks (\w+))?(?: thinks (\w+))? thinks the (?P<obj>\w+) is\?$"
-    ),
+    re.compile(r"^Where will (?P<chain>\w+) look for the (?P<obj>\w+)\?$"),
+    re.compile(r"^Where does (?P<chain>\w+ think that \w+) searches for the (?P<obj>\w+)\?$"),
+    re.compile(r"^Where does (?P<chain>\w+ (really )?think( (that )?\w+ thinks)*) the (?P<obj>\w+) is\?$"),
 )
 BEGINNING = re.compile(r"^Where was the (\w+) at the beginning\?$")
 
@@ -287,6 +284,6 @@ def benchmark_answer(story: Story, text: str) -> set[str] | None:
         return {story.first[m.group(1)]}
     for pattern in QUESTIONS:
         if m := pattern.match(text):
-            chain = tuple(g for k, g in enumerate(m.groups()) if g and k < len(m.groups()) - 1)
+            chain = tuple(re.findall(r"[A-Z]\w*", m.groupdict().get("chain") or ""))
             return story.where_believed(chain, m.group("obj"))
     return None
