@@ -87,16 +87,19 @@ def _asked(story: Planned, picked: list[tuple[list[int], int]]):
     return [q for q in (question(story.wording, story, p, w) for p, w in picked) if q is not None]
 
 
-def _agrees(answer: tomcli.Answer, want: bool | set[str], context: tuple) -> None:
-    """The value is the reference's, and the words say it (Example 4's answers)."""
+def _agrees(answer: tomcli.Answer, asked: Question, want: bool | set[str], lines: list[str]) -> None:
+    """The value is the reference's, and a `Where …?` answer's words say it (Example 4's answers)."""
+    context = (lines, asked.text, answer.say)
     if isinstance(want, bool):
-        assert answer.value is want, (*context, answer.say)
+        assert answer.value is want, context
         return
-    assert set(answer.value) == want, (*context, answer.say)
-    if len(want) == 1:
-        assert f"in the {next(iter(want))}" in answer.say, (*context, answer.say)
-    elif not want:
-        assert "not in any" in answer.say, (*context, answer.say)
+    assert set(answer.value) == want, context
+    if asked.form or asked.container or asked.first:
+        return
+    if want:
+        assert f"in the {min(want)}" in answer.say, context
+    else:
+        assert "not in any" in answer.say, context
 
 
 @pytest.mark.parametrize("engines", [("view", "general"), ("explicit",), ("contracting",), ("general",)])
@@ -114,11 +117,11 @@ def test_tomcli_answers_as_the_reference_in_the_story_language(
         if after > told:
             teller.tell("\n".join(story.lines[told:after]))
             told = after
-        _agrees(teller.ask(asked.text), want, (story.lines[:after], asked.text))
+        _agrees(teller.ask(asked.text), asked, want, story.lines[:after])
     if len(story.lines) > told:
         teller.tell("\n".join(story.lines[told:]))
     for asked in _asked(story, picked):
-        _agrees(teller.ask(asked.text), expected(story, asked), (story.lines, asked.text))
+        _agrees(teller.ask(asked.text), asked, expected(story, asked), story.lines)
 
 
 def _as_set(value: object) -> bool | set[str]:

@@ -242,6 +242,10 @@ class Story:
         self.where[obj] = container
         self.first.setdefault(obj, container)
 
+    def containers(self) -> list[str]:
+        """The containers used so far, in a fixed order."""
+        return sorted(self.home)
+
     def where_believed(self, chain: tuple[str, ...], obj: str) -> set[str]:
         """`(B_a1 … B_an In(obj, x))^s`: Definition 4 over every constant of the story."""
         domain = sorted({*self.home, *self.where, *self.agents})

@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 
 from hypothesis import strategies as st
 
-from tests.support.reference import Story, believed
+from tests.support.reference import State, Story, believed, in_
 
 AGENTS = ("Ava", "Ben", "Cleo", "Dan", "Eve")
 OBJECTS = ("apple", "lime")
@@ -184,6 +184,8 @@ class Question:
     container: str = ""  # a yes/no question's container
     first: bool = False  # `Where was the O at the beginning?`
     sees: tuple[str, str] = ("", "")  # a formal question's `sees(i, j)`
+    form: str = ""  # "knows", "what", "who", "who knows" (else where, or yes/no with a container)
+    named: tuple[str, ...] = ()  # the agents named when a `Who …?` was asked: its answers' domain
 
 
 def question(wording: str, story: Planned, picks: list[int], which: int) -> Question | None:
@@ -198,13 +200,47 @@ def question(wording: str, story: Planned, picks: list[int], which: int) -> Ques
         i, j = story.named[which % len(story.named)], story.named[(which + 1) % len(story.named)]
         text = " ".join([*(f"B_{a}" for a in chain), f"sees({i}, {j})"])
         return Question(text, chain, "", sees=(i, j))
-    if wording == "story" and which % 3 == 2:
-        container = sorted(story.reference.home)[which % len(story.reference.home)]
-        if not chain:
-            return Question(f"Is the {obj} in the {container}?", chain, obj, container)
-        text = f"Does {_thinking(chain, 'think', ' that ')} the {obj} is in the {container}?"
-        return Question(text, chain, obj, container)
+    if wording == "story" and which % 12 in (2, 4, 6, 7, 8):
+        return _asked_otherwise(which % 12, story, chain, obj, story.reference.containers()[which % 3 :][:1])
     return Question(_where(wording, chain, obj, which), chain, obj)
+
+
+def _asked_otherwise(
+    form: int, story: Planned, chain: tuple[str, ...], obj: str, at: list[str]
+) -> Question | None:
+    """The story language's other forms: yes/no (2), knowing (4), what is in a container (6), who
+    believes (7) and who knows where (8); None when there is no container to ask about."""
+    if form == 8 and not chain:
+        return Question(
+            f"Who knows where the {obj} is?", chain, obj, form="who knows", named=tuple(story.named)
+        )
+    if not at:
+        return None
+    box = at[0]
+    if form == 2 and not chain:
+        return Question(f"Is the {obj} in the {box}?", chain, obj, box)
+    if form == 4 and (chain or story.named):
+        *believers, knower = chain or (story.named[0],)
+        before = f"{_thinking(tuple(believers), 'believe', ' that ')} that " if believers else ""
+        verb = "knows" if believers else "know"
+        text = f"Does {before}{knower} {verb} that the {obj} is in the {box}?"
+        return Question(text, (*believers, knower), obj, box, form="knows")
+    if form == 6:
+        asking = f"does {_thinking(chain, 'believe', ' that ')}" if chain else ""
+        text = f"What {asking or 'is'} {'is ' if chain else ''}in the {box}?"
+        return Question(text, chain, "", box, form="what")
+    if form == 7:
+        that = f"that {_thinking(chain, 'believes', ' that ')} " if chain else ""
+        return Question(
+            f"Who believes {that}the {obj} is in the {box}?",
+            chain,
+            obj,
+            box,
+            form="who",
+            named=tuple(story.named),
+        )
+    text = f"Does {_thinking(chain, 'think', ' that ')} the {obj} is in the {box}?" if chain else ""
+    return Question(text, chain, obj, box) if text else None
 
 
 def _thinking(chain: tuple[str, ...], verb: str, joint: str) -> str:
@@ -227,14 +263,36 @@ def _where(wording: str, chain: tuple[str, ...], obj: str, which: int) -> str:
 
 
 def expected(story: Planned, asked: Question) -> bool | set[str]:
-    """The reference's answer: yes/no, or the set of containers."""
+    """The reference's answer: yes/no, or the set of names (Definition 4)."""
+    state, reference = story.reference.state, story.reference
     if asked.sees[0]:
-        return story.reference.state.holds(believed(asked.chain, ("atom", ("sees", *asked.sees))))
+        return state.holds(believed(asked.chain, ("atom", ("sees", *asked.sees))))
     if asked.first:
-        return {story.reference.first[asked.obj]}
+        return {reference.first[asked.obj]}
+    if asked.form == "knows":
+        *believers, knower = asked.chain
+        fact = in_(asked.obj, asked.container)
+        return state.holds(believed(tuple(believers), ("and", fact, ("B", knower, fact))))
+    if asked.form == "what":
+        return {o for o in reference.first if reference.believes_in(asked.chain, o, asked.container)}
+    if asked.form == "who":
+        return {
+            a for a in asked.named if reference.believes_in((a, *asked.chain), asked.obj, asked.container)
+        }
+    if asked.form == "who knows":
+        return {
+            a for a in asked.named if all(_knows_whether(state, a, in_(asked.obj, c)) for c in reference.home)
+        }
     if asked.container:
-        return story.reference.believes_in(asked.chain, asked.obj, asked.container)
-    return story.reference.where_believed(asked.chain, asked.obj)
+        return reference.believes_in(asked.chain, asked.obj, asked.container)
+    return reference.where_believed(asked.chain, asked.obj)
+
+
+def _knows_whether(state: State, agent: str, fact: tuple) -> bool:
+    """`(φ ∧ B_a φ) ∨ (¬φ ∧ B_a ¬φ)`."""
+    if state.holds(fact):
+        return state.holds(("B", agent, fact))
+    return state.holds(("B", agent, ("not", fact)))
 
 
 ENTERED = re.compile(r"^(.+) entered the (\w+)\.?$")
