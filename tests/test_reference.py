@@ -83,8 +83,12 @@ def test_an_agent_who_saw_nothing_believes_the_object_is_nowhere():
     assert story.where_believed(("A", "B"), "cube") == set()  # A saw B come in after the put
 
 
-def _asked(story: Planned, picked: list[tuple[list[int], int]]):
-    return [q for q in (question(story.wording, story, p, w) for p, w in picked) if q is not None]
+def _asked(story: Planned, picked: list[tuple[list[int], int]], everyone: bool = False) -> list[Question]:
+    """The picked questions; `everyone`: also where each agent thinks each object is."""
+    firsts = (
+        [([k], m) for k in range(len(story.named)) for m in range(len(story.objects))] if everyone else []
+    )
+    return [q for q in (question(story.wording, story, p, w) for p, w in [*picked, *firsts]) if q is not None]
 
 
 def _agrees(answer: tomcli.Answer, asked: Question, want: bool | set[str], lines: list[str]) -> None:
@@ -178,7 +182,7 @@ def _read_as_written(story: Planned, open_containers: bool) -> Callable[[Questio
 @given(st.booleans(), draws, questions)
 def test_tom_eval_answers_toMi_stories_as_the_reference(open_containers, drawn, picked):
     story = plan("tomi", open_containers, drawn)
-    asked, answer_of = _asked(story, picked), _read_as_written(story, open_containers)
+    asked, answer_of = _asked(story, picked, everyone=True), _read_as_written(story, open_containers)
     numbered = [f"{n} {line}" for n, line in enumerate(story.lines, start=1)]
     blocks = [
         "\n".join([*numbered, f"{len(numbered) + 1} {q.text}\t{_gold(answer_of(q))}\t1"]) for q in asked
@@ -194,7 +198,7 @@ def test_tom_eval_answers_toMi_stories_as_the_reference(open_containers, drawn, 
 @given(st.booleans(), draws, questions)
 def test_tom_eval_answers_hi_tom_stories_as_the_reference(open_containers, drawn, picked):
     story = plan("hitom", open_containers, drawn)
-    asked, answer_of = _asked(story, picked), _read_as_written(story, open_containers)
+    asked, answer_of = _asked(story, picked, everyone=True), _read_as_written(story, open_containers)
     text = "\n".join(f"{n} {line}" for n, line in enumerate(story.lines, start=1))
     rows = [
         {

@@ -70,6 +70,25 @@ def test_with_named_rooms_only_the_agents_own_room_counts():
     assert not engine.holds(believes_chain(["Bob"], Sees("Bob", "Sally")))
 
 
+@pytest.mark.parametrize(
+    ("enters", "leaves"), [("enters the room", "leaves the room"), ("entered the hall", "exited the hall")]
+)
+def test_someone_leaving_makes_those_who_stay_see_each_other_again(enters, leaves):
+    """Section 5.1: after Φ changes, all in it are co-present, one who had looked away too; in a
+    named room as in the paper's one room, so Sally sees the move made after Bob left."""
+    session = tell(
+        f"Sally {enters}.\nAnne {enters}.\nBob {enters}.\nSally puts the marble in box 1.\n"
+        f"Sally looks away.\nBob {leaves}.\nAnne moves the marble to box 2."
+    )
+    engine = session.story.engine
+    assert engine.holds(Sees("Sally", "Anne")) and engine.holds(
+        believes_chain(["Anne"], Sees("Sally", "Anne"))
+    )
+    assert engine.holds(believes_chain(["Sally"], Atom("In", ("marble", "box 2"))))
+    assert engine.holds(believes_chain(["Anne", "Sally"], Atom("In", ("marble", "box 2"))))
+    assert engine.holds(believes_chain(["Bob"], Atom("In", ("marble", "box 1"))))
+
+
 @st.composite
 def gaze_stories(draw) -> list[tuple[str, ...]]:
     """Events of the paper's language with looking away and back: (kind, agent, obj, container)."""

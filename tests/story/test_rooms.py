@@ -53,7 +53,9 @@ def test_entering_and_leaving_change_only_sight_within_the_room():
     assert str(entering("A", {"A", "B"})) == "A: {+A ◁ B, +B ◁ A}"
     # The newcomer also sees that those already there see each other.
     assert str(entering("C", {"A", "B"})) == "C: {+A ◁ B, +A ◁ C, +B ◁ A, +B ◁ C, +C ◁ A, +C ◁ B}"
-    assert str(leaving("A", {"A", "B", "C"})) == "A: {-A ◁ B, -A ◁ C, -B ◁ A, -C ◁ A}"
+    # Those who stay see each other again (Section 5.1 for the new Φ_r).
+    assert str(leaving("A", {"A", "B", "C"})) == "A: {+B ◁ C, +C ◁ B, -A ◁ B, -A ◁ C, -B ◁ A, -C ◁ A}"
+    assert str(leaving("A", {"A", "B"})) == "A: {-A ◁ B, -B ◁ A}"
     assert str(entering("A", {"A"})) == "A: {}"
 
 

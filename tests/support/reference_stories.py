@@ -72,8 +72,9 @@ class Planned:
         elif self.wording == "story" and kind == 6 and held:
             self.lines.append(f"{actor} puts the {held[0]} in the {boxes[which % len(boxes)]}.")
             self.reference.put(actor, held[0], boxes[which % len(boxes)])
-        elif self.wording == "story" and kind == 7:
-            self.lines.append(f"{actor} looks {'away' if which % 2 else 'back'}.")
+        elif kind == 7 and self.wording != "tomi":
+            verb = "looks" if self.wording == "story" else "looked"
+            self.lines.append(f"{actor} {verb} {'away' if which % 2 else 'back'}.")
             self.reference.gaze(actor, bool(which % 2))
         elif kind == 8 and self.objects and self.objects[which % len(self.objects)] in where:
             obj = self.objects[which % len(self.objects)]  # a narrated fact mid-story: the truth, seen
@@ -167,7 +168,7 @@ def plan(wording: str, open_containers: bool, draws: list[tuple[int, int, int]],
     return story
 
 
-KINDS = (0, 0, 1, 1, 2, 2, 3, 3, 3, 3, 4, 5, 6, 7, 8, 9)  # moves, comings and goings most often
+KINDS = (0, 0, 1, 1, 2, 2, 3, 3, 3, 3, 4, 5, 6, 7, 7, 8, 9)  # moves, comings and goings most often
 draws = st.lists(
     st.tuples(st.sampled_from(KINDS), st.integers(0, 9), st.integers(0, 9)), min_size=6, max_size=30
 )
@@ -299,6 +300,7 @@ ENTERED = re.compile(r"^(.+) entered the (\w+)\.?$")
 EXITED = re.compile(r"^(\w+) exited the (\w+)\.?$")
 MOVED = re.compile(r"^(\w+) moved the (\w+) to the (\w+)\.?$")
 IS_IN = re.compile(r"^The (\w+) is in the (\w+)\.?$")
+GAZE = re.compile(r"^(\w+) looked (away|back)\.?$")
 ASIDE = re.compile(r"^\w+ (likes|dislikes|loves|hates|lost|saw|made no movements)\b")
 QUESTIONS = (  # the benchmarks' questions: the believers come before the object, in order
     re.compile(r"^Where is the (?P<obj>\w+) really\?$"),
@@ -329,6 +331,8 @@ def _told(story: Story, sentences: list[str]) -> Story | None:
             story.leave(m.group(1))
         elif m := MOVED.match(sentence):
             story.move(*m.groups())
+        elif m := GAZE.match(sentence):
+            story.gaze(m.group(1), m.group(2) == "away")
         elif (m := IS_IN.match(sentence)) and m.group(2) not in story.room.values():
             story.narrate(*m.groups())
         elif not ASIDE.match(sentence):

@@ -8,6 +8,7 @@ only observability atoms of that room:
 
     i enters r    i: {+j◁k | j, k ∈ Φ_r}              (Φ_r: the agents in r, after i entered)
     i leaves r    i: {−i◁k, −k◁i | k ∈ Φ_r − {i}}     (Φ_r: the agents in r, before i left)
+                     ∪ {+j◁k | j, k ∈ Φ_r − {i}}
 
 Its observers `{k | s ⊨ k ◁ i} ∪ obs(X)` are exactly Φ_r: the agents in that room and i
 itself.  Agents elsewhere do not observe it and keep believing that nothing happened.
@@ -47,10 +48,13 @@ def entering(agent: str, occupants: Iterable[str]) -> Action:
 
 
 def leaving(agent: str, occupants: Iterable[str]) -> Action:
-    """`i: {−i◁k, −k◁i | k ∈ Φ_r − {i}}`: i and the room's agents stop seeing each other."""
+    """`i: {−i◁k, −k◁i | k ∈ Φ_r − {i}} ∪ {+j◁k | j, k ∈ Φ_r − {i}}`: i and the room's agents
+    stop seeing each other, and those who stay see each other, as Section 5.1 has it for the
+    new Φ_r: one who had looked away sees the others again, as after an entering."""
     others = [k for k in occupants if k != agent]
     assignments = {Assignment(Sees(agent, k), False) for k in others}
     assignments |= {Assignment(Sees(k, agent), False) for k in others}
+    assignments |= {Assignment(Sees(j, k), True) for j in others for k in others if j != k}
     return Action(agent, frozenset(assignments))
 
 
