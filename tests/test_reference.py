@@ -246,11 +246,11 @@ def _benchmark_against_reference(format_name: str, path: Path, every: int) -> Co
 @pytest.mark.skipif(not TOMI_DATA.is_file(), reason="the ToMi splits are not in ../shared/data/tomi")
 def test_tom_eval_answers_the_toMi_split_as_the_reference():
     """Where the gold label disagrees, it is the label bug ToMi's README names, never another type."""
-    differs = _benchmark_against_reference("tomi", TOMI_DATA, 1 if WHOLE_BENCHMARKS else 7)
+    differs = _benchmark_against_reference("tomi", TOMI_DATA, 1 if WHOLE_BENCHMARKS else 20)
     assert set(differs) <= set(LABEL_BUG), differs
 
 
 @pytest.mark.skipif(not HITOM_DATA.is_file(), reason="Hi-ToM is not in ../shared/data/hitom")
 def test_tom_eval_answers_hi_tom_s_stories_without_tellings_as_the_reference():
-    differs = _benchmark_against_reference("hitom", HITOM_DATA, 1 if WHOLE_BENCHMARKS else 5)
+    differs = _benchmark_against_reference("hitom", HITOM_DATA, 1 if WHOLE_BENCHMARKS else 10)
     assert all("No_Tell" in kind for kind in differs), differs
