@@ -149,3 +149,31 @@ def test_several_files_each_get_a_header_on_the_console_and_none_in_json():
     assert "==>" not in tom("run", str(SCENARIOS / "sally_anne.tom")).stdout.decode()
     records = tom("run", "--json", "-", str(SCENARIOS / "sally_anne.tom"), stdin=story).stdout.decode()
     assert all(line.startswith("{") for line in records.splitlines())
+
+
+def test_a_question_too_large_for_the_regression_is_refused_and_the_story_read_on(
+    tmp_path, tom_app, monkeypatch
+):
+    """Guards that a question refused past the regression's budget is an error for its line only:
+    `tom run` answers the lines after it (it once stopped reading the story there)."""
+    from typer.testing import CliRunner
+
+    from tomcli.logic.engines.general import engine
+
+    monkeypatch.setattr(engine, "MIN_STEPS", 300)  # room for a simple question, not a deep one
+    monkeypatch.setattr(engine, "STEPS_PER_WORLD", 0)
+    story = tmp_path / "deep.tom"
+    story.write_text(
+        "A, B, C and D are in the room.\nA puts the marble in box 1.\n"
+        + "".join(
+            f"{'ABCD'[k % 4]} tells {'ABCD'[(k + 3) % 4]} that the marble is in box {k % 3 + 1}.\n"
+            for k in range(5)
+        )
+        + "Where does A think that B thinks that D thinks the marble is?\n"
+        + "D moves the marble to box 3.\nWhere is the marble?\n"
+    )
+    result = CliRunner().invoke(tom_app, ["run", str(story), "--max-worlds", "40"])
+    assert result.exit_code == 1
+    assert f"{story}:8:1: error: this question is too large to answer" in result.output
+    assert "steps of work" in result.output and "not read" not in result.output
+    assert "The marble is in box 3." in result.output

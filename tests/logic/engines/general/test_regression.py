@@ -182,3 +182,44 @@ def test_a_question_past_the_regressions_bound_is_refused_and_the_story_kept():
         session.feed("Where does A think that B thinks that D thinks the marble is?")
     assert "raise --max-worlds" in refused.value.hint
     assert answer(session, "Where is the marble?") == ("box 2",)  # what the refused one built is gone
+
+
+DEEP = "Where does A think that B thinks that D thinks the marble is?"
+SHALLOW = "Where does C think that D thinks the marble is?"
+
+
+def regressed_with_room(nodes: int | None = None, steps: int | None = None) -> Session:
+    """The bystander story regressed from its first line, a question given room for this many
+    formula nodes beyond the updates' own, and this many steps (None: as the engine sets them)."""
+    session = told(BYSTANDERS, 0)
+    regression = session.story.engine.regression
+    if nodes is not None:
+        regression.nodes.bound = len(regression.nodes) + nodes
+    if steps is not None:
+        regression.budget.bound = steps
+    return session
+
+
+def test_a_question_is_answered_whatever_was_asked_before_it():
+    """Guards that a question's answerability depends on it alone: the formula nodes an earlier
+    question built must not stay and count against the next one's room (before, the shallow
+    question, answered when asked first, was refused after the deep one and three repeats)."""
+    alone = answer(regressed_with_room(nodes=2_000), SHALLOW)
+    session = regressed_with_room(nodes=2_000)
+    for _ in range(3):
+        session.feed(DEEP)
+    assert answer(session, SHALLOW) == alone
+    assert answer(session, DEEP) == answer(told(BYSTANDERS, None), DEEP)
+
+
+def test_a_question_past_the_regressions_steps_is_refused_fast_and_the_story_goes_on():
+    """Guards that the regression's time is bounded, not only its memory: a question that would
+    take more steps than its budget is refused (counted in steps, so alike on any machine), the
+    same again when asked again, and the story is told on after it."""
+    session = regressed_with_room(steps=1_000)
+    for _ in range(2):
+        with pytest.raises(TomError, match=r"too large to answer: [\d,]+ steps of work") as refused:
+            session.feed(DEEP)
+        assert "raise --max-worlds" in refused.value.hint
+    session.feed("D moves the marble to box 3.")
+    assert answer(session, "Where is the marble?") == ("box 3",)

@@ -30,6 +30,9 @@ from tomcli.logic.semantics import holds
 RANKED_PER_WORLD = 100
 # Past the bound on worlds, the regression's formula nodes get this many per world, and at least MIN_NODES.
 NODES_PER_WORLD, MIN_NODES = 10, 1_000_000
+# and a question this many steps per world (`formula_graph.Budget`), and at least MIN_STEPS: about
+# 10 s at the default bound (some 25 million steps a second), where it could go on for minutes.
+STEPS_PER_WORLD, MIN_STEPS = 2_000, 50_000_000
 Concrete = Action | Witnessed | WatchAction | Tell  # an update, presence changes spelt out (`expand`)
 
 
@@ -70,6 +73,7 @@ class GeneralEngine:
         self.agents.append(agent)
         self._constants.clear()
         if self.regression is not None:
+            self.regression.fresh()
             self.regression.add(Joined(agent, self.unaware))
             return
         model = self.model
@@ -87,8 +91,10 @@ class GeneralEngine:
                 self._check_room(action)
             except ModelTooLarge as passed:
                 self.past_bound = passed
-                bound = max(NODES_PER_WORLD * (self.max_worlds or 0), MIN_NODES)
-                self.regression = Regression(self.model, self.actual, bound)
+                worlds = self.max_worlds or 0
+                nodes = max(NODES_PER_WORLD * worlds, MIN_NODES)
+                steps = max(STEPS_PER_WORLD * worlds, MIN_STEPS)
+                self.regression = Regression(self.model, self.actual, nodes, steps)
         concrete: Concrete
         if isinstance(action, PresenceChange):  # spelt out once, for the update and `unaware`
             expanded = concrete = action.expand(self.agents)
@@ -112,8 +118,7 @@ class GeneralEngine:
     def believes_given(self, agent: str, condition: Formula, formula: Formula) -> bool:
         """`B_a^ψ φ` at the actual world."""
         if self.regression is not None:
-            nodes = self.regression.nodes
-            return self.regression.holds_node(nodes.belief(agent, nodes.of(condition), nodes.of(formula)))
+            return self.regression.believes_given(agent, condition, formula)
         return self.model.believes_given(self.actual, agent, condition, formula)
 
     def constants_at(self, predicate: str, position: int) -> frozenset[str]:
@@ -167,6 +172,7 @@ class GeneralEngine:
         """Keep the update as reduction axioms (the watched pairs as `_update` would have them)."""
         if isinstance(spec, WatchAction):
             self.watched |= _watched_by(spec)
+        regression.fresh()
         regression.add(update_of(regression.nodes, spec, self.agents, self.watched, regression.now))
 
     def _update(self, spec: Concrete) -> None:

@@ -16,6 +16,7 @@ from tomcli.logic.formulas import And, Atom, Believes, Formula, GroundAtom, Iff,
 from tomcli.logic.plausibility import PlausibilityModel, World
 
 Node = int  # a formula, by its number in `Nodes`
+WORLDS_PER_STEP = 4_096  # a bitset operation on this many more worlds counts as one more step (`Budget`)
 FALSE, TRUE = 0, 1
 ATOM, NOT, AND, CHOICE, BELIEF = range(5)
 
@@ -184,6 +185,22 @@ def at_only_world(nodes: Nodes, label: frozenset[GroundAtom], node: Node) -> boo
     return not at_only_world(nodes, label, shape[2]) or at_only_world(nodes, label, shape[3])
 
 
+class Budget:
+    """The steps one question may take: rewriting a node through an update, or evaluating one at
+    every world (a belief costs each level of each ranking it may try).  `Nodes.bound` bounds a
+    question's memory; this bounds its time, counted in steps rather than seconds so that whether
+    a question is answered does not depend on the machine or its load."""
+
+    def __init__(self, bound: int | None = None) -> None:
+        self.bound = bound
+        self.spent = 0
+
+    def spend(self, steps: int) -> None:
+        self.spent += steps
+        if self.bound is not None and self.spent > self.bound:
+            raise ModelTooLarge(self.spent, self.bound, "steps of work in the regression")
+
+
 class WorldSets:
     """Formulas of M evaluated at all of its worlds at once, as bitsets (bit w: world w).
 
@@ -192,11 +209,17 @@ class WorldSets:
     levels (the worlds of each rank, most plausible first), not once per world.
     """
 
-    def __init__(self, model: PlausibilityModel) -> None:
+    def __init__(self, model: PlausibilityModel, budget: Budget | None = None) -> None:
         self.model = model
         self.every = (1 << len(model)) - 1
+        self.budget = budget or Budget()
+        self._wide = 1 + len(model) // WORLDS_PER_STEP  # a step's cost: bitsets grow with the worlds
         self._sets: dict[Node, int] = {FALSE: 0, TRUE: self.every}
-        self._rows: dict[str, list[tuple[tuple[int, ...], int]]] = {}
+        self._rows: dict[str, tuple[list[tuple[tuple[int, ...], int]], int, int]] = {}
+
+    def forget_from(self, count: int) -> None:
+        """Drop the sets of nodes numbered `count` or more (`Nodes.forget_from`); the rankings stay."""
+        self._sets = {node: worlds for node, worlds in self._sets.items() if node < count}
 
     def holds(self, nodes: Nodes, node: Node, world: World) -> bool:
         return bool(self.of(nodes, node) >> world & 1)
@@ -207,6 +230,7 @@ class WorldSets:
         if known is not None:
             return known
         shape = nodes.shapes[node]
+        self.budget.spend(self._wide)
         if shape[0] == ATOM:
             found = sum(1 << w for w, label in enumerate(self.model.labels) if shape[1] in label)
         elif shape[0] == NOT:
@@ -225,9 +249,11 @@ class WorldSets:
 
     def _believing(self, agent: str, condition: int, body: int) -> int:
         """Where the agent's most plausible condition-worlds are body-worlds (or there are none)."""
-        found = 0
+        rows, alone, levels_in_all = self._rankings(agent)
+        self.budget.spend(levels_in_all * self._wide)
         failing = self.every ^ body
-        for levels, worlds in self._rankings(agent):
+        found = alone & (condition & failing ^ self.every)  # its world: no condition-world, or a body-world
+        for levels, worlds in rows:
             for level in levels:
                 chosen = level & condition
                 if chosen:
@@ -238,16 +264,24 @@ class WorldSets:
                 found |= worlds
         return found
 
-    def _rankings(self, agent: str) -> list[tuple[tuple[int, ...], int]]:
-        """Each distinct ranking of the agent as its levels, with the worlds that have it."""
-        rows = self._rows.get(agent)
-        if rows is None:
+    def _rankings(self, agent: str) -> tuple[list[tuple[tuple[int, ...], int]], int, int]:
+        """Each distinct ranking of the agent as its levels, with the worlds that have it; apart,
+        as one set, the worlds where the agent considers only that world (an agent who saw every
+        event has thousands of such rankings: they are decided together, in one step); and the
+        levels of all rankings, what a belief may have to try."""
+        known = self._rows.get(agent)
+        if known is None:
             by_object: dict[int, tuple[dict[World, int], int]] = {}
+            alone = 0
             for world, ranking in enumerate(self.model.rankings[agent]):
+                if len(ranking) == 1 and world in ranking:
+                    alone |= 1 << world
+                    continue
                 row, worlds = by_object.get(id(ranking), (ranking, 0))
                 by_object[id(ranking)] = row, worlds | 1 << world
-            rows = self._rows[agent] = [(_levels(row), worlds) for row, worlds in by_object.values()]
-        return rows
+            rows = [(_levels(row), worlds) for row, worlds in by_object.values()]
+            known = self._rows[agent] = rows, alone, len(rows) + sum(len(levels) for levels, _ in rows)
+        return known
 
 
 def _levels(ranking: dict[World, int]) -> tuple[int, ...]:

@@ -37,7 +37,6 @@ from tomcli.logic.actions import (
     Witnessed,
     obs,
 )
-from tomcli.logic.engines import ModelTooLarge
 from tomcli.logic.engines.general.edge_conditioned import Watched
 from tomcli.logic.engines.general.formula_graph import (
     AND,
@@ -46,6 +45,7 @@ from tomcli.logic.engines.general.formula_graph import (
     FALSE,
     NOT,
     TRUE,
+    Budget,
     Node,
     Nodes,
     WorldSets,
@@ -213,18 +213,32 @@ class Joined(Update):
 class Regression:
     """A built model M with the updates since: formulas are asked of M ⊗ u_1 ⊗ … ⊗ u_n."""
 
-    def __init__(self, model: PlausibilityModel, actual: World, bound: int | None = None) -> None:
+    def __init__(
+        self, model: PlausibilityModel, actual: World, bound: int | None = None, steps: int | None = None
+    ) -> None:
+        """`bound`: the formula nodes a question may build; `steps`: the steps it may take (`Budget`)."""
         self.model, self.actual = model, actual
         self.nodes = Nodes(bound)
+        self.budget = Budget(steps)
         self.updates: list[Update] = []
-        self._kept = len(self.nodes)  # the nodes the updates hold: a question past the bound drops the rest
+        self._kept = len(self.nodes)  # the nodes the updates hold: each question starts from them alone
         self._now = set(model.labels[actual])  # the actual world's atoms, kept as the updates come
         self.made_true: set[GroundAtom] = set()  # every atom an update since may make true somewhere
         self._rewritten: dict[int, Node] = {}  # (node, update, copy) as one int: what `_at` made of it
         self._copies: dict[Copy, int] = {}  # each copy an update has named, numbered
-        self._worlds = WorldSets(model)
+        self._worlds = WorldSets(model, self.budget)
+
+    def fresh(self) -> None:
+        """Forget what earlier questions built, so that a question costs (and is answered or refused)
+        the same whatever was asked before it; the updates' own nodes, and the rankings, stay."""
+        if len(self.nodes) > self._kept:
+            self.nodes.forget_from(self._kept)
+            self._worlds.forget_from(self._kept)
+        self._rewritten.clear()
+        self.budget.spent = 0
 
     def add(self, update: Update) -> None:
+        """Keep an update (its nodes built by `update_of` after `fresh`, so that none is a question's)."""
         self.updates.append(update)
         self._kept = len(self.nodes)
         made_true: Iterable[GroundAtom] = ()
@@ -244,20 +258,22 @@ class Regression:
 
     def holds(self, formula: Formula) -> bool:
         """φ at the actual world of M ⊗ u_1 ⊗ … ⊗ u_n."""
-        return self.holds_node(self.nodes.of(formula))
+        self.fresh()
+        return self._holds_node(self.nodes.of(formula))
 
-    def holds_node(self, node: Node) -> bool:
+    def believes_given(self, agent: str, condition: Formula, formula: Formula) -> bool:
+        """`B_a^ψ φ` at the actual world of M ⊗ u_1 ⊗ … ⊗ u_n."""
+        self.fresh()
+        nodes = self.nodes
+        return self._holds_node(nodes.belief(agent, nodes.of(condition), nodes.of(formula)))
+
+    def _holds_node(self, node: Node) -> bool:
         limit = sys.getrecursionlimit()
         sys.setrecursionlimit(max(limit, 20_000))  # rewritten formulas nest as deep as the updates
         try:
             for step in reversed(range(len(self.updates))):
                 node = self._at(node, step, self.updates[step].actual)
             return self._worlds.holds(self.nodes, node, self.actual)
-        except ModelTooLarge:  # what this question built goes, so that the next one has the room
-            self.nodes.forget_from(self._kept)
-            self._rewritten.clear()
-            self._worlds = WorldSets(self.model)
-            raise
         finally:
             sys.setrecursionlimit(limit)
 
@@ -272,6 +288,7 @@ class Regression:
         done = self._rewritten.get(key)
         if done is not None:
             return done
+        self.budget.spend(1)
         nodes, update = self.nodes, self.updates[step]
         alike = update.alike(copy, nodes.believers(node))
         if alike != copy:
