@@ -196,3 +196,44 @@ def test_conjuncts_without_shared_variables_are_solved_apart():
     query = And(in_atom(CUBE, X), beliefs)
     assert answer(counted, query, CONSTANTS, AGENTS, constants_at(state)) == {("box 2", "box 1", "box 2")}
     assert len(calls) <= 3 * 3
+
+
+def counting(state: EpistemicState) -> tuple[Callable[[Formula], bool], list[Formula]]:
+    """`state.holds`, and the formulas it was asked, in order."""
+    calls: list[Formula] = []
+
+    def counted(formula: Formula) -> bool:
+        calls.append(formula)
+        return state.holds(formula)
+
+    return counted, calls
+
+
+def test_a_disjunction_is_counted_before_it_is_listed(monkeypatch):
+    """Guards that the answer cap holds for disjunctions: their disjuncts are solved apart and the
+    answer counted before any tuple is listed or tried (a disjunction of four atoms over eight
+    variables was tried on every tuple of the eight, |O ∪ A|^8, before the cap was looked at)."""
+    monkeypatch.setattr(queries, "MAX_TUPLES", 1_000)
+    state = s4()
+    counted, calls = counting(state)
+    atoms = [in_atom(Var(f"x{k}"), Var(f"y{k}")) for k in range(4)]
+    query = Or(Or(atoms[0], atoms[1]), Or(atoms[2], atoms[3]))
+    with pytest.raises(TomError, match=r"this query has [\d,]+ answers, more than the 1,000"):
+        answer(counted, query, CONSTANTS, AGENTS, constants_at(state))
+    assert len(calls) <= 4 * 4 * 4  # each disjunct on its own two variables' cells
+    small = Or(in_atom(CUBE, X), in_atom(Y, "box 3"))
+    assert answer(state.holds, small, CONSTANTS, AGENTS, constants_at(state)) == brute_force(
+        state, small, CONSTANTS, AGENTS
+    )
+
+
+def test_a_formula_with_too_many_tuples_to_try_is_refused_before_any_is_tried(monkeypatch):
+    """Guards the time of a formula that cannot be split (a belief of a disjunction): it is refused
+    with the count of tuples it would be tried on, not tried on them one by one."""
+    monkeypatch.setattr(queries, "MAX_TRIED", 5)
+    state = s4()
+    counted, calls = counting(state)
+    query = Believes("A", Or(in_atom(X, Y), in_atom(Var("z"), "box 1")))
+    with pytest.raises(TomError, match=r"this query has [\d,]+ tuples of constants to try") as refused:
+        answer(counted, query, CONSTANTS, AGENTS, constants_at(state))
+    assert calls == [] and "ask it in parts" in refused.value.hint

@@ -10,8 +10,14 @@ hundred agents makes slow.  Definition 4's answer is kept exactly with two obser
   conjunct is solved over its own variables only and the answers are joined; conjuncts
   that share no variable are a product, counted before anything is listed.
 
+- A disjunction is true of a tuple iff some disjunct is true of its part of it: each disjunct
+  is solved over its own variables, and the tuples none makes true are counted by joining
+  where each is false (a product again where they share no variable), so that the answer's
+  size is known before its tuples are listed.
+
 An answer is kept as rows of cells (sets of constants) until it is listed, so that its size
-is known first: one with more than `MAX_TUPLES` tuples is refused with that size.
+is known first: one with more than `MAX_TUPLES` tuples is refused with that size.  A formula
+that would have to be tried on more than `MAX_TRIED` tuples of cells is refused before any is.
 """
 
 from __future__ import annotations
@@ -28,6 +34,7 @@ from tomcli.logic.formulas import (
     Atom,
     Formula,
     Not,
+    Or,
     Var,
     split_beliefs,
     substitute,
@@ -38,6 +45,7 @@ from tomcli.logic.formulas import (
 Occurs = Callable[[str, int], Iterable[str]]
 Cell = frozenset[str]  # constants a variable may take that the query cannot tell apart
 MAX_TUPLES = 100_000  # an answer longer than this is refused, not listed
+MAX_TRIED = 1_000_000  # a formula tried on more tuples of cells than this is refused, not tried
 
 
 @dataclass(frozen=True)
@@ -100,14 +108,30 @@ def answer(
         others = everything - seen
         return [frozenset({c}) for c in sorted(seen)] + ([others] if others else [])
 
-    def solved(formula: Formula) -> Relation:
+    def domain(var: Var) -> Cell:
+        return only_agents if var in agent_vars else everything
+
+    def split(formula: Formula, both: bool = True) -> tuple[Relation, Relation]:
+        """The tuples of cells of the formula's own variables that make it true, and (if `both`)
+        those that do not."""
         own = variables(formula)
-        rows = tuple(
-            row
-            for row in product(*(cells(var, formula) for var in own))
-            if holds(substitute(formula, {var: min(cell) for var, cell in zip(own, row, strict=True)}))
-        )
-        return Relation(own, rows)
+        each = [cells(var, formula) for var in own]
+        _refuse_past(prod(map(len, each)), MAX_TRIED, "tuples of constants to try", TRY_FEWER)
+        true: list[tuple[Cell, ...]] = []
+        false: list[tuple[Cell, ...]] = []
+        for row in product(*each):
+            substituted = substitute(formula, {var: min(cell) for var, cell in zip(own, row, strict=True)})
+            if holds(substituted):
+                true.append(row)
+            elif both:
+                false.append(row)
+        return Relation(own, tuple(true)), Relation(own, tuple(false))
+
+    def solved(formula: Formula) -> Relation:
+        disjuncts = _disjuncts(formula)
+        if len(disjuncts) == 1:
+            return split(formula, both=False)[0]
+        return _either([split(disjunct) for disjunct in disjuncts], variables(formula), domain)
 
     components: list[Relation] = []
     for group in _connected(_conjuncts(query)):
@@ -119,12 +143,7 @@ def answer(
         for conjunct in group[1:]:
             relation = relation.joined(solved(conjunct))
         components.append(relation)
-    size = prod(relation.size for relation in components)
-    if size > MAX_TUPLES:
-        raise TomError(
-            f"this query has {size:,} answers, more than the {MAX_TUPLES:,} that are listed",
-            hint="name some of its constants instead of asking for every one",
-        )
+    _refuse_past(prod(relation.size for relation in components))
     order = [var for relation in components for var in relation.variables]
     place = [order.index(var) for var in open_vars]
     return {
@@ -132,6 +151,62 @@ def answer(
         for parts in product(*(list(relation.tuples()) for relation in components))
         for flat in [tuple(c for part in parts for c in part)]
     }
+
+
+TRY_FEWER = "name some of its constants, or ask it in parts"
+
+
+def _refuse_past(size: int, bound: int | None = None, what: str = "answers", hint: str = "") -> None:
+    """Refuse (`TomError`, with the count) a query whose answers (more than `MAX_TUPLES` unless
+    `bound` says), or whose tuples to try, are too many."""
+    bound = MAX_TUPLES if bound is None else bound
+    if size > bound:
+        listed = "that are listed" if what == "answers" else "that are tried"
+        raise TomError(
+            f"this query has {size:,} {what}, more than the {bound:,} {listed}",
+            hint=hint or "name some of its constants instead of asking for every one",
+        )
+
+
+def _either(
+    disjuncts: list[tuple[Relation, Relation]], own: tuple[Var, ...], domain: Callable[[Var], Cell]
+) -> Relation:
+    """The tuples over `own` that some disjunct (its true and false tuples, over its own variables)
+    makes true: counted first, as every tuple but those all the disjuncts make false, then listed."""
+    none = 1
+    for group in _connected_relations([false for _, false in disjuncts]):
+        joined = group[0]
+        for relation in group[1:]:
+            joined = joined.joined(relation)
+        none *= joined.size
+    _refuse_past(prod(len(domain(var)) for var in own) - none)
+    listed: set[tuple[str, ...]] = set()
+    for true, _ in disjuncts:
+        extra = tuple(var for var in own if var not in true.variables)
+        extended = Relation(
+            true.variables + extra, tuple((*row, *(domain(var) for var in extra)) for row in true.rows)
+        )
+        place = [extended.variables.index(var) for var in own]
+        listed.update(tuple(flat[k] for k in place) for flat in extended.tuples())
+    return Relation(own, tuple(tuple(frozenset({c}) for c in row) for row in sorted(listed)))
+
+
+def _connected_relations(relations: list[Relation]) -> list[list[Relation]]:
+    """Relations grouped so that those sharing a variable (directly or not) are together."""
+    groups: list[tuple[set[Var], list[Relation]]] = []
+    for relation in relations:
+        own = set(relation.variables)
+        touching = [g for g in groups if g[0] & own]
+        merged = (own.union(*(g[0] for g in touching)), [r for g in touching for r in g[1]] + [relation])
+        groups = [g for g in groups if not g[0] & own] + [merged]
+    return [members for _, members in groups]
+
+
+def _disjuncts(query: Formula) -> list[Formula]:
+    """`φ1 ∨ φ2 ∨ …` as its disjuncts (a formula that is no disjunction is its one disjunct)."""
+    if isinstance(query, Or):
+        return _disjuncts(query.left) + _disjuncts(query.right)
+    return [query]
 
 
 def _conjuncts(query: Formula) -> list[Formula]:
