@@ -270,3 +270,28 @@ def test_tell_takes_windows_line_ends_without_keeping_the_cr():
     tom = tomcli.Tom()
     tom.tell("Sally enters.\r\nThe marble is in the box.\r")
     assert tom._session.accepted == [(1, "Sally enters."), (2, "The marble is in the box.")]
+
+
+def test_the_state_and_its_picture_are_bounded_by_the_timeout(monkeypatch):
+    """Guards that `Tom.state()` and `Tom.draw()` keep to `timeout`: merging a model's worlds for a
+    picture is work no line of the story bounds (it went on for minutes on a story `tom run` answers
+    at once); past the timeout they refuse, and the story is kept."""
+    import time
+
+    from tomcli.interfaces.draw import graphs
+
+    merge = graphs.contract
+
+    def slow(state):
+        time.sleep(1)
+        return merge(state)
+
+    tom = tomcli.Tom(timeout=0.1)
+    tom.tell(SALLY_ANNE)
+    monkeypatch.setattr(graphs, "contract", slow)
+    for look in (tom.state, tom.draw):
+        with pytest.raises(tomcli.TomError, match=r"merging the worlds of this state took longer than 0.1 s"):
+            look()
+    monkeypatch.setattr(graphs, "contract", merge)
+    assert tom.ask("Where does Sally think the marble is?").value == ("basket",)
+    assert len(tom.state().model.worlds) >= 2

@@ -285,6 +285,18 @@ _UNBOUNDED = nullcontext()  # reusable: it does nothing
 
 
 @contextmanager
+def refused_past(seconds: float | None, what: str, hint: str) -> Iterator[None]:
+    """The block, refused (`TomError`: "`what` took longer than …") once it has run `seconds`
+    (None: unbounded): for work a line's bound does not cover, such as merging a model's worlds
+    for a picture.  Not for a block that feeds lines: their own alarms would cancel this one."""
+    try:
+        with time_limit(seconds):
+            yield
+    except LineTimeout:
+        raise TomError(f"{what} took longer than {seconds:g} s", hint=hint) from None
+
+
+@contextmanager
 def _alarm(seconds: float) -> Iterator[None]:
     def expire(signum: int, frame: object) -> None:
         raise LineTimeout

@@ -86,3 +86,60 @@ def test_a_timeout_in_range_is_taken():
 
     result = tom("run", "--timeout", "86400", "-", stdin=b"Sally enters.\nWhere is Sally?\n")
     assert result.returncode == 0 and b"Sally is in the room." in result.stdout
+
+
+BOUNDS = ["--max-worlds", "77", "--timeout", "9"]
+
+
+def story_arguments(command: str, tmp_path) -> list[str]:
+    """The arguments by which `command` tells a one-question story written in `tmp_path`."""
+    import json
+
+    story = tmp_path / "story.tom"
+    story.write_text("Ava is in the garage.\nAva puts the lime in the box.\nWhere is the lime? => box\n")
+    if command == "eval":
+        told = "Ava is in the garage. Ava puts the lime in the box."
+        rows = tmp_path / "rows.jsonl"
+        rows.write_text(json.dumps({"story": told, "question": "Where is the lime?", "answer": "box"}) + "\n")
+        return ["eval", "jsonl", str(rows), "--jobs", "1"]
+    if command == "draw":
+        return ["draw", str(story), "-o", str(tmp_path / "story.json")]
+    return [command, str(story)]
+
+
+@pytest.mark.parametrize("command", ["run", "check", "eval", "draw"])
+def test_every_command_that_tells_stories_passes_its_bounds_to_them(command, tmp_path, monkeypatch):
+    """Guards that --max-worlds and --timeout reach every story a command tells (`tom check`,
+    `tom eval` and `tom draw` had no such options, so one slow line had no bound there)."""
+    from tomcli.interfaces.cli import app
+    from tomcli.story.session import Limits, Session
+
+    told: list[Limits] = []
+    start = Session.__post_init__
+
+    def recorded(session: Session) -> None:
+        told.append(session.limits)
+        start(session)
+
+    monkeypatch.setattr(Session, "__post_init__", recorded)
+    result = CliRunner().invoke(app, [*story_arguments(command, tmp_path), *BOUNDS])
+    assert result.exit_code == 0, result.output
+    assert told and set(told) == {Limits(77, 9.0)}
+
+
+def test_the_bounds_are_one_definition_shared_by_every_command():
+    """Guards against options defined twice: each command that tells stories has --max-worlds and
+    --timeout, and each says the same of them."""
+    import click
+
+    from tomcli.interfaces.cli import app
+
+    group = typer.main.get_command(app)
+    context = click.Context(group)
+    helps: dict[str, set[str | None]] = {"--max-worlds": set(), "--timeout": set()}
+    for name in ["run", "check", "eval", "draw", "shell", "listen", "track"]:
+        command = group.get_command(context, name)  # type: ignore[attr-defined]
+        options = {option: param for param in command.params for option in param.opts}
+        for option, said in helps.items():
+            said.add(options[option].help)
+    assert all(len(said) == 1 for said in helps.values()), helps

@@ -4,21 +4,30 @@ from __future__ import annotations
 
 import sys
 from contextlib import ExitStack
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Annotated
 
 import typer
 
 from tomcli.errors import TomError, printable
-from tomcli.interfaces.commands.options import Containers, ContainersOption, StrictOption, TrustOption
+from tomcli.interfaces.commands.options import (
+    Containers,
+    ContainersOption,
+    MaxWorldsOption,
+    StrictOption,
+    TimeoutOption,
+    TrustOption,
+)
 from tomcli.interfaces.expectations import expected_and_got
 from tomcli.interfaces.junit import Case, junit_xml
 from tomcli.interfaces.outputs import atomic_output, refuse_inputs_as_outputs, usage_error
 from tomcli.interfaces.stories import Refusal, replay, report, story_files
 from tomcli.interfaces.terminal import progress, red
 from tomcli.language.ast import TrustPolicy
+from tomcli.logic.engines import MAX_WORLDS
 from tomcli.sources import STDIN, source_name
-from tomcli.story.session import Reply
+from tomcli.story.session import Limits, Reply
 
 
 def check(
@@ -33,6 +42,8 @@ def check(
             "--junit", metavar="FILE", help="Write the results as JUnit XML, one test per expectation."
         ),
     ] = None,
+    max_worlds: MaxWorldsOption = MAX_WORLDS,
+    timeout: TimeoutOption = None,
 ) -> None:
     """Verify the expectations (`=> answer`) written in stories."""
     for path in paths:
@@ -45,7 +56,8 @@ def check(
         junit_file = outputs.enter_context(atomic_output(junit, "--junit")) if junit else None
         with progress("checking", len(files)) as advance:
             for path in files:
-                cases.extend(_check_file(path, verbose, containers is Containers.open, trust, strict))
+                settings = Settings(containers is Containers.open, trust, strict, Limits(max_worlds, timeout))
+                cases.extend(_check_file(path, verbose, settings))
                 advance()
         failed = sum(case.failure is not None or case.error is not None for case in cases)
         print(f"{len(cases) - failed} passed, {red(f'{failed} failed') if failed else '0 failed'}")
@@ -54,14 +66,25 @@ def check(
     raise typer.Exit(1 if failed else 0)
 
 
-def _check_file(
-    path: str, verbose: bool, open_containers: bool, trust: TrustPolicy, strict: bool
-) -> list[Case]:
+@dataclass(frozen=True)
+class Settings:
+    """How every file is told: the story-wide settings and what one line may cost."""
+
+    open_containers: bool
+    trust: TrustPolicy
+    strict: bool
+    limits: Limits
+
+
+def _check_file(path: str, verbose: bool, settings: Settings) -> list[Case]:
     """A file's expectations checked, failures printed as they come; a file without any is warned of."""
     source = source_name(path)
     cases: list[Case] = []
     try:
-        for told in replay(path, open_containers, trust, strict=strict):
+        told_lines = replay(
+            path, settings.open_containers, settings.trust, strict=settings.strict, limits=settings.limits
+        )
+        for told in told_lines:
             if isinstance(told, Refusal):
                 report(told)
                 cases.append(Case(source, told.error.line, f"line {told.error.line}", error=told.render()))

@@ -9,7 +9,7 @@ from typing import Annotated
 import typer
 
 from tomcli.errors import TomError
-from tomcli.interfaces.commands.options import DpiOption, MaxWorldsOption
+from tomcli.interfaces.commands.options import DpiOption, MaxWorldsOption, TimeoutOption
 from tomcli.logic.engines import MAX_WORLDS
 
 Story = Annotated[str, typer.Argument(help="The story file (.tom); '-' reads standard input.")]
@@ -43,6 +43,7 @@ def draw(
     steps: Steps = False,
     why: Why = None,
     max_worlds: MaxWorldsOption = MAX_WORLDS,
+    timeout: TimeoutOption = None,
 ) -> None:
     """Draw the epistemic state as the paper's figures do, bisimilar worlds merged."""
     from tomcli.errors import TomError, printable, printable_lines
@@ -70,7 +71,8 @@ def draw(
         lines = story_lines(file)
         if at is not None and at > len(lines):
             raise typer.BadParameter(f"the story has {len(lines)} lines", param_hint="'--at'")
-        replay = Replay.of_lines(source_name(file), enumerate(lines[:at], start=1), Limits(max_worlds))
+        numbered = enumerate(lines[:at], start=1)
+        replay = Replay.of_lines(source_name(file), numbered, Limits(max_worlds, timeout))
         snapshots = replay.steps() if steps else [replay.final()]
         if why is not None:
             path = highlight(snapshots[-1].state, replay.session, why, engines=DEFAULT_ENGINES)

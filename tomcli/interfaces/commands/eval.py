@@ -20,13 +20,14 @@ from typing import Annotated
 
 import typer
 
-from tomcli.interfaces.commands.options import Containers
+from tomcli.interfaces.commands.options import Containers, MaxWorldsOption, TimeoutOption
 from tomcli.interfaces.evaluate.disagreements import Disagreements
 from tomcli.interfaces.evaluate.evaluator import Evaluator
 from tomcli.interfaces.evaluate.files import score_files
 from tomcli.interfaces.evaluate.scoring import summary, summary_json
 from tomcli.interfaces.formats import Fields
 from tomcli.interfaces.outputs import atomic_output, refuse_inputs_as_outputs, usage_error
+from tomcli.logic.engines import MAX_WORLDS
 from tomcli.sources import STDIN
 
 
@@ -66,11 +67,16 @@ def evaluate(
     ] = Fields.question_type,
     jobs: Annotated[
         int | None,
-        typer.Option("--jobs", "-j", min=1, help="Processes that answer at once (default: one per core)."),
+        typer.Option(
+            "--jobs", "-j", min=1, help="Processes that answer at once (default, and at most: one per core)."
+        ),
     ] = None,
+    max_worlds: MaxWorldsOption = MAX_WORLDS,
+    timeout: TimeoutOption = None,
 ) -> None:
     """Answer every question of a benchmark file and score the answers against its gold labels."""
     from tomcli.interfaces.formats import formats
+    from tomcli.story.session import Limits
 
     known = formats()
     if format_name not in known:
@@ -81,7 +87,7 @@ def evaluate(
     )
     chosen = replace(known[format_name], fields=Fields(story_field, question_field, answer_field, type_field))
     open_containers = chosen.open_containers if containers is None else containers is Containers.open
-    evaluator = Evaluator(open_containers)
+    evaluator = Evaluator(open_containers, Limits(max_worlds, timeout))
     with ExitStack() as outputs:
         written = (
             Disagreements(

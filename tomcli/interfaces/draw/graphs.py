@@ -11,6 +11,7 @@ worlds a question follows, which pictures, tables and data all show.
 from __future__ import annotations
 
 from collections.abc import Iterable, Iterator, Mapping
+from contextlib import AbstractContextManager
 from dataclasses import dataclass, field, replace
 from itertools import pairwise
 
@@ -26,7 +27,7 @@ from tomcli.logic.engines import BeliefEngine, RankingEngine, create, preferring
 from tomcli.logic.formulas import Atom, Sees
 from tomcli.logic.models import EpistemicState, Label, World
 from tomcli.logic.plausibility import PlausibilityModel
-from tomcli.story.session import NO_LIMITS, Limits, Session
+from tomcli.story.session import NO_LIMITS, Limits, Session, refused_past
 
 Ranks = Mapping[tuple[str, World, World], int]  # (agent, from, to) -> rank 1, 2, …
 
@@ -131,21 +132,30 @@ class Replay:
         return self.session.story.engine
 
     def final(self) -> Snapshot:
-        """The state after the last line, as the engine holds it."""
+        """The state after the last line, as the engine holds it (within the session's `--timeout`)."""
         story = self.session.story
-        return snapshot(len(story.actions), self.engine, story.world.agents)
+        with self._in_time("merging the worlds of this state"):
+            return snapshot(len(story.actions), self.engine, story.world.agents)
 
     def steps(self) -> list[Snapshot]:
-        """s0, s1, …: the initial state and the state after each action, replayed one by one."""
+        """s0, s1, …: the initial state and the state after each action, replayed one by one
+        (within the session's `--timeout`, all of them)."""
         story = self.session.story
         agents = list(story.world.agents)
         stepper = create(story.engine_name, agents, story.initial_facts)
         stepper.max_worlds = story.max_worlds
-        snapshots = [snapshot(0, stepper, agents)]
-        for index, (spec, cause) in enumerate(zip(story.actions, self.causes, strict=True), start=1):
-            stepper.apply(spec)
-            snapshots.append(snapshot(index, stepper, agents, describe_action(spec, agents), cause))
+        with self._in_time("replaying the story step by step"):
+            snapshots = [snapshot(0, stepper, agents)]
+            for index, (spec, cause) in enumerate(zip(story.actions, self.causes, strict=True), start=1):
+                stepper.apply(spec)
+                snapshots.append(snapshot(index, stepper, agents, describe_action(spec, agents), cause))
         return snapshots
+
+    def _in_time(self, what: str) -> AbstractContextManager[None]:
+        """A picture's own work bounded by the time a line may take: the model a story builds for
+        it can grow with every private event where answering the story's questions did not."""
+        hint = "draw an earlier state (--at LINE), raise --timeout, or bound the model with --max-worlds"
+        return refused_past(self.session.limits.timeout, what, hint)
 
 
 def describe_action(spec: ActionSpec | GeneralSpec, agents: list[str]) -> str:

@@ -16,7 +16,7 @@ from tomcli.language.vocabulary import answer
 from tomcli.story.render import as_json
 
 if TYPE_CHECKING:
-    from tomcli.story.session import Session
+    from tomcli.story.session import Limits, Session
 
 Value = bool | tuple  # an answer's value: yes/no, or names
 STORIES_KEPT = 64  # stories an evaluator keeps read; a file's questions of a story stand close together
@@ -91,6 +91,7 @@ class Evaluator:
     since its explanation and its error cite them."""
 
     open_containers: bool
+    limits: Limits | None = None  # what one line may cost (`--max-worlds`, `--timeout`; None: the defaults)
     shapes: Counter[str] = field(default_factory=Counter)  # one count per refused story or question
     _stories: Bounded[tuple, Session | TomError] = field(default_factory=lambda: Bounded(STORIES_KEPT))
     _told: Bounded[tuple, Session] = field(default_factory=lambda: Bounded(STORIES_KEPT))  # by sentences
@@ -109,11 +110,13 @@ class Evaluator:
         return replace(outcome, because=_because(session, example))
 
     def _session(self, example: Example) -> Session | TomError:
-        from tomcli.story.session import Session
+        from tomcli.story.session import NO_LIMITS, Session
 
         key = (example.source, example.story)
         if key not in self._stories:
-            session = Session(example.source, open_containers=self.open_containers)
+            session = Session(
+                example.source, open_containers=self.open_containers, limits=self.limits or NO_LIMITS
+            )
             try:
                 for number, text in example.story:
                     session.feed(text, number)

@@ -13,10 +13,14 @@ from collections import Counter
 from collections.abc import Iterable, Iterator
 from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 from tomcli.errors import TomError
 from tomcli.interfaces.evaluate.evaluator import Evaluator, Outcome, Value, story_text
 from tomcli.interfaces.formats import Example
+
+if TYPE_CHECKING:
+    from tomcli.story.session import Limits
 
 BATCHES_PER_JOB = 50  # the work is dealt out in about this many batches per process
 
@@ -30,6 +34,7 @@ class Work:
     """What every worker is handed once: the setting, the examples and their stories."""
 
     open_containers: bool
+    limits: Limits | None  # `--max-worlds`, `--timeout` (None: the defaults)
     examples: list[Example]
     stories: list[Story]
 
@@ -46,7 +51,7 @@ def answered(evaluator: Evaluator, examples: list[Example], jobs: int) -> Iterat
     processes = min(jobs, len(stories), os.cpu_count() or 1)
     if processes < 2:
         answers = (
-            (story, answer_story(evaluator.open_containers, [examples[i] for i in story]))
+            (story, answer_story(evaluator.open_containers, evaluator.limits, [examples[i] for i in story]))
             for story in stories
         )
         yield from in_order(answers, evaluator.shapes)
@@ -54,7 +59,7 @@ def answered(evaluator: Evaluator, examples: list[Example], jobs: int) -> Iterat
     from tomcli.language.parser import parse_line
 
     parse_line("")  # build the parser before the workers start, not once in every one
-    work = Work(evaluator.open_containers, examples, stories)
+    work = Work(evaluator.open_containers, evaluator.limits, examples, stories)
     with ProcessPoolExecutor(processes, initializer=_receive, initargs=(work,)) as pool:
         done = pool.map(_answer_batch, batches(examples, stories, processes))
         told = (story for batch in done for story in batch)
@@ -92,9 +97,11 @@ def _cost(examples: list[Example], story: Story) -> int:
     return len(examples[story[0]].story) + len(story)
 
 
-def answer_story(open_containers: bool, examples: list[Example]) -> list[tuple[Outcome, Counted]]:
+def answer_story(
+    open_containers: bool, limits: Limits | None, examples: list[Example]
+) -> list[tuple[Outcome, Counted]]:
     """One story's examples answered in order, each with the shapes counted in answering it."""
-    evaluator = Evaluator(open_containers)
+    evaluator = Evaluator(open_containers, limits)
     answers = []
     for example in examples:
         outcome = evaluator.outcome(example)
@@ -114,7 +121,8 @@ def _answer_batch(batch: list[int]) -> list[tuple[int, list[tuple[Answered, Coun
     assert _work is not None, "a worker answers only after `_receive`"
     done = []
     for n in batch:
-        told = answer_story(_work.open_containers, [_work.examples[i] for i in _work.stories[n]])
+        examples = [_work.examples[i] for i in _work.stories[n]]
+        told = answer_story(_work.open_containers, _work.limits, examples)
         done.append((n, [(_packed(outcome), shapes) for outcome, shapes in told]))
     return done
 
