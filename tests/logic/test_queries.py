@@ -237,3 +237,32 @@ def test_a_formula_with_too_many_tuples_to_try_is_refused_before_any_is_tried(mo
     with pytest.raises(TomError, match=r"this query has [\d,]+ tuples of constants to try") as refused:
         answer(counted, query, CONSTANTS, AGENTS, constants_at(state))
     assert calls == [] and "ask it in parts" in refused.value.hint
+
+
+class Counted(frozenset):
+    """A cell that counts the intersections taken of it (`Relation.joined` intersects cells)."""
+
+    taken = 0
+
+    def __and__(self, other):
+        Counted.taken += 1
+        return Counted(frozenset(self) & frozenset(other))
+
+
+def test_a_join_looks_rows_up_rather_than_trying_every_pair(monkeypatch):
+    """Guards the time of `In(x, box 9) & ~B_B In(x, box 9)` among thousands of objects, or of
+    `Who knows where …?` among thousands of agents: joining two relations of n one-constant rows
+    must intersect about n pairs of cells, not n² (which took minutes at 10,000)."""
+    monkeypatch.setattr(Counted, "taken", 0)
+    rows = 2_000
+    mine = queries.Relation((X,), tuple((Counted({f"c{k}"}),) for k in range(rows)))
+    theirs = queries.Relation(
+        (X, Y), tuple((Counted({f"c{k}"}), Counted({"box"})) for k in range(0, rows, 2))
+    )
+    wide = queries.Relation((X, Y), ((Counted({"c1", "c3", "d"}), Counted({"bag"})),))
+    joined = mine.joined(queries.Relation((X, Y), theirs.rows + wide.rows))
+    assert Counted.taken <= 3 * rows
+    assert set(joined.tuples()) == {(f"c{k}", "box") for k in range(0, rows, 2)} | {
+        ("c1", "bag"),
+        ("c3", "bag"),
+    }

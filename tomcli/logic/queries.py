@@ -65,8 +65,10 @@ class Relation:
         shared = [(self.variables.index(v), k) for k, v in enumerate(other.variables) if v in self.variables]
         rest = [k for k, v in enumerate(other.variables) if v in extra]
         rows = []
+        alike, wide = _by_constants(other.rows, [k for _, k in shared])
         for mine in self.rows:
-            for theirs in other.rows:
+            key = _constants_of(mine, [at for at, _ in shared])
+            for theirs in other.rows if key is None else [*alike.get(key, ()), *wide]:
                 row = list(mine)
                 for at, k in shared:
                     row[at] = mine[at] & theirs[k]
@@ -77,6 +79,30 @@ class Relation:
     def tuples(self) -> Iterator[tuple[str, ...]]:
         for row in self.rows:
             yield from product(*(sorted(cell) for cell in row))
+
+
+def _constants_of(row: tuple[Cell, ...], places: list[int]) -> tuple[str, ...] | None:
+    """The one constant of each of the row's cells at `places`, or None if one of them has several."""
+    if all(len(row[at]) == 1 for at in places):
+        return tuple(next(iter(row[at])) for at in places)
+    return None
+
+
+def _by_constants(
+    rows: tuple[tuple[Cell, ...], ...], places: list[int]
+) -> tuple[dict[tuple[str, ...], list[tuple[Cell, ...]]], list[tuple[Cell, ...]]]:
+    """The rows by their constants at `places` (`_constants_of`), and apart those with a wider cell
+    there: a join looks a row up among the first rather than trying every row (time linear in
+    the rows, where it was their product: thousands of agents or objects made it minutes)."""
+    alike: dict[tuple[str, ...], list[tuple[Cell, ...]]] = {}
+    wide: list[tuple[Cell, ...]] = []
+    for row in rows:
+        key = _constants_of(row, places)
+        if key is None:
+            wide.append(row)
+        else:
+            alike.setdefault(key, []).append(row)
+    return alike, wide
 
 
 def answer(
@@ -128,10 +154,12 @@ def answer(
         return Relation(own, tuple(true)), Relation(own, tuple(false))
 
     def solved(formula: Formula) -> Relation:
-        disjuncts = _disjuncts(formula)
-        if len(disjuncts) == 1:
+        """Its true tuples; a disjunction whose disjuncts do not all have its variables, by `_either`
+        (one whose disjuncts all have them costs as much either way: it is tried whole)."""
+        disjuncts, own = _disjuncts(formula), variables(formula)
+        if all(len(variables(disjunct)) == len(own) for disjunct in disjuncts):
             return split(formula, both=False)[0]
-        return _either([split(disjunct) for disjunct in disjuncts], variables(formula), domain)
+        return _either([split(disjunct) for disjunct in disjuncts], own, domain)
 
     components: list[Relation] = []
     for group in _connected(_conjuncts(query)):

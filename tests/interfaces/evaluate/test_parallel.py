@@ -61,3 +61,30 @@ def test_the_refused_shapes_add_up_in_file_order_for_every_number_of_jobs(tmp_pa
     for jobs in ("1", "2", "3"):
         result = runner.invoke(tom_app, ["eval", "jsonl", str(path), "--jobs", jobs])
         assert result.stdout.splitlines() == expected
+
+
+def test_the_processes_are_at_most_the_stories_and_the_cores(tmp_path, monkeypatch):
+    """Guards `--jobs 256`, which forked 258 processes and took 1.6 GB: the workers started are
+    capped at the stories to answer and at the cores, whatever is asked."""
+    from tomcli.interfaces.evaluate import parallel
+
+    started: list[int] = []
+
+    class Recorded(parallel.ProcessPoolExecutor):
+        def __init__(self, processes: int, **kwargs) -> None:
+            started.append(processes)
+            super().__init__(processes, **kwargs)
+
+    monkeypatch.setattr(parallel, "ProcessPoolExecutor", Recorded)
+    monkeypatch.setattr(parallel.os, "cpu_count", lambda: 2)
+    path = tmp_path / "three.jsonl"
+    stories = [f"P{k} entered the den." for k in range(3)]
+    path.write_text(
+        "".join(json.dumps({"story": s, "question": "Where is P0?", "answer": "den"}) + "\n" for s in stories)
+    )
+    examples = list(formats()["jsonl"].read(str(path)))
+    outcomes = list(parallel.answered(Evaluator(open_containers=True), examples, 256))
+    assert len(outcomes) == 3 and started == [2]
+    monkeypatch.setattr(parallel.os, "cpu_count", lambda: 64)
+    assert len(list(parallel.answered(Evaluator(open_containers=True), examples, 256))) == 3
+    assert started == [2, 3]
