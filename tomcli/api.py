@@ -253,7 +253,9 @@ class Tom:
 
     def holds(self, formula: Formula) -> bool:
         """Does a formula (`tomcli.logic.formulas`) hold at the actual world?"""
-        return self._session.story.holds(formula)
+        story = self._session.story
+        story.engine.new_question()
+        return story.holds(formula)
 
     def beliefs(self) -> list[Belief]:
         """For each agent and object, where the agent thinks the object is and where it is."""

@@ -67,6 +67,10 @@ class BeliefEngine(Protocol):
     def explicit_state(self) -> EpistemicState:
         """The state as a Kripke model (Definition 2), for drawing; its size may be exponential."""
 
+    def new_question(self) -> None:
+        """A question starts: what the engine keeps to answer one (the general engine's rewriting,
+        past `max_worlds`) is forgotten, so that each is answered, or refused, whatever came before."""
+
     max_worlds: int | None
     """The most worlds an update may build (`--max-worlds`); past it, `apply` raises
     `ModelTooLarge` before building any and leaves the state as it was (or, if `past_bound` is

@@ -204,8 +204,8 @@ def test_a_question_is_answered_whatever_was_asked_before_it():
     """Guards that a question's answerability depends on it alone: the formula nodes an earlier
     question built must not stay and count against the next one's room (before, the shallow
     question, answered when asked first, was refused after the deep one and three repeats)."""
-    alone = answer(regressed_with_room(nodes=2_000), SHALLOW)
-    session = regressed_with_room(nodes=2_000)
+    alone = answer(regressed_with_room(nodes=2_500), SHALLOW)
+    session = regressed_with_room(nodes=2_500)
     for _ in range(3):
         session.feed(DEEP)
     assert answer(session, SHALLOW) == alone

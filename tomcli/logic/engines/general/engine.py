@@ -115,6 +115,10 @@ class GeneralEngine:
             return self.regression.holds(formula)
         return holds(self.model, self.actual, formula)
 
+    def new_question(self) -> None:
+        if self.regression is not None:
+            self.regression.fresh()
+
     def believes_given(self, agent: str, condition: Formula, formula: Formula) -> bool:
         """`B_a^ψ φ` at the actual world."""
         if self.regression is not None:

@@ -37,6 +37,7 @@ from tomcli.logic.actions import (
     Witnessed,
     obs,
 )
+from tomcli.logic.engines import ModelTooLarge
 from tomcli.logic.engines.general.edge_conditioned import Watched
 from tomcli.logic.engines.general.formula_graph import (
     AND,
@@ -230,7 +231,8 @@ class Regression:
 
     def fresh(self) -> None:
         """Forget what earlier questions built, so that a question costs (and is answered or refused)
-        the same whatever was asked before it; the updates' own nodes, and the rankings, stay."""
+        the same whatever was asked before it; the updates' own nodes, and the rankings, stay.
+        (`GeneralEngine.new_question`; the formulas of one question share what they build.)"""
         if len(self.nodes) > self._kept:
             self.nodes.forget_from(self._kept)
             self._worlds.forget_from(self._kept)
@@ -258,12 +260,10 @@ class Regression:
 
     def holds(self, formula: Formula) -> bool:
         """φ at the actual world of M ⊗ u_1 ⊗ … ⊗ u_n."""
-        self.fresh()
         return self._holds_node(self.nodes.of(formula))
 
     def believes_given(self, agent: str, condition: Formula, formula: Formula) -> bool:
         """`B_a^ψ φ` at the actual world of M ⊗ u_1 ⊗ … ⊗ u_n."""
-        self.fresh()
         nodes = self.nodes
         return self._holds_node(nodes.belief(agent, nodes.of(condition), nodes.of(formula)))
 
@@ -274,6 +274,9 @@ class Regression:
             for step in reversed(range(len(self.updates))):
                 node = self._at(node, step, self.updates[step].actual)
             return self._worlds.holds(self.nodes, node, self.actual)
+        except ModelTooLarge:  # what this question built goes: the next one starts with the room
+            self.fresh()
+            raise
         finally:
             sys.setrecursionlimit(limit)
 
