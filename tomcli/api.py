@@ -254,7 +254,7 @@ class Tom:
     def holds(self, formula: Formula) -> bool:
         """Does a formula (`tomcli.logic.formulas`) hold at the actual world?"""
         story = self._session.story
-        story.engine.new_question()
+        story.new_question()
         return story.holds(formula)
 
     def beliefs(self) -> list[Belief]:

@@ -202,7 +202,7 @@ class Session:
         """Answer a question (a `Why …?` from the engine's records), with its explanation if asked for."""
         question = _question_text(text, item.span)
         placing = self._placing(line, text, mark)
-        self.story.engine.new_question()
+        self.story.new_question()
         if isinstance(item.question, ast.Why):
             explained = why(self.story, item.question, self.last, placing, self._clock)
             answer = Answer(explained.formula, explained.holds, explained.say)
@@ -227,7 +227,7 @@ class Session:
 
     def _announce(self, line: int, trigger: str, item: ast.Announcing) -> list[Reply]:
         """What the robot announces to an intent or a reach, or a SILENT reply saying why not."""
-        self.story.engine.new_question()
+        self.story.new_question()
         said = announce(self.story, item, self.speaker)
         if said:
             targets = (announced(self.story, answer.formula, answer.value) for answer in said)

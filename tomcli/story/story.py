@@ -29,6 +29,7 @@ from tomcli.logic.engines import (
     MAX_WORLDS,
     BeliefEngine,
     ModelTooLarge,
+    QuestionScoped,
     UnsupportedAction,
     check_names,
     create,
@@ -147,6 +148,11 @@ class Story:
 
     def holds(self, formula: Formula) -> bool:
         return self.engine.holds(formula)
+
+    def new_question(self) -> None:
+        """A question starts (`QuestionScoped`): the engine forgets what earlier questions built."""
+        if isinstance(self.engine, QuestionScoped):
+            self.engine.new_question()
 
     # ------------------------------------------------------------------ telling
     def tell(self, statement: ast.Statement) -> tuple[TomError, ...]:

@@ -67,10 +67,6 @@ class BeliefEngine(Protocol):
     def explicit_state(self) -> EpistemicState:
         """The state as a Kripke model (Definition 2), for drawing; its size may be exponential."""
 
-    def new_question(self) -> None:
-        """A question starts: what the engine keeps to answer one (the general engine's rewriting,
-        past `max_worlds`) is forgotten, so that each is answered, or refused, whatever came before."""
-
     max_worlds: int | None
     """The most worlds an update may build (`--max-worlds`); past it, `apply` raises
     `ModelTooLarge` before building any and leaves the state as it was (or, if `past_bound` is
@@ -91,6 +87,16 @@ class RankingEngine(Protocol):
 
     def plausibility_model(self) -> PlausibilityModel:
         """The reachable plausibility model; world `actual` of `explicit_state` is its world 0."""
+
+
+@runtime_checkable
+class QuestionScoped(Protocol):
+    """An engine that keeps work between the formulas of one question (the general engine's
+    rewriting, past `max_worlds`): told when a question starts, so that each is answered, or
+    refused, whatever was asked before it."""
+
+    def new_question(self) -> None:
+        """A question starts: forget what earlier ones built."""
 
 
 class UnsupportedAction(ValueError):

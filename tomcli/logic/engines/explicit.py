@@ -51,9 +51,6 @@ class ExplicitEngine:
     def explicit_state(self) -> EpistemicState:
         return self.state
 
-    def new_question(self) -> None:
-        """Nothing to forget: a question is checked on the model itself."""
-
     def _update(self, state: EpistemicState, action: Action | Witnessed) -> EpistemicState:
         return product_update(state, action)
 

@@ -192,9 +192,6 @@ class ViewEngine:
         return (1 << index) | sum(1 << k for k, agent in enumerate(self.agents) if self._sees(agent, actor))
 
     # ---------------------------------------------------------------- queries
-    def new_question(self) -> None:
-        """Nothing to forget: a question is read off the views themselves."""
-
     def holds(self, formula: Formula) -> bool:
         """`B_i1 … B_ik ℓ` for a literal ℓ (what questions ask) is one view and one atom."""
         agents, inner = split_beliefs(formula)

@@ -116,6 +116,7 @@ class GeneralEngine:
         return holds(self.model, self.actual, formula)
 
     def new_question(self) -> None:
+        """`QuestionScoped`: past the bound, a question starts from the updates' own formulas."""
         if self.regression is not None:
             self.regression.fresh()
 
