@@ -11,7 +11,7 @@ stopped at the time limit, or the refusal when the question is refused).
 
 - `window N`: N agents, every third watching the next through the window, then 100 moves;
 - `knows where N`: N agents in the room, then "Who knows where the cube is?";
-- `believes N`: two agents entering and leaving N times, then "Who believes …?";
+- `believes N`: N agents in the room, then "Who believes the cube is in box 1?";
 - `two conjuncts N`: N objects each in its box, then `In(x, box 9) & ~B_B In(x, box 9)`;
 - `chain N`: N boxes each put in the next, then the innermost moved out and in again;
 - `disjunction N`: N objects, then `In(x0, y0) | In(x1, y1) | In(x2, y2) | In(x3, y3)`;
@@ -57,11 +57,8 @@ def knows_where(agents: int) -> list[str]:
     return [in_the_room(named(agents)), "P1 puts the cube in box 1.", "Who knows where the cube is?"]
 
 
-def believes(entries: int) -> list[str]:
-    lines = ["A and B are in the room.", "A puts the cube in box 1."]
-    for k in range(entries // 2):
-        lines += ["B leaves the room.", "B enters the room."] if k % 2 else ["A leaves.", "A enters."]
-    return [*lines, "Who believes the cube is in box 1?"]
+def believes(agents: int) -> list[str]:
+    return [in_the_room(named(agents)), "P1 puts the cube in box 1.", "Who believes the cube is in box 1?"]
 
 
 def two_conjuncts(objects: int) -> list[str]:
@@ -92,9 +89,9 @@ def regression(tellings: int) -> list[str]:
 
 
 CASES: dict[str, tuple[Callable[[int], list[str]], int]] = {  # each case and its smaller size
-    "window": (window, 30),
+    "window": (window, 45),
     "knows where": (knows_where, 5_000),
-    "believes": (believes, 10_000),
+    "believes": (believes, 5_000),
     "two conjuncts": (two_conjuncts, 4_000),
     "chain": (chain, 5_000),
     "disjunction": (disjunction, 10),

@@ -150,3 +150,29 @@ def test_no_definite_belief_is_told_apart_from_a_belief_in_no_container():
     taken = tell("A is in the room.\nA puts the red cube in box 1.\nA picks up the red cube.")
     nowhere = asked(taken, "Where does A believe the red cube is?")
     assert (nowhere.value, nowhere.say) == ((), "A believes the red cube is not in any box.")
+
+
+class Looked(tuple):
+    """An answer's agents that count how often one is looked for among them (each look scans them)."""
+
+    looks = 0
+
+    def __contains__(self, item: object) -> bool:
+        Looked.looks += 1
+        return super().__contains__(item)
+
+
+@pytest.mark.parametrize("asked", ["Who knows where the cube is?", "Who believes the cube is in box 1?"])
+def test_who_questions_rest_on_each_agent_without_scanning_the_answer_for_each(asked, monkeypatch):
+    """Guards the time of `Who knows where …?` and `Who believes …?` among thousands of agents: what
+    the answer rests on is said agent by agent, and looking each one up in the answer's tuple cost
+    the agents squared (10,000 agents: 70 s)."""
+    from tomcli.story.questions.registry import rests_on
+
+    monkeypatch.setattr(Looked, "looks", 0)
+    names = [f"P{k}" for k in range(30)]
+    session = tell(", ".join(names[:-1]) + f" and {names[-1]} are in the room.\nP1 puts the cube in box 1.")
+    found = ask(session.story, question(asked))
+    counted = Answer(found.formula, Looked(found.value), found.say)
+    (grounds,) = rests_on(session.story, question(asked), counted)
+    assert len(grounds.parts) == 30 and Looked.looks <= 1

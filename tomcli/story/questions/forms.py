@@ -248,9 +248,10 @@ def _who_rests_on(story: Story, _q: ast.Who, answer: Answer) -> tuple[Grounds, .
     if found is None or not isinstance(answer.value, tuple):
         return ()
     chain = tuple(str(agent) for agent in agents[1:])
+    believing = frozenset(answer.value)  # (a tuple: asking it of each agent would cost the agents squared)
     parts = tuple(
         (
-            f"{agent} believes it" if agent in answer.value else f"{agent} does not",
+            f"{agent} believes it" if agent in believing else f"{agent} does not",
             Target((agent, *chain), found.atom, found.negated),
         )
         for agent in story.world.agents
@@ -318,10 +319,11 @@ def _who_knows_rests_on(story: Story, q: ast.WhoKnows, answer: Answer) -> tuple[
     if not isinstance(answer.value, tuple):
         return _believed(story, q, answer)
     obj = story.world.resolve_thing(q.obj)
+    knowing = frozenset(answer.value)  # (a tuple: asking it of each agent would cost the agents squared)
     parts = tuple(
         (
-            f"{agent} knows" if agent in answer.value else f"{agent} does not",
-            KnowsWhere(substitute(answer.formula, {X: agent}), agent in answer.value, (), agent, obj),
+            f"{agent} knows" if agent in knowing else f"{agent} does not",
+            KnowsWhere(substitute(answer.formula, {X: agent}), agent in knowing, (), agent, obj),
         )
         for agent in story.world.agents
     )
