@@ -215,6 +215,7 @@ class Session:
         """Answer a question (a `Why …?` from the engine's records), with its explanation if asked for."""
         question = _question_text(text, item.span)
         placing = self._placing(line, text, mark)
+        self.story.new_question()
         if isinstance(item.question, ast.Why):
             explained = why(self.story, item.question, self.last, placing, self._clock)
             said, because = explained.say, explained.explanation
@@ -248,6 +249,7 @@ class Session:
 
     def _announce(self, line: int, trigger: str, item: ast.Announcing) -> list[Reply]:
         """What the robot announces to an intent or a reach, or a SILENT reply saying why not."""
+        self.story.new_question()
         if self.as_agent is not None:
             said = announce_as(self.story, self.as_agent, item, self.speaker)
         else:
@@ -307,6 +309,18 @@ def time_limit(seconds: float | None) -> AbstractContextManager[None]:
 
 
 _UNBOUNDED = nullcontext()  # reusable: it does nothing
+
+
+@contextmanager
+def refused_past(seconds: float | None, what: str, hint: str) -> Iterator[None]:
+    """The block, refused (`TomError`: "`what` took longer than …") once it has run `seconds`
+    (None: unbounded): for work a line's bound does not cover, such as merging a model's worlds
+    for a picture.  Not for a block that feeds lines: their own alarms would cancel this one."""
+    try:
+        with time_limit(seconds):
+            yield
+    except LineTimeout:
+        raise TomError(f"{what} took longer than {seconds:g} s", hint=hint) from None
 
 
 @contextmanager

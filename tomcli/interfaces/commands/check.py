@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import sys
 from contextlib import ExitStack
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Annotated
 
@@ -15,7 +16,9 @@ from tomcli.interfaces.commands.options import (
     Containers,
     ContainersOption,
     JsonOption,
+    MaxWorldsOption,
     StrictOption,
+    TimeoutOption,
     TrustOption,
 )
 from tomcli.interfaces.expectations import expected_and_got
@@ -25,8 +28,9 @@ from tomcli.interfaces.stories import REFUSED, Refusal, Unanswered, replay, repo
 from tomcli.interfaces.terminal import progress, red
 from tomcli.json_lines import json_line
 from tomcli.language.ast import TrustPolicy
+from tomcli.logic.engines import MAX_WORLDS
 from tomcli.sources import STDIN, source_name
-from tomcli.story.session import Reply
+from tomcli.story.session import Limits, Reply
 
 
 def check(
@@ -43,6 +47,8 @@ def check(
             "--junit", metavar="FILE", help="Write the results as JUnit XML, one test per expectation."
         ),
     ] = None,
+    max_worlds: MaxWorldsOption = MAX_WORLDS,
+    timeout: TimeoutOption = None,
 ) -> None:
     """Verify the expectations (`=> answer`) written in stories."""
     for path in paths:
@@ -55,11 +61,10 @@ def check(
         junit_file = outputs.enter_context(atomic_output(junit, "--junit")) if junit else None
         with progress("checking", len(files)) as advance:
             for path in files:
-                cases.extend(
-                    _check_file(
-                        path, verbose, containers is Containers.open, trust, strict, json_out, as_agent
-                    )
+                settings = Settings(
+                    containers is Containers.open, trust, strict, Limits(max_worlds, timeout), as_agent
                 )
+                cases.extend(_check_file(path, verbose, settings, json_out))
                 advance()
         failed = sum(case.failure is not None or case.error is not None for case in cases)
         counts = f"{len(cases) - failed} passed, {red(f'{failed} failed') if failed else '0 failed'}"
@@ -69,21 +74,32 @@ def check(
     raise typer.Exit(1 if failed else 0)
 
 
-def _check_file(
-    path: str,
-    verbose: bool,
-    open_containers: bool,
-    trust: TrustPolicy,
-    strict: bool,
-    json_out: bool,
-    as_agent: str | None,
-) -> list[Case]:
+@dataclass(frozen=True)
+class Settings:
+    """How every file is told: the story-wide settings, what one line may cost, whose answers."""
+
+    open_containers: bool
+    trust: TrustPolicy
+    strict: bool
+    limits: Limits
+    as_agent: str | None
+
+
+def _check_file(path: str, verbose: bool, settings: Settings, json_out: bool) -> list[Case]:
     """A file's expectations checked, failures printed as they come (with `json_out`, every
     expectation and refused line as a JSON record); a file without any is warned of."""
     source = source_name(path)
     cases: list[Case] = []
     try:
-        for told in replay(path, open_containers, trust, strict=strict, as_agent=as_agent):
+        told_lines = replay(
+            path,
+            settings.open_containers,
+            settings.trust,
+            strict=settings.strict,
+            limits=settings.limits,
+            as_agent=settings.as_agent,
+        )
+        for told in told_lines:
             if isinstance(told, Refusal):
                 report(told)
                 _print_records(json_out, [record.to_json() for record in told.records()])

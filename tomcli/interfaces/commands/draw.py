@@ -10,7 +10,7 @@ from typing import Annotated
 import typer
 
 from tomcli.errors import TomError
-from tomcli.interfaces.commands.options import DpiOption, MaxWorldsOption
+from tomcli.interfaces.commands.options import DpiOption, MaxWorldsOption, TimeoutOption
 from tomcli.logic.engines import MAX_WORLDS
 
 Story = Annotated[str, typer.Argument(help="The story file (.tom); '-' reads standard input.")]
@@ -59,6 +59,7 @@ def draw(
     why: Why = None,
     max_worlds: MaxWorldsOption = MAX_WORLDS,
     output_format: Format = None,
+    timeout: TimeoutOption = None,
 ) -> None:
     """Draw the epistemic state as the paper's figures do, bisimilar worlds merged."""
     import graphviz
@@ -99,9 +100,8 @@ def draw(
         if at is not None and at > len(lines):
             raise typer.BadParameter(f"the story has {len(lines)} lines", param_hint="'--at'")
         start, end = _story_at(source_name(file), lines, at)
-        replay = Replay.of_lines(
-            source_name(file), enumerate(lines[start:end], start=start + 1), Limits(max_worlds)
-        )
+        numbered = enumerate(lines[start:end], start=start + 1)
+        replay = Replay.of_lines(source_name(file), numbered, Limits(max_worlds, timeout))
         snapshots = replay.steps() if steps else [replay.final()]
         if why is not None:
             path = highlight(snapshots[-1].state, replay.session, why, engines=DEFAULT_ENGINES)

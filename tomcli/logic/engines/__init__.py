@@ -113,6 +113,16 @@ DOUBTING_ENGINE = "general"  # the engine an agent's own point of view is told o
 DOUBTING_ENGINES = ("symbolic", "general")  # the engines that follow doubters
 
 
+@runtime_checkable
+class QuestionScoped(Protocol):
+    """An engine that keeps work between the formulas of one question (the general engine's
+    rewriting, past `max_worlds`): told when a question starts, so that each is answered, or
+    refused, whatever was asked before it."""
+
+    def new_question(self) -> None:
+        """A question starts: forget what earlier ones built."""
+
+
 class UnsupportedAction(ValueError):
     """`apply` refused an action the engine cannot take next, leaving the state as it was."""
 
