@@ -113,7 +113,7 @@ SAME = [
     ),
     ("Aiden adores the tangerine.", "Aiden loves the tangerine."),  # a liking changes no belief
     ("Aiden enjoys the tangerine.", "Aiden loves the tangerine."),
-    ("Aiden despised the tangerine.", "Aiden loves the tangerine."),
+    ("Aiden despised the tangerine.", "Aiden hates the tangerine."),  # a disliking, read as such
     # telling
     ("Avery secretly told Owen that the ball is in it.", "Avery privately told Owen that the ball is in it."),
     ("Anne informed Sally that the marble is in the box.", "Anne told Sally that the marble is in the box."),

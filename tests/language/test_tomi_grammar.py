@@ -68,9 +68,9 @@ def test_the_containers_setting(text, is_open):
     ("text", "kind"),
     [
         ("Ella likes the asparagus", "liking"),
-        ("Oliver dislikes the kitchen", "liking"),
+        ("Oliver dislikes the kitchen", "disliking"),
         ("Ella loves the TV_room", "liking"),
-        ("Ella hates the green_pepper.", "liking"),
+        ("Ella hates the green_pepper.", "disliking"),
         ("Jack saw a cat.", "sighting"),
         ("Jack saw an owl.", "sighting"),
         ("Jack lost his watch.", "loss"),

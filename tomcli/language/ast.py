@@ -246,7 +246,18 @@ class Noticed(Node):
 
 Benchmark = Together | Look | Setting | Aside | Away | Stay | Observed | Noticed
 
-Statement = Enter | Leave | Put | Hide | Remove | Move | Fact | Presence | Gaze | Conversation | Benchmark
+
+class Desire(Node):
+    """`Anne wants the marble.` / `is looking for` / `needs`: she will go where she believes it is."""
+
+    agent: Name
+    obj: Name
+    span: Span = NOWHERE
+
+
+Statement = (
+    Enter | Leave | Put | Hide | Remove | Move | Fact | Presence | Gaze | Conversation | Benchmark | Desire
+)
 
 
 # ---------------------------------------------------------------- questions
@@ -361,6 +372,21 @@ class Why(Node):
     proposition: Proposition | None
 
 
+class Likes(Node):
+    """`Does Anne like the apple?` (`Does Anne hate …?`: `dislike`): an attitude the story told
+    (`Anne hates the apple.`), which is no belief."""
+
+    agent: Name
+    thing: Name
+    dislike: bool = False
+
+
+class WhatWillDo(Node):
+    """`What will Anne do?`: look for what she wants where she believes it is."""
+
+    agent: Name
+
+
 Question = (
     Where
     | WhereEach
@@ -375,6 +401,8 @@ Question = (
     | WhereWas
     | WherePut
     | Why
+    | Likes
+    | WhatWillDo
 )
 
 
@@ -417,3 +445,31 @@ class Reach(Node):
 Announcing = Intent | Reach
 
 Item = Statement | Asked | Announcing | Referring
+
+
+# ---------------------------------------------------------------- goals (`tom plan --goal`)
+
+
+class EveryoneKnows(Node):
+    """`Everyone knows where the marble is.`: each agent of the story, the planning robot aside."""
+
+    obj: Name
+
+
+class DesiresMet(Node):
+    """`Everyone who wants the marble will look for it where it is.`"""
+
+    obj: Name
+
+
+class Wanted(Node):
+    """One clause of a goal: a yes/no question whose answer should be yes (no, if `negated`)."""
+
+    question: Question | EveryoneKnows | DesiresMet
+    negated: bool = False
+
+
+class Goal(Node):
+    """What a plan should make true: every clause at once."""
+
+    clauses: tuple[Wanted, ...]

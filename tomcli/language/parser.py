@@ -19,31 +19,39 @@ from tomcli.memo import CACHE_SIZE
 
 
 class StoryParser:
-    """The grammar, built once with a transformer of its own: `parse` gives a line's items."""
+    """The grammar, built once with a transformer of its own: `parse` gives a line's items.
 
-    def __init__(self) -> None:
+    `start` is the rule a line must be: `start` (a story's line) or `goal` (`tom plan --goal`).
+    """
+
+    def __init__(self, start: str = "start") -> None:
         grammar = vocabulary.grammar_path().read_text(encoding="utf-8")
         self._lark = Lark(
             grammar,
             parser="lalr",
             lexer="contextual",
+            start=start,
             transformer=StoryTransformer(),
             maybe_placeholders=False,
-            cache=grammar_cache_path(grammar) or False,
+            cache=grammar_cache_path(grammar if start == "start" else f"{grammar}\n// start: {start}")
+            or False,
         )
 
     def parse(self, text: str) -> tuple[ast.Item, ...]:
         """The items of one line; raises `TomError` with the column, what was expected and a hint."""
+        # The transformer runs inside the parser, so this is what `start` built (Lark types it a tree).
+        return referring(text, cast("tuple[ast.Item, ...]", self.read(text)))
+
+    def read(self, text: str) -> object:
+        """What the start rule built of the line; raises `TomError` as `parse` does."""
         try:
-            # The transformer runs inside the parser, so this is what `start` built (Lark types it a tree).
-            items = cast("tuple[ast.Item, ...]", self._lark.parse(text))
+            return self._lark.parse(text)
         except UnexpectedInput as error:
             raise syntax_error(text, error, self.reads) from None
         except RecursionError:
             raise TomError(
                 "this line nests too deeply to read", column=1, hint="split the question into smaller ones"
             ) from None
-        return referring(text, items)
 
     def reads(self, text: str) -> bool:
         """Whether the grammar reads the line (a rewritten line a syntax error's hint may show)."""
@@ -52,6 +60,16 @@ class StoryParser:
         except (UnexpectedInput, TomError):
             return False
         return True
+
+
+@cache
+def _goal_parser() -> StoryParser:
+    return StoryParser("goal")
+
+
+def parse_goal(text: str) -> ast.Goal:
+    """A goal in English (`Anne knows where the marble is.`) or formal syntax: the grammar's `goal`."""
+    return cast(ast.Goal, _goal_parser().read(text))
 
 
 @cache

@@ -244,7 +244,9 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
         return ast.Stay(agent, room, _span(children))
 
     def liking(self, children: Children) -> ast.Aside:
-        return _aside("liking", children)
+        """`likes`, `loves`, …: a liking; `dislikes`, `hates`, …: a disliking (`Does Anne like …?`)."""
+        feeling = next(str(c) for c in children if isinstance(c, Token) and c.type == "FEEL")
+        return _aside("disliking" if _dislikes(feeling) else "liking", children)
 
     def sighting(self, children: Children) -> ast.Aside:
         return _aside("sighting", children)
@@ -484,6 +486,51 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
     def why_last(self, children: Children) -> _Spanned[ast.Question]:
         return _Spanned(ast.Why((), None), _span(children))
 
+    # ------------------------------------------------------------ desires, attitudes and goals
+    def desire(self, children: Children) -> ast.Desire:
+        agent, obj = _names(children)
+        return ast.Desire(agent, obj, _span(children))
+
+    def whether_likes(self, children: Children) -> _Spanned[ast.Question]:
+        """`Does Anne like the apple?`; `Does Anne hate the apple?` asks the same, its answer turned."""
+        (agent,) = _agents(children)
+        feeling = next(str(c) for c in children if isinstance(c, Token) and c.type == "LIKE")
+        return _Spanned(ast.Likes(agent, _things(children)[-1], _dislikes(feeling)), _span(children))
+
+    def what_will_do(self, children: Children) -> _Spanned[ast.Question]:
+        return _Spanned(ast.WhatWillDo(_agents(children)[0]), _span(children))
+
+    def goal(self, children: Children) -> ast.Goal:
+        clauses = (c.value if isinstance(c, _Spanned) else c for c in children if not isinstance(c, Token))
+        return ast.Goal(tuple(c if isinstance(c, ast.Wanted) else ast.Wanted(c) for c in clauses))
+
+    def not_knows(self, children: Children) -> ast.Wanted:
+        return ast.Wanted(self.whether_knows(children).value, negated=True)
+
+    def not_knows_that(self, children: Children) -> ast.Wanted:
+        return ast.Wanted(self.whether_knows_that(children).value, negated=True)
+
+    def not_believes(self, children: Children) -> ast.Wanted:
+        """`[B believes] Anne does not believe that [C believes] p`: the chain with Anne in its place."""
+        agent = next(i for i, c in enumerate(children) if isinstance(c, Token) and c.type == "AGENT")
+        believers = (*_believers(children[:agent]), _agents(children)[0], *_believers(children[agent:]))
+        return ast.Wanted(ast.Whether(believers, children[-1]), negated=True)
+
+    def will_look_in(self, children: Children) -> ast.Wanted:
+        """`Anne will look for the marble in box 2`: she believes it is there (Section 6.3's reach)."""
+        believers = (*_believers(children), _agents(children)[-1])
+        obj, container = _things(children)[-2:]
+        return ast.Wanted(ast.Whether(believers, ast.InProp(obj, container)))
+
+    def desires_met(self, children: Children) -> ast.Wanted:
+        return ast.Wanted(ast.DesiresMet(_things(children)[0]))
+
+    def everyone_knows(self, children: Children) -> ast.Wanted:
+        return ast.Wanted(ast.EveryoneKnows(_things(children)[-1]))
+
+    def fact_goal(self, children: Children) -> ast.Wanted:
+        return ast.Wanted(ast.Whether((), children[-1]))
+
     def formal(self, children: Children) -> _Spanned[ast.Question]:
         formula: _Spanned[f.Formula] = children[0]
         return _Spanned(ast.Formal(formula.value), formula.span)
@@ -549,6 +596,11 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
 
     def implies(self, children: Children) -> _Spanned[f.Formula]:
         return _fold(children, f.Implies)
+
+
+def _dislikes(feeling: str) -> bool:
+    """Is this `FEEL` or `LIKE` word a disliking (`hates`, `dislikes`, `despised`)?"""
+    return re.match(r"(dis|hat|desp|detest)", feeling, re.IGNORECASE) is not None
 
 
 def _aside(kind: str, children: Children) -> ast.Aside:

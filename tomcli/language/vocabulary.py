@@ -143,6 +143,11 @@ TERMINALS: dict[str, Terminal] = {
     "CONTAINER": Terminal("'container'"),
     "EXPECT": Terminal("'=>'"),
     "SAID": Terminal("a sentence in double quotes"),
+    # desires, attitudes and goals
+    "WANT": Terminal("'wants'", verb=True, suggested=("wants", "needs")),
+    "LIKE": Terminal("'like'", verb=True, suggested=("like", "hate")),
+    "DO": Terminal("'do'", verb=True),
+    "GO_TO_GET": Terminal("'go to get'", verb=True),
     # formal queries (Definition 4)
     "BELIEF": Terminal("a belief operator like B_A"),
     "PREDICATE": Terminal("a predicate like In("),

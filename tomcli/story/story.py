@@ -39,7 +39,7 @@ from tomcli.story.conversation import Conversation
 from tomcli.story.handlers import AFTER_ACTION, HANDLERS, handler_for
 from tomcli.story.lookalikes import slip
 from tomcli.story.names import name_key
-from tomcli.story.sentences import events, telling, witnesses  # noqa: F401  (importing them registers their handlers)
+from tomcli.story.sentences import events, goals, telling, witnesses  # noqa: F401  (importing them registers their handlers)
 from tomcli.story.world import World
 
 

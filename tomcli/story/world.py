@@ -47,6 +47,11 @@ class World:
     revision: int = 0  # how many changes the world has seen
     moves: int = 0  # how many times an agent arrived or departed (`Conversation.moved` follows them)
     last_moved: str | None = None  # who did, the last time
+    # What people want and how they feel, which changes no belief: `Anne wants the marble.` (agent ->
+    # the objects she wants, in the order told) and `Anne hates the apple.` ((agent, thing) name keys
+    # -> whether she likes it; the thing need be no object the story tracks).
+    desires: dict[str, tuple[str, ...]] = field(default_factory=dict)
+    attitudes: dict[tuple[str, str], bool] = field(default_factory=dict)
 
     # ------------------------------------------------------------------ reading
     def resolve_agent(self, name: ast.Name) -> str:
@@ -187,6 +192,18 @@ class World:
     def guess(self, container: str, room: str) -> None:
         """Take a container not yet placed to be in `room`, until the story shows where it is."""
         self.rooms.guessed[container] = room
+        self.revision += 1
+
+    def want(self, agent: str, obj: str) -> None:
+        """`Anne wants the marble.`: she will go where she believes it is."""
+        wanted = self.desires.get(agent, ())
+        if obj not in wanted:
+            self.desires[agent] = (*wanted, obj)
+            self.revision += 1
+
+    def feel(self, agent: str, thing: str, likes: bool) -> None:
+        """`Anne likes the apple.` (or hates it, `likes` false): the last word on it stands."""
+        self.attitudes[name_key(agent), name_key(thing)] = likes
         self.revision += 1
 
     def set_open_containers(self, open_containers: bool) -> None:

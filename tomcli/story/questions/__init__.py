@@ -3,4 +3,4 @@
 Importing the package registers the forms (`tomcli.story.questions.forms`), so `ask` finds them.
 """
 
-from tomcli.story.questions import forms  # noqa: F401  (importing it registers the question forms)
+from tomcli.story.questions import forms, goals  # noqa: F401  (importing them registers the question forms)

@@ -435,9 +435,16 @@ def setting(story: StoryContext, s: ast.Setting) -> None:
     story.world.set_open_containers(s.open_containers)
 
 
+ATTITUDES = {"liking": True, "disliking": False}  # the asides that tell how someone feels about a thing
+
+
 @handles(ast.Aside)
 def aside(story: StoryContext, s: ast.Aside) -> None:
-    """A sentence that changes no belief: recognised, and kept out of the engine."""
+    """A sentence that changes no belief: recognised, and kept out of the engine; a liking or a
+    disliking is remembered (`Does Anne like the apple?`)."""
+    likes = ATTITUDES.get(s.kind)
+    if likes is not None and s.mentioned_agents and s.mentioned_things:
+        story.world.feel(s.mentioned_agents[0].text, s.mentioned_things[0].text, likes)
 
 
 # ---------------------------------------------------------------------- using containers
