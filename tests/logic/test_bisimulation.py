@@ -10,10 +10,16 @@ from hypothesis import strategies as st
 
 from tests.support.examples import examples
 from tomcli.errors import TomError
-from tomcli.logic.bisimulation import coarsest_partition, contract
+from tomcli.logic.bisimulation import (
+    coarsest_partition,
+    contract,
+    plausibility_fingerprint,
+    state_fingerprint,
+)
 from tomcli.logic.engines import preferring
 from tomcli.logic.formulas import And, Believes, Formula, Not, Sees, in_atom
 from tomcli.logic.models import EpistemicModel, EpistemicState
+from tomcli.logic.plausibility import PlausibilityModel
 from tomcli.logic.semantics import holds
 from tomcli.story.session import Session
 
@@ -177,3 +183,49 @@ def test_the_contraction_is_minimal(lines):
     bisimilar = greatest_bisimulation(contracted)
     assert bisimilar == {(w, w) for w in contracted.worlds}
     assert contract(EpistemicState(contracted, 0)).size == len(contracted.worlds)
+
+
+def union(first: EpistemicModel, second: EpistemicModel) -> tuple[EpistemicModel, int]:
+    """The two models side by side, the second's worlds numbered after the first's; that offset."""
+    offset = len(first.worlds)
+    agents = first.agents | second.agents
+    return (
+        EpistemicModel(
+            tuple(range(offset + len(second.worlds))),
+            {
+                a: first.relations.get(a, frozenset())
+                | {(w + offset, v + offset) for w, v in second.relations.get(a, ())}
+                for a in agents
+            },
+            {**first.labels, **{w + offset: label for w, label in second.labels.items()}},
+        ),
+        offset,
+    )
+
+
+@settings(max_examples=examples(3))
+@given(random_models(), random_models(), st.integers(0, 8), st.integers(0, 8))
+def test_fingerprints_are_equal_exactly_for_bisimilar_pointed_models(first, second, at_first, at_second):
+    at_first, at_second = at_first % len(first.worlds), at_second % len(second.worlds)
+    colours: dict = {}
+    one = state_fingerprint(EpistemicState(first, at_first), colours)
+    other = state_fingerprint(EpistemicState(second, at_second), colours)
+    both, offset = union(first, second)
+    assert (one == other) == ((at_first, at_second + offset) in greatest_bisimulation(both))
+
+
+@given(stories)
+def test_a_state_and_its_contraction_have_one_fingerprint(lines):
+    state, colours = told(lines), {}
+    assert state_fingerprint(state, colours) == state_fingerprint(contract(state).state, colours)
+
+
+def test_a_plausibility_model_s_ranks_count_in_its_fingerprint():
+    p = frozenset({in_atom("cube", "box 1")})
+    flat = PlausibilityModel([p, frozenset()], {"A": [{0: 0, 1: 0}, {0: 0, 1: 0}]})
+    ranked = PlausibilityModel([p, frozenset()], {"A": [{0: 0, 1: 1}, {0: 0, 1: 1}]})
+    colours: dict = {}
+    assert plausibility_fingerprint(flat, colours) != plausibility_fingerprint(ranked, colours)
+    assert plausibility_fingerprint(flat, colours) == plausibility_fingerprint(
+        PlausibilityModel([p, frozenset()], {"A": [{0: 0, 1: 0}, {0: 0, 1: 0}]}), colours
+    )

@@ -11,10 +11,11 @@ then split every block by which blocks each agent can reach, until nothing split
 
 from __future__ import annotations
 
-from collections.abc import Hashable, Iterable, Mapping
+from collections.abc import Callable, Hashable, Iterable, Mapping
 from dataclasses import dataclass
 
 from tomcli.logic.models import EpistemicModel, EpistemicState, World
+from tomcli.logic.plausibility import PlausibilityModel
 
 
 @dataclass(frozen=True)
@@ -94,3 +95,66 @@ def _numbered(key: Mapping[World, Hashable], order: Iterable[World]) -> dict[Wor
     """Number the distinct keys 0, 1, … in the order their first world appears."""
     number: dict[Hashable, int] = {}
     return {w: number.setdefault(key[w], len(number)) for w in order}
+
+
+# ---------------------------------------------------------------------- fingerprints
+
+Colours = dict[Hashable, int]  # interned colours, shared by every state that is to be compared
+Graded = Callable[[World], tuple[Iterable[tuple[World, int]], ...]]  # per agent: (world, grade)
+
+
+def fingerprint(
+    actual: World, label: Callable[[World], Hashable], successors: Graded, colours: Colours
+) -> tuple[int, int]:
+    """A key two pointed models share exactly when they are bisimilar (a search merges such nodes).
+
+    Colour refinement of the worlds reachable from `actual`, with colours interned in `colours`: a
+    world's colour after r rounds is its label and, per agent, the set of (colour, grade) it
+    reaches, so equal colours of one round are r-bisimilar worlds, in any models.  A model whose
+    partition settles at m blocks (the size of its contraction, the same for bisimilar pointed
+    models) is refined 2m + 1 rounds: enough, for two models of m blocks each, for r-bisimilar to be
+    bisimilar.  Grades are a plausibility model's ranks (0 for a Kripke model's edges), so that
+    ranks count, as a bisimulation of plausibility models needs.
+    """
+    order, seen = [actual], {actual}
+    for world in order:  # grows as it is read: the worlds reachable from the actual one
+        for step in successors(world):
+            for v, _grade in step:
+                if v not in seen:
+                    seen.add(v)
+                    order.append(v)
+    colour = {w: colours.setdefault(("label", label(w)), len(colours)) for w in order}
+    blocks, settled, rounds = len(set(colour.values())), 0, 0
+    while not settled or rounds < 2 * settled + 1:
+        signatures = {
+            w: (colour[w], tuple(frozenset((colour[v], g) for v, g in s) for s in successors(w)))
+            for w in order
+        }
+        colour = {w: colours.setdefault(signatures[w], len(colours)) for w in order}
+        rounds += 1
+        now = len(set(colour.values()))
+        if not settled and now == blocks:
+            settled = now
+        blocks = now
+    return settled, colour[actual]
+
+
+def state_fingerprint(state: EpistemicState, colours: Colours) -> tuple[int, int]:
+    """`fingerprint` of a Kripke state (Definition 2)."""
+    model = state.model
+    agents = sorted(model.agents)
+
+    def successors(world: World) -> tuple[Iterable[tuple[World, int]], ...]:
+        return tuple([(v, 0) for v in model.successors(world, agent)] for agent in agents)
+
+    return fingerprint(state.actual, lambda w: model.labels[w], successors, colours)
+
+
+def plausibility_fingerprint(model: PlausibilityModel, colours: Colours) -> tuple[int, int]:
+    """`fingerprint` of a plausibility model at its world 0, each agent's ranks as grades."""
+    agents = sorted(model.rankings)
+
+    def successors(world: World) -> tuple[Iterable[tuple[World, int]], ...]:
+        return tuple(model.rankings[agent][world].items() for agent in agents)
+
+    return fingerprint(0, lambda w: model.labels[w], successors, colours)
