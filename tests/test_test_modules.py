@@ -24,6 +24,7 @@ DOCSTRING_ONLY = {
     "tomcli/logic/__init__.py",
     "tomcli/logic/engines/general/__init__.py",
     "tomcli/perception/__init__.py",
+    "tomcli/planning/__init__.py",
     "tomcli/story/__init__.py",
     "tomcli/story/explain/__init__.py",
     "tomcli/story/questions/__init__.py",

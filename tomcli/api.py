@@ -35,6 +35,8 @@ from tomcli.language.parser import parse_line
 from tomcli.logic.engines import DEFAULT_ENGINES, MAX_WORLDS
 from tomcli.logic.formulas import Believes, Formula, in_atom
 from tomcli.logic.models import EpistemicState
+from tomcli.planning.search import MAX_STEPS, ROBOT, Plan, plan
+from tomcli.planning.steps import DEFAULT_COST
 from tomcli.story.announcements import SILENT
 from tomcli.story.lookalikes import as_warning
 from tomcli.story.queries import X, solutions
@@ -250,6 +252,29 @@ class Tom:
         """The expectations (`=> …`) of the questions told so far: how many passed, which failed."""
         failed = tuple(answer for answer in self._expecting if not answer.passed)
         return Checks(len(self._expecting) - len(failed), failed)
+
+    def plan(
+        self,
+        goal: str,
+        *,
+        actor: str = ROBOT,
+        cost: tuple[str, ...] = DEFAULT_COST,
+        max_steps: int = MAX_STEPS,
+        moves: bool = False,
+    ) -> Plan:
+        """The cheapest things `actor` can say or do to make `goal` true after the story so far
+        (`tom plan`); the story itself is left as it is.
+
+            >>> tom = Tom()
+            >>> _ = tom.tell("Anne and Sally are in the room. Anne puts the marble in the basket.")
+            >>> _ = tom.tell("Anne leaves. Sally moves the marble to the box. Anne enters.")
+            >>> tom.plan("Anne knows where the marble is.").sentences
+            ('Robot enters the room.', 'Robot tells Anne that the marble is in the box.')
+
+        Raises `TomError` for a goal that cannot be read or names what the story does not know.
+        """
+        _require_text(goal, "plan takes a goal")
+        return plan(self._session, goal, robot=actor, cost=cost, max_steps=max_steps, moves=moves)
 
     def holds(self, formula: Formula) -> bool:
         """Does a formula (`tomcli.logic.formulas`) hold at the actual world?"""

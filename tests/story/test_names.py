@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import copy
+
 from tomcli.story.names import NameTable, name_key
 
 
@@ -32,3 +34,12 @@ def test_the_closest_name_to_a_typo():
         names.add(name)
     assert names.closest("Sallly") == "Sally"
     assert names.closest("xyz") is None
+
+
+def test_a_deep_copy_of_a_table_finds_the_names_added_to_it_alone():
+    table = NameTable()
+    table.add("Sally")
+    twin = copy.deepcopy(table)
+    twin.add("Robot")
+    assert twin.get("robot") == "Robot" and twin.get("SALLY") == "Sally"
+    assert table.get("robot") is None and "Robot" not in table

@@ -32,6 +32,7 @@ COMMANDS = {
     "listen": ("tomcli.interfaces.commands.listen", "listen"),
     "shell": ("tomcli.interfaces.commands.shell", "shell"),
     "track": ("tomcli.interfaces.commands.track", "track"),
+    "plan": ("tomcli.interfaces.commands.plan", "plan_command"),
 }
 
 # How a broken standard output fails a write: a closed pipe, a full disk, a gone terminal.

@@ -60,6 +60,12 @@ class NameTable:
             self._spellings.clear()  # a spelling that found nothing may find this name now
         return name
 
+    def __deepcopy__(self, memo: dict[int, object]) -> NameTable:
+        """A table of its own: `get` is bound to this table's spellings, which a copy must not share."""
+        table = NameTable()
+        table._by_key.update(self._by_key)
+        return table
+
     def closest(self, text: str) -> str | None:
         match = difflib.get_close_matches(name_key(text), list(self._by_key), n=1, cutoff=0.5)
         return self._by_key[match[0]] if match else None

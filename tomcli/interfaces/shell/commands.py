@@ -40,7 +40,11 @@ from tomcli.story.render import show
 Handler = Callable[..., None]  # (shell, argument), and `force=` for a `forcible` command
 
 # Modules that register more commands (imported by `load_command_modules`).
-COMMAND_MODULES: tuple[str, ...] = ("tomcli.interfaces.draw.shell", "tomcli.interfaces.shell.edit")
+COMMAND_MODULES: tuple[str, ...] = (
+    "tomcli.interfaces.draw.shell",
+    "tomcli.interfaces.shell.edit",
+    "tomcli.interfaces.shell.plan",
+)
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,110 @@
+"""`tom plan`: what the robot should say, to whom, to make a goal true (`tomcli.planning`).
+
+The plan is printed as sentences of the story language, so that appending them to the story and
+telling it again (`tom run`) gives the goal; its cost and the reason for each step follow as
+comments, which a story ignores.
+"""
+
+from __future__ import annotations
+
+import json
+from typing import Annotated
+
+import typer
+
+from tomcli.errors import TomError
+from tomcli.interfaces.commands.options import (
+    Containers,
+    ContainersOption,
+    MaxWorldsOption,
+    TimeoutOption,
+    TrustOption,
+)
+from tomcli.interfaces.stories import report, tell_lines
+from tomcli.language.ast import TrustPolicy
+from tomcli.logic.engines import MAX_WORLDS
+from tomcli.planning.search import MAX_NODES, MAX_STEPS, ROBOT, Plan, plan
+from tomcli.planning.steps import DEFAULT_COST, MEASURES
+from tomcli.sources import source_name, story_lines
+from tomcli.story.session import Limits, Session
+
+GOAL_SOURCE = "--goal"  # where an error in the goal is placed
+
+
+def plan_command(
+    story: Annotated[str, typer.Argument(help="The story file (.tom); '-' reads standard input.")],
+    goal: Annotated[
+        str,
+        typer.Option(
+            "--goal",
+            "-g",
+            metavar="GOAL",
+            help="What should come true, in English ('Anne knows where the marble is.') or formal "
+            "syntax ('B_Anne In(marble, box)'); clauses joined by 'and'.",
+        ),
+    ],
+    *,
+    actor: Annotated[
+        str,
+        typer.Option(
+            "--as", metavar="NAME", help="Who acts (comes in first if the story has no such agent)."
+        ),
+    ] = ROBOT,
+    cost: Annotated[
+        str,
+        typer.Option(
+            "--cost",
+            metavar="MEASURES",
+            help=f"What a plan costs, most important first, of {', '.join(MEASURES)}.",
+        ),
+    ] = ",".join(DEFAULT_COST),
+    max_steps: Annotated[
+        int, typer.Option("--max-steps", min=0, metavar="N", help="The longest plan looked for.")
+    ] = MAX_STEPS,
+    moves: Annotated[bool, typer.Option("--moves", help="Let the robot move objects too.")] = False,
+    max_states: Annotated[
+        int, typer.Option("--max-states", min=1, metavar="N", help="Give up after expanding N states.")
+    ] = MAX_NODES,
+    json_out: Annotated[
+        bool, typer.Option("--json", help="One JSON object: the plan, its cost, each step's why.")
+    ] = False,
+    containers: ContainersOption = Containers.closed,
+    trust: TrustOption = TrustPolicy.everyone,
+    max_worlds: MaxWorldsOption = MAX_WORLDS,
+    timeout: TimeoutOption = None,
+) -> None:
+    """Find the cheapest things to say (or do) that make GOAL true after the story."""
+    source = source_name(story)
+    session = Session(
+        source, open_containers=containers is Containers.open, trust=trust, limits=Limits(max_worlds, timeout)
+    )
+    try:
+        for _reply in tell_lines(session, source, story_lines(story)):
+            pass  # the story's own questions are `tom run`'s business
+        found = _planned(session, goal, actor, cost, max_steps, moves, max_states)
+    except TomError as error:
+        report(error)
+        raise typer.Exit(1) from None
+    if json_out:
+        print(json.dumps(found.to_json(source), ensure_ascii=False))
+    else:
+        print(found.render())
+    raise typer.Exit(0 if found.solved else 1)
+
+
+def _planned(
+    session: Session, goal: str, actor: str, cost: str, max_steps: int, moves: bool, max_states: int
+) -> Plan:
+    """The plan, with an error in the goal placed in it."""
+    try:
+        return plan(
+            session,
+            goal,
+            robot=actor,
+            cost=[m.strip() for m in cost.split(",") if m.strip()],
+            max_steps=max_steps,
+            moves=moves,
+            max_nodes=max_states,
+        )
+    except TomError as error:
+        raise (error.at(GOAL_SOURCE, None, goal) if error.source is None else error) from None

@@ -1,0 +1,113 @@
+"""A goal on a story: its clauses as yes/no questions, each true or not in the story as it stands.
+
+A clause is a question the registry answers (`Does Anne know where the marble is?`), its answer
+wanted yes, or no (`Sally does not know …`); two clauses need the story itself: `Everyone knows
+where c is` (every agent of the story, the planner's own aside) and `Everyone who wants c will
+look for it where it is` (the agents whose desires name c, `tomcli.story.sentences.goals`).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from tomcli.errors import TomError
+from tomcli.language import ast
+from tomcli.logic.formulas import variables
+from tomcli.story.english import listing, the
+from tomcli.story.questions.registry import ask
+from tomcli.story.story import Story
+
+
+@dataclass(frozen=True)
+class Clause:
+    """One clause, read on a story: what it says in words, and the questions that decide it."""
+
+    said: str
+    questions: tuple[ast.Question, ...]  # all yes, or (negated) not all yes
+    negated: bool
+
+    def holds(self, story: Story) -> bool:
+        yes = all(ask(story, question).value is True for question in self.questions)
+        return yes != self.negated
+
+
+def clauses(story: Story, goal: ast.Goal, everyone: tuple[str, ...]) -> tuple[Clause, ...]:
+    """The goal's clauses on this story; `everyone`: the agents `Everyone …` means.
+
+    Raises `TomError` for a name the story does not know, or a formula with a variable.
+    """
+    return tuple(_clause(story, wanted, everyone) for wanted in goal.clauses)
+
+
+def objects_of(goal: ast.Goal) -> frozenset[str] | None:
+    """The object names the goal is about (None: a formula, which may be about any)."""
+    names: set[str] = set()
+    for wanted in goal.clauses:
+        question = wanted.question
+        if isinstance(question, ast.Formal):
+            return None
+        if isinstance(question, (ast.EveryoneKnows, ast.DesiresMet, ast.Knows)):
+            names.add(question.obj.text)
+        elif isinstance(question, (ast.Whether, ast.KnowsThat)) and isinstance(
+            question.proposition, ast.InProp
+        ):
+            names.add(question.proposition.obj.text)
+    return frozenset(names)
+
+
+def _clause(story: Story, wanted: ast.Wanted, everyone: tuple[str, ...]) -> Clause:
+    question, world = wanted.question, story.world
+    if isinstance(question, ast.EveryoneKnows):
+        obj = world.resolve_thing(question.obj)
+        asked: tuple[ast.Question, ...] = tuple(ast.Knows((), ast.Name(a), question.obj) for a in everyone)
+        return Clause(f"everyone knows where {the(obj)} is", asked, wanted.negated)
+    if isinstance(question, ast.DesiresMet):
+        obj = world.resolve_thing(question.obj)
+        wanting = tuple(agent for agent, wants in world.desires.items() if obj in wants)
+        place = world.location.get(obj)
+        if place is None:
+            raise TomError(
+                f"{the(obj)} is in no container, so nobody can look for it where it is", column=None
+            )
+        asked = tuple(ast.Whether((ast.Name(a),), ast.InProp(question.obj, ast.Name(place))) for a in wanting)
+        said = f"{listing(wanting) or 'nobody'} will look for {the(obj)} where it is"
+        return Clause(said, asked, wanted.negated)
+    if isinstance(question, ast.Formal) and variables(question.formula):
+        raise TomError(
+            f"a goal is something true or false: {question.formula} has variables",
+            column=None,
+            hint="name every constant, e.g. 'B_Anne In(marble, box)'",
+        )
+    ask(story, question)  # an unknown name is refused now, not in the middle of the search
+    return Clause(_said(question, wanted.negated), (question,), wanted.negated)
+
+
+def _said(question: ast.Question, negated: bool) -> str:
+    """The clause in words, as a goal would say it."""
+    chain = "".join(f"{b} believes " for b in getattr(question, "believers", ()))
+    not_ = "does not " if negated else ""
+    if isinstance(question, ast.Knows):
+        know = "know" if negated else "knows"
+        return f"{chain}{question.agent} {not_}{know} where {the(question.obj.text)} is"
+    if isinstance(question, ast.KnowsThat):
+        know = "know" if negated else "knows"
+        return f"{chain}{question.agent} {not_}{know} that {_proposition(question.proposition)}"
+    if isinstance(question, ast.Whether):
+        if not question.believers:
+            return (
+                f"not: {_proposition(question.proposition)}"
+                if negated
+                else _proposition(question.proposition)
+            )
+        *before, last = question.believers
+        lead = "".join(f"{b} believes " for b in before)
+        verb = "does not believe" if negated else "believes"
+        return f"{lead}{last} {verb} {_proposition(question.proposition)}"
+    return f"not {question}" if negated else str(getattr(question, "formula", question))
+
+
+def _proposition(proposition: ast.Proposition) -> str:
+    if isinstance(proposition, ast.SeesProp):
+        return f"{proposition.observer} sees {proposition.observed}"
+    where = "is not in" if proposition.negated else "is in"
+    return f"{the(proposition.obj.text)} {where} {the(proposition.container.text)}"
