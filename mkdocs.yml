@@ -49,6 +49,7 @@ nav:
       - Tracking and perception: guide/tracking.md
       - Speech and Pepper: guide/speech.md
       - Telling, trust and plausibility: guide/telling.md
+      - Goals and plans: guide/planning.md
       - The Python API: guide/python-api.md
   - Reference:
       - The tom command: reference/cli.md

@@ -270,3 +270,15 @@ def test_tell_takes_windows_line_ends_without_keeping_the_cr():
     tom = tomcli.Tom()
     tom.tell("Sally enters.\r\nThe marble is in the box.\r")
     assert tom._session.accepted == [(1, "Sally enters."), (2, "The marble is in the box.")]
+
+
+def test_plan_finds_what_to_say_and_leaves_the_story_as_it_was():
+    tom = tomcli.Tom()
+    tom.tell("Anne and Sally are in the room. Anne puts the marble in the basket.")
+    tom.tell("Anne leaves. Sally moves the marble to the box. Anne enters.")
+    found = tom.plan("Anne knows where the marble is.")
+    assert found.solved and found.replayed
+    assert found.sentences == ("Robot enters the room.", "Robot tells Anne that the marble is in the box.")
+    assert len(tom.lines) == 2 and not tom.ask("Does Anne know where the marble is?").value
+    tom.tell(" ".join(found.sentences))
+    assert tom.ask("Does Anne know where the marble is?").value is True

@@ -107,4 +107,4 @@ def _planned(
             max_nodes=max_states,
         )
     except TomError as error:
-        raise (error.at(GOAL_SOURCE, None, goal) if error.source is None else error) from None
+        raise (error.at(GOAL_SOURCE, 1, goal) if error.source is None else error) from None

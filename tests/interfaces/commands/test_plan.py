@@ -1,0 +1,80 @@
+"""`tom plan` end to end: the plan as story sentences that `tom run` replays, JSON, errors."""
+
+from __future__ import annotations
+
+import json
+
+from tests.support.cli import tom
+from tests.support.storytelling import SCENARIOS
+
+SALLY_ANNE = str(SCENARIOS / "sally_anne.tom")
+GOAL = "A knows where the red cube is."
+
+
+def test_the_plan_is_printed_as_sentences_then_its_cost_and_reasons_as_comments():
+    result = tom("plan", SALLY_ANNE, "--goal", GOAL)
+    assert result.returncode == 0, result.stderr
+    lines = result.stdout.decode().splitlines()
+    # A is out of the room when the story ends: she is asked back, then told.
+    assert lines[:3] == [
+        "Robot enters the room.",
+        "A enters the room.",
+        "Robot tells A that the red cube is in box 2.",
+    ]
+    assert lines[3].startswith("# cost: 2 people disturbed, 2 utterances, 13 words, 3 steps")
+    assert lines[4].startswith("# why: Robot enters the room")
+    assert "A's belief that the red cube is in box 1" in lines[6]
+
+
+def test_the_printed_plan_appended_to_the_story_is_checked_by_tom_check(tmp_path):
+    printed = tom("plan", SALLY_ANNE, "--goal", GOAL).stdout.decode()
+    story = tmp_path / "planned.tom"
+    story.write_text(
+        (SCENARIOS / "sally_anne.tom").read_text() + printed + "Does A know where the red cube is? => yes\n"
+    )
+    checked = tom("check", str(story))
+    assert checked.returncode == 0, checked.stdout.decode()
+
+
+def test_json_is_one_record_of_the_issue_s_shape():
+    result = tom("plan", SALLY_ANNE, "--goal", GOAL, "--json", "--cost", "words")
+    record = json.loads(result.stdout)
+    assert {"file", "solved", "length", "cost", "plan", "seconds"} <= set(record)
+    assert record["solved"] is True and record["length"] == len(record["plan"]) == 3
+    assert record["plan"][-1]["say"] == "Robot announces that the red cube is in box 2."
+    assert record["cost"]["words"] == 3 + 9 and record["replayed"] is True
+
+
+def test_no_plan_exits_1_with_the_nearest_goal():
+    result = tom(
+        "plan",
+        SALLY_ANNE,
+        "--goal",
+        "A knows where the red cube is and B does not know where the red cube is",
+    )
+    assert result.returncode == 1
+    out = result.stdout.decode()
+    assert out.startswith("# No plan of at most 3 steps makes 'B does not know where the red cube is' true")
+    assert "#   Robot tells A that the red cube is in box 2." in out
+
+
+def test_a_bad_goal_is_an_error_placed_in_the_goal_without_a_traceback():
+    result = tom("plan", SALLY_ANNE, "--goal", "A knows where the ball is")
+    assert result.returncode == 1 and result.stdout == b""
+    err = result.stderr.decode()
+    assert (
+        err.startswith("--goal:") and "no object or container called 'ball'" in err and "Traceback" not in err
+    )
+
+
+def test_an_unknown_cost_is_refused_with_the_measures():
+    result = tom("plan", SALLY_ANNE, "--goal", GOAL, "--cost", "minutes")
+    assert result.returncode == 1 and "people, utterances, words, steps" in result.stderr.decode()
+
+
+def test_acting_as_an_agent_of_the_story_plans_what_she_says():
+    result = tom("plan", SALLY_ANNE, "--goal", GOAL, "--as", "B", "--max-steps", "2")
+    assert result.stdout.decode().splitlines()[:2] == [
+        "A enters the room.",
+        "B announces that the red cube is in box 2.",
+    ]

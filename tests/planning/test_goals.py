@@ -1,0 +1,70 @@
+"""A goal's clauses, read on a story: what each says, and whether it holds."""
+
+from __future__ import annotations
+
+import pytest
+
+from tests.support.storytelling import tell
+from tomcli.errors import TomError
+from tomcli.language.parser import parse_goal
+from tomcli.planning.goals import clauses, objects_of
+
+STORY = """Anne and Sally are in the room.
+Anne puts the marble in the basket.
+Anne leaves the room.
+Sally moves the marble to the box.
+Anne enters the room.
+Anne wants the marble.
+"""
+
+
+def read(goal: str) -> list[tuple[str, bool]]:
+    session = tell(STORY)
+    return [
+        (c.said, c.holds(session.story)) for c in clauses(session.story, parse_goal(goal), ("Anne", "Sally"))
+    ]
+
+
+@pytest.mark.parametrize(
+    ("goal", "read_as"),
+    [
+        ("Anne knows where the marble is", [("Anne knows where the marble is", False)]),
+        ("Sally knows where the marble is", [("Sally knows where the marble is", True)]),
+        ("Anne does not know where the marble is", [("Anne does not know where the marble is", True)]),
+        ("Anne believes the marble is in the basket", [("Anne believes the marble is in the basket", True)]),
+        (
+            "Sally does not believe that Anne believes the marble is in the basket",
+            [("Sally believes Anne does not believe the marble is in the basket", False)],
+        ),
+        ("The marble is in the box", [("the marble is in the box", True)]),
+        ("Everyone knows where the marble is", [("everyone knows where the marble is", False)]),
+        (
+            "Everyone who wants the marble will look for it where it is",
+            [("Anne will look for the marble where it is", False)],
+        ),
+        ("B_Sally In(marble, box)", [("B_Sally In(marble, box)", True)]),
+    ],
+)
+def test_each_clause_is_said_and_decided_on_the_story(goal, read_as):
+    assert read(goal) == read_as
+
+
+def test_a_conjunction_is_its_clauses_in_order():
+    assert read("Sally knows where the marble is and Anne knows where the marble is") == [
+        ("Sally knows where the marble is", True),
+        ("Anne knows where the marble is", False),
+    ]
+
+
+def test_a_formula_with_a_variable_is_no_goal():
+    with pytest.raises(TomError) as refused:
+        read("B_Sally In(marble, x)")
+    assert "variables" in refused.value.message and refused.value.hint
+
+
+def test_the_objects_of_a_goal_narrow_what_the_robot_talks_about():
+    assert objects_of(parse_goal("Anne knows where the marble is and the ball is in the box")) == {
+        "marble",
+        "ball",
+    }
+    assert objects_of(parse_goal("B_Anne In(marble, box)")) is None
