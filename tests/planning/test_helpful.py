@@ -24,27 +24,43 @@ def told(scenario: str) -> Session:
     return tell("\n".join([*sentences, *TASKS[scenario]]))
 
 
-@pytest.mark.parametrize("scenario", sorted(TASKS))
-def test_a_reach_is_answered_by_the_plan_of_one_telling(scenario):
-    session = told(scenario)
+def reaches(session: Session) -> list[tuple[set, tuple]]:
+    """For every agent and container, what today's announcement says to a reach, and the plan."""
     story = session.story
-    for agent in sorted(story.world.present):
-        for container in sorted(story.world.containers):
-            today = {
+    return [
+        (
+            {
                 (a.value[0], whereabouts(story, a.value[0])[0])
                 for a in announce_reach(story, agent, container)
-            }
-            assert set(planned_reach(session, agent, container)) == today, (agent, container)
+            },
+            planned_reach(session, agent, container),
+        )
+        for agent in sorted(story.world.present)
+        for container in sorted(story.world.containers)
+    ]
 
 
-@pytest.mark.parametrize("scenario", sorted(TASKS))
-def test_a_pick_up_is_answered_by_the_plan_of_one_telling(scenario):
-    session = told(scenario)
+def pick_ups(session: Session) -> list[tuple[set, tuple]]:
+    """For every agent and object, what today's announcement says to a pick-up, and the plan."""
     story = session.story
-    for agent in sorted(story.world.present):
-        for obj in sorted(story.world.objects):
-            today = {(obj, a.value[0]) for a in announce_pick_up(story, agent, obj)}
-            assert set(planned_pick_up(session, agent, obj)) == today, (agent, obj)
+    return [
+        (
+            {(obj, a.value[0]) for a in announce_pick_up(story, agent, obj)},
+            planned_pick_up(session, agent, obj),
+        )
+        for agent in sorted(story.world.present)
+        for obj in sorted(story.world.objects)
+    ]
+
+
+@pytest.mark.parametrize("trigger", [reaches, pick_ups])
+@pytest.mark.parametrize("scenario", sorted(TASKS))
+def test_each_trigger_is_answered_by_the_plan_of_one_telling(scenario, trigger):
+    pairs = trigger(told(scenario))
+    assert pairs and all(set(planned) == today for today, planned in pairs)
+    # In Sally–Anne A is wrong about the cube, and spoken to; at the end of the second-order task
+    # everyone's own belief is true, so every trigger is met by the robot's silence.
+    assert any(today for today, _ in pairs) == (scenario == "sally_anne.tom")
 
 
 def test_someone_with_a_false_belief_is_spoken_to_and_someone_without_is_not():
