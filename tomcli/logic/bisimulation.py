@@ -13,6 +13,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Hashable, Iterable, Mapping
 from dataclasses import dataclass
+from typing import cast
 
 from tomcli.logic.models import EpistemicModel, EpistemicState, World
 from tomcli.logic.plausibility import PlausibilityModel
@@ -105,52 +106,81 @@ Graded = Callable[[World], tuple[Iterable[tuple[World, int]], ...]]  # per agent
 
 def fingerprint(
     actual: World, label: Callable[[World], Hashable], successors: Graded, colours: Colours
-) -> tuple[int, int]:
-    """A key two pointed models share exactly when they are bisimilar (a search merges such nodes).
+) -> Hashable:
+    """The key of `refined`, for a graded model: what a search compares."""
+    return refined(actual, label, successors, colours, graded=True)[0]
 
-    Colour refinement of the worlds reachable from `actual`, with colours interned in `colours`: a
-    world's colour after r rounds is its label and, per agent, the set of (colour, grade) it
-    reaches, so equal colours of one round are r-bisimilar worlds, in any models.  A model whose
-    partition settles at m blocks (the size of its contraction, the same for bisimilar pointed
-    models) is refined 2m + 1 rounds: enough, for two models of m blocks each, for r-bisimilar to be
-    bisimilar.  Grades are a plausibility model's ranks (0 for a Kripke model's edges), so that
-    ranks count, as a bisimulation of plausibility models needs.
+
+def refined(
+    actual: World,
+    label: Callable[[World], Hashable],
+    successors: Callable[[World], tuple[Iterable, ...]],
+    colours: Colours,
+    graded: bool,
+) -> tuple[Hashable, dict[World, int]]:
+    """A key two pointed models share exactly when they are bisimilar (a search merges such nodes),
+    and each reachable world's class (its colour).
+
+    Colour refinement of the worlds reachable from `actual`, with colours interned in `colours`
+    (shared by every model compared): a world's colour after r rounds is its label and, per agent,
+    the set of colours it reaches, so it depends only on the world's r-bisimulation type, and so
+    does the number of colours of each round.  Once a round splits nothing, the colours are the
+    bisimulation classes, and the key (that round, the actual world's colour, and each class's
+    colour with the colours it reaches) describes the contraction up to isomorphism: equal keys,
+    bisimilar models, and back.  `successors` gives, per agent, the worlds a world reaches, or
+    (`graded`) pairs (world, grade): a plausibility model's ranks, which then count, as a
+    bisimulation of plausibility models needs.
     """
     order, seen = [actual], {actual}
+    steps: dict[World, tuple[tuple, ...]] = {}
     for world in order:  # grows as it is read: the worlds reachable from the actual one
-        for step in successors(world):
-            for v, _grade in step:
+        steps[world] = step = tuple(tuple(s) for s in successors(world))
+        for edges in step:
+            for reached_world in edges:
+                v = reached_world[0] if graded else reached_world
                 if v not in seen:
                     seen.add(v)
                     order.append(v)
     colour = {w: colours.setdefault(("label", label(w)), len(colours)) for w in order}
-    blocks, settled, rounds = len(set(colour.values())), 0, 0
-    while not settled or rounds < 2 * settled + 1:
-        signatures = {
-            w: (colour[w], tuple(frozenset((colour[v], g) for v, g in s) for s in successors(w)))
-            for w in order
-        }
-        colour = {w: colours.setdefault(signatures[w], len(colours)) for w in order}
-        rounds += 1
-        now = len(set(colour.values()))
-        if not settled and now == blocks:
-            settled = now
-        blocks = now
-    return settled, colour[actual]
+    blocks, rounds = len(set(colour.values())), 0
+    while True:
+        # An agent's worlds are often the same tuple from many worlds (an S5 class): one set each.
+        reached: dict[tuple, frozenset] = {}
+        get = colour.__getitem__
+        signatures = {}
+        for w in order:
+            sets = []
+            for edges in steps[w]:
+                found = reached.get(edges)
+                if found is None:
+                    found = reached[edges] = (
+                        frozenset((get(v), g) for v, g in edges) if graded else frozenset(map(get, edges))
+                    )
+                sets.append(found)
+            signatures[w] = (colour[w], tuple(sets))
+        refined_colour = {w: colours.setdefault(signatures[w], len(colours)) for w in order}
+        now = len(set(refined_colour.values()))
+        if now == blocks:
+            return (rounds, colour[actual], frozenset(signatures.values())), colour
+        colour, blocks, rounds = refined_colour, now, rounds + 1
 
 
-def state_fingerprint(state: EpistemicState, colours: Colours) -> tuple[int, int]:
+def state_fingerprint(state: EpistemicState, colours: Colours) -> Hashable:
     """`fingerprint` of a Kripke state (Definition 2)."""
+    return _kripke(state, colours)[0]
+
+
+def _kripke(state: EpistemicState, colours: Colours) -> tuple[Hashable, dict[World, int]]:
     model = state.model
     agents = sorted(model.agents)
 
-    def successors(world: World) -> tuple[Iterable[tuple[World, int]], ...]:
-        return tuple([(v, 0) for v in model.successors(world, agent)] for agent in agents)
+    def successors(world: World) -> tuple[Iterable[World], ...]:
+        return tuple(model.successors(world, agent) for agent in agents)
 
-    return fingerprint(state.actual, lambda w: model.labels[w], successors, colours)
+    return refined(state.actual, lambda w: model.labels[w], successors, colours, graded=False)
 
 
-def plausibility_fingerprint(model: PlausibilityModel, colours: Colours) -> tuple[int, int]:
+def plausibility_fingerprint(model: PlausibilityModel, colours: Colours) -> Hashable:
     """`fingerprint` of a plausibility model at its world 0, each agent's ranks as grades."""
     agents = sorted(model.rankings)
 
@@ -158,3 +188,23 @@ def plausibility_fingerprint(model: PlausibilityModel, colours: Colours) -> tupl
         return tuple(model.rankings[agent][world].items() for agent in agents)
 
     return fingerprint(0, lambda w: model.labels[w], successors, colours)
+
+
+def fingerprinted(state: EpistemicState, colours: Colours) -> tuple[Hashable, EpistemicState]:
+    """`state_fingerprint` and, from the same refinement, the contraction of the state generated by
+    its actual world (which is world 0): one world a class, reaching the classes the key says."""
+    model = state.model
+    key, colour = _kripke(state, colours)
+    _rounds, actual, classes = cast(tuple[int, int, frozenset], key)
+    number = {actual: 0}
+    for world in sorted(colour):
+        number.setdefault(colour[world], len(number))
+    labels = {number[colour[w]]: model.labels[w] for w in colour}
+    agents = sorted(model.agents)
+    relations: dict[str, set[tuple[World, World]]] = {agent: set() for agent in agents}
+    for own, reached in classes:
+        for agent, others in zip(agents, reached, strict=True):
+            relations[agent].update((number[own], number[other]) for other in others)
+    return key, EpistemicState(
+        EpistemicModel(tuple(range(len(number))), {a: frozenset(e) for a, e in relations.items()}, labels), 0
+    )

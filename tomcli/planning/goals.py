@@ -9,6 +9,7 @@ look for it where it is` (the agents whose desires name c, `tomcli.story.sentenc
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import cast
 
 from tomcli.errors import TomError
 from tomcli.language import ast
@@ -70,7 +71,8 @@ def _clause(story: Story, wanted: ast.Wanted, everyone: tuple[str, ...]) -> Clau
                 f"{the(obj)} is in no container, so nobody can look for it where it is", column=None
             )
         asked = tuple(ast.Whether((ast.Name(a),), ast.InProp(question.obj, ast.Name(place))) for a in wanting)
-        said = f"{listing(wanting) or 'nobody'} will look for {the(obj)} where it is"
+        who = listing(wanting) if wanting else f"everyone who wants {the(obj)} (nobody does)"
+        said = f"{who} will look for {the(obj)} where it is"
         return Clause(said, asked, wanted.negated)
     if isinstance(question, ast.Formal) and variables(question.formula):
         raise TomError(
@@ -103,7 +105,8 @@ def _said(question: ast.Question, negated: bool) -> str:
         lead = "".join(f"{b} believes " for b in before)
         verb = "does not believe" if negated else "believes"
         return f"{lead}{last} {verb} {_proposition(question.proposition)}"
-    return f"not {question}" if negated else str(getattr(question, "formula", question))
+    formula = cast(ast.Formal, question).formula  # the grammar's last kind of clause
+    return f"not ({formula})" if negated else str(formula)
 
 
 def _proposition(proposition: ast.Proposition) -> str:

@@ -20,9 +20,11 @@ from tomcli.interfaces.commands.options import (
     TimeoutOption,
     TrustOption,
 )
+from tomcli.interfaces.outputs import usage_error
 from tomcli.interfaces.stories import report, tell_lines
 from tomcli.language.ast import TrustPolicy
 from tomcli.logic.engines import MAX_WORLDS
+from tomcli.planning.mastar import DOMAIN_STATES, DOMAIN_STEPS, read_domain, solve
 from tomcli.planning.search import MAX_NODES, MAX_STEPS, ROBOT, Plan, plan
 from tomcli.planning.steps import DEFAULT_COST, MEASURES
 from tomcli.sources import source_name, story_lines
@@ -32,9 +34,15 @@ GOAL_SOURCE = "--goal"  # where an error in the goal is placed
 
 
 def plan_command(
-    story: Annotated[str, typer.Argument(help="The story file (.tom); '-' reads standard input.")],
+    files: Annotated[
+        list[str],
+        typer.Argument(
+            help="The story file (.tom; '-' reads standard input), with --goal; without it, mA* "
+            "domain files (EFP, deep), each solved on its own."
+        ),
+    ],
     goal: Annotated[
-        str,
+        str | None,
         typer.Option(
             "--goal",
             "-g",
@@ -42,7 +50,7 @@ def plan_command(
             help="What should come true, in English ('Anne knows where the marble is.') or formal "
             "syntax ('B_Anne In(marble, box)'); clauses joined by 'and'.",
         ),
-    ],
+    ] = None,
     *,
     actor: Annotated[
         str,
@@ -59,12 +67,24 @@ def plan_command(
         ),
     ] = ",".join(DEFAULT_COST),
     max_steps: Annotated[
-        int, typer.Option("--max-steps", min=0, metavar="N", help="The longest plan looked for.")
-    ] = MAX_STEPS,
+        int | None,
+        typer.Option(
+            "--max-steps",
+            min=0,
+            metavar="N",
+            help=f"The longest plan looked for ({MAX_STEPS} for a story, {DOMAIN_STEPS} for a domain).",
+        ),
+    ] = None,
     moves: Annotated[bool, typer.Option("--moves", help="Let the robot move objects too.")] = False,
     max_states: Annotated[
-        int, typer.Option("--max-states", min=1, metavar="N", help="Give up after expanding N states.")
-    ] = MAX_NODES,
+        int | None,
+        typer.Option(
+            "--max-states",
+            min=1,
+            metavar="N",
+            help=f"Give up past N states ({MAX_NODES:,} for a story, {DOMAIN_STATES:,} for a domain).",
+        ),
+    ] = None,
     json_out: Annotated[
         bool, typer.Option("--json", help="One JSON object: the plan, its cost, each step's why.")
     ] = False,
@@ -73,7 +93,15 @@ def plan_command(
     max_worlds: MaxWorldsOption = MAX_WORLDS,
     timeout: TimeoutOption = None,
 ) -> None:
-    """Find the cheapest things to say (or do) that make GOAL true after the story."""
+    """Find the cheapest things to say (or do) that make GOAL true after the story; or solve
+    planning domains."""
+    if goal is None:
+        if any(path == "-" or path.endswith(".tom") for path in files):
+            usage_error("a story is planned for with --goal GOAL: what should come true after it")
+        raise typer.Exit(_domains(files, max_steps, max_states, json_out))
+    if len(files) != 1:
+        usage_error("a story is planned for one file at a time: give one story file with --goal")
+    story = files[0]
     source = source_name(story)
     session = Session(
         source, open_containers=containers is Containers.open, trust=trust, limits=Limits(max_worlds, timeout)
@@ -81,7 +109,9 @@ def plan_command(
     try:
         for _reply in tell_lines(session, source, story_lines(story)):
             pass  # the story's own questions are `tom run`'s business
-        found = _planned(session, goal, actor, cost, max_steps, moves, max_states)
+        found = _planned(
+            session, goal, actor, cost, MAX_STEPS if max_steps is None else max_steps, moves, max_states
+        )
     except TomError as error:
         report(error)
         raise typer.Exit(1) from None
@@ -93,7 +123,7 @@ def plan_command(
 
 
 def _planned(
-    session: Session, goal: str, actor: str, cost: str, max_steps: int, moves: bool, max_states: int
+    session: Session, goal: str, actor: str, cost: str, max_steps: int, moves: bool, max_states: int | None
 ) -> Plan:
     """The plan, with an error in the goal placed in it."""
     try:
@@ -104,7 +134,33 @@ def _planned(
             cost=[m.strip() for m in cost.split(",") if m.strip()],
             max_steps=max_steps,
             moves=moves,
-            max_nodes=max_states,
+            max_nodes=MAX_NODES if max_states is None else max_states,
         )
     except TomError as error:
         raise (error.at(GOAL_SOURCE, 1, goal) if error.source is None else error) from None
+
+
+def _domains(files: list[str], max_steps: int | None, max_states: int | None, json_out: bool) -> int:
+    """Solve each mA* domain file in turn; exit 1 if any is unsolved or cannot be read."""
+    failed = False
+    for path in files:
+        try:
+            domain = read_domain("\n".join(story_lines(path)), source_name(path))
+            found = solve(
+                domain, DOMAIN_STEPS if max_steps is None else max_steps, max_states or DOMAIN_STATES
+            )
+        except TomError as error:
+            report(error)
+            failed = True
+            continue
+        failed = failed or not found.solved
+        if json_out:
+            print(json.dumps(found.to_json(), ensure_ascii=False), flush=True)
+        elif found.solved:
+            replayed = "replayed" if found.replayed else "NOT replayed"
+            took = f"{found.seconds:.2f} s, {found.explored} states, {replayed}"
+            print(f"{found.source}: {len(found.plan)} actions ({took})")
+            print(f"  {' '.join(found.plan) or '(nothing to do)'}", flush=True)
+        else:
+            print(f"{found.source}: no plan ({found.limit}; {found.seconds:.2f} s)", flush=True)
+    return 1 if failed else 0

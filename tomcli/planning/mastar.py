@@ -1,0 +1,604 @@
+"""mA* domains (Baral et al. 2015), as EFP and its successor deep write them, solved by tomcli.
+
+A domain names its fluents, actions and agents, when each action can be done (`executable a if
+φ`), what it does (`a causes l if φ`, `a determines f`, `a announces φ`) and who sees it
+(`i observes a if φ`: fully; `i aware_of a if φ`: that it happened, not its outcome; otherwise
+not at all), the initial state (`initially` literals for the actual world, `initially C([…], ψ)`
+for what is common knowledge) and the goal (`goal φ`, every one of them).  Formulas are
+literals (`f`, `-f`), `B(i, φ)`, `C([i, j], φ)`, `φ | ψ`, `φ, ψ` (and) and parentheses.
+
+The initial state is the finitary S5 one of EFP: the worlds are the valuations that satisfy the
+common knowledge, and an agent tells two apart exactly when they differ on a fluent it is
+commonly known to know (`C([…], B(i, f) | B(i, -f))`).  Each action compiles to an event model
+with edge conditions (`tomcli.logic.engines.general.event_models`): who observes it is decided in
+each world.  `solve` is breadth-first search over the resulting states, bisimilar states merged;
+the plan it finds is replayed from the initial state before it is given (`Solution.replayed`).
+"""
+
+from __future__ import annotations
+
+import re
+import time
+from collections import deque
+from collections.abc import Iterator
+from dataclasses import dataclass, field
+from itertools import product as valuations
+from pathlib import Path
+
+from tomcli.errors import TomError
+from tomcli.logic.bisimulation import Colours, fingerprinted
+from tomcli.logic.engines.general.event_models import Event, EventModel, product
+from tomcli.logic.formulas import Atom
+from tomcli.logic.models import EpistemicModel, EpistemicState, Label, World
+
+# ---------------------------------------------------------------------- formulas
+
+
+@dataclass(frozen=True)
+class Lit:
+    fluent: str
+    positive: bool = True
+
+
+@dataclass(frozen=True)
+class Neg:
+    operand: Formula
+
+
+@dataclass(frozen=True)
+class All:
+    operands: tuple[Formula, ...]
+
+
+@dataclass(frozen=True)
+class Any_:
+    operands: tuple[Formula, ...]
+
+
+@dataclass(frozen=True)
+class B:
+    agent: str
+    operand: Formula
+
+
+@dataclass(frozen=True)
+class C:
+    agents: tuple[str, ...]
+    operand: Formula
+
+
+Formula = Lit | Neg | All | Any_ | B | C
+TRUE = All(())
+
+
+def atom(fluent: str) -> Atom[str]:
+    return Atom(fluent, ())
+
+
+def holds(model: EpistemicModel, world: World, formula: Formula) -> bool:
+    """`(M, w) ⊨ φ`; `C(G, φ)`: φ in every world reachable in one or more steps of G's relations."""
+    match formula:
+        case Lit(fluent, positive):
+            return (atom(fluent) in model.labels[world]) == positive
+        case Neg(operand):
+            return not holds(model, world, operand)
+        case All(operands):
+            return all(holds(model, world, f) for f in operands)
+        case Any_(operands):
+            return any(holds(model, world, f) for f in operands)
+        case B(agent, operand):
+            return all(holds(model, v, operand) for v in model.successors(world, agent))
+        case C(agents, operand):
+            return all(holds(model, v, operand) for v in _reachable(model, world, agents))
+    raise TypeError(f"not a formula: {formula!r}")
+
+
+def _reachable(model: EpistemicModel, world: World, agents: tuple[str, ...]) -> set[World]:
+    seen: set[World] = set()
+    frontier = [world]
+    while frontier:
+        w = frontier.pop()
+        for agent in agents:
+            for v in model.successors(w, agent):
+                if v not in seen:
+                    seen.add(v)
+                    frontier.append(v)
+    return seen
+
+
+def propositional(formula: Formula) -> bool:
+    match formula:
+        case Lit():
+            return True
+        case Neg(operand):
+            return propositional(operand)
+        case All(operands) | Any_(operands):
+            return all(propositional(f) for f in operands)
+    return False
+
+
+def valued(formula: Formula, valuation: dict[str, bool]) -> bool:
+    """A propositional formula's value under a valuation of the fluents."""
+    match formula:
+        case Lit(fluent, positive):
+            return valuation[fluent] == positive
+        case Neg(operand):
+            return not valued(operand, valuation)
+        case All(operands):
+            return all(valued(f, valuation) for f in operands)
+        case Any_(operands):
+            return any(valued(f, valuation) for f in operands)
+    raise TypeError(f"not propositional: {formula!r}")
+
+
+# ---------------------------------------------------------------------- reading
+
+_TOKEN = re.compile(r"\s*(?:(?P<name>[A-Za-z0-9_]+)|(?P<sym>[(),\[\]|;\-]))")
+
+
+class _Tokens:
+    """The tokens of one statement, read left to right."""
+
+    def __init__(self, text: str, line: int) -> None:
+        self.line, self.items, self.at = line, [], 0
+        position = 0
+        while position < len(text):
+            found = _TOKEN.match(text, position)
+            if found is None or found.end() == position:
+                if text[position:].strip():
+                    raise self.error(f"unexpected character {text[position:].strip()[0]!r}")
+                break
+            self.items.append(found["name"] or found["sym"])
+            position = found.end()
+
+    def peek(self) -> str | None:
+        return self.items[self.at] if self.at < len(self.items) else None
+
+    def take(self, expected: str | None = None) -> str:
+        token = self.peek()
+        if token is None or (expected is not None and token != expected):
+            raise self.error(f"expected {expected or 'more'}, found {token or 'the end of the statement'}")
+        self.at += 1
+        return token
+
+    def done(self) -> bool:
+        return self.at >= len(self.items)
+
+    def error(self, message: str) -> TomError:
+        return TomError(
+            message, line=self.line, column=None, hint="see the mA* grammar in docs/guide/planning.md"
+        )
+
+
+def _formula(tokens: _Tokens) -> Formula:
+    """φ | ψ | …, each a conjunction `a, b` only inside parentheses (a statement's commas are its own)."""
+    parts = [_unary(tokens)]
+    while tokens.peek() == "|":
+        tokens.take("|")
+        parts.append(_unary(tokens))
+    return parts[0] if len(parts) == 1 else Any_(tuple(parts))
+
+
+def _unary(tokens: _Tokens) -> Formula:
+    token = tokens.take()
+    if token == "-":
+        return Neg(_unary(tokens))
+    if token == "(":
+        parts = [_formula(tokens)]
+        while tokens.peek() == ",":
+            tokens.take(",")
+            parts.append(_formula(tokens))
+        tokens.take(")")
+        return parts[0] if len(parts) == 1 else All(tuple(parts))
+    if token == "B" and tokens.peek() == "(":
+        tokens.take("(")
+        agent = tokens.take()
+        tokens.take(",")
+        operand = _formula(tokens)
+        tokens.take(")")
+        return B(agent, operand)
+    if token == "C" and tokens.peek() == "(":
+        tokens.take("(")
+        tokens.take("[")
+        agents = [tokens.take()]
+        while tokens.peek() == ",":
+            tokens.take(",")
+            agents.append(tokens.take())
+        tokens.take("]")
+        tokens.take(",")
+        operand = _formulas(tokens, ")")
+        tokens.take(")")
+        return C(tuple(agents), operand)
+    if not re.fullmatch(r"[A-Za-z0-9_]+", token):
+        raise tokens.error(f"expected a fluent, B(…) or C(…), found {token!r}")
+    return Lit(token)
+
+
+def _formulas(tokens: _Tokens, end: str | None = None) -> Formula:
+    """`φ, ψ, …` up to `end` (or the statement's end): their conjunction."""
+    parts = [_formula(tokens)]
+    while tokens.peek() == ",":
+        tokens.take(",")
+        parts.append(_formula(tokens))
+    return parts[0] if len(parts) == 1 else All(tuple(parts))
+
+
+def _literal(formula: Formula) -> Lit:
+    if isinstance(formula, Lit):
+        return formula
+    if isinstance(formula, Neg) and isinstance(formula.operand, Lit):
+        return Lit(formula.operand.fluent, not formula.operand.positive)
+    raise TypeError(formula)
+
+
+@dataclass
+class Action:
+    """What the domain says of one action."""
+
+    name: str
+    executable: Formula = TRUE
+    effects: list[tuple[tuple[Lit, ...], Formula]] = field(default_factory=list)  # `causes … if …`
+    senses: Formula | None = None  # `determines f`
+    announces: Formula | None = None
+    full: dict[str, list[Formula]] = field(default_factory=dict)  # agent -> `observes if` conditions
+    partial: dict[str, list[Formula]] = field(default_factory=dict)  # agent -> `aware_of if` conditions
+
+
+@dataclass
+class Domain:
+    """An mA* domain and problem, as read."""
+
+    source: str
+    fluents: list[str] = field(default_factory=list)
+    agents: list[str] = field(default_factory=list)
+    actions: dict[str, Action] = field(default_factory=dict)
+    actual: list[Lit] = field(default_factory=list)  # `initially` literals
+    common: list[Formula] = field(default_factory=list)  # `initially C(…)`
+    goals: list[Formula] = field(default_factory=list)
+
+    def action(self, name: str, tokens: _Tokens) -> Action:
+        if name not in self.actions:
+            raise tokens.error(f"no action called {name!r} was declared")
+        return self.actions[name]
+
+
+def read_domain(text: str, source: str = "<domain>") -> Domain:
+    """The domain a file says; raises `TomError` (with its line) for what it cannot read."""
+    domain = Domain(source)
+    for line, statement in _statements(text):
+        try:
+            _statement(domain, _Tokens(statement, line))
+        except TomError as error:
+            raise error.at(source, line, statement) from None
+    return domain
+
+
+def _statements(text: str) -> Iterator[tuple[int, str]]:
+    """Each `;`-ended statement, comments (`%` to the end of a line) left out, with its first line."""
+    buffer, first = "", 0
+    for number, raw in enumerate(text.splitlines(), start=1):
+        code = raw.split("%", 1)[0]
+        while ";" in code:
+            part, code = code.split(";", 1)
+            if (buffer + part).strip():
+                yield first or number, buffer + part
+            buffer, first = "", 0
+        if code.strip():
+            first = first or number
+            buffer += " " + code
+    if buffer.strip():
+        yield first, buffer
+
+
+def _names(tokens: _Tokens) -> list[str]:
+    names = [tokens.take()]
+    while tokens.peek() == ",":
+        tokens.take(",")
+        names.append(tokens.take())
+    return names
+
+
+def _condition(tokens: _Tokens) -> Formula:
+    if tokens.done():
+        return TRUE
+    tokens.take("if")
+    return _formulas(tokens)
+
+
+def _statement(domain: Domain, tokens: _Tokens) -> None:
+    head = tokens.take()
+    if head == "fluent":
+        domain.fluents += _names(tokens)
+    elif head == "action":
+        domain.actions.update((name, Action(name)) for name in _names(tokens))
+    elif head == "agent":
+        domain.agents += _names(tokens)
+    elif head == "executable":
+        action = domain.action(tokens.take(), tokens)
+        action.executable = _condition(tokens)
+    elif head == "initially":
+        formula = _formulas(tokens)
+        for part in formula.operands if isinstance(formula, All) else (formula,):
+            if isinstance(part, C):
+                domain.common.append(part)
+            else:
+                try:
+                    domain.actual.append(_literal(part))
+                except TypeError:
+                    raise tokens.error("an 'initially' that is no C(…) lists literals only") from None
+    elif head == "goal":
+        domain.goals.append(_formulas(tokens))
+    elif head in domain.agents:
+        kind = tokens.take()
+        if kind not in ("observes", "aware_of"):
+            raise tokens.error(f"expected 'observes' or 'aware_of' after the agent {head}, found {kind!r}")
+        action = domain.action(tokens.take(), tokens)
+        conditions = action.full if kind == "observes" else action.partial
+        conditions.setdefault(head, []).append(_condition(tokens))
+    elif head in domain.actions:
+        _effect(domain.actions[head], tokens)
+    else:
+        raise tokens.error(
+            f"{head!r} opens no statement: not a keyword, an agent or an action declared so far"
+        )
+    if not tokens.done():
+        raise tokens.error(f"unexpected {tokens.peek()!r} at the end of the statement")
+
+
+def _effect(action: Action, tokens: _Tokens) -> None:
+    kind = tokens.take()
+    if kind == "causes":
+        literals = [_literal(_formula(tokens))]
+        while tokens.peek() == ",":
+            tokens.take(",")
+            literals.append(_literal(_formula(tokens)))
+        action.effects.append((tuple(literals), _condition(tokens)))
+    elif kind == "determines":
+        action.senses = _formula(tokens)
+        _condition(tokens)
+    elif kind == "announces":
+        action.announces = _formula(tokens)
+        _condition(tokens)
+    else:
+        raise tokens.error(f"expected 'causes', 'determines' or 'announces', found {kind!r}")
+
+
+# ---------------------------------------------------------------------- the initial state
+
+
+def initial_state(domain: Domain) -> EpistemicState:
+    """EFP's finitary S5 initial state: valuations of the common knowledge, told apart by who knows what."""
+    agents = tuple(domain.agents)
+    facts: list[Formula] = []
+    knows: dict[str, set[str]] = {agent: set() for agent in agents}
+    for constraint in domain.common:
+        assert isinstance(constraint, C)
+        if set(constraint.agents) != set(agents):
+            raise TomError(f"common knowledge among some agents only is not read: {constraint}", column=None)
+        known = _knowing_whether(constraint.operand)
+        if known is not None:
+            knows[known[0]].add(known[1])
+        elif propositional(constraint.operand):
+            facts.append(constraint.operand)
+        else:
+            raise TomError(f"this initial condition is not read: {constraint}", column=None)
+    actual = {lit.fluent: lit.positive for lit in domain.actual}
+    missing = [f for f in domain.fluents if f not in actual]
+    if missing:
+        raise TomError(f"'initially' leaves {', '.join(missing)} unsaid in the actual world", column=None)
+    fixed = {
+        lit.fluent: lit.positive for fact in facts if isinstance(fact, Lit | Neg) for lit in [_literal(fact)]
+    }
+    free = [f for f in domain.fluents if f not in fixed]
+    worlds: list[dict[str, bool]] = []
+    for values in valuations((True, False), repeat=len(free)):
+        valuation = {**fixed, **dict(zip(free, values, strict=True))}
+        if all(valued(fact, valuation) for fact in facts):
+            worlds.append(valuation)
+    if actual not in worlds:
+        raise TomError("the actual world of 'initially' breaks its own common knowledge", column=None)
+    relations = {
+        agent: frozenset(
+            (u, v)
+            for u, first in enumerate(worlds)
+            for v, second in enumerate(worlds)
+            if all(first[f] == second[f] for f in knows[agent])
+        )
+        for agent in agents
+    }
+    labels = {
+        w: frozenset(atom(f) for f, value in valuation.items() if value) for w, valuation in enumerate(worlds)
+    }
+    model = EpistemicModel(tuple(range(len(worlds))), relations, labels)
+    return EpistemicState(model, worlds.index(actual))
+
+
+def _knowing_whether(formula: Formula) -> tuple[str, str] | None:
+    """`B(i, f) | B(i, -f)` (either way round): i knows whether f; its agent and fluent."""
+    if not (isinstance(formula, Any_) and len(formula.operands) == 2):
+        return None
+    found = set()
+    for part in formula.operands:
+        if not isinstance(part, B):
+            return None
+        try:
+            lit = _literal(part.operand)
+        except TypeError:
+            return None
+        found.add((part.agent, lit.fluent, lit.positive))
+    (agent, fluent, _), (other, same, _) = sorted(found) if len(found) == 2 else (("", "", 1), ("-", "", 0))
+    return (agent, fluent) if agent == other and fluent == same else None
+
+
+# ---------------------------------------------------------------------- actions as event models
+
+FULL, PARTIAL, NONE = "full", "partial", "none"
+
+
+def event_model(domain: Domain, action: Action, state: EpistemicState) -> EventModel:
+    """The action as an event model on this state's worlds: its events, then ε (nothing happened)."""
+    model = state.model
+
+    def unchanged(world: World) -> Label:
+        return model.labels[world]
+
+    def caused(world: World) -> Label:
+        label = set(model.labels[world])
+        for literals, condition in action.effects:
+            if holds(model, world, condition):
+                for lit in literals:
+                    (label.add if lit.positive else label.discard)(atom(lit.fluent))
+        return frozenset(label)
+
+    told = action.senses if action.senses is not None else action.announces
+    events: tuple[Event, ...]
+    if told is not None:
+        truth = {w: holds(model, w, told) for w in model.worlds}
+        events = (
+            Event(f"{action.name}+", truth.__getitem__, unchanged),
+            Event(f"{action.name}-", lambda w: not truth[w], unchanged),
+        )
+    else:
+        events = (Event(action.name, lambda w: True, caused),)
+    nothing = len(events)
+    happened = tuple(range(nothing))
+
+    # mA* decides who observes in the actual world (its frame of reference), as Definition 3 does;
+    # the event model could decide it in each world (an edge condition), which mA* does not.
+    observing = {agent: _observing(model, state.actual, action, agent) for agent in model.agents}
+
+    def seen(agent: str, world: World, event: int) -> tuple[int, ...]:
+        if event == nothing:
+            return (nothing,)
+        how = observing[agent]
+        if how == FULL:
+            return (event,)
+        return happened if how == PARTIAL else (nothing,)
+
+    designated = (0,) if action.announces is not None else happened
+    return EventModel((*events, Event("ε", lambda w: True, unchanged)), designated, seen)
+
+
+def _observing(model: EpistemicModel, world: World, action: Action, agent: str) -> str:
+    if any(holds(model, world, c) for c in action.full.get(agent, ())):
+        return FULL
+    if any(holds(model, world, c) for c in action.partial.get(agent, ())):
+        return PARTIAL
+    return NONE
+
+
+def executable(action: Action, state: EpistemicState) -> bool:
+    return holds(state.model, state.actual, action.executable)
+
+
+def apply(
+    domain: Domain, action: Action, state: EpistemicState, contracted: bool = True
+) -> EpistemicState | None:
+    """The state after the action, or None if it cannot be done there."""
+    if not executable(action, state):
+        return None
+    return product(state, event_model(domain, action, state), contracted)
+
+
+def achieved(domain: Domain, state: EpistemicState) -> bool:
+    return all(holds(state.model, state.actual, goal) for goal in domain.goals)
+
+
+# ---------------------------------------------------------------------- planning
+
+
+@dataclass(frozen=True)
+class Solution:
+    """What breadth-first search found for one problem."""
+
+    source: str
+    solved: bool
+    plan: tuple[str, ...]
+    seconds: float
+    explored: int
+    replayed: bool
+    limit: str | None = None
+
+    def to_json(self) -> dict:
+        """The record `tom plan FILE --json` prints: the issue's shape."""
+        return {
+            "file": self.source,
+            "solved": self.solved,
+            "length": len(self.plan),
+            "cost": len(self.plan),
+            "plan": list(self.plan),
+            "seconds": round(self.seconds, 3),
+            "explored": self.explored,
+            "replayed": self.replayed,
+        }
+
+
+DOMAIN_STEPS = 12  # the longest plan looked for, by default
+DOMAIN_STATES = 200_000  # the most states a search keeps before it gives up
+
+
+def solve(domain: Domain, max_depth: int = DOMAIN_STEPS, max_states: int = DOMAIN_STATES) -> Solution:
+    """A shortest plan, by breadth-first search over states, bisimilar states merged (each state
+    kept as its contraction); a state is checked against the goal as soon as it is reached."""
+    began = time.perf_counter()
+    colours: Colours = {}
+    key, start = fingerprinted(initial_state(domain), colours)
+    seen = {key}
+    queue: deque[tuple[EpistemicState, tuple[str, ...]]] = deque([(start, ())])
+    explored, limit = 0, None
+    found: tuple[str, ...] | None = None
+    if achieved(domain, start):
+        found = ()
+    while queue and found is None:
+        state, plan = queue.popleft()
+        explored += 1
+        if len(plan) >= max_depth:
+            continue
+        if len(seen) >= max_states:
+            limit = f"the search stopped at {max_states:,} states"
+            break
+        for name, action in domain.actions.items():
+            after = apply(domain, action, state, contracted=False)
+            if after is None:
+                continue
+            key, after = fingerprinted(after, colours)
+            if key in seen:
+                continue
+            seen.add(key)
+            if achieved(domain, after):
+                found = (*plan, name)
+                break
+            queue.append((after, (*plan, name)))
+    seconds = time.perf_counter() - began
+    if found is None:
+        return Solution(
+            domain.source,
+            False,
+            (),
+            seconds,
+            explored,
+            False,
+            limit or f"no plan of at most {max_depth} actions",
+        )
+    return Solution(domain.source, True, found, seconds, explored, replays(domain, found))
+
+
+def replays(domain: Domain, plan: tuple[str, ...]) -> bool:
+    """Done from the initial state, is every action of the plan executable, and the goal true after?"""
+    state: EpistemicState | None = initial_state(domain)
+    for name in plan:
+        assert state is not None
+        state = apply(domain, domain.actions[name], state)
+        if state is None:
+            return False
+    return state is not None and achieved(domain, state)
+
+
+def read_file(path: str) -> Domain:
+    return read_domain(Path(path).read_text(encoding="utf-8"), path)
+
+
+def known_length(path: str) -> int | None:
+    """The plan length an instance's name carries (`…__pl_7.txt`), if it does."""
+    found = re.search(r"__pl_(\d+)", Path(path).name)
+    return int(found[1]) if found else None
