@@ -1,0 +1,90 @@
+"""How `tom plan` does on the mA* benchmarks of EFP and deep: plan lengths and seconds per instance.
+
+    .venv/bin/python benchmarks/planning.py [--data ../shared/data/planning] [--longest 7] [--seconds 120]
+
+Reads every instance of Coin in the Box, Grapevine, SC and CC (as their authors wrote them, under
+`ma_star/` of the data folder; never copied into the project) whose name carries a known plan
+length (`…__pl_N`) of at most `--longest`, solves each in a process of its own (so that one that
+runs past `--seconds` is stopped without stopping the rest), and prints a Markdown table: the
+known length, the length found, whether the plan was replayed to the goal from the initial state,
+the states kept and the seconds.  deep's own stored breadth-first figures (its README; hardware
+not stated) are printed beside the instances they name.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import re
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+DOMAINS = ("CoinBox", "Grapevine", "SC", "CC")
+# deep's stored breadth-first results: instance -> seconds (the planning data's README).
+DEEP = {
+    "Coin_in_the_Box__pl_7": 4.7,
+    "Grapevine_3__pl_5": 3.3,
+    "Grapevine_3__pl_7": 26.6,
+    "Grapevine_5__pl_4": 120.0,
+    "CC_3_3_3__pl_7": 46.0,
+}
+
+
+def instances(data: Path, longest: int) -> list[Path]:
+    """The instances of the four domains whose known plan is at most `longest` actions long."""
+    found = []
+    for domain in DOMAINS:
+        for path in sorted((data / "ma_star" / domain).rglob("*__pl_*.txt")):
+            known = re.search(r"__pl_(\d+)$", path.stem)
+            if known and int(known[1]) <= longest:
+                found.append(path)
+    return found
+
+
+def solved(path: Path, seconds: float) -> dict | None:
+    """`tom plan PATH --json`'s record, or None if it ran past `seconds`."""
+    began = time.perf_counter()
+    try:
+        done = subprocess.run(
+            [sys.executable, "-m", "tomcli", "plan", "--json", str(path)],
+            capture_output=True,
+            text=True,
+            timeout=seconds,
+            cwd=ROOT,
+        )
+    except subprocess.TimeoutExpired:
+        return None
+    if not done.stdout.strip():
+        return {"solved": False, "error": done.stderr.strip(), "seconds": time.perf_counter() - began}
+    return json.loads(done.stdout)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--data", type=Path, default=ROOT.parent / "shared" / "data" / "planning")
+    parser.add_argument("--longest", type=int, default=7, help="the longest known plan to try")
+    parser.add_argument("--seconds", type=float, default=120.0, help="the time one instance may take")
+    options = parser.parse_args()
+    paths = instances(options.data, options.longest)
+    if not paths:
+        sys.exit(f"no mA* instances under {options.data / 'ma_star'}: the benchmark data is not there")
+    print("| instance | known | found | replayed | states | seconds | deep (stored) |")
+    print("| --- | --- | --- | --- | --- | --- | --- |")
+    for path in paths:
+        known = path.stem.rsplit("__pl_", 1)[1]
+        record = solved(path, options.seconds)
+        deep = f"{DEEP[path.stem]:g} s" if path.stem in DEEP else ""
+        if record is None:
+            print(f"| {path.stem} | {known} | > {options.seconds:g} s | | | | {deep} |", flush=True)
+        elif not record.get("solved"):
+            print(f"| {path.stem} | {known} | none | | | {record.get('seconds', '')} | {deep} |", flush=True)
+        else:
+            row = f"{record['length']} | {'yes' if record['replayed'] else 'NO'} | {record['explored']}"
+            print(f"| {path.stem} | {known} | {row} | {record['seconds']:.2f} | {deep} |", flush=True)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,150 @@
+"""mA* domains: read as written, their initial state, their actions' effects, shortest plans."""
+
+from __future__ import annotations
+
+from itertools import product as sequences
+from pathlib import Path
+
+import pytest
+
+from tests.support.storytelling import SHARED
+from tomcli.errors import TomError
+from tomcli.planning.mastar import (
+    B,
+    C,
+    Lit,
+    achieved,
+    apply,
+    holds,
+    initial_state,
+    known_length,
+    read_domain,
+    read_file,
+    replays,
+    solve,
+)
+
+# A coin in a box: a opens it and peeks; b sees what a does only while looking; a can shout.
+COIN = """
+fluent tail, opened, looking_b;
+action open, peek, shout, call_b;
+agent a, b;
+
+executable open;
+open causes opened;
+a observes open;
+b observes open if looking_b;
+
+executable peek if opened;
+peek determines tail;
+a observes peek;
+b aware_of peek if looking_b;
+
+executable shout if B(a, tail), tail;
+shout announces tail;
+a observes shout;
+b observes shout if looking_b;
+
+executable call_b if -looking_b;
+call_b causes looking_b;
+a observes call_b;
+b observes call_b;
+
+initially tail, -opened, -looking_b;
+initially C([a,b], -opened);
+initially C([a,b], -looking_b);
+"""
+
+
+def domain(goal: str):
+    return read_domain(COIN + goal, "<coin>")
+
+
+def test_a_domain_is_read_as_written():
+    coin = domain("goal B(a, tail);")
+    assert coin.fluents == ["tail", "opened", "looking_b"] and coin.agents == ["a", "b"]
+    assert list(coin.actions) == ["open", "peek", "shout", "call_b"]
+    peek = coin.actions["peek"]
+    assert peek.senses == Lit("tail") and set(peek.full) == {"a"} and set(peek.partial) == {"b"}
+    assert coin.goals == [B("a", Lit("tail"))]
+
+
+def test_the_initial_state_is_the_valuations_of_the_common_knowledge():
+    state = initial_state(domain("goal tail;"))
+    assert len(state.model.worlds) == 2  # tail or not: nothing else is open
+    assert not holds(state.model, state.actual, B("a", Lit("tail")))
+    assert holds(state.model, state.actual, C(("a", "b"), Lit("opened", positive=False)))
+
+
+def test_sensing_tells_the_full_observer_and_a_partial_one_only_that_it_happened():
+    coin = domain("goal B(a, tail);")
+    state = initial_state(coin)
+    for name in ("call_b", "open", "peek"):
+        state = apply(coin, coin.actions[name], state)
+        assert state is not None
+    assert holds(state.model, state.actual, B("a", Lit("tail")))
+    assert not holds(state.model, state.actual, B("b", Lit("tail")))  # b saw a peek, not the coin
+    assert holds(state.model, state.actual, B("b", B("a", Lit("tail")))) is False
+    assert apply(coin, coin.actions["call_b"], state) is None  # b is looking already
+
+
+def test_the_plan_found_is_a_shortest_one_and_is_replayed():
+    coin = domain("goal C([a,b], tail);")
+    found = solve(coin)
+    assert found.solved and found.replayed and len(found.plan) == 4
+    assert set(found.plan) == {"call_b", "open", "peek", "shout"}
+    for length in range(len(found.plan)):
+        for plan in sequences(list(coin.actions), repeat=length):
+            assert not replays(coin, plan), plan
+
+
+def test_no_plan_within_the_bound_is_said():
+    found = solve(domain("goal B(b, -tail);"), max_depth=4)
+    assert not found.solved and found.plan == () and "no plan" in (found.limit or "")
+
+
+def test_a_goal_true_at_the_start_needs_nothing():
+    coin = domain("goal tail;")
+    assert achieved(coin, initial_state(coin)) and solve(coin).plan == ()
+
+
+@pytest.mark.parametrize(
+    ("text", "message"),
+    [
+        ("fluent p; action go; agent a; go causes q p;", "expected if, found p"),
+        ("fluent p; action go; agent a; executable jump;", "no action called 'jump'"),
+        ("fluent p; agent a; a sings;", "expected 'observes' or 'aware_of'"),
+        ("fluent p; wibble p;", "opens no statement"),
+        ("fluent p; agent a; goal B(a, p;", "expected )"),
+        ("fluent p; agent a; goal p $ q;", "unexpected character '$'"),
+    ],
+)
+def test_what_cannot_be_read_is_refused_at_its_line(text, message):
+    with pytest.raises(TomError) as refused:
+        read_domain(text, "<bad>")
+    assert message in refused.value.message and refused.value.line == 1
+
+
+def test_an_actual_world_left_unsaid_is_refused():
+    with pytest.raises(TomError) as refused:
+        initial_state(read_domain("fluent p, q; agent a; initially p;", "<bad>"))
+    assert "leaves q unsaid" in refused.value.message
+
+
+# ---------------------------------------------------------------------- the benchmarks, read as written
+
+MA_STAR = SHARED / "data" / "planning" / "ma_star"
+QUICK = [
+    *sorted((MA_STAR / "CoinBox").glob("Coin_in_the_Box__pl_[2-5].txt")),
+    *sorted((MA_STAR / "Grapevine" / "Grapevine_3").glob("Grapevine_3__pl_[2-4].txt")),
+    *sorted((MA_STAR / "SC" / "SC_4_1").glob("*__pl_3.txt")),
+]
+
+
+@pytest.mark.skipif(not MA_STAR.is_dir(), reason="the mA* benchmarks are not in ../shared/data/planning")
+@pytest.mark.parametrize("path", QUICK, ids=lambda p: Path(p).stem)
+def test_a_benchmark_instance_is_solved_no_longer_than_its_known_plan_and_replayed(path):
+    found = solve(read_file(str(path)))
+    length = known_length(str(path))
+    assert found.solved and found.replayed
+    assert length is not None and len(found.plan) <= length
