@@ -10,11 +10,14 @@ import pytest
 from tests.support.storytelling import SHARED
 from tomcli.errors import TomError
 from tomcli.planning.mastar import (
+    All,
     B,
     C,
     Lit,
+    Neg,
     achieved,
     apply,
+    atom,
     holds,
     initial_state,
     known_length,
@@ -123,6 +126,16 @@ def test_what_cannot_be_read_is_refused_at_its_line(text, message):
     with pytest.raises(TomError) as refused:
         read_domain(text, "<bad>")
     assert message in refused.value.message and refused.value.line == 1
+
+
+def test_a_belief_of_several_formulas_is_their_conjunction():
+    coin = read_domain("fluent p, q; agent a; initially p, q; goal B(a, p, -q);", "<and>")
+    assert coin.goals == [B("a", All((Lit("p"), Neg(Lit("q")))))]
+
+
+def test_what_initially_leaves_unsaid_is_what_common_knowledge_says():
+    state = initial_state(read_domain("fluent p, q; agent a; initially p; initially C([a], -q);", "<ck>"))
+    assert state.model.labels[state.actual] == {atom("p")}
 
 
 def test_an_actual_world_left_unsaid_is_refused():

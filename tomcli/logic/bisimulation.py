@@ -201,10 +201,12 @@ def fingerprinted(state: EpistemicState, colours: Colours) -> tuple[Hashable, Ep
         number.setdefault(colour[world], len(number))
     labels = {number[colour[w]]: model.labels[w] for w in colour}
     agents = sorted(model.agents)
-    relations: dict[str, set[tuple[World, World]]] = {agent: set() for agent in agents}
+    index: dict[tuple[str, World], list[World]] = {}
     for own, reached in classes:
         for agent, others in zip(agents, reached, strict=True):
-            relations[agent].update((number[own], number[other]) for other in others)
-    return key, EpistemicState(
-        EpistemicModel(tuple(range(len(number))), {a: frozenset(e) for a, e in relations.items()}, labels), 0
-    )
+            index[agent, number[own]] = [number[other] for other in others]
+    relations = {
+        agent: frozenset((w, v) for (a, w), vs in index.items() if a == agent for v in vs) for agent in agents
+    }
+    contracted = EpistemicModel.indexed(tuple(range(len(number))), relations, labels, index)
+    return key, EpistemicState(contracted, 0)

@@ -35,6 +35,20 @@ class EpistemicModel:
     def successors(self, world: World, agent: str) -> Iterable[World]:
         return self._successors.get((agent, world), ())
 
+    @classmethod
+    def indexed(
+        cls,
+        worlds: tuple[World, ...],
+        relations: Mapping[str, frozenset[tuple[World, World]]],
+        labels: Mapping[World, Label],
+        successors: dict[tuple[str, World], list[World]],
+    ) -> EpistemicModel:
+        """A model with its successor index given: an update that builds both at once spares
+        building the index again from the relations (`successors` must say what they say)."""
+        model = cls(worlds, relations, labels)
+        model.__dict__["_successors"] = successors  # what `cached_property` would have stored
+        return model
+
     @cached_property
     def _successors(self) -> dict[tuple[str, World], list[World]]:
         index: dict[tuple[str, World], list[World]] = {}

@@ -194,7 +194,7 @@ def _unary(tokens: _Tokens) -> Formula:
         tokens.take("(")
         agent = tokens.take()
         tokens.take(",")
-        operand = _formula(tokens)
+        operand = _formulas(tokens, ")")  # `B(a, φ, ψ)`: a believes both
         tokens.take(")")
         return B(agent, operand)
     if token == "C" and tokens.peek() == "(":
@@ -374,21 +374,22 @@ def initial_state(domain: Domain) -> EpistemicState:
     for constraint in domain.common:
         assert isinstance(constraint, C)
         if set(constraint.agents) != set(agents):
-            raise TomError(f"common knowledge among some agents only is not read: {constraint}", column=None)
+            raise _unread(domain, f"common knowledge among some agents only is not read: {constraint}")
         known = _knowing_whether(constraint.operand)
         if known is not None:
             knows[known[0]].add(known[1])
         elif propositional(constraint.operand):
             facts.append(constraint.operand)
         else:
-            raise TomError(f"this initial condition is not read: {constraint}", column=None)
-    actual = {lit.fluent: lit.positive for lit in domain.actual}
-    missing = [f for f in domain.fluents if f not in actual]
-    if missing:
-        raise TomError(f"'initially' leaves {', '.join(missing)} unsaid in the actual world", column=None)
+            raise _unread(domain, f"this initial condition is not read: {constraint}")
     fixed = {
         lit.fluent: lit.positive for fact in facts if isinstance(fact, Lit | Neg) for lit in [_literal(fact)]
     }
+    # The actual world: as `initially` says, and where it says nothing, as common knowledge has it.
+    actual = {**fixed, **{lit.fluent: lit.positive for lit in domain.actual}}
+    missing = [f for f in domain.fluents if f not in actual]
+    if missing:
+        raise _unread(domain, f"'initially' leaves {', '.join(missing)} unsaid in the actual world")
     free = [f for f in domain.fluents if f not in fixed]
     worlds: list[dict[str, bool]] = []
     for values in valuations((True, False), repeat=len(free)):
@@ -396,7 +397,7 @@ def initial_state(domain: Domain) -> EpistemicState:
         if all(valued(fact, valuation) for fact in facts):
             worlds.append(valuation)
     if actual not in worlds:
-        raise TomError("the actual world of 'initially' breaks its own common knowledge", column=None)
+        raise _unread(domain, "the actual world of 'initially' breaks its own common knowledge")
     relations = {
         agent: frozenset(
             (u, v)
@@ -411,6 +412,13 @@ def initial_state(domain: Domain) -> EpistemicState:
     }
     model = EpistemicModel(tuple(range(len(worlds))), relations, labels)
     return EpistemicState(model, worlds.index(actual))
+
+
+def _unread(domain: Domain, message: str) -> TomError:
+    """An initial state the reader cannot build, placed in its file."""
+    return TomError(
+        message, column=None, source=domain.source, hint="EFP's finitary S5 initial states are read"
+    )
 
 
 def _knowing_whether(formula: Formula) -> tuple[str, str] | None:

@@ -55,13 +55,13 @@ def product(state: EpistemicState, action: EventModel, contracted: bool = True) 
     seen = action.seen
     number: dict[tuple[World, int], World] = {(state.actual, start): 0}
     order = [(state.actual, start)]
-    edges: dict[str, set[tuple[World, World]]] = {agent: set() for agent in agents}
+    index: dict[tuple[str, World], list[World]] = {}
     for pair in order:  # grows as it is read: the pairs reachable from the actual one
         world, event = pair
         here = number[pair]
         for agent in agents:
             considered = seen(agent, world, event)
-            out = edges[agent]
+            out = index[agent, here] = []
             for other in successors[agent, world]:
                 for seen_event in considered:
                     if not applies[seen_event](other):
@@ -71,11 +71,10 @@ def product(state: EpistemicState, action: EventModel, contracted: bool = True) 
                     if there is None:
                         there = number[target] = len(order)
                         order.append(target)
-                    out.add((here, there))
-    updated = EpistemicModel(
-        worlds=tuple(range(len(order))),
-        relations={agent: frozenset(pairs) for agent, pairs in edges.items()},
-        labels={number[pair]: events[pair[1]].label(pair[0]) for pair in order},
-    )
-    result = EpistemicState(updated, 0)
+                    out.append(there)
+    relations = {
+        agent: frozenset((w, v) for w in range(len(order)) for v in index[agent, w]) for agent in agents
+    }
+    labels = {number[pair]: events[pair[1]].label(pair[0]) for pair in order}
+    result = EpistemicState(EpistemicModel.indexed(tuple(range(len(order))), relations, labels, index), 0)
     return contract(result).state if contracted else result
