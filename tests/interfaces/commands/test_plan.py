@@ -4,8 +4,10 @@ from __future__ import annotations
 
 import json
 
+import pytest
+
 from tests.support.cli import tom
-from tests.support.storytelling import SCENARIOS
+from tests.support.storytelling import SCENARIOS, SHARED
 
 SALLY_ANNE = str(SCENARIOS / "sally_anne.tom")
 GOAL = "A knows where the red cube is."
@@ -78,3 +80,32 @@ def test_acting_as_an_agent_of_the_story_plans_what_she_says():
         "A enters the room.",
         "B announces that the red cube is in box 2.",
     ]
+
+
+# ---------------------------------------------------------------------- mA* domains
+
+COIN = SHARED / "data" / "planning" / "ma_star" / "CoinBox" / "Coin_in_the_Box__pl_3.txt"
+
+
+@pytest.mark.skipif(not COIN.is_file(), reason="the mA* benchmarks are not in ../shared/data/planning")
+def test_without_a_goal_a_domain_file_is_solved_one_json_record_a_file():
+    result = tom("plan", "--json", str(COIN), str(COIN))
+    assert result.returncode == 0, result.stderr
+    records = [json.loads(line) for line in result.stdout.decode().splitlines()]
+    assert len(records) == 2
+    for record in records:
+        assert {"file", "solved", "length", "cost", "plan", "seconds"} <= set(record)
+        assert record["solved"] and record["replayed"] and record["length"] == record["cost"] == 3
+
+
+def test_a_domain_that_cannot_be_read_is_an_error_at_its_line(tmp_path):
+    domain = tmp_path / "bad.txt"
+    domain.write_text("fluent p;\nagent a;\nexecutable jump;\n")
+    result = tom("plan", str(domain))
+    assert result.returncode == 1
+    assert f"{domain}:3: error: no action called 'jump'" in result.stderr.decode()
+
+
+def test_a_story_without_a_goal_is_a_usage_error():
+    result = tom("plan", SALLY_ANNE)
+    assert result.returncode == 2 and "--goal" in result.stderr.decode()
