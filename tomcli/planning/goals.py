@@ -35,7 +35,8 @@ class Clause:
 def clauses(story: Story, goal: ast.Goal, everyone: tuple[str, ...]) -> tuple[Clause, ...]:
     """The goal's clauses on this story; `everyone`: the agents `Everyone …` means.
 
-    Raises `TomError` for a name the story does not know, or a formula with a variable.
+    Raises `TomError` for a formula with a variable; a name the story does not know is refused
+    when a clause is first decided (`Clause.holds`).
     """
     return tuple(_clause(story, wanted, everyone) for wanted in goal.clauses)
 
@@ -80,7 +81,6 @@ def _clause(story: Story, wanted: ast.Wanted, everyone: tuple[str, ...]) -> Clau
             column=None,
             hint="name every constant, e.g. 'B_Anne In(marble, box)'",
         )
-    ask(story, question)  # an unknown name is refused now, not in the middle of the search
     return Clause(_said(question, wanted.negated), (question,), wanted.negated)
 
 

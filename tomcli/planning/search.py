@@ -159,7 +159,10 @@ def plan(
     wanted = parse_goal(goal) if isinstance(goal, str) else goal
     start = _on_the_general_engine(session)
     everyone = tuple(sorted(a for a in start.world.agents if a != robot))
-    said = listing(clause.said for clause in clauses(start, wanted, everyone))  # refuses bad names now
+    first = clauses(start, wanted, everyone)
+    for clause in first:
+        clause.holds(start)  # a name the story does not know is refused now, not mid-search
+    said = listing(clause.said for clause in first)
     objects = objects_of(wanted)
     colours: Colours = {}
     numbers = count()
