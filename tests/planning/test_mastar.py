@@ -134,13 +134,21 @@ def test_a_belief_of_several_formulas_is_their_conjunction():
 
 
 def test_what_initially_leaves_unsaid_is_what_common_knowledge_says():
-    state = initial_state(read_domain("fluent p, q; agent a; initially p; initially C([a], -q);", "<ck>"))
+    state = initial_state(
+        read_domain("fluent p, q; agent a; initially p; initially C([a], -q); goal p;", "<ck>")
+    )
     assert state.model.labels[state.actual] == {atom("p")}
+
+
+def test_a_file_with_no_goal_is_no_problem_to_solve():
+    with pytest.raises(TomError) as refused:
+        read_domain("fluent p; agent a; initially p;", "<no goal>")
+    assert "no goal" in refused.value.message and refused.value.hint
 
 
 def test_an_actual_world_left_unsaid_is_refused():
     with pytest.raises(TomError) as refused:
-        initial_state(read_domain("fluent p, q; agent a; initially p;", "<bad>"))
+        initial_state(read_domain("fluent p, q; agent a; initially p; goal p;", "<bad>"))
     assert "leaves q unsaid" in refused.value.message
 
 

@@ -270,6 +270,10 @@ def read_domain(text: str, source: str = "<domain>") -> Domain:
             _statement(domain, _Tokens(statement, line))
         except TomError as error:
             raise error.at(source, line, statement) from None
+    if not domain.goals:
+        raise TomError(
+            "the domain states no goal", column=None, source=source, hint="an mA* problem ends with 'goal φ;'"
+        )
     return domain
 
 

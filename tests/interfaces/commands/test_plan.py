@@ -69,9 +69,11 @@ def test_a_bad_goal_is_an_error_placed_in_the_goal_without_a_traceback():
     )
 
 
-def test_an_unknown_cost_is_refused_with_the_measures():
+def test_an_unknown_cost_or_a_name_that_is_no_agent_s_is_a_usage_error():
     result = tom("plan", SALLY_ANNE, "--goal", GOAL, "--cost", "minutes")
-    assert result.returncode == 1 and "people, utterances, words, steps" in result.stderr.decode()
+    assert result.returncode == 2 and "people, utterances, words, steps" in result.stderr.decode()
+    result = tom("plan", SALLY_ANNE, "--goal", GOAL, "--as", "robot")
+    assert result.returncode == 2 and "capitalised" in result.stderr.decode()
 
 
 def test_acting_as_an_agent_of_the_story_plans_what_she_says():

@@ -8,6 +8,7 @@ comments, which a story ignores.
 from __future__ import annotations
 
 import json
+import re
 from typing import Annotated
 
 import typer
@@ -102,6 +103,11 @@ def plan_command(
     if len(files) != 1:
         usage_error("a story is planned for one file at a time: give one story file with --goal")
     story = files[0]
+    measures = [m.strip() for m in cost.split(",") if m.strip()]
+    if not measures or any(m not in MEASURES for m in measures):
+        usage_error(f"--cost takes measures among {', '.join(MEASURES)}, most important first, not '{cost}'")
+    if not re.fullmatch(r"[A-Z][\w'-]*", actor):
+        usage_error(f"--as takes an agent's name, a capitalised word ('Robot', 'Anne'), not '{actor}'")
     source = source_name(story)
     session = Session(
         source, open_containers=containers is Containers.open, trust=trust, limits=Limits(max_worlds, timeout)
