@@ -205,8 +205,5 @@ def fingerprinted(state: EpistemicState, colours: Colours) -> tuple[Hashable, Ep
     for own, reached in classes:
         for agent, others in zip(agents, reached, strict=True):
             index[agent, number[own]] = [number[other] for other in others]
-    relations = {
-        agent: frozenset((w, v) for (a, w), vs in index.items() if a == agent for v in vs) for agent in agents
-    }
-    contracted = EpistemicModel.indexed(tuple(range(len(number))), relations, labels, index)
+    contracted = EpistemicModel.indexed(tuple(range(len(number))), agents, labels, index)
     return key, EpistemicState(contracted, 0)

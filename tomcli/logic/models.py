@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from collections import deque
-from collections.abc import Hashable, Iterable, Mapping
+from collections.abc import Hashable, Iterable, Iterator, Mapping
 from dataclasses import dataclass
 from functools import cached_property
 from typing import TypeVar
@@ -15,6 +15,33 @@ from tomcli.logic.semantics import holds
 World = int
 Label = frozenset[GroundAtom]
 Copy = TypeVar("Copy", bound=Hashable)  # a world of the product before renumbering, e.g. (w, 2)
+
+
+class _Relations(Mapping[str, frozenset[tuple[World, World]]]):
+    """Each agent's relation as a set of pairs, made from a successor index when first read."""
+
+    def __init__(
+        self, agents: tuple[str, ...], worlds: tuple[World, ...], index: dict[tuple[str, World], list[World]]
+    ) -> None:
+        self._agents, self._worlds, self._index = agents, worlds, index
+        self._made: dict[str, frozenset[tuple[World, World]]] = {}
+
+    def __getitem__(self, agent: str) -> frozenset[tuple[World, World]]:
+        if agent not in self._agents:
+            raise KeyError(agent)
+        made = self._made.get(agent)
+        if made is None:
+            index = self._index
+            made = self._made[agent] = frozenset(
+                (w, v) for w in self._worlds for v in index.get((agent, w), ())
+            )
+        return made
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self._agents)
+
+    def __len__(self) -> int:
+        return len(self._agents)
 
 
 @dataclass(frozen=True)
@@ -39,13 +66,13 @@ class EpistemicModel:
     def indexed(
         cls,
         worlds: tuple[World, ...],
-        relations: Mapping[str, frozenset[tuple[World, World]]],
+        agents: Iterable[str],
         labels: Mapping[World, Label],
         successors: dict[tuple[str, World], list[World]],
     ) -> EpistemicModel:
-        """A model with its successor index given: an update that builds both at once spares
-        building the index again from the relations (`successors` must say what they say)."""
-        model = cls(worlds, relations, labels)
+        """A model given by its successor index, as an update builds it: the relations are made
+        from the index only if something asks for them (most searches never do)."""
+        model = cls(worlds, _Relations(tuple(agents), worlds, successors), labels)
         model.__dict__["_successors"] = successors  # what `cached_property` would have stored
         return model
 

@@ -72,9 +72,6 @@ def product(state: EpistemicState, action: EventModel, contracted: bool = True) 
                         there = number[target] = len(order)
                         order.append(target)
                     out.append(there)
-    relations = {
-        agent: frozenset((w, v) for w in range(len(order)) for v in index[agent, w]) for agent in agents
-    }
     labels = {number[pair]: events[pair[1]].label(pair[0]) for pair in order}
-    result = EpistemicState(EpistemicModel.indexed(tuple(range(len(order))), relations, labels, index), 0)
+    result = EpistemicState(EpistemicModel.indexed(tuple(range(len(order))), agents, labels, index), 0)
     return contract(result).state if contracted else result
