@@ -62,6 +62,7 @@ def test_help_lists_every_command():
         "listen",
         "shell",
         "track",
+        "plan",
     ]
 
 

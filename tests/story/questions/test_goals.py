@@ -73,3 +73,10 @@ def test_an_attitude_changes_no_belief_and_the_last_word_stands():
 
 def test_an_attitude_is_answered_off_the_model():
     assert off_the_model(ast.Likes(ast.Name("Anne"), ast.Name("apple"))) is not None
+
+
+def test_why_after_a_liking_quotes_the_sentence_that_told_it():
+    session = tell("Ella loves the asparagus.\nElla hates the asparagus.")
+    assert answer(session, "Does Ella like the asparagus?") is False  # told of no one else: still answered
+    (why,) = session.feed("Why?")
+    assert why.say == "The story said so: Ella hates the asparagus (line 2)."
