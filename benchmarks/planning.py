@@ -1,6 +1,7 @@
 """How `tom plan` does on the mA* benchmarks of EFP and deep: plan lengths and seconds per instance.
 
     .venv/bin/python benchmarks/planning.py [--data ../shared/data/planning] [--longest 7] [--seconds 120]
+                                            [--instances GLOB] [--no-header]
 
 Reads every instance of Coin in the Box, Grapevine, SC and CC (as their authors wrote them, under
 `ma_star/` of the data folder; never copied into the project) whose name carries a known plan
@@ -33,11 +34,12 @@ DEEP = {
 }
 
 
-def instances(data: Path, longest: int) -> list[Path]:
-    """The instances of the four domains whose known plan is at most `longest` actions long."""
+def instances(data: Path, longest: int, matching: str) -> list[Path]:
+    """The instances of the four domains whose known plan is at most `longest` actions long (and
+    whose name matches `matching`)."""
     found = []
     for domain in DOMAINS:
-        for path in sorted((data / "ma_star" / domain).rglob("*__pl_*.txt")):
+        for path in sorted((data / "ma_star" / domain).rglob(f"{matching}__pl_*.txt")):
             known = re.search(r"__pl_(\d+)$", path.stem)
             if known and int(known[1]) <= longest:
                 found.append(path)
@@ -67,12 +69,15 @@ def main() -> None:
     parser.add_argument("--data", type=Path, default=ROOT.parent / "shared" / "data" / "planning")
     parser.add_argument("--longest", type=int, default=7, help="the longest known plan to try")
     parser.add_argument("--seconds", type=float, default=120.0, help="the time one instance may take")
+    parser.add_argument("--instances", default="*", metavar="GLOB", help="only the instances named so")
+    parser.add_argument("--no-header", action="store_true", help="the rows only (to add to a table)")
     options = parser.parse_args()
-    paths = instances(options.data, options.longest)
+    paths = instances(options.data, options.longest, options.instances)
     if not paths:
         sys.exit(f"no mA* instances under {options.data / 'ma_star'}: the benchmark data is not there")
-    print("| instance | known | found | replayed | states | seconds | deep (stored) |")
-    print("| --- | --- | --- | --- | --- | --- | --- |")
+    if not options.no_header:
+        print("| instance | known | found | replayed | states | seconds | deep (stored) |")
+        print("| --- | --- | --- | --- | --- | --- | --- |")
     for path in paths:
         known = path.stem.rsplit("__pl_", 1)[1]
         record = solved(path, options.seconds)

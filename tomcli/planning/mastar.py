@@ -312,7 +312,9 @@ def _condition(tokens: _Tokens) -> Formula:
 def _statement(domain: Domain, tokens: _Tokens) -> None:
     head = tokens.take()
     if head == "fluent":
-        domain.fluents += _names(tokens)
+        domain.fluents += [
+            name for name in _names(tokens) if name not in domain.fluents
+        ]  # CC names one twice
     elif head == "action":
         domain.actions.update((name, Action(name)) for name in _names(tokens))
     elif head == "agent":
