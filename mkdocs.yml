@@ -50,6 +50,7 @@ nav:
       - Speech and Pepper: guide/speech.md
       - Telling, trust and plausibility: guide/telling.md
       - The robot's own mind: guide/mind.md
+      - Goals and plans: guide/planning.md
       - The Python API: guide/python-api.md
   - Reference:
       - The tom command: reference/cli.md

@@ -111,7 +111,7 @@ SAME = [
     ),
     ("Aiden adores the tangerine.", "Aiden loves the tangerine."),  # a liking changes no belief
     ("Aiden enjoys the tangerine.", "Aiden loves the tangerine."),
-    ("Aiden despised the tangerine.", "Aiden loves the tangerine."),
+    ("Aiden despised the tangerine.", "Aiden hates the tangerine."),  # a disliking, read as such
     # telling
     (
         "Anne phoned Sally, and told her that the marble is in the box.",
