@@ -23,13 +23,14 @@ from lark import Lark
 GRAMMAR_NAME = "tom.lark"
 
 
-def grammar_path() -> Path:
-    """The grammar inside the installed package, or at the top of a source checkout."""
+def grammar_path(name: str = GRAMMAR_NAME) -> Path:
+    """The grammar (the story language's, unless another is named: the planners' domains have
+    their own) inside the installed package, or at the top of a source checkout."""
     here = Path(__file__).resolve().parent.parent
-    for candidate in (here / "grammar" / GRAMMAR_NAME, here.parent / "grammar" / GRAMMAR_NAME):
+    for candidate in (here / "grammar" / name, here.parent / "grammar" / name):
         if candidate.is_file():
             return candidate
-    raise FileNotFoundError(f"cannot find {GRAMMAR_NAME} near {here}")
+    raise FileNotFoundError(f"cannot find {name} near {here}")
 
 
 # ---------------------------------------------------------------- terminals

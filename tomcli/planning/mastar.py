@@ -532,6 +532,7 @@ class Solution:
     explored: int
     replayed: bool
     limit: str | None = None
+    cost: int | None = None  # what the plan costs, where actions cost more than one each
 
     def to_json(self) -> dict:
         """The record `tom plan FILE --json` prints: the issue's shape."""
@@ -539,7 +540,7 @@ class Solution:
             "file": self.source,
             "solved": self.solved,
             "length": len(self.plan),
-            "cost": len(self.plan),
+            "cost": len(self.plan) if self.cost is None else self.cost,
             "plan": list(self.plan),
             "seconds": round(self.seconds, 3),
             "explored": self.explored,
