@@ -246,7 +246,8 @@ class _Reader(Transformer):
         if owner is None:
             raise self._error(f"the action {name!r} has no _owner", meta.line, meta.column)
         known = {e.name for e in events}
-        named = [*fields.get("designated", ()), *(n for c in fields.get("reachability", ()) for g in c.groups for n in g)]
+        classes = fields.get("reachability", ())
+        named = [*fields.get("designated", ()), *(n for c in classes for g in c.groups for n in g)]
         for event in named:
             if event not in known:
                 raise self._error(

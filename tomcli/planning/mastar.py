@@ -545,6 +545,7 @@ class Solution:
             "seconds": round(self.seconds, 3),
             "explored": self.explored,
             "replayed": self.replayed,
+            **({} if self.solved else {"reason": self.limit}),
         }
 
 

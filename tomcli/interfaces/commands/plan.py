@@ -25,7 +25,8 @@ from tomcli.interfaces.outputs import usage_error
 from tomcli.interfaces.stories import report, tell_lines
 from tomcli.language.ast import TrustPolicy
 from tomcli.logic.engines import MAX_WORLDS
-from tomcli.planning.mastar import DOMAIN_STATES, DOMAIN_STEPS, read_domain, solve
+from tomcli.planning import maepl
+from tomcli.planning.mastar import DOMAIN_STATES, DOMAIN_STEPS, Solution, read_domain, solve
 from tomcli.planning.search import MAX_NODES, MAX_STEPS, ROBOT, Plan, plan
 from tomcli.planning.steps import DEFAULT_COST, MEASURES
 from tomcli.sources import source_name, story_lines
@@ -38,8 +39,8 @@ def plan_command(
     files: Annotated[
         list[str],
         typer.Argument(
-            help="The story file (.tom; '-' reads standard input), with --goal; without it, mA* "
-            "domain files (EFP, deep), each solved on its own."
+            help="The story file (.tom; '-' reads standard input), with --goal; without it, "
+            "planning domain files, each solved on its own: mA* (EFP, deep) or .maepl (KR 2021)."
         ),
     ],
     goal: Annotated[
@@ -147,14 +148,12 @@ def _planned(
 
 
 def _domains(files: list[str], max_steps: int | None, max_states: int | None, json_out: bool) -> int:
-    """Solve each mA* domain file in turn; exit 1 if any is unsolved or cannot be read."""
+    """Solve each domain file in turn (a `.maepl` one as the KR 2021 planner writes them, any other
+    as mA*); exit 1 if any is unsolved or cannot be read."""
     failed = False
     for path in files:
         try:
-            domain = read_domain("\n".join(story_lines(path)), source_name(path))
-            found = solve(
-                domain, DOMAIN_STEPS if max_steps is None else max_steps, max_states or DOMAIN_STATES
-            )
+            found = _solved(path, max_steps, max_states)
         except TomError as error:
             report(error)
             failed = True
@@ -165,8 +164,17 @@ def _domains(files: list[str], max_steps: int | None, max_states: int | None, js
         elif found.solved:
             replayed = "replayed" if found.replayed else "NOT replayed"
             took = f"{found.seconds:.2f} s, {found.explored} states, {replayed}"
-            print(f"{found.source}: {len(found.plan)} actions ({took})")
+            costs = "" if found.cost is None else f", cost {found.cost}"
+            print(f"{found.source}: {len(found.plan)} actions{costs} ({took})")
             print(f"  {' '.join(found.plan) or '(nothing to do)'}", flush=True)
         else:
             print(f"{found.source}: no plan ({found.limit}; {found.seconds:.2f} s)", flush=True)
     return 1 if failed else 0
+
+
+def _solved(path: str, max_steps: int | None, max_states: int | None) -> Solution:
+    text, source = "\n".join(story_lines(path)), source_name(path)
+    if path.endswith(".maepl"):
+        return maepl.solve(maepl.read_problem(text, source), max_states or maepl.MAEPL_STATES)
+    domain = read_domain(text, source)
+    return solve(domain, DOMAIN_STEPS if max_steps is None else max_steps, max_states or DOMAIN_STATES)
