@@ -6,6 +6,7 @@ import json
 
 import pytest
 
+from tests.planning.test_maepl import DOORS, line
 from tests.support.cli import tom
 from tests.support.storytelling import SCENARIOS, SHARED
 
@@ -106,6 +107,33 @@ def test_a_domain_that_cannot_be_read_is_an_error_at_its_line(tmp_path):
     result = tom("plan", str(domain))
     assert result.returncode == 1
     assert f"{domain}:3: error: no action called 'jump'" in result.stderr.decode()
+
+
+def test_a_maepl_file_is_solved_and_its_record_printed(tmp_path):
+    domain = tmp_path / "line.maepl"
+    domain.write_text(line(4))
+    result = tom("plan", "--json", str(domain))
+    assert result.returncode == 0, result.stderr
+    record = json.loads(result.stdout)
+    assert record["file"] == str(domain) and record["solved"] and record["replayed"]
+    assert (record["length"], record["cost"]) == (3, 300)
+    assert record["plan"] == ["throw(c0,c1,s,a)", "throw(c1,c2,s,b)", "throw(c2,c3,s,a)"]
+
+
+def test_a_maepl_file_that_needs_a_branching_policy_exits_1_and_says_so(tmp_path):
+    domain = tmp_path / "doors.maepl"
+    domain.write_text(DOORS % {"announce": "false"})
+    result = tom("plan", str(domain))
+    assert result.returncode == 1 and "policy that branches" in result.stdout.decode()
+
+
+def test_a_maepl_file_that_cannot_be_read_is_an_error_at_its_line_and_column(tmp_path):
+    domain = tmp_path / "bad.maepl"
+    domain.write_text("_domain D {\n  _types = [agent\n")
+    result = tom("plan", str(domain))
+    assert result.returncode == 1
+    assert f"{domain}:2:13: error: unexpected end of file" in result.stderr.decode()
+    assert "Traceback" not in result.stderr.decode()
 
 
 def test_a_story_without_a_goal_is_a_usage_error():
