@@ -1,7 +1,7 @@
 """How `tom plan` does on the mA* benchmarks of EFP and deep: plan lengths and seconds per instance.
 
     .venv/bin/python benchmarks/planning.py [--data ../shared/data/planning] [--longest 7] [--seconds 120]
-                                            [--instances GLOB] [--no-header]
+                                            [--instances GLOB] [--no-header] [--kr2021]
 
 Reads every instance of Coin in the Box, Grapevine, SC and CC (as their authors wrote them, under
 `ma_star/` of the data folder; never copied into the project) whose name carries a known plan
@@ -10,6 +10,10 @@ runs past `--seconds` is stopped without stopping the rest), and prints a Markdo
 known length, the length found, whether the plan was replayed to the goal from the initial state,
 the states kept and the seconds.  deep's own stored breadth-first figures (its README; hardware
 not stated) are printed beside the instances they name.
+
+With `--kr2021`, the KR 2021 planner's instances instead (`kr2021/`: Coin_Flip 1–50, MAPF 1–27,
+`.maepl`), each solved the same way, with the cost of the plan found, beside that planner's own
+timings as the data's README stores them (its kr_2021 branch built -O3 on this machine).
 """
 
 from __future__ import annotations
@@ -32,6 +36,10 @@ DEEP = {
     "Grapevine_5__pl_4": 120.0,
     "CC_3_3_3__pl_7": 46.0,
 }
+
+# The KR 2021 planner's stored timings (the planning data's README): instance -> seconds.
+KR2021 = {"MAPF_10": 0.96, "MAPF_15": 12.3, "MAPF_19": 80.0, "MAPF_21": 104.0}
+KR2021_COIN_FLIP = 6.5  # all 50 Coin_Flip instances, in all (the largest 0.58 s)
 
 
 def instances(data: Path, longest: int, matching: str) -> list[Path]:
@@ -64,6 +72,40 @@ def solved(path: Path, seconds: float) -> dict | None:
     return json.loads(done.stdout)
 
 
+def kr2021_instances(data: Path, matching: str) -> list[Path]:
+    """Coin_Flip and MAPF, in the order of their numbers."""
+    found = []
+    for domain in ("Coin_Flip", "MAPF"):
+        paths = (data / "kr2021" / domain).glob(f"{matching}.maepl")
+        found += sorted(paths, key=lambda path: int(path.stem.rsplit("_", 1)[1]))
+    return found
+
+
+def kr2021_table(paths: list[Path], seconds: float, header: bool) -> None:
+    """One row an instance, then the Coin_Flip instances' total beside the planner's."""
+    if header:
+        print("| instance | found | cost | replayed | states | seconds | KR 2021 planner (stored) |")
+        print("| --- | --- | --- | --- | --- | --- | --- |")
+    coin_flip = 0.0
+    for path in paths:
+        record = solved(path, seconds)
+        stored = f"{KR2021[path.stem]:g} s" if path.stem in KR2021 else ""
+        if record is None:
+            print(f"| {path.stem} | > {seconds:g} s | | | | | {stored} |", flush=True)
+            continue
+        if path.stem.startswith("Coin_Flip"):
+            coin_flip += record["seconds"]
+        if not record.get("solved"):
+            reason = (record.get("reason") or record.get("error", "")).split(":")[0]
+            row = f"none: {reason} | | | {record['explored']} | {record['seconds']:.2f}"
+        else:
+            row = f"{record['length']} | {record['cost']} | {'yes' if record['replayed'] else 'NO'}"
+            row += f" | {record['explored']} | {record['seconds']:.2f}"
+        print(f"| {path.stem} | {row} | {stored} |", flush=True)
+    if coin_flip:
+        print(f"| Coin_Flip, all | | | | | {coin_flip:.2f} | {KR2021_COIN_FLIP:g} s |")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--data", type=Path, default=ROOT.parent / "shared" / "data" / "planning")
@@ -71,7 +113,14 @@ def main() -> None:
     parser.add_argument("--seconds", type=float, default=120.0, help="the time one instance may take")
     parser.add_argument("--instances", default="*", metavar="GLOB", help="only the instances named so")
     parser.add_argument("--no-header", action="store_true", help="the rows only (to add to a table)")
+    parser.add_argument("--kr2021", action="store_true", help="the KR 2021 planner's .maepl instances")
     options = parser.parse_args()
+    if options.kr2021:
+        found = kr2021_instances(options.data, options.instances)
+        if not found:
+            sys.exit(f"no .maepl instances under {options.data / 'kr2021'}: the benchmark data is not there")
+        kr2021_table(found, options.seconds, not options.no_header)
+        return
     paths = instances(options.data, options.longest, options.instances)
     if not paths:
         sys.exit(f"no mA* instances under {options.data / 'ma_star'}: the benchmark data is not there")
