@@ -244,6 +244,8 @@ def place(text: str, marker: str) -> tuple[int, int]:
         ("[ at(c0) ]", "[ at(c0) ! ]", "!", "character '!'"),
         ("_designated_worlds = [ w0 ]", "_designated_worlds = [ w9 ]", "w9", "'w9'"),
         ("(up), (down)", "(up), (sideways)", "_action", "'sideways'"),
+        ("_goal = [ at(c1) ]", "_goal = [ at(c1, c0) ]", "at(c1, c0)", "takes 1 argument(s), not 2"),
+        ("next(c1, c2)", "nxt(c1, c2)", "nxt", "'nxt' is not declared"),
     ],
 )
 def test_what_cannot_be_read_is_an_error_at_its_line_and_column(old, new, marker, words):
@@ -254,6 +256,14 @@ def test_what_cannot_be_read_is_an_error_at_its_line_and_column(old, new, marker
     assert (error.source, error.line, error.column) == ("bad.maepl", *place(text, marker))
     assert words in error.message and error.hint
     assert "bad.maepl" in error.render()
+
+
+def test_a_belief_of_no_agent_is_refused_not_read_as_true():
+    text = (DOORS % {"announce": "false"}).replace("BELIEVES(b", "BELIEVES(c")
+    with pytest.raises(TomError) as raised:
+        read_problem(text, "doors.maepl")
+    assert (raised.value.line, raised.value.column) == place(text, "BELIEVES(c")
+    assert raised.value.expected == "a, b"
 
 
 def test_a_file_that_ends_too_soon_says_what_was_expected():

@@ -137,6 +137,7 @@ class Problem:
     designated: tuple[str, ...]
     reachability: tuple[Classes, ...]
     goals: tuple[Pattern, ...]
+    propositions: tuple[tuple[str, int], ...] = ()  # declared: name and arity
 
 
 def _items(tree_items: list[Any], kind: type) -> list[Any]:
@@ -310,6 +311,7 @@ class _Reader(Transformer):
             fields.get("designated_worlds", ()),
             fields.get("reachability", ()),
             fields.get("goal", ()),
+            tuple((name, len(typed)) for name, typed in domain_fields.get("propositions", ())),
         )
 
     def _error(self, message: str, line: int, column: int) -> TomError:
@@ -388,34 +390,71 @@ def _terminal(name: str) -> str:
 
 
 def _check(problem: Problem, text: str) -> None:
-    """What the grammar cannot say: the worlds a problem names must be declared, and it needs a
-    designated world and a goal."""
+    """What the grammar cannot say: every world, agent and proposition a file names must be
+    declared (else it would be read as false, which its writer did not mean)."""
     worlds = {w.name for w in problem.worlds}
     named = [*problem.designated, *(n for c in problem.reachability for g in c.groups for n in g)]
     for name in named:
         if name not in worlds:
-            raise _placed(f"the world {name!r} is named but not declared with _world", text, name, problem)
+            message = f"the world {name!r} is named but not declared"
+            raise _placed(message, text, _word(name), problem, "_world NAME [ atoms ] before it is named")
+    agents = {c.agent for c in problem.reachability}
+    for agent in (b.agent for goal in problem.goals for b in _parts(goal) if isinstance(b, Believes)):
+        if agent not in agents:
+            message = f"{agent!r} is no agent of the problem: none has a _reachability"
+            raise _placed(
+                message, text, rf"BELIEVES\s*\(\s*{re.escape(agent)}\b", problem, ", ".join(sorted(agents))
+            )
+    declared = dict(problem.propositions)
+    for pred in _predicates(problem):
+        if declared and declared.get(pred.name) != len(pred.args):
+            if pred.name in declared:
+                message = f"{pred.name!r} takes {declared[pred.name]} argument(s), not {len(pred.args)}"
+            else:
+                message = f"the proposition {pred.name!r} is not declared"
+            where = r"[\s,]*".join([rf"{re.escape(pred.name)}\s*\(", *map(re.escape, pred.args), r"\)"])
+            raise _placed(message, text, where, problem, "a proposition of _propositions, as declared")
     if not problem.designated:
-        raise _placed("the problem designates no world", text, "_problem", problem)
+        raise _placed("the problem designates no world", text, r"_problem", problem, "_designated_worlds")
     if not problem.goals:
-        raise _placed("the problem states no goal", text, "_problem", problem)
+        raise _placed("the problem states no goal", text, r"_problem", problem, "_goal = [ … ]")
 
 
-def _placed(message: str, text: str, word: str, problem: Problem) -> TomError:
-    """An error placed at the word's first use in the problem (after `_problem`)."""
-    start = text.rfind("_problem")
-    found = re.compile(rf"(?<![\w]){re.escape(word)}(?![\w])").search(text, max(start, 0))
-    at = found.start() if found else max(start, 0)
+def _word(name: str) -> str:
+    """A name as a whole word after the problem begins."""
+    return rf"_problem[\s\S]*?(?<!\w)(?P<at>{re.escape(name)})(?!\w)"
+
+
+def _parts(pattern: Pattern) -> list[Pattern]:
+    """The pattern and every pattern inside it."""
+    match pattern:
+        case Not(operand) | Believes(_, operand):
+            return [pattern, *_parts(operand)]
+        case And(operands) | Or(operands):
+            return [pattern, *(p for o in operands for p in _parts(o))]
+    return [pattern]
+
+
+def _predicates(problem: Problem) -> list[Pred]:
+    """Every proposition the file uses: in goals, worlds and actions' events."""
+    patterns = [*problem.goals, *(e.precondition for a in problem.actions for e in a.events)]
+    atoms = [*problem.everywhere, *(p for w in problem.worlds for p in w.atoms)]
+    atoms += [p for a in problem.actions for e in a.events for p in (*e.adds, *e.deletes)]
+    return [*atoms, *(p for pattern in patterns for p in _parts(pattern) if isinstance(p, Pred))]
+
+
+def _placed(message: str, text: str, where: str, problem: Problem, expected: str) -> TomError:
+    """An error at the first place the pattern matches (its group `at`, if it has one)."""
+    found = re.search(where, text)
+    at = (found.start("at") if "at" in found.groupdict() else found.start()) if found else 0
     line = text.count("\n", 0, at) + 1
-    column = at - (text.rfind("\n", 0, at) + 1) + 1
     return TomError(
         message,
         line=line,
-        column=column,
-        width=len(word),
+        column=at - (text.rfind("\n", 0, at) + 1) + 1,
         source=problem.source,
         text=text.splitlines()[line - 1] if text else "",
-        expected="_world NAME [ atoms ] for each world it names; _designated_worlds and _goal",
+        expected=expected,
         hint=HINT,
     )
 
