@@ -182,6 +182,14 @@ def test_the_initial_state_has_the_worlds_and_who_tells_them_apart():
     assert sorted(model.successors(0, "a")) == [0] and sorted(model.successors(0, "b")) == [0, 1]
 
 
+@pytest.mark.parametrize(("reflexivity", "considered"), [("false", []), ("true", [1])])
+def test_a_world_in_no_group_is_possible_from_itself_only_with_reflexivity(reflexivity, considered):
+    text = (DOORS % {"announce": "false"}).replace("b = { (w0 w1) }", "b = { (w0) }")
+    text = text.replace("_reflexivity = false", f"_reflexivity = {reflexivity}")
+    model = compile_problem(read_problem(text)).starts[0].model
+    assert sorted(model.successors(1, "b")) == considered
+
+
 def test_who_throws_learns_how_the_coin_landed_and_the_other_does_not():
     compiled = compile_problem(read_problem(line(2)))
     (throw,) = compiled.actions

@@ -138,6 +138,7 @@ class Problem:
     reachability: tuple[Classes, ...]
     goals: tuple[Pattern, ...]
     propositions: tuple[tuple[str, int], ...] = ()  # declared: name and arity
+    reflexive: bool = False  # `_reflexivity = true`: every world is also possible from itself
 
 
 def _items(tree_items: list[Any], kind: type) -> list[Any]:
@@ -312,6 +313,7 @@ class _Reader(Transformer):
             fields.get("reachability", ()),
             fields.get("goal", ()),
             tuple((name, len(typed)) for name, typed in domain_fields.get("propositions", ())),
+            fields.get("reflexivity", False),
         )
 
     def _error(self, message: str, line: int, column: int) -> TomError:
@@ -558,8 +560,9 @@ def _initial_model(problem: Problem) -> EpistemicModel:
         for w, spec in enumerate(problem.worlds)
     }
     names = {spec.name: w for w, spec in enumerate(problem.worlds)}
+    itself = {(w, w) for w in names.values()} if problem.reflexive else set()
     relations = {
-        c.agent: frozenset((names[u], names[v]) for group in c.groups for u in group for v in group)
+        c.agent: frozenset((names[u], names[v]) for group in c.groups for u in group for v in group) | itself
         for c in problem.reachability
     }
     return EpistemicModel(tuple(range(len(problem.worlds))), relations, labels)
