@@ -86,3 +86,13 @@ def test_a_sight_of_what_is_not_a_container_is_refused_with_a_hint(line, says, h
         session.feed(line)
     assert says in refused.value.message and hint in (refused.value.hint or "")
     assert session.story.mark() == 2 and session.story.conversation.unseen == {}
+
+
+@pytest.mark.parametrize("line", ["Bob cannot see the basket.", "Bob can see the basket again."])
+def test_an_agent_the_story_never_brought_in_is_refused_not_invented(line):
+    """Guards against a confident wrong answer: the sentence made up a Bob who had never been in
+    the room, and `Who knows where the cube is?` then counted him among those who know."""
+    session = tell("Sally and Anne are in the room.\nSally puts the cube in the box.")
+    with pytest.raises(TomError, match="Bob is not in the room, so cannot"):
+        session.feed(line, 3)
+    assert say(session, "Who knows where the cube is?") == "Anne and Sally know where the cube is."

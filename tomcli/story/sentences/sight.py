@@ -15,7 +15,7 @@ from tomcli.errors import pointing_at
 from tomcli.language import ast
 from tomcli.logic.actions import Action, Witnessed
 from tomcli.logic.formulas import IN, Atom, Sees
-from tomcli.story import english
+from tomcli.story import checks, english
 from tomcli.story.handlers import Explained, StoryContext, handles
 
 
@@ -33,6 +33,9 @@ def _sight(s: ast.Unseen) -> tuple[ast.Name, str]:
 
 @handles(ast.Unseen, explained=Explained(outing=_outing, sight=_sight))
 def unseen(story: StoryContext, s: ast.Unseen) -> None:
+    # An agent the story has not brought in would be invented here, believing whatever is so.
+    container = english.the(s.container.text)
+    checks.present(story.world, s.agent, f"see {container} again" if s.seen else f"stop seeing {container}")
     known = story.world.things.get(s.container.text)
     if known is not None and known in story.world.objects:
         raise pointing_at(
