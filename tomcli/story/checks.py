@@ -41,6 +41,19 @@ def present(world: World, name: ast.Name, doing: str, also: str | None = None) -
     )
 
 
+def introduced(world: World, name: ast.Name, doing: str) -> None:
+    """Refuse a sentence about an agent no earlier sentence brought into the story: it would make
+    up one who, never having missed anything, believes whatever is so."""
+    if world.agents.get(name.text) is not None:
+        return
+    raise pointing_at(
+        f"{name.text} is not in the story yet, so cannot {doing}",
+        name,
+        expected="an agent the story has brought in",
+        hint=f"bring {name.text} in first: '{name.text} is in the room.' or '{name.text} enters the room.'",
+    )
+
+
 def outside(world: World, name: ast.Name, room: str) -> None:
     """Refuse entering a room one is already in."""
     agent = world.agents.get(name.text)

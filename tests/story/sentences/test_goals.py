@@ -6,7 +6,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from tests.support.storytelling import tell
+from tests.support.storytelling import say, tell
 from tomcli.errors import TomError
 from tomcli.language import ast
 from tomcli.language.parser import parse_line
@@ -60,3 +60,12 @@ def test_a_desire_survives_a_story_told_again():
 def test_every_form_of_the_verb_names_the_same_object(verb):
     (desire,) = parse_line(f"Sally {verb} the red cube.")
     assert isinstance(desire, ast.Desire) and desire.obj.text == "red cube"
+
+
+def test_a_desire_of_someone_the_story_never_brought_in_is_refused():
+    """Guards against a confident wrong answer: `Bob wants the marble.` made up a Bob who had never
+    been in the room, and `Who knows where the marble is?` then counted him among those who know."""
+    session = tell("Sally and Anne are in the room.\nThe marble is in the basket.")
+    with pytest.raises(TomError, match="Bob is not in the story yet, so cannot want the marble"):
+        session.feed("Bob wants the marble.", 3)
+    assert say(session, "Who knows where the marble is?") == "Anne and Sally know where the marble is."

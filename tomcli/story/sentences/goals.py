@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from tomcli.errors import pointing_at
 from tomcli.language import ast
+from tomcli.story import checks
 from tomcli.story.english import the
 from tomcli.story.handlers import Explained, StoryContext, handles
 
@@ -16,6 +17,7 @@ from tomcli.story.handlers import Explained, StoryContext, handles
 @handles(ast.Desire, explained=Explained(actor=lambda s: s.agent.text))
 def desire(story: StoryContext, s: ast.Desire) -> None:
     world = story.world
+    checks.introduced(world, s.agent, f"want {the(s.obj.text)}")
     known = world.things.get(s.obj.text)
     if known is not None and known in world.containers and known not in world.objects:
         raise pointing_at(
