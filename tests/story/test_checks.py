@@ -147,3 +147,20 @@ def test_a_room_never_goes_inside_a_container(line):
     assert caught.value.message == "the kitchen is a room, so it cannot go inside anything"
     assert caught.value.column == line.index("kitchen") + 1
     assert "kitchen" not in session.story.world.things
+
+
+@pytest.mark.parametrize(
+    ("line", "refused"),
+    [
+        ("Bob secretly watches Sally.", "Bob is not in the story yet, so cannot watch Sally"),
+        ("Anne leaves. Anne watches Bob.", "Bob is not in the story yet, so cannot be watched"),
+    ],
+)
+def test_watching_needs_agents_the_story_brought_in(line, refused):
+    """Guards against a confident wrong answer: `Bob secretly watches Sally.` made up a Bob who had
+    never been in the story, and `Who knows where the marble is?` then counted him in."""
+    session = tell("Sally and Anne are in the room.\nThe marble is in the basket.")
+    with pytest.raises(TomError, match=refused):
+        session.feed(line, 3)
+    (reply,) = session.feed("Who knows where the marble is?")
+    assert "Bob" not in reply.say

@@ -307,9 +307,12 @@ def narration(world: World, s: ast.Fact) -> None:
 
 
 def watch(world: World, s: ast.Watch) -> None:
-    """Refuse watching oneself, or someone one already sees in the same room."""
+    """Refuse watching oneself, someone one already sees in the same room, or anyone the story
+    has not brought in."""
     if s.watcher.text == s.watched.text:
         raise pointing_at(f"{s.watcher.text} cannot watch themself", s.watched)
+    introduced(world, s.watcher, f"watch {s.watched.text}")
+    introduced(world, s.watched, "be watched")
     watcher, watched = world.agents.get(s.watcher.text), world.agents.get(s.watched.text)
     here = world.room_of(watcher) if watcher is not None else None
     if here is not None and watched is not None and here == world.room_of(watched):
