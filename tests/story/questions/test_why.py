@@ -319,7 +319,7 @@ def test_why_after_knowing_anothers_belief_sets_the_belief_of_it_against_the_bel
 def test_why_after_who_saw_heads_each_agent_as_the_answer_has_them(drawn):
     """Faithful on random stories (watching, telling, agents named mid-story): each other agent the
     answer names is said to have seen it, each one it leaves out not to, and the sentence named as
-    why changed whether they saw the actor."""
+    why changed whether they saw the actor, or took one who did not see out of the room."""
     trust, steps = drawn
     lines = general_stories.story_lines(trust, steps)
     moves = [line for line in lines if " moves the " in line]
@@ -339,6 +339,9 @@ def test_why_after_who_saw_heads_each_agent_as_the_answer_has_them(drawn):
             continue
         index = because.line - 1  # `told` numbers the lines from 1, one sentence a line
         before, after = story.before(index), story.before(index + 1)
-        assert any(before.holds(Sees(a, actor)) != after.holds(Sees(a, actor)) for a in seeing + others), (
-            because
+        sight_changed = any(
+            before.holds(Sees(a, actor)) != after.holds(Sees(a, actor)) for a in [*seeing, *others]
         )
+        # An agent who left before the actor arrived saw nothing either way: its leaving is still why.
+        moved_away = any(because.sentence in (f"{a} leaves the room", f"{a} enters the room") for a in others)
+        assert sight_changed or moved_away, because
