@@ -50,7 +50,7 @@ MARBLE, BALL, BASKET, BOX = (ast.Name(n) for n in ("marble", "ball", "basket", "
             "Both Sally and Anne saw the marble in the basket.",
             ast.Noticed((A, B), ast.InProp(MARBLE, BASKET)),
         ),
-        ("Now Sally comes back.", ast.Enter(A, None)),
+        ("Now Sally comes back.", ast.Enter(A, None, back=True)),
         ("Sally goes to the playground.", ast.GoTo(A, ast.Name("playground"))),
         ("Sally goes back to the kitchen.", ast.Enter(A, ast.Name("kitchen"))),  # a return
         ("Sally puts the marble in the basket!", ast.Put(A, MARBLE, BASKET)),

@@ -42,7 +42,7 @@ def test_the_words_no_name_holds_are_read_from_the_grammar():
         ("Is the marble still in the basket?", "Is the marble in the basket?"),
         ("Sally then leaves.", "Sally leaves."),
         ("Anne also takes the ball.", "Anne takes the ball."),
-        ("Sally comes back.", "Sally enters."),
+        ("Sally comes back.", "Sally enters again."),
         ("Sally enters the room again.", "Sally enters the room again."),
     ],
 )

@@ -30,9 +30,13 @@ class Name(Node):
 
 
 class Enter(Node):
+    """`Sally enters [the kitchen]`; `back`: she comes back naming no room (`returns`, `comes
+    back`, `enters again`), so a story with named rooms means the room she last left."""
+
     agent: Name
     room: Name | None
     span: Span = NOWHERE
+    back: bool = False
 
 
 class Leave(Node):

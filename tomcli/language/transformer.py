@@ -61,6 +61,8 @@ def _is(child: object, terminal: str) -> bool:
 PERSONAL = frozenset({"He", "She", "They"})
 PRONOUNS = frozenset({"he", "she", "they", "him", "her", "them", "it", "we", "you"})
 OBJECT_PRONOUNS = frozenset({"it", "them"})
+# `comes back`, `returned`, `re-enters`, `enters again`: a coming back, to the room last left.
+_RETURNING = re.compile(r"\bback\b|\breturn|\bre-?enter|\bagain\b", re.IGNORECASE)
 _PRONOUN_WORD = re.compile(r"\b(he|she|they|it|them)\b", re.IGNORECASE)
 
 
@@ -165,12 +167,12 @@ def _hiding(verb: Token) -> bool:
 Moving = TypeVar("Moving", ast.Enter, ast.Leave)
 
 
-def _each(kind: type[Moving], children: Children) -> Moving | ast.Together:
+def _each(kind: type[Moving], children: Children, **flags: bool) -> Moving | ast.Together:
     """`Sally enters.`, or `Liam, Jack and Hannah entered the pantry.`: the sentence for each."""
     group: tuple[ast.Name, ...] = next(c for c in children if isinstance(c, tuple))
     rooms = _of(children, ast.Name)
-    span = _span([*group, *children])
-    each: tuple[Moving, ...] = tuple(kind(agent, rooms[0] if rooms else None, span) for agent in group)
+    room, span = rooms[0] if rooms else None, _span([*group, *children])
+    each: tuple[Moving, ...] = tuple(kind(agent, room, span, **flags) for agent in group)
     return each[0] if len(each) == 1 else ast.Together(each, span)
 
 
@@ -245,7 +247,10 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
 
     # ------------------------------------------------------------ statements
     def enter(self, children: Children) -> ast.Enter | ast.Together:
-        return _each(ast.Enter, children)
+        """A coming back names no room only where the room is the one left: `Sally comes back.`"""
+        said = " ".join(str(c) for c in children if isinstance(c, Token) and c.type in ("ENTER", "AGAIN"))
+        back = not _of(children, ast.Name) and bool(_RETURNING.search(said))
+        return _each(ast.Enter, children, back=back)
 
     def leave(self, children: Children) -> ast.Leave | ast.Together:
         return _each(ast.Leave, children)

@@ -102,6 +102,7 @@ class Rooms:
     container_room: dict[str, str] = field(default_factory=dict)  # placements the story showed
     guessed: dict[str, str] = field(default_factory=dict)  # placements only guessed
     entered: list[str] = field(default_factory=list)  # rooms, in the order agents entered them
+    left: dict[str, str] = field(default_factory=dict)  # the room each agent last left: it comes back there
 
     def occupants(self, room: str) -> frozenset[str]:
         return frozenset(agent for agent, here in self.agent_room.items() if here == room)
@@ -113,11 +114,13 @@ class Rooms:
         return sorted(c for c in containers if self.room_of(c) == room)
 
     def enter(self, agent: str, room: str) -> None:
+        self.leave(agent)
         self.agent_room[agent] = room
         self.entered.append(room)
 
     def leave(self, agent: str) -> None:
-        self.agent_room.pop(agent, None)
+        if agent in self.agent_room:
+            self.left[agent] = self.agent_room.pop(agent)
 
     def likely_room(self) -> str | None:
         """Where the story's attention is: the last room entered that someone is still in."""

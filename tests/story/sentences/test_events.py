@@ -64,6 +64,43 @@ def test_going_to_a_named_room_is_entering_it(verb):
         assert answer(went, question) == answer(entered, question)
 
 
+BACK = ["Sally comes back.", "Sally returns.", "Sally enters again.", "Sally came back in."]
+KITCHEN = (
+    "Sally and Anne are in the kitchen.\nThe basket is in the kitchen.\nThe box is in the kitchen.\n"
+    "Sally puts the marble in the basket.\nSally goes outside.\nAnne moves the marble to the box.\n"
+)
+
+
+@pytest.mark.parametrize("back", BACK)
+def test_coming_back_with_named_rooms_is_entering_the_room_last_left(back):
+    """A story that names its rooms need not name the one she comes back to: it is the one she left."""
+    session = tell(KITCHEN + back)
+    assert answer(session, "Is Sally in the kitchen?") is True
+    assert answer(session, "Where will Sally look for the marble?") == ("basket",)
+    assert answer(session, "Who is in the kitchen?") == ("Sally", "Anne")
+
+
+def test_coming_back_is_to_the_room_left_not_the_room_last_entered():
+    """Through the hall and back: `returns` is to the kitchen, and the hall is left on the way."""
+    session = tell(KITCHEN + "Sally enters the hall.\nAnne enters the hall.\nSally returns.")
+    assert answer(session, "Is Sally in the kitchen?") is True
+    assert answer(session, "Is Sally in the hall?") is False
+
+
+def test_coming_back_says_so_in_the_explanation():
+    session = tell(KITCHEN + "Sally comes back.\nAnne moves the marble to the basket.")
+    assert answer(session, "Who saw Anne move the marble to the basket?") == ("Anne", "Sally")
+    assert say(session, "Why?").endswith("Sally saw it: Sally came back (line 7).")
+
+
+def test_coming_back_to_no_room_left_is_refused_and_the_story_stays():
+    """Sally was never in a room of this story: there is no room she can come back to."""
+    session = tell("Anne is in the kitchen.\nThe box is in the kitchen.\nAnne puts the marble in the box.")
+    with pytest.raises(TomError, match="this story names its rooms: say which one"):
+        session.feed("Sally comes back.")
+    assert answer(session, "Who is in the kitchen?") == ("Anne",)
+
+
 def test_going_to_a_place_from_the_one_room_is_leaving_it():
     """In the paper's one room, `the playground` is elsewhere: Maxi leaves, and misses the move."""
     session = tell(

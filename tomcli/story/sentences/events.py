@@ -81,8 +81,9 @@ def _the_room(room: ast.Name | None) -> str:
 
 
 def _entered(s: ast.Enter) -> tuple[ast.Name, str]:
-    """`Sally entered the kitchen`, as a coming or a change of sight."""
-    return s.agent, f"entered {_the_room(s.room)}"
+    """`Sally entered the kitchen`, as a coming or a change of sight; `came back` where the
+    sentence named no room but its coming back."""
+    return s.agent, "came back" if s.back and s.room is None else f"entered {_the_room(s.room)}"
 
 
 def _left(s: ast.Leave) -> tuple[ast.Name, str]:
@@ -111,7 +112,7 @@ LEAVING = Explained(
 def enter(story: StoryContext, s: ast.Enter) -> None:
     world = story.world
     checks.whole_name(world, s.room, room=True)
-    room = checks.room(world, s.room)
+    room = _returning_to(world, s) or checks.room(world, s.room)
     checks.outside(world, s.agent, room)
     _new_room(story, s.room, room)
     world.add_room(room)
@@ -239,6 +240,14 @@ def presence(story: StoryContext, s: ast.Presence) -> None:
     for name in s.agents:
         story.world.start_in(story.agent(name), room)
     story.restart()
+
+
+def _returning_to(world: World, s: ast.Enter) -> str | None:
+    """`Sally comes back.` in a story with named rooms: the room she last left, if she left one."""
+    agent = world.agents.get(s.agent.text)
+    if s.room is not None or not s.back or not world.rooms.named or agent is None:
+        return None
+    return world.rooms.left.get(agent)
 
 
 def _new_room(story: StoryContext, name: ast.Name | None, room: str) -> None:
