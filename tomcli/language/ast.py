@@ -94,6 +94,7 @@ class Move(Node):
     target: Name
     span: Span = NOWHERE
     carried: bool = False  # `carried … into`: said of a container, or refused where a room is meant
+    at: At = At.inside  # `moves the keys onto the shelf`: answers say `on the shelf`
 
 
 class Fact(Node):

@@ -359,7 +359,7 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
         source = places[0] if len(places) == 2 else None
         verbs = [str(c).lower() for c in children if _is(c, "MOVE") or _is(c, "MOVING")]
         carried = any("carr" in verb for verb in verbs) and any(_is(c, "INTO") for c in children)
-        return ast.Move(agent, obj, source, places[-1], _span(children), carried)
+        return ast.Move(agent, obj, source, places[-1], _span(children), carried, _at(children))
 
     def and_put_it(self, children: Children) -> ast.Move:
         """`Anne takes the marble out of the basket and puts it in the box.`: a move."""
@@ -379,7 +379,7 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
                 expected="'takes the … out of …' or 'picks up the …' before 'and puts it in …'",
                 hint="write the second action as a sentence of its own",
             )
-        return ast.Move(taken.agent, taken.obj, taken.container, target, _span(children))
+        return ast.Move(taken.agent, taken.obj, taken.container, target, _span(children), at=_at(children))
 
     def and_leave(self, children: Children) -> ast.Together:
         """`Sally puts the marble in the basket and [then she] leaves.`: the action, then the leaving

@@ -152,3 +152,18 @@ def test_on_and_under_are_places_and_answers_say_them_so():
     assert say(session, "Where does Tim think the cake is?") == "Tim believes the cake is on the table."
     assert say(session, "Where is the key?") == "The key is under the mat."
     assert say(session, "Where is the cake?") == "The cake is in the fridge."
+
+
+@pytest.mark.parametrize(
+    "moved",
+    [
+        "John takes the keys from the drawer and puts them on the shelf.",
+        "John moves the keys onto the shelf.",
+        "John moved the keys from the drawer onto the shelf.",
+    ],
+)
+def test_a_move_onto_a_place_is_a_move_and_answers_say_on(moved):
+    session = tell(f"Mary and John are in the office.\nThe keys are in the drawer.\nMary leaves.\n{moved}")
+    assert say(session, "Where are the keys?") == "The keys are on the shelf."
+    assert answer(session, "Where does Mary think the keys are?") == ("drawer",)
+    assert answer(session, "Where does John think Mary thinks the keys are?") == ("drawer",)

@@ -375,6 +375,7 @@ def move(story: StoryContext, s: ast.Move) -> None:
     if s.carried:
         checks.into_a_container(world, s.obj, s.target)
     _move(story, s.agent, s.obj, s.target)
+    world.said_at(story.container(s.target), s.at)
 
 
 def _move(story: StoryContext, agent_name: ast.Name, obj_name: ast.Name, target: ast.Name) -> None:
