@@ -133,3 +133,12 @@ def test_a_known_word_where_it_cannot_stand_gets_no_did_you_mean(word):
     except TomError as error:
         if error.message == f"unexpected word '{word}'":  # (refused at the word, not after it)
             assert not (error.hint or "").startswith("did you mean"), (word, error.hint)
+
+
+@pytest.mark.parametrize("line", ["Bob saw it.", "Bob sees this.", "Bob witnessed that.", "Bob noticed it"])
+def test_a_witness_told_apart_from_its_action_is_pointed_at_the_action_s_sentence(line):
+    """`Bob saw it.` alone names no action: the grammar reads a witness only in the action's sentence."""
+    error = error_of(line)
+    assert error.message == "who else saw an action is said in the action's own sentence"
+    assert error.column == 5 and error.expected is None
+    assert error.hint is not None and "', and Bob saw it.'" in error.hint

@@ -62,6 +62,16 @@ def syntax_error(text: str, error: UnexpectedInput, reads: Reads) -> TomError:
         start = text.index(first) + 1
         return unknown_pronoun(ast.Name(first.capitalize(), (start, start + len(first))))
     found = _described(text, error, reads)
+    saw = _SAW_IT.match(text.strip())
+    if saw:
+        return replace(
+            found,
+            message="who else saw an action is said in the action's own sentence",
+            column=text.index(saw[1]) + 1,
+            width=len(saw[1]),
+            expected=None,
+            hint=f"end that sentence with ', and {first} saw it.' (or ', but {first} did not see it.')",
+        )
     agent = _lowercase_agent(first, rest)
     return replace(found, hint=f"agent names are capitalised: write '{agent}'") if agent else found
 
@@ -172,6 +182,10 @@ def _example(expected: set[str]) -> str | None:
     return None
 
 
+# `Bob saw it.` after an action: a witness, which the grammar reads only in the action's sentence.
+_SAW_IT = re.compile(
+    r"[A-Z]\S*\s+(sees|saw|watches|watched|witnesses|witnessed|notices|noticed)\s+(?:it|this|that)\s*[.!]?$"
+)
 # `Maxi thinks the smarties are in the tube.`: a belief is asked about, not told.
 _BELIEF_TOLD = re.compile(
     r"(?P<agent>[A-Z]\S*)\s+(?P<verb>thinks|believes|knows)\s+(?:that\s+)?(?P<rest>.*?)[.!]?\s*$"

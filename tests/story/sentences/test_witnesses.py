@@ -65,3 +65,13 @@ def test_saw_oneself_act_is_refused_with_the_sentence_it_means(line, hint):
         parse_line(line)
     assert refused.value.hint == hint and "whoever acts sees what they do" in refused.value.message
     assert refused.value.column == line.index(" saw ") + 6
+
+
+def test_a_taking_and_putting_has_its_witnesses_too():
+    """`… takes c from a and puts it on b, and W saw it`: the move, seen by its actor and W alone."""
+    session = tell(
+        "Mary, John and Bob are in the office.\nThe keys are in the drawer.\n"
+        "John takes the keys from the drawer and puts them on the shelf, and Bob saw it."
+    )
+    assert answer(session, "Where does Bob think the keys are?") == ("shelf",)
+    assert answer(session, "Where does Mary think the keys are?") == ("drawer",)
