@@ -29,6 +29,8 @@ SAME = [
     ("Ella came in.", "Ella entered."),
     ("Ella comes back in.", "Ella entered again."),
     ("Ella re-entered the garage.", "Ella entered the garage."),
+    ("Ella walked into the garage as well.", "Ella entered the garage."),
+    ("Ella and Avery entered the garage together.", "Ella and Avery entered the garage."),
     ("Ella reenters the garage.", "Ella entered the garage."),
     # leaving
     ("Ella departed from the garage.", "Ella exited the garage."),

@@ -193,6 +193,28 @@ def test_a_known_room_and_a_word_of_manner_is_refused_not_read_as_a_new_room():
     session.feed("Ravi entered the pantry.")  # the story kept, and the sentence without the word read
 
 
+@pytest.mark.parametrize(
+    ("line", "word"),
+    [
+        ("Ravi entered the hall quickly.", "quickly"),
+        ("Mira put the pear in the new box carefully.", "carefully"),
+    ],
+)
+def test_a_new_name_and_a_word_of_manner_is_refused_not_read_as_one_name(line, word):
+    """The first time a name is used there is no known one to compare with: the word is still refused."""
+    session = tell("Mira entered the pantry.")
+    with pytest.raises(TomError) as caught:
+        session.feed(line)
+    assert f"'{word}' after" in caught.value.message and f"leave '{word}' out" in caught.value.hint
+    assert f"_{word}'" in caught.value.hint  # the way to keep it, where it is part of the name
+    assert not any(word in name for name in [*session.story.world.room_names, *session.story.world.things])
+
+
+def test_a_thing_named_by_a_word_in_ly_is_a_name():
+    session = tell("Mira entered the pantry.\nThe pear is in the water lily.")
+    assert session.feed("Where is the pear?")[0].answer.value == ("water lily",)
+
+
 def test_a_known_name_and_a_number_is_a_new_name():
     session = tell(STORY + "Sally enters the room.\nAnne moves the marble to the basket 2.")
     assert session.feed("Where is the marble?")[0].answer.value == ("basket 2",)

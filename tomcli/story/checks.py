@@ -276,21 +276,34 @@ def unplaced(world: World, s: ast.Put) -> None:
 MANNER = re.compile(r"[a-z]+ly|over|along|across|around|down|up|alone|together")
 
 
+# Names whose last word looks like a word of manner but is a thing: `the water lily`.
+_NOUNS_IN_LY = {"lily", "family", "jelly", "belly", "fly", "butterfly", "dragonfly", "firefly", "holly"}
+_NOUNS_IN_LY |= {"assembly", "rally", "ally", "bully", "anomaly", "supply", "reply", "monopoly", "trolly"}
+
+
 def whole_name(world: World, name: ast.Name | None, room: bool = False) -> None:
-    """Refuse a new name that is a known one and a word of manner (`moved the pear quickly to the
-    box`, `entered the pantry alone`), which would otherwise be a new object `pear quickly` or a
-    new room: the writer meant the pear, the pantry."""
+    """Refuse a new name that ends in a word of manner (`moved the pear quickly to the box`,
+    `entered the pantry alone`), which would otherwise be a new object `pear quickly` or a new
+    room: the writer meant the pear, the pantry (a known one, or a new one)."""
     if name is None or world.knows(name.text):
         return
     known, _, rest = name.text.rpartition(" ")
-    names = world.room_names if room else world.things
-    if known and known in names and MANNER.fullmatch(rest.lower()):
+    if not known or not MANNER.fullmatch(rest.lower()) or rest.lower() in _NOUNS_IN_LY:
+        return
+    if known in (world.room_names if room else world.things):
         raise pointing_at(
             f"'{rest}' after the {known} is not a word this story language reads there",
             name,
             expected=f"the {known}",
             hint=f"leave '{rest}' out: '... the {known} ...'",
         )
+    raise pointing_at(
+        f"'{rest}' after '{known}' says how it was done, which this story language does not read",
+        name,
+        expected=f"the {known}",
+        hint=f"leave '{rest}' out ('... the {known} ...'); if it is part of the name, join the words: "
+        f"'the {known.replace(' ', '_')}_{rest}'",
+    )
 
 
 def located(world: World, obj: str, container: ast.Name) -> None:
