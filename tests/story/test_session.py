@@ -293,3 +293,19 @@ def test_a_formal_question_is_echoed_with_its_parentheses(line, echo):
     session.feed("Sally enters. The marble is in the box.")
     (reply,) = session.feed(line)
     assert reply.question == echo
+
+
+@pytest.mark.parametrize(
+    ("line", "echo"),
+    [
+        ("Where is the marble now?", "Where is the marble now?"),
+        ("Is the marble in the box still ?", "Is the marble in the box still?"),
+        ("Where is the marble now? Is Sally in the room?", "Where is the marble now?"),
+        ("Where is the marble => box", "Where is the marble"),
+    ],
+)
+def test_a_question_is_echoed_whole_with_the_words_the_grammar_ignores(line, echo):
+    """`now` and `still` say nothing the story tracks, yet the question echoed is the one asked."""
+    session = Session()
+    session.feed("Sally enters. The marble is in the box.")
+    assert session.feed(line)[0].question == echo

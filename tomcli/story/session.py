@@ -6,6 +6,7 @@ the sentences of the line told before it, so bad input never loses the story so 
 
 from __future__ import annotations
 
+import re
 import signal
 import threading
 from array import array
@@ -350,4 +351,11 @@ def _question_text(text: str, span: ast.Span) -> str:
         question = question[1:].lstrip()
     while question.endswith(")") and question.count(")") > question.count("("):
         question = question[:-1].rstrip()
-    return question + "?" if text[end : end + 1] == "?" else question
+    ignored = _TRAILING_WORDS.match(text, end)  # `… the potato now?`: words the grammar ignores
+    if ignored:
+        return f"{question} {ignored[1] or ''}".rstrip() + "?"
+    return question
+
+
+# Words the grammar reads and ignores after a question's last name (`now`, `still`), up to its "?".
+_TRAILING_WORDS = re.compile(r"\s*([A-Za-z][A-Za-z ,]*?)?\s*\?")
