@@ -170,6 +170,16 @@ SAME = [
     ("Which container does Ella think the spinach is in?", "Where does Ella think the spinach is?"),
     ("In which container does Ella think the spinach is?", "Where does Ella think the spinach is?"),
     ("In which container will Ella look for the spinach?", "Where will Ella look for the spinach?"),
+    ("Which container will Ella search first for the spinach?", "Where will Ella look for the spinach?"),
+    ("Which container will Ella look in for the spinach?", "Where will Ella look for the spinach?"),
+    ("Which container will Ella look in?", "Where will Ella look?"),
+    (
+        "Which container does Avery think Ella will search for the spinach in?",
+        "Where does Avery think Ella will look for the spinach?",
+    ),
+    ("Where is the spinach according to Ella?", "Where does Ella think the spinach is?"),
+    ("Is the spinach in the crate according to Ella?", "Does Ella believe the spinach is in the crate?"),
+    ("According to Ella, is the spinach in the crate?", "Does Ella believe the spinach is in the crate?"),
     (
         "In what container does Avery think Ella searches for the spinach?",
         "Where does Avery think Ella searches for the spinach?",

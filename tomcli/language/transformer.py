@@ -704,6 +704,12 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
     def whether_present(self, children: Children) -> _Spanned[ast.Question]:
         return _Spanned(ast.InRoom(_agents(children)[0], _of(children, ast.Name)[-1]), _span(children))
 
+    def whether_in_according(self, children: Children) -> _Spanned[ast.Question]:
+        """`Is the pear in the box according to Mira?`: whether Mira believes it is there."""
+        (agent,) = _agents(children)
+        obj, container = _things(children)
+        return _Spanned(ast.Whether((agent,), ast.InProp(obj, container)), _span(children))
+
     def whether_in(self, children: Children) -> _Spanned[ast.Question]:
         obj, container = _of(children, ast.Name)
         return _Spanned(ast.Whether((), ast.InProp(obj, container)), _span(children))
