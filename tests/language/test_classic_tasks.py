@@ -113,8 +113,9 @@ def test_putting_back_and_leaving_is_the_two_sentences():
 
 
 def test_a_place_inside_a_place_is_two_facts():
+    """The second place is said to be a room: the box is a container there."""
     assert one("The cube is in the box in the kitchen.") == ast.Together(
-        (ast.Fact(ast.Name("cube"), BOX), ast.Fact(BOX, ast.Name("kitchen")))
+        (ast.Fact(ast.Name("cube"), BOX), ast.Fact(BOX, ast.Name("kitchen"), room=True))
     )
 
 

@@ -98,12 +98,14 @@ class Move(Node):
 
 
 class Fact(Node):
-    """`The red cube is in box 1.`: common knowledge in the initial state."""
+    """`The red cube is in box 1.`: common knowledge in the initial state; `room`: the sentence
+    says the place is a room (`… the box in the kitchen`), so the object is a container there."""
 
     obj: Name
     container: Name
     span: Span = NOWHERE
     at: At = At.inside
+    room: bool = False
 
 
 class PutBack(Node):

@@ -495,7 +495,8 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
         """`The cube is in the box in the kitchen.`: the cube in the box, the box in the kitchen."""
         obj, container, room = _of(children, ast.Name)
         span, at = _span(children), _at(children[: children.index(container)])
-        return ast.Together((ast.Fact(obj, container, span, at), ast.Fact(container, room, span)), span)
+        placed = ast.Fact(container, room, span, room=True)
+        return ast.Together((ast.Fact(obj, container, span, at), placed), span)
 
     def puts(self, children: Children) -> ast.Together:
         """`Sally puts the marble and the ball in the basket.`: a put of each, in order."""
@@ -656,7 +657,7 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
         has it elsewhere), then the move."""
         *moved, _in, room = children
         move, span = self.move(moved), _span(children)
-        return ast.Together((ast.Fact(move.target, room, span), move), span)
+        return ast.Together((ast.Fact(move.target, room, span, room=True), move), span)
 
     def where_believes_according(self, children: Children) -> _Spanned[ast.Question]:
         """`According to Mira, where is the pear?`: where Mira thinks it is (`… where does Ravi think

@@ -167,3 +167,21 @@ def test_a_move_onto_a_place_is_a_move_and_answers_say_on(moved):
     assert say(session, "Where are the keys?") == "The keys are on the shelf."
     assert answer(session, "Where does Mary think the keys are?") == ("drawer",)
     assert answer(session, "Where does John think Mary thinks the keys are?") == ("drawer",)
+
+
+@pytest.mark.parametrize(
+    "line", ["Sally moves the marble to the box in her dream.", "The ball is in the box in the kitchen."]
+)
+def test_a_container_s_room_in_a_story_of_one_unnamed_room_is_refused(line):
+    """`… the box in the kitchen` says where the box is: a room, which a story of one room has not."""
+    session = tell("Sally and Anne are in the room.\nThe marble is in the basket.")
+    with pytest.raises(TomError, match="this story has one unnamed room"):
+        session.feed(line)
+    assert answer(session, "Where is the marble?") == ("basket",)
+
+
+def test_a_move_to_a_container_in_another_room_is_refused_not_read_as_nested_containers():
+    session = tell("Mira entered the pantry.\nThe pear is in the basket.\nThe basket is in the pantry.")
+    with pytest.raises(TomError, match="the box is in the hall, and Mira is in the pantry"):
+        session.feed("Mira moved the pear to the box in the hall.")
+    assert answer(session, "Where is the pear?") == ("basket",)

@@ -418,7 +418,11 @@ def fact(story: StoryContext, s: ast.Fact) -> None:
 def _fact(story: StoryContext, s: ast.Fact) -> None:
     world = story.world
     taken = world.read_as_room(s.container) and world.things.get(s.obj.text) not in world.objects
-    names_a_room = (taken or s.container.text in world.room_names) and not _object_in_container(world, s)
+    named = (taken or s.container.text in world.room_names) and not _object_in_container(world, s)
+    # `… the box in the kitchen` says the kitchen is a room, unless the story has read the box as an
+    # object so far (`The box is in the kitchen.` before the kitchen was shown a room: re-read later)
+    said = s.room and world.things.get(s.obj.text) not in world.objects
+    names_a_room = named or said
     if names_a_room or world.things.get(s.obj.text) in world.containers:
         _placement(story, s)
     elif story.started:
