@@ -12,7 +12,10 @@ from tests.support.examples import examples
 from tests.support.storytelling import SHARED
 from tomcli.errors import TomError
 from tomcli.logic.engines.general.event_models import product as update
+from tomcli.logic.models import EpistemicState
 from tomcli.planning.maepl import (
+    ANNOUNCE_COST,
+    ANNOUNCED,
     And,
     Believes,
     Not,
@@ -20,8 +23,10 @@ from tomcli.planning.maepl import (
     compile_problem,
     read_file,
     read_problem,
+    reading,
 )
 from tomcli.planning.mastar import B, Lit, holds
+from tomcli.planning.policies import Compact, applicable, solve
 
 KR2021 = SHARED / "data" / "planning" / "kr2021"
 ABSENT = "the KR 2021 benchmarks are not in ../shared/data/planning/kr2021"
@@ -258,6 +263,163 @@ def test_any_cut_of_a_file_is_read_or_refused_never_crashed(cut):
         read_problem(line(3)[:cut])
     except TomError as error:
         assert error.line is not None and error.hint
+
+
+# ---------------------------------------------------------------------- announcements
+
+# A key is in one of some boxes; a knows which (or not), b must come to know.  b can look into a box
+# (and sees whether the key is there, a seeing only that b looked), or a can say where it is.
+KEYS = """
+_domain Keys {
+    _announce_enabled = true
+    _types = [agent, box]
+    _propositions = [ key(box x) looks(agent a) %(declared)s ]
+    _action look (box x, agent a) {
+        _cost = %(look)d  _owner = agent a  _designated_events = [yes, no]
+        _event yes { _preconditions = ( AND(looks(a), key(x)) ) _effect_add = [ ] _effect_delete = [ ] }
+        _event no { _preconditions = ( AND(looks(a), NOT(key(x))) ) _effect_add = [ ] _effect_delete = [ ] }
+        _reachability = { a = { (yes) (no) } _rest = { (yes no) } }
+    }
+}
+_problem Keys {
+    _objects = { agent = [a, b] box = [%(boxes)s] }
+    _initial_state = [ looks(b) %(hearing)s ]
+    %(worlds)s
+    _goal = [ OR(%(goal)s) ]
+    _designated_worlds = [ w%(actual)d ]
+    _reflexivity = false
+    _reachability = { a = { %(a)s } b = { (%(all)s) } }
+}
+"""
+
+
+def keys(
+    boxes: int = 2, look: int = 150, knows: bool = True, hearing: str = "perceives(b, a)", actual: int = 0
+) -> str:
+    """The key domain: the key in box j in world j; `knows` whether a tells the worlds apart;
+    `hearing` the atoms that say who hears a (true in every world; "" declares none)."""
+    names = [f"x{j}" for j in range(boxes)]
+    worlds = "\n    ".join(f"_world w{j} [ key(x{j}) ]" for j in range(boxes))
+    every = " ".join(f"w{j}" for j in range(boxes))
+    return KEYS % {
+        "declared": "perceives(agent h, agent o) observes(agent h, agent o)" if hearing else "",
+        "look": look,
+        "boxes": ", ".join(names),
+        "hearing": hearing,
+        "worlds": worlds,
+        "goal": ", ".join(f"BELIEVES(b, key({n}))" for n in names),
+        "actual": actual,
+        "a": " ".join(f"(w{j})" for j in range(boxes)) if knows else f"({every})",
+        "all": every,
+    }
+
+
+@pytest.mark.parametrize("hearing", ["perceives(b, a)", "", "perceives(b, a) perceives(a, a)"])
+def test_an_agent_who_knows_announces_it_to_whoever_hears(hearing):
+    # One word from a (100) is cheaper than b's look (150), which would be worth it in any case.
+    found = solve(read_problem(keys(hearing=hearing)))
+    assert found.solved and found.replayed
+    assert found.plan == ("announce(a,key(x0))",) and found.cost == ANNOUNCE_COST
+
+
+def test_a_cheaper_look_beats_an_announcement():
+    found = solve(read_problem(keys(look=50)))
+    assert found.solved and found.replayed and found.cost == 50
+    assert found.plan in {("look(x0,b)",), ("look(x1,b)",)}
+
+
+def test_with_three_boxes_the_worst_case_looks_twice_unless_a_says_where():
+    # b's looks cost 2 x 80 in the worst case (x0 empty, then x1 tells both ways): dearer than a's
+    # word (100), and a look then a word dearer still; at 40 a look, two looks at worst, is cheaper.
+    assert solve(read_problem(keys(boxes=3, look=80))).cost == ANNOUNCE_COST
+    found = solve(read_problem(keys(boxes=3, look=40)))
+    assert found.cost == 80 and found.branches and found.policy is not None
+    assert found.policy.height == 2 and found.policy.step == "look(x0,b)"
+
+
+@pytest.mark.parametrize(
+    ("knows", "hearing"),
+    [
+        (False, "perceives(b, a)"),  # a does not know where the key is: nothing to announce
+        (True, "perceives(a, a)"),  # b does not hear a at all
+        (True, "observes(b, a)"),  # b sees a say something about the key, not what
+    ],
+)
+def test_an_announcement_no_one_can_use_is_not_made(knows, hearing):
+    found = solve(read_problem(keys(knows=knows, hearing=hearing)))
+    assert found.solved and found.replayed and found.cost == 150
+    assert not any(step.startswith("announce") for step in found.plan)
+
+
+def test_who_hears_must_not_differ_between_worlds():
+    text = keys().replace("_world w0 [ key(x0) ]", "_world w0 [ key(x0) perceives(a, b) ]")
+    text = text.replace("looks(b) perceives(b, a)", "looks(b)")
+    text = text.replace("_world w1 [ key(x1) ]", "_world w1 [ key(x1) perceives(b, a) ]")
+    with pytest.raises(TomError) as raised:
+        read_problem(text, "keys.maepl")
+    error = raised.value
+    assert (error.line, error.column) == place(text, "perceives(b, a) ]")
+    assert "differs between worlds" in error.message and error.expected and error.hint
+
+
+def test_the_reading_is_said_only_where_announcements_are_enabled():
+    assert reading(read_problem(keys())) == ANNOUNCED
+    assert "tomcli's own reading" in ANNOUNCED and "never a negation" in ANNOUNCED
+    assert reading(read_problem(line(2))) is None
+
+
+def test_only_atoms_that_may_differ_between_worlds_are_announced():
+    steps = {a.step for a in compile_problem(read_problem(keys())).actions}
+    said = {s for s in steps if s.startswith("announce")}
+    # looks(b) and perceives(b,a) hold in every world and never change: saying them tells nothing.
+    assert said == {f"announce({i},key(x{j}))" for i in "ab" for j in range(2)}
+
+
+def reachable(compiled, depth: int):
+    """The global states reachable in up to `depth` actions, each done from its owner's local state."""
+    found, frontier = list(compiled.starts), list(compiled.starts)
+    for _ in range(depth):
+        after = []
+        for state in frontier:
+            for action in compiled.actions:
+                if not action.known(state):
+                    continue
+                for world in (*state.model.successors(state.actual, action.owner),):
+                    for model in action.models(state.model):
+                        new = update(EpistemicState(state.model, world), model, contracted=False)
+                        if new is not None:
+                            after.append(new)
+        found += after
+        frontier = after
+    return found
+
+
+@settings(max_examples=examples(0.3), deadline=None)
+@given(
+    st.integers(min_value=2, max_value=3),
+    st.booleans(),
+    st.sampled_from(["perceives(b, a)", "", "observes(b, a)", "perceives(a, a)"]),
+    st.integers(min_value=0, max_value=2),
+)
+def test_no_announcement_is_made_of_what_its_owner_does_not_believe(boxes, knows, hearing, actual):
+    compiled = compile_problem(read_problem(keys(boxes, 150, knows, hearing, actual % boxes)))
+    compact = Compact.of(compiled)
+    announcing = [(a, compact.act(a)) for a in compiled.actions if a.step.startswith("announce")]
+    for state in reachable(compiled, 2):
+        model = state.model
+        for action, act in announcing:
+            said = Lit(action.step.split(",", 1)[1][:-1])
+            # The search's test of "its owner knows it can say it" is the general engine's.
+            local = compact.state(state)
+            worlds = local.successors[compact.agents.index(action.owner)][local.designated[0]]
+            assert applicable(act, local, worlds) == action.known(state)
+            if action.known(state):
+                assert holds(model, state.actual, B(action.owner, said))
+                for model_after in action.models(model):
+                    after = update(state, model_after, contracted=False)
+                    assert after is not None
+                    if hearing in ("perceives(b, a)", "") and action.owner == "a":
+                        assert holds(after.model, after.actual, B("b", said))
 
 
 # ---------------------------------------------------------------------- the planner's own instances

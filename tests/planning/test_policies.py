@@ -12,8 +12,8 @@ from tests.planning.test_maepl import DOORS, KR2021, ROUTES, line
 from tests.support.examples import examples
 from tomcli.logic.bisimulation import state_fingerprint
 from tomcli.planning.maepl import compile_problem, read_file, read_problem
+from tomcli.planning.mastar import B, Lit
 from tomcli.planning.policies import (
-    ANNOUNCING,
     NO_POLICY,
     Compact,
     State,
@@ -123,9 +123,9 @@ def test_the_search_gives_up_past_its_limit():
     assert not found.solved and found.limit is not None and "3 states" in found.limit
 
 
-def test_announcements_are_not_pretended():
+def test_announcements_enabled_where_none_is_needed_change_nothing():
     found = solve(read_problem(DOORS % {"announce": "true"}))
-    assert not found.solved and found.limit == ANNOUNCING
+    assert found.solved and found.replayed and found.plan == ("stop(left,a)",) and found.cost == 1
 
 
 @settings(max_examples=examples(0.3))
@@ -175,6 +175,49 @@ def test_coin_flip_instances_are_solved_one_throw_a_step(number):
     found = solve(read_file(str(KR2021 / "Coin_Flip" / f"Coin_Flip_{number}.maepl")))
     assert found.solved and found.replayed and not found.branches
     assert len(found.plan) == number - 1 and found.cost == 100 * (number - 1)
+
+
+@pytest.fixture(scope="module")
+def block_search():
+    """Block_Search solved once: about 3 s of processor time (2,861 states, 24 actions of which 16
+    are announcements), the one instance that needs them, so its tests share it."""
+    if not KR2021.is_dir():
+        pytest.skip(ABSENT)
+    problem = read_file(str(KR2021 / "Block_Search" / "Block_Search.maepl"))
+    return compile_problem(problem), solve(problem)
+
+
+def test_block_search_is_solved_with_announcements_and_replayed(block_search):
+    _, found = block_search
+    assert found.solved and found.replayed and found.branches
+    # R finds the cross, H the circle (or each what the other says): at worst 8 steps of 100.
+    assert found.cost == 800 and found.policy is not None and found.policy.height == 8
+    steps = _steps(found.policy)
+    assert any(s.startswith("announce(R,") for s in steps) and any(s.startswith("announce(H,") for s in steps)
+
+
+def test_block_search_announcements_are_their_owners_and_need_their_belief(block_search):
+    compiled, found = block_search
+    assert found.policy is not None
+    said = [s for s in _steps(found.policy) if s.startswith("announce")]
+    assert said
+    for step in said:
+        owner, fluent = step.removeprefix("announce(").removesuffix(")").split(",", 1)
+        action = next(a for a in compiled.actions if a.step == step)
+        assert action.events[0].precondition == B(owner, Lit(fluent))
+        assert action.owner == owner and action.cost == 100
+
+
+def _steps(branch) -> set[str]:
+    """Every step a policy takes on any branch."""
+    found: set[str] = set()
+    frontier = [branch]
+    while frontier:
+        node = frontier.pop()
+        if node.step is not None:
+            found.add(node.step)
+        frontier += node.different
+    return found
 
 
 # ---------------------------------------------------------------------- against an exhaustive search

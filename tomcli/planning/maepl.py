@@ -407,6 +407,13 @@ def _check(problem: Problem, text: str) -> None:
                 message = f"the proposition {pred.name!r} is not declared"
             where = r"[\s,]*".join([rf"{re.escape(pred.name)}\s*\(", *map(re.escape, pred.args), r"\)"])
             raise _placed(message, text, where, problem, "a proposition of _propositions, as declared")
+    if problem.announce and (differs := _hearing(problem)[1]) is not None:
+        agent, owner = differs
+        message = f"whether {agent} hears what {owner} announces differs between worlds or changes"
+        where = rf"(?:{PERCEIVES}|{OBSERVES})\s*\(\s*{re.escape(agent)}\s*,\s*{re.escape(owner)}\s*\)"
+        fixed = f"{PERCEIVES}({agent}, {owner}) in every world or in none, and no action changing it"
+        where = where if re.search(where, text) else r"_announce_enabled"
+        raise _placed(message, text, where, problem, fixed)
     if not problem.designated:
         raise _placed("the problem designates no world", text, r"_problem", problem, "_designated_worlds")
     if not problem.goals:
@@ -540,6 +547,8 @@ def compile_problem(problem: Problem) -> Compiled:
     points = _perspectives(model, [names.index(d) for d in problem.designated])
     agents = tuple(c.agent for c in problem.reachability)
     actions = tuple(a for spec in problem.actions for a in _grounded(problem, spec, agents))
+    if problem.announce:
+        actions += announcements(problem, agents, actions)
     goal = All(tuple(ground(g, {}) for g in problem.goals))
     return Compiled(problem, tuple(EpistemicState(model, w) for w in points), actions, goal)
 
@@ -644,3 +653,97 @@ def _cannot_tell(
             indices = tuple(names.index(n) for n in group)
             table += [((agent, i), indices) for i in indices]
     return tuple(table)
+
+
+# ---------------------------------------------------------------------- announcements
+
+ANNOUNCE = "announce"  # an announcement's step: `announce(owner,atom)`
+ANNOUNCE_COST = 100  # the KR 2021 planner's own cost of an announcement
+PERCEIVES, OBSERVES = "perceives", "observes"  # `perceives(hearer, owner)`: who hears what is said
+ANNOUNCED = (
+    "announcements (_announce_enabled): each agent may announce, at cost 100, an atom it believes "
+    "true (never a negation), heard by whoever perceives it, as the KR 2021 planner's code makes "
+    "them; tomcli's own reading: a hearer learns that the owner believes it, and everyone hears "
+    "where the file has no perceives/observes atoms"
+)
+
+
+def reading(problem: Problem) -> str | None:
+    """The line `tom plan` prints, and its `--json` record holds, about how announcements are
+    read: only where the domain enables them (some of it is tomcli's choice, so it says so)."""
+    return ANNOUNCED if problem.announce else None
+
+
+def announcements(
+    problem: Problem, agents: tuple[str, ...], actions: tuple[Grounded, ...]
+) -> tuple[Grounded, ...]:
+    """What `_announce_enabled = true` lets each agent do: announce an atom it believes true.
+
+    The KR 2021 planner's code makes, in each state, one announcement per agent and atom true in
+    every world the agent considers possible, at cost 100, with events "p" and "not p" and a third
+    for agents who do not notice it: an agent that perceives the owner (`perceives(agent, owner)`)
+    tells the first two apart, one that only observes it (`observes(agent, owner)`) does not, any
+    other is unaware.  Here each is one action compiled once, its precondition "the owner believes
+    p" (so the owner can do it only when it does, and a hearer learns that it does); the owner
+    always hears itself.  Atoms true in every world that no action changes are left out (saying
+    them tells no one anything)."""
+    changed, true = _never_true(problem)
+    worlds = [{ground_atom(p, {}) for p in (*problem.everywhere, *w.atoms)} for w in problem.worlds]
+    possible = set(true) | {a.predicate for g in actions for e in g.events for a in e.adds}
+    said = sorted(f for f in possible if f.split("(")[0] in changed or not all(f in w for w in worlds))
+    hearing, _ = _hearing(problem)  # `_check` refused a file where it depends on the world
+    return tuple(_announcement(owner, fluent, hearing[owner]) for owner in agents for fluent in said)
+
+
+# What an agent makes of an announcement: what is said, only that something is said, nothing.
+HEARS, SEES, UNAWARE = 0, 1, 2
+Hearing = dict[str, dict[str, int]]  # owner -> agent -> HEARS, SEES or UNAWARE
+
+
+def _hearing(problem: Problem) -> tuple[Hearing, tuple[str, str] | None]:
+    """Who hears each agent's announcements, from the perceives and observes atoms (everyone, where
+    the file names neither); and the first (agent, owner) for whom that differs between worlds or
+    an action changes it (then who hears would depend on the world: refused, not guessed)."""
+    agents = tuple(c.agent for c in problem.reachability)
+    worlds = [{ground_atom(p, {}) for p in (*problem.everywhere, *w.atoms)} for w in problem.worlds]
+    named = {name for name, _ in problem.propositions} | {f.split("(")[0] for w in worlds for f in w}
+    if not named & {PERCEIVES, OBSERVES}:
+        return {owner: dict.fromkeys(agents, HEARS) for owner in agents}, None
+    changing = bool(_never_true(problem)[0] & {PERCEIVES, OBSERVES})
+    table: Hearing = {}
+    for owner in agents:
+        table[owner] = {}
+        for agent in agents:
+            kinds = {
+                HEARS
+                if agent == owner or f"{PERCEIVES}({agent},{owner})" in world
+                else SEES
+                if f"{OBSERVES}({agent},{owner})" in world
+                else UNAWARE
+                for world in worlds
+            }
+            if len(kinds) > 1 or (agent != owner and changing):
+                return table, (agent, owner)
+            table[owner][agent] = kinds.pop()
+    return table, None
+
+
+def _announcement(owner: str, fluent: str, hearing: dict[str, int]) -> Grounded:
+    """`announce(owner,p)`: one designated event, "the owner believes p", with no effect; beside it
+    "the owner believes not p" for those who see only that something is said, and "nothing" for
+    those who do not notice, where anyone does."""
+    speaking = [GroundEvent(B(owner, Lit(fluent)), frozenset(), frozenset())]
+    if SEES in hearing.values():
+        speaking.append(GroundEvent(B(owner, Lit(fluent, False)), frozenset(), frozenset()))
+    silent = [GroundEvent(All(()), frozenset(), frozenset())] if UNAWARE in hearing.values() else []
+    events = (*speaking, *silent)
+    said, nothing = tuple(range(len(speaking))), len(speaking)
+    table = []
+    for agent, kind in hearing.items():
+        for index in range(len(events)):
+            if kind == HEARS or index == nothing:
+                seen: tuple[int, ...] = (index,)
+            else:
+                seen = said if kind == SEES else (nothing,)
+            table.append(((agent, index), seen))
+    return Grounded(f"{ANNOUNCE}({owner},{fluent})", owner, ANNOUNCE_COST, events, (0,), tuple(table))

@@ -456,13 +456,10 @@ class Policy:
 
 
 NO_POLICY = "no policy works from every perspective: every action leads to a dead end or a cycle"
-ANNOUNCING = "the domain enables announcements (_announce_enabled = true), which tomcli does not compile yet"
 
 
 def solve(problem: Problem, max_states: int = POLICY_STATES) -> Policy:
     """The cheapest implicitly coordinated policy for a `.maepl` problem, replayed; or why none."""
-    if problem.announce:
-        return Policy(problem.source, False, None, 0.0, 0, False, ANNOUNCING)
     return search(compile_problem(problem), max_states)
 
 

@@ -6,10 +6,11 @@ import json
 
 import pytest
 
-from tests.planning.test_maepl import DOORS, line
+from tests.planning.test_maepl import keys, line
 from tests.planning.test_policies import buttons
 from tests.support.cli import tom
 from tests.support.storytelling import SCENARIOS, SHARED
+from tomcli.planning.maepl import ANNOUNCED
 
 SALLY_ANNE = str(SCENARIOS / "sally_anne.tom")
 GOAL = "A knows where the red cube is."
@@ -119,6 +120,7 @@ def test_a_maepl_file_is_solved_and_its_record_printed(tmp_path):
     assert record["file"] == str(domain) and record["solved"] and record["replayed"]
     assert (record["length"], record["cost"]) == (3, 300)
     assert record["plan"] == ["throw(c0,c1,s,a)", "throw(c1,c2,s,b)", "throw(c2,c3,s,a)"]
+    assert "announcements" not in record  # said only where a file enables them
 
 
 def test_a_maepl_file_that_needs_a_branching_policy_is_printed_as_a_tree(tmp_path):
@@ -144,11 +146,16 @@ def test_a_maepl_file_without_a_policy_exits_1_and_says_why(tmp_path):
     assert result.returncode == 1 and "no policy works from every perspective" in result.stdout.decode()
 
 
-def test_a_maepl_file_with_announcements_exits_1_and_says_so(tmp_path):
-    domain = tmp_path / "doors.maepl"
-    domain.write_text(DOORS % {"announce": "true"})
+def test_a_maepl_file_with_announcements_says_how_it_reads_them(tmp_path):
+    domain = tmp_path / "keys.maepl"
+    domain.write_text(keys())
     result = tom("plan", str(domain))
-    assert result.returncode == 1 and "_announce_enabled" in result.stdout.decode()
+    assert result.returncode == 0, result.stderr
+    first, solved, plan = result.stdout.decode().splitlines()
+    assert first == f"{domain}: {ANNOUNCED}"
+    assert "1 actions, cost 100" in solved and plan.strip() == "announce(a,key(x0))"
+    record = json.loads(tom("plan", "--json", str(domain)).stdout)
+    assert record["announcements"] == ANNOUNCED and record["plan"] == ["announce(a,key(x0))"]
 
 
 def test_a_maepl_file_that_cannot_be_read_is_an_error_at_its_line_and_column(tmp_path):

@@ -176,15 +176,19 @@ def _domains(files: list[str], max_steps: int | None, max_states: int | None, js
     failed = False
     for path in files:
         try:
-            found = _solved(path, max_steps, max_states)
+            found, note = _solved(path, max_steps, max_states)
         except TomError as error:
             report(error)
             failed = True
             continue
         failed = failed or not found.solved
         if json_out:
-            print(json.dumps(found.to_json(), ensure_ascii=False), flush=True)
-        elif isinstance(found, policies.Policy) and found.solved and found.branches:
+            record = found.to_json() | ({} if note is None else {"announcements": note})
+            print(json.dumps(record, ensure_ascii=False), flush=True)
+            continue
+        if note is not None:
+            print(f"{found.source}: {note}")
+        if isinstance(found, policies.Policy) and found.solved and found.branches:
             assert found.policy is not None
             replayed = "replayed on every branch" if found.replayed else "NOT replayed"
             took = f"{found.seconds:.2f} s, {found.explored} states, {replayed}"
@@ -204,11 +208,15 @@ def _domains(files: list[str], max_steps: int | None, max_states: int | None, js
     return 1 if failed else 0
 
 
-def _solved(path: str, max_steps: int | None, max_states: int | None) -> Solution | policies.Policy:
+def _solved(
+    path: str, max_steps: int | None, max_states: int | None
+) -> tuple[Solution | policies.Policy, str | None]:
     """A `.maepl` problem's cheapest implicitly coordinated policy (it branches where it must), or an
-    mA* domain's shortest plan."""
+    mA* domain's shortest plan; and how the file's announcements were read, where it enables them
+    (part of that reading is tomcli's own, so the output says it)."""
     text, source = "\n".join(story_lines(path)), source_name(path)
     if path.endswith(".maepl"):
-        return policies.solve(maepl.read_problem(text, source), max_states or policies.POLICY_STATES)
+        problem = maepl.read_problem(text, source)
+        return policies.solve(problem, max_states or policies.POLICY_STATES), maepl.reading(problem)
     domain = read_domain(text, source)
-    return solve(domain, DOMAIN_STEPS if max_steps is None else max_steps, max_states or DOMAIN_STATES)
+    return solve(domain, DOMAIN_STEPS if max_steps is None else max_steps, max_states or DOMAIN_STATES), None
