@@ -384,7 +384,7 @@ def reachable(compiled, depth: int):
             for action in compiled.actions:
                 if not action.known(state):
                     continue
-                for world in (*state.model.successors(state.actual, action.owner),):
+                for world in state.model.successors(state.actual, action.owner):
                     for model in action.models(state.model):
                         new = update(EpistemicState(state.model, world), model, contracted=False)
                         if new is not None:
