@@ -10,7 +10,9 @@ it cannot tell apart; `_initial_state` lists the atoms true in every world.
 `grammar/maepl.lark` is the grammar; `_Reader` builds frozen dataclasses of its rules.  Each
 grounded action compiles to event models of the general DEL update
 (`tomcli.logic.engines.general.event_models`), one per designated event, so that an action's
-possible outcomes are the updates of its designated events.
+possible outcomes are the updates of its designated events.  With `_announce_enabled = true`, each
+agent may also announce an atom it believes (`announcements`: the KR 2021 planner's own reading,
+with tomcli's choices where its code leaves it open, which `reading` states for the output).
 
 `tomcli.planning.policies` solves a compiled problem: AND/OR search for the cheapest implicitly
 coordinated policy, which branches where an agent's next action depends on what it learns.
@@ -661,10 +663,10 @@ ANNOUNCE = "announce"  # an announcement's step: `announce(owner,atom)`
 ANNOUNCE_COST = 100  # the KR 2021 planner's own cost of an announcement
 PERCEIVES, OBSERVES = "perceives", "observes"  # `perceives(hearer, owner)`: who hears what is said
 ANNOUNCED = (
-    "announcements (_announce_enabled): each agent may announce, at cost 100, an atom it believes "
-    "true (never a negation), heard by whoever perceives it, as the KR 2021 planner's code makes "
-    "them; tomcli's own reading: a hearer learns that the owner believes it, and everyone hears "
-    "where the file has no perceives/observes atoms"
+    f"announcements (_announce_enabled): each agent may announce, at cost {ANNOUNCE_COST}, an atom "
+    "it believes true (never a negation), heard by whoever perceives it, as the KR 2021 planner's "
+    "code makes them; tomcli's own reading: a hearer learns that the owner believes it, and "
+    "everyone hears where the file has no perceives/observes atoms"
 )
 
 
@@ -679,20 +681,26 @@ def announcements(
 ) -> tuple[Grounded, ...]:
     """What `_announce_enabled = true` lets each agent do: announce an atom it believes true.
 
-    The KR 2021 planner's code makes, in each state, one announcement per agent and atom true in
-    every world the agent considers possible, at cost 100, with events "p" and "not p" and a third
-    for agents who do not notice it: an agent that perceives the owner (`perceives(agent, owner)`)
-    tells the first two apart, one that only observes it (`observes(agent, owner)`) does not, any
-    other is unaware.  Here each is one action compiled once, its precondition "the owner believes
-    p" (so the owner can do it only when it does, and a hearer learns that it does); the owner
-    always hears itself.  Atoms true in every world that no action changes are left out (saying
-    them tells no one anything)."""
+    The KR 2021 planner's code (where it makes them: its published code has that part commented
+    out) makes, in each state, one announcement per agent and atom true in every world the agent
+    considers possible, at cost 100, with events "p" and "not p" and a third for agents who do not
+    notice it: an agent that perceives the owner (`perceives(agent, owner)`) tells the first two
+    apart, one that only observes it (`observes(agent, owner)`) does not, any other is unaware.
+    Here each is one action compiled once, its precondition "the owner believes p" (so the owner
+    can do it only when it does, and a hearer learns that it does); the owner always hears
+    itself.  Atoms true in every world that no action changes are left out (saying them tells no
+    one anything)."""
     changed, true = _never_true(problem)
-    worlds = [{ground_atom(p, {}) for p in (*problem.everywhere, *w.atoms)} for w in problem.worlds]
+    worlds = _world_atoms(problem)
     possible = set(true) | {a.predicate for g in actions for e in g.events for a in e.adds}
     said = sorted(f for f in possible if f.split("(")[0] in changed or not all(f in w for w in worlds))
     hearing, _ = _hearing(problem)  # `_check` refused a file where it depends on the world
     return tuple(_announcement(owner, fluent, hearing[owner]) for owner in agents for fluent in said)
+
+
+def _world_atoms(problem: Problem) -> list[set[str]]:
+    """Each world's atoms as ground fluents, those of `_initial_state` included."""
+    return [{ground_atom(p, {}) for p in (*problem.everywhere, *w.atoms)} for w in problem.worlds]
 
 
 # What an agent makes of an announcement: what is said, only that something is said, nothing.
@@ -705,7 +713,7 @@ def _hearing(problem: Problem) -> tuple[Hearing, tuple[str, str] | None]:
     the file names neither); and the first (agent, owner) for whom that differs between worlds or
     an action changes it (then who hears would depend on the world: refused, not guessed)."""
     agents = tuple(c.agent for c in problem.reachability)
-    worlds = [{ground_atom(p, {}) for p in (*problem.everywhere, *w.atoms)} for w in problem.worlds]
+    worlds = _world_atoms(problem)
     named = {name for name, _ in problem.propositions} | {f.split("(")[0] for w in worlds for f in w}
     if not named & {PERCEIVES, OBSERVES}:
         return {owner: dict.fromkeys(agents, HEARS) for owner in agents}, None
