@@ -178,6 +178,13 @@ SAME = [
         "Where does Avery think Ella will look for the spinach?",
     ),
     ("Where is the spinach according to Ella?", "Where does Ella think the spinach is?"),
+    ("Who moved the spinach?", "Who put the spinach?"),
+    ("Who moved the spinach to the crate?", "Who put the spinach in the crate?"),
+    ("Which box is the spinach in?", "Where is the spinach?"),
+    ("Where is the spinach, really?", "Where is the spinach?"),
+    ("Does Ella know where the spinach really is?", "Does Ella know where the spinach is?"),
+    ("Is Ella aware that the spinach is in the crate?", "Does Ella know that the spinach is in the crate?"),
+    ("Where did Ella leave the spinach?", "Where did Ella put the spinach?"),
     ("Is the spinach in the crate according to Ella?", "Does Ella believe the spinach is in the crate?"),
     ("According to Ella, is the spinach in the crate?", "Does Ella believe the spinach is in the crate?"),
     (

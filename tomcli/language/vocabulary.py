@@ -169,6 +169,7 @@ TERMINALS: dict[str, Terminal] = {
     "DOES": Terminal("'does'"),
     "WILL": Terminal("'will'"),
     "KNOW": Terminal("'knows'", verb=True),
+    "AWARE": Terminal("'aware'", verb=True),  # `Is Sally aware that …?`
     "LOOK_FOR": Terminal("'look for'", verb=True),
     "BELIEVE": Terminal("'believes'", verb=True, suggested=("believes", "thinks")),
     "REALLY": Terminal("'really'"),
