@@ -30,6 +30,9 @@ SAME = [
     ("Ella comes back in.", "Ella entered again."),
     ("Ella re-entered the garage.", "Ella entered the garage."),
     ("Ella walked into the garage as well.", "Ella entered the garage."),
+    ("Ella and Avery come back.", "Ella and Avery enter again."),
+    ("Ella and Avery walk into the garage.", "Ella and Avery entered the garage."),
+    ("Ella and Avery return to the garage.", "Ella and Avery entered the garage."),
     ("Ella and Avery entered the garage together.", "Ella and Avery entered the garage."),
     ("Ella reenters the garage.", "Ella entered the garage."),
     # leaving
@@ -56,6 +59,9 @@ SAME = [
     ("Sally leaves. Then Anne enters.", "Sally leaves. Anne enters."),
     # objects
     ("Sally puts her marble in her basket.", "Sally puts the marble in the basket."),
+    ("Anne puts the marble into her own box.", "Anne puts the marble into the box."),
+    ("Sally wants to play with her marble.", "Sally wants the marble."),
+    ("Sally needs to find the marble.", "Sally wants the marble."),
     ("Sally has a basket.", "Anne has a box."),  # a possession changes no belief
     ("Sally has a basket and Anne has a box.", "Anne has a box."),
     (

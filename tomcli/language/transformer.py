@@ -783,6 +783,15 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
         agent, obj = _names(children)
         return ast.Desire(agent, obj, _span(children))
 
+    def enter_and_want(self, children: Children) -> ast.Together:
+        """`Sally comes back and wants to play with her marble.`: the coming, then each one's desire."""
+        cut = next(i for i, c in enumerate(children) if _is(c, "AND"))
+        entered = self.enter(children[:cut])
+        comers = entered.statements if isinstance(entered, ast.Together) else (entered,)
+        obj, span = _of(children[cut:], ast.Name)[-1], _span(children)
+        desires = [ast.Desire(e.agent, obj, span) for e in comers if isinstance(e, ast.Enter)]
+        return ast.Together((*comers, *desires), span)
+
     def expected_back(self, children: Children) -> ast.ExpectedBack:
         return ast.ExpectedBack(_agents(children)[0], _span(children))
 

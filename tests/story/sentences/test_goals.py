@@ -6,7 +6,7 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from tests.support.storytelling import say, tell
+from tests.support.storytelling import answer, say, tell
 from tomcli.errors import TomError
 from tomcli.language import ast
 from tomcli.language.parser import parse_line
@@ -69,3 +69,22 @@ def test_a_desire_of_someone_the_story_never_brought_in_is_refused():
     with pytest.raises(TomError, match="Bob is not in the story yet, so cannot want the marble"):
         session.feed("Bob wants the marble.", 3)
     assert say(session, "Who knows where the marble is?") == "Anne and Sally know where the marble is."
+
+
+@pytest.mark.parametrize(
+    ("coming", "comers"),
+    [
+        ("Sally comes back and wants to play with her marble.", ("Sally",)),
+        ("Sally and Anne come back and want the marble.", ("Sally", "Anne")),
+    ],
+)
+def test_coming_back_and_wanting_is_the_coming_then_each_one_s_desire(coming, comers):
+    story = "Sally and Anne are in the room.\nSally puts the marble in the basket.\nSally and Anne leave.\n"
+    together, apart = tell(story + coming), tell(story)
+    for agent in comers:
+        apart.feed(f"{agent} enters again.")
+    for agent in comers:
+        apart.feed(f"{agent} wants the marble.")
+    for question in ("What will Sally do?", "What will Anne do?", "Who is in the room?"):
+        assert say(together, question) == say(apart, question)
+    assert answer(together, "Who is in the room?") == comers
