@@ -464,6 +464,20 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
             )
         return ast.Observed(action, clause.value.witnesses, clause.value.seen, _span([action, clause]))
 
+    def secretly(self, children: Children) -> ast.Observed | ast.Hide:
+        """`Secretly, Sally moves the marble.`: seen by no one but Sally (as a hiding always is)."""
+        (action,) = (c for c in children if not isinstance(c, Token))
+        if isinstance(action, ast.Hide):
+            return action
+        return self.witnessed([action, _Spanned(_Witnesses((), True), _span(children))])
+
+    def unseen_by(self, children: Children) -> ast.Observed:
+        """`… while Anne is not looking`, `Without Anne noticing, …`: seen by all who see the actor
+        but those named (`…, but Anne did not see it`)."""
+        group = next((c for c in children if isinstance(c, tuple)), None) or tuple(_agents(children))
+        (action,) = (c for c in children if not isinstance(c, (Token, tuple)))
+        return self.witnessed([action, _Spanned(_Witnesses(group, False), _span([*group, *children]))])
+
     def witnesses(self, children: Children) -> _Spanned[_Witnesses]:
         group: tuple[ast.Name, ...] = next(c for c in children if isinstance(c, tuple))
         seen = not any(isinstance(t, Token) and t.type == "NOT" for t in children)

@@ -64,6 +64,11 @@ TERMINALS: dict[str, Terminal] = {
     "HAS": Terminal("'has'", verb=True),
     "AGAIN": Terminal("'again'"),
     "WHILE": Terminal("'while'"),
+    "WHILE_UNSEEN": Terminal("'while … is not looking'"),
+    "NOT_LOOKING": Terminal("'is not looking'", verb=True),
+    "WITHOUT": Terminal("'without'"),
+    "NOTICING": Terminal("'noticing'", verb=True),  # `Without Anne noticing, …`
+    "UNSEEN_BY": Terminal("'unseen by'"),
     "THERE_IS": Terminal("'there is'"),
     "CONTAIN": Terminal("'contains'", suggested=("contains",)),
     "AWAY": Terminal("'away'"),

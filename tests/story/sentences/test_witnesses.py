@@ -75,3 +75,34 @@ def test_a_taking_and_putting_has_its_witnesses_too():
     )
     assert answer(session, "Where does Bob think the keys are?") == ("shelf",)
     assert answer(session, "Where does Mary think the keys are?") == ("drawer",)
+
+
+@pytest.mark.parametrize(
+    ("line", "unseen_by"),
+    [
+        ("Secretly, Sally moves the marble to the box.", ("Anne", "Bob")),
+        ("Sally moves the marble to the box secretly.", ("Anne", "Bob")),
+        ("Sally moves the marble to the box while Anne is not looking.", ("Anne",)),
+        ("Sally moves the marble to the box when Anne isn't looking.", ("Anne",)),
+        ("Sally moves the marble to the box while Anne and Bob are not looking.", ("Anne", "Bob")),
+        ("Without Anne noticing, Sally moves the marble to the box.", ("Anne",)),
+        ("Unseen by Anne, Sally moves the marble to the box.", ("Anne",)),
+    ],
+)
+def test_an_action_said_to_be_done_unseen_is_missed_by_exactly_those(line, unseen_by):
+    """Each wording is the witness sentence it means: seen by the actor and whoever else watched."""
+    session = tell("Sally, Anne and Bob are in the room.\nThe marble is in the basket.\n" + line)
+    for agent in ("Sally", "Anne", "Bob"):
+        believed = "basket" if agent in unseen_by else "box"
+        assert answer(session, f"Where does {agent} think the marble is?") == (believed,)
+    # who missed it knows nothing happened; who saw it knows the others missed it
+    assert answer(session, "Where does Sally think Anne thinks the marble is?") == (
+        ("basket",) if "Anne" in unseen_by else ("box",)
+    )
+
+
+def test_while_away_is_still_a_check_not_an_unseen_action():
+    """`… while Anne is away` says she was out (refused where she is not), not that she looked away."""
+    session = tell("Sally, Anne and Bob are in the room.\nThe marble is in the basket.")
+    with pytest.raises(TomError, match="Anne is in the room with Sally, so not away"):
+        session.feed("Sally moves the marble to the box while Anne is away.")
