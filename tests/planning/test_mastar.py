@@ -22,9 +22,12 @@ from tomcli.planning.mastar import (
     Compiled,
     Lit,
     Neg,
+    _Factored,
+    _Whole,
     achieved,
     apply,
     atom,
+    groups,
     holds,
     initial_state,
     known_length,
@@ -32,6 +35,7 @@ from tomcli.planning.mastar import (
     read_file,
     replays,
     solve,
+    space,
 )
 
 # A coin in a box: a opens it and peeks; b sees what a does only while looking; a can shout.
@@ -184,6 +188,51 @@ def test_the_search_states_are_the_general_engines_states(names, formulas):
         assert compiled.achieved(compact) == achieved(coin, state)
         for formula in formulas:
             assert compiled.test(formula)(compact, 0) == holds(state.model, state.actual, formula), formula
+
+
+@settings(max_examples=examples(2))
+@given(
+    st.lists(st.sampled_from(["open", "peek", "shout", "call_b"]), max_size=6), st.lists(FORMULAS, max_size=4)
+)
+def test_the_factored_states_are_the_whole_states(names, formulas):
+    """The coin, its lid and b's looking are three groups no action links: action by action, the
+    product of the factors is bisimilar to the one compact state, each action can be done in one
+    exactly when in the other, and every formula, read on the factors it names, means the same."""
+    coin = domain("goal C([a,b], tail);")
+    assert groups(coin) == [["tail"], ["opened"], ["looking_b"]]
+    whole, factored = _Whole(Compiled(coin)), space(coin)
+    assert isinstance(factored, _Factored)
+    colours: Colours = {}
+    (_, one), (_, parts) = whole.start(), factored.start()
+    for move in [None, *(whole.names.index(name) for name in names)]:
+        if move is not None:
+            after, then = whole.after(one, move), factored.after(parts, move)
+            if after is None:  # cannot be done, or changes nothing: the same state, factored
+                assert then is None or then[1] == parts
+                continue
+            assert then is not None
+            (_, one), (_, parts) = after, then
+        product = factored.store.expanded(factored.store.kept(parts, (0, 1, 2)))
+        assert contract(product, colours)[0] == contract(one, colours)[0]
+        assert factored.achieved(parts) == whole.achieved(one)
+        for formula in formulas:
+            assert factored.holds(parts, formula) == whole.compiled.test(formula)(one, 0), formula
+
+
+def test_fluents_an_action_reads_or_writes_together_are_one_group():
+    linked = read_domain(
+        "fluent p, q, r, s; action go, look; agent a; go causes p if q; look determines r;"
+        "initially p, q, r, s; initially C([a], r | s); goal p;",
+        "<linked>",
+    )
+    assert groups(linked) == [["p", "q"], ["r", "s"]]
+    believed = read_domain("fluent p, q; action go; agent a; go causes p if B(a, q); goal p;", "<b>")
+    assert groups(believed) == [["p", "q"]]  # read in each world, a belief links everything
+
+
+def test_a_fluent_named_twice_is_one_fluent():
+    twice = read_domain("fluent p, q, p; agent a; initially p, q; goal p;", "<twice>")
+    assert twice.fluents == ["p", "q"] and len(initial_state(twice).model.worlds) == 4
 
 
 def test_what_initially_leaves_unsaid_is_what_common_knowledge_says():

@@ -20,11 +20,12 @@ from __future__ import annotations
 import re
 import time
 from collections import deque
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Hashable, Iterable, Iterator
 from dataclasses import dataclass, field
+from functools import partial
 from itertools import product as valuations
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol
 
 from tomcli.errors import TomError
 from tomcli.logic.engines.general.compact import (
@@ -39,6 +40,7 @@ from tomcli.logic.engines.general.compact import (
     update,
 )
 from tomcli.logic.engines.general.event_models import Event, EventModel, product
+from tomcli.logic.engines.general.factored import Factors, Store
 from tomcli.logic.formulas import Atom
 from tomcli.logic.models import EpistemicModel, EpistemicState, Label, World
 
@@ -331,9 +333,8 @@ def _condition(tokens: _Tokens) -> Formula:
 def _statement(domain: Domain, tokens: _Tokens) -> None:
     head = tokens.take()
     if head == "fluent":
-        domain.fluents += [
-            name for name in _names(tokens) if name not in domain.fluents
-        ]  # CC names one twice
+        # CC names one twice in the same statement: each fluent is one fluent, however often named.
+        domain.fluents += [name for name in dict.fromkeys(_names(tokens)) if name not in domain.fluents]
     elif head == "action":
         domain.actions.update((name, Action(name)) for name in _names(tokens))
     elif head == "agent":
@@ -484,6 +485,83 @@ def _knowing_whether(formula: Formula) -> tuple[str, str] | None:
     return (agent, fluent) if agent == other and fluent == same else None
 
 
+# ---------------------------------------------------------------------- fluents that nothing links
+
+
+def fluents_of(formula: Formula) -> set[str]:
+    """The fluents a formula names."""
+    match formula:
+        case Lit(fluent):
+            return {fluent}
+        case Neg(operand) | B(_, operand) | C(_, operand):
+            return fluents_of(operand)
+        case All(operands) | Any_(operands):
+            return set().union(*map(fluents_of, operands))
+    raise TypeError(f"not a formula: {formula!r}")
+
+
+def _read(action: Action) -> list[Formula]:
+    """What the action's events read in each world: its effects' conditions, and what it senses or
+    announces."""
+    told = action.senses if action.senses is not None else action.announces
+    return [condition for _, condition in action.effects] + ([told] if told is not None else [])
+
+
+def touched(action: Action) -> set[str]:
+    """The fluents the action's events read or write in each world."""
+    written = {lit.fluent for literals, _ in action.effects for lit in literals}
+    return written.union(*map(fluents_of, _read(action)))
+
+
+def _constrained(constraint: Formula) -> set[str]:
+    """The fluents an `initially C(…)` ties together: one, for who knows whether it; all it names,
+    for a fact."""
+    operand = constraint.operand if isinstance(constraint, C) else constraint
+    known = _knowing_whether(operand)
+    return {known[1]} if known is not None else fluents_of(operand)
+
+
+def groups(domain: Domain) -> list[list[str]]:
+    """The fluents split into groups that no action and no initial fact links, in the order declared.
+
+    Each action's events read and write one group (`touched`), and the initial state is the
+    product of one model per group (`_part`), so the search's states are products too
+    (`tomcli.logic.engines.general.factored`).  Where an action's events read a belief in each
+    world, or the initial state is not one that `_start` reads fluent by fluent, all fluents are
+    one group.
+    """
+    whole = [list(domain.fluents)]
+    declared = set(domain.fluents)
+    if not all(propositional(f) for action in domain.actions.values() for f in _read(action)):
+        return whole
+    for constraint in domain.common:
+        operand = constraint.operand if isinstance(constraint, C) else constraint
+        if _knowing_whether(operand) is None and not propositional(operand):
+            return whole
+    constrained = [_constrained(constraint) for constraint in domain.common]
+    if not all(names <= declared for names in constrained) or any(
+        lit.fluent not in declared for lit in domain.actual
+    ):
+        return whole  # `_start` refuses it, as a whole
+    # A fluent that is not declared is false, and stays so: it links nothing.
+    links = [touched(action) & declared for action in domain.actions.values()] + constrained
+    group = {fluent: frozenset([fluent]) for fluent in domain.fluents}
+    for link in links:
+        merged = frozenset().union(*(group[fluent] for fluent in link))
+        group.update(dict.fromkeys(merged, merged))
+    return [[f for f in domain.fluents if f in members] for members in dict.fromkeys(group.values())]
+
+
+def _part(domain: Domain, group: list[str]) -> Domain:
+    """The domain's initial state on one group of fluents: its literals and common knowledge (what
+    names no fluent goes with the first group)."""
+    names = set(group)
+    first = bool(domain.fluents) and domain.fluents[0] in names
+    common = [c for c in domain.common if (_constrained(c) <= names if _constrained(c) else first)]
+    actual = [lit for lit in domain.actual if lit.fluent in names]
+    return Domain(domain.source, list(group), domain.agents, {}, actual, common, domain.goals)
+
+
 # ---------------------------------------------------------------------- actions as event models
 
 
@@ -561,12 +639,20 @@ def achieved(domain: Domain, state: EpistemicState) -> bool:
 Test = Callable[[Compact, int], bool]  # a formula, at one world of a compact state
 
 
+Observing = tuple[str, ...]  # how each agent observes an action: `FULL`, `PARTIAL` or `NONE`
+
+
 @dataclass(frozen=True)
 class Move:
-    """One action on compact states: where it can be done (at world 0) and its event model there."""
+    """One action on compact states: where it can be done (at world 0), how each agent observes it
+    there, and its event model laid out on a state's worlds, given how it is observed."""
 
     executable: Test
-    happening: Callable[[Compact], Happening]
+    observers: Callable[[Compact], Observing]
+    event: Callable[[Compact, Observing], Happening]
+
+    def happening(self, state: Compact) -> Happening:
+        return self.event(state, self.observers(state))
 
 
 class Compiled:
@@ -581,9 +667,10 @@ class Compiled:
         self.goals = [self.test(goal) for goal in domain.goals]
         self.moves = [(name, self._move(action)) for name, action in domain.actions.items()]
 
-    def initial(self) -> Compact:
-        """`initial_state`, compact: one successor set per class."""
-        start = _start(self.domain)
+    def initial(self, group: list[str] | None = None) -> Compact:
+        """`initial_state`, compact: one successor set per class; of one group of fluents only
+        (`groups`), if one is given."""
+        start = _start(self.domain if group is None else _part(self.domain, group))
         labels = tuple(sum(self.bits[f] for f, value in w.items() if value) for w in start.worlds)
         classes = [start.classes[agent] for agent in self.domain.agents]
         points = tuple(tuple(own) for own, _ in classes)
@@ -672,7 +759,7 @@ class Compiled:
             for agent in self.domain.agents
         ]
 
-        def observers(m: Compact) -> tuple[str, ...]:
+        def observers(m: Compact) -> Observing:
             """Decided at the actual world, as `event_model` does."""
             return tuple(
                 FULL if any(t(m, 0) for t in full) else PARTIAL if any(t(m, 0) for t in partial) else NONE
@@ -683,19 +770,17 @@ class Compiled:
             truth = self._everywhere(told)
             designated = (0,) if action.announces is not None else (0, 1)
 
-            def told_happening(m: Compact) -> Happening:
+            def told_happening(m: Compact, seen: Observing) -> Happening:
                 values = truth(m)
-                return Happening(
-                    (values, [not v for v in values]), (m.labels, m.labels), designated, observers(m)
-                )
+                return Happening((values, [not v for v in values]), (m.labels, m.labels), designated, seen)
 
-            return Move(self.test(action.executable), told_happening)
+            return Move(self.test(action.executable), observers, told_happening)
         caused = self._caused(action)
 
-        def ontic_happening(m: Compact) -> Happening:
-            return Happening(([True] * m.size,), (caused(m),), (0,), observers(m))
+        def ontic_happening(m: Compact, seen: Observing) -> Happening:
+            return Happening(([True] * m.size,), (caused(m),), (0,), seen)
 
-        return Move(self.test(action.executable), ontic_happening)
+        return Move(self.test(action.executable), observers, ontic_happening)
 
     def _caused(self, action: Action) -> Callable[[Compact], list[int]]:
         """Each world's label after the action's `causes` (conditions read in the old state, the
@@ -794,18 +879,135 @@ DOMAIN_STEPS = 12  # the longest plan looked for, by default
 DOMAIN_STATES = 200_000  # the most states a search keeps before it gives up
 
 
-def solve(domain: Domain, max_depth: int = DOMAIN_STEPS, max_states: int = DOMAIN_STATES) -> Solution:
-    """A shortest plan, by breadth-first search over compact states, each kept as its canonical
-    contraction (so bisimilar states are one); a state is checked against the goal as soon as it is
-    reached, and the plan found is replayed in the general engine before it is given."""
-    began = time.perf_counter()
+class _Space(Protocol):
+    """The states a breadth-first search goes through: each with a key that two states share only
+    if they are bisimilar, and (the search's states being canonical) always when they are."""
+
+    names: list[str]  # the actions, in the order they are tried
+
+    def start(self) -> tuple[Hashable, Any]: ...
+
+    def after(self, state: Any, move: int) -> tuple[Hashable, Any] | None: ...
+
+    def achieved(self, state: Any) -> bool: ...
+
+
+class _Whole:
+    """Each state one compact model, kept as its contraction."""
+
+    def __init__(self, compiled: Compiled) -> None:
+        self.compiled = compiled
+        self.names = [name for name, _ in compiled.moves]
+        self.colours: Colours = {}
+
+    def start(self) -> tuple[Hashable, Compact]:
+        return contract(self.compiled.initial(), self.colours)
+
+    def after(self, state: Compact, move: int) -> tuple[Hashable, Compact] | None:
+        _, action = self.compiled.moves[move]
+        if not action.executable(state, 0):
+            return None
+        happening = action.happening(state)
+        if idle(state, happening):  # the state itself, up to bisimulation: seen already
+            return None
+        product = update(state, happening)
+        return None if product is None else contract(product, self.colours)
+
+    def achieved(self, state: Compact) -> bool:
+        return self.compiled.achieved(state)
+
+
+class _Factored:
+    """Each state a product of factors, one per group of fluents (`groups`), kept as the tuple of
+    their numbers: an action updates its own group's factor, and a formula is read on the product
+    of the factors of the groups it names (`tomcli.logic.engines.general.factored`)."""
+
+    def __init__(self, compiled: Compiled, parts: list[list[str]]) -> None:
+        domain = compiled.domain
+        self.compiled, self.parts = compiled, parts
+        self.names = [name for name, _ in compiled.moves]
+        self.store = Store(len(domain.agents))
+        self.group = {fluent: number for number, part in enumerate(parts) for fluent in part}
+        self.goals = [
+            (test, self.about(goal)) for test, goal in zip(compiled.goals, domain.goals, strict=True)
+        ]
+        self.actions = []  # each move, the groups its executability names, its group, who observes it
+        for name, move in compiled.moves:
+            action = domain.actions[name]
+            conditions = [c for both in (action.full, action.partial) for cs in both.values() for c in cs]
+            own = self.about(*(Lit(f) for f in touched(action)))
+            self.actions.append(
+                (move, self.about(action.executable), min(own, default=0), self.about(*conditions))
+            )
+        self.values: dict[tuple[Hashable, Factors], Any] = {}
+
+    def about(self, *formulas: Formula) -> tuple[int, ...]:
+        """The groups whose fluents the formulas name."""
+        return tuple(
+            sorted({self.group[f] for formula in formulas for f in fluents_of(formula) if f in self.group})
+        )
+
+    def _value(
+        self, which: Hashable, state: Factors, groups: tuple[int, ...], of: Callable[[Compact], Any]
+    ) -> Any:
+        """`of` (a formula's value, or what depends on one) read on the factors of `groups`, once
+        for each such tuple of factors."""
+        kept = self.store.kept(state, groups)
+        found = self.values.get((which, kept), self)
+        if found is self:
+            found = self.values[which, kept] = of(self.store.expanded(kept))
+        return found
+
+    def holds(self, state: Factors, formula: Formula) -> bool:
+        """`holds` at the state's actual world, read on the factors of the groups the formula names."""
+        test = partial(_at_actual, self.compiled.test(formula))
+        return bool(self._value(formula, state, self.about(formula), test))
+
+    def start(self) -> tuple[Hashable, Factors]:
+        state = tuple(self.store.number(self.compiled.initial(part)) for part in self.parts)
+        return state, state
+
+    def after(self, state: Factors, move: int) -> tuple[Hashable, Factors] | None:
+        compiled, executable, group, observed = self.actions[move]
+        if not self._value(("can", move), state, executable, partial(_at_actual, compiled.executable)):
+            return None
+        seen = self._value(("seen", move), state, observed, compiled.observers)
+        factor = self.store.updated(state[group], (move, seen), lambda m: compiled.event(m, seen))
+        if factor is None:
+            return None
+        after = (*state[:group], factor, *state[group + 1 :])
+        return after, after
+
+    def achieved(self, state: Factors) -> bool:
+        return all(
+            self._value(("goal", number), state, groups, partial(_at_actual, test))
+            for number, (test, groups) in enumerate(self.goals)
+        )
+
+
+def _at_actual(test: Test, state: Compact) -> bool:
+    return test(state, 0)
+
+
+def space(domain: Domain) -> _Whole | _Factored:
+    """The search's states for the domain: products of factors where its fluents fall into groups
+    that nothing links, one compact model each otherwise."""
     compiled = Compiled(domain)
-    colours: Colours = {}
-    key, start = contract(compiled.initial(), colours)
+    parts = groups(domain)
+    return _Factored(compiled, parts) if len(parts) > 1 else _Whole(compiled)
+
+
+def solve(domain: Domain, max_depth: int = DOMAIN_STEPS, max_states: int = DOMAIN_STATES) -> Solution:
+    """A shortest plan, by breadth-first search over compact states (`space`), each kept in a
+    canonical form (so bisimilar states are one); a state is checked against the goal as soon as it
+    is reached, and the plan found is replayed in the general engine before it is given."""
+    began = time.perf_counter()
+    states: _Space = space(domain)
+    key, start = states.start()
     seen = {key}
-    queue: deque[tuple[Compact, tuple[str, ...]]] = deque([(start, ())])
+    queue: deque[tuple[Any, tuple[str, ...]]] = deque([(start, ())])
     explored, limit = 0, None
-    found: tuple[str, ...] | None = () if compiled.achieved(start) else None
+    found: tuple[str, ...] | None = () if states.achieved(start) else None
     while queue and found is None:
         state, plan = queue.popleft()
         explored += 1
@@ -814,20 +1016,15 @@ def solve(domain: Domain, max_depth: int = DOMAIN_STEPS, max_states: int = DOMAI
         if len(seen) >= max_states:
             limit = f"the search stopped at {max_states:,} states"
             break
-        for name, move in compiled.moves:
-            if not move.executable(state, 0):
+        for move, name in enumerate(states.names):
+            reached = states.after(state, move)
+            if reached is None:
                 continue
-            happening = move.happening(state)
-            if idle(state, happening):  # the state itself, up to bisimulation: seen already
-                continue
-            product = update(state, happening)
-            if product is None:
-                continue
-            key, after = contract(product, colours)
+            key, after = reached
             if key in seen:
                 continue
             seen.add(key)
-            if compiled.achieved(after):
+            if states.achieved(after):
                 found = (*plan, name)
                 break
             queue.append((after, (*plan, name)))
