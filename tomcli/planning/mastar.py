@@ -525,7 +525,7 @@ def groups(domain: Domain) -> list[list[str]]:
     """The fluents split into groups that no action and no initial fact links, in the order declared.
 
     Each action's events read and write one group (`touched`), and the initial state is the
-    product of one model per group (`_part`), so the search's states are products too
+    product of one model per group (`parts`), so the search's states are products too
     (`tomcli.logic.engines.general.factored`).  Where an action's events read a belief in each
     world, or the initial state is not one that `_start` reads fluent by fluent, all fluents are
     one group.
@@ -552,14 +552,19 @@ def groups(domain: Domain) -> list[list[str]]:
     return [[f for f in domain.fluents if f in members] for members in dict.fromkeys(group.values())]
 
 
-def _part(domain: Domain, group: list[str]) -> Domain:
-    """The domain's initial state on one group of fluents: its literals and common knowledge (what
-    names no fluent goes with the first group)."""
-    names = set(group)
-    first = bool(domain.fluents) and domain.fluents[0] in names
-    common = [c for c in domain.common if (_constrained(c) <= names if _constrained(c) else first)]
-    actual = [lit for lit in domain.actual if lit.fluent in names]
-    return Domain(domain.source, list(group), domain.agents, {}, actual, common, domain.goals)
+def parts(domain: Domain, fluents: list[list[str]]) -> list[Domain]:
+    """The domain's initial state on each group of fluents: its literals and common knowledge
+    (what names no fluent goes with the first group)."""
+    constrained = [_constrained(c) for c in domain.common]
+    found = []
+    for number, group in enumerate(fluents):
+        names = set(group)
+        common = [
+            c for c, on in zip(domain.common, constrained, strict=True) if (on <= names if on else not number)
+        ]
+        actual = [lit for lit in domain.actual if lit.fluent in names]
+        found.append(Domain(domain.source, list(group), domain.agents, {}, actual, common, domain.goals))
+    return found
 
 
 # ---------------------------------------------------------------------- actions as event models
@@ -667,10 +672,10 @@ class Compiled:
         self.goals = [self.test(goal) for goal in domain.goals]
         self.moves = [(name, self._move(action)) for name, action in domain.actions.items()]
 
-    def initial(self, group: list[str] | None = None) -> Compact:
-        """`initial_state`, compact: one successor set per class; of one group of fluents only
-        (`groups`), if one is given."""
-        start = _start(self.domain if group is None else _part(self.domain, group))
+    def initial(self, part: Domain | None = None) -> Compact:
+        """`initial_state`, compact: one successor set per class; on one group of fluents only, if
+        given the domain's part for it (`parts`)."""
+        start = _start(part or self.domain)
         labels = tuple(sum(self.bits[f] for f, value in w.items() if value) for w in start.worlds)
         classes = [start.classes[agent] for agent in self.domain.agents]
         points = tuple(tuple(own) for own, _ in classes)
@@ -922,12 +927,12 @@ class _Factored:
     their numbers: an action updates its own group's factor, and a formula is read on the product
     of the factors of the groups it names (`tomcli.logic.engines.general.factored`)."""
 
-    def __init__(self, compiled: Compiled, parts: list[list[str]]) -> None:
+    def __init__(self, compiled: Compiled, split: list[list[str]]) -> None:
         domain = compiled.domain
-        self.compiled, self.parts = compiled, parts
+        self.compiled, self.split = compiled, split
         self.names = [name for name, _ in compiled.moves]
         self.store = Store(len(domain.agents))
-        self.group = {fluent: number for number, part in enumerate(parts) for fluent in part}
+        self.group = {fluent: number for number, group in enumerate(split) for fluent in group}
         self.goals = [
             (test, self.about(goal)) for test, goal in zip(compiled.goals, domain.goals, strict=True)
         ]
@@ -935,7 +940,7 @@ class _Factored:
         for name, move in compiled.moves:
             action = domain.actions[name]
             conditions = [c for both in (action.full, action.partial) for cs in both.values() for c in cs]
-            own = self.about(*(Lit(f) for f in touched(action)))
+            own = {self.group[f] for f in touched(action) if f in self.group}
             self.actions.append(
                 (move, self.about(action.executable), min(own, default=0), self.about(*conditions))
             )
@@ -964,7 +969,8 @@ class _Factored:
         return bool(self._value(formula, state, self.about(formula), test))
 
     def start(self) -> tuple[Hashable, Factors]:
-        state = tuple(self.store.number(self.compiled.initial(part)) for part in self.parts)
+        initial = parts(self.compiled.domain, self.split)
+        state = tuple(self.store.number(self.compiled.initial(part)) for part in initial)
         return state, state
 
     def after(self, state: Factors, move: int) -> tuple[Hashable, Factors] | None:
@@ -993,8 +999,8 @@ def space(domain: Domain) -> _Whole | _Factored:
     """The search's states for the domain: products of factors where its fluents fall into groups
     that nothing links, one compact model each otherwise."""
     compiled = Compiled(domain)
-    parts = groups(domain)
-    return _Factored(compiled, parts) if len(parts) > 1 else _Whole(compiled)
+    split = groups(domain)
+    return _Factored(compiled, split) if len(split) > 1 else _Whole(compiled)
 
 
 def solve(domain: Domain, max_depth: int = DOMAIN_STEPS, max_states: int = DOMAIN_STATES) -> Solution:
