@@ -22,7 +22,7 @@ import time
 from collections import deque
 from collections.abc import Callable, Hashable, Iterable, Iterator
 from dataclasses import dataclass, field
-from functools import partial
+from functools import cache, partial
 from itertools import product as valuations
 from pathlib import Path
 from typing import Any, Protocol
@@ -84,7 +84,9 @@ Formula = Lit | Neg | All | Any_ | B | C
 TRUE = All(())
 
 
+@cache
 def atom(fluent: str) -> Atom[str]:
+    """The engine's atom for a fluent, made once: the replay reads it in every world."""
     return Atom(fluent, ())
 
 
