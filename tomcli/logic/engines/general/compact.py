@@ -105,7 +105,7 @@ def update(model: Compact, happening: Happening) -> Compact | None:
                     can = applies[seen]
                     targets = [v * width + seen for v in members if can[v]]
                 found = memo[key] = len(own_sets)
-                own_sets.append(_found(targets, number, order))
+                own_sets.append(renumbered(targets, number, order))
             own_points.append(found)
     old_labels, after = model.labels, happening.labels
     labels = tuple(
@@ -114,7 +114,7 @@ def update(model: Compact, happening: Happening) -> Compact | None:
     return Compact(labels, tuple(map(tuple, new_points)), tuple(map(tuple, new_sets)))
 
 
-def _found(items: Iterable[int], number: dict[int, int], order: list[int]) -> tuple[int, ...]:
+def renumbered(items: Iterable[int], number: dict[int, int], order: list[int]) -> tuple[int, ...]:
     """The items' new numbers; an item not met before is numbered next and queued in `order`."""
     out = []
     for item in items:
@@ -232,7 +232,7 @@ def from_state(state: EpistemicState, agents: Sequence[str], label: Callable[[Wo
             if found is None:
                 kept.append(successors)
                 found = shared[agent][id(successors)] = len(sets[agent])
-                sets[agent].append(_found(successors, number, order))
+                sets[agent].append(renumbered(successors, number, order))
             points[agent].append(found)
     labels = tuple(label(w) for w in order)
     return Compact(labels, tuple(map(tuple, points)), tuple(map(tuple, sets)))

@@ -20,7 +20,7 @@ from __future__ import annotations
 
 from collections.abc import Callable, Hashable, Sequence
 
-from tomcli.logic.engines.general.compact import Colours, Compact, Happening, _found, contract, update
+from tomcli.logic.engines.general.compact import Colours, Compact, Happening, contract, renumbered, update
 
 Factors = tuple[int, ...]  # a state: the number of each group's factor
 
@@ -53,7 +53,7 @@ def expand(factors: Sequence[Compact], agents: int) -> Compact:
                 for factor, k, stride in zip(factors, parts, strides, strict=True):
                     members = [m + v * stride for m in members for v in factor.sets[agent][k]]
                 found = shared[agent][parts] = len(sets[agent])
-                sets[agent].append(_found(members, number, order))
+                sets[agent].append(renumbered(members, number, order))
             points[agent].append(found)
     labels = tuple(
         sum(f.labels[w] for f, w in zip(factors, world, strict=True)) for world in worlds
