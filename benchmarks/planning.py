@@ -2,7 +2,7 @@
 
     .venv/bin/python benchmarks/planning.py [--data ../shared/data/planning] [--longest 7] [--seconds 120]
                                             [--folder CoinBox|Grapevine|SC|CC ...] [--instances GLOB]
-                                            [--no-header] [--kr2021]
+                                            [--no-header] [--repeat N] [--kr2021]
 
 Reads every instance of Coin in the Box, Grapevine, SC and CC (as their authors wrote them, under
 `ma_star/` of the data folder; never copied into the project; `--folder` for some of them only)
@@ -11,7 +11,8 @@ process of its own (so that one that runs past `--seconds` is stopped without st
 and prints a Markdown table: the known length, the length found, whether the plan was replayed to
 the goal from the initial state, the states kept, the seconds of the search and the processor
 seconds of the whole `tom plan` process (on a shared machine the first counts the waits for a
-core, the second does not).  deep's own stored breadth-first figures (its README; hardware not
+core, the second does not; `--repeat N` solves each instance N times and prints the run with the
+shortest search).  deep's own stored breadth-first figures (its README; hardware not
 stated) are printed beside the instances they name.
 
 With `--kr2021`, the KR 2021 planner's instances instead (`kr2021/`: Coin_Flip 1–50, MAPF 1–27 and
@@ -86,6 +87,19 @@ def solved(path: Path, seconds: float) -> dict | None:
     return {**json.loads(done.stdout), "cpu": _cpu() - cpu}
 
 
+def fastest(path: Path, seconds: float, repeat: int) -> dict | None:
+    """Of `repeat` runs of `solved`, the one whose search took the least time: on a shared machine
+    the others count more waits for a core.  A run that is not solved is not repeated."""
+    best = None
+    for _ in range(repeat):
+        record = solved(path, seconds)
+        if record is None or not record.get("solved"):
+            return record
+        if best is None or record["seconds"] < best["seconds"]:
+            best = record
+    return best
+
+
 def kr2021_instances(data: Path, matching: str) -> list[Path]:
     """Coin_Flip and MAPF, in the order of their numbers."""
     found = []
@@ -136,6 +150,9 @@ def main() -> None:
         "--folder", action="append", choices=DOMAINS, help="only this mA* folder (again for more than one)"
     )
     parser.add_argument("--no-header", action="store_true", help="the rows only (to add to a table)")
+    parser.add_argument(
+        "--repeat", type=int, default=1, help="solve each mA* instance this many times, keep the fastest run"
+    )
     parser.add_argument("--kr2021", action="store_true", help="the KR 2021 planner's .maepl instances")
     options = parser.parse_args()
     if options.kr2021:
@@ -152,7 +169,7 @@ def main() -> None:
         print("| --- | --- | --- | --- | --- | --- | --- | --- |")
     for path in paths:
         known = path.stem.rsplit("__pl_", 1)[1]
-        record = solved(path, options.seconds)
+        record = fastest(path, options.seconds, max(1, options.repeat))
         deep = f"{DEEP[path.stem]:g} s" if path.stem in DEEP else ""
         if record is None:
             print(f"| {path.stem} | {known} | > {options.seconds:g} s | | | | | {deep} |", flush=True)
