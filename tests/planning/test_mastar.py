@@ -230,6 +230,12 @@ def test_fluents_an_action_reads_or_writes_together_are_one_group():
     assert groups(believed) == [["p", "q"]]  # read in each world, a belief links everything
 
 
+def test_a_split_domain_is_refused_as_a_whole():
+    with pytest.raises(TomError) as refused:
+        solve(read_domain("fluent p, q, r; action go; agent a; go causes p; initially p; goal p;", "<bad>"))
+    assert "leaves q, r unsaid" in refused.value.message
+
+
 def test_a_fluent_named_twice_is_one_fluent():
     twice = read_domain("fluent p, q, p; agent a; initially p, q; goal p;", "<twice>")
     assert twice.fluents == ["p", "q"] and len(initial_state(twice).model.worlds) == 4

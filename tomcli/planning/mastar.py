@@ -971,8 +971,12 @@ class _Factored:
         return bool(self._value(formula, state, self.about(formula), test))
 
     def start(self) -> tuple[Hashable, Factors]:
-        initial = parts(self.compiled.domain, self.split)
-        state = tuple(self.store.number(self.compiled.initial(part)) for part in initial)
+        try:
+            initial = [self.compiled.initial(part) for part in parts(self.compiled.domain, self.split)]
+        except TomError:
+            _start(self.compiled.domain)  # refused as a whole, with all that is wrong with it named
+            raise
+        state = tuple(self.store.number(model) for model in initial)
         return state, state
 
     def after(self, state: Factors, move: int) -> tuple[Hashable, Factors] | None:
