@@ -11,7 +11,8 @@ The initial state is the finitary S5 one of EFP: the worlds are the valuations t
 common knowledge, and an agent tells two apart exactly when they differ on a fluent it is
 commonly known to know (`C([…], B(i, f) | B(i, -f))`).  Each action compiles to an event model
 with edge conditions (`tomcli.logic.engines.general.event_models`): who observes it is decided in
-each world.  `solve` is breadth-first search over the resulting states, bisimilar states merged;
+each world.  `solve` is breadth-first search over the resulting states, bisimilar states merged
+(each a product of small factors where the fluents fall into groups that nothing links: `groups`);
 the plan it finds is replayed from the initial state before it is given (`Solution.replayed`).
 """
 
