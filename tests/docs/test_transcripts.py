@@ -1,9 +1,13 @@
 """Every `$ …` transcript of the README and of the docs site, run as written and compared with the
 output it shows, so that a page that lies fails.
 
-Each example runs in bash, from the root of one scratch copy of the project that every page
-shares, with this venv's `tom` first on PATH, so the files an example writes (`docs/*.svg`,
-`val.txt`) land there, and a file a page shows with `$ cat FILE` is made from what it shows.
+Each example runs from the root of one scratch copy of the project that every page shares, so
+the files an example writes (`docs/*.svg`, `val.txt`) land there, and a file a page shows with
+`$ cat FILE` is made from what it shows.  A plain `tom ARGS` (fed by a `printf` or `< FILE`,
+piped into a filter such as `sed -n 3,4p`) runs inside the test process (`tests.support.cli`),
+its feed and filter in bash, since what it prints is what is checked, not the start-up of an
+interpreter; every other example (a redirection of its own, the benchmark files, a robot) runs
+whole in bash with this venv's `tom` first on PATH, as typed.
 The shown output is the terminal's: standard output and standard error together.  In it, a line
 `...` (or `…`) stands for any lines, a `…` within a line for any text, and in a benchmark's
 output a timing for any number.  The examples that evaluate whole benchmark splits read small
@@ -13,6 +17,7 @@ samples of them (`tests.support.samples`), their tables checked by shape, any co
 
 from __future__ import annotations
 
+import contextlib
 import os
 import re
 import shlex
@@ -27,6 +32,7 @@ from pathlib import Path
 
 import pytest
 
+from tests.support.cli import tom
 from tests.support.samples import WHOLE_BENCHMARKS, sampled_copy
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -38,6 +44,7 @@ TIMING = re.compile(r"\s*\d[\d,.]*(?=\s*(?:ms\b|s\b|frames/s|x real time))")  # 
 SLOW = ("tom eval ", "benchmarks/perception.py")  # seconds each: whole benchmark files
 NUMBER = re.compile(r"\s*\d[\d,.]*")  # in a sample's table, any count or percentage
 QUICK = "benchmarks/perception.py"  # takes `--quick`: every stream a tenth as long
+SHELL = set("();<>|&")  # a token of these alone is the shell's: a redirection, `&&`, `;`
 UNSET = ("COLUMNS", "LINES", "FORCE_COLOR", "NO_COLOR", "TOM_ROBOT_URL", "TOM_ESPEAK")  # would change output
 
 
@@ -64,6 +71,28 @@ class Example:
     @property
     def slow(self) -> bool:
         return any(word in self.command for word in SLOW)
+
+    @property
+    def in_process(self) -> tuple[list[str], list[str], list[str]] | None:
+        """`(feed, tom's arguments, filter)` of a `[FEED |] tom ARGS [< FILE] [| FILTER]` example
+        (`< FILE` read as the feed `cat FILE`), to run `tom` inside the test process; None for any
+        other shape, and for the slow and speaking ones, which run as processes."""
+        if self.slow or "--say" in self.command:
+            return None
+        lexer = shlex.shlex(self.command, posix=True, punctuation_chars=True)
+        lexer.whitespace_split = True
+        stages: list[list[str]] = [[]]
+        for token in lexer:
+            stages.append([]) if token == "|" else stages[-1].append(token)
+        at = next((n for n, stage in enumerate(stages) if stage[:1] == ["tom"]), None)
+        if at is None or at > 1 or len(stages) > at + 2:
+            return None
+        feed, args, after = stages[:at], stages[at][1:], stages[at + 1 :]
+        if not feed and args[-2:-1] == ["<"]:
+            feed, args = [["cat", args[-1]]], args[:-2]
+        if any(set(token) <= SHELL for stage in (*feed, args, *after) for token in stage):
+            return None  # a redirection of its own, `&&`, `;`: the shell's to run
+        return (feed[0] if feed else []), args, (after[0] if after else [])
 
     @property
     def shown_file(self) -> str | None:
@@ -169,14 +198,36 @@ def project(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 @pytest.fixture(scope="module")
 def outputs(request: pytest.FixtureRequest, project: Path) -> Iterator[dict[Example, Future[list[str]]]]:
-    """Every example this session selects, started at once (slow ones first) and run side by side."""
+    """Every example this session selects that runs as a process, started at once (slow ones
+    first) and run side by side while the others run in the test process."""
     calls = [getattr(item, "callspec", None) for item in request.session.items]
     selected = [
         call.params["example"] for call in calls if call and isinstance(call.params.get("example"), Example)
     ]
-    runnable = sorted((e for e in selected if missing(e) is None), key=lambda e: not e.slow)
+    processes = [e for e in selected if missing(e) is None and e.in_process is None]
     with ThreadPoolExecutor(max_workers=os.cpu_count() or 2) as pool:
-        yield {example: pool.submit(run, example, project) for example in runnable}
+        yield {e: pool.submit(run, e, project) for e in sorted(processes, key=lambda e: not e.slow)}
+
+
+def run_in_process(example: Example, cwd: Path) -> list[str]:
+    """What `[FEED |] tom ARGS [| FILTER]` prints to a terminal, `tom` run in this process from
+    `cwd`: its standard error as written, then its standard output through the filter (the
+    filter's output reaches the terminal once `tom` has finished writing to it)."""
+    shape = example.in_process
+    assert shape is not None
+    feed, args, after = shape
+    bash = {key: value for key, value in os.environ.items() if key not in UNSET}
+    stdin = subprocess.run(["bash", "-c", shlex.join(feed)], cwd=cwd, env=bash, capture_output=True).stdout
+    env: dict[str, str | None] = dict.fromkeys(UNSET)
+    env |= {"XDG_STATE_HOME": str(cwd / ".state")}  # the shell's history, not the user's
+    with contextlib.chdir(cwd):
+        done = tom(*args, stdin=stdin if feed else None, env=env)
+    if not after:
+        return [line.rstrip() for line in done.output.decode().splitlines()]
+    filtered = subprocess.run(
+        ["bash", "-c", shlex.join(after)], cwd=cwd, env=bash, input=done.stdout, capture_output=True
+    )
+    return [line.rstrip() for line in (done.stderr + filtered.stdout).decode().splitlines()]
 
 
 def run(example: Example, cwd: Path) -> list[str]:
@@ -253,14 +304,37 @@ def test_a_sample_s_table_matches_by_shape_any_counts():
 
 
 @pytest.mark.parametrize(
+    ("command", "shape"),
+    [
+        ("tom run a.tom", ([], ["run", "a.tom"], [])),
+        ("tom run a.tom | sed -n 3,4p", ([], ["run", "a.tom"], ["sed", "-n", "3,4p"])),
+        ("printf 'a\\nb' | tom check -", (["printf", "a\\nb"], ["check", "-"], [])),
+        ("tom listen < heard.txt", (["cat", "heard.txt"], ["listen"], [])),
+        (
+            'tom plan d.tom --goal "A -> B | C"  # a comment',
+            ([], ["plan", "d.tom", "--goal", "A -> B | C"], []),
+        ),
+        ("tom run a.tom 2>&1 >/dev/null", None),
+        ("tom run a.tom | sort | head -1", None),
+        ("tom run a.tom && cat x", None),
+        ("cat a.tom", None),
+        ("tom eval tomi ../shared/data/tomi/x.txt", None),
+        ("tom run --say console a.tom", None),
+    ],
+)
+def test_a_plain_tom_pipeline_runs_in_process_and_any_other_shape_in_bash(command, shape):
+    assert Example(README, 1, command, ()).in_process == shape
+
+
+@pytest.mark.parametrize(
     "example",
     [pytest.param(e, marks=[pytest.mark.slow] if e.slow else [], id=e.where) for e in EXAMPLES],
 )
-def test_transcript(example: Example, outputs: dict[Example, Future[list[str]]]):
+def test_transcript(example: Example, outputs: dict[Example, Future[list[str]]], project: Path):
     reason = missing(example)
     if reason:
         pytest.skip(reason)
-    got = outputs[example].result()
+    got = run_in_process(example, project) if example.in_process else outputs[example].result()
     if not matches(example.shown, got, example.timed, example.sampled):
         pytest.fail(
             f"{example.where}: `$ {example.command}` printed\n"

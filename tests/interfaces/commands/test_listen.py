@@ -1,15 +1,15 @@
-"""`tom listen` end to end: whisper-style text, Vosk JSON and JSON Lines on standard input."""
+"""`tom listen`: whisper-style text, Vosk JSON and JSON Lines on standard input, run in the test
+process (`tests.support.cli`) but for two runs of the real command end to end."""
 
 from __future__ import annotations
 
 import json
-import os
 import subprocess
 import sys
 
 import pytest
 
-from tests.support.cli import tom
+from tests.support.cli import Ran, tom
 from tests.support.speech import recording_espeak, said_lines
 from tests.support.storytelling import SCENARIOS, TWO_STORIES
 
@@ -24,18 +24,19 @@ WHISPER = """\
 """
 
 
-def listen(*args: str, stdin: str, env: dict | None = None) -> subprocess.CompletedProcess:
+def listen(*args: str, stdin: str, env: dict[str, str | None] | None = None) -> Ran:
+    return tom("listen", *args, stdin=stdin.encode(), env=env)
+
+
+def listen_process(stdin: bytes) -> subprocess.CompletedProcess:
+    """The real command, its own process reading the bytes from a pipe."""
     return subprocess.run(
-        [sys.executable, "-m", "tomcli", "listen", *args],
-        input=stdin.encode(),
-        capture_output=True,
-        timeout=60,
-        env=env,
+        [sys.executable, "-m", "tomcli", "listen"], input=stdin, capture_output=True, timeout=60
     )
 
 
 def test_whisper_text_is_answered_and_noise_gets_an_apology():
-    result = listen(stdin=WHISPER)
+    result = listen_process(WHISPER.encode())
     assert result.returncode == 0
     out = result.stdout.decode().splitlines()
     assert out == [
@@ -94,12 +95,7 @@ def test_jsonl_with_a_speaker_and_apologies_in_the_record():
 
 
 def test_undecodable_bytes_are_not_understood_and_the_stream_goes_on():
-    result = subprocess.run(
-        [sys.executable, "-m", "tomcli", "listen"],
-        input=b"a enters\n\xff\xfe where\nwhere is a\n",
-        capture_output=True,
-        timeout=60,
-    )
+    result = listen_process(b"a enters\n\xff\xfe where\nwhere is a\n")
     assert result.returncode == 0
     assert result.stdout.decode().count("Sorry, I did not understand that.") == 2
     assert "Traceback" not in result.stderr.decode()
@@ -157,7 +153,7 @@ def test_why_is_spoken_short_and_printed_whole(tmp_path):
         " why does sally believe the red cube is in box two\n"
         " sally enters the room\n sally reaches for box one\n why\n"
     )
-    result = listen("--say", "console,espeak", stdin=heard, env={**os.environ, "TOM_ESPEAK": command})
+    result = listen("--say", "console,espeak", stdin=heard, env={"TOM_ESPEAK": command})
     assert result.returncode == 0, result.stderr.decode()
     missed = "did not see Anne move the red cube to box 2"
     assert said_lines(said) == [
