@@ -11,6 +11,7 @@ import time
 import pytest
 from rich.console import Console
 
+from tests.support.cli import tom
 from tests.support.programs import requires
 from tests.support.shell import SALLY_ANNE, lines, typed
 from tests.support.storytelling import ROOT
@@ -95,15 +96,9 @@ STORY = (
 )
 
 
-def tom(*args: str, stdin: bytes, env: dict | None = None) -> subprocess.CompletedProcess:
-    return subprocess.run(
-        [sys.executable, "-m", "tomcli", *args], input=stdin, capture_output=True, timeout=60, env=env
-    )
-
-
 @pytest.mark.parametrize("command", [("shell",), ()])
 def test_batch_mode_answers_without_prompt_or_escape_codes(command):
-    result = tom(*command, stdin=STORY, env={**os.environ, "FORCE_COLOR": "1", "TERM": "xterm-256color"})
+    result = tom(*command, stdin=STORY, env={"FORCE_COLOR": "1", "TERM": "xterm-256color"})
     assert result.stdout.decode() == (
         "Sally believes the marble is in the basket.\nYes.\n  In(marble, box)\n"
     )
