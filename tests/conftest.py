@@ -63,14 +63,17 @@ def bytecode_kept_for_the_processes_tests_start(tmp_path_factory: pytest.TempPat
 
 
 @pytest.fixture(scope="session", autouse=True)
-def private_user_directories(tmp_path_factory: pytest.TempPathFactory):
-    """The caches and shell state in folders of this run's own, never the user's: the commands the
+def private_user_directories(request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPathFactory):
+    """The caches and shell state in folders of the suite's own, never the user's: the commands the
     tests run (in process or as processes) write there.  The state is each worker's; the cache
-    (Lark's built parsers) is shared by the workers of one run, so that each grammar is built
-    once a run rather than once a worker (a parser another worker is still writing is not
-    loaded: Lark checks the file and builds the parser again)."""
-    cache = run_folder(tmp_path_factory) / "xdg_cache_home"
+    (Lark's built parsers) is kept in pytest's cache folder from run to run, so that a grammar
+    is built once, not once a run and worker (1 s each); Lark checks a file's hash before it
+    loads it, and the file name is the grammar's hash, so a changed grammar is built again.
+    Without pytest's cache (`-p no:cacheprovider`) it is this run's own."""
+    kept = getattr(request.config, "cache", None)
+    cache = kept.mkdir("xdg_cache_home") if kept else run_folder(tmp_path_factory) / "xdg_cache_home"
     cache.mkdir(mode=0o700, exist_ok=True)
+    cache.chmod(0o700)
     with pytest.MonkeyPatch.context() as patch:
         patch.setenv("XDG_CACHE_HOME", str(cache))
         patch.setenv("XDG_STATE_HOME", str(tmp_path_factory.mktemp("xdg_state_home")))
