@@ -49,16 +49,29 @@ def run_folder(factory: pytest.TempPathFactory) -> Path:
     return base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base
 
 
+def kept_folder(request: pytest.FixtureRequest, factory: pytest.TempPathFactory, name: str) -> Path:
+    """A folder of the suite's own kept from run to run in pytest's cache folder (which all the
+    workers share), or this run's own without it (`-p no:cacheprovider`); only we may use it."""
+    cache = getattr(request.config, "cache", None)
+    folder = cache.mkdir(name) if cache else run_folder(factory) / name
+    folder.mkdir(mode=0o700, exist_ok=True)
+    folder.chmod(0o700)
+    return folder
+
+
 @pytest.fixture(scope="session", autouse=True)
-def bytecode_kept_for_the_processes_tests_start(tmp_path_factory: pytest.TempPathFactory):
+def bytecode_kept_for_the_processes_tests_start(
+    request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPathFactory
+):
     """The interpreters the tests start (`tom`, `python -m tomcli`, the docs' commands) keep the
-    bytecode they compile in a folder of this run's own, even where `PYTHONDONTWRITEBYTECODE` is
+    bytecode they compile in a folder of the suite's own, even where `PYTHONDONTWRITEBYTECODE` is
     set (as on many CI machines and containers): else each of them compiles tomcli from source
-    again, 0.1 s more a process, some 150 processes a run.  The tree gets no bytecode, and the
-    test process itself is left as it was started."""
+    again, 0.1 s more a process.  Python checks each file's source time and size before it uses
+    its bytecode.  The tree gets no bytecode, and the test process itself is left as it was
+    started."""
     with pytest.MonkeyPatch.context() as patch:
         patch.delenv("PYTHONDONTWRITEBYTECODE", raising=False)
-        patch.setenv("PYTHONPYCACHEPREFIX", str(run_folder(tmp_path_factory) / "bytecode"))
+        patch.setenv("PYTHONPYCACHEPREFIX", str(kept_folder(request, tmp_path_factory, "bytecode")))
         yield
 
 
@@ -66,14 +79,10 @@ def bytecode_kept_for_the_processes_tests_start(tmp_path_factory: pytest.TempPat
 def private_user_directories(request: pytest.FixtureRequest, tmp_path_factory: pytest.TempPathFactory):
     """The caches and shell state in folders of the suite's own, never the user's: the commands the
     tests run (in process or as processes) write there.  The state is each worker's; the cache
-    (Lark's built parsers) is kept in pytest's cache folder from run to run, so that a grammar
-    is built once, not once a run and worker (1 s each); Lark checks a file's hash before it
-    loads it, and the file name is the grammar's hash, so a changed grammar is built again.
-    Without pytest's cache (`-p no:cacheprovider`) it is this run's own."""
-    kept = getattr(request.config, "cache", None)
-    cache = kept.mkdir("xdg_cache_home") if kept else run_folder(tmp_path_factory) / "xdg_cache_home"
-    cache.mkdir(mode=0o700, exist_ok=True)
-    cache.chmod(0o700)
+    (Lark's built parsers) is kept from run to run (`kept_folder`), so that a grammar is built
+    once, not once a run and worker (1 s each); Lark checks a file's hash before it loads it,
+    and the file is named after the grammar's hash, so a changed grammar is built again."""
+    cache = kept_folder(request, tmp_path_factory, "xdg_cache_home")
     with pytest.MonkeyPatch.context() as patch:
         patch.setenv("XDG_CACHE_HOME", str(cache))
         patch.setenv("XDG_STATE_HOME", str(tmp_path_factory.mktemp("xdg_state_home")))
