@@ -216,18 +216,27 @@ def run_in_process(example: Example, cwd: Path) -> list[str]:
     shape = example.in_process
     assert shape is not None
     feed, args, after = shape
-    bash = {key: value for key, value in os.environ.items() if key not in UNSET}
+    bash = bash_environment()
     stdin = subprocess.run(["bash", "-c", shlex.join(feed)], cwd=cwd, env=bash, capture_output=True).stdout
     env: dict[str, str | None] = dict.fromkeys(UNSET)
     env |= {"XDG_STATE_HOME": str(cwd / ".state")}  # the shell's history, not the user's
     with contextlib.chdir(cwd):
         done = tom(*args, stdin=stdin if feed else None, env=env)
     if not after:
-        return [line.rstrip() for line in done.output.decode().splitlines()]
+        return terminal_lines(done.output.decode())
     filtered = subprocess.run(
         ["bash", "-c", shlex.join(after)], cwd=cwd, env=bash, input=done.stdout, capture_output=True
     )
-    return [line.rstrip() for line in (done.stderr + filtered.stdout).decode().splitlines()]
+    return terminal_lines((done.stderr + filtered.stdout).decode())
+
+
+def bash_environment() -> dict[str, str]:
+    """This process's environment but for the variables that would change what a command prints."""
+    return {key: value for key, value in os.environ.items() if key not in UNSET}
+
+
+def terminal_lines(text: str) -> list[str]:
+    return [line.rstrip() for line in text.splitlines()]
 
 
 def run(example: Example, cwd: Path) -> list[str]:
@@ -235,7 +244,7 @@ def run(example: Example, cwd: Path) -> list[str]:
     command = re.sub(r"(?<!\S)\.venv/bin/python\b", shlex.quote(sys.executable), example.command)
     if example.sampled:
         command = command.replace(QUICK, f"{QUICK} --quick")
-    env = {key: value for key, value in os.environ.items() if key not in UNSET}
+    env = bash_environment()
     env |= {
         "PATH": f"{Path(sys.executable).parent}{os.pathsep}{env.get('PATH', '')}",
         "XDG_STATE_HOME": str(cwd / ".state"),  # the shell's history, not the user's
@@ -250,7 +259,7 @@ def run(example: Example, cwd: Path) -> list[str]:
         encoding="utf-8",
         timeout=300,
     )
-    return [line.rstrip() for line in done.stdout.splitlines()]
+    return terminal_lines(done.stdout)
 
 
 @pytest.mark.parametrize("page", PAGES, ids=[str(page.relative_to(ROOT)) for page in PAGES])
