@@ -7,6 +7,7 @@ import sys
 from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
 from dataclasses import dataclass
+from typing import BinaryIO
 
 from typer.testing import CliRunner
 
@@ -35,9 +36,12 @@ class TerminalRunner(CliRunner):
             yield streams
 
 
-def tom(*args: str, stdin: bytes | None = None, env: Mapping[str, str | None] | None = None) -> Ran:
-    """Run `tom ARGS` with `env` set (a None unsets the variable); an exception the command did not
-    turn into an exit status is raised here, as a traceback would end the real command."""
+def tom(
+    *args: str, stdin: bytes | BinaryIO | None = None, env: Mapping[str, str | None] | None = None
+) -> Ran:
+    """Run `tom ARGS` with `env` set (a None unsets the variable), `stdin` its standard input (bytes,
+    or an open binary file where the command needs a file descriptor); an exception the command
+    did not turn into an exit status is raised here, as a traceback would end the real command."""
     result = TerminalRunner().invoke(app, list(args), input=stdin, env=env, prog_name="tom")
     if result.exception is not None and not isinstance(result.exception, SystemExit):
         raise result.exception

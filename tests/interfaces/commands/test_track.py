@@ -1,4 +1,5 @@
-"""`tom track` end to end: recordings checked, answers to sinks, warnings counted, never a traceback."""
+"""`tom track`: recordings checked, answers to sinks, warnings counted, never a traceback; in the
+test process but for the streams piped to the real command."""
 
 from __future__ import annotations
 
@@ -9,6 +10,7 @@ import resource
 import select
 import subprocess
 import sys
+import tempfile
 
 from tests.support.cli import Ran
 from tests.support.cli import tom as run_tom
@@ -17,14 +19,20 @@ from tests.support.storytelling import SCENARIOS
 TRACK = [sys.executable, "-m", "tomcli", "track"]
 
 
-def tom(*args: str, stdin: bytes | None = None) -> Ran | subprocess.CompletedProcess:
-    """`tom track ARGS`, in this process; with `stdin`, as a process of its own, since the tracker
-    polls its standard input's file descriptor for a live stream."""
+def tom(*args: str, stdin: bytes | None = None) -> Ran:
+    """`tom track ARGS`, in this process; `stdin` in a file, since the tracker polls its standard
+    input's file descriptor for a live stream (a pipe: `piped`)."""
     if stdin is None:
         return run_tom("track", *args)
-    return subprocess.run(
-        [sys.executable, "-m", "tomcli", "track", *args], input=stdin, capture_output=True, timeout=120
-    )
+    with tempfile.TemporaryFile() as file:
+        file.write(stdin)
+        file.seek(0)
+        return run_tom("track", *args, stdin=file)
+
+
+def piped(*args: str, stdin: bytes) -> subprocess.CompletedProcess:
+    """`tom track ARGS` as a process of its own, `stdin` written to it through a pipe."""
+    return subprocess.run([*TRACK, *args], input=stdin, capture_output=True, timeout=120)
 
 
 def test_the_event_recordings_pass_their_checks():
@@ -157,8 +165,8 @@ def test_a_frames_file_read_without_frames_is_read_as_frames_with_a_notice():
     assert f"notice: {frames}:2: the stream holds frames of 3-D positions" in err
     assert f"as 'tom track {frames} --frames' does" in err and "783 frames, 23 events" in err
     assert result.stdout == tom("--frames", str(frames), "--check").stdout
-    piped = tom("--check", stdin=frames.read_bytes())
-    assert piped.returncode == 0 and "'tom track - --frames'" in piped.stderr.decode()
+    through_a_pipe = piped("--check", stdin=frames.read_bytes())
+    assert through_a_pipe.returncode == 0 and "'tom track - --frames'" in through_a_pipe.stderr.decode()
 
 
 def test_frames_is_a_flag_before_or_after_the_file():
@@ -215,7 +223,7 @@ def test_hostile_lines_are_warnings_and_the_stream_goes_on():
         b'{"t": 2, "event": "ask", "text": "Does Sally see Sally?", "note": "\xe2\x80\xa8", "expect": true}\n'
     )
     for args in ((), ("--frames",)):
-        result = tom(*args, "--check", stdin=deep + huge + events)
+        result = piped(*args, "--check", stdin=deep + huge + events)
         err = result.stderr.decode()
         assert b"Traceback" not in result.stderr and result.returncode == 0, err
         assert result.stdout.decode().endswith("1 passed, 0 failed\n")
