@@ -142,3 +142,8 @@ def test_a_witness_told_apart_from_its_action_is_pointed_at_the_action_s_sentenc
     assert error.message == "who else saw an action is said in the action's own sentence"
     assert error.column == 5 and error.expected is None
     assert error.hint is not None and "', and Bob saw it.'" in error.hint
+
+
+def test_secretly_before_the_verb_is_pointed_at_the_sentence_that_reads():
+    error = error_of("Sally secretly moves the marble to the box.")
+    assert error.hint == "the nearest sentence this reads: 'Secretly, Sally moves the marble to the box.'"

@@ -186,6 +186,9 @@ def _example(expected: set[str]) -> str | None:
 _SAW_IT = re.compile(
     r"[A-Z]\S*\s+(sees|saw|watches|watched|witnesses|witnessed|notices|noticed)\s+(?:it|this|that)\s*[.!]?$"
 )
+# `Sally secretly moves the marble to the box.`: read as `Secretly, Sally moves …`.
+_SECRETLY_INSIDE = re.compile(r"(?P<agent>[A-Z]\S*)\s+secretly\s+(?P<rest>.*)$")
+
 # `Maxi thinks the smarties are in the tube.`: a belief is asked about, not told.
 _BELIEF_TOLD = re.compile(
     r"(?P<agent>[A-Z]\S*)\s+(?P<verb>thinks|believes|knows)\s+(?:that\s+)?(?P<rest>.*?)[.!]?\s*$"
@@ -204,6 +207,9 @@ def _rewritten(text: str, position: int, reads: Reads) -> str | None:
 def _rewrites(text: str, position: int) -> list[str]:
     """The lines `_rewritten` tries, nearest first."""
     lines = []
+    secret = _SECRETLY_INSIDE.match(text.strip())
+    if secret:  # `Sally secretly moves …`: the grammar reads the adverb first
+        lines.append(f"Secretly, {secret['agent']} {secret['rest']}")
     told = _BELIEF_TOLD.match(text.strip())
     if told:
         verb = told["verb"][:-1]  # `thinks` asked as `does … think`
