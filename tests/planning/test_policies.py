@@ -15,6 +15,7 @@ from tomcli.planning.maepl import compile_problem, read_file, read_problem
 from tomcli.planning.policies import (
     ANNOUNCING,
     NO_POLICY,
+    Bound,
     Compact,
     State,
     applicable,
@@ -237,6 +238,14 @@ def corridor(length: int, starts: tuple[int, int], goals: tuple[int, ...], actua
 def exhaustive(compiled) -> int | None:
     """The least worst-case cost of a policy, by value iteration over every reachable global
     state (no bound, no ordering, no outcomes shared between states): None if there is none."""
+    tops, _, value = every_value(compiled)
+    found = [value.get(top) for top in tops]
+    return None if None in found else max(found)  # type: ignore[type-var]
+
+
+def every_value(compiled) -> tuple[list, dict, dict]:
+    """The root keys, every reachable global state by key, and the least worst-case cost of a
+    policy from each state that has one."""
     compact = Compact.of(compiled)
     colours: dict = {}
     roots = [compact.state(s) for s in compiled.starts[: len(compiled.problem.designated)]]
@@ -275,8 +284,7 @@ def exhaustive(compiled) -> int | None:
             if costs and min(costs) < value.get(key, float("inf")):
                 value[key] = min(costs)
                 changed = True
-    found = [value.get(top) for top in tops]
-    return None if None in found else max(found)  # type: ignore[type-var]
+    return tops, states, value
 
 
 CELLS = st.integers(min_value=2, max_value=4)
@@ -301,6 +309,18 @@ def test_the_policy_costs_what_an_exhaustive_search_finds(text):
     assert found.solved == (least is not None)
     if found.solved:
         assert found.cost == least and found.replayed
+
+
+@settings(max_examples=examples(0.3), deadline=None)
+@given(corridors())
+def test_the_bound_never_exceeds_what_a_policy_from_the_state_costs(text):
+    compiled = compile_problem(read_problem(text))
+    _, states, value = every_value(compiled)
+    bound = Bound(Compact.of(compiled))
+    for key, state in states.items():
+        if key in value and value[key] > 0:
+            estimate = bound.estimate(state)
+            assert estimate is not None and estimate <= value[key]
 
 
 @pytest.mark.skipif(not KR2021.is_dir(), reason=ABSENT)

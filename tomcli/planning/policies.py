@@ -48,6 +48,7 @@ from tomcli.logic.engines.general.event_models import product as update
 from tomcli.logic.models import EpistemicModel, EpistemicState, World
 from tomcli.planning.maepl import Compiled, Grounded, Problem, compile_problem
 from tomcli.planning.mastar import All, Any_, B, C, Formula, Lit, Neg, atom, holds
+from tomcli.planning.valuations import Distances, objective, rule
 
 POLICY_STATES = 200_000  # the most OR nodes a search keeps before it gives up
 START = "(start)"  # the step before a policy from each of several designated worlds
@@ -478,7 +479,7 @@ def search(compiled: Compiled, max_states: int = POLICY_STATES) -> Policy:
     nodes: dict[Hashable, _Or] = {}
     queue: list[tuple[float, int, _Or]] = []  # (a lower bound on a policy through it, tie, node)
     tie = count()
-    relaxed = _Relaxed(compact)
+    lower = Bound(compact)
     cheapest = min((a.action.cost for a in compact.acts), default=0)
 
     def offer(node: _Or, bound: float) -> None:
@@ -492,7 +493,7 @@ def search(compiled: Compiled, max_states: int = POLICY_STATES) -> Policy:
         if node is None:
             state = make()
             goal = all(compact.goal(state, w) for w in state.designated)
-            estimate = 0 if goal else relaxed.estimate(state)
+            estimate = 0 if goal else lower.estimate(state)
             node = nodes[key] = _Or(key, state, cost, goal, solved=goal, dead=estimate is None)
             node.estimate = 0 if goal or estimate is None else max(estimate, cheapest)
         elif cost < node.cost:
@@ -655,6 +656,63 @@ class _Relaxed:
                 return None
             level = min(later)
             current = later.pop(level)
+
+
+class Bound:
+    """The lower bound the search orders its nodes by: the cheapest classical plan from the
+    designated world's valuation (`tomcli.planning.valuations`: admissible for the reason given
+    there, and it sees one agent standing in another's way, which `_Relaxed` cannot), and one step
+    further, what the first action costs its owner i at least: a policy from a state that is not a
+    goal starts with an action that i can take in every world it considers possible, and must go
+    on from each of their outcomes, so it costs at least the dearest classical plan from a world i
+    considers possible, for the i for whom that is least.  Where the valuations are too many to
+    settle, `_Relaxed` is the bound; where relations are not reflexive, 0 (as there)."""
+
+    def __init__(self, compact: Compact) -> None:
+        self.relaxed = _Relaxed(compact)
+        truthful = self.relaxed.sound
+        rules = [
+            rule(
+                act.action.events[d].precondition,
+                event.adds,
+                event.deletes,
+                act.action.cost,
+                compact.bit,
+                truthful,
+            )
+            for act in compact.acts
+            for d in act.designated
+            for event in (act.events[d],)
+        ]
+        self.cost = Distances(rules, objective(compact.compiled.goal, compact.bit, truthful))
+        self.actors = sorted({act.owner for act in compact.acts})
+
+    def estimate(self, state: State) -> int | None:
+        if not self.relaxed.sound:
+            return 0
+        cost, labels = self.cost, state.labels
+        here = cost(labels[state.designated[0]])
+        if here is None:
+            return None
+        unreachable = float("inf")
+        first = (
+            min(
+                max(
+                    (unreachable if (c := cost(labels[v])) is None else c)
+                    for v in state.successors[i][state.designated[0]]
+                )
+                for i in self.actors
+            )
+            if self.actors
+            else here
+        )
+        if first == unreachable:
+            return None
+        found = max(here, int(first))
+        if cost.exhausted:
+            relaxed = self.relaxed.estimate(state)
+            return None if relaxed is None else max(found, relaxed)
+        return found
 
 
 def _bits(mask: int) -> list[int]:
