@@ -103,6 +103,8 @@ class Compact:
     acts: tuple[Act, ...] = ()
     goal: Test = field(default=lambda state, world: True)
     symmetric: bool = False  # every relation symmetric, initially and so after every action
+    # Per agent that acts: its actions' numbers filed under an atom each needs (`candidates`).
+    filed: dict[int, tuple[dict[int, list[int]], list[int], int]] = field(default_factory=dict)
 
     @classmethod
     def of(cls, compiled: Compiled) -> Compact:
@@ -111,6 +113,7 @@ class Compact:
         compact = cls(compiled, agents, {})
         compact.goal = compact.test(compiled.goal)
         compact.acts = tuple(compact.act(a) for a in compiled.actions if a.owner in agents)
+        compact.filed = _filed(compact.acts)
         events = all(
             e in seen[f]
             for act in compact.acts
@@ -120,6 +123,18 @@ class Compact:
         )
         compact.symmetric = events and _symmetric(compact.state(compiled.starts[0]))
         return compact
+
+    def candidates(self, owner: int, label: int) -> list[int]:
+        """The numbers of the owner's actions that might apply in a world of this label (the
+        others need an atom it lacks), in their order."""
+        filed, everywhere, keys = self.filed[owner]
+        found = list(everywhere)
+        keys &= label
+        while keys:
+            low = keys & -keys
+            keys ^= low
+            found += filed[low]
+        return sorted(found)
 
     def bit(self, fluent: str) -> int:
         return 1 << self.bits.setdefault(fluent, len(self.bits))
@@ -205,6 +220,34 @@ class Compact:
             (agent, w): list(state.successors[a][w]) for a, agent in enumerate(self.agents) for w in worlds
         }
         return EpistemicState(EpistemicModel.indexed(worlds, self.agents, labels, index), state.designated[0])
+
+
+def _filed(acts: Sequence[Act]) -> dict[int, tuple[dict[int, list[int]], list[int], int]]:
+    """Per owner, its actions by an atom that every designated event of theirs needs (the one
+    fewest actions need), those that need none apart, and the mask of the atoms filed under."""
+    need: dict[int, int] = {}
+    for act in acts:
+        for b in _bits(_common(act.needed)):
+            need[b] = need.get(b, 0) + 1
+    found: dict[int, tuple[dict[int, list[int]], list[int], int]] = {}
+    for number, act in enumerate(acts):
+        filed, everywhere, keys = found.setdefault(act.owner, ({}, [], 0))
+        atoms = _bits(_common(act.needed))
+        if atoms:
+            key = 1 << min(atoms, key=need.__getitem__)
+            filed.setdefault(key, []).append(number)
+            found[act.owner] = (filed, everywhere, keys | key)
+        else:
+            everywhere.append(number)
+    return found
+
+
+def _common(masks: Sequence[int]) -> int:
+    """The bits every mask has (none of none)."""
+    common = -1 if masks else 0
+    for mask in masks:
+        common &= mask
+    return common
 
 
 def _reached(state: State, starts: Sequence[int], agents: Sequence[int]) -> list[int]:
@@ -755,51 +798,67 @@ def _expand(
 ) -> None:
     """Every action some agent knows it can do here, and the global states it may lead to.  What an
     action does depends only on its owner's local state, so where another node gave its owner the
-    same local state (up to bisimulation), the outcomes found there are taken again."""
+    same local state (up to bisimulation), the outcomes found there are taken again.  Only the
+    actions filed under an atom of the owner's first possible world are tried: the others cannot
+    apply there."""
     node.expanded = True
     state = node.state
-    perspectives: dict[int, tuple[tuple[int, ...], Hashable]] = {}
-    for number, act in enumerate(compact.acts):
-        seen = perspectives.get(act.owner)
-        if seen is None:
-            worlds = tuple(sorted({v for d in state.designated for v in state.successors[act.owner][d]}))
-            shared: Hashable = (
+    for owner in compact.filed:
+        worlds = tuple(sorted({v for d in state.designated for v in state.successors[owner][d]}))
+        if worlds:
+            local: Hashable = (
                 (state.shape, frozenset(state.colour[w] for w in worlds)) if state.colour else None
             )
-            seen = perspectives[act.owner] = (worlds, shared)
-        worlds, local = seen
-        price = node.cost + act.action.cost
-        if local is not None and (local, number) in done:
-            children = done[local, number]
-            if children is None:
-                continue
-            for child in children:
-                if price < child.cost:
-                    _cheaper(child, price, offer)
-        else:
-            label = state.labels[worlds[0]] if worlds else 0
-            if not any(label & m == m for m in act.needed) or not applicable(act, state, worlds):
-                if local is not None:
-                    done[local, number] = None
-                continue
-            after = outcome(act, state, worlds)
-            children = tuple(
-                reach(key, make, price) for key, make in globals_of(after, colours, compact.symmetric)
-            )
-            if local is not None:
-                done[local, number] = children
-        if any(child is node or child.dead for child in children):
-            continue  # a cycle on itself, or an outcome that cannot reach the goal
-        unsolved = sum(not child.solved for child in children)
-        edge = _And(act, node, children, unsolved, solved=unsolved == 0)
-        node.children.append(edge)
-        for child in children:
-            child.parents.append(edge)
-        _offered(edge, offer)
-        if edge.solved:
-            _solve(node)
+            for number in compact.candidates(owner, state.labels[worlds[0]]):
+                _try(compact, node, number, worlds, local, colours, reach, offer, done)
     if not node.children:
         _kill(node)
+
+
+def _try(
+    compact: Compact,
+    node: _Or,
+    number: int,
+    worlds: tuple[int, ...],
+    local: Hashable,
+    colours: Colours,
+    reach: Callable[[Hashable, Callable[[], State], int], _Or],
+    offer: Callable[[_Or, float], None],
+    done: Done,
+) -> None:
+    """The action numbered so, by its owner who considers `worlds` possible (its local state's
+    key `local`), if it knows it can act: an AND node below the node, unless an outcome is dead."""
+    act, state = compact.acts[number], node.state
+    price = node.cost + act.action.cost
+    if local is not None and (local, number) in done:
+        children = done[local, number]
+        if children is None:
+            return
+        for child in children:
+            if price < child.cost:
+                _cheaper(child, price, offer)
+    else:
+        label = state.labels[worlds[0]]
+        if not any(label & m == m for m in act.needed) or not applicable(act, state, worlds):
+            if local is not None:
+                done[local, number] = None
+            return
+        after = outcome(act, state, worlds)
+        children = tuple(
+            reach(key, make, price) for key, make in globals_of(after, colours, compact.symmetric)
+        )
+        if local is not None:
+            done[local, number] = children
+    if any(child is node or child.dead for child in children):
+        return  # a cycle on itself, or an outcome that cannot reach the goal
+    unsolved = sum(not child.solved for child in children)
+    edge = _And(act, node, children, unsolved, solved=unsolved == 0)
+    node.children.append(edge)
+    for child in children:
+        child.parents.append(edge)
+    _offered(edge, offer)
+    if edge.solved:
+        _solve(node)
 
 
 def _solve(node: _Or) -> None:
