@@ -98,16 +98,20 @@ def dijkstra(found: list[Rule], goal: int, start: int) -> int | None:
 
 
 @settings(max_examples=examples(1.0), deadline=None)
-@given(rules, st.integers(1, 15), st.permutations(range(16)))
-def test_the_costs_are_the_cheapest_plans_in_whatever_order_they_are_asked(found, goal, order):
-    distances = Distances(found, lambda v: v & goal == goal)
+@given(rules, st.integers(1, 15), st.permutations(range(16)), st.booleans())
+def test_the_costs_are_the_cheapest_plans_in_whatever_order_they_are_asked(found, goal, order, guided):
+    # A heuristic of half the true cost is admissible but need not be consistent: A* reopens.
+    half = (
+        (lambda v: None if (c := dijkstra(found, goal, v)) is None else c // 2) if guided else (lambda v: 0)
+    )
+    distances = Distances(found, lambda v: v & goal == goal, half)
     for start in order:
         assert distances(start) == dijkstra(found, goal, start)
-    assert not distances.exhausted
 
 
-def test_past_its_limit_it_knows_nothing_and_says_zero():
-    count_up = [Rule(b, 15 & ~b, None, (b + 1) & 15, 15, 1) for b in range(16)]  # never the goal 16
-    distances = Distances(count_up, lambda v: v == 16, limit=8)
-    assert distances(0) == 0 and distances.exhausted and not distances.known
+def test_past_its_limit_a_search_answers_a_lower_bound():
+    count_up = [Rule(b, 15 & ~b, None, b + 1, b, 1) for b in range(15)]  # 0, 1, … 15, one a step
+    capped = Distances(count_up, lambda v: v == 15, limit=4)
+    assert 0 < capped(0) < 15 and 0 not in capped.known
+    assert Distances(count_up, lambda v: v == 15)(0) == 15
     assert Distances(count_up, lambda v: v == 16)(0) is None

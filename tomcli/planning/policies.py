@@ -22,7 +22,7 @@ graph has cycles; a node is solved only by goal states below it (a least fixpoin
 solves itself), an action whose outcome includes the very state it is done in is never part of a
 policy, and a node all of whose actions lead to dead ends is dead.  Nodes are expanded in the
 order of a lower bound on the policies through them (the cost from the root, the action, and an
-admissible estimate of its dearest outcome: `_Relaxed`), and the search goes on after the root is
+admissible estimate of its dearest outcome: `Bound`), and the search goes on after the root is
 solved until no node left could be part of a cheaper policy, so the policy found is a cheapest
 one.  What an action does depends only on its owner's local state: its outcomes are found once for
 each local state, up to bisimulation, however many global states share it.
@@ -643,10 +643,8 @@ class _Relaxed:
         self.sound = _reflexive(compact)
         self.known: dict[int, int | None] = {}
 
-    def estimate(self, state: State) -> int | None:
-        if not self.sound:
-            return 0
-        label = state.labels[state.designated[0]]
+    def valuation(self, label: int) -> int | None:
+        """The bound for a designated world of this label (whatever the rest of the state)."""
         if label not in self.known:
             self.known[label] = self._partitioned(label)
         return self.known[label]
@@ -704,12 +702,12 @@ class _Relaxed:
 class Bound:
     """The lower bound the search orders its nodes by: the cheapest classical plan from the
     designated world's valuation (`tomcli.planning.valuations`: admissible for the reason given
-    there, and it sees one agent standing in another's way, which `_Relaxed` cannot), and one step
-    further, what the first action costs its owner i at least: a policy from a state that is not a
-    goal starts with an action that i can take in every world it considers possible, and must go
-    on from each of their outcomes, so it costs at least the dearest classical plan from a world i
-    considers possible, for the i for whom that is least.  Where the valuations are too many to
-    settle, `_Relaxed` is the bound; where relations are not reflexive, 0 (as there)."""
+    there, and it sees one agent standing in another's way, which `_Relaxed` cannot; `_Relaxed`
+    is its A*'s heuristic), and one step further, what the first action costs its owner i at
+    least: a policy from a state that is not a goal starts with an action that i can take in every
+    world it considers possible, and must go on from each of their outcomes, so it costs at least
+    the dearest classical plan from a world i considers possible, for the i for whom that is least.
+    Where relations are not reflexive, 0 (as `_Relaxed` says why)."""
 
     def __init__(self, compact: Compact) -> None:
         self.relaxed = _Relaxed(compact)
@@ -727,35 +725,29 @@ class Bound:
             for d in act.designated
             for event in (act.events[d],)
         ]
-        self.cost = Distances(rules, objective(compact.compiled.goal, compact.bit, truthful))
+        goal = objective(compact.compiled.goal, compact.bit, truthful)
+        self.cost = Distances(rules, goal, self.relaxed.valuation)
         self.actors = sorted({act.owner for act in compact.acts})
 
     def estimate(self, state: State) -> int | None:
         if not self.relaxed.sound:
             return 0
-        cost, labels = self.cost, state.labels
-        here = cost(labels[state.designated[0]])
+        cost, labels, actual = self.cost, state.labels, state.designated[0]
+        here = cost(labels[actual])
         if here is None:
             return None
         unreachable = float("inf")
-        first = (
-            min(
+        first = min(
+            (
                 max(
                     (unreachable if (c := cost(labels[v])) is None else c)
-                    for v in state.successors[i][state.designated[0]]
+                    for v in state.successors[i][actual]
                 )
                 for i in self.actors
-            )
-            if self.actors
-            else here
+            ),
+            default=here,
         )
-        if first == unreachable:
-            return None
-        found = max(here, int(first))
-        if cost.exhausted:
-            relaxed = self.relaxed.estimate(state)
-            return None if relaxed is None else max(found, relaxed)
-        return found
+        return None if first == unreachable else max(here, int(first))
 
 
 def _bits(mask: int) -> list[int]:

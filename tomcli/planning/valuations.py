@@ -12,10 +12,11 @@ common belief `C_G φ` as φ where relations are reflexive (then they imply φ i
 and every other modal part, and any negation of one, as true; each is then implied by the formula
 it stands for, so preconditions and goal are weaker and a plan of the original is a plan here.
 
-`Distances` finds the costs by exploring, from each valuation asked about, every valuation it
-reaches that no earlier question has settled, then Dijkstra backwards from the goal valuations and
-from the settled ones at the edge: once settled a valuation's cost is final (everything it reaches
-is settled too), so the work of a whole planning run is at most one visit to each valuation.
+`Distances` finds the costs by A* from each valuation asked about, remembering for the whole run
+what each search learns: the exact cost of every valuation on the plan it finds (a later search
+that reaches one stops there), and a better lower bound for every valuation it expanded (as
+Adaptive A* does).  The valuations a policy search asks about are mostly one action apart, so most
+searches end within a few steps on a plan found before.
 """
 
 from __future__ import annotations
@@ -27,7 +28,7 @@ from dataclasses import dataclass
 from tomcli.planning.mastar import All, Any_, B, C, Formula, Lit, Neg
 
 Valued = Callable[[int], bool]  # a formula's truth on a valuation (a bit mask)
-LIMIT = 2_000_000  # the most valuations a run settles before it stops looking (the bound is then 0)
+LIMIT = 50_000  # the most valuations one search expands before it answers a lower bound instead
 
 
 @dataclass(frozen=True, slots=True)
@@ -103,14 +104,24 @@ def rule(
 
 
 class Distances:
-    """The cheapest classical plan's cost from each valuation asked about (None: no plan), each
-    valuation settled once for the whole run; past `limit` valuations it stops (`exhausted`)."""
+    """The cheapest classical plan's cost from each valuation asked about (None: no plan), by A*
+    whose answers are kept for the whole run.  `estimate` is an admissible, consistent heuristic
+    (None: no plan).  A search past `limit` expansions stops and answers the least f it had open,
+    still a lower bound (A* with reopening always has a node of a cheapest plan open, at its
+    cheapest g)."""
 
-    def __init__(self, rules: Sequence[Rule], goal: Valued | None, limit: int = LIMIT) -> None:
+    def __init__(
+        self,
+        rules: Sequence[Rule],
+        goal: Valued | None,
+        estimate: Callable[[int], int | None] = lambda v: 0,
+        limit: int = LIMIT,
+    ) -> None:
         self.goal = goal or (lambda v: True)
+        self.estimate = estimate
         self.limit = limit
-        self.known: dict[int, int | None] = {}
-        self.exhausted = False
+        self.known: dict[int, int | None] = {}  # exact costs
+        self.lower: dict[int, int] = {}  # lower bounds learnt from earlier searches
         # Each rule is filed under one atom it needs true, the one fewest rules need (a valuation
         # then tries only the rules filed under its atoms); a rule that needs none, everywhere.
         need: dict[int, int] = {}
@@ -128,9 +139,9 @@ class Distances:
         self.keys = sum(self.filed)
 
     def __call__(self, valuation: int) -> int | None:
-        if valuation not in self.known and not self._settle(valuation):
-            return 0
-        return self.known[valuation]
+        if valuation in self.known:
+            return self.known[valuation]
+        return self._search(valuation)
 
     def successors(self, valuation: int) -> list[tuple[int, int]]:
         """(cost, valuation) for each rule that applies."""
@@ -150,48 +161,67 @@ class Distances:
                 found.append((r.cost, (valuation & ~r.deletes) | r.adds))
         return found
 
-    def _settle(self, start: int) -> bool:
-        """Every valuation reached from `start` and not settled before, settled; False if there are
-        more than the limit allows (nothing is then kept)."""
-        if self.exhausted:
-            return False
+    def _h(self, valuation: int) -> int | None:
+        """The best lower bound known: exact if settled, else the larger of the heuristic and what
+        earlier searches learnt."""
+        if valuation in self.known:
+            return self.known[valuation]
+        bound = self.lower.get(valuation)
+        if bound is None:
+            first = self.estimate(valuation)
+            if first is None:
+                self.known[valuation] = None
+                return None
+            bound = self.lower[valuation] = first
+        return bound
+
+    def _search(self, start: int) -> int | None:
+        """A* from `start`: it ends at a goal valuation or at one whose exact cost is known (then
+        its f is a plan's cost and no open node promises less).  Every node on the plan found is
+        then settled, and each node expanded learns cost ≥ (the plan's cost − its g)."""
+        first = self._h(start)
+        if first is None:
+            return None
         known, goal = self.known, self.goal
-        fresh: dict[int, list[tuple[int, int]]] = {}  # unsettled valuation -> its predecessors
-        best: dict[int, int] = {}
-        frontier = [start]
-        fresh[start] = []
-        while frontier:
-            here = frontier.pop()
-            if goal(here):
-                best[here] = 0
-                continue
-            for cost, there in self.successors(here):
-                if there in known:
-                    settled = known[there]
-                    if settled is not None and cost + settled < best.get(here, cost + settled + 1):
-                        best[here] = cost + settled
-                    continue
-                if there not in fresh:
-                    if len(fresh) + len(known) >= self.limit:
-                        self.exhausted = True
-                        return False
-                    fresh[there] = []
-                    frontier.append(there)
-                fresh[there].append((cost, here))
-        queue = [(cost, v) for v, cost in best.items()]
-        heapq.heapify(queue)
+        best = {start: 0}
+        parent: dict[int, int] = {}
+        queue = [(first, 0, start)]
+        closed: list[int] = []
         while queue:
-            cost, v = heapq.heappop(queue)
-            if v in known:
+            f, g, here = heapq.heappop(queue)
+            if g > best[here]:
                 continue
-            known[v] = cost
-            for step, u in fresh[v]:
-                if u not in known and cost + step < best.get(u, cost + step + 1):
-                    best[u] = cost + step
-                    heapq.heappush(queue, (cost + step, u))
-        for v in fresh:
-            known.setdefault(v, None)
-        return True
+            exact = 0 if goal(here) else known.get(here)
+            if exact is not None:
+                total = g + exact
+                self._learn(total, closed, best)
+                step = here
+                while True:  # the plan's nodes: their costs are now exact
+                    known[step] = total - best[step]
+                    if step == start:
+                        return total
+                    step = parent[step]
+            if len(closed) >= self.limit:
+                self._learn(f, closed, best)
+                return f
+            closed.append(here)
+            for cost, there in self.successors(here):
+                h = self._h(there)
+                if h is not None and g + cost < best.get(there, g + cost + 1):
+                    best[there] = g + cost
+                    parent[there] = here
+                    heapq.heappush(queue, (g + cost + h, g + cost, there))
+        for here in closed:  # nothing reachable reaches the goal
+            known[here] = None
+        return None
+
+    def _learn(self, least: int, closed: list[int], best: dict[int, int]) -> None:
+        """Every plan from the start costs at least `least`, so one from a node reached at g costs
+        at least `least` − g."""
+        lower = self.lower
+        for here in closed:
+            if least - best[here] > lower.get(here, 0):
+                lower[here] = least - best[here]
 
 
 def _bits(mask: int) -> list[int]:
