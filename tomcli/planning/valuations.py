@@ -178,17 +178,19 @@ class Distances:
     def _search(self, start: int) -> int | None:
         """A* from `start`: it ends at a goal valuation or at one whose exact cost is known (then
         its f is a plan's cost and no open node promises less).  Every node on the plan found is
-        then settled, and each node expanded learns cost ≥ (the plan's cost − its g)."""
+        then settled, and each node expanded learns cost ≥ (the plan's cost − its g).  A node is
+        queued with its parent's h less the step (a lower bound too: the parent's cost is at most
+        the step plus the node's) and given its own h only when it comes first."""
         first = self._h(start)
         if first is None:
             return None
-        known, goal = self.known, self.goal
+        known, lower, goal = self.known, self.lower, self.goal
         best = {start: 0}
         parent: dict[int, int] = {}
-        queue = [(first, 0, start)]
+        queue = [(first, 0, start, True)]
         closed: list[int] = []
         while queue:
-            f, g, here = heapq.heappop(queue)
+            f, g, here, ready = heapq.heappop(queue)
             if g > best[here]:
                 continue
             exact = 0 if goal(here) else known.get(here)
@@ -201,16 +203,29 @@ class Distances:
                     if step == start:
                         return total
                     step = parent[step]
+            if not ready:
+                h = self._h(here)
+                if h is None:
+                    continue
+                if g + h > f:
+                    heapq.heappush(queue, (g + h, g, here, True))
+                    continue
             if len(closed) >= self.limit:
                 self._learn(f, closed, best)
                 return f
             closed.append(here)
             for cost, there in self.successors(here):
-                h = self._h(there)
-                if h is not None and g + cost < best.get(there, g + cost + 1):
-                    best[there] = g + cost
-                    parent[there] = here
-                    heapq.heappush(queue, (g + cost + h, g + cost, there))
+                if g + cost >= best.get(there, g + cost + 1):
+                    continue
+                if there in known:
+                    h, now = known[there], True
+                    if h is None:
+                        continue
+                else:
+                    h, now = max(f - g - cost, lower.get(there, 0), 0), there in lower
+                best[there] = g + cost
+                parent[there] = here
+                heapq.heappush(queue, (g + cost + h, g + cost, there, now))
         for here in closed:  # nothing reachable reaches the goal
             known[here] = None
         return None
