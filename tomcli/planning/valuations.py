@@ -25,7 +25,7 @@ import heapq
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
-from tomcli.planning.mastar import All, Any_, B, C, Formula, Lit, Neg
+from tomcli.planning.mastar import All, Any_, B, C, Formula, Lit, Neg, propositional
 
 Valued = Callable[[int], bool]  # a formula's truth on a valuation (a bit mask)
 LIMIT = 50_000  # the most valuations one search expands before it answers a lower bound instead
@@ -76,22 +76,10 @@ def _parts(formula: Formula, bit: Callable[[str], int], truthful: bool) -> tuple
             return _parts(operand, bit, truthful) if truthful else (0, 0, [])
         case Neg(Lit(fluent, sign)):
             return _parts(Lit(fluent, not sign), bit, truthful)
-        case Neg(operand) if _objective(operand):
+        case Neg(operand) if propositional(operand):
             inner = objective(operand, bit, truthful)
             return (0, 0, [lambda v: not inner(v)]) if inner is not None else (0, 0, [lambda v: False])
     return 0, 0, []  # a negated belief: true, as far as this bound knows
-
-
-def _objective(formula: Formula) -> bool:
-    """Does the formula speak of the valuation only (no belief in it)?"""
-    match formula:
-        case Lit():
-            return True
-        case Neg(operand):
-            return _objective(operand)
-        case All(operands) | Any_(operands):
-            return all(_objective(part) for part in operands)
-    return False
 
 
 def rule(
