@@ -111,7 +111,8 @@ def test_the_costs_are_the_cheapest_plans_in_whatever_order_they_are_asked(found
 
 def test_past_its_limit_a_search_answers_a_lower_bound():
     count_up = [Rule(b, 15 & ~b, None, b + 1, b, 1) for b in range(15)]  # 0, 1, … 15, one a step
-    capped = Distances(count_up, lambda v: v == 15, limit=4)
+    capped = Distances(count_up, lambda v: v == 15, limit=4, settled=0)
     assert 0 < capped(0) < 15 and 0 not in capped.known
-    assert Distances(count_up, lambda v: v == 15)(0) == 15
-    assert Distances(count_up, lambda v: v == 16)(0) is None
+    for settled in (0, 100):  # by A*, and settled whole
+        assert Distances(count_up, lambda v: v == 15, settled=settled)(0) == 15
+        assert Distances(count_up, lambda v: v == 16, settled=settled)(0) is None

@@ -12,8 +12,12 @@ common belief `C_G φ` as φ where relations are reflexive (then they imply φ i
 and every other modal part, and any negation of one, as true; each is then implied by the formula
 it stands for, so preconditions and goal are weaker and a plan of the original is a plan here.
 
-`Distances` finds the costs by A* from each valuation asked about, remembering for the whole run
-what each search learns: the exact cost of every valuation on the plan it finds (a later search
+`Distances` settles, from each valuation asked about, every valuation it reaches that no earlier
+question settled (Dijkstra backwards from the goal valuations and from the settled ones at the
+edge): cheap per valuation, and most of a small problem's valuations are asked about sooner or
+later.  Where that would make too many (they grow with the fourth power of the cells in path
+finding with four agents), it answers by A* instead, remembering for the whole run what each
+search learns: the exact cost of every valuation on the plan it finds (a later search
 that reaches one stops there), and a better lower bound for every valuation it expanded (as
 Adaptive A* does).  The valuations a policy search asks about are mostly one action apart, so most
 searches end within a few steps on a plan found before.
@@ -29,6 +33,7 @@ from tomcli.planning.mastar import All, Any_, B, C, Formula, Lit, Neg, propositi
 
 Valued = Callable[[int], bool]  # a formula's truth on a valuation (a bit mask)
 LIMIT = 50_000  # the most valuations one search expands before it answers a lower bound instead
+SETTLED = 1_500_000  # the most valuations settled whole-component before A* takes over
 
 
 @dataclass(frozen=True, slots=True)
@@ -92,11 +97,11 @@ def rule(
 
 
 class Distances:
-    """The cheapest classical plan's cost from each valuation asked about (None: no plan), by A*
-    whose answers are kept for the whole run.  `estimate` is an admissible, consistent heuristic
-    (None: no plan).  A search past `limit` expansions stops and answers the least f it had open,
-    still a lower bound (A* with reopening always has a node of a cheapest plan open, at its
-    cheapest g)."""
+    """The cheapest classical plan's cost from each valuation asked about (None: no plan), settled
+    whole-component up to `settled` valuations in all, then by A*; answers are kept for the whole
+    run.  `estimate` is A*'s admissible heuristic (None: no plan).  A search past `limit`
+    expansions stops and answers the least f it had open, still a lower bound (A* with reopening
+    always has a node of a cheapest plan open, at its cheapest g)."""
 
     def __init__(
         self,
@@ -104,10 +109,12 @@ class Distances:
         goal: Valued | None,
         estimate: Callable[[int], int | None] = lambda v: 0,
         limit: int = LIMIT,
+        settled: int = SETTLED,
     ) -> None:
         self.goal = goal or (lambda v: True)
         self.estimate = estimate
-        self.limit = limit
+        self.limit, self.settled = limit, settled
+        self.exhausted = False  # a component was found too large to settle: A* from then on
         self.known: dict[int, int | None] = {}  # exact costs
         self.lower: dict[int, int] = {}  # lower bounds learnt from earlier searches
         # Each rule is filed under one atom it needs true, the one fewest rules need (a valuation
@@ -127,7 +134,7 @@ class Distances:
         self.keys = sum(self.filed)
 
     def __call__(self, valuation: int) -> int | None:
-        if valuation in self.known:
+        if valuation in self.known or self._settle(valuation):
             return self.known[valuation]
         return self._search(valuation)
 
@@ -162,6 +169,49 @@ class Distances:
                 return None
             bound = self.lower[valuation] = first
         return bound
+
+    def _settle(self, start: int) -> bool:
+        """Every valuation reached from `start` and not settled before, settled (Dijkstra backwards
+        from the goal valuations and from the settled ones at the edge); False if that would make
+        more than `settled` in all (nothing is then kept, and A* answers from then on)."""
+        if self.exhausted:
+            return False
+        known, goal = self.known, self.goal
+        fresh: dict[int, list[tuple[int, int]]] = {start: []}  # unsettled valuation -> predecessors
+        best: dict[int, int] = {}
+        frontier = [start]
+        while frontier:
+            here = frontier.pop()
+            if goal(here):
+                best[here] = 0
+                continue
+            for cost, there in self.successors(here):
+                if there in known:
+                    settled = known[there]
+                    if settled is not None and cost + settled < best.get(here, cost + settled + 1):
+                        best[here] = cost + settled
+                    continue
+                if there not in fresh:
+                    if len(fresh) + len(known) >= self.settled:
+                        self.exhausted = True
+                        return False
+                    fresh[there] = []
+                    frontier.append(there)
+                fresh[there].append((cost, here))
+        queue = [(cost, v) for v, cost in best.items()]
+        heapq.heapify(queue)
+        while queue:
+            cost, v = heapq.heappop(queue)
+            if v in known:
+                continue
+            known[v] = cost
+            for step, u in fresh[v]:
+                if u not in known and cost + step < best.get(u, cost + step + 1):
+                    best[u] = cost + step
+                    heapq.heappush(queue, (cost + step, u))
+        for v in fresh:
+            known.setdefault(v, None)
+        return True
 
     def _search(self, start: int) -> int | None:
         """A* from `start`: it ends at a goal valuation or at one whose exact cost is known (then
