@@ -22,7 +22,7 @@ graph has cycles; a node is solved only by goal states below it (a least fixpoin
 solves itself), an action whose outcome includes the very state it is done in is never part of a
 policy, and a node all of whose actions lead to dead ends is dead.  Nodes are expanded in the
 order of a lower bound on the policies through them (the cost from the root, the action, and an
-admissible estimate of its dearest outcome: `_Relaxed`), and the search goes on after the root is
+admissible estimate of its dearest outcome: `Bound`), and the search goes on after the root is
 solved until no node left could be part of a cheaper policy, so the policy found is a cheapest
 one.  What an action does depends only on its owner's local state: its outcomes are found once for
 each local state, up to bisimulation, however many global states share it.
@@ -48,6 +48,7 @@ from tomcli.logic.engines.general.event_models import product as update
 from tomcli.logic.models import EpistemicModel, EpistemicState, World
 from tomcli.planning.maepl import Compiled, Grounded, Problem, compile_problem
 from tomcli.planning.mastar import All, Any_, B, C, Formula, Lit, Neg, atom, holds
+from tomcli.planning.valuations import Distances, objective, rule
 
 POLICY_STATES = 200_000  # the most OR nodes a search keeps before it gives up
 START = "(start)"  # the step before a policy from each of several designated worlds
@@ -102,6 +103,8 @@ class Compact:
     acts: tuple[Act, ...] = ()
     goal: Test = field(default=lambda state, world: True)
     symmetric: bool = False  # every relation symmetric, initially and so after every action
+    # Per agent that acts: its actions' numbers filed under an atom each needs (`candidates`).
+    filed: dict[int, tuple[dict[int, list[int]], list[int], int]] = field(default_factory=dict)
 
     @classmethod
     def of(cls, compiled: Compiled) -> Compact:
@@ -110,6 +113,7 @@ class Compact:
         compact = cls(compiled, agents, {})
         compact.goal = compact.test(compiled.goal)
         compact.acts = tuple(compact.act(a) for a in compiled.actions if a.owner in agents)
+        compact.filed = _filed(compact.acts)
         events = all(
             e in seen[f]
             for act in compact.acts
@@ -119,6 +123,18 @@ class Compact:
         )
         compact.symmetric = events and _symmetric(compact.state(compiled.starts[0]))
         return compact
+
+    def candidates(self, owner: int, label: int) -> list[int]:
+        """The numbers of the owner's actions that might apply in a world of this label (the
+        others need an atom it lacks), in their order."""
+        filed, everywhere, keys = self.filed[owner]
+        found = list(everywhere)
+        keys &= label
+        while keys:
+            low = keys & -keys
+            keys ^= low
+            found += filed[low]
+        return sorted(found)
 
     def bit(self, fluent: str) -> int:
         return 1 << self.bits.setdefault(fluent, len(self.bits))
@@ -204,6 +220,34 @@ class Compact:
             (agent, w): list(state.successors[a][w]) for a, agent in enumerate(self.agents) for w in worlds
         }
         return EpistemicState(EpistemicModel.indexed(worlds, self.agents, labels, index), state.designated[0])
+
+
+def _filed(acts: Sequence[Act]) -> dict[int, tuple[dict[int, list[int]], list[int], int]]:
+    """Per owner, its actions by an atom that every designated event of theirs needs (the one
+    fewest actions need), those that need none apart, and the mask of the atoms filed under."""
+    need: dict[int, int] = {}
+    for act in acts:
+        for b in _bits(_common(act.needed)):
+            need[b] = need.get(b, 0) + 1
+    found: dict[int, tuple[dict[int, list[int]], list[int], int]] = {}
+    for number, act in enumerate(acts):
+        filed, everywhere, keys = found.setdefault(act.owner, ({}, [], 0))
+        atoms = _bits(_common(act.needed))
+        if atoms:
+            key = 1 << min(atoms, key=need.__getitem__)
+            filed.setdefault(key, []).append(number)
+            found[act.owner] = (filed, everywhere, keys | key)
+        else:
+            everywhere.append(number)
+    return found
+
+
+def _common(masks: Sequence[int]) -> int:
+    """The bits every mask has (none of none)."""
+    common = -1 if masks else 0
+    for mask in masks:
+        common &= mask
+    return common
 
 
 def _reached(state: State, starts: Sequence[int], agents: Sequence[int]) -> list[int]:
@@ -475,7 +519,7 @@ def search(compiled: Compiled, max_states: int = POLICY_STATES) -> Policy:
     nodes: dict[Hashable, _Or] = {}
     queue: list[tuple[float, int, _Or]] = []  # (a lower bound on a policy through it, tie, node)
     tie = count()
-    relaxed = _Relaxed(compact)
+    lower = Bound(compact)
     cheapest = min((a.action.cost for a in compact.acts), default=0)
 
     def offer(node: _Or, bound: float) -> None:
@@ -489,7 +533,7 @@ def search(compiled: Compiled, max_states: int = POLICY_STATES) -> Policy:
         if node is None:
             state = make()
             goal = all(compact.goal(state, w) for w in state.designated)
-            estimate = 0 if goal else relaxed.estimate(state)
+            estimate = 0 if goal else lower.estimate(state)
             node = nodes[key] = _Or(key, state, cost, goal, solved=goal, dead=estimate is None)
             node.estimate = 0 if goal or estimate is None else max(estimate, cheapest)
         elif cost < node.cost:
@@ -596,10 +640,8 @@ class _Relaxed:
         self.sound = _reflexive(compact)
         self.known: dict[int, int | None] = {}
 
-    def estimate(self, state: State) -> int | None:
-        if not self.sound:
-            return 0
-        label = state.labels[state.designated[0]]
+    def valuation(self, label: int) -> int | None:
+        """The bound for a designated world of this label (whatever the rest of the state)."""
         if label not in self.known:
             self.known[label] = self._partitioned(label)
         return self.known[label]
@@ -654,6 +696,57 @@ class _Relaxed:
             current = later.pop(level)
 
 
+class Bound:
+    """The lower bound the search orders its nodes by: the cheapest classical plan from the
+    designated world's valuation (`tomcli.planning.valuations`: admissible for the reason given
+    there, and it sees one agent standing in another's way, which `_Relaxed` cannot; `_Relaxed`
+    is its A*'s heuristic), and one step further, what the first action costs its owner i at
+    least: a policy from a state that is not a goal starts with an action that i can take in every
+    world it considers possible, and must go on from each of their outcomes, so it costs at least
+    the dearest classical plan from a world i considers possible, for the i for whom that is least.
+    Where relations are not reflexive, 0 (as `_Relaxed` says why)."""
+
+    def __init__(self, compact: Compact) -> None:
+        self.relaxed = _Relaxed(compact)
+        truthful = self.relaxed.sound
+        rules = [
+            rule(
+                act.action.events[d].precondition,
+                event.adds,
+                event.deletes,
+                act.action.cost,
+                compact.bit,
+                truthful,
+            )
+            for act in compact.acts
+            for d in act.designated
+            for event in (act.events[d],)
+        ]
+        goal = objective(compact.compiled.goal, compact.bit, truthful)
+        self.cost = Distances(rules, goal, self.relaxed.valuation)
+        self.actors = sorted({act.owner for act in compact.acts})
+
+    def estimate(self, state: State) -> int | None:
+        if not self.relaxed.sound:
+            return 0
+        cost, labels, actual = self.cost, state.labels, state.designated[0]
+        here = cost(labels[actual])
+        if here is None:
+            return None
+        unreachable = float("inf")
+        first = min(
+            (
+                max(
+                    (unreachable if (c := cost(labels[v])) is None else c)
+                    for v in state.successors[i][actual]
+                )
+                for i in self.actors
+            ),
+            default=here,
+        )
+        return None if first == unreachable else max(here, int(first))
+
+
 def _bits(mask: int) -> list[int]:
     """The positions of a mask's set bits, lowest first (masks of compiled rules: once each)."""
     return [b for b in range(mask.bit_length()) if mask >> b & 1]
@@ -694,51 +787,67 @@ def _expand(
 ) -> None:
     """Every action some agent knows it can do here, and the global states it may lead to.  What an
     action does depends only on its owner's local state, so where another node gave its owner the
-    same local state (up to bisimulation), the outcomes found there are taken again."""
+    same local state (up to bisimulation), the outcomes found there are taken again.  Only the
+    actions filed under an atom of the owner's first possible world are tried: the others cannot
+    apply there."""
     node.expanded = True
     state = node.state
-    perspectives: dict[int, tuple[tuple[int, ...], Hashable]] = {}
-    for number, act in enumerate(compact.acts):
-        seen = perspectives.get(act.owner)
-        if seen is None:
-            worlds = tuple(sorted({v for d in state.designated for v in state.successors[act.owner][d]}))
-            shared: Hashable = (
+    for owner in compact.filed:
+        worlds = tuple(sorted({v for d in state.designated for v in state.successors[owner][d]}))
+        if worlds:
+            local: Hashable = (
                 (state.shape, frozenset(state.colour[w] for w in worlds)) if state.colour else None
             )
-            seen = perspectives[act.owner] = (worlds, shared)
-        worlds, local = seen
-        price = node.cost + act.action.cost
-        if local is not None and (local, number) in done:
-            children = done[local, number]
-            if children is None:
-                continue
-            for child in children:
-                if price < child.cost:
-                    _cheaper(child, price, offer)
-        else:
-            label = state.labels[worlds[0]] if worlds else 0
-            if not any(label & m == m for m in act.needed) or not applicable(act, state, worlds):
-                if local is not None:
-                    done[local, number] = None
-                continue
-            after = outcome(act, state, worlds)
-            children = tuple(
-                reach(key, make, price) for key, make in globals_of(after, colours, compact.symmetric)
-            )
-            if local is not None:
-                done[local, number] = children
-        if any(child is node or child.dead for child in children):
-            continue  # a cycle on itself, or an outcome that cannot reach the goal
-        unsolved = sum(not child.solved for child in children)
-        edge = _And(act, node, children, unsolved, solved=unsolved == 0)
-        node.children.append(edge)
-        for child in children:
-            child.parents.append(edge)
-        _offered(edge, offer)
-        if edge.solved:
-            _solve(node)
+            for number in compact.candidates(owner, state.labels[worlds[0]]):
+                _try(compact, node, number, worlds, local, colours, reach, offer, done)
     if not node.children:
         _kill(node)
+
+
+def _try(
+    compact: Compact,
+    node: _Or,
+    number: int,
+    worlds: tuple[int, ...],
+    local: Hashable,
+    colours: Colours,
+    reach: Callable[[Hashable, Callable[[], State], int], _Or],
+    offer: Callable[[_Or, float], None],
+    done: Done,
+) -> None:
+    """The action numbered so, by its owner who considers `worlds` possible (its local state's
+    key `local`), if it knows it can act: an AND node below the node, unless an outcome is dead."""
+    act, state = compact.acts[number], node.state
+    price = node.cost + act.action.cost
+    if local is not None and (local, number) in done:
+        children = done[local, number]
+        if children is None:
+            return
+        for child in children:
+            if price < child.cost:
+                _cheaper(child, price, offer)
+    else:
+        label = state.labels[worlds[0]]
+        if not any(label & m == m for m in act.needed) or not applicable(act, state, worlds):
+            if local is not None:
+                done[local, number] = None
+            return
+        after = outcome(act, state, worlds)
+        children = tuple(
+            reach(key, make, price) for key, make in globals_of(after, colours, compact.symmetric)
+        )
+        if local is not None:
+            done[local, number] = children
+    if any(child is node or child.dead for child in children):
+        return  # a cycle on itself, or an outcome that cannot reach the goal
+    unsolved = sum(not child.solved for child in children)
+    edge = _And(act, node, children, unsolved, solved=unsolved == 0)
+    node.children.append(edge)
+    for child in children:
+        child.parents.append(edge)
+    _offered(edge, offer)
+    if edge.solved:
+        _solve(node)
 
 
 def _solve(node: _Or) -> None:
