@@ -147,3 +147,9 @@ def test_a_witness_told_apart_from_its_action_is_pointed_at_the_action_s_sentenc
 def test_secretly_before_the_verb_is_pointed_at_the_sentence_that_reads():
     error = error_of("Sally secretly moves the marble to the box.")
     assert error.hint == "the nearest sentence this reads: 'Secretly, Sally moves the marble to the box.'"
+
+
+def test_watching_someone_do_something_points_at_seeing_it_not_at_watching_her():
+    """`Anne watches Sally.` reads, but means watching her from then on: the hint is the sighting."""
+    error = error_of("Anne watches Sally put the marble in the box.")
+    assert error.hint == "the nearest sentence this reads: 'Anne saw Sally put the marble in the box.'"
