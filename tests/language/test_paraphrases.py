@@ -60,6 +60,8 @@ SAME = [
     # objects
     ("Sally puts her marble in her basket.", "Sally puts the marble in the basket."),
     ("Anne puts the marble into her own box.", "Anne puts the marble into the box."),
+    ("Anne watches Sally put the marble in the box.", "Anne saw Sally put the marble in the box."),
+    ("Anne watched Sally move the marble to the box.", "Anne saw Sally move the marble to the box."),
     ("Sally wants to play with her marble.", "Sally wants the marble."),
     ("Sally needs to find the marble.", "Sally wants the marble."),
     ("Sally has a basket.", "Anne has a box."),  # a possession changes no belief

@@ -149,7 +149,7 @@ def test_secretly_before_the_verb_is_pointed_at_the_sentence_that_reads():
     assert error.hint == "the nearest sentence this reads: 'Secretly, Sally moves the marble to the box.'"
 
 
-def test_watching_someone_do_something_points_at_seeing_it_not_at_watching_her():
-    """`Anne watches Sally.` reads, but means watching her from then on: the hint is the sighting."""
-    error = error_of("Anne watches Sally put the marble in the box.")
-    assert error.hint == "the nearest sentence this reads: 'Anne saw Sally put the marble in the box.'"
+def test_watching_someone_do_something_is_never_pointed_at_watching_her():
+    """`Anne watches Sally.` reads, but means watching her from then on: never offered as the
+    nearest sentence to a line that says what Sally did."""
+    assert "Anne watches Sally." not in (error_of("Anne watches Sally leave the room.").hint or "")

@@ -186,7 +186,7 @@ def _example(expected: set[str]) -> str | None:
 _SAW_IT = re.compile(
     r"[A-Z]\S*\s+(sees|saw|watches|watched|witnesses|witnessed|notices|noticed)\s+(?:it|this|that)\s*[.!]?$"
 )
-# `Anne watches Sally put the marble in the box.`: one action seen, as `Anne saw Sally put …`.
+# `Anne watches Sally leave …`: what was seen, as `Anne saw Sally …` (if that reads).
 _WATCHED_DOING = re.compile(r"(?P<seer>[A-Z]\S*)\s+(?:watches|watched)\s+(?P<rest>[A-Z]\S*\s+[a-z].*)$")
 
 # `Sally secretly moves the marble to the box.`: read as `Secretly, Sally moves …`.
@@ -211,8 +211,8 @@ def _rewrites(text: str, position: int) -> list[str]:
     """The lines `_rewritten` tries, nearest first."""
     lines = []
     watched = _WATCHED_DOING.match(text.strip())
-    if watched:  # not `Anne watches Sally.`, which is watching her from then on
-        lines.append(f"{watched['seer']} saw {watched['rest']}")
+    if watched:  # never `Anne watches Sally.`, which reads but is watching her from then on
+        return [f"{watched['seer']} saw {watched['rest']}"]
     secret = _SECRETLY_INSIDE.match(text.strip())
     if secret:  # `Sally secretly moves …`: the grammar reads the adverb first
         lines.append(f"Secretly, {secret['agent']} {secret['rest']}")
