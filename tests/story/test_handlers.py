@@ -108,7 +108,6 @@ SAYS_NOTHING_OF = {  # sentence kinds whose actions no explanation names (no eve
     ast.Setting,
     ast.Aside,
     ast.Trust,
-    ast.Watch,
     ast.Tell,
 }
 
@@ -130,7 +129,9 @@ def test_every_sentence_type_registers_what_explanations_say_of_it():
     assert _registering("witnessed") == {ast.Observed, ast.Noticed, ast.Hide}  # a hiding: by its agent alone
     assert _registering("placed") == {ast.Put, ast.Hide, ast.Move, ast.Fact, ast.Prior}
     assert _registering("presence") == {ast.Enter, ast.Leave, ast.Presence, ast.GoTo, ast.WaitFor}
-    assert _registering("sight") == {ast.Enter, ast.Leave, ast.Gaze, ast.GoTo, ast.Unseen, ast.WaitFor}
+    assert _registering("sight") == {
+        *(ast.Enter, ast.Leave, ast.Gaze, ast.GoTo, ast.Unseen, ast.WaitFor, ast.Watch, ast.StopWatching)
+    }
 
 
 def test_a_sentence_s_words_are_looked_up_by_its_kind():

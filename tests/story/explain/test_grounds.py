@@ -112,6 +112,7 @@ def test_explain_option_gives_the_because_records_of_the_new_forms():
 
 
 BACK_AND_AWAY = SALLY_ANNE + "\nSally enters the room.\nSally looks away."
+WATCHING = SALLY_ANNE + "\nSally watches Anne through the window.\nSally enters the room."
 
 
 @pytest.mark.parametrize(
@@ -126,6 +127,18 @@ BACK_AND_AWAY = SALLY_ANNE + "\nSally enters the room.\nSally looks away."
         ),
         (BACK_AND_AWAY, "Does Sally see Anne?", "Sally looked away (line 6)."),
         (BACK_AND_AWAY, "Does Anne see Sally?", "Sally entered the room (line 5)."),
+        # Coming in changed nothing: Sally saw Anne from the window already.
+        (WATCHING, "Does Sally see Anne?", "Sally started watching Anne (line 5)."),
+        (
+            SALLY_ANNE + "\nSally watches Anne through the window.\nSally stops watching.",
+            "Does Sally see Anne?",
+            "Sally stopped watching (line 6).",
+        ),
+        (
+            SALLY_ANNE + "\nSally secretly watches Anne.",
+            "Does Sally see Anne?",
+            "Sally secretly started watching Anne (line 5).",
+        ),
     ],
 )
 def test_who_sees_whom_is_explained_by_the_last_action_that_assigned_it(story, question, expected):

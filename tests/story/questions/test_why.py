@@ -4,7 +4,7 @@ alone after an answer, and after an announcement (Section 6.3), said to the one 
 from __future__ import annotations
 
 import pytest
-from hypothesis import given, settings
+from hypothesis import example, given, settings
 
 from tests.story.explain.test_view import SALLY_ANNE, SALLY_MISSED, SALLY_SAW, TO_SALLY, TO_SALLY_SHORT
 from tests.support import general_stories
@@ -316,6 +316,7 @@ def test_why_after_knowing_anothers_belief_sets_the_belief_of_it_against_the_bel
 
 @settings(max_examples=examples(0.4))
 @given(general_stories.plans)
+@example(drawn=(0, [(2, 0, 0, 0), (7, 0, 1, 0), (3, 0, 0, 0), (0, 8, 0, 0)]))  # watching, then coming in
 def test_why_after_who_saw_heads_each_agent_as_the_answer_has_them(drawn):
     """Faithful on random stories (watching, telling, agents named mid-story): each other agent the
     answer names is said to have seen it, each one it leaves out not to, and the sentence named as

@@ -13,7 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from tomcli.language import ast
-from tomcli.logic.actions import Assigning, PresenceChange
+from tomcli.logic.actions import Assigning, PresenceChange, WatchAction
 from tomcli.logic.formulas import Atom, Formula, Not, Sees, believes_chain, in_atom
 from tomcli.story import english
 from tomcli.story.explain.explanation import (
@@ -228,6 +228,8 @@ def _assigns(action: object, atom: Sees) -> bool | None:
     if isinstance(action, PresenceChange):
         inside = (atom.observer in action.present) + (atom.observed in action.present)
         return None if inside == 0 else inside == 2
+    if isinstance(action, WatchAction):  # watching through a window sets the sight it starts or stops
+        action = action.action
     if isinstance(action, Assigning):
         for assignment in action.assignments:
             if assignment.atom == atom:

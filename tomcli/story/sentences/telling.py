@@ -66,7 +66,15 @@ def trust(story: StoryContext, s: ast.Trust) -> None:
     story.conversation.set_policy(s.policy)
 
 
-@handles(ast.Watch)
+def _watched(s: ast.Watch) -> tuple[ast.Name, str]:
+    return s.watcher, f"{'secretly ' if s.secret else ''}started watching {s.watched.text}"
+
+
+def _stopped(s: ast.StopWatching) -> tuple[ast.Name, str]:
+    return s.watcher, f"stopped watching{'' if s.watched is None else ' ' + s.watched.text}"
+
+
+@handles(ast.Watch, explained=Explained(sight=_watched))
 def watch(story: StoryContext, s: ast.Watch) -> None:
     checks.watch(story.world, s)
     watcher, watched = story.agent(s.watcher), story.agent(s.watched)
@@ -74,7 +82,10 @@ def watch(story: StoryContext, s: ast.Watch) -> None:
     story.act(watch_action(watcher, watched, s.secret))
 
 
-@handles(ast.StopWatching, explained=Explained(outing=lambda s: (s.watcher, "had stopped watching")))
+@handles(
+    ast.StopWatching,
+    explained=Explained(outing=lambda s: (s.watcher, "had stopped watching"), sight=_stopped),
+)
 def stop_watching(story: StoryContext, s: ast.StopWatching) -> None:
     watcher, chosen = checks.watched(story.world, story.conversation.watches, s)
     for watched in chosen:
