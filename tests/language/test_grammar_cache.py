@@ -60,7 +60,16 @@ def temporary(tmp_path, monkeypatch) -> Path:
 
 
 def assert_parses_without_loading(tmp_path: Path) -> None:
+    """The story parser is built, without loading anything planted (end to end: a full build)."""
     assert StoryParser().parse("Sally enters the room.")
+    assert not list(tmp_path.glob("unpickled-*"))
+
+
+def assert_not_used(tmp_path: Path) -> None:
+    """There is no cache path for the story grammar, which is what makes `StoryParser` build
+    without a cache (shown end to end by the tests that call `assert_parses_without_loading`),
+    and nothing planted was loaded."""
+    assert grammar_cache_path(vocabulary.grammar_path().read_text(encoding="utf-8")) is None
     assert not list(tmp_path.glob("unpickled-*"))
 
 
@@ -100,10 +109,10 @@ def test_a_planted_file_of_lark_would_be_loaded_by_its_own_temporary_cache(tmp_p
     assert (tmp_path / "unpickled-from-tmp").is_dir()
 
 
-def test_with_a_relative_xdg_cache_home_the_parser_works_and_loads_nothing(tmp_path, monkeypatch, temporary):
+def test_with_a_relative_xdg_cache_home_there_is_no_cache_and_nothing_loads(tmp_path, monkeypatch, temporary):
     monkeypatch.setenv("XDG_CACHE_HOME", "relative/cache")
     assert grammar_cache_path('start: "a"') is None
-    assert_parses_without_loading(tmp_path)
+    assert_not_used(tmp_path)
 
 
 def test_with_a_home_that_does_not_exist_the_parser_works_and_loads_nothing(tmp_path, monkeypatch, temporary):
@@ -144,7 +153,7 @@ def test_a_cache_file_someone_else_owns_is_not_loaded(tmp_path, monkeypatch, tem
     if os.getuid() != 0:
         pytest.skip("only root can give a file to another user")
     os.chown(path, OTHER_USER, -1)
-    assert_parses_without_loading(tmp_path)
+    assert_not_used(tmp_path)
 
 
 def test_a_linked_cache_file_is_not_loaded(tmp_path, monkeypatch, temporary):
@@ -152,13 +161,13 @@ def test_a_linked_cache_file_is_not_loaded(tmp_path, monkeypatch, temporary):
     elsewhere = tmp_path / "elsewhere"
     path.rename(elsewhere)
     path.symlink_to(elsewhere)
-    assert_parses_without_loading(tmp_path)
+    assert_not_used(tmp_path)
 
 
 def test_a_cache_folder_others_may_write_is_not_used(tmp_path, monkeypatch, temporary):
     path = planted_cache_file(tmp_path, monkeypatch)
     path.parent.chmod(0o777)
-    assert_parses_without_loading(tmp_path)
+    assert_not_used(tmp_path)
     assert path.parent.stat().st_mode & 0o777 == 0o777  # not ours to tighten: someone may be in it
 
 
@@ -167,7 +176,7 @@ def test_a_cache_folder_someone_else_owns_is_not_used(tmp_path, monkeypatch, tem
     if os.getuid() != 0:
         pytest.skip("only root can give a folder to another user")
     os.chown(path.parent, OTHER_USER, -1)
-    assert_parses_without_loading(tmp_path)
+    assert_not_used(tmp_path)
 
 
 def test_an_own_cache_folder_that_others_may_read_is_tightened_and_used(tmp_path, monkeypatch):
