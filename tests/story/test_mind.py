@@ -225,6 +225,33 @@ def _agree(story: list[str], question: str, open_containers: bool) -> None:
     assert all(knows for _, _, knows in seen) and told, (story, question)
 
 
+TRUSTED_CLAIM = """Agents trust those who left after them.
+William, Charlotte and Hannah entered the hall.
+The carrot is in the red_basket.
+William exited the hall.
+Charlotte exited the hall.
+Hannah exited the hall.
+William, Charlotte and Hannah entered the waiting_room.
+Charlotte publicly claimed that carrot is in the green_envelope."""
+
+
+@pytest.mark.parametrize(
+    "told",
+    ["", "Hannah privately told Charlotte that the carrot is in the blue_container."],
+    ids=["claim", "then a private telling"],
+)
+def test_a_robot_that_sees_everything_knows_who_believed_a_claim_as_the_narrator_does(told):
+    """It saw who left the hall first, so it knows that William believes Charlotte (Hi-ToM's rule),
+    though it was never in the hall: it used to presume that William kept his mind."""
+    story = [*TRUSTED_CLAIM.splitlines(), *([told] if told else [])]
+    question = "Where does William think the carrot is?"
+    _agree(story, question, open_containers=True)
+    seeing = Session("<test>", open_containers=True, as_agent=ROBOT, sees_everything=True)
+    assert _answers(seeing, story, question) == [
+        (("green_envelope",), "William believes the carrot is in the green_envelope.", True)
+    ]
+
+
 @pytest.mark.parametrize(
     ("name", "path", "count"),
     [

@@ -52,6 +52,10 @@ class StoryContext(Protocol):
         """Has the first event happened (so that the setup is over)?"""
 
     @property
+    def all_seeing(self) -> frozenset[str]:
+        """The agents that observe every event and hear every telling, unseen (a robot's own mind)."""
+
+    @property
     def events(self) -> int:
         """How many actions the story has applied."""
 

@@ -118,8 +118,13 @@ def tell(story: StoryContext, s: ast.Tell) -> None:
     else:
         hearers = {k for k in world.agents if k == speaker or story.holds(Sees(k, speaker))}
     accepting = frozenset(h for h in hearers - {speaker} if conversation.trusts(h, speaker, room))
+    # Who can tell whether a hearer believes the speaker: under Hi-ToM's rule, whoever saw the first
+    # of them leave the room, and one that sees everything.
     known = frozenset(
-        (h, k) for h in world.agents for k in hearers if conversation.knows_trust(h, k, speaker, room)
+        (h, k)
+        for h in {*world.agents, *story.all_seeing}
+        for k in hearers
+        if h in story.all_seeing or conversation.knows_trust(h, k, speaker, room)
     )
     listeners = told_to or None
     secret = s.way == ast.Way.secretly

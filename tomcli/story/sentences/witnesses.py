@@ -49,6 +49,10 @@ class _SeenBy:
         return self._story.started
 
     @property
+    def all_seeing(self) -> frozenset[str]:
+        return self._story.all_seeing
+
+    @property
     def events(self) -> int:
         return self._story.events
 
