@@ -20,7 +20,7 @@ Sally puts the ball in the crate and leaves.
 """
 
 
-@pytest.mark.parametrize("verb", ["put", "hide", "place", "drop"])
+@pytest.mark.parametrize("verb", ["put", "hide", "place", "drop", "leave", "move", "transfer"])
 def test_each_verb_of_putting_asks_the_same_question(verb):
     assert question(f"Where did Sally {verb} the marble?") == ast.WherePut(
         ast.Name("Sally"), ast.Name("marble")
@@ -28,6 +28,12 @@ def test_each_verb_of_putting_asks_the_same_question(verb):
     assert question(f"Where does Sally {verb} the marble?") == ast.WherePut(
         ast.Name("Sally"), ast.Name("marble")
     )
+
+
+def test_where_did_she_move_it_to_is_the_same_question():
+    assert question("Where did Sally move the marble to?") == question("Where did Sally move the marble?")
+    session = tell(STORY)
+    assert say(session, "Where did Sally move the marble to?") == "Sally moved the marble to the box."
 
 
 def test_the_answer_is_the_place_of_that_agent_s_last_put_of_that_object():
