@@ -35,6 +35,8 @@ SAME = [
     ("Ella and Avery return to the garage.", "Ella and Avery entered the garage."),
     ("Ella and Avery entered the garage together.", "Ella and Avery entered the garage."),
     ("Ella reenters the garage.", "Ella entered the garage."),
+    ("Ella made her way into the garage.", "Ella entered the garage."),
+    ("Ella and Avery make their way back to the garage.", "Ella and Avery entered the garage."),
     # leaving
     ("Ella departed from the garage.", "Ella exited the garage."),
     ("Ella departed.", "Ella exited."),
@@ -44,6 +46,7 @@ SAME = [
     ("Ella went out.", "Ella exited."),
     ("Ella went away.", "Ella exited."),
     ("Ella walked away from the garage.", "Ella exited the garage."),
+    ("Ella made her way out of the garage.", "Ella exited the garage."),
     ("Sally comes back.", "Sally enters again."),
     ("Sally came back.", "Sally enters again."),
     ("Sally returns.", "Sally enters again."),
@@ -57,6 +60,11 @@ SAME = [
     ("After that, Anne moves the marble to the box.", "Anne moves the marble to the box."),
     ("Later, Sally comes back.", "Sally enters again."),
     ("Sally leaves. Then Anne enters.", "Sally leaves. Anne enters."),
+    # attitudes and memory
+    ("Ella spent 2 minutes in the garage.", "Ella stayed in the garage for 2 minutes."),
+    ("Ella is fond of the pear.", "Ella likes the pear."),
+    ("Where is the pear located now?", "Where is the pear?"),
+    ("Where did Ella carry the pear?", "Where did Ella put the pear?"),
     # objects
     ("Sally puts her marble in her basket.", "Sally puts the marble in the basket."),
     ("Anne puts the marble into her own box.", "Anne puts the marble into the box."),

@@ -159,6 +159,7 @@ TERMINALS: dict[str, Terminal] = {
     "STAYED": Terminal("'made no movements and stayed in'", verb=True),
     "FOR": Terminal("'for'"),
     "MINUTES": Terminal("'minutes'"),
+    "SPENT": Terminal("'spent'", verb=True),
     # witnesses named by the sentence, names as written
     "WITNESS": Terminal("'witnessed' or 'noticed'", verb=True, suggested=("witnessed", "noticed")),
     "ACTION": Terminal("'the action' or 'it'"),
