@@ -61,6 +61,10 @@ SAME = [
     ("Later, Sally comes back.", "Sally enters again."),
     ("Sally leaves. Then Anne enters.", "Sally leaves. Anne enters."),
     # attitudes and memory
+    ("Which box will Sally open first?", "Which box will Sally look in?"),
+    ("Which container does Anne think Sally will open?", "Which box does Anne think Sally will look in?"),
+    ("Sally comes back, and she wants to play with her marble.", "Sally comes back and wants the marble."),
+    ("Sally and Anne come back and they want the ball.", "Sally and Anne come back and want the ball."),
     ("Ella spent 2 minutes in the garage.", "Ella stayed in the garage for 2 minutes."),
     ("Ella is fond of the pear.", "Ella likes the pear."),
     ("Where is the pear located now?", "Where is the pear?"),
@@ -251,6 +255,12 @@ SAME = [
 @pytest.mark.parametrize(("paraphrase", "plain"), SAME)
 def test_a_paraphrase_reads_as_the_plain_form(paraphrase, plain):
     assert parse_line(paraphrase) == parse_line(plain)
+
+
+def test_a_coming_and_another_s_wanting_is_the_other_s_desire():
+    (together,) = parse_line("Sally comes back and Anne wants the marble.")
+    assert [type(s).__name__ for s in together.statements] == ["Enter", "Desire"]
+    assert together.statements[1].agent.text == "Anne"
 
 
 def test_only_a_taking_out_may_be_followed_by_and_puts_it_in():

@@ -798,13 +798,16 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
         return ast.Desire(agent, obj, _span(children))
 
     def enter_and_want(self, children: Children) -> ast.Together:
-        """`Sally comes back and wants to play with her marble.`: the coming, then each one's desire."""
+        """`Sally comes back and [she] wants to play with her marble.`: the coming, then the desire of
+        each one named after `and` (a pronoun being those who came), or else of each who came."""
         cut = next(i for i, c in enumerate(children) if _is(c, "AND"))
         entered = self.enter(children[:cut])
         comers = entered.statements if isinstance(entered, ast.Together) else (entered,)
+        came = [e.agent for e in comers if isinstance(e, ast.Enter)]
+        named = next((c for c in children[cut:] if isinstance(c, tuple)), ())
+        wanting = [who for agent in named for who in (came if is_personal(agent) else [agent])] or came
         obj, span = _of(children[cut:], ast.Name)[-1], _span(children)
-        desires = [ast.Desire(e.agent, obj, span) for e in comers if isinstance(e, ast.Enter)]
-        return ast.Together((*comers, *desires), span)
+        return ast.Together((*comers, *(ast.Desire(agent, obj, span) for agent in wanting)), span)
 
     def expected_back(self, children: Children) -> ast.ExpectedBack:
         return ast.ExpectedBack(_agents(children)[0], _span(children))

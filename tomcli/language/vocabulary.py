@@ -148,7 +148,7 @@ TERMINALS: dict[str, Terminal] = {
     "CAN_SEE": Terminal("a container in sight again ('can see')", verb=True),
     "EMPTY": Terminal("'empty'"),
     "CONTAINERS": Terminal("'containers'"),
-    "OPEN": Terminal("'open'"),
+    "OPEN": Terminal("'open'", verb=True),  # `containers are open`; `Which box will Sally open?`
     "CLOSED": Terminal("'closed'"),
     "FEEL": Terminal("'likes'", verb=True, suggested=("likes", "loves", "hates")),
     "SEE": Terminal("'sees'", verb=True),
