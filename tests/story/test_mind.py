@@ -505,3 +505,13 @@ def test_behind_a_screen_it_knows_what_was_out_of_reach_and_recovers_by_looking(
         "I think the cube is not in any container, but I did not see what Anne did.",  # the box seen empty
         "The cube is in the crate.",
     ]
+
+
+def test_knowing_whether_another_knows_is_hedged_as_the_robot_believes_it():
+    session = robot("Pepper, Sally and Anne are in the room.\nSally puts the cube in box 1.\nSally leaves.")
+    session.feed("Anne moves the cube to box 2.")
+    asked = "Does Anne know that Sally does not know where the cube is?"
+    assert (reply(session, asked).say, reply(session, asked).answer.knows) == ("Yes.", True)
+    for line in ("Pepper looks away.", "Anne moves the cube to box 3.", "Pepper looks back."):
+        session.feed(line)
+    assert reply(session, asked).say == "I think so, but I did not see what Anne did."

@@ -461,6 +461,18 @@ class KnowsThat(Node):
     inner: tuple[Name, ...] = ()
 
 
+class KnowsKnowing(Node):
+    """`Does [B think that] A know that C [does not] know where c is?`, or with no A, `Does B think
+    that C does not know where c is?`: C's knowing where c is (or not) as what A knows (true, and
+    A believes it) or what the believers hold."""
+
+    believers: tuple[Name, ...]
+    agent: Name | None
+    knower: Name
+    obj: Name
+    negated: bool
+
+
 class InRoom(Node):
     """Presence: `Who is in the room?` (no agent), `Where is Sally?` (no room), `Is Sally in the room?`."""
 
@@ -542,6 +554,7 @@ Question = (
     | Formal
     | Knows
     | KnowsThat
+    | KnowsKnowing
     | InRoom
     | WhereWas
     | WherePut

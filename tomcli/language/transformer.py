@@ -755,6 +755,16 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
         knows = ast.KnowsThat(_believers(children[:at]), agent, children[-1], _believers(children[at:]))
         return _Spanned(knows, _span(children))
 
+    def whether_knows_knowing(self, children: Children) -> _Spanned[ast.Question]:
+        """`Does Anne know that Sally [does not] know(s) where c is?`; `Does Anne think Sally does not
+        know where c is?` (the one agent outside the believers is the one who knows or not)."""
+        *knowing, knower = _agents(children)
+        negated = any(_is(c, "NOT") for c in children)
+        knows = ast.KnowsKnowing(
+            _believers(children), knowing[0] if knowing else None, knower, _things(children)[-1], negated
+        )
+        return _Spanned(knows, _span(children))
+
     def whether_knows_where_belief(self, children: Children) -> _Spanned[ast.Question]:
         """`Does Anne know where Sally thinks the marble is?`: whether Anne's belief about Sally's is true."""
         at = next(i for i, c in enumerate(children) if _is(c, "KNOW"))

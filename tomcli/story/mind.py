@@ -172,7 +172,10 @@ def own_explanation(story: Story, agent: str, explanation: Explanation, placing:
 def _asked_of(question: ast.Question, agent: str) -> ast.Question | None:
     """The question with the agent as its first believer (`Where does Pepper think …`), for the
     forms that have believers; None for the others."""
-    if not isinstance(question, ast.Where | ast.Whether | ast.WhatIn | ast.Who | ast.Knows | ast.KnowsThat):
+    if not isinstance(
+        question,
+        ast.Where | ast.Whether | ast.WhatIn | ast.Who | ast.Knows | ast.KnowsThat | ast.KnowsKnowing,
+    ):
         return None
     return _with_believers(question, (ast.Name(agent), *question.believers))
 

@@ -251,3 +251,69 @@ def test_a_groups_answers_are_expected_as_rows_and_explained_each_in_turn():
     assert reply.passed
     (reply,) = session.feed("Why?")
     assert reply.say.startswith("Sally put the cube in box 1") and "Anne moved" in reply.say
+
+
+# ---------------------------------------------------------------------- knowing whether another knows
+
+
+@pytest.mark.parametrize(
+    ("text", "node"),
+    [
+        (
+            "Does Anne know that Sally does not know where the cube is?",
+            ast.KnowsKnowing((), ast.Name("Anne"), ast.Name("Sally"), ast.Name("cube"), True),
+        ),
+        (
+            "Does Anne know Sally knows where the cube is?",
+            ast.KnowsKnowing((), ast.Name("Anne"), ast.Name("Sally"), ast.Name("cube"), False),
+        ),
+        (
+            "Does Anne think that Sally does not know where the cube is?",
+            ast.KnowsKnowing((ast.Name("Anne"),), None, ast.Name("Sally"), ast.Name("cube"), True),
+        ),
+        (
+            "Does Bob think Anne knows that Sally does not know where the cube is?",
+            ast.KnowsKnowing((ast.Name("Bob"),), ast.Name("Anne"), ast.Name("Sally"), ast.Name("cube"), True),
+        ),
+    ],
+)
+def test_knowing_whether_another_knows_parses_to_its_node(text, node):
+    assert question(text) == node
+
+
+@pytest.mark.parametrize(
+    ("text", "value"),
+    [
+        ("Does Anne know that Sally does not know where the cube is?", True),  # she saw Sally leave first
+        ("Does Anne know that Sally knows where the cube is?", False),
+        ("Does Sally know that Anne knows where the cube is?", True),  # true, and Sally thinks so
+        ("Does Sally know that Anne does not know where the cube is?", False),
+        ("Does Anne think that Sally does not know where the cube is?", True),
+        ("Does Sally think that Anne does not know where the cube is?", False),
+    ],
+)
+def test_knowing_whether_another_knows_is_a_true_belief_of_it(engine, text, value):
+    """`K_A φ` is `φ ∧ B_A φ` for φ Sally's knowing where the cube is (or not), as `Does A know that p?`:
+    the answer is the other's knowing (`Does Sally know where …?`) and the belief of it."""
+    session = tell(FALSE_BELIEF, engine)
+    (reply,) = session.feed(text)
+    assert reply.answer.value is value and reply.say == english.yes_no(value)
+    asked, inner = (
+        text.removeprefix("Does ").removesuffix("?").split(" ", 1)[0],
+        text.split("that ", 1)[1][:-1],
+    )
+    if " know that " not in text:
+        return
+    knower, knowing = inner.split(" ", 1)
+    (knows,) = session.feed(f"Does {knower} know where the cube is?")
+    (believed,) = session.feed(f"Does {asked} think that {inner}?")
+    holds = knows.answer.value is not knowing.startswith("does not")
+    assert value is (holds and believed.answer.value is True)
+
+
+def test_why_says_whether_the_other_knows_and_whether_the_one_asked_believes_it():
+    session = tell(FALSE_BELIEF)
+    session.feed("Does Anne know that Sally does not know where the cube is?")
+    (why,) = session.feed("Why?")
+    assert why.say.startswith("Sally does not know where the cube is: Sally believes the cube is in box 1")
+    assert "Anne does not believe Sally knows where the cube is: Anne believes that Sally believes" in why.say

@@ -599,6 +599,47 @@ def _knows_that_rests_on(story: Story, q: ast.KnowsThat, answer: Answer) -> tupl
     return (KnowsThat(answer.formula, answer.value is True, chain, agent, fact, inner),)
 
 
+def _knowing(story: Story, q: ast.KnowsKnowing) -> tuple[tuple[str, ...], str, str, Formula]:
+    """The believers, the knower, the object, and the knower's knowing where it is (or not)."""
+    world = story.world
+    knower, obj = world.resolve_agent(q.knower), world.resolve_thing(q.obj)
+    known = knows_where(story, knower, obj)
+    return _believers(story, q.believers), knower, obj, Not(known) if q.negated else known
+
+
+@answers(ast.KnowsKnowing)
+def _knows_knowing(story: Story, q: ast.KnowsKnowing) -> Answer:
+    """`Does A know that C does not know where c is?`: `k ∧ B_A k` for C's (not) knowing where c is,
+    under the chain of believers; with no A, the chain's belief of k."""
+    chain, _knower, _obj, known = _knowing(story, q)
+    if q.agent is not None:
+        known = And(known, Believes(story.world.resolve_agent(q.agent), known))
+    formula = believes_chain(chain, known)
+    value = story.engine.holds(formula)
+    return Answer(formula, value, english.yes_no(value))
+
+
+@explains(ast.KnowsKnowing, "whether someone knows whether another knows where it is")
+def _knows_knowing_rests_on(story: Story, q: ast.KnowsKnowing, answer: Answer) -> tuple[Grounds, ...]:
+    """Whether C knows where c is, then (with A) whether A believes C does: each by where they
+    believe it is, against where it is (`KnowsWhere`)."""
+    chain, knower, obj, _known = _knowing(story, q)
+    levels = [chain] if q.agent is None else [chain, (*chain, story.world.resolve_agent(q.agent))]
+    knows = f"{knower} knows where {english.the(obj)} is"
+    parts = []
+    for believers in levels:
+        formula = believes_chain(believers, knows_where(story, knower, obj))
+        holds = story.engine.holds(formula)
+        if believers:  # `Anne believes …` or, failing, `Anne does not believe …`: the outermost's
+            first, *inner = believers
+            said = " ".join([*(f"{b} believes" for b in inner), knows])
+            heading = f"{first} {'believes' if holds else 'does not believe'} {said}"
+        else:
+            heading = knows if holds else f"{knower} does not know where {english.the(obj)} is"
+        parts.append((heading, KnowsWhere(formula, holds, believers, knower, obj)))
+    return (Headed(answer.formula, answer.value is True, tuple(parts)),)
+
+
 @answers(ast.WhoKnows)
 def _who_knows(story: Story, q: ast.WhoKnows) -> Answer:
     """`Who knows where c is?`: `Does A know where c is?` with the unknown A ranging over agents."""
