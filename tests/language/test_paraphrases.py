@@ -61,6 +61,11 @@ SAME = [
     ("Later, Sally comes back.", "Sally enters again."),
     ("Sally leaves. Then Anne enters.", "Sally leaves. Anne enters."),
     # attitudes and memory
+    ("Where does Ella expect the pear to be?", "Where does Ella think the pear is?"),
+    ("Where will Ella expect to find the pear?", "Where will Ella look for the pear?"),
+    ("Where did the pear start?", "Where was the pear at the beginning?"),
+    ("Where did the pear start out?", "Where was the pear at the beginning?"),
+    ("Where is the pear at the end?", "Where is the pear?"),
     ("Which box will Sally open first?", "Which box will Sally look in?"),
     ("Which container does Anne think Sally will open?", "Which box does Anne think Sally will look in?"),
     ("Sally comes back, and she wants to play with her marble.", "Sally comes back and wants the marble."),

@@ -83,6 +83,7 @@ TERMINALS: dict[str, Terminal] = {
     "PUTTING": Terminal("'is putting'", verb=True, suggested=("is putting",)),
     "ACCORDING_TO": Terminal("'according to'"),
     "END_UP": Terminal("'end up'"),
+    "START": Terminal("'start'"),
     "BEFORE": Terminal("'before'"),
     "GO": Terminal("'goes'", verb=True),
     "FOR_A_WALK": Terminal("'for a walk'"),
