@@ -52,6 +52,7 @@ ENTER = {
     "went back into the R": "{a} went back into the {r}.",
     "returned to the R": "{a} returned to the {r}.",
     "has entered the R": "{a} has entered the {r}.",
+    "made her way into the R": "{a} made their way into the {r}.",
 }
 GROUP_ENTER = {
     "A and B entered the R": "{a} entered the {r}.",
@@ -67,6 +68,7 @@ LEAVE = {
     "walked out of the R": "{a} walked out of the {r}.",
     "went out of the R": "{a} went out of the {r}.",
     "leaves the R": "{a} leaves the {r}.",
+    "made her way out of the R": "{a} made their way out of the {r}.",
 }
 GROUP_LEAVE = {
     "A and B left the R": "{a} left the {r}.",
@@ -100,6 +102,7 @@ MOVE = {
     "is putting O in C": "{a} is putting the {o} in the {c}.",
     "moved O to C in the R": "{a} moved the {o} to the {c} in the {r}.",
     "carried O into C": "{a} carried the {o} into the {c}.",
+    "shifted O to C": "{a} shifted the {o} to the {c}.",
 }
 NARRATE = {
     "The O is in the C": "The {o} is in the {c}.",
@@ -112,6 +115,8 @@ DISTRACT = {
     "likes": "{a} likes the {x}.",
     "dislikes": "{a} dislikes the {x}.",
     "loves": "{a} loves the {x}.",
+    "is fond of": "{a} is fond of the {x}.",
+    "spent 2 minutes in the R": "{a} spent 2 minutes in the {r}.",
     "saw a mouse": "{a} saw a mouse.",
     "The phone rang": "The phone rang.",
     "stayed in the R": "{a} stayed in the {r}.",
@@ -143,11 +148,14 @@ REALITY = {
     "Which container is the O in?": "Which container is the {o} in?",
     "In which container is the O?": "In which container is the {o}?",
     "Where did the O end up?": "Where did the {o} end up?",
+    "Where is the O at the end?": "Where is the {o} at the end?",
+    "Where is the O located now?": "Where is the {o} located now?",
 }
 BEGINNING = {
     "Where was the O at the beginning?": "Where was the {o} at the beginning?",
     "Where was the O originally?": "Where was the {o} originally?",
     "Where was the O at first?": "Where was the {o} at first?",
+    "Where did the O start?": "Where did the {o} start?",
 }
 
 
@@ -192,6 +200,11 @@ BELIEF: dict[str, Callable[[list[str], str], str]] = {
         f"Where does {_believing(c, 'think that')} the {o} is?"
     ),
     "does A believe B believes … the O is": lambda c, o: f"Where does {_believing(c, 'believe')} the {o} is?",
+    "does A expect the O to be / does A think … D expects the O to be": lambda c, o: (
+        f"Where does {c[0]} expect the {o} to be?"
+        if len(c) == 1
+        else f"Where does {_believing(c[:-1], 'think')} {c[-1]} expects the {o} to be?"
+    ),
     "does A think … D looks for the O": lambda c, o: _looking(c, "think look", o),
     "does A think that … D searches for the O": lambda c, o: _looking(c, "think that search", o),
     "will A look for the O / does A think … D will look for": _will_look,
