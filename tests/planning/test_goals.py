@@ -8,6 +8,7 @@ from tests.support.storytelling import tell
 from tomcli.errors import TomError
 from tomcli.language.parser import parse_goal
 from tomcli.planning.goals import clauses, objects_of
+from tomcli.planning.search import plan
 
 STORY = """Anne and Sally are in the room.
 Anne puts the marble in the basket.
@@ -54,6 +55,32 @@ def test_a_conjunction_is_its_clauses_in_order():
         ("Sally knows where the marble is", True),
         ("Anne knows where the marble is", False),
     ]
+
+
+def test_not_knowing_that_someone_was_told_is_not_knowing_that_they_believe_it():
+    """The issue's own example: what Anne was told is what the goal wants her to believe."""
+    assert read("Anne believes the marble is in the box and Sally does not know that Anne was told.") == [
+        ("Anne believes the marble is in the box", False),
+        ("Sally does not know that Anne believes the marble is in the box", True),
+    ]
+    assert read("Sally does not know that Anne was told where the marble is") == [
+        ("Sally does not know that Anne knows where the marble is", True),
+    ]
+
+
+def test_was_told_with_nothing_told_is_refused_with_what_to_say():
+    with pytest.raises(TomError, match="does not say what Anne was told") as refused:
+        parse_goal("Sally does not know that Anne was told.")
+    assert "was told where the marble is" in (refused.value.hint or "")
+
+
+def test_a_plan_tells_anne_so_that_sally_cannot_know_what_was_said():
+    found = plan(
+        tell(STORY), "Anne believes the marble is in the box and Sally does not know that Anne was told"
+    )
+    assert found.solved and found.replayed
+    told = [step.step.sentence for step in found.steps]
+    assert told[-1] == "Robot tells Anne that the marble is in the box."  # privately: Sally sees, not hears
 
 
 def test_a_formula_with_a_variable_is_no_goal():

@@ -190,6 +190,35 @@ class _Believer(ast.Name):
     __slots__ = ()
 
 
+@dataclass(frozen=True)
+class _Told:
+    """`… does not know that Anne was told`, until the goal says what Anne should believe."""
+
+    believers: tuple[ast.Name, ...]
+    knower: ast.Name
+    told: ast.Name
+
+    def what(self, clauses: tuple[ast.Wanted | _Told, ...]) -> ast.Wanted:
+        """Not knowing that the told agent believes what another clause wants it to believe."""
+        beliefs = [
+            c.question.proposition
+            for c in clauses
+            if isinstance(c, ast.Wanted)
+            and not c.negated
+            and isinstance(c.question, ast.Whether)
+            and c.question.believers == (self.told,)
+        ]
+        if len(beliefs) != 1:
+            raise pointing_at(
+                f"the goal does not say what {self.told.text} was told",
+                self.told,
+                expected=f"one clause '{self.told.text} believes …'",
+                hint=f"say it: '… that {self.told.text} was told where the marble is'",
+            )
+        knows = ast.KnowsThat(self.believers, self.knower, beliefs[0], (self.told,))
+        return ast.Wanted(knows, negated=True)
+
+
 def _believers(children: Children) -> tuple[ast.Name, ...]:
     return tuple(ast.Name(b.text, b.span) for b in children if isinstance(b, _Believer))
 
@@ -837,7 +866,19 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
 
     def goal(self, children: Children) -> ast.Goal:
         clauses = (c.value if isinstance(c, _Spanned) else c for c in children if not isinstance(c, Token))
-        return ast.Goal(tuple(c if isinstance(c, ast.Wanted) else ast.Wanted(c) for c in clauses))
+        wanted = tuple(c if isinstance(c, ast.Wanted | _Told) else ast.Wanted(c) for c in clauses)
+        return ast.Goal(tuple(c.what(wanted) if isinstance(c, _Told) else c for c in wanted))
+
+    def not_knows_told(self, children: Children) -> ast.Wanted | _Told:
+        """`Sally does not know that Anne was told [where c is]`: without where, what the goal's other
+        clauses say Anne should believe (`Anne believes c is in b and …`), Anne's belief of it."""
+        knower, told = _agents(children)
+        things = _things(children)
+        if things:
+            return ast.Wanted(
+                ast.KnowsKnowing(_believers(children), knower, told, things[-1], False), negated=True
+            )
+        return _Told(_believers(children), knower, told)
 
     def not_knows(self, children: Children) -> ast.Wanted:
         return ast.Wanted(self.whether_knows(children).value, negated=True)

@@ -161,6 +161,7 @@ TERMINALS: dict[str, Terminal] = {
     "FOR": Terminal("'for'"),
     "MINUTES": Terminal("'minutes'"),
     "SPENT": Terminal("'spent'", verb=True),
+    "WAS_TOLD": Terminal("'was told'"),
     # witnesses named by the sentence, names as written
     "WITNESS": Terminal("'witnessed' or 'noticed'", verb=True, suggested=("witnessed", "noticed")),
     "ACTION": Terminal("'the action' or 'it'"),

@@ -113,7 +113,15 @@ def _said(question: ast.Question, negated: bool) -> str:
         return f"{chain}{question.agent} {not_}{know} where {the(question.obj.text)} is"
     if isinstance(question, ast.KnowsThat):
         know = "know" if negated else "knows"
-        return f"{chain}{question.agent} {not_}{know} that {_proposition(question.proposition)}"
+        inner = "".join(f"{b} believes " for b in question.inner)
+        return f"{chain}{question.agent} {not_}{know} that {inner}{_proposition(question.proposition)}"
+    if isinstance(question, ast.KnowsKnowing):
+        knowing = "does not know" if question.negated else "knows"
+        known = f"{question.knower} {knowing} where {the(question.obj.text)} is"
+        if question.agent is None:
+            return f"not: {chain}{known}" if negated else f"{chain}{known}"
+        know = "know" if negated else "knows"
+        return f"{chain}{question.agent} {not_}{know} that {known}"
     if isinstance(question, ast.Whether):
         if not question.believers:
             return (
