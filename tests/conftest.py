@@ -13,6 +13,7 @@ A test whose examples cost unusually much or little scales the count with `tests
 
 from __future__ import annotations
 
+import gc
 import os
 from pathlib import Path
 
@@ -28,6 +29,24 @@ settings.register_profile("ci", max_examples=EXAMPLES, deadline=None, derandomiz
 settings.register_profile("dev", max_examples=EXAMPLES, deadline=None)
 settings.register_profile("thorough", max_examples=10 * EXAMPLES, deadline=None)
 settings.load_profile(PROFILE)
+
+
+# The suite's heap is large (the test items, and the caches of parsed lines and built models: up to
+# 800,000 objects a worker), so a full collection costs 0.1-0.2 s, and by default one came about every
+# twenty gen-1 collections: 8 s of each worker's minute.  A full collection every hundred, and the
+# collected test items kept out of them (`gc.freeze`), halve that.  Measured on 2 cores, runs
+# alternating, `/usr/bin/time`: 122-126 s of user CPU before, 99-110 s after; at a busier hour
+# 149-153 s before, 131-132 s after (wall time 85-87 s against 76-77 s).
+FULL_COLLECTION_EVERY = 100
+
+
+def pytest_configure(config: pytest.Config) -> None:
+    young, middle, _old = gc.get_threshold()
+    gc.set_threshold(young, middle, FULL_COLLECTION_EVERY)
+
+
+def pytest_collection_finish(session: pytest.Session) -> None:
+    gc.freeze()  # what collecting made lives as long as the run
 
 
 def pytest_addoption(parser: pytest.Parser, pluginmanager: pytest.PytestPluginManager) -> None:
