@@ -209,11 +209,13 @@ class _Told:
             and c.question.believers == (self.told,)
         ]
         if len(beliefs) != 1:
+            told = self.told.text
             raise pointing_at(
-                f"the goal does not say what {self.told.text} was told",
+                f"the goal does not say what {told} was told",
                 self.told,
-                expected=f"one clause '{self.told.text} believes …'",
-                hint=f"say it: '… that {self.told.text} was told where the marble is'",
+                expected=f"one clause '{told} believes …'",
+                hint=f"say where, e.g. '… that {told} was told where the marble is', or what {told} "
+                f"should believe: '{told} believes the marble is in the box and …'",
             )
         knows = ast.KnowsThat(self.believers, self.knower, beliefs[0], (self.told,))
         return ast.Wanted(knows, negated=True)
