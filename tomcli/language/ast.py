@@ -486,6 +486,13 @@ class WhereWas(Node):
     obj: Name
 
 
+class WhereBefore(Node):
+    """`Where was the pear before Mira moved it?`: memory, where it was just before her last put of it."""
+
+    agent: Name
+    obj: Name
+
+
 class WherePut(Node):
     """`Where did Sally put the marble?` (or hide, place, drop): memory, the place of her last put of it."""
 
@@ -557,6 +564,7 @@ Question = (
     | KnowsKnowing
     | InRoom
     | WhereWas
+    | WhereBefore
     | WherePut
     | WhoPut
     | WhoHas

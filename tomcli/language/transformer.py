@@ -677,6 +677,10 @@ class StoryTransformer(Transformer[Token, tuple[ast.Item, ...]]):
     def where_was(self, children: Children) -> _Spanned[ast.Question]:
         return _Spanned(ast.WhereWas(_of(children, ast.Name)[-1]), _span(children))
 
+    def where_before_put(self, children: Children) -> _Spanned[ast.Question]:
+        (agent,) = _agents(children)
+        return _Spanned(ast.WhereBefore(agent, _things(children)[0]), _span(children))
+
     def where_put(self, children: Children) -> _Spanned[ast.Question]:
         (agent,) = _agents(children)
         return _Spanned(ast.WherePut(agent, _of(children, ast.Name)[-1]), _span(children))

@@ -47,7 +47,18 @@ def test_the_hint_of_why_lists_what_each_form_explains_in_the_order_they_registe
 def test_the_forms_off_the_model_say_why():
     """`tom draw --why` draws a question's path of worlds; these are not read from the worlds."""
     off = {kind for kind, form in FORMS.items() if form.off_the_model}
-    assert off == {ast.InRoom, ast.WhereWas, ast.WherePut, ast.WhoPut, ast.WhoHas, ast.WhoSaw, ast.Likes}
+    assert off == {
+        *(
+            ast.InRoom,
+            ast.WhereWas,
+            ast.WhereBefore,
+            ast.WherePut,
+            ast.WhoPut,
+            ast.WhoHas,
+            ast.WhoSaw,
+            ast.Likes,
+        )
+    }
     assert "story's sentences" in (off_the_model(question("Who put the marble in the box?")) or "")
     assert "story's sentences" in (off_the_model(question("Where did Sally put the marble?")) or "")
     assert "entered and left" in (off_the_model(question("Who is in the room?")) or "")

@@ -82,3 +82,34 @@ def test_unknown_names_are_refused():
 
 def test_it_is_off_the_model():
     assert "story's sentences" in (off_the_model(question("Where did Sally put the marble?")) or "")
+
+
+# ---------------------------------------------------------------------- where it was before a put
+
+
+def test_where_it_was_before_her_last_move_is_reality_then():
+    session = tell(STORY)
+    assert question("Where was the marble before Anne moved it?") == ast.WhereBefore(
+        ast.Name("Anne"), ast.Name("marble")
+    )
+    reply = session.feed("Where was the marble before Anne moved it?")[0]
+    assert reply.answer.value == ("box",)  # her last move: out of the box Sally moved it to
+    assert reply.say == "Before Anne moved the marble to the basket, it was in the box."
+    assert say(session, "Why?") == "Sally moved the marble to the box (line 5)."
+    assert answer(session, "Where was the marble before Sally put it?") == ("basket",)
+
+
+def test_before_the_first_put_it_was_in_no_container_and_before_no_put_there_is_none():
+    session = tell("Sally is in the room.\nSally puts the ball in the box.")
+    assert say(session, "Where was the ball before Sally put it?") == (
+        "Before Sally put the ball in the box, it was not in any container."
+    )
+    assert say(session, "Why?") == "The story had not placed the ball before line 2."
+    session.feed("Bob enters.")
+    assert say(session, "Where was the ball before Bob moved it?") == "Bob did not put the ball anywhere."
+
+
+def test_where_it_was_before_is_off_the_model():
+    assert "state before that sentence" in (
+        off_the_model(question("Where was the marble before Anne moved it?")) or ""
+    )

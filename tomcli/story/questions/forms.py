@@ -41,7 +41,15 @@ from tomcli.story.explain.explanation import (
     sentence_of,
     target_of,
 )
-from tomcli.story.explain.grounds import FirstPlace, Headed, KnowsThat, KnowsWhere, Presence, Sight, Unplaced
+from tomcli.story.explain.grounds import (
+    FirstPlace,
+    Headed,
+    KnowsThat,
+    KnowsWhere,
+    Presence,
+    Sight,
+    Unplaced,
+)
 from tomcli.story.explain.words import event_words
 from tomcli.story.handlers import actor_of, placed_by, witnessed_of
 from tomcli.story.queries import X, Y, knows_where, present_query, query, solutions
@@ -461,6 +469,66 @@ def _looked_for(story: Story, q: ast.LookingIn) -> ast.Where:
 @explains(ast.LookingIn, "which container someone will look in")
 def _looking_in_rests_on(story: Story, q: ast.LookingIn, answer: Answer) -> tuple[Grounds, ...]:
     return rests_on(story, _looked_for(story, q), answer)
+
+
+@answers(
+    ast.WhereBefore,
+    off_the_model="'Where was … before …' is answered from the state before that sentence, not from this one",
+)
+def _where_before(story: Story, q: ast.WhereBefore) -> Answer:
+    """Memory: `In(c, x)` in reality just before the agent's last put or move of c."""
+    agent, obj = story.world.resolve_agent(q.agent), story.world.resolve_thing(q.obj)
+    found = last_put(story, agent, obj)
+    if found is None:
+        return Answer(in_atom(obj, X), (), _put_nowhere(agent, obj))
+    index, told, container = found
+    past = story.before(index)
+    places = cast(tuple[str, ...], where(past, _reality(obj)).value) if obj in past.world.objects else ()
+    _subject, _base, done = event_words(told, in_atom(obj, container), "")
+    inside = f"in {english.the(places[0])}" if places else "not in any container"
+    return Answer(in_atom(obj, X), places, f"Before {done}, it was {inside}.")
+
+
+def _reality(obj: str) -> ast.Where:
+    return ast.Where((), ast.Name(obj))
+
+
+@explains(ast.WhereBefore, "where it was before someone moved it")
+def _where_before_rests_on(story: Story, q: ast.WhereBefore, answer: Answer) -> tuple[Grounds, ...]:
+    world = story.world
+    return (PlaceBefore(answer.formula, world.resolve_agent(q.agent), world.resolve_thing(q.obj)),)
+
+
+@dataclass(frozen=True)
+class PlaceBefore:
+    """`Where was the pear before Mira moved it?`: where it was, explained in the story as it stood
+    before her last put of it (or that she put it nowhere, or that it was not yet in the story)."""
+
+    formula: Formula
+    agent: str
+    obj: str
+
+    def explained(self, story: Story, placing: Placing, times: Clock | None) -> Explanation:
+        found = last_put(story, self.agent, self.obj)
+        if found is None:
+            return Explanation(self, (), _put_nowhere(self.agent, self.obj), holds=True)
+        index, told, _container = found
+        past = story.before(index)
+        if self.obj not in past.world.objects:
+            line, _sentence = sentence_of(told, placing(index))
+            said = f"The story had not placed {english.the(self.obj)} before line {line}."
+            return Explanation(self, (), said, holds=True)
+        asked = _reality(self.obj)
+        grounds = _where_rests_on(past, asked, where(past, asked))
+        explanations = [each.explained(past, placing, times) for each in grounds]
+        return Explanation(
+            self,
+            tuple(event for explanation in explanations for event in explanation.because),
+            " ".join(explanation.say for explanation in explanations),
+            all(explanation.available for explanation in explanations),
+            " ".join(explanation.spoken for explanation in explanations),
+            True,
+        )
 
 
 def _put_nowhere(agent: str, obj: str) -> str:
