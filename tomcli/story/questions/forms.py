@@ -41,15 +41,7 @@ from tomcli.story.explain.explanation import (
     sentence_of,
     target_of,
 )
-from tomcli.story.explain.grounds import (
-    FirstPlace,
-    Headed,
-    KnowsThat,
-    KnowsWhere,
-    Presence,
-    Sight,
-    Unplaced,
-)
+from tomcli.story.explain.grounds import FirstPlace, Headed, KnowsThat, KnowsWhere, Presence, Sight, Unplaced
 from tomcli.story.explain.words import event_words
 from tomcli.story.handlers import actor_of, placed_by, witnessed_of
 from tomcli.story.queries import X, Y, knows_where, present_query, query, solutions
