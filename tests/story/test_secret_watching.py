@@ -191,3 +191,12 @@ def test_scenarios_with_watching_pass():
                 assert reply.passed is not False, (
                     f"{path.name}:{number}: {reply.question} -> {reply.answer.say}"
                 )
+
+
+def test_stopping_a_watch_that_never_began_is_refused_with_both_ways_to_begin_one():
+    session = Session("<test>")
+    session.feed("Sally and Anne are in the room.")
+    with pytest.raises(TomError, match="Sally is not watching anyone") as refused:
+        session.feed("Sally stops watching.")
+    assert "'Sally watches … through the window'" in (refused.value.hint or "")
+    assert "'Sally secretly watches …'" in (refused.value.hint or "")

@@ -383,7 +383,8 @@ def watched(
         raise pointing_at(
             f"{watcher or s.watcher.text} is not watching anyone",
             s.watcher,
-            hint=f"write '{s.watcher.text} secretly watches …' first",
+            hint=f"write '{s.watcher.text} watches … through the window' or '{s.watcher.text} secretly "
+            "watches …' first",
         )
     if s.watched is None:
         return watcher, sorted(watching)
