@@ -9,7 +9,7 @@ registers in `tomcli.story.questions.registry`, in the order the hint of a `Why?
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from functools import reduce
 from typing import cast
 
@@ -47,6 +47,7 @@ from tomcli.story.handlers import actor_of, placed_by, witnessed_of
 from tomcli.story.queries import X, Y, knows_where, present_query, query, solutions
 from tomcli.story.questions.answer import Answer
 from tomcli.story.questions.registry import answers, explains, rests_on
+from tomcli.story.questions.why import explain_all
 from tomcli.story.story import Story
 
 
@@ -511,16 +512,8 @@ class PlaceBefore:
             said = f"The story had not placed {english.the(self.obj)} before line {line}."
             return Explanation(self, (), said, holds=True)
         asked = _reality(self.obj)
-        grounds = _where_rests_on(past, asked, where(past, asked))
-        explanations = [each.explained(past, placing, times) for each in grounds]
-        return Explanation(
-            self,
-            tuple(event for explanation in explanations for event in explanation.because),
-            " ".join(explanation.say for explanation in explanations),
-            all(explanation.available for explanation in explanations),
-            " ".join(explanation.spoken for explanation in explanations),
-            True,
-        )
+        explained = explain_all(past, _where_rests_on(past, asked, where(past, asked)), placing, times)
+        return replace(explained, target=self, holds=True)  # a memory: true of the story as it stood
 
 
 def _put_nowhere(agent: str, obj: str) -> str:
