@@ -10,7 +10,16 @@ import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
-from tomcli.logic.actions import Action, Assignment, PresenceChange, Roster, Witnessed, obs
+from tomcli.logic.actions import (
+    Action,
+    Assignment,
+    PresenceChange,
+    Roster,
+    WatchAction,
+    Witnessed,
+    obs,
+    sight_set,
+)
 from tomcli.logic.formulas import GroundAtom, Sees, in_atom
 
 IN_BASKET, IN_BOX = in_atom("marble", "basket"), in_atom("marble", "box")
@@ -153,3 +162,18 @@ def test_a_roster_numbers_agents_once_in_the_order_they_come():
     roster = Roster()
     assert [roster.bit(agent) for agent in ["B", "A", "B", "C"]] == [1, 2, 1, 4]
     assert roster.members(0b101) == ["B", "C"] and roster.members(0) == []
+
+
+def test_the_sight_an_action_sets_is_what_its_expansion_or_its_assignment_says():
+    """Section 5.1's presence change as `expand` would assign it, a watch as its action, others by their X."""
+    change = PresenceChange("B", frozenset({"A", "B"}))
+    for atom in (Sees("A", "B"), Sees("A", "C"), Sees("C", "D")):
+        assigned = [a.positive for a in change.expand(("A", "B", "C", "D")).assignments if a.atom == atom]
+        assert sight_set(change, atom) == (assigned[0] if assigned else None)
+    watch = WatchAction(Action("A", frozenset({Assignment(Sees("A", "B"), True)})), secret=False)
+    assert sight_set(watch, Sees("A", "B")) is True and sight_set(watch, Sees("B", "A")) is None
+    assert (
+        sight_set(Witnessed(frozenset({Assignment(Sees("A", "B"), False)}), frozenset()), Sees("A", "B"))
+        is False
+    )
+    assert sight_set(Action("A", frozenset({Assignment(IN_BOX, True)})), Sees("A", "B")) is None

@@ -275,3 +275,17 @@ class Tell:
 
 
 GeneralSpec = ActionSpec | WatchAction | Tell  # every action a story applies
+
+
+def sight_set(action: object, atom: Sees) -> bool | None:
+    """The value an action's "it happened" event gives `i ◁ j`, or None where it leaves it alone: a
+    presence change of Section 5.1 sets it for the agents in Φ (true if both are, false if one is),
+    a watch the sight it starts or stops, an action or witnessed change its assignment of it."""
+    if isinstance(action, PresenceChange):  # `expand` without building it
+        inside = (atom.observer in action.present) + (atom.observed in action.present)
+        return None if inside == 0 else inside == 2
+    if isinstance(action, WatchAction):
+        action = action.action
+    if isinstance(action, Assigning):
+        return next((a.positive for a in action.assignments if a.atom == atom), None)
+    return None

@@ -13,7 +13,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from tomcli.language import ast
-from tomcli.logic.actions import Assigning, PresenceChange, WatchAction
+from tomcli.logic.actions import sight_set
 from tomcli.logic.formulas import Atom, Formula, Not, Sees, believes_chain, in_atom
 from tomcli.story import english
 from tomcli.story.explain.explanation import (
@@ -219,22 +219,8 @@ class Sight:
 
 def _assigned(story: Story, index: int, atom: Sees) -> bool | None:
     """The value the `index`-th sentence's last action assigning `atom` gives it, if one does."""
-    values = [value for action in story.told(index).actions if (value := _assigns(action, atom)) is not None]
+    values = [value for action in story.told(index).actions if (value := sight_set(action, atom)) is not None]
     return values[-1] if values else None
-
-
-def _assigns(action: object, atom: Sees) -> bool | None:
-    """The value `action` gives `atom` in the actual world, or None where it leaves it as it was."""
-    if isinstance(action, PresenceChange):
-        inside = (atom.observer in action.present) + (atom.observed in action.present)
-        return None if inside == 0 else inside == 2
-    if isinstance(action, WatchAction):  # watching through a window sets the sight it starts or stops
-        action = action.action
-    if isinstance(action, Assigning):
-        for assignment in action.assignments:
-            if assignment.atom == atom:
-                return assignment.positive
-    return None
 
 
 def _sight_event(statement: ast.Statement, sentence: str) -> str:

@@ -27,6 +27,7 @@ from tomcli.logic.actions import (
     WatchAction,
     Witnessed,
     obs,
+    sight_set,
 )
 from tomcli.logic.engines.general.histories import Done, Event, Said, deciding_path, events
 from tomcli.logic.formulas import Atom, Formula, GroundAtom, Sees
@@ -75,15 +76,7 @@ class Steps:
 
     def sight(self, step: int, atom: Sees[str]) -> bool | None:
         """The value the action's "it happened" event gives `i ◁ j` (None: it leaves it alone)."""
-        spec = self.actions[step]
-        if isinstance(spec, PresenceChange):  # `expand` without building it (Section 5.1)
-            inside = (atom.observer in spec.present, atom.observed in spec.present)
-            return True if all(inside) else False if any(inside) else None
-        if isinstance(spec, WatchAction):
-            spec = spec.action
-        if not isinstance(spec, (Action, Witnessed)):
-            return None
-        return next((a.positive for a in spec.assignments if a.atom == atom), None)
+        return sight_set(self.actions[step], atom)
 
     def last_sight(self, atom: Sees[str], before: int, taken: Taken) -> tuple[int, bool] | None:
         """The last step before `before` that a world (its events `taken`) took and that set `atom`."""
